@@ -1,0 +1,110 @@
+"""Run the pipeline on one file and collect a result that knows nothing of rendering.
+
+>>> result = check_file("problems/rolling-disk.yaml")   # doctest: +SKIP
+>>> result.status
+'pass'
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .feedback import Diagnosis, explain, show
+from .load import InputInvalid, SourceError, read_problem_file
+from .mechanics import DegreesOfFreedom, build_model, derive
+from .scene import build_scene
+from .verdicts import Judge
+from .verdicts.judge import DEFAULT_TIME_LIMIT
+
+
+@dataclass
+class EquationResult:
+    index: int
+    line: int
+    text: str
+    verdict: str
+    target: str | None
+    message: str
+    diagnosis: list[Diagnosis] = field(default_factory=list)
+
+
+@dataclass
+class AnswerResult:
+    quantity: str
+    verdict: str
+    expected: str | None
+    given: str
+    line: int
+    message: str = ""
+
+
+@dataclass
+class FileResult:
+    path: str
+    title: str = ""
+    status: str = "pass"  # "pass", "fail", "invalid"
+    errors: list[SourceError] = field(default_factory=list)
+    dof: DegreesOfFreedom | None = None
+    equations: list[EquationResult] = field(default_factory=list)
+    answers: list[AnswerResult] = field(default_factory=list)
+    undetermined: list[str] = field(default_factory=list)
+    problems: list[str] = field(default_factory=list)  # scene-level findings
+    reference: list[tuple[str, str]] = field(default_factory=list)  # (label, equation)
+
+    @property
+    def exit_code(self) -> int:
+        return {"pass": 0, "fail": 1, "invalid": 2}[self.status]
+
+
+def check_file(path: str | Path, time_limit: float = DEFAULT_TIME_LIMIT, seed: str = "0") -> FileResult:
+    """Load, derive and judge one problem file."""
+    result = FileResult(str(path))
+    try:
+        scene = build_scene(read_problem_file(path))
+        result.title = scene.title
+        model = build_model(scene)
+        mech = derive(model)
+        judge = Judge(mech, seed=seed, time_limit=time_limit)
+    except InputInvalid as exc:
+        result.status, result.errors = "invalid", exc.errors
+        return result
+    result.dof = mech.dof
+    result.reference = [(r.label, f"{show(r.lhs)} = {show(r.rhs)}") for r in mech.reference]
+    verdicts = [judge.equation(i, p) for i, p in enumerate(model.equations, start=1)]
+    for v in verdicts:
+        fb = explain(v, judge)
+        result.equations.append(EquationResult(
+            v.index, v.parsed.source.line, v.parsed.text, v.verdict, fb.target, fb.message,
+            fb.diagnosis))  # fmt: skip
+        if v.parsed.error is not None:
+            result.errors.append(v.parsed.error)
+    not_fixed = judge.reference_undetermined()
+    if not_fixed:
+        names = ", ".join(map(str, not_fixed))
+        result.problems.append(
+            f"the diagram does not square away: the Newton–Euler equations of this scene "
+            f"({mech.dof.newton_euler}) and its constraints leave {names} undetermined")  # fmt: skip
+    if model.equations:
+        result.undetermined = [str(u) for u in judge.undetermined(verdicts)]
+    for quantity, value in model.answers:
+        a = judge.answer(quantity, value)
+        result.answers.append(AnswerResult(
+            quantity.text, a.verdict, show(a.expected) if a.expected is not None else None,
+            value.text, value.source.line, a.reason))  # fmt: skip
+        if a.verdict == "unparsed":
+            result.errors.append((quantity.error or value.error))  # type: ignore[arg-type]
+    result.status = status_of(result)
+    return result
+
+
+def status_of(result: FileResult) -> str:
+    if result.errors:
+        return "invalid"
+    mistakes = (
+        any(e.verdict in ("wrong", "undecided") for e in result.equations)
+        or any(a.verdict != "correct" for a in result.answers)
+        or result.undetermined
+        or result.problems
+    )
+    return "fail" if mistakes else "pass"

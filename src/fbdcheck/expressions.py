@@ -1,0 +1,376 @@
+"""Stage 3: a safe parser from student text to sympy, by a small grammar.
+
+No ``eval``, ``sympify`` or ``parse_expr`` ever sees student text. A
+hand-written tokenizer and recursive-descent parser accept exactly the syntax
+of DESIGN.md §3 and build sympy objects directly; everything else is a located
+:class:`ExpressionError`. Numbers are exact as written (``0.1`` is 1/10).
+
+>>> ns = Namespace(given={"m", "g"}, coordinates={"x"})
+>>> parse_equation("m*x'' = -m*g", ns)
+(m*x'', -g*m)
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from fractions import Fraction
+
+import sympy
+
+MAX_LENGTH = 2000
+MAX_DEPTH = 40
+MAX_EXPONENT = 64
+MAX_EXPONENT_DENOMINATOR = 16
+MAX_NUMBER_DIGITS = 400
+MAX_RESULT_DIGITS = 1000
+
+TIME = "t"
+
+GREEK = {
+    "α": "alpha", "β": "beta", "γ": "gamma", "δ": "delta", "ε": "epsilon", "ζ": "zeta",
+    "η": "eta", "θ": "theta", "ϑ": "theta", "ι": "iota", "κ": "kappa", "λ": "lambda",
+    "μ": "mu", "ν": "nu", "ξ": "xi", "π": "pi", "ρ": "rho", "σ": "sigma", "τ": "tau",
+    "υ": "upsilon", "φ": "phi", "ϕ": "phi", "χ": "chi", "ψ": "psi", "ω": "omega",
+    "Γ": "Gamma", "Δ": "Delta", "Θ": "Theta", "Λ": "Lambda", "Ξ": "Xi", "Π": "Pi",
+    "Σ": "Sigma", "Φ": "Phi", "Ψ": "Psi", "Ω": "Omega",
+}  # fmt: skip
+
+FUNCTIONS: dict[str, tuple[int, object]] = {
+    "sin": (1, sympy.sin), "cos": (1, sympy.cos), "tan": (1, sympy.tan),
+    "asin": (1, sympy.asin), "acos": (1, sympy.acos), "atan": (1, sympy.atan),
+    "atan2": (2, sympy.atan2), "sqrt": (1, sympy.sqrt), "exp": (1, sympy.exp),
+    "log": (1, sympy.log), "abs": (1, sympy.Abs),
+}  # fmt: skip
+CONSTANTS = {"pi": sympy.pi}
+RESERVED = set(FUNCTIONS) | set(CONSTANTS)
+
+_TOKEN = re.compile(
+    r"""(?P<space>\s+)
+      | (?P<number>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)
+      | (?P<name>[^\W\d]\w*)
+      | (?P<op>\*\*|[-+*/^(),='])
+    """,
+    re.VERBOSE,
+)
+_FRIENDLY = {"−": "-", "·": "*", "×": "*", "’": "'", "′": "'", "″": "''"}
+
+
+class ExpressionError(Exception):
+    """A mistake in an expression, at ``offset`` (0-based) within its text."""
+
+    def __init__(self, message: str, offset: int = 0):
+        super().__init__(message)
+        self.message = message
+        self.offset = offset
+
+
+def coordinate_symbol(name: str, order: int = 0) -> sympy.Symbol:
+    """The symbol for a coordinate or its time derivative: ``theta``, ``theta'``, ``theta''``."""
+    return sympy.Symbol(name + "'" * order, real=True)
+
+
+@dataclass
+class Namespace:
+    """The names an expression may use, by kind."""
+
+    given: set[str] = field(default_factory=set)
+    coordinates: set[str] = field(default_factory=set)
+    unknowns: set[str] = field(default_factory=set)
+    time: bool = True
+
+    def symbol(self, name: str) -> sympy.Symbol | None:
+        if name in self.given:
+            return sympy.Symbol(name, positive=True)
+        if name in self.coordinates:
+            return coordinate_symbol(name)
+        if name in self.unknowns:
+            return sympy.Symbol(name, real=True)
+        if self.time and name == TIME:
+            return sympy.Symbol(TIME, real=True)
+        return None
+
+    def all_names(self) -> list[str]:
+        names = sorted(self.given | self.coordinates | self.unknowns)
+        return names + ([TIME] if self.time else []) + sorted(RESERVED)
+
+
+@dataclass
+class _Token:
+    kind: str  # number, name, op, end
+    text: str
+    offset: int
+
+
+def normalize_name(name: str) -> str:
+    """Spell Greek letters out: ``θ1`` -> ``theta1``."""
+    return "".join(GREEK.get(ch, ch) for ch in name)
+
+
+def tokenize(text: str) -> list[_Token]:
+    if len(text) > MAX_LENGTH:
+        raise ExpressionError(f"expression is {len(text)} characters; the limit is {MAX_LENGTH}")
+    for bad, good in _FRIENDLY.items():
+        text = text.replace(bad, good)
+    tokens: list[_Token] = []
+    pos = 0
+    while pos < len(text):
+        m = _TOKEN.match(text, pos)
+        if m is None:
+            ch = text[pos]
+            hint = ""
+            if ch == "[":
+                hint = " (subscripts are not allowed; write x_1 or x1)"
+            elif ch == ".":
+                hint = " (attributes are not allowed)"
+            raise ExpressionError(f"unexpected character {ch!r}{hint}", pos)
+        kind = m.lastgroup or ""
+        if kind != "space":
+            value = m.group()
+            if kind == "name":
+                value = normalize_name(value)
+                if "__" in value:
+                    raise ExpressionError(f"name {value!r} is not allowed", pos)
+            tokens.append(_Token(kind, value, pos))
+        pos = m.end()
+    tokens.append(_Token("end", "", len(text)))
+    return tokens
+
+
+def parse_number(text: str, offset: int = 0) -> sympy.Rational:
+    """Read a decimal or scientific literal exactly: ``0.1`` -> 1/10, ``1e-9`` -> 10**-9."""
+    mantissa, _, exponent = text.lower().partition("e")
+    if len(mantissa) > MAX_NUMBER_DIGITS or (exponent and abs(int(exponent)) > MAX_NUMBER_DIGITS):
+        raise ExpressionError(f"number {text!r} is too large", offset)
+    value = Fraction(text)
+    return sympy.Rational(value.numerator, value.denominator)
+
+
+class _Parser:
+    def __init__(self, text: str, namespace: Namespace):
+        self.tokens = tokenize(text)
+        self.i = 0
+        self.ns = namespace
+        self.depth = 0
+
+    @property
+    def tok(self) -> _Token:
+        return self.tokens[self.i]
+
+    def advance(self) -> _Token:
+        t = self.tokens[self.i]
+        self.i += 1
+        return t
+
+    def expect(self, op: str) -> _Token:
+        if self.tok.text != op or self.tok.kind != "op":
+            found = self.tok.text or "end of expression"
+            raise ExpressionError(f"expected {op!r} but found {found!r}", self.tok.offset)
+        return self.advance()
+
+    def nested(self):
+        self.depth += 1
+        if self.depth > MAX_DEPTH:
+            raise ExpressionError(f"expression nested deeper than {MAX_DEPTH}", self.tok.offset)
+
+    # expr := term (('+'|'-') term)*
+    def expr(self) -> sympy.Expr:
+        self.nested()
+        value = self.term()
+        while self.tok.kind == "op" and self.tok.text in "+-":
+            op = self.advance().text
+            rhs = self.term()
+            value = value + rhs if op == "+" else value - rhs
+        self.depth -= 1
+        return value
+
+    # term := unary (('*'|'/') unary)*
+    def term(self) -> sympy.Expr:
+        value = self.unary()
+        while True:
+            if self.tok.kind == "op" and self.tok.text in "*/":
+                op = self.advance()
+                if self.tok.kind == "op" and self.tok.text in "*/":
+                    raise ExpressionError(f"unexpected {self.tok.text!r}", self.tok.offset)
+                rhs = self.unary()
+                if op.text == "/" and rhs == 0:
+                    raise ExpressionError("division by zero", op.offset)
+                value = value * rhs if op.text == "*" else value / rhs
+            elif self.tok.kind in ("name", "number") or self.tok.text == "(":
+                prev = self.tokens[self.i - 1].text
+                raise ExpressionError(
+                    f"missing operator before {self.tok.text!r}; no implicit multiplication "
+                    f"(write {prev}*{self.tok.text})",
+                    self.tok.offset,
+                )
+            else:
+                return value
+
+    # unary := ('-'|'+') unary | power
+    def unary(self) -> sympy.Expr:
+        if self.tok.kind == "op" and self.tok.text in "+-":
+            op = self.advance().text
+            self.nested()
+            value = self.unary()
+            self.depth -= 1
+            return -value if op == "-" else value
+        return self.power()
+
+    # power := postfix (('^'|'**') unary)?      (right-associative; -x^2 is -(x^2))
+    def power(self) -> sympy.Expr:
+        base = self.postfix()
+        if self.tok.kind == "op" and self.tok.text in ("^", "**"):
+            op = self.advance()
+            self.nested()
+            exponent = self.unary()
+            self.depth -= 1
+            return _bounded_power(base, exponent, op.offset)
+        return base
+
+    # postfix := atom "'"*     (derivatives, coordinates only)
+    def postfix(self) -> sympy.Expr:
+        start = self.tok
+        value = self.atom()
+        order = 0
+        while self.tok.kind == "op" and self.tok.text == "'":
+            order += 1
+            self.advance()
+        if order == 0:
+            return value
+        name = start.text
+        if start.kind != "name" or self.tokens[self.i - order - 1] is not start:
+            raise ExpressionError("a prime (') may follow only a coordinate name", start.offset)
+        if name not in self.ns.coordinates:
+            raise ExpressionError(
+                f"{name!r} is not a coordinate, so it has no time derivative {name}{chr(39) * order}",
+                start.offset,
+            )
+        if order > 2:
+            raise ExpressionError("only first (x') and second (x'') derivatives", start.offset)
+        return coordinate_symbol(name, order)
+
+    def atom(self) -> sympy.Expr:
+        t = self.tok
+        if t.kind == "number":
+            self.advance()
+            return parse_number(t.text, t.offset)
+        if t.kind == "name":
+            self.advance()
+            if self.tok.kind == "op" and self.tok.text == "(":
+                return self.call(t)
+            if t.text in CONSTANTS:
+                return CONSTANTS[t.text]
+            if t.text in FUNCTIONS:
+                raise ExpressionError(f"function {t.text!r} needs an argument: {t.text}(...)", t.offset)
+            symbol = self.ns.symbol(t.text)
+            if symbol is None:
+                raise ExpressionError(undeclared_message(t.text, self.ns), t.offset)
+            return symbol
+        if t.kind == "op" and t.text == "(":
+            self.advance()
+            value = self.expr()
+            self.expect(")")
+            return value
+        if t.kind == "end":
+            raise ExpressionError("expression ends too early", t.offset)
+        raise ExpressionError(f"unexpected {t.text!r}", t.offset)
+
+    def call(self, name: _Token) -> sympy.Expr:
+        if name.text not in FUNCTIONS:
+            if self.ns.symbol(name.text) is not None:
+                raise ExpressionError(
+                    f"{name.text!r} is not a function; write {name.text}*(...)", name.offset
+                )
+            raise ExpressionError(
+                f"unknown function {name.text!r}; allowed: {', '.join(sorted(FUNCTIONS))}",
+                name.offset,
+            )
+        arity, fn = FUNCTIONS[name.text]
+        self.expect("(")
+        self.nested()
+        args = [self.expr()]
+        while self.tok.kind == "op" and self.tok.text == ",":
+            self.advance()
+            args.append(self.expr())
+        self.depth -= 1
+        self.expect(")")
+        if len(args) != arity:
+            raise ExpressionError(
+                f"{name.text}() takes {arity} argument{'s' if arity > 1 else ''}, got {len(args)}",
+                name.offset,
+            )
+        if name.text == "log" and args[0].is_number and args[0].is_zero:
+            raise ExpressionError("log(0) is undefined", name.offset)
+        return fn(*args)  # type: ignore[operator]
+
+
+def _bounded_power(base: sympy.Expr, exponent: sympy.Expr, offset: int) -> sympy.Expr:
+    if not exponent.is_Rational:
+        raise ExpressionError(
+            "exponents must be numbers (use exp() for exponentials, sqrt() for roots)", offset
+        )
+    p, q = int(exponent.p), int(exponent.q)  # type: ignore[attr-defined]
+    if abs(p) > MAX_EXPONENT or q > MAX_EXPONENT_DENOMINATOR:
+        raise ExpressionError(f"exponent is too large (the limit is {MAX_EXPONENT})", offset)
+    if base.is_Rational and base != 0:
+        size = max(abs(int(base.p)), int(base.q))  # type: ignore[attr-defined]
+        if math.log10(size + 1) * abs(p) / q > MAX_RESULT_DIGITS:
+            raise ExpressionError("number too large: the power has over 1000 digits", offset)
+    if base == 0 and p < 0:
+        raise ExpressionError("division by zero", offset)
+    return sympy.Pow(base, exponent)
+
+
+def undeclared_message(name: str, ns: Namespace) -> str:
+    from difflib import get_close_matches
+
+    close = get_close_matches(name, ns.all_names(), n=1, cutoff=0.6)
+    hint = f"; did you mean {close[0]!r}?" if close else ""
+    return (
+        f"undeclared name {name!r}{hint} (declare it under given:, coordinates: or unknowns:)"
+    )
+
+
+def parse_expression(text: str, namespace: Namespace) -> sympy.Expr:
+    """Parse one expression; raise :class:`ExpressionError` with the offset of the mistake."""
+    parser = _Parser(text, namespace)
+    value = parser.expr()
+    if parser.tok.kind != "end":
+        t = parser.tok
+        hint = " (use '=' only in equations)" if t.text == "=" else ""
+        raise ExpressionError(f"unexpected {t.text!r}{hint}", t.offset)
+    return value
+
+
+def parse_equation(text: str, namespace: Namespace) -> tuple[sympy.Expr, sympy.Expr]:
+    """Parse ``lhs = rhs``; raise :class:`ExpressionError` if it is not one equation."""
+    parser = _Parser(text, namespace)
+    if parser.tokens[0].kind == "end":
+        raise ExpressionError("empty equation")
+    lhs = parser.expr()
+    t = parser.tok
+    if t.kind != "op" or t.text != "=":
+        if t.kind == "end":
+            raise ExpressionError("an equation needs '=' (write lhs = rhs)", t.offset)
+        raise ExpressionError(f"unexpected {t.text!r}", t.offset)
+    parser.advance()
+    if parser.tok.kind == "op" and parser.tok.text == "=":
+        raise ExpressionError("use a single '=' in equations", parser.tok.offset)
+    rhs = parser.expr()
+    if parser.tok.kind != "end":
+        t = parser.tok
+        msg = "an equation has exactly one '='" if t.text == "=" else f"unexpected {t.text!r}"
+        raise ExpressionError(msg, t.offset)
+    return lhs, rhs
+
+
+def has_decimal(text: str) -> bool:
+    """True if the text contains a decimal or scientific literal (``9.81``, ``1e-3``)."""
+    return any(t.kind == "number" and not t.text.isdigit() for t in tokenize(text))
+
+
+def names_in(text: str) -> Iterable[str]:
+    """The names a text mentions (functions and constants excluded), without parsing it."""
+    return [t.text for t in tokenize(text) if t.kind == "name" and t.text not in RESERVED]

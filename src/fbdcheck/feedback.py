@@ -1,0 +1,83 @@
+"""Stage 6: words for verdicts — what each equation is, and for a wrong one, what it missed.
+
+The diagnosis here names the reference equation a wrong equation was aimed at
+(the one sharing most of its unknowns and symbols) and shows it; finer
+diagnoses (sign, missing force, parallel axis ...) build on this.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy
+
+from .verdicts import EquationVerdict, Judge
+
+
+@dataclass
+class Diagnosis:
+    kind: str
+    message: str
+
+
+@dataclass
+class Feedback:
+    target: str | None
+    message: str
+    diagnosis: list[Diagnosis] = field(default_factory=list)
+
+
+def show(expr: sympy.Expr) -> str:
+    """An expression in the input syntax: ``3*R^2*m*theta''/2``."""
+    return sympy.sstr(expr).replace("**", "^")
+
+
+def aimed_at(verdict: EquationVerdict, judge: Judge) -> int | None:
+    """The reference equation a wrong equation most resembles (shared symbols, Jaccard)."""
+    if verdict.row is None or not judge.mech.reference:
+        return None
+    mine = verdict.row.expr.free_symbols
+    unknowns = set(judge.unknowns)
+
+    def score(i: int) -> tuple[float, float]:
+        theirs = judge.reference[i].free_symbols
+        u_mine, u_theirs = mine & unknowns, theirs & unknowns
+        su = len(u_mine & u_theirs) / max(1, len(u_mine | u_theirs))
+        sa = len(mine & theirs) / max(1, len(mine | theirs))
+        return (su, sa)
+
+    return max(range(len(judge.mech.reference)), key=score)
+
+
+def explain(verdict: EquationVerdict, judge: Judge) -> Feedback:
+    """The target label, a one-line message and any diagnoses for one equation verdict."""
+    labels = judge.labels
+    notes = "".join(f" (assumes {a})" for a in verdict.assumptions)
+    if verdict.reason and verdict.verdict in ("matches", "combination"):
+        notes += f" ({verdict.reason})"
+    kind = verdict.verdict
+    if kind == "matches" and verdict.kinematic:
+        return Feedback("constraints", "correct kinematics: it follows from the constraints" + notes)
+    if kind == "matches":
+        label = labels[verdict.target] if verdict.target is not None else None
+        return Feedback(label, f"matches {label}" + notes)
+    if kind == "combination":
+        used = ", ".join(labels[i] for i in verdict.involved) or "the reference equations"
+        return Feedback(None, f"correct: a combination of {used}" + notes)
+    if kind == "wrong":
+        i = aimed_at(verdict, judge)
+        if i is None:
+            return Feedback(None, "wrong: it does not follow from the free-body diagram")
+        ref = judge.mech.reference[i]
+        expected = f"{show(ref.lhs)} = {show(ref.rhs)}"
+        message = (f"wrong: it does not follow from the free-body diagram; it looks aimed at "
+                   f"{ref.label}, which reads {expected}")  # fmt: skip
+        if verdict.kinematic:
+            message = "wrong: this kinematic relation does not follow from the constraints"
+            return Feedback("constraints", message)
+        return Feedback(ref.label, message, [Diagnosis("reference", f"expected: {expected}")])
+    if kind == "vacuous":
+        return Feedback(None, f"vacuous: {verdict.reason}; it carries no information")
+    if kind == "undecided":
+        return Feedback(None, f"undecided: {verdict.reason}")
+    return Feedback(None, f"cannot parse: {verdict.reason}")

@@ -1,0 +1,49 @@
+"""Degrees of freedom, unknowns and equations — the bookkeeping of TABLE 1 and §5."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..expressions import coordinate_symbol
+from .kinematics import Reduction
+from .model import Model
+
+
+@dataclass
+class DegreesOfFreedom:
+    """DOF = coordinates − independent constraints; unknowns = q'' + unknown forces."""
+
+    coordinates: int
+    constraints: int
+    dof: int
+    unknowns: list[str]
+    newton_euler: int  # reference equations from ΣF and ΣM
+    equations_needed: int  # unknowns the dynamics must fix once constraints are used
+
+    @property
+    def equations_available(self) -> int:
+        return self.newton_euler + self.constraints
+
+    @property
+    def squares_away(self) -> bool:
+        """The diagram has as many equations as unknowns (notes §5)."""
+        return self.equations_available == len(self.unknowns)
+
+
+def degrees_of_freedom(model: Model, red: Reduction, newton_euler: int) -> DegreesOfFreedom:
+    """Count coordinates, constraints and unknowns of a scene.
+
+    >>> # a disk rolling without slipping: x, theta; x = R*theta; unknowns N, F
+    >>> # -> dof 1, unknowns x'', theta'', N, F, equations 3 + 1
+    """
+    accelerations = [str(coordinate_symbol(q, 2)) for q in model.coordinates]
+    unknowns = accelerations + [str(u) for u in model.unknowns]
+    constraints = red.independent_constraints
+    return DegreesOfFreedom(
+        coordinates=len(model.coordinates),
+        constraints=constraints,
+        dof=len(model.coordinates) - constraints,
+        unknowns=unknowns,
+        newton_euler=newton_euler,
+        equations_needed=len(unknowns) - constraints,
+    )

@@ -1,0 +1,145 @@
+"""Time derivatives and the constraint manifold.
+
+Coordinates are plain symbols: ``x``, its rate ``x'`` and acceleration ``x''``.
+The time derivative is the chain rule over them (plus explicit time ``t``).
+Constraints are used to eliminate dependent coordinates: after
+:class:`Reduction`, every expression is in free coordinates only, so any state
+at which it is evaluated satisfies the constraints at position, velocity and
+acceleration level (the lesson of WeBWorK: test points must satisfy them).
+
+>>> import sympy
+>>> x, theta, R = sympy.symbols("x theta R")
+>>> time_derivative(R * theta, ["x", "theta"])
+R*theta'
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy
+
+from ..expressions import coordinate_symbol
+from ..load import Scalar
+
+T = sympy.Symbol("t", real=True)
+
+
+def time_derivative(expr: sympy.Expr, coordinates: list[str]) -> sympy.Expr:
+    """d/dt of an expression in coordinates, their rates and time."""
+    total = sympy.diff(expr, T)
+    for q in coordinates:
+        q0, q1, q2 = (coordinate_symbol(q, k) for k in range(3))
+        if q2 in expr.free_symbols:
+            raise ValueError(f"cannot differentiate an expression containing {q}''")
+        total += sympy.diff(expr, q0) * q1 + sympy.diff(expr, q1) * q2
+    return total
+
+
+@dataclass
+class Elimination:
+    constraint: int  # index into the model's constraints
+    coordinate: str
+    level: str  # "position" or "velocity"
+
+
+@dataclass
+class Reduction:
+    """Dependent coordinates (and rates) written in terms of the free ones."""
+
+    coordinates: list[str]
+    substitutions: dict[sympy.Symbol, sympy.Expr] = field(default_factory=dict)
+    eliminated: list[Elimination] = field(default_factory=list)
+    implicit: list[tuple[int, sympy.Expr]] = field(default_factory=list)  # acceleration level
+    redundant: list[int] = field(default_factory=list)
+
+    def reduce(self, expr: sympy.Expr) -> sympy.Expr:
+        return sympy.sympify(expr).xreplace(self.substitutions) if self.substitutions else expr
+
+    def derivative(self, expr: sympy.Expr) -> sympy.Expr:
+        """d/dt on the constraint manifold."""
+        return self.reduce(time_derivative(self.reduce(expr), self.coordinates))
+
+    @property
+    def free_accelerations(self) -> list[sympy.Symbol]:
+        return [coordinate_symbol(q, 2) for q in self.coordinates
+                if coordinate_symbol(q, 2) not in self.substitutions]  # fmt: skip
+
+    @property
+    def free_positions(self) -> list[str]:
+        return [q for q in self.coordinates if coordinate_symbol(q) not in self.substitutions]
+
+    @property
+    def independent_constraints(self) -> int:
+        return len(self.eliminated) + len(self.implicit)
+
+    def add(self, symbol: sympy.Symbol, value: sympy.Expr) -> None:
+        rule = {symbol: value}
+        self.substitutions = {k: v.xreplace(rule) for k, v in self.substitutions.items()}
+        self.substitutions[symbol] = value
+
+
+def _linear_solution(expr: sympy.Expr, symbol: sympy.Symbol) -> sympy.Expr | None:
+    """``symbol`` from ``expr = 0`` when expr is linear in it with a non-zero coefficient."""
+    if symbol not in expr.free_symbols:
+        return None
+    coefficient = sympy.diff(expr, symbol)
+    if symbol in coefficient.free_symbols or coefficient == 0:
+        return None
+    rest = expr.xreplace({symbol: 0})
+    return -rest / coefficient
+
+
+def _candidates(source: Scalar, residual: sympy.Expr, symbols: list[sympy.Symbol]):
+    """Which symbol to eliminate first: one standing alone on the left, then on the right."""
+    lhs, _, rhs = source.text.partition("=")
+    lhs, rhs = lhs.strip(), rhs.strip()
+    ordered = [s for s in symbols if str(s) == lhs] + [s for s in symbols if str(s) == rhs]
+    return ordered + [s for s in symbols if s not in ordered and s in residual.free_symbols]
+
+
+def reduce_constraints(
+    constraints: list[tuple[Scalar, sympy.Expr]], coordinates: list[str]
+) -> Reduction:
+    """Eliminate one coordinate per constraint where it can be solved for explicitly.
+
+    Position-level constraints are applied first, then velocity-level ones. A
+    constraint that is not linear in any coordinate stays *implicit*: it is kept
+    as an acceleration-level equation, and the verdicts are told they cannot
+    rely on sampling on the manifold.
+    """
+    red = Reduction(coordinates)
+    levels = [(i, s, r) for i, (s, r) in enumerate(constraints)]
+    is_velocity = {i: any(coordinate_symbol(q, 1) in r.free_symbols for q in coordinates)
+                   for i, _, r in levels}  # fmt: skip
+    for level in ("position", "velocity"):
+        order = 0 if level == "position" else 1
+        for i, source, residual in levels:
+            if is_velocity[i] != (level == "velocity"):
+                continue
+            g = red.reduce(residual)
+            if g == 0:
+                red.redundant.append(i)
+                continue
+            free = [coordinate_symbol(q, order) for q in coordinates
+                    if coordinate_symbol(q, order) not in red.substitutions]  # fmt: skip
+            for symbol in _candidates(source, g, free):
+                value = _linear_solution(g, symbol)
+                if value is None:
+                    continue
+                name = str(symbol).rstrip("'")
+                red.add(symbol, value)
+                if order == 0:
+                    rate = red.reduce(time_derivative(value, coordinates))
+                    red.add(coordinate_symbol(name, 1), rate)
+                    red.add(coordinate_symbol(name, 2), red.derivative(rate))
+                else:
+                    red.add(coordinate_symbol(name, 2), red.derivative(value))
+                red.eliminated.append(Elimination(i, name, level))
+                break
+            else:
+                accel = time_derivative(g, coordinates)
+                if level == "position":
+                    accel = time_derivative(red.reduce(accel), coordinates)
+                red.implicit.append((i, red.reduce(accel)))
+    return red

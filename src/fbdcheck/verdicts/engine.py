@@ -1,0 +1,181 @@
+"""Row-space membership by exact rank tests at random points (DESIGN.md §4).
+
+Every reference equation is linear in the unknowns U (free accelerations and
+unknown forces) with coefficients that are functions of the state. A student
+equation is correct exactly when its coefficient row [∂e/∂U..., e|U=0] lies
+in the row space of the reference rows. Membership is tested by comparing
+ranks of the rows evaluated in F_p at two independent seeded random points on
+the constraint manifold; a false accept has probability ≤ degree/p per point.
+"""
+
+from __future__ import annotations
+
+import signal
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+
+import sympy
+from flint import nmod_mat
+
+from .field import PRIME, FieldPoint, Resample
+
+SLOTS = ("first", "second")
+ATTEMPTS = 8
+
+
+class CheckTimeout(Exception):
+    """A check ran out of its time budget."""
+
+
+@contextmanager
+def time_limit(seconds: float | None) -> Iterator[None]:
+    """Raise :class:`CheckTimeout` if the body runs longer than ``seconds`` (main thread only)."""
+    if not seconds or threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def expire(signum, frame):  # noqa: ARG001
+        raise CheckTimeout(f"the check took longer than {seconds:g} s")
+
+    previous = signal.signal(signal.SIGALRM, expire)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+def rank(rows: list[list[int]], width: int) -> int:
+    if not rows:
+        return 0
+    return nmod_mat(len(rows), width, [v for row in rows for v in row], PRIME).rank()
+
+
+@dataclass
+class Row:
+    """An equation as coefficients: one expression per unknown, then the rest."""
+
+    expr: sympy.Expr
+    coefficients: list[sympy.Expr]
+
+
+@dataclass
+class Sample:
+    point: FieldPoint
+    reference: list[list[int]]
+    approximate: bool
+
+
+@dataclass
+class Membership:
+    """What the rank tests found for one equation."""
+
+    status: str  # "in_span", "not_in_span", "zero", "nonlinear", "undefined", "disagree"
+    proportional_to: int | None = None
+    involved: list[int] = field(default_factory=list)
+    approximate: bool = False
+
+
+class RankTester:
+    """Rank tests of equations against a fixed set of reference expressions."""
+
+    def __init__(self, reference: list[sympy.Expr], unknowns: list[sympy.Symbol], seed: str = "0"):
+        self.unknowns = unknowns
+        self.width = len(unknowns) + 1
+        self.reference = [self.row(e) for e in reference]
+        self.seed = seed
+        self._samples: dict[tuple[int, int], Sample] = {}
+
+    def row(self, expr: sympy.Expr) -> Row:
+        zero = {u: 0 for u in self.unknowns}
+        coefficients = [sympy.diff(expr, u) for u in self.unknowns] + [expr.xreplace(zero)]
+        return Row(expr, coefficients)
+
+    def sample(self, slot: int, attempt: int) -> Sample:
+        key = (slot, attempt)
+        if key not in self._samples:
+            point = FieldPoint(f"{self.seed}/{SLOTS[slot]}/{attempt}")
+            rows = [[point.value(c) for c in r.coefficients] for r in self.reference]
+            self._samples[key] = Sample(point, rows, point.approximate)
+        return self._samples[key]
+
+    def evaluate(self, row: Row, slot: int) -> tuple[Sample, list[int], bool]:
+        """The row at a point of this slot where everything is defined; and whether linear."""
+        for attempt in range(ATTEMPTS):
+            try:
+                s = self.sample(slot, attempt)
+                s.point.approximate = False
+                values = [s.point.value(c) for c in row.coefficients]
+                total = s.point.value(row.expr)
+                linear = total == (values[-1] + sum(
+                    v * s.point.value(u) for v, u in zip(values, self.unknowns))) % PRIME  # fmt: skip
+                return s, values, linear
+            except Resample:
+                continue
+        raise Resample("undefined at every sample point")
+
+    def membership(self, row: Row) -> Membership:
+        found = []
+        approximate = False
+        for slot in range(len(SLOTS)):
+            try:
+                s, values, linear = self.evaluate(row, slot)
+            except Resample:
+                return Membership("undefined")
+            if not linear:
+                return Membership("nonlinear")
+            approximate = approximate or s.approximate or s.point.approximate
+            found.append((s, values))
+        if all(not any(v) for _, v in found):
+            return Membership("zero", approximate=approximate)
+        spans = [rank(s.reference + [v], self.width) == rank(s.reference, self.width)
+                 for s, v in found]  # fmt: skip
+        if spans[0] != spans[1]:
+            return Membership("disagree", approximate=approximate)
+        if not spans[0]:
+            return Membership("not_in_span", approximate=approximate)
+        for i in range(len(self.reference)):
+            if all(any(s.reference[i]) and rank([s.reference[i], v], self.width) == 1
+                   for s, v in found):  # fmt: skip
+                return Membership("in_span", proportional_to=i, approximate=approximate)
+        involved = [i for i in range(len(self.reference)) if self._needed(i, found[0])]
+        return Membership("in_span", involved=involved, approximate=approximate)
+
+    def _needed(self, i: int, found: tuple[Sample, list[int]]) -> bool:
+        s, v = found
+        rest = s.reference[:i] + s.reference[i + 1 :]
+        return rank(rest + [v], self.width) != rank(rest, self.width)
+
+    def is_zero(self, expr: sympy.Expr) -> bool:
+        """Whether an expression vanishes identically (tested at both slots)."""
+        for slot in range(len(SLOTS)):
+            for attempt in range(ATTEMPTS):
+                try:
+                    if self.sample(slot, attempt).point.value(expr) != 0:
+                        return False
+                    break
+                except Resample:
+                    continue
+        return True
+
+    def undetermined(self, rows: list[Row]) -> list[int]:
+        """Indices of the unknowns that ``rows`` leave undetermined."""
+        n = len(self.unknowns)
+        free: set[int] = set()
+        for slot in range(len(SLOTS)):
+            for attempt in range(ATTEMPTS):
+                point = self.sample(slot, attempt).point
+                try:
+                    a = [[point.value(c) for c in r.coefficients[:-1]] for r in rows]
+                    break
+                except Resample:
+                    continue
+            else:
+                return list(range(n))
+            base = rank(a, n)
+            free.update(j for j in range(n)
+                        if rank(a + [[int(k == j) for k in range(n)]], n) != base)  # fmt: skip
+        return sorted(free)

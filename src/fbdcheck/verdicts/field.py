@@ -1,0 +1,234 @@
+"""Exact evaluation of sympy expressions in the prime field F_p, p ≈ 2⁶³.
+
+Trigonometric and exponential functions are evaluated through z = e^{iq}:
+for an argument ``a = Σ r_k·b_k`` (rational r_k, monomials b_k) each monomial
+gets its own random field element u_b standing for e^{i·b/L}, so
+e^{ia} = Π u_b^{r_k·L}; cos a = (e + 1/e)/2, sin a = (e − 1/e)/(2i). Since a
+variable and e^{i·variable} are algebraically independent functions, giving
+them independent random values is exactly the Schwartz–Zippel setting: a
+non-zero expression vanishes at a random point with probability ≤ degree/p.
+Multiples of π in an argument become roots of unity, which exist because
+p − 1 is divisible by 2·lcm(1..32) (so sin(θ + π/2) = cos θ holds exactly).
+
+Anything the field cannot represent faithfully (abs, inverse trig, logs,
+fractional powers of composite bases) gets a consistent random value and marks
+the point ``approximate``: a *wrong* verdict that rests on it is not trusted.
+
+>>> import sympy
+>>> x = sympy.Symbol("x")
+>>> point = FieldPoint(seed=1)
+>>> point.value(sympy.sin(x)**2 + sympy.cos(x)**2)
+1
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from functools import reduce
+
+import sympy
+
+L = reduce(lambda a, b: a * b // math.gcd(a, b), range(1, 33))  # lcm(1..32)
+PRIME = 9220455659362147201
+"""A prime below 2⁶³; see :func:`_find_prime` for how it was chosen."""
+
+
+class Resample(Exception):
+    """The expression is undefined at this point (a division by zero, a non-residue root)."""
+
+
+def _find_prime() -> int:  # pragma: no cover - documents how PRIME was found
+    k = (1 << 63) // (2 * L)
+    while not sympy.isprime(k * 2 * L + 1):
+        k -= 1
+    return k * 2 * L + 1
+
+
+def _root_of_unity(order: int) -> int:
+    """A primitive ``order``-th root of unity in F_p."""
+    factors = sympy.factorint(PRIME - 1)
+    for g in range(2, 1000):
+        if all(pow(g, (PRIME - 1) // f, PRIME) != 1 for f in factors):
+            return pow(g, (PRIME - 1) // order, PRIME)
+    raise AssertionError("no generator found")  # pragma: no cover
+
+
+assert (PRIME - 1) % (2 * L) == 0
+ZETA = _root_of_unity(2 * L)  # e^{iπ/L}
+I_UNIT = pow(ZETA, L // 2, PRIME)  # e^{iπ/2} = i
+INV2 = pow(2, -1, PRIME)
+
+_OPAQUE = (sympy.Abs, sympy.sign, sympy.asin, sympy.acos, sympy.atan, sympy.atan2,
+           sympy.log, sympy.Piecewise, sympy.floor, sympy.ceiling)  # fmt: skip
+
+
+def inverse(a: int) -> int:
+    if a % PRIME == 0:
+        raise Resample("division by zero")
+    return pow(a, -1, PRIME)
+
+
+def field_square_root(value: int) -> int:
+    """Some square root of ``value`` in F_p (the smaller representative)."""
+    from flint import nmod
+
+    if value % PRIME == 0:
+        return 0
+    root = nmod(value, PRIME).sqrt()
+    if root is None:
+        raise Resample("no square root at this point")
+    r = int(root)
+    return min(r, PRIME - r)
+
+
+def _prime_square_root(q: int) -> int:
+    """√q consistent with the roots of unity used for trig (Gauss sums for odd q ≤ 31)."""
+    if q == 2:  # e^{iπ/4} = (1 + i)/√2
+        return (1 + I_UNIT) * inverse(pow(ZETA, L // 4, PRIME)) % PRIME
+    if q > 32:
+        return field_square_root(q)
+    omega = pow(ZETA, 2 * L // q, PRIME)  # e^{2πi/q}
+    gauss = sum(sympy.legendre_symbol(a, q) * pow(omega, a, PRIME) for a in range(1, q))
+    # Gauss: the sum is √q when q ≡ 1 (mod 4) and i·√q when q ≡ 3 (mod 4)
+    return gauss % PRIME if q % 4 == 1 else gauss * inverse(I_UNIT) % PRIME
+
+
+def integer_square_root(n: int) -> int:
+    """√n for an integer, so that √3 agrees with sin(π/3) and √2 with cos(π/4)."""
+    if n < 0:
+        return I_UNIT * integer_square_root(-n) % PRIME
+    if n.bit_length() > 64:
+        return field_square_root(n % PRIME)
+    out = 1
+    for q, e in sympy.factorint(n).items():
+        out = out * pow(q, e // 2, PRIME) % PRIME
+        if e % 2:
+            out = out * _prime_square_root(q) % PRIME
+    return out
+
+
+class FieldPoint:
+    """A random point: every symbol and every exponential base gets a seeded random value.
+
+    The same seed always gives the same values, so grading is reproducible.
+    """
+
+    def __init__(self, seed: int | str):
+        self.seed = str(seed)
+        self.values: dict[object, int] = {}
+        self.cache: dict[sympy.Expr, tuple[int, bool]] = {}
+        self.approximate = False
+
+    def random(self, key: object) -> int:
+        if key not in self.values:
+            digest = hashlib.blake2b(f"{self.seed}|{key!r}".encode(), digest_size=16).digest()
+            self.values[key] = 2 + int.from_bytes(digest, "big") % (PRIME - 3)
+        return self.values[key]
+
+    def value(self, expr: sympy.Expr) -> int:
+        """The value of ``expr`` at this point; raises :class:`Resample` where undefined."""
+        expr = sympy.sympify(expr)
+        hit = self.cache.get(expr)
+        if hit is not None:
+            self.approximate = self.approximate or hit[1]
+            return hit[0]
+        outer, self.approximate = self.approximate, False
+        try:
+            value = self._value(expr) % PRIME
+        finally:
+            inner = self.approximate
+            self.approximate = outer or inner
+        self.cache[expr] = (value, inner)
+        return value
+
+    def _value(self, e: sympy.Expr) -> int:
+        if e.is_Integer:
+            return int(e)
+        if e.is_Rational:
+            return int(e.p) * inverse(int(e.q))  # type: ignore[attr-defined]
+        if e.is_Symbol:
+            root = self.random(("symbol", e.name))  # type: ignore[attr-defined]
+            return root * root  # a square, so that √symbol is exact (see square_root)
+        if e is sympy.pi:
+            return self.random("pi")
+        if e is sympy.E:
+            return self.exponential(sympy.Integer(1), imaginary=False)
+        if e.is_Add:
+            return sum(self.value(a) for a in e.args)
+        if e.is_Mul:
+            out = 1
+            for a in e.args:
+                out = out * self.value(a) % PRIME
+            return out
+        if e.is_Pow:
+            return self.power(e)
+        if isinstance(e, sympy.exp):
+            return self.exponential(e.args[0], imaginary=False)
+        if isinstance(e, (sympy.sin, sympy.cos, sympy.tan, sympy.cot, sympy.sec, sympy.csc)):
+            z = self.exponential(e.args[0], imaginary=True)
+            zi = inverse(z)
+            cos = (z + zi) * INV2 % PRIME
+            sin = (z - zi) * inverse(2 * I_UNIT) % PRIME
+            if isinstance(e, sympy.sin):
+                return sin
+            if isinstance(e, sympy.cos):
+                return cos
+            if isinstance(e, sympy.tan):
+                return sin * inverse(cos)
+            if isinstance(e, sympy.cot):
+                return cos * inverse(sin)
+            return inverse(cos) if isinstance(e, sympy.sec) else inverse(sin)
+        return self.opaque(e)
+
+    def opaque(self, e: sympy.Expr) -> int:
+        """A consistent random value for a construct the field cannot represent."""
+        self.approximate = True
+        return self.random(("opaque", sympy.srepr(e)))
+
+    def power(self, e: sympy.Expr) -> int:
+        base, exponent = e.args
+        if exponent.is_Integer:
+            n = int(exponent)
+            b = self.value(base)
+            return pow(b, n, PRIME) if n >= 0 else pow(inverse(b), -n, PRIME)
+        if exponent.is_Rational and exponent.q == 2:  # type: ignore[attr-defined]
+            root = self.square_root(base)
+            n = int(exponent.p)  # type: ignore[attr-defined]
+            return pow(root, n, PRIME) if n >= 0 else pow(inverse(root), -n, PRIME)
+        if base is sympy.E:
+            return self.exponential(exponent, imaginary=False)
+        return self.opaque(e)
+
+    def square_root(self, base: sympy.Expr) -> int:
+        """√base with a consistent branch: √(a·b) = √a·√b, and √(s²) = s for symbols s."""
+        if base.is_Symbol:
+            return self.random(("symbol", base.name))  # type: ignore[attr-defined]
+        if base.is_Mul:
+            out = 1
+            for factor in base.args:
+                out = out * self.square_root(factor) % PRIME
+            return out
+        if base.is_Pow and base.args[1].is_Integer and int(base.args[1]) % 2 == 0:
+            return self.value(sympy.Pow(base.args[0], base.args[1] / 2))
+        if base.is_Integer:
+            return integer_square_root(int(base))
+        if base.is_Rational:
+            return integer_square_root(int(base.p)) * inverse(integer_square_root(int(base.q)))
+        self.approximate = True
+        return field_square_root(self.value(base))
+
+    def exponential(self, argument: sympy.Expr, imaginary: bool) -> int:
+        """e^{i·argument} (or e^{argument}), as a product over the monomials of the argument."""
+        out = 1
+        for term in sympy.Add.make_args(sympy.expand(argument)):
+            coefficient, monomial = term.as_coeff_Mul()
+            if not coefficient.is_Rational or (L * coefficient).q != 1:
+                return self.opaque(sympy.exp(sympy.I * argument if imaginary else argument))
+            power = int(L * coefficient)
+            if imaginary and monomial is sympy.pi:
+                base = ZETA  # e^{iπ/L}
+            else:
+                base = self.random(("exp", imaginary, sympy.srepr(monomial)))
+            out = out * pow(base, power % (PRIME - 1), PRIME) % PRIME
+        return out

@@ -1,0 +1,237 @@
+"""Verdicts per equation and answer, and sufficiency, from the rank tests."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy
+
+from ..expressions import coordinate_symbol
+from ..load import InputInvalid
+from ..mechanics import Mechanics
+from ..mechanics.model import Parsed
+from .engine import CheckTimeout, Membership, RankTester, Row, time_limit
+
+VERDICTS = ("matches", "combination", "wrong", "vacuous", "undecided", "unparsed")
+CORRECT = ("matches", "combination")
+DEFAULT_TIME_LIMIT = 5.0
+
+
+@dataclass
+class EquationVerdict:
+    index: int  # 1-based, in file order
+    parsed: Parsed
+    verdict: str
+    target: int | None = None  # the reference equation it is proportional to
+    involved: list[int] = field(default_factory=list)  # reference rows of a combination
+    reason: str = ""
+    assumptions: list[str] = field(default_factory=list)
+    kinematic: bool = False
+    row: Row | None = None
+
+    @property
+    def correct(self) -> bool:
+        return self.verdict in CORRECT
+
+
+@dataclass
+class AnswerVerdict:
+    quantity: Parsed
+    value: Parsed
+    verdict: str  # "correct", "wrong", "undecided", "unparsed"
+    expected: sympy.Expr | None = None
+    reason: str = ""
+
+
+def clear_denominators(expr: sympy.Expr, unknowns: list[sympy.Symbol]) -> tuple[sympy.Expr, list[str]]:
+    """``m*g*cos(beta)/N - 1`` -> ``m*g*cos(beta) - N``, noting the assumption ``N ≠ 0``."""
+    u = set(unknowns)
+    if not any(p.exp.is_negative and p.base.free_symbols & u for p in expr.atoms(sympy.Pow)):
+        return expr, []
+    numerator, denominator = sympy.fraction(sympy.together(expr))
+    assumptions = [f"{sympy.sstr(d)} ≠ 0" for d in sympy.Mul.make_args(denominator)
+                   if d.free_symbols & u]  # fmt: skip
+    return sympy.expand(numerator) if numerator.is_Add else numerator, assumptions
+
+
+class Judge:
+    """Judges equations against the reference of one scene."""
+
+    def __init__(self, mech: Mechanics, seed: str = "0", time_limit: float = DEFAULT_TIME_LIMIT):
+        self.mech = mech
+        self.time_limit = time_limit
+        self.unknowns = mech.unknowns
+        self.instant = self._instant()
+        implicit = [e for _, e in mech.reduction.implicit]
+        self.reference = [self.prepare(r.residual)[0] for r in mech.reference]
+        self.reference += [self.prepare(e)[0] for e in implicit]
+        self.tester = RankTester(self.reference, self.unknowns, seed)
+        self.seed = seed
+        self._with_values: RankTester | None = None
+
+    @property
+    def labels(self) -> list[str]:
+        out = [r.label for r in self.mech.reference]
+        scene = self.mech.model.scene
+        for i, _ in self.mech.reduction.implicit:
+            out.append(f"constraint {scene.constraints[i].text!r}, differentiated")
+        return out
+
+    def _instant(self) -> dict[sympy.Symbol, sympy.Expr]:
+        model, red = self.mech.model, self.mech.reduction
+        errors = []
+        for key, _ in model.scene.instant:
+            if coordinate_symbol(key.text.rstrip("'"), key.text.count("'")) in red.substitutions:
+                errors.append(key.error(
+                    f"{key.text} is fixed by a constraint; give the instant in the free "
+                    f"coordinates ({', '.join(red.free_positions)})"))  # fmt: skip
+        if errors:
+            raise InputInvalid(errors)
+        return model.instant
+
+    def prepare(self, expr: sympy.Expr, values: bool = False) -> tuple[sympy.Expr, list[str]]:
+        """Reduce to free coordinates, apply the instant, clear unknowns from denominators."""
+        e = self.mech.reduction.reduce(expr)
+        if self.instant:
+            e = e.xreplace(self.instant)
+        if values and self.mech.model.given_values:
+            e = e.xreplace(self.mech.model.given_values)
+        return clear_denominators(e, self.unknowns)
+
+    @property
+    def with_values(self) -> RankTester:
+        """The same test with the problem's given values substituted exactly."""
+        if self._with_values is None:
+            ref = [self.prepare(r.residual, values=True)[0] for r in self.mech.reference]
+            ref += [self.prepare(e, values=True)[0] for _, e in self.mech.reduction.implicit]
+            self._with_values = RankTester(ref, self.unknowns, self.seed)
+        return self._with_values
+
+    def is_kinematic(self, expr: sympy.Expr) -> bool:
+        """No unknown force and no acceleration: a relation among coordinates and rates."""
+        accelerations = {coordinate_symbol(q, 2) for q in self.mech.model.coordinates}
+        return not expr.free_symbols & (accelerations | set(self.mech.model.unknowns))
+
+    def equation(self, index: int, parsed: Parsed) -> EquationVerdict:
+        if parsed.error is not None:
+            return EquationVerdict(index, parsed, "unparsed", reason=parsed.error.message)
+        try:
+            with time_limit(self.time_limit):
+                return self._equation(index, parsed)
+        except CheckTimeout as exc:
+            return EquationVerdict(index, parsed, "undecided", reason=str(exc))
+
+    def _equation(self, index: int, parsed: Parsed) -> EquationVerdict:
+        residual = parsed.lhs - parsed.rhs  # type: ignore[operator]
+        kinematic = self.is_kinematic(residual)
+        expr, assumptions = self.prepare(residual)
+        row = self.tester.row(expr)
+        found = self.tester.membership(row)
+        verdict = EquationVerdict(index, parsed, "wrong", assumptions=assumptions,
+                                  kinematic=kinematic, row=row)  # fmt: skip
+        if found.status == "zero":
+            if self.tester.is_zero(residual):
+                verdict.verdict, verdict.reason = "vacuous", "it reduces to 0 = 0"
+            else:
+                verdict.verdict, verdict.kinematic = "matches", True
+            return verdict
+        if found.status == "in_span":
+            return self._correct(verdict, found)
+        if found.status == "not_in_span":
+            return self._not_in_span(verdict, residual, found)
+        verdict.verdict = "undecided"
+        verdict.reason = {
+            "nonlinear": "it is not linear in the unknowns "
+                         f"({', '.join(map(str, self.unknowns))}), so the rank test does not apply",
+            "undefined": "it is undefined (division by zero) at every sample point",
+            "disagree": "the two independent sample points disagree",
+        }[found.status]  # fmt: skip
+        return verdict
+
+    def _correct(self, verdict: EquationVerdict, found: Membership, note: str = "") -> EquationVerdict:
+        verdict.verdict = "matches" if found.proportional_to is not None else "combination"
+        verdict.target = found.proportional_to
+        verdict.involved = found.involved
+        verdict.reason = note
+        return verdict
+
+    def _not_in_span(self, verdict: EquationVerdict, residual: sympy.Expr,
+                     found: Membership) -> EquationVerdict:  # fmt: skip
+        if verdict.kinematic and self.tester.is_zero(
+            self.prepare(self.mech.reduction.derivative(residual))[0]
+        ):
+            verdict.verdict = "undecided"
+            verdict.reason = ("its time derivative follows from the constraints, but the "
+                              "constant of integration is not fixed by them")  # fmt: skip
+            return verdict
+        if self.mech.model.given_values:
+            expr, _ = self.prepare(residual, values=True)
+            again = self.with_values.membership(self.with_values.row(expr))
+            if again.status == "in_span":
+                return self._correct(verdict, again, "correct for the given values")
+            if again.status == "zero":
+                verdict.verdict, verdict.reason = "vacuous", "it restates a given value"
+                return verdict
+        if found.approximate:
+            verdict.verdict = "undecided"
+            verdict.reason = ("it involves abs(), inverse trigonometric functions, logarithms or "
+                              "roots that the exact test cannot decide")  # fmt: skip
+        return verdict
+
+    def undetermined(self, verdicts: list[EquationVerdict]) -> list[sympy.Symbol]:
+        """Unknowns that the correct equations (with the constraints) leave undetermined."""
+        rows = [v.row for v in verdicts if v.correct and v.row is not None]
+        rows += self.tester.reference[len(self.mech.reference):]
+        with time_limit(self.time_limit):
+            return [self.unknowns[j] for j in self.tester.undetermined(rows)]
+
+    def reference_undetermined(self) -> list[sympy.Symbol]:
+        with time_limit(self.time_limit):
+            return [self.unknowns[j] for j in self.tester.undetermined(self.tester.reference)]
+
+    def answer(self, quantity: Parsed, value: Parsed) -> AnswerVerdict:
+        if quantity.error or value.error:
+            err = quantity.error or value.error
+            return AnswerVerdict(quantity, value, "unparsed", reason=err.message)  # type: ignore[union-attr]
+        try:
+            with time_limit(self.time_limit):
+                return self._answer(quantity, value)
+        except CheckTimeout as exc:
+            return AnswerVerdict(quantity, value, "undecided", reason=str(exc))
+
+    def _answer(self, quantity: Parsed, value: Parsed) -> AnswerVerdict:
+        expected = self.expected(quantity.lhs)  # type: ignore[arg-type]
+        result = AnswerVerdict(quantity, value, "wrong", expected=expected)
+        expr, _ = self.prepare(quantity.lhs - value.lhs)  # type: ignore[operator]
+        found = self.tester.membership(self.tester.row(expr))
+        if found.status in ("in_span", "zero"):
+            result.verdict = "correct"
+        elif value.decimal and expected is not None and self._close(expected, value.lhs):
+            result.verdict, result.reason = "correct", "within the tolerance"
+        elif found.status not in ("not_in_span",) or found.approximate:
+            result.verdict, result.reason = "undecided", f"the rank test gave {found.status}"
+        return result
+
+    def expected(self, quantity: sympy.Expr) -> sympy.Expr | None:
+        """The quantity solved from the reference system, or None if it is not determined."""
+        solution = sympy.linsolve(self.reference, self.unknowns)
+        if not isinstance(solution, sympy.FiniteSet) or len(solution) != 1:
+            return None
+        values = dict(zip(self.unknowns, next(iter(solution))))
+        out = self.prepare(quantity)[0].xreplace(values)
+        if out.free_symbols & set(self.unknowns):
+            return None
+        try:
+            with time_limit(1.0):
+                return sympy.simplify(out)
+        except CheckTimeout:
+            return sympy.cancel(out)
+
+    def _close(self, expected: sympy.Expr, given: sympy.Expr) -> bool:
+        values = self.mech.model.given_values
+        a, b = expected.xreplace(values), given.xreplace(values)
+        if a.free_symbols or b.free_symbols:
+            return False
+        a, b = sympy.N(a, 30), sympy.N(b, 30)
+        scale = max(abs(a), abs(b))
+        return bool(scale == 0 or abs(a - b) <= self.mech.model.tolerance * scale)
