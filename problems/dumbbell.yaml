@@ -1,0 +1,20 @@
+title: The dumbbell of notes §1.1 — two point masses on a light rod, pushed at one end
+# Masses m at P and Q, a distance 2*l apart; C is the midpoint; no gravity.
+# A known force of magnitude f pushes P perpendicular to the rod.
+given: {m: kg, l: m, f: N}
+coordinates: {x: m, y: m, theta: rad}
+points:
+  C: [x, y]
+  P: [x + l*cos(theta), y + l*sin(theta)]
+  Q: [x - l*cos(theta), y - l*sin(theta)]
+bodies:
+  dumbbell: {mass: 2*m, center: C, inertia: 2*m*l^2, angle: theta}
+forces:
+  push: {body: dumbbell, at: P, vector: [-f*sin(theta), f*cos(theta)]}
+moments: {dumbbell: C}
+equations:
+  - 2*m*x'' = -f*sin(theta)        # EQ 1
+  - 2*m*y'' = f*cos(theta)
+  - 2*m*l^2*theta'' = f*l          # EQ 2
+answers:
+  theta'': f/(2*m*l)

@@ -1,0 +1,22 @@
+"""Stage 7: reporters, looked up by name. Results know nothing about rendering."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import TextIO
+
+from ..check import FileResult
+from .jsondoc import render_json
+from .text import render_text
+
+Reporter = Callable[[list[FileResult], TextIO], None]
+
+REPORTERS: dict[str, Reporter] = {"text": render_text, "json": render_json}
+
+
+def render(name: str, results: list[FileResult], stream: TextIO) -> None:
+    """Write results in the named format (a key of :data:`REPORTERS`)."""
+    REPORTERS[name](results, stream)
+
+
+__all__ = ["REPORTERS", "render"]

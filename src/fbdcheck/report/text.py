@@ -1,0 +1,84 @@
+"""The human report: a DOF table like TABLE 1 of the notes, then each equation and why."""
+
+from __future__ import annotations
+
+from typing import TextIO
+
+from ..check import FileResult
+
+STYLE = {
+    "matches": "green", "combination": "green", "wrong": "bold red", "vacuous": "yellow",
+    "undecided": "yellow", "unparsed": "bold red", "correct": "green",
+}  # fmt: skip
+MARK = {"matches": "✓", "combination": "✓", "correct": "✓", "vacuous": "·", "undecided": "?"}
+STATUS = {"pass": ("PASS", "bold green"), "fail": ("FAIL", "bold red"),
+          "invalid": ("INVALID", "bold red")}  # fmt: skip
+
+
+def render_text(results: list[FileResult], stream: TextIO) -> None:
+    from rich.console import Console
+
+    console = Console(file=stream, highlight=False)
+    for r in results:
+        _render_file(console, r)
+
+
+def _dof_table(r: FileResult):  # noqa: ANN202
+    from rich.markup import escape
+    from rich.table import Table
+
+    d = r.dof
+    assert d is not None
+    table = Table(box=None, show_header=False, padding=(0, 2, 0, 4))
+    table.add_column(style="bold")
+    table.add_column(justify="right")
+    table.add_column()
+    plural = "s" if d.constraints != 1 else ""
+    squares = "squares away" if d.squares_away else "[red]does not square away[/red]"
+    table.add_row("coordinates", str(d.coordinates), "")
+    table.add_row("constraints", str(d.constraints), "")
+    table.add_row("degrees of freedom", str(d.dof), "")
+    table.add_row("unknowns", str(len(d.unknowns)), escape(", ".join(d.unknowns)))
+    table.add_row("equations available", str(d.equations_available),
+                  f"{d.newton_euler} Newton–Euler + {d.constraints} constraint{plural}: {squares}")
+    table.add_row("you need", str(d.equations_needed), "independent equations of motion")
+    return table
+
+
+def _render_file(console, r: FileResult) -> None:  # noqa: ANN001
+    from rich.markup import escape
+    from rich.padding import Padding
+    from rich.text import Text
+
+    word, style = STATUS[r.status]
+    title = f" — {escape(r.title)}" if r.title else ""
+    console.print(f"[bold]{escape(r.path)}[/bold]{title}")
+    for e in r.errors:
+        console.print(f"  [red]{escape(e.format(r.path))}[/red]")
+    if r.dof is not None:
+        console.print("  [bold underline]Degrees of freedom[/] (notes, TABLE 1)")
+        console.print(_dof_table(r))
+    for p in r.problems:
+        console.print(f"  [red]{escape(p)}[/red]")
+    if r.equations:
+        console.print("  [bold underline]Equations[/]")
+    for e in r.equations:
+        s = STYLE.get(e.verdict, "")
+        mark = MARK.get(e.verdict, "✗")
+        console.print(f"  [{s}]{mark}[/{s}] {e.index:>2}  line {e.line:<4} {escape(e.text)}")
+        console.print(Padding(Text(e.message, style=s), (0, 0, 0, 11)))
+    if r.undetermined:
+        console.print(f"  [red]Your correct equations leave {escape(', '.join(r.undetermined))} "
+                      "undetermined: an equation is missing.[/red]")  # fmt: skip
+    elif r.equations and r.dof is not None:
+        console.print("  Your correct equations determine every unknown.")
+    if r.answers:
+        console.print("  [bold underline]Answers[/]")
+    for a in r.answers:
+        s = STYLE.get(a.verdict, "bold red")
+        mark = MARK.get(a.verdict, "✗")
+        expected = f"; expected {escape(a.expected)}" if a.verdict != "correct" and a.expected else ""
+        reason = f" ({escape(a.message)})" if a.message else ""
+        console.print(f"  [{s}]{mark} {escape(a.quantity)} = {escape(a.given)}: "
+                      f"{a.verdict}{reason}{expected}[/{s}]")  # fmt: skip
+    console.print(f"  [{style}]{word}[/{style}]\n")
