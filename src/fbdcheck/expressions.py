@@ -155,6 +155,21 @@ class _Parser:
         self.ns = namespace
         self.depth = 0
 
+    def with_stars(self) -> str:
+        """The text with '*' wherever two operands stand side by side: ``2 m g`` -> ``2*m*g``."""
+        out: list[str] = []
+        prev: _Token | None = None
+        for t in self.tokens[:-1]:
+            operand_end = prev is not None and (
+                prev.kind in ("name", "number") or prev.text in (")", "'"))
+            operand_start = t.kind in ("name", "number") or t.text == "("
+            is_call = prev is not None and prev.kind == "name" and prev.text in FUNCTIONS
+            if operand_end and operand_start and not is_call:
+                out.append("*")
+            out.append(t.text)
+            prev = t
+        return "".join(out).replace("=", " = ")
+
     @property
     def tok(self) -> _Token:
         return self.tokens[self.i]
@@ -199,10 +214,9 @@ class _Parser:
                     raise ExpressionError("division by zero", op.offset)
                 value = value * rhs if op.text == "*" else value / rhs
             elif self.tok.kind in ("name", "number") or self.tok.text == "(":
-                prev = self.tokens[self.i - 1].text
                 raise ExpressionError(
                     f"missing operator before {self.tok.text!r}; no implicit multiplication "
-                    f"(write {prev}*{self.tok.text})",
+                    f"(did you mean {self.with_stars()}?)",
                     self.tok.offset,
                 )
             else:

@@ -196,14 +196,14 @@ class _ModelBuilder:
                 self.errors.append(parsed.error)
                 continue
             residual = parsed.lhs - parsed.rhs  # type: ignore[operator]
-            if not any(coordinate_symbol(q, k) in residual.free_symbols
-                       for q in scene.coordinates for k in (0, 1)):  # fmt: skip
-                self.errors.append(node.error("a constraint must relate coordinates (x, x')"))
-                continue
             if any(coordinate_symbol(q, 2) in residual.free_symbols for q in scene.coordinates):
                 self.errors.append(
                     node.error("constraints are written at position or velocity level, not with x''")
                 )
+                continue
+            if not any(coordinate_symbol(q, k) in residual.free_symbols
+                       for q in scene.coordinates for k in (0, 1)):  # fmt: skip
+                self.errors.append(node.error("a constraint must relate coordinates (x, x')"))
                 continue
             constraints.append((node, residual))
         instant = self.instant()

@@ -1,0 +1,38 @@
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from fbdcheck.check import FileResult, check_file
+
+ROOT = Path(__file__).resolve().parent.parent
+PROBLEMS = ROOT / "problems"
+
+
+def problem_text(name: str) -> str:
+    return (PROBLEMS / f"{name}.yaml").read_text()
+
+
+@pytest.fixture
+def check_yaml(tmp_path):
+    """Check YAML text written to a temporary file; returns the FileResult."""
+
+    def run(text: str, name: str = "problem.yaml") -> FileResult:
+        path = tmp_path / name
+        path.write_text(text)
+        return check_file(path)
+
+    return run
+
+
+@pytest.fixture
+def variant(check_yaml):
+    """Check a shipped problem with one piece of text replaced (a student's mistake)."""
+
+    def run(problem: str, old: str, new: str) -> FileResult:
+        text = problem_text(problem)
+        assert old in text, f"{old!r} not in {problem}"
+        return check_yaml(text.replace(old, new, 1))
+
+    return run

@@ -1,0 +1,99 @@
+import pytest
+import sympy
+
+from fbdcheck.expressions import (
+    ExpressionError,
+    Namespace,
+    coordinate_symbol,
+    has_decimal,
+    parse_equation,
+    parse_expression,
+)
+
+NS = Namespace(given={"m", "g", "R", "beta"}, coordinates={"x", "theta"}, unknowns={"N", "F"})
+m, g, R, beta = (sympy.Symbol(s, positive=True) for s in ("m", "g", "R", "beta"))
+N, F = sympy.Symbol("N", real=True), sympy.Symbol("F", real=True)
+
+
+def parse(text):
+    return parse_expression(text, NS)
+
+
+def test_derivatives_powers_and_greek():
+    x2, th2 = coordinate_symbol("x", 2), coordinate_symbol("theta", 2)
+    assert parse("m*x''") == m * x2
+    assert parse("3/2*m*R^2*θ''") == sympy.Rational(3, 2) * m * R**2 * th2
+    assert parse("R**2") == parse("R^2") == R**2
+    assert parse("sin(β)") == sympy.sin(beta)
+
+
+def test_power_binds_tighter_than_unary_minus_and_is_right_associative():
+    assert parse("-R^2") == -(R**2)
+    assert parse("2^3^2") == 512
+
+
+def test_numbers_are_exact_as_written():
+    assert parse("0.1") == sympy.Rational(1, 10)
+    assert parse("1e-9") == sympy.Rational(1, 10**9)
+    assert parse("1.0e-9") == sympy.Rational(1, 10**9)
+    assert parse("0.3333333333") != sympy.Rational(1, 3)
+    assert has_decimal("9.81*m") and not has_decimal("2*m")
+
+
+def test_equation_sides():
+    lhs, rhs = parse_equation("m*g*cos(beta)/N = 1", NS)
+    assert lhs == m * g * sympy.cos(beta) / N and rhs == 1
+
+
+@pytest.mark.parametrize(
+    ("text", "offset", "fragment"),
+    [
+        ("2 m g", 2, "did you mean 2*m*g?"),
+        ("2 (R + 1)", 2, "no implicit multiplication"),
+        ("m*g R sin(beta)", 4, "did you mean m*g*R*sin(beta)?"),
+        ("__import__('os')", 0, "not allowed"),
+        ("x.real", 1, "attributes"),
+        ("lambda: 1", 6, "unexpected character ':'"),
+        ("x[0]", 1, "subscripts"),
+        ("9^9^9^9", 3, "too large"),
+        ("m(x)", 0, "not a function"),
+        ("foo(x)", 0, "unknown function"),
+        ("g'", 0, "not a coordinate"),
+        ("x'''", 0, "only first"),
+        ("mm*x", 0, "did you mean 'm'"),
+        ("1e99999", 0, "too large"),
+        ("sin()", 4, "unexpected ')'"),
+        ("atan2(x)", 0, "takes 2 arguments"),
+        ("R^x", 1, "exponents must be numbers"),
+        ("(m + g", 6, "expected ')'"),
+        ("m/0", 1, "division by zero"),
+        ("m +", 3, "ends too early"),
+    ],
+)
+def test_rejects_with_located_message(text, offset, fragment):
+    with pytest.raises(ExpressionError) as info:
+        parse(text)
+    assert fragment in info.value.message
+    assert info.value.offset == offset
+
+
+def test_equation_shape_errors():
+    for text, fragment in [("m*g", "needs '='"), ("a = b = c", "exactly one"), ("m == g", "single")]:
+        with pytest.raises(ExpressionError, match=fragment):
+            parse_equation(text.replace("a", "m").replace("b", "g").replace("c", "R"), NS)
+
+
+@pytest.mark.parametrize(
+    ("text", "fragment"),
+    [("(" * 100_000, "limit is 2000"), ("x+" * 1500 + "x", "limit is 2000"),
+     ("(" * 60 + "x" + ")" * 60, "nested deeper"), ("2^64^64^64", "too large")],
+)
+def test_hostile_sizes_are_refused(text, fragment):
+    with pytest.raises(ExpressionError, match=fragment):
+        parse(text)
+
+
+def test_large_literal_powers_are_bounded():
+    with pytest.raises(ExpressionError, match="1000 digits"):
+        parse("((10^60)^60)^60")
+    assert parse("10^60") == 10**60

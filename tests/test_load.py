@@ -1,0 +1,64 @@
+import pytest
+
+from fbdcheck.load import MAX_NODES, InputInvalid, Mapping, Scalar, Sequence, parse_yaml
+
+
+def errors_of(text: str) -> list:
+    with pytest.raises(InputInvalid) as info:
+        parse_yaml(text)
+    return info.value.errors
+
+
+def test_scalars_keep_their_text_and_position():
+    tree = parse_yaml("a: 0.1\nb: 1e-9\nc: 1.0e-9\nd: on\ne: 'no'\n")
+    assert [tree.get(k).text for k in "abcde"] == ["0.1", "1e-9", "1.0e-9", "on", "no"]
+    assert tree.get("d").kind == "bool" and tree.get("e").quoted
+    assert (tree.get("c").line, tree.get("c").column) == (3, 4)
+
+
+def test_nested_nodes_are_located():
+    tree = parse_yaml("points:\n  C: [x, R]\n")
+    vec = tree.get("points").get("C")
+    assert isinstance(vec, Sequence) and isinstance(vec.items[1], Scalar)
+    assert (vec.items[1].line, vec.items[1].column) == (2, 10)
+
+
+def test_invalid_yaml_is_located():
+    (err,) = errors_of("a: [1, 2\nb: 3\n")
+    assert err.line >= 2 and "invalid YAML" in err.message
+
+
+def test_object_building_tags_are_rejected_and_not_run():
+    errs = errors_of("title: !!python/object/apply:os.system ['touch /tmp/pwned']\n")
+    assert "not allowed" in errs[0].message and errs[0].line == 1
+
+
+def test_custom_tags_are_rejected():
+    assert "not allowed" in errors_of("a: !include other.yaml\n")[0].message
+
+
+def test_alias_bomb_is_stopped():
+    lines = ["a: &a [x, x, x, x, x, x, x, x, x, x]"]
+    for i in range(1, 8):
+        lines.append(f"{chr(97 + i)}: &{chr(97 + i)} [" + ", ".join([f"*{chr(96 + i)}"] * 10) + "]")
+    (err,) = errors_of("\n".join(lines) + "\n")
+    assert str(MAX_NODES) in err.message
+
+
+def test_duplicate_keys_are_reported_with_both_lines():
+    (err,) = errors_of("title: a\ntitle: b\n")
+    assert err.line == 2 and "line 1" in err.message
+
+
+def test_empty_and_non_mapping_files():
+    assert "empty" in errors_of("")[0].message
+    assert "mapping" in errors_of("- a\n- b\n")[0].message
+
+
+def test_oversized_input_is_rejected():
+    assert "larger" in errors_of("a: " + "x" * 1_100_000)[0].message
+
+
+def test_mapping_keys_are_kept_in_order():
+    tree = parse_yaml("z: 1\na: 2\n")
+    assert isinstance(tree, Mapping) and tree.keys() == ["z", "a"]

@@ -1,0 +1,83 @@
+import pytest
+
+from fbdcheck.load import InputInvalid, parse_yaml
+from fbdcheck.mechanics import build_model
+from fbdcheck.scene import build_scene
+
+GOOD = """\
+given: {m: kg, g: m/s^2}
+coordinates: {x: m, y: m}
+points:
+  C: [x, y]
+  P: [x, 0]
+bodies:
+  b: {mass: m, center: C}
+forces:
+  w: {body: b, at: C, vector: [0, -m*g]}
+"""
+
+
+def errors(text: str) -> list[str]:
+    with pytest.raises(InputInvalid) as info:
+        build_model(build_scene(parse_yaml(text)))
+    return [f"{e.line}:{e.column}: {e.message}" for e in info.value.errors]
+
+
+def test_good_scene_builds():
+    scene = build_scene(parse_yaml(GOOD))
+    assert list(scene.bodies) == ["b"] and scene.bodies["b"].is_particle
+    assert scene.forces[0].at.text == "C"
+
+
+def test_misspelt_point_gets_did_you_mean():
+    text = GOOD.replace("at: C", "at: Pp")
+    (msg,) = errors(text)
+    column = text.splitlines()[8].index("Pp") + 1
+    assert msg.startswith(f"9:{column}:") and "did you mean 'P'" in msg
+
+
+def test_every_problem_is_reported_at_once():
+    text = GOOD.replace("at: C", "at: Pp").replace("center: C", "centre: C").replace(
+        "[0, -m*g]", "[0, -m*g, 0]")
+    msgs = errors(text)
+    assert any("did you mean 'P'" in m for m in msgs)
+    assert any("unknown key 'centre'" in m and "did you mean 'center'" in m for m in msgs)
+    assert any("has no center" in m for m in msgs)
+    assert any("3 components" in m for m in msgs)
+
+
+def test_norway_problem_words_stay_text():
+    msgs = errors(GOOD.replace("w: {body: b,", "w: {on: b,"))
+    assert any("unknown key 'on'" in m for m in msgs)
+    assert any("has no body" in m for m in msgs)
+    msgs = errors(GOOD.replace("body: b,", "body: no,"))
+    assert any("'no' is not a declared body" in m and "boolean" in m for m in msgs)
+
+
+def test_undeclared_symbol_in_expression_is_located():
+    text = GOOD.replace("[0, -m*g]", "[0, -m*gg]")
+    (msg,) = errors(text)
+    column = text.splitlines()[8].index("gg") + 1
+    assert msg.startswith(f"9:{column}:") and "undeclared name 'gg'" in msg and "did you mean 'g'" in msg
+
+
+def test_bodies_and_moments_are_validated():
+    assert any("no bodies" in m for m in errors("given: {m: kg}\n"))
+    msgs = errors(GOOD + "moments: {b: C}\n")
+    assert any("is a particle" in m for m in msgs)
+    rigid = GOOD.replace("{mass: m, center: C}", "{mass: m, center: C, inertia: m}")
+    assert any("needs angle" in m for m in errors(rigid))
+
+
+def test_names_declared_twice_or_reserved():
+    assert any("declared twice" in m for m in errors(GOOD.replace("{x: m, y: m}", "{x: m, m: m}")))
+    assert any("reserved" in m for m in errors(GOOD.replace("g: m/s^2", "sin: m/s^2")))
+
+
+def test_constraints_must_relate_coordinates():
+    assert any("relate coordinates" in m for m in errors(GOOD + "constraints: [m = g]\n"))
+    assert any("position or velocity" in m for m in errors(GOOD + "constraints: [\"x'' = 0\"]\n"))
+
+
+def test_dimension_three_is_refused_clearly():
+    assert any("not supported yet" in m for m in errors("dimension: 3\n" + GOOD))
