@@ -63,7 +63,7 @@ class BodyKinematics:
 
 def body_kinematics(model: Model, red: Reduction, body: str) -> BodyKinematics:
     b = model.bodies[body]
-    r = model.points[b.center]
+    r = (red.reduce(model.points[b.center][0]), red.reduce(model.points[b.center][1]))
     v = (red.derivative(r[0]), red.derivative(r[1]))
     a = (red.derivative(v[0]), red.derivative(v[1]))
     omega = red.derivative(b.angle) if b.angle is not None else sympy.Integer(0)
@@ -107,9 +107,10 @@ def reference_equations(model: Model, red: Reduction) -> list[ReferenceEquation]
         total = (sum((f.vector[0] for f in forces), sympy.Integer(0)),
                  sum((f.vector[1] for f in forces), sympy.Integer(0)))  # fmt: skip
         for axis, k in (("x", 0), ("y", 1)):
-            equations.append(ReferenceEquation(
-                name, f"force {axis}", None, red.reduce(total[k]),
-                body.mass * kin.acceleration[k]))  # fmt: skip
+            force = ReferenceEquation(name, f"force {axis}", None, red.reduce(total[k]),
+                                      body.mass * kin.acceleration[k])  # fmt: skip
+            if force.residual != 0:  # 0 = 0 (nothing acts or moves along this axis) says nothing
+                equations.append(force)
         if body.is_particle:
             continue
         point, q = moment_point(model, name, kin)

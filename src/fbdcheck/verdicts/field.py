@@ -75,10 +75,10 @@ def field_square_root(value: int) -> int:
 
     if value % PRIME == 0:
         return 0
-    root = nmod(value, PRIME).sqrt()
-    if root is None:
-        raise Resample("no square root at this point")
-    r = int(root)
+    try:
+        r = int(nmod(value, PRIME).sqrt())
+    except Exception:  # flint's DomainError: a non-residue
+        raise Resample("no square root at this point") from None
     return min(r, PRIME - r)
 
 
@@ -87,7 +87,7 @@ def _prime_square_root(q: int) -> int:
     if q == 2:  # e^{iπ/4} = (1 + i)/√2
         return (1 + I_UNIT) * inverse(pow(ZETA, L // 4, PRIME)) % PRIME
     if q > 32:
-        return field_square_root(q)
+        return field_square_root(q)  # Resample if q is a non-residue (the caller goes opaque)
     omega = pow(ZETA, 2 * L // q, PRIME)  # e^{2πi/q}
     gauss = sum(sympy.legendre_symbol(a, q) * pow(omega, a, PRIME) for a in range(1, q))
     # Gauss: the sum is √q when q ≡ 1 (mod 4) and i·√q when q ≡ 3 (mod 4)
@@ -211,10 +211,11 @@ class FieldPoint:
             return out
         if base.is_Pow and base.args[1].is_Integer and int(base.args[1]) % 2 == 0:
             return self.value(sympy.Pow(base.args[0], base.args[1] / 2))
-        if base.is_Integer:
-            return integer_square_root(int(base))
         if base.is_Rational:
-            return integer_square_root(int(base.p)) * inverse(integer_square_root(int(base.q)))
+            try:
+                return integer_square_root(int(base.p)) * inverse(integer_square_root(int(base.q)))
+            except Resample:  # √37 has no value in F_p: treat it as an independent constant
+                return self.opaque(sympy.sqrt(base))
         self.approximate = True
         return field_square_root(self.value(base))
 
