@@ -78,15 +78,23 @@ def test_rejects_with_located_message(text, offset, fragment):
 
 
 def test_equation_shape_errors():
-    for text, fragment in [("m*g", "needs '='"), ("a = b = c", "exactly one"), ("m == g", "single")]:
+    for text, fragment in [
+        ("m*g", "needs '='"),
+        ("a = b = c", "exactly one"),
+        ("m == g", "single"),
+    ]:
         with pytest.raises(ExpressionError, match=fragment):
             parse_equation(text.replace("a", "m").replace("b", "g").replace("c", "R"), NS)
 
 
 @pytest.mark.parametrize(
     ("text", "fragment"),
-    [("(" * 100_000, "limit is 2000"), ("x+" * 1500 + "x", "limit is 2000"),
-     ("(" * 60 + "x" + ")" * 60, "nested deeper"), ("2^64^64^64", "too large")],
+    [
+        ("(" * 100_000, "limit is 2000"),
+        ("x+" * 1500 + "x", "limit is 2000"),
+        ("(" * 60 + "x" + ")" * 60, "nested deeper"),
+        ("2^64^64^64", "too large"),
+    ],
 )
 def test_hostile_sizes_are_refused(text, fragment):
     with pytest.raises(ExpressionError, match=fragment):

@@ -17,26 +17,50 @@ from .conftest import PROBLEMS
 # reference equation, in this order.
 HAND_DERIVED = {
     "rolling-disk-icr": ["disk: forces along x", "disk: forces along y", "disk: moments about ICR"],
-    "rolling-disk-center": ["disk: forces along x", "disk: forces along y",
-                            "disk: moments about C", "constraints"],
-    "rolling-hoop-contact": ["hoop: forces along x", "hoop: forces along y",
-                             "hoop: moments about P"],
+    "rolling-disk-center": [
+        "disk: forces along x",
+        "disk: forces along y",
+        "disk: moments about C",
+        "constraints",
+    ],
+    "rolling-hoop-contact": [
+        "hoop: forces along x",
+        "hoop: forces along y",
+        "hoop: moments about P",
+    ],
     "block-rough-incline": ["block: forces along x", "block: forces along y"],
-    "dumbbell": ["dumbbell: forces along x", "dumbbell: forces along y",
-                 "dumbbell: moments about C"],
+    "dumbbell": [
+        "dumbbell: forces along x",
+        "dumbbell: forces along y",
+        "dumbbell: moments about C",
+    ],
     "rod-pinned": ["rod: forces along x", "rod: forces along y", "rod: moments about O"],
-    "rod-released-horizontal": ["rod: forces along x", "rod: forces along y",
-                                "rod: moments about O"],
+    "rod-released-horizontal": [
+        "rod: forces along x",
+        "rod: forces along y",
+        "rod: moments about O",
+    ],
     "ladder-icr": ["ladder: forces along x", "ladder: forces along y", "ladder: moments about ICR"],
     "yo-yo": ["yoyo: forces along y", "yoyo: moments about C"],
-    "disk-rolling-with-slip": ["disk: forces along x", "disk: forces along y",
-                               "disk: moments about C"],
-    "unbalanced-wheel": ["wheel: forces along x", "wheel: forces along y", "wheel: moments about P"],
+    "disk-rolling-with-slip": [
+        "disk: forces along x",
+        "disk: forces along y",
+        "disk: moments about C",
+    ],
+    "unbalanced-wheel": [
+        "wheel: forces along x",
+        "wheel: forces along y",
+        "wheel: moments about P",
+    ],
 }
 
 DOF = {  # coordinates, constraints, dof, unknowns
-    "rolling-disk-icr": (2, 1, 1, 4), "block-rough-incline": (1, 0, 1, 2), "dumbbell": (3, 0, 3, 3),
-    "rod-pinned": (1, 0, 1, 3), "yo-yo": (2, 1, 1, 3), "disk-rolling-with-slip": (2, 0, 2, 3),
+    "rolling-disk-icr": (2, 1, 1, 4),
+    "block-rough-incline": (1, 0, 1, 2),
+    "dumbbell": (3, 0, 3, 3),
+    "rod-pinned": (1, 0, 1, 3),
+    "yo-yo": (2, 1, 1, 3),
+    "disk-rolling-with-slip": (2, 0, 2, 3),
 }
 
 
@@ -81,15 +105,20 @@ def test_velocity_constraint_keeps_the_position_free():
     assert [str(a) for a in red.free_accelerations] == ["theta''"]
 
 
-@pytest.mark.parametrize(("name", "body", "point"), [
-    ("rolling-disk-icr", "disk", "P"), ("unbalanced-wheel", "wheel", "P"),
-    ("yo-yo", "yoyo", "P"), ("rod-pinned", "rod", "O"),
-])
+@pytest.mark.parametrize(
+    ("name", "body", "point"),
+    [
+        ("rolling-disk-icr", "disk", "P"),
+        ("unbalanced-wheel", "wheel", "P"),
+        ("yo-yo", "yoyo", "P"),
+        ("rod-pinned", "rod", "O"),
+    ],
+)
 def test_icr_is_the_point_at_rest(name, body, point):
     mech = mechanics(name)
     icr = instantaneous_center(body_kinematics(mech.model, mech.reduction, body))
     expected = [mech.reduction.reduce(c) for c in mech.model.points[point]]
-    assert [sympy.simplify(a - b) for a, b in zip(icr, expected)] == [0, 0]
+    assert [sympy.simplify(a - b) for a, b in zip(icr, expected, strict=True)] == [0, 0]
 
 
 def test_ladder_icr_is_where_the_normals_meet():
@@ -106,6 +135,7 @@ def test_translating_body_has_no_icr():
 
 
 # ---- a second, independent derivation: Lagrange's equations from T and virtual work ----
+
 
 def material_velocity(mech, body, point):
     """Velocity of the body's material point at ``point``: v_C + ω × (r_P − r_C)."""
@@ -124,7 +154,7 @@ def lagrange_equations(mech):
     """d/dt ∂T/∂q' − ∂T/∂q = Q_q for each free coordinate, from energy, not momentum."""
     model, red = mech.model, mech.reduction
     t_total = sympy.Integer(0)
-    for name, body in model.bodies.items():
+    for body in model.bodies.values():
         v = [red.derivative(c) for c in model.points[body.center]]
         t_total += body.mass * (v[0] ** 2 + v[1] ** 2) / 2
         if body.inertia is not None:
@@ -137,17 +167,28 @@ def lagrange_equations(mech):
         generalized = sympy.Integer(0)
         for f in model.forces:
             v = material_velocity(mech, f.body, f.at)
-            generalized += f.vector[0] * sympy.diff(v[0], rate) + f.vector[1] * sympy.diff(v[1], rate)
+            generalized += f.vector[0] * sympy.diff(v[0], rate) + f.vector[1] * sympy.diff(
+                v[1], rate
+            )
         for c in model.couples:
             generalized += c.moment * sympy.diff(red.derivative(model.bodies[c.body].angle), rate)
         momentum = sympy.diff(t_total, rate)
-        equations.append(red.derivative(momentum) - sympy.diff(t_total, coordinate_symbol(q))
-                         - generalized)
+        equations.append(
+            red.derivative(momentum) - sympy.diff(t_total, coordinate_symbol(q)) - generalized
+        )
     return equations
 
 
-LAGRANGIAN = ["rolling-disk-icr", "rolling-disk-center", "rod-pinned", "ladder-icr",
-              "unbalanced-wheel", "dumbbell", "block-rough-incline", "disk-rolling-with-slip"]
+LAGRANGIAN = [
+    "rolling-disk-icr",
+    "rolling-disk-center",
+    "rod-pinned",
+    "ladder-icr",
+    "unbalanced-wheel",
+    "dumbbell",
+    "block-rough-incline",
+    "disk-rolling-with-slip",
+]
 
 
 def as_parsed(expr):

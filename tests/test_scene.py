@@ -37,8 +37,11 @@ def test_misspelt_point_gets_did_you_mean():
 
 
 def test_every_problem_is_reported_at_once():
-    text = GOOD.replace("at: C", "at: Pp").replace("center: C", "centre: C").replace(
-        "[0, -m*g]", "[0, -m*g, 0]")
+    text = (
+        GOOD.replace("at: C", "at: Pp")
+        .replace("center: C", "centre: C")
+        .replace("[0, -m*g]", "[0, -m*g, 0]")
+    )
     msgs = errors(text)
     assert any("did you mean 'P'" in m for m in msgs)
     assert any("unknown key 'centre'" in m and "did you mean 'center'" in m for m in msgs)
@@ -58,7 +61,11 @@ def test_undeclared_symbol_in_expression_is_located():
     text = GOOD.replace("[0, -m*g]", "[0, -m*gg]")
     (msg,) = errors(text)
     column = text.splitlines()[8].index("gg") + 1
-    assert msg.startswith(f"9:{column}:") and "undeclared name 'gg'" in msg and "did you mean 'g'" in msg
+    assert (
+        msg.startswith(f"9:{column}:")
+        and "undeclared name 'gg'" in msg
+        and "did you mean 'g'" in msg
+    )
 
 
 def test_bodies_and_moments_are_validated():

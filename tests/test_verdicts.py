@@ -21,8 +21,12 @@ def test_shipped_problems_pass(path):
 # (problem, correct text, mistaken text, the reference equation it should have matched)
 WRONG_VARIANTS = [
     # sign errors
-    ("rolling-disk-icr", "m*x'' = m*g*sin(beta) - F", "m*x'' = m*g*sin(beta) + F",
-     "disk: forces along x"),
+    (
+        "rolling-disk-icr",
+        "m*x'' = m*g*sin(beta) - F",
+        "m*x'' = m*g*sin(beta) + F",
+        "disk: forces along x",
+    ),
     ("yo-yo", "1/2*m*r^2*theta'' = T*r", "1/2*m*r^2*theta'' = -T*r", "yoyo: moments about C"),
     ("ladder-icr", "NB = m*L/2*(-sin(theta)", "NB = m*L/2*(sin(theta)", "ladder: forces along x"),
     # I_C used about another point (parallel-axis term missing)
@@ -30,24 +34,43 @@ WRONG_VARIANTS = [
     ("rod-pinned", "= m*L^2/3*theta''", "= m*L^2/12*theta''", "rod: moments about O"),
     ("rolling-disk-icr", "3/2*m*R^2*theta''", "1/2*m*R^2*theta''", "disk: moments about ICR"),
     # missing centripetal term
-    ("rod-pinned", "Ox = m*L/2*(cos(theta)*theta'' - sin(theta)*theta'^2)",
-     "Ox = m*L/2*cos(theta)*theta''", "rod: forces along x"),
-    ("ladder-icr", "NA - m*g = m*L/2*(cos(theta)*theta'' - sin(theta)*theta'^2)",
-     "NA - m*g = m*L/2*cos(theta)*theta''", "ladder: forces along y"),
+    (
+        "rod-pinned",
+        "Ox = m*L/2*(cos(theta)*theta'' - sin(theta)*theta'^2)",
+        "Ox = m*L/2*cos(theta)*theta''",
+        "rod: forces along x",
+    ),
+    (
+        "ladder-icr",
+        "NA - m*g = m*L/2*(cos(theta)*theta'' - sin(theta)*theta'^2)",
+        "NA - m*g = m*L/2*cos(theta)*theta''",
+        "ladder: forces along y",
+    ),
     # missing force
     ("yo-yo", "m*y'' = m*g - T", "m*y'' = m*g", "yoyo: forces along y"),
-    ("block-rough-incline", "m*x'' = m*g*sin(beta) - mu*N", "m*x'' = m*g*sin(beta)",
-     "block: forces along x"),
-    ("disk-rolling-with-slip", "1/2*m*R^2*theta'' = mu*N*R", "1/2*m*R^2*theta'' = 0",
-     "disk: moments about C"),
+    (
+        "block-rough-incline",
+        "m*x'' = m*g*sin(beta) - mu*N",
+        "m*x'' = m*g*sin(beta)",
+        "block: forces along x",
+    ),
+    (
+        "disk-rolling-with-slip",
+        "1/2*m*R^2*theta'' = mu*N*R",
+        "1/2*m*R^2*theta'' = 0",
+        "disk: moments about C",
+    ),
     # EQ 8 used where it fails: the unbalanced wheel misses m*R*e*sin(theta)*theta'^2
     ("unbalanced-wheel", " - m*R*e*sin(theta)*theta'^2\n", "\n", "wheel: moments about P"),
     # mass for weight
-    ("rolling-disk-center", "N - m*g*cos(beta) = 0", "N - m*cos(beta) = 0",
-     "disk: forces along y"),
+    ("rolling-disk-center", "N - m*g*cos(beta) = 0", "N - m*cos(beta) = 0", "disk: forces along y"),
     # the released rod's instant equation is not right in general
-    ("rod-pinned", "Oy - m*g = m*L/2*(sin(theta)*theta'' + cos(theta)*theta'^2)",
-     "Oy - m*g = m*L/2*theta''", "rod: forces along y"),
+    (
+        "rod-pinned",
+        "Oy - m*g = m*L/2*(sin(theta)*theta'' + cos(theta)*theta'^2)",
+        "Oy - m*g = m*L/2*theta''",
+        "rod: forces along y",
+    ),
 ]
 
 
@@ -65,22 +88,37 @@ CORRECT_VARIANTS = [
     ("rolling-disk-icr", "N = m*g*cos(beta)", "m*g*cos(beta)/N = 1", "matches"),
     ("rolling-disk-icr", "N = m*g*cos(beta)", "2*N - 2*m*g*cos(beta) = 0", "matches"),
     ("rolling-disk-icr", "m*x'' = m*g*sin(beta) - F", "x'' = g*sin(beta) - F/m", "matches"),
-    ("rolling-disk-icr", "m*x'' = m*g*sin(beta) - F", "m*R*theta'' + F = m*g*sin(beta)",
-     "matches"),
+    ("rolling-disk-icr", "m*x'' = m*g*sin(beta) - F", "m*R*theta'' + F = m*g*sin(beta)", "matches"),
     # moments about C when the declared point is the ICR: correct, a combination
-    ("rolling-disk-icr", "3/2*m*R^2*theta'' = m*g*R*sin(beta)", "1/2*m*R^2*theta'' = F*R",
-     "combination"),
+    (
+        "rolling-disk-icr",
+        "3/2*m*R^2*theta'' = m*g*R*sin(beta)",
+        "1/2*m*R^2*theta'' = F*R",
+        "combination",
+    ),
     # the sum of two equations
     ("yo-yo", "m*y'' = m*g - T", "m*y'' + 1/2*m*r*theta'' = m*g", "combination"),
     # Greek letters and ** spelling
-    ("rod-pinned", "-m*g*L/2*sin(theta) = m*L^2/3*theta''", "-m*g*L/2*sin(θ) = m*L**2/3*θ''",
-     "matches"),
+    (
+        "rod-pinned",
+        "-m*g*L/2*sin(theta) = m*L^2/3*theta''",
+        "-m*g*L/2*sin(θ) = m*L**2/3*θ''",
+        "matches",
+    ),
     # sin(theta + pi/2) is cos(theta)
-    ("rod-pinned", "Ox = m*L/2*(cos(theta)*theta''", "Ox = m*L/2*(sin(theta + pi/2)*theta''",
-     "matches"),
+    (
+        "rod-pinned",
+        "Ox = m*L/2*(cos(theta)*theta''",
+        "Ox = m*L/2*(sin(theta + pi/2)*theta''",
+        "matches",
+    ),
     # the ICR equation about the contact point for a uniform disk (EQ 8 holds there)
-    ("rolling-disk-center", "1/2*m*R^2*theta'' = F*R", "3/2*m*R^2*theta'' = m*g*R*sin(beta)",
-     "combination"),
+    (
+        "rolling-disk-center",
+        "1/2*m*R^2*theta'' = F*R",
+        "3/2*m*R^2*theta'' = m*g*R*sin(beta)",
+        "combination",
+    ),
 ]
 
 
@@ -98,8 +136,9 @@ def test_rational_rearrangement_states_its_assumption(variant):
 
 
 def test_combination_names_the_equations_it_combines(variant):
-    result = variant("rolling-disk-icr", "3/2*m*R^2*theta'' = m*g*R*sin(beta)",
-                     "1/2*m*R^2*theta'' = F*R")
+    result = variant(
+        "rolling-disk-icr", "3/2*m*R^2*theta'' = m*g*R*sin(beta)", "1/2*m*R^2*theta'' = F*R"
+    )
     message = result.equations[2].message
     assert "disk: forces along x" in message and "disk: moments about ICR" in message
 
@@ -110,8 +149,11 @@ def test_missing_equation_names_the_free_unknowns(variant):
 
 
 def test_vacuous_and_kinematic_equations(variant):
-    result = variant("rolling-disk-icr", "  - N = m*g*cos(beta)\n",
-                     "  - N = m*g*cos(beta)\n  - m*g = m*g\n  - x' = R*theta'\n  - x = -R*theta\n")
+    result = variant(
+        "rolling-disk-icr",
+        "  - N = m*g*cos(beta)\n",
+        "  - N = m*g*cos(beta)\n  - m*g = m*g\n  - x' = R*theta'\n  - x = -R*theta\n",
+    )
     assert verdicts(result)[1:5] == ["matches", "vacuous", "matches", "wrong"]
     assert result.equations[3].target == "constraints"
 
@@ -123,17 +165,22 @@ def test_position_form_of_a_velocity_constraint_is_undecided_not_wrong(variant):
 
 
 def test_nonlinear_and_opaque_equations_are_undecided_never_wrong(variant):
-    result = variant("rolling-disk-icr", "  - N = m*g*cos(beta)\n",
-                     "  - N = m*g*cos(beta)\n  - N^2 = (m*g*cos(beta))^2\n"
-                     "  - abs(N) = m*g*cos(beta)\n")
+    result = variant(
+        "rolling-disk-icr",
+        "  - N = m*g*cos(beta)\n",
+        "  - N = m*g*cos(beta)\n  - N^2 = (m*g*cos(beta))^2\n  - abs(N) = m*g*cos(beta)\n",
+    )
     assert verdicts(result)[2:4] == ["undecided", "undecided"]
     assert "not linear" in result.equations[2].message
 
 
 def test_numbers_for_given_values(check_yaml):
-    text = (PROBLEMS / "block-rough-incline.yaml").read_text().replace(
-        "g: m/s^2", "g: {unit: m/s^2, value: 9.81}").replace(
-        "N = m*g*cos(beta)", "N = 9.81*m*cos(beta)")
+    text = (
+        (PROBLEMS / "block-rough-incline.yaml")
+        .read_text()
+        .replace("g: m/s^2", "g: {unit: m/s^2, value: 9.81}")
+        .replace("N = m*g*cos(beta)", "N = 9.81*m*cos(beta)")
+    )
     result = check_yaml(text)
     assert result.equations[1].verdict == "matches"
     assert "given values" in result.equations[1].message
@@ -142,7 +189,9 @@ def test_numbers_for_given_values(check_yaml):
 
 
 def test_decimal_answers_within_tolerance(check_yaml):
-    base = (PROBLEMS / "yo-yo.yaml").read_text().replace("g: m/s^2", "g: {unit: m/s^2, value: 9.81}")
+    base = (
+        (PROBLEMS / "yo-yo.yaml").read_text().replace("g: m/s^2", "g: {unit: m/s^2, value: 9.81}")
+    )
     assert check_yaml(base.replace("y'': 2/3*g", "y'': 6.54")).answers[0].verdict == "correct"
     assert check_yaml(base.replace("y'': 2/3*g", "y'': 6.6")).answers[0].verdict == "wrong"
     assert check_yaml(base.replace("y'': 2/3*g", "y'': 0.6667*g")).answers[0].verdict == "correct"
@@ -170,16 +219,19 @@ def test_unparsed_equation_makes_the_file_invalid_but_checks_the_rest(variant):
 
 def test_icr_of_a_body_that_does_not_rotate(check_yaml):
     text = (PROBLEMS / "block-rough-incline.yaml").read_text().replace(
-        "block: {mass: m, center: C}", "block: {mass: m, center: C, inertia: m, angle: 0}") + \
-        "moments: {block: ICR}\n"
+        "block: {mass: m, center: C}", "block: {mass: m, center: C, inertia: m, angle: 0}"
+    ) + "moments: {block: ICR}\n"
     result = check_yaml(text)
     assert result.status == "invalid" and "does not rotate" in result.errors[0].message
 
 
 def test_undetermined_scene_is_reported(check_yaml):
-    text = (PROBLEMS / "block-rough-incline.yaml").read_text().replace(
-        "unknowns: [N]", "unknowns: [N, Q]").replace(
-        "vector: [0, N]}", "vector: [0, N]}\n  extra: {body: block, vector: [0, Q]}")
+    text = (
+        (PROBLEMS / "block-rough-incline.yaml")
+        .read_text()
+        .replace("unknowns: [N]", "unknowns: [N, Q]")
+        .replace("vector: [0, N]}", "vector: [0, N]}\n  extra: {body: block, vector: [0, Q]}")
+    )
     result = check_yaml(text)
     assert result.problems and "does not square away" in result.problems[0]
 

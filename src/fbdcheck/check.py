@@ -57,7 +57,9 @@ class FileResult:
         return {"pass": 0, "fail": 1, "invalid": 2}[self.status]
 
 
-def check_file(path: str | Path, time_limit: float = DEFAULT_TIME_LIMIT, seed: str = "0") -> FileResult:
+def check_file(
+    path: str | Path, time_limit: float = DEFAULT_TIME_LIMIT, seed: str = "0"
+) -> FileResult:
     """Load, derive and judge one problem file."""
     result = FileResult(str(path))
     try:
@@ -74,9 +76,17 @@ def check_file(path: str | Path, time_limit: float = DEFAULT_TIME_LIMIT, seed: s
     verdicts = [judge.equation(i, p) for i, p in enumerate(model.equations, start=1)]
     for v in verdicts:
         fb = explain(v, judge)
-        result.equations.append(EquationResult(
-            v.index, v.parsed.source.line, v.parsed.text, v.verdict, fb.target, fb.message,
-            fb.diagnosis))  # fmt: skip
+        result.equations.append(
+            EquationResult(
+                v.index,
+                v.parsed.source.line,
+                v.parsed.text,
+                v.verdict,
+                fb.target,
+                fb.message,
+                fb.diagnosis,
+            )
+        )
         if v.parsed.error is not None:
             result.errors.append(v.parsed.error)
     not_fixed = judge.reference_undetermined()
@@ -84,16 +94,24 @@ def check_file(path: str | Path, time_limit: float = DEFAULT_TIME_LIMIT, seed: s
         names = ", ".join(map(str, not_fixed))
         result.problems.append(
             f"the diagram does not square away: the Newton–Euler equations of this scene "
-            f"({mech.dof.newton_euler}) and its constraints leave {names} undetermined")  # fmt: skip
+            f"({mech.dof.newton_euler}) and its constraints leave {names} undetermined"
+        )
     if model.equations:
         result.undetermined = [str(u) for u in judge.undetermined(verdicts)]
     for quantity, value in model.answers:
         a = judge.answer(quantity, value)
-        result.answers.append(AnswerResult(
-            quantity.text, a.verdict, show(a.expected) if a.expected is not None else None,
-            value.text, value.source.line, a.reason))  # fmt: skip
+        result.answers.append(
+            AnswerResult(
+                quantity.text,
+                a.verdict,
+                show(a.expected) if a.expected is not None else None,
+                value.text,
+                value.source.line,
+                a.reason,
+            )
+        )
         if a.verdict == "unparsed":
-            result.errors.append((quantity.error or value.error))  # type: ignore[arg-type]
+            result.errors.append(quantity.error or value.error)  # type: ignore[arg-type]
     result.status = status_of(result)
     return result
 

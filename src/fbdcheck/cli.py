@@ -45,16 +45,34 @@ def main(ctx: click.Context, debug: bool) -> None:
 
 @main.command()
 @click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
-@click.option("--format", "fmt", type=click.Choice(["text", "json"]), default="text",
-              show_default=True, help="Report format.")  # fmt: skip
-@click.option("--check", "mode", type=click.Choice(["exact"]), default="exact", show_default=True,
-              help="Equivalence test: exact rank tests modulo a 63-bit prime.")  # fmt: skip
-@click.option("--time-limit", type=click.FloatRange(min=0.1), default=5.0, show_default=True,
-              help="Seconds allowed per equation before it is reported undecided.")  # fmt: skip
+@click.option(
+    "--format",
+    "fmt",
+    type=click.Choice(["text", "json"]),
+    default="text",
+    show_default=True,
+    help="Report format.",
+)
+@click.option(
+    "--check",
+    "mode",
+    type=click.Choice(["exact"]),
+    default="exact",
+    show_default=True,
+    help="Equivalence test: exact rank tests modulo a 63-bit prime.",
+)
+@click.option(
+    "--time-limit",
+    type=click.FloatRange(min=0.1),
+    default=5.0,
+    show_default=True,
+    help="Seconds allowed per equation before it is reported undecided.",
+)
 @click.option("--seed", default="0", show_default=True, help="Seed of the random sample points.")
 @click.pass_context
-def check(ctx: click.Context, files: tuple[str, ...], fmt: str, mode: str, time_limit: float,
-          seed: str) -> None:  # fmt: skip
+def check(
+    ctx: click.Context, files: tuple[str, ...], fmt: str, mode: str, time_limit: float, seed: str
+) -> None:
     """Check each FILE: DOF count, every equation, every answer.
 
     Exit status: 0 all correct, 1 mistakes found, 2 input not checkable, 3 internal error.
@@ -71,7 +89,10 @@ def check(ctx: click.Context, files: tuple[str, ...], fmt: str, mode: str, time_
     except Exception as exc:  # an internal failure is a bug: say so briefly, exit 3
         if ctx.obj.get("debug"):
             raise
-        click.echo(f"fbdcheck: internal error: {type(exc).__name__}: {exc} "
-                   "(run with --debug for a traceback; please report it)", err=True)  # fmt: skip
+        click.echo(
+            f"fbdcheck: internal error: {type(exc).__name__}: {exc} "
+            "(run with --debug for a traceback; please report it)",
+            err=True,
+        )
         ctx.exit(EXIT_INTERNAL)
     ctx.exit(max(r.exit_code for r in results))

@@ -30,20 +30,56 @@ MAX_RESULT_DIGITS = 1000
 TIME = "t"
 
 GREEK = {
-    "α": "alpha", "β": "beta", "γ": "gamma", "δ": "delta", "ε": "epsilon", "ζ": "zeta",
-    "η": "eta", "θ": "theta", "ϑ": "theta", "ι": "iota", "κ": "kappa", "λ": "lambda",
-    "μ": "mu", "ν": "nu", "ξ": "xi", "π": "pi", "ρ": "rho", "σ": "sigma", "τ": "tau",
-    "υ": "upsilon", "φ": "phi", "ϕ": "phi", "χ": "chi", "ψ": "psi", "ω": "omega",
-    "Γ": "Gamma", "Δ": "Delta", "Θ": "Theta", "Λ": "Lambda", "Ξ": "Xi", "Π": "Pi",
-    "Σ": "Sigma", "Φ": "Phi", "Ψ": "Psi", "Ω": "Omega",
-}  # fmt: skip
+    "α": "alpha",
+    "β": "beta",
+    "γ": "gamma",
+    "δ": "delta",
+    "ε": "epsilon",
+    "ζ": "zeta",
+    "η": "eta",
+    "θ": "theta",
+    "ϑ": "theta",
+    "ι": "iota",
+    "κ": "kappa",
+    "λ": "lambda",
+    "μ": "mu",
+    "ν": "nu",
+    "ξ": "xi",
+    "π": "pi",
+    "ρ": "rho",
+    "σ": "sigma",
+    "τ": "tau",
+    "υ": "upsilon",
+    "φ": "phi",
+    "ϕ": "phi",
+    "χ": "chi",
+    "ψ": "psi",
+    "ω": "omega",
+    "Γ": "Gamma",
+    "Δ": "Delta",
+    "Θ": "Theta",
+    "Λ": "Lambda",
+    "Ξ": "Xi",
+    "Π": "Pi",
+    "Σ": "Sigma",
+    "Φ": "Phi",
+    "Ψ": "Psi",
+    "Ω": "Omega",
+}
 
 FUNCTIONS: dict[str, tuple[int, object]] = {
-    "sin": (1, sympy.sin), "cos": (1, sympy.cos), "tan": (1, sympy.tan),
-    "asin": (1, sympy.asin), "acos": (1, sympy.acos), "atan": (1, sympy.atan),
-    "atan2": (2, sympy.atan2), "sqrt": (1, sympy.sqrt), "exp": (1, sympy.exp),
-    "log": (1, sympy.log), "abs": (1, sympy.Abs),
-}  # fmt: skip
+    "sin": (1, sympy.sin),
+    "cos": (1, sympy.cos),
+    "tan": (1, sympy.tan),
+    "asin": (1, sympy.asin),
+    "acos": (1, sympy.acos),
+    "atan": (1, sympy.atan),
+    "atan2": (2, sympy.atan2),
+    "sqrt": (1, sympy.sqrt),
+    "exp": (1, sympy.exp),
+    "log": (1, sympy.log),
+    "abs": (1, sympy.Abs),
+}
 CONSTANTS = {"pi": sympy.pi}
 RESERVED = set(FUNCTIONS) | set(CONSTANTS)
 
@@ -161,7 +197,8 @@ class _Parser:
         prev: _Token | None = None
         for t in self.tokens[:-1]:
             operand_end = prev is not None and (
-                prev.kind in ("name", "number") or prev.text in (")", "'"))
+                prev.kind in ("name", "number") or prev.text in (")", "'")
+            )
             operand_start = t.kind in ("name", "number") or t.text == "("
             is_call = prev is not None and prev.kind == "name" and prev.text in FUNCTIONS
             if operand_end and operand_start and not is_call:
@@ -258,7 +295,7 @@ class _Parser:
             raise ExpressionError("a prime (') may follow only a coordinate name", start.offset)
         if name not in self.ns.coordinates:
             raise ExpressionError(
-                f"{name!r} is not a coordinate, so it has no time derivative {name}{chr(39) * order}",
+                f"{name!r} is not a coordinate, so it has no time derivative",
                 start.offset,
             )
         if order > 2:
@@ -277,7 +314,9 @@ class _Parser:
             if t.text in CONSTANTS:
                 return CONSTANTS[t.text]
             if t.text in FUNCTIONS:
-                raise ExpressionError(f"function {t.text!r} needs an argument: {t.text}(...)", t.offset)
+                raise ExpressionError(
+                    f"function {t.text!r} needs an argument: {t.text}(...)", t.offset
+                )
             symbol = self.ns.symbol(t.text)
             if symbol is None:
                 raise ExpressionError(undeclared_message(t.text, self.ns), t.offset)
@@ -342,9 +381,7 @@ def undeclared_message(name: str, ns: Namespace) -> str:
 
     close = get_close_matches(name, ns.all_names(), n=1, cutoff=0.6)
     hint = f"; did you mean {close[0]!r}?" if close else ""
-    return (
-        f"undeclared name {name!r}{hint} (declare it under given:, coordinates: or unknowns:)"
-    )
+    return f"undeclared name {name!r}{hint} (declare it under given:, coordinates: or unknowns:)"
 
 
 def parse_expression(text: str, namespace: Namespace) -> sympy.Expr:

@@ -57,7 +57,9 @@ def explain(verdict: EquationVerdict, judge: Judge) -> Feedback:
         notes += f" ({verdict.reason})"
     kind = verdict.verdict
     if kind == "matches" and verdict.kinematic:
-        return Feedback("constraints", "correct kinematics: it follows from the constraints" + notes)
+        return Feedback(
+            "constraints", "correct kinematics: it follows from the constraints" + notes
+        )
     if kind == "matches":
         label = labels[verdict.target] if verdict.target is not None else None
         return Feedback(label, f"matches {label}" + notes)
@@ -70,8 +72,10 @@ def explain(verdict: EquationVerdict, judge: Judge) -> Feedback:
             return Feedback(None, "wrong: it does not follow from the free-body diagram")
         ref = judge.mech.reference[i]
         expected = f"{show(ref.lhs)} = {show(ref.rhs)}"
-        message = (f"wrong: it does not follow from the free-body diagram; it looks aimed at "
-                   f"{ref.label}, which reads {expected}")  # fmt: skip
+        message = (
+            f"wrong: it does not follow from the free-body diagram; it looks aimed at "
+            f"{ref.label}, which reads {expected}"
+        )
         if verdict.kinematic:
             message = "wrong: this kinematic relation does not follow from the constraints"
             return Feedback("constraints", message)

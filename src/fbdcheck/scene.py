@@ -19,10 +19,23 @@ from difflib import get_close_matches
 from .load import BOOLEAN_WORDS, InputInvalid, Mapping, Node, Scalar, Sequence, SourceError
 
 TOP_LEVEL_KEYS = (
-    "title", "dimension", "given", "coordinates", "points", "bodies", "forces", "couples",
-    "gravity", "unknowns", "constraints", "moments", "equations", "answers", "instant",
+    "title",
+    "dimension",
+    "given",
+    "coordinates",
+    "points",
+    "bodies",
+    "forces",
+    "couples",
+    "gravity",
+    "unknowns",
+    "constraints",
+    "moments",
+    "equations",
+    "answers",
+    "instant",
     "tolerance",
-)  # fmt: skip
+)
 BODY_KEYS = ("mass", "center", "inertia", "angle")
 FORCE_KEYS = ("body", "at", "vector")
 COUPLE_KEYS = ("body", "moment")
@@ -143,14 +156,20 @@ class _Builder:
             if key.text not in allowed:
                 hint = did_you_mean(key.text, allowed)
                 if key.text.lower() in BOOLEAN_WORDS and not hint:
-                    hint = " (note: YAML 1.1 reads this word as a boolean; fbdcheck keeps it as text)"
+                    hint = (
+                        " (note: YAML 1.1 reads this word as a boolean; fbdcheck keeps it as text)"
+                    )
                 if not hint:
                     hint = f"; expected one of: {', '.join(allowed)}"
                 self.error(key, f"unknown key {key.text!r} in {what}{hint}")
 
     def name(self, key: Scalar, what: str) -> bool:
         text = key.text
-        if not text or not (text[0].isalpha() or text[0] == "_") or not text.replace("_", "a").isalnum():
+        if (
+            not text
+            or not (text[0].isalpha() or text[0] == "_")
+            or not text.replace("_", "a").isalnum()
+        ):
             self.error(key, f"{what} name {text!r} must be a plain name (letters, digits, _)")
             return False
         return True
@@ -210,9 +229,10 @@ class _Builder:
                 self.keys(value, GIVEN_KEYS, f"given {key.text!r}")
                 unit, val = value.get("unit"), value.get("value")
                 scene.given[key.text] = Given(
-                    key, self.scalar(unit, "unit") if unit else None,
+                    key,
+                    self.scalar(unit, "unit") if unit else None,
                     self.scalar(val, "value") if val else None,
-                )  # fmt: skip
+                )
             else:
                 scene.given[key.text] = Given(key, self.scalar(value, f"unit of {key.text}"), None)
 
@@ -227,7 +247,9 @@ class _Builder:
         m = self.mapping(node, "coordinates")
         for key, value in m.entries if m else []:
             if self.name(key, "coordinate"):
-                scene.coordinates[key.text] = Coordinate(key, self.scalar(value, f"unit of {key.text}"))
+                scene.coordinates[key.text] = Coordinate(
+                    key, self.scalar(value, f"unit of {key.text}")
+                )
 
     def vector(self, node: Node | None, what: str, at: Node) -> list[Scalar] | None:
         if node is None:
@@ -261,9 +283,14 @@ class _Builder:
     def point_ref(self, node: Scalar, scene: Scene, what: str) -> bool:
         if node.text in scene.points:
             return True
-        self.error(node, f"{what} {node.text!r} is not a declared point"
-                   + (did_you_mean(node.text, list(scene.points)) or
-                      f" (points: {', '.join(scene.points) or 'none'})"))  # fmt: skip
+        self.error(
+            node,
+            f"{what} {node.text!r} is not a declared point"
+            + (
+                did_you_mean(node.text, list(scene.points))
+                or f" (points: {', '.join(scene.points) or 'none'})"
+            ),
+        )
         return False
 
     def body_ref(self, node: Scalar | None, scene: Scene, what: str) -> bool:
@@ -295,7 +322,9 @@ class _Builder:
             if mass is None and spec.get("mass") is None:
                 self.error(key, f"body {key.text!r} has no mass:")
             if center is None and spec.get("center") is None:
-                self.error(key, f"body {key.text!r} has no center: (the point at its centre of mass)")
+                self.error(
+                    key, f"body {key.text!r} has no center: (the point at its centre of mass)"
+                )
             if center is not None and not self.point_ref(center, scene, "center"):
                 center = None
             inertia = self.scalar(spec.get("inertia"), "inertia")
@@ -303,7 +332,10 @@ class _Builder:
             if inertia is not None and angle is None:
                 self.error(key, f"rigid body {key.text!r} needs angle: (its orientation, ccw)")
             if inertia is None and angle is not None:
-                self.error(angle, f"body {key.text!r} has an angle but no inertia: (a particle has no orientation)")  # noqa: E501
+                self.error(
+                    angle,
+                    f"body {key.text!r} has an angle but no inertia: (a particle has no angle)",
+                )  # noqa: E501
             if mass is not None and center is not None:
                 scene.bodies[key.text] = Body(key, mass, center, inertia, angle)
 
@@ -351,7 +383,9 @@ class _Builder:
             if not self.body_ref(key, scene, "moments for") or point is None:
                 continue
             if scene.bodies[key.text].is_particle:
-                self.error(key, f"{key.text!r} is a particle (no inertia:), so it has no moment equation")  # noqa: E501
+                self.error(
+                    key, f"{key.text!r} is a particle (no inertia:), so it has no moment equation"
+                )  # noqa: E501
             elif point.text in (CENTER, ICR) or self.point_ref(point, scene, "moment point"):
                 scene.moments[key.text] = point
 
@@ -366,8 +400,11 @@ class _Builder:
             for name in names:
                 if name.text in seen:
                     other, first = seen[name.text]
-                    self.error(name, f"{name.text!r} is declared twice: as {other} "
-                               f"(line {first.line}) and as {kind}")  # fmt: skip
+                    self.error(
+                        name,
+                        f"{name.text!r} is declared twice: as {other} "
+                        f"(line {first.line}) and as {kind}",
+                    )
                 else:
                     seen[name.text] = (kind, name)
 

@@ -35,6 +35,13 @@ def derive(model: Model) -> Mechanics:
 
 
 __all__ = [
-    "DegreesOfFreedom", "Mechanics", "Model", "Reduction", "ReferenceEquation", "build_model",
-    "derive", "reduce_constraints", "time_derivative",
-]  # fmt: skip
+    "DegreesOfFreedom",
+    "Mechanics",
+    "Model",
+    "Reduction",
+    "ReferenceEquation",
+    "build_model",
+    "derive",
+    "reduce_constraints",
+    "time_derivative",
+]

@@ -62,8 +62,11 @@ class Reduction:
 
     @property
     def free_accelerations(self) -> list[sympy.Symbol]:
-        return [coordinate_symbol(q, 2) for q in self.coordinates
-                if coordinate_symbol(q, 2) not in self.substitutions]  # fmt: skip
+        return [
+            coordinate_symbol(q, 2)
+            for q in self.coordinates
+            if coordinate_symbol(q, 2) not in self.substitutions
+        ]
 
     @property
     def free_positions(self) -> list[str]:
@@ -110,8 +113,9 @@ def reduce_constraints(
     """
     red = Reduction(coordinates)
     levels = [(i, s, r) for i, (s, r) in enumerate(constraints)]
-    is_velocity = {i: any(coordinate_symbol(q, 1) in r.free_symbols for q in coordinates)
-                   for i, _, r in levels}  # fmt: skip
+    is_velocity = {
+        i: any(coordinate_symbol(q, 1) in r.free_symbols for q in coordinates) for i, _, r in levels
+    }
     for level in ("position", "velocity"):
         order = 0 if level == "position" else 1
         for i, source, residual in levels:
@@ -121,8 +125,11 @@ def reduce_constraints(
             if g == 0:
                 red.redundant.append(i)
                 continue
-            free = [coordinate_symbol(q, order) for q in coordinates
-                    if coordinate_symbol(q, order) not in red.substitutions]  # fmt: skip
+            free = [
+                coordinate_symbol(q, order)
+                for q in coordinates
+                if coordinate_symbol(q, order) not in red.substitutions
+            ]
             for symbol in _candidates(source, g, free):
                 value = _linear_solution(g, symbol)
                 if value is None:

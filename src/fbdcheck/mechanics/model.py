@@ -146,9 +146,13 @@ class _ModelBuilder:
         scene = self.scene
         for name in [*scene.given, *scene.coordinates, *(u.text for u in scene.unknowns)]:
             if name in RESERVED or name == "t":
-                node = (scene.given[name].name if name in scene.given else
-                        scene.coordinates[name].name if name in scene.coordinates else
-                        next(u for u in scene.unknowns if u.text == name))  # fmt: skip
+                node = (
+                    scene.given[name].name
+                    if name in scene.given
+                    else scene.coordinates[name].name
+                    if name in scene.coordinates
+                    else next(u for u in scene.unknowns if u.text == name)
+                )
                 self.errors.append(node.error(f"{name!r} is reserved (a function, pi or time t)"))
         constants_only = Namespace(given=self.ns.given, time=False)
         given_values: dict[sympy.Symbol, sympy.Expr] = {}
@@ -167,8 +171,10 @@ class _ModelBuilder:
             mass = self.expr(b.mass)
             inertia = self.expr(b.inertia) if b.inertia is not None else None
             angle = self.expr(b.angle) if b.angle is not None else None
-            if mass is not None and (b.inertia is None or inertia is not None) and (
-                b.angle is None or angle is not None
+            if (
+                mass is not None
+                and (b.inertia is None or inertia is not None)
+                and (b.angle is None or angle is not None)
             ):
                 bodies[name] = BodyModel(name, mass, b.center.text, inertia, angle, b.name)
         forces: list[ForceModel] = []
@@ -198,11 +204,16 @@ class _ModelBuilder:
             residual = parsed.lhs - parsed.rhs  # type: ignore[operator]
             if any(coordinate_symbol(q, 2) in residual.free_symbols for q in scene.coordinates):
                 self.errors.append(
-                    node.error("constraints are written at position or velocity level, not with x''")
+                    node.error(
+                        "constraints are written at position or velocity level, not with x''"
+                    )
                 )
                 continue
-            if not any(coordinate_symbol(q, k) in residual.free_symbols
-                       for q in scene.coordinates for k in (0, 1)):  # fmt: skip
+            if not any(
+                coordinate_symbol(q, k) in residual.free_symbols
+                for q in scene.coordinates
+                for k in (0, 1)
+            ):
                 self.errors.append(node.error("a constraint must relate coordinates (x, x')"))
                 continue
             constraints.append((node, residual))
@@ -243,13 +254,16 @@ class _ModelBuilder:
         constants = Namespace(given=self.ns.given, time=False)
         for key, value in self.scene.instant:
             try:
-                symbol = parse_expression(key.text, Namespace(coordinates=self.ns.coordinates,
-                                                              time=False))  # fmt: skip
+                symbol = parse_expression(
+                    key.text, Namespace(coordinates=self.ns.coordinates, time=False)
+                )
             except ExpressionError as exc:
                 self.errors.append(locate(key, exc.offset, exc.message))
                 continue
             if not symbol.is_Symbol or str(symbol).endswith("''"):
-                self.errors.append(key.error("instant: keys are coordinates or their rates (x, x')"))
+                self.errors.append(
+                    key.error("instant: keys are coordinates or their rates (x, x')")
+                )
                 continue
             v = self.expr(value, constants)
             if v is not None:

@@ -91,9 +91,11 @@ def moment_point(model: Model, body: str, kin: BodyKinematics) -> tuple[str, Vec
         icr = instantaneous_center(kin)
         if icr is None:
             assert node is not None
-            raise InputInvalid([node.error(
-                f"{body!r} does not rotate (its angle is constant), so it has no instantaneous "
-                "centre of rotation; take moments about C or a named point")])  # fmt: skip
+            message = (
+                f"{body!r} does not rotate (its angle is constant), so it has no instantaneous"
+                " centre of rotation; take moments about C or a named point"
+            )
+            raise InputInvalid([node.error(message)])
         return ICR, icr
     return name, model.points[name]
 
@@ -104,21 +106,27 @@ def reference_equations(model: Model, red: Reduction) -> list[ReferenceEquation]
     for name, body in model.bodies.items():
         kin = body_kinematics(model, red, name)
         forces = [f for f in model.forces if f.body == name]
-        total = (sum((f.vector[0] for f in forces), sympy.Integer(0)),
-                 sum((f.vector[1] for f in forces), sympy.Integer(0)))  # fmt: skip
+        total = (
+            sum((f.vector[0] for f in forces), sympy.Integer(0)),
+            sum((f.vector[1] for f in forces), sympy.Integer(0)),
+        )
         for axis, k in (("x", 0), ("y", 1)):
-            force = ReferenceEquation(name, f"force {axis}", None, red.reduce(total[k]),
-                                      body.mass * kin.acceleration[k])  # fmt: skip
+            force = ReferenceEquation(
+                name, f"force {axis}", None, red.reduce(total[k]), body.mass * kin.acceleration[k]
+            )
             if force.residual != 0:  # 0 = 0 (nothing acts or moves along this axis) says nothing
                 equations.append(force)
         if body.is_particle:
             continue
         point, q = moment_point(model, name, kin)
-        applied = sum((cross(sub(model.points[f.at], q), f.vector) for f in forces),
-                      sympy.Integer(0))  # fmt: skip
+        applied = sum(
+            (cross(sub(model.points[f.at], q), f.vector) for f in forces), sympy.Integer(0)
+        )
         applied += sum((c.moment for c in model.couples if c.body == name), sympy.Integer(0))
-        inertia = body.inertia * kin.alpha + body.mass * cross(sub(kin.position, q),
-                                                               kin.acceleration)  # fmt: skip
-        equations.append(ReferenceEquation(name, "moment", point, red.reduce(applied),
-                                           red.reduce(inertia)))  # fmt: skip
+        inertia = body.inertia * kin.alpha + body.mass * cross(
+            sub(kin.position, q), kin.acceleration
+        )
+        equations.append(
+            ReferenceEquation(name, "moment", point, red.reduce(applied), red.reduce(inertia))
+        )
     return equations

@@ -39,8 +39,14 @@ def file_document(r: FileResult) -> dict[str, Any]:
             for e in r.equations
         ],
         "answers": [
-            {"quantity": a.quantity, "verdict": a.verdict, "expected": a.expected,
-             "given": a.given, "line": a.line, "message": a.message}  # fmt: skip
+            {
+                "quantity": a.quantity,
+                "verdict": a.verdict,
+                "expected": a.expected,
+                "given": a.given,
+                "line": a.line,
+                "message": a.message,
+            }
             for a in r.answers
         ],
         "undetermined": r.undetermined,

@@ -7,12 +7,20 @@ from typing import TextIO
 from ..check import FileResult
 
 STYLE = {
-    "matches": "green", "combination": "green", "wrong": "bold red", "vacuous": "yellow",
-    "undecided": "yellow", "unparsed": "bold red", "correct": "green",
-}  # fmt: skip
+    "matches": "green",
+    "combination": "green",
+    "wrong": "bold red",
+    "vacuous": "yellow",
+    "undecided": "yellow",
+    "unparsed": "bold red",
+    "correct": "green",
+}
 MARK = {"matches": "✓", "combination": "✓", "correct": "✓", "vacuous": "·", "undecided": "?"}
-STATUS = {"pass": ("PASS", "bold green"), "fail": ("FAIL", "bold red"),
-          "invalid": ("INVALID", "bold red")}  # fmt: skip
+STATUS = {
+    "pass": ("PASS", "bold green"),
+    "fail": ("FAIL", "bold red"),
+    "invalid": ("INVALID", "bold red"),
+}
 
 
 def render_text(results: list[FileResult], stream: TextIO) -> None:
@@ -34,13 +42,17 @@ def _dof_table(r: FileResult):  # noqa: ANN202
     table.add_column(justify="right")
     table.add_column()
     plural = "s" if d.constraints != 1 else ""
-    squares = "squares away" if d.squares_away else "[red]does not square away[/red]"
+    squares = "yes" if d.squares_away else "[red]no[/red]"
     table.add_row("coordinates", str(d.coordinates), "")
     table.add_row("constraints", str(d.constraints), "")
     table.add_row("degrees of freedom", str(d.dof), "")
     table.add_row("unknowns", str(len(d.unknowns)), escape(", ".join(d.unknowns)))
-    table.add_row("equations available", str(d.equations_available),
-                  f"{d.newton_euler} Newton–Euler + {d.constraints} constraint{plural}: {squares}")
+    table.add_row(
+        "equations available",
+        str(d.equations_available),
+        f"{d.newton_euler} Newton–Euler + {d.constraints} constraint{plural}",
+    )
+    table.add_row("squares away", squares, "equations available = unknowns")
     table.add_row("you need", str(d.equations_needed), "independent equations of motion")
     return table
 
@@ -54,7 +66,7 @@ def _render_file(console, r: FileResult) -> None:  # noqa: ANN001
     title = f" — {escape(r.title)}" if r.title else ""
     console.print(f"[bold]{escape(r.path)}[/bold]{title}")
     for e in r.errors:
-        console.print(f"  [red]{escape(e.format(r.path))}[/red]")
+        console.print(f"  [red]{escape(e.format(r.path))}[/red]", soft_wrap=True)
     if r.dof is not None:
         console.print("  [bold underline]Degrees of freedom[/] (notes, TABLE 1)")
         console.print(_dof_table(r))
@@ -68,8 +80,10 @@ def _render_file(console, r: FileResult) -> None:  # noqa: ANN001
         console.print(f"  [{s}]{mark}[/{s}] {e.index:>2}  line {e.line:<4} {escape(e.text)}")
         console.print(Padding(Text(e.message, style=s), (0, 0, 0, 11)))
     if r.undetermined:
-        console.print(f"  [red]Your correct equations leave {escape(', '.join(r.undetermined))} "
-                      "undetermined: an equation is missing.[/red]")  # fmt: skip
+        console.print(
+            f"  [red]Your correct equations leave {escape(', '.join(r.undetermined))} "
+            "undetermined: an equation is missing.[/red]"
+        )
     elif r.equations and r.dof is not None:
         console.print("  Your correct equations determine every unknown.")
     if r.answers:
@@ -77,8 +91,12 @@ def _render_file(console, r: FileResult) -> None:  # noqa: ANN001
     for a in r.answers:
         s = STYLE.get(a.verdict, "bold red")
         mark = MARK.get(a.verdict, "✗")
-        expected = f"; expected {escape(a.expected)}" if a.verdict != "correct" and a.expected else ""
+        expected = (
+            f"; expected {escape(a.expected)}" if a.verdict != "correct" and a.expected else ""
+        )
         reason = f" ({escape(a.message)})" if a.message else ""
-        console.print(f"  [{s}]{mark} {escape(a.quantity)} = {escape(a.given)}: "
-                      f"{a.verdict}{reason}{expected}[/{s}]")  # fmt: skip
+        console.print(
+            f"  [{s}]{mark} {escape(a.quantity)} = {escape(a.given)}: "
+            f"{a.verdict}{reason}{expected}[/{s}]"
+        )
     console.print(f"  [{style}]{word}[/{style}]\n")

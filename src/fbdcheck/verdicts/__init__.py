@@ -4,6 +4,12 @@ from .engine import CheckTimeout, RankTester, time_limit
 from .judge import CORRECT, VERDICTS, AnswerVerdict, EquationVerdict, Judge
 
 __all__ = [
-    "CORRECT", "VERDICTS", "AnswerVerdict", "CheckTimeout", "EquationVerdict", "Judge",
-    "RankTester", "time_limit",
-]  # fmt: skip
+    "CORRECT",
+    "VERDICTS",
+    "AnswerVerdict",
+    "CheckTimeout",
+    "EquationVerdict",
+    "Judge",
+    "RankTester",
+    "time_limit",
+]

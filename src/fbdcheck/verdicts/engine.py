@@ -110,8 +110,9 @@ class RankTester:
                 s.point.approximate = False
                 values = [s.point.value(c) for c in row.coefficients]
                 total = s.point.value(row.expr)
-                linear = total == (values[-1] + sum(
-                    v * s.point.value(u) for v, u in zip(values, self.unknowns))) % PRIME  # fmt: skip
+                unknowns = [s.point.value(u) for u in self.unknowns]
+                expected = values[-1] + sum(v * u for v, u in zip(values, unknowns, strict=False))
+                linear = total == expected % PRIME
                 return s, values, linear
             except Resample:
                 continue
@@ -131,15 +132,17 @@ class RankTester:
             found.append((s, values))
         if all(not any(v) for _, v in found):
             return Membership("zero", approximate=approximate)
-        spans = [rank(s.reference + [v], self.width) == rank(s.reference, self.width)
-                 for s, v in found]  # fmt: skip
+        spans = [
+            rank(s.reference + [v], self.width) == rank(s.reference, self.width) for s, v in found
+        ]
         if spans[0] != spans[1]:
             return Membership("disagree", approximate=approximate)
         if not spans[0]:
             return Membership("not_in_span", approximate=approximate)
         for i in range(len(self.reference)):
-            if all(any(s.reference[i]) and rank([s.reference[i], v], self.width) == 1
-                   for s, v in found):  # fmt: skip
+            if all(
+                any(s.reference[i]) and rank([s.reference[i], v], self.width) == 1 for s, v in found
+            ):
                 return Membership("in_span", proportional_to=i, approximate=approximate)
         involved = [i for i in range(len(self.reference)) if self._needed(i, found[0])]
         return Membership("in_span", involved=involved, approximate=approximate)
@@ -176,6 +179,7 @@ class RankTester:
             else:
                 return list(range(n))
             base = rank(a, n)
-            free.update(j for j in range(n)
-                        if rank(a + [[int(k == j) for k in range(n)]], n) != base)  # fmt: skip
+            free.update(
+                j for j in range(n) if rank(a + [[int(k == j) for k in range(n)]], n) != base
+            )
         return sorted(free)

@@ -59,8 +59,18 @@ ZETA = _root_of_unity(2 * L)  # e^{iπ/L}
 I_UNIT = pow(ZETA, L // 2, PRIME)  # e^{iπ/2} = i
 INV2 = pow(2, -1, PRIME)
 
-_OPAQUE = (sympy.Abs, sympy.sign, sympy.asin, sympy.acos, sympy.atan, sympy.atan2,
-           sympy.log, sympy.Piecewise, sympy.floor, sympy.ceiling)  # fmt: skip
+_OPAQUE = (
+    sympy.Abs,
+    sympy.sign,
+    sympy.asin,
+    sympy.acos,
+    sympy.atan,
+    sympy.atan2,
+    sympy.log,
+    sympy.Piecewise,
+    sympy.floor,
+    sympy.ceiling,
+)
 
 
 def inverse(a: int) -> int:

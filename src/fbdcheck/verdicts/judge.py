@@ -43,14 +43,17 @@ class AnswerVerdict:
     reason: str = ""
 
 
-def clear_denominators(expr: sympy.Expr, unknowns: list[sympy.Symbol]) -> tuple[sympy.Expr, list[str]]:
+def clear_denominators(
+    expr: sympy.Expr, unknowns: list[sympy.Symbol]
+) -> tuple[sympy.Expr, list[str]]:
     """``m*g*cos(beta)/N - 1`` -> ``m*g*cos(beta) - N``, noting the assumption ``N ≠ 0``."""
     u = set(unknowns)
     if not any(p.exp.is_negative and p.base.free_symbols & u for p in expr.atoms(sympy.Pow)):
         return expr, []
     numerator, denominator = sympy.fraction(sympy.together(expr))
-    assumptions = [f"{sympy.sstr(d)} ≠ 0" for d in sympy.Mul.make_args(denominator)
-                   if d.free_symbols & u]  # fmt: skip
+    assumptions = [
+        f"{sympy.sstr(d)} ≠ 0" for d in sympy.Mul.make_args(denominator) if d.free_symbols & u
+    ]
     return sympy.expand(numerator) if numerator.is_Add else numerator, assumptions
 
 
@@ -82,9 +85,12 @@ class Judge:
         errors = []
         for key, _ in model.scene.instant:
             if coordinate_symbol(key.text.rstrip("'"), key.text.count("'")) in red.substitutions:
-                errors.append(key.error(
-                    f"{key.text} is fixed by a constraint; give the instant in the free "
-                    f"coordinates ({', '.join(red.free_positions)})"))  # fmt: skip
+                errors.append(
+                    key.error(
+                        f"{key.text} is fixed by a constraint; give the instant in the free "
+                        f"coordinates ({', '.join(red.free_positions)})"
+                    )
+                )
         if errors:
             raise InputInvalid(errors)
         return model.instant
@@ -127,8 +133,9 @@ class Judge:
         expr, assumptions = self.prepare(residual)
         row = self.tester.row(expr)
         found = self.tester.membership(row)
-        verdict = EquationVerdict(index, parsed, "wrong", assumptions=assumptions,
-                                  kinematic=kinematic, row=row)  # fmt: skip
+        verdict = EquationVerdict(
+            index, parsed, "wrong", assumptions=assumptions, kinematic=kinematic, row=row
+        )
         if found.status == "zero":
             if self.tester.is_zero(residual):
                 verdict.verdict, verdict.reason = "vacuous", "it reduces to 0 = 0"
@@ -142,27 +149,32 @@ class Judge:
         verdict.verdict = "undecided"
         verdict.reason = {
             "nonlinear": "it is not linear in the unknowns "
-                         f"({', '.join(map(str, self.unknowns))}), so the rank test does not apply",
+            f"({', '.join(map(str, self.unknowns))}), so the rank test does not apply",
             "undefined": "it is undefined (division by zero) at every sample point",
             "disagree": "the two independent sample points disagree",
-        }[found.status]  # fmt: skip
+        }[found.status]
         return verdict
 
-    def _correct(self, verdict: EquationVerdict, found: Membership, note: str = "") -> EquationVerdict:
+    def _correct(
+        self, verdict: EquationVerdict, found: Membership, note: str = ""
+    ) -> EquationVerdict:
         verdict.verdict = "matches" if found.proportional_to is not None else "combination"
         verdict.target = found.proportional_to
         verdict.involved = found.involved
         verdict.reason = note
         return verdict
 
-    def _not_in_span(self, verdict: EquationVerdict, residual: sympy.Expr,
-                     found: Membership) -> EquationVerdict:  # fmt: skip
+    def _not_in_span(
+        self, verdict: EquationVerdict, residual: sympy.Expr, found: Membership
+    ) -> EquationVerdict:
         if verdict.kinematic and self.tester.is_zero(
             self.prepare(self.mech.reduction.derivative(residual))[0]
         ):
             verdict.verdict = "undecided"
-            verdict.reason = ("its time derivative follows from the constraints, but the "
-                              "constant of integration is not fixed by them")  # fmt: skip
+            verdict.reason = (
+                "its time derivative follows from the constraints, but the "
+                "constant of integration is not fixed by them"
+            )
             return verdict
         if self.mech.model.given_values:
             expr, _ = self.prepare(residual, values=True)
@@ -174,14 +186,16 @@ class Judge:
                 return verdict
         if found.approximate:
             verdict.verdict = "undecided"
-            verdict.reason = ("it involves abs(), inverse trigonometric functions, logarithms or "
-                              "roots that the exact test cannot decide")  # fmt: skip
+            verdict.reason = (
+                "it involves abs(), inverse trigonometric functions, logarithms or "
+                "roots that the exact test cannot decide"
+            )
         return verdict
 
     def undetermined(self, verdicts: list[EquationVerdict]) -> list[sympy.Symbol]:
         """Unknowns that the correct equations (with the constraints) leave undetermined."""
         rows = [v.row for v in verdicts if v.correct and v.row is not None]
-        rows += self.tester.reference[len(self.mech.reference):]
+        rows += self.tester.reference[len(self.mech.reference) :]
         with time_limit(self.time_limit):
             return [self.unknowns[j] for j in self.tester.undetermined(rows)]
 
@@ -217,7 +231,7 @@ class Judge:
         solution = sympy.linsolve(self.reference, self.unknowns)
         if not isinstance(solution, sympy.FiniteSet) or len(solution) != 1:
             return None
-        values = dict(zip(self.unknowns, next(iter(solution))))
+        values = dict(zip(self.unknowns, next(iter(solution)), strict=True))
         out = self.prepare(quantity)[0].xreplace(values)
         if out.free_symbols & set(self.unknowns):
             return None
