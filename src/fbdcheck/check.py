@@ -1,8 +1,7 @@
 """Run the pipeline on one file and collect a result that knows nothing of rendering.
 
->>> result = check_file("problems/rolling-disk.yaml")   # doctest: +SKIP
->>> result.status
-'pass'
+``check_file("problems/rolling-disk-icr.yaml").status`` is ``"pass"``; the
+reporters in :mod:`fbdcheck.report` turn results into text or JSON.
 """
 
 from __future__ import annotations

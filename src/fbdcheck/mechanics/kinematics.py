@@ -8,9 +8,9 @@ at which it is evaluated satisfies the constraints at position, velocity and
 acceleration level (the lesson of WeBWorK: test points must satisfy them).
 
 >>> import sympy
->>> x, theta, R = sympy.symbols("x theta R")
->>> time_derivative(R * theta, ["x", "theta"])
-R*theta'
+>>> theta, R = coordinate_symbol("theta"), sympy.Symbol("R")
+>>> time_derivative(R * sympy.sin(theta), ["theta"])
+R*theta'*cos(theta)
 """
 
 from __future__ import annotations

@@ -1,0 +1,35 @@
+"""The examples in the docstrings run, and the docs stay in step with the code."""
+
+import doctest
+import importlib
+import pkgutil
+import re
+
+import pytest
+
+import fbdcheck
+from fbdcheck.scene import BODY_KEYS, COUPLE_KEYS, FORCE_KEYS, GIVEN_KEYS, TOP_LEVEL_KEYS
+
+from .conftest import ROOT
+
+MODULES = [m.name for m in pkgutil.walk_packages(fbdcheck.__path__, "fbdcheck.")]
+
+
+@pytest.mark.parametrize("name", [m for m in MODULES if not m.endswith("__main__")])
+def test_docstring_examples(name):
+    failures, _ = doctest.testmod(importlib.import_module(name))
+    assert failures == 0
+
+
+def test_format_reference_documents_every_key_with_an_example():
+    text = (ROOT / "docs" / "format.md").read_text()
+    for key in (*TOP_LEVEL_KEYS, *BODY_KEYS, *FORCE_KEYS, *COUPLE_KEYS, *GIVEN_KEYS):
+        assert re.search(rf"^#+ .*`{re.escape(key)}`", text, re.M), f"no section for {key}"
+        assert re.search(rf"^\s*-?\s*{re.escape(key)}:", text, re.M), f"no example of {key}:"
+
+
+def test_readme_opens_with_the_two_commands():
+    readme = (ROOT / "README.md").read_text()
+    blocks = re.findall(r"```(?:sh|bash|console)\n(.*?)```", readme, re.S)
+    assert "fbdcheck problems/" in blocks[0]
+    assert "pip install" in blocks[1] and ".[test]" in blocks[1] and "pytest" in blocks[1]
