@@ -42,6 +42,7 @@ HAND_DERIVED = {
     ],
     "ladder-icr": ["ladder: forces along x", "ladder: forces along y", "ladder: moments about ICR"],
     "yo-yo": ["yoyo: forces along y", "yoyo: moments about C"],
+    "driven-wheel": ["wheel: forces along x", "wheel: forces along y", "wheel: moments about C"],
     "disk-rolling-with-slip": [
         "disk: forces along x",
         "disk: forces along y",
@@ -180,6 +181,7 @@ def lagrange_equations(mech):
 
 
 LAGRANGIAN = [
+    "driven-wheel",
     "rolling-disk-icr",
     "rolling-disk-center",
     "rod-pinned",

@@ -62,6 +62,8 @@ WRONG_VARIANTS = [
     ),
     # EQ 8 used where it fails: the unbalanced wheel misses m*R*e*sin(theta)*theta'^2
     ("unbalanced-wheel", " - m*R*e*sin(theta)*theta'^2\n", "\n", "wheel: moments about P"),
+    # a couple left out
+    ("driven-wheel", "= tau - F*R", "= -F*R", "wheel: moments about C"),
     # mass for weight
     ("rolling-disk-center", "N - m*g*cos(beta) = 0", "N - m*cos(beta) = 0", "disk: forces along y"),
     # the released rod's instant equation is not right in general
@@ -112,6 +114,8 @@ CORRECT_VARIANTS = [
         "Ox = m*L/2*(sin(theta + pi/2)*theta''",
         "matches",
     ),
+    # a couple adds the same moment about every point: moments about P
+    ("driven-wheel", "1/2*m*R^2*theta'' = tau - F*R", "3/2*m*R^2*theta'' = tau", "combination"),
     # the ICR equation about the contact point for a uniform disk (EQ 8 holds there)
     (
         "rolling-disk-center",

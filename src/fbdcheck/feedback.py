@@ -32,21 +32,35 @@ def show(expr: sympy.Expr) -> str:
     return sympy.sstr(expr).replace("**", "^")
 
 
+def jaccard(a: set, b: set) -> float:
+    return len(a & b) / len(a | b) if a | b else 1.0
+
+
 def aimed_at(verdict: EquationVerdict, judge: Judge) -> int | None:
-    """The reference equation a wrong equation most resembles (shared symbols, Jaccard)."""
-    if verdict.row is None or not judge.mech.reference:
+    """The reference equation a wrong equation most resembles.
+
+    First by the accelerations it names in the diagram's own coordinates
+    (θ'' points at a moment equation, x'' at a force equation), then by the
+    number of coefficients that agree after scaling (a sign error or a missing
+    term leaves the others intact), then by shared symbols.
+    """
+    if verdict.row is None or verdict.parsed.lhs is None or not judge.mech.reference:
         return None
+    reference = judge.mech.reference
+    written = (verdict.parsed.lhs - verdict.parsed.rhs).free_symbols
+    agree = judge.tester.agreement(verdict.row)[: len(reference)]
     mine = verdict.row.expr.free_symbols
-    unknowns = set(judge.unknowns)
 
-    def score(i: int) -> tuple[float, float]:
-        theirs = judge.reference[i].free_symbols
-        u_mine, u_theirs = mine & unknowns, theirs & unknowns
-        su = len(u_mine & u_theirs) / max(1, len(u_mine | u_theirs))
-        sa = len(mine & theirs) / max(1, len(mine | theirs))
-        return (su, sa)
+    def score(i: int) -> tuple[float, int, float]:
+        accelerations = set(reference[i].accelerations)
+        named = written & set(judge.accelerations)
+        return (
+            jaccard(named, accelerations),
+            agree[i],
+            jaccard(mine, judge.reference[i].free_symbols),
+        )
 
-    return max(range(len(judge.mech.reference)), key=score)
+    return max(range(len(reference)), key=score)
 
 
 def explain(verdict: EquationVerdict, judge: Judge) -> Feedback:

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import sympy
 
+from ..expressions import coordinate_symbol
 from ..load import InputInvalid
 from ..scene import CENTER, ICR
 from .kinematics import Reduction
@@ -40,6 +41,7 @@ class ReferenceEquation:
     point: str | None
     lhs: sympy.Expr
     rhs: sympy.Expr
+    accelerations: frozenset[sympy.Symbol] = frozenset()  # in the diagram's own coordinates
 
     @property
     def residual(self) -> sympy.Expr:
@@ -103,8 +105,14 @@ def moment_point(model: Model, body: str, kin: BodyKinematics) -> tuple[str, Vec
 def reference_equations(model: Model, red: Reduction) -> list[ReferenceEquation]:
     """ΣF = m·a_C per body and ΣM_Q = I_C·α + m·r_QC × a_C per rigid body, reduced."""
     equations: list[ReferenceEquation] = []
+
+    def accelerations(*exprs: sympy.Expr) -> frozenset[sympy.Symbol]:
+        names = {str(s) for e in exprs for s in sympy.sympify(e).free_symbols}
+        return frozenset(coordinate_symbol(q, 2) for q in model.coordinates if q in names)
+
     for name, body in model.bodies.items():
         kin = body_kinematics(model, red, name)
+        translation = accelerations(*model.points[body.center])
         forces = [f for f in model.forces if f.body == name]
         total = (
             sum((f.vector[0] for f in forces), sympy.Integer(0)),
@@ -112,7 +120,12 @@ def reference_equations(model: Model, red: Reduction) -> list[ReferenceEquation]
         )
         for axis, k in (("x", 0), ("y", 1)):
             force = ReferenceEquation(
-                name, f"force {axis}", None, red.reduce(total[k]), body.mass * kin.acceleration[k]
+                name,
+                f"force {axis}",
+                None,
+                red.reduce(total[k]),
+                body.mass * kin.acceleration[k],
+                accelerations(model.points[body.center][k]),
             )
             if force.residual != 0:  # 0 = 0 (nothing acts or moves along this axis) says nothing
                 equations.append(force)
@@ -126,7 +139,12 @@ def reference_equations(model: Model, red: Reduction) -> list[ReferenceEquation]
         inertia = body.inertia * kin.alpha + body.mass * cross(
             sub(kin.position, q), kin.acceleration
         )
+        rotation = accelerations(body.angle)
+        if point != CENTER:
+            rotation |= translation
         equations.append(
-            ReferenceEquation(name, "moment", point, red.reduce(applied), red.reduce(inertia))
+            ReferenceEquation(
+                name, "moment", point, red.reduce(applied), red.reduce(inertia), rotation
+            )
         )
     return equations

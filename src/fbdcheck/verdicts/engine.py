@@ -152,6 +152,30 @@ class RankTester:
         rest = s.reference[:i] + s.reference[i + 1 :]
         return rank(rest + [v], self.width) != rank(rest, self.width)
 
+    def agreement(self, row: Row) -> list[int]:
+        """Per reference row, how many non-zero coefficients of ``row`` equal it, best scaled.
+
+        A sign error or a missing term changes one coefficient, so the reference
+        equation a wrong equation was aimed at agrees with it in all the others.
+        """
+        try:
+            s, values, _ = self.evaluate(row, 0)
+        except Resample:
+            return [0] * len(self.reference)
+        counts = []
+        for ref in s.reference:
+            best = 0
+            for r, v in zip(ref, values, strict=True):
+                if r and v:
+                    scale = v * pow(r, -1, PRIME) % PRIME
+                    same = sum(
+                        (a or b) and scale * a % PRIME == b
+                        for a, b in zip(ref, values, strict=True)
+                    )
+                    best = max(best, same)
+            counts.append(best)
+        return counts
+
     def is_zero(self, expr: sympy.Expr) -> bool:
         """Whether an expression vanishes identically (tested at both slots)."""
         for slot in range(len(SLOTS)):

@@ -113,10 +113,15 @@ class Judge:
             self._with_values = RankTester(ref, self.unknowns, self.seed)
         return self._with_values
 
+    @property
+    def accelerations(self) -> list[sympy.Symbol]:
+        """The accelerations of all coordinates, free or not."""
+        return [coordinate_symbol(q, 2) for q in self.mech.model.coordinates]
+
     def is_kinematic(self, expr: sympy.Expr) -> bool:
         """No unknown force and no acceleration: a relation among coordinates and rates."""
-        accelerations = {coordinate_symbol(q, 2) for q in self.mech.model.coordinates}
-        return not expr.free_symbols & (accelerations | set(self.mech.model.unknowns))
+        unknowns = set(self.accelerations) | set(self.mech.model.unknowns)
+        return not expr.free_symbols & unknowns
 
     def equation(self, index: int, parsed: Parsed) -> EquationVerdict:
         if parsed.error is not None:
