@@ -245,3 +245,52 @@ def test_results_are_deterministic():
     first, second = check_file(path), check_file(path, seed="another")
     assert first == check_file(path)
     assert verdicts(first) == verdicts(second)
+
+
+def test_instant_only_equations_say_so(variant):
+    result = check_file(PROBLEMS / "rod-released-horizontal.yaml")
+    assert verdicts(result) == ["matches"] * 3
+    assert all("at the given instant, not in general" in e.message for e in result.equations)
+    general = variant(
+        "rod-released-horizontal",
+        "  - Ox = 0",
+        "  - Ox = m*L/2*(cos(theta)*theta'' - sin(theta)*theta'^2)",
+    )
+    assert general.equations[0].verdict == "matches"
+    assert "instant" not in general.equations[0].message
+
+
+def test_instant_must_fix_free_coordinates(variant):
+    result = variant(
+        "rolling-disk-icr", "moments: {disk: ICR}", "moments: {disk: ICR}\ninstant: {x: 0}"
+    )
+    assert result.status == "invalid" and "fixed by a constraint" in result.errors[0].message
+
+
+CARTESIAN_PENDULUM = """\
+title: Pendulum bob in Cartesian coordinates
+given: {m: kg, L: m, g: m/s^2}
+coordinates: {x: m, y: m}
+points:
+  B: [x, y]
+bodies:
+  bob: {mass: m, center: B}
+forces:
+  string: {body: bob, vector: [-T*x/L, -T*y/L]}
+gravity: [0, -g]
+unknowns: [T]
+constraints:
+  - x^2 + y^2 = L^2
+equations:
+  - m*x'' = -T*x/L
+  - m*y'' = -T*y/L - m*g
+"""
+
+
+def test_unsolvable_constraint_is_kept_implicitly_and_never_gives_false_wrong(check_yaml):
+    result = check_yaml(CARTESIAN_PENDULUM)
+    assert result.dof.constraints == 1 and result.dof.dof == 1
+    assert verdicts(result) == ["matches", "matches"] and result.status == "pass"
+    mistaken = check_yaml(CARTESIAN_PENDULUM.replace("m*x'' = -T*x/L", "m*x'' = T*x/L"))
+    assert verdicts(mistaken)[0] == "undecided"
+    assert "could not be solved" in mistaken.equations[0].message

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import signal
 import threading
+import time
 from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -31,21 +32,31 @@ class CheckTimeout(Exception):
 
 @contextmanager
 def time_limit(seconds: float | None) -> Iterator[None]:
-    """Raise :class:`CheckTimeout` if the body runs longer than ``seconds`` (main thread only)."""
+    """Raise :class:`CheckTimeout` if the body runs longer than ``seconds``.
+
+    Uses SIGALRM, so it works in the main thread only (elsewhere it does not
+    limit). Nested limits keep the outer deadline: the inner one is the sooner.
+    """
     if not seconds or threading.current_thread() is not threading.main_thread():
         yield
         return
+    outer_remaining = signal.getitimer(signal.ITIMER_REAL)[0]
+    started = time.monotonic()
+    limit = min(seconds, outer_remaining) if outer_remaining else seconds
 
     def expire(signum, frame):  # noqa: ARG001
         raise CheckTimeout(f"the check took longer than {seconds:g} s")
 
     previous = signal.signal(signal.SIGALRM, expire)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
+    signal.setitimer(signal.ITIMER_REAL, limit)
     try:
         yield
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, previous)
+        if outer_remaining:
+            left = outer_remaining - (time.monotonic() - started)
+            signal.setitimer(signal.ITIMER_REAL, max(left, 1e-3))
 
 
 def rank(rows: list[list[int]], width: int) -> int:

@@ -65,12 +65,10 @@ class Judge:
         self.time_limit = time_limit
         self.unknowns = mech.unknowns
         self.instant = self._instant()
-        implicit = [e for _, e in mech.reduction.implicit]
-        self.reference = [self.prepare(r.residual)[0] for r in mech.reference]
-        self.reference += [self.prepare(e)[0] for e in implicit]
-        self.tester = RankTester(self.reference, self.unknowns, seed)
         self.seed = seed
-        self._with_values: RankTester | None = None
+        self._testers: dict[tuple[bool, bool], RankTester] = {}
+        self.tester = self.tester_for()
+        self.reference = [row.expr for row in self.tester.reference]
 
     @property
     def labels(self) -> list[str]:
@@ -95,23 +93,30 @@ class Judge:
             raise InputInvalid(errors)
         return model.instant
 
-    def prepare(self, expr: sympy.Expr, values: bool = False) -> tuple[sympy.Expr, list[str]]:
-        """Reduce to free coordinates, apply the instant, clear unknowns from denominators."""
+    def prepare(
+        self, expr: sympy.Expr, values: bool = False, instant: bool = True
+    ) -> tuple[sympy.Expr, list[str]]:
+        """Reduce to free coordinates, apply the instant (and given values), clear denominators."""
         e = self.mech.reduction.reduce(expr)
-        if self.instant:
+        if instant and self.instant:
             e = e.xreplace(self.instant)
         if values and self.mech.model.given_values:
             e = e.xreplace(self.mech.model.given_values)
         return clear_denominators(e, self.unknowns)
 
-    @property
-    def with_values(self) -> RankTester:
-        """The same test with the problem's given values substituted exactly."""
-        if self._with_values is None:
-            ref = [self.prepare(r.residual, values=True)[0] for r in self.mech.reference]
-            ref += [self.prepare(e, values=True)[0] for _, e in self.mech.reduction.implicit]
-            self._with_values = RankTester(ref, self.unknowns, self.seed)
-        return self._with_values
+    def tester_for(self, values: bool = False, instant: bool = True) -> RankTester:
+        """The rank test of the reference, with or without given values and the instant."""
+        key = (values, instant)
+        if key not in self._testers:
+            exprs = [r.residual for r in self.mech.reference]
+            exprs += [e for _, e in self.mech.reduction.implicit]
+            prepared = [self.prepare(e, values, instant)[0] for e in exprs]
+            self._testers[key] = RankTester(prepared, self.unknowns, self.seed)
+        return self._testers[key]
+
+    def membership(self, residual: sympy.Expr, values: bool = False, instant: bool = True):
+        tester = self.tester_for(values, instant)
+        return tester.membership(tester.row(self.prepare(residual, values, instant)[0]))
 
     @property
     def accelerations(self) -> list[sympy.Symbol]:
@@ -148,7 +153,10 @@ class Judge:
                 verdict.verdict, verdict.kinematic = "matches", True
             return verdict
         if found.status == "in_span":
-            return self._correct(verdict, found)
+            self._correct(verdict, found)
+            if self.instant and self.membership(residual, instant=False).status != "in_span":
+                verdict.reason = "it holds at the given instant, not in general"
+            return verdict
         if found.status == "not_in_span":
             return self._not_in_span(verdict, residual, found)
         verdict.verdict = "undecided"
@@ -182,8 +190,7 @@ class Judge:
             )
             return verdict
         if self.mech.model.given_values:
-            expr, _ = self.prepare(residual, values=True)
-            again = self.with_values.membership(self.with_values.row(expr))
+            again = self.membership(residual, values=True)
             if again.status == "in_span":
                 return self._correct(verdict, again, "correct for the given values")
             if again.status == "zero":
@@ -194,6 +201,12 @@ class Judge:
             verdict.reason = (
                 "it involves abs(), inverse trigonometric functions, logarithms or "
                 "roots that the exact test cannot decide"
+            )
+        elif self.mech.reduction.implicit:
+            verdict.verdict = "undecided"
+            verdict.reason = (
+                "a constraint could not be solved for a coordinate, so the sample points do "
+                "not satisfy it and the test cannot prove the equation wrong"
             )
         return verdict
 
@@ -221,8 +234,7 @@ class Judge:
     def _answer(self, quantity: Parsed, value: Parsed) -> AnswerVerdict:
         expected = self.expected(quantity.lhs)  # type: ignore[arg-type]
         result = AnswerVerdict(quantity, value, "wrong", expected=expected)
-        expr, _ = self.prepare(quantity.lhs - value.lhs)  # type: ignore[operator]
-        found = self.tester.membership(self.tester.row(expr))
+        found = self.membership(quantity.lhs - value.lhs)  # type: ignore[operator]
         if found.status in ("in_span", "zero"):
             result.verdict = "correct"
         elif value.decimal and expected is not None and self._close(expected, value.lhs):
