@@ -49,7 +49,6 @@ class FileResult:
     answers: list[AnswerResult] = field(default_factory=list)
     undetermined: list[str] = field(default_factory=list)
     problems: list[str] = field(default_factory=list)  # scene-level findings
-    reference: list[tuple[str, str]] = field(default_factory=list)  # (label, equation)
 
     @property
     def exit_code(self) -> int:
@@ -71,7 +70,6 @@ def check_file(
         result.status, result.errors = "invalid", exc.errors
         return result
     result.dof = mech.dof
-    result.reference = [(r.label, f"{show(r.lhs)} = {show(r.rhs)}") for r in mech.reference]
     verdicts = [judge.equation(i, p) for i, p in enumerate(model.equations, start=1)]
     for v in verdicts:
         fb = explain(v, judge)

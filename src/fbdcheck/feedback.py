@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 import sympy
 
-from .verdicts import EquationVerdict, Judge
+from .verdicts import CheckTimeout, EquationVerdict, Judge, time_limit
 
 
 @dataclass
@@ -30,6 +30,25 @@ class Feedback:
 def show(expr: sympy.Expr) -> str:
     """An expression in the input syntax: ``3*R^2*m*theta''/2``."""
     return sympy.sstr(expr).replace("**", "^")
+
+
+def tidy(expr: sympy.Expr, unknowns: list[sympy.Symbol]) -> sympy.Expr:
+    """Collect an expression by the unknowns, each coefficient simplified (briefly)."""
+    terms = sympy.collect(sympy.expand(expr), unknowns, evaluate=False)
+    out = sympy.Integer(0)
+    for key, coefficient in terms.items():
+        try:
+            with time_limit(0.5):
+                coefficient = sympy.factor(sympy.trigsimp(coefficient))
+        except CheckTimeout:
+            pass
+        out += coefficient * key
+    return out
+
+
+def equation_text(lhs: sympy.Expr, rhs: sympy.Expr, unknowns: list[sympy.Symbol]) -> str:
+    """A reference equation for a student to read: ``lhs = rhs``, collected by unknowns."""
+    return f"{show(tidy(lhs, unknowns))} = {show(tidy(rhs, unknowns))}"
 
 
 def jaccard(a: set, b: set) -> float:
@@ -85,7 +104,7 @@ def explain(verdict: EquationVerdict, judge: Judge) -> Feedback:
         if i is None:
             return Feedback(None, "wrong: it does not follow from the free-body diagram")
         ref = judge.mech.reference[i]
-        expected = f"{show(ref.lhs)} = {show(ref.rhs)}"
+        expected = equation_text(ref.lhs, ref.rhs, judge.unknowns)
         message = (
             f"wrong: it does not follow from the free-body diagram; it looks aimed at "
             f"{ref.label}, which reads {expected}"
