@@ -17,6 +17,9 @@ from pathlib import Path
 
 import yaml
 
+# libyaml's parser where available: the same safe composer, several times faster.
+_SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
 MAX_FILE_BYTES = 1_000_000
 MAX_NODES = 20_000
 
@@ -110,7 +113,7 @@ def parse_yaml(text: str, name: str = "<string>") -> Mapping:
     if len(text.encode("utf-8")) > MAX_FILE_BYTES:
         raise InputInvalid([SourceError(1, 1, f"input is larger than {MAX_FILE_BYTES} bytes")])
     try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
+        root = yaml.compose(text, Loader=_SAFE_LOADER)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line, col = (mark.line + 1, mark.column + 1) if mark else (1, 1)

@@ -14,7 +14,6 @@ True
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from difflib import get_close_matches
 
 from .load import BOOLEAN_WORDS, InputInvalid, Mapping, Node, Scalar, Sequence, SourceError
 
@@ -46,6 +45,8 @@ ICR = "ICR"
 
 def did_you_mean(word: str, choices: list[str] | tuple[str, ...]) -> str:
     """``"; did you mean 'P'?"`` when a close match exists, else ``""``."""
+    from difflib import get_close_matches
+
     close = get_close_matches(word, list(choices), n=1, cutoff=0.5)
     return f"; did you mean {close[0]!r}?" if close else ""
 

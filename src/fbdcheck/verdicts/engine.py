@@ -101,9 +101,15 @@ class RankTester:
         self._samples: dict[tuple[int, int], Sample] = {}
 
     def row(self, expr: sympy.Expr) -> Row:
+        """Coefficients by substitution (e at U = unit vectors, minus e at U = 0).
+
+        That is the coefficient exactly when ``expr`` is linear in U; whether it
+        is, :meth:`evaluate` checks at every point.
+        """
         zero = {u: 0 for u in self.unknowns}
-        coefficients = [sympy.diff(expr, u) for u in self.unknowns] + [expr.xreplace(zero)]
-        return Row(expr, coefficients)
+        rest = expr.xreplace(zero)
+        coefficients = [expr.xreplace({**zero, u: 1}) - rest for u in self.unknowns]
+        return Row(expr, [*coefficients, rest])
 
     def sample(self, slot: int, attempt: int) -> Sample:
         key = (slot, attempt)

@@ -23,8 +23,8 @@ the point ``approximate``: a *wrong* verdict that rests on it is not trusted.
 
 from __future__ import annotations
 
-import hashlib
 import math
+import random
 from functools import reduce
 
 import sympy
@@ -131,9 +131,8 @@ class FieldPoint:
         self.approximate = False
 
     def random(self, key: object) -> int:
-        if key not in self.values:
-            digest = hashlib.blake2b(f"{self.seed}|{key!r}".encode(), digest_size=16).digest()
-            self.values[key] = 2 + int.from_bytes(digest, "big") % (PRIME - 3)
+        if key not in self.values:  # seeding by a string is deterministic (sha512 of it)
+            self.values[key] = random.Random(f"{self.seed}|{key!r}").randrange(2, PRIME - 1)
         return self.values[key]
 
     def value(self, expr: sympy.Expr) -> int:

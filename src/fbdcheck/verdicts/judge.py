@@ -232,14 +232,14 @@ class Judge:
             return AnswerVerdict(quantity, value, "undecided", reason=str(exc))
 
     def _answer(self, quantity: Parsed, value: Parsed) -> AnswerVerdict:
+        found = self.membership(quantity.lhs - value.lhs)  # type: ignore[operator]
+        if found.status in ("in_span", "zero"):  # proven equal: the answer is the expected value
+            return AnswerVerdict(quantity, value, "correct", expected=value.lhs)
         expected = self.expected(quantity.lhs)  # type: ignore[arg-type]
         result = AnswerVerdict(quantity, value, "wrong", expected=expected)
-        found = self.membership(quantity.lhs - value.lhs)  # type: ignore[operator]
-        if found.status in ("in_span", "zero"):
-            result.verdict = "correct"
-        elif value.decimal and expected is not None and self._close(expected, value.lhs):
+        if value.decimal and expected is not None and self._close(expected, value.lhs):
             result.verdict, result.reason = "correct", "within the tolerance"
-        elif found.status not in ("not_in_span",) or found.approximate:
+        elif found.status != "not_in_span" or found.approximate:
             result.verdict, result.reason = "undecided", f"the rank test gave {found.status}"
         return result
 
