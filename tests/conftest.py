@@ -18,10 +18,10 @@ def problem_text(name: str) -> str:
 def check_yaml(tmp_path):
     """Check YAML text written to a temporary file; returns the FileResult."""
 
-    def run(text: str, name: str = "problem.yaml") -> FileResult:
+    def run(text: str, name: str = "problem.yaml", mode: str = "exact") -> FileResult:
         path = tmp_path / name
         path.write_text(text)
-        return check_file(path)
+        return check_file(path, mode=mode)
 
     return run
 

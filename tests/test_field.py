@@ -96,3 +96,20 @@ def test_time_limits_nest_and_keep_the_outer_deadline():
             with time_limit(0.2):
                 while True:
                     pass
+
+
+def test_numeric_arguments_are_exact_even_when_tiny():
+    r = sympy.Rational(1, 10**20)
+    point = FieldPoint(0)
+    assert point.value(sympy.sin(2 * r) - 2 * sympy.sin(r) * sympy.cos(r)) == 0
+    assert point.value(sympy.cos(3 * r) - (4 * sympy.cos(r) ** 3 - 3 * sympy.cos(r))) == 0
+    assert point.value(sympy.sin(r) - r) != 0
+    assert not point.approximate
+
+
+def test_near_right_angle_instant_is_exact():
+    eps = sympy.Rational(1, 10**10)
+    expr = sympy.sin(sympy.pi / 2 - eps) - sympy.cos(eps)  # sympy already rewrites the sine
+    assert FieldPoint(0).value(expr) == 0
+    x_ = sympy.Symbol("x")
+    assert FieldPoint(0).value(sympy.cos(x_ + eps) ** 2 + sympy.sin(x_ + eps) ** 2 - 1) == 0

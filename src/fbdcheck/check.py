@@ -56,7 +56,7 @@ class FileResult:
 
 
 def check_file(
-    path: str | Path, time_limit: float = DEFAULT_TIME_LIMIT, seed: str = "0"
+    path: str | Path, time_limit: float = DEFAULT_TIME_LIMIT, seed: str = "0", mode: str = "exact"
 ) -> FileResult:
     """Load, derive and judge one problem file."""
     result = FileResult(str(path))
@@ -65,7 +65,7 @@ def check_file(
         result.title = scene.title
         model = build_model(scene)
         mech = derive(model)
-        judge = Judge(mech, seed=seed, time_limit=time_limit)
+        judge = Judge(mech, seed=seed, time_limit=time_limit, mode=mode)
     except InputInvalid as exc:
         result.status, result.errors = "invalid", exc.errors
         return result
@@ -87,7 +87,13 @@ def check_file(
         if v.parsed.error is not None:
             result.errors.append(v.parsed.error)
     not_fixed = judge.reference_undetermined()
-    if not_fixed:
+    if not_fixed and model.instant and not judge.reference_undetermined(instant=False):
+        names = ", ".join(map(str, not_fixed))
+        result.problems.append(
+            f"at the given instant the equations lose rank: {names} cannot be determined "
+            "there (a singular configuration), although they can in general"
+        )
+    elif not_fixed:
         names = ", ".join(map(str, not_fixed))
         result.problems.append(
             f"the diagram does not square away: the Newton–Euler equations of this scene "

@@ -56,10 +56,11 @@ def main(ctx: click.Context, debug: bool) -> None:
 @click.option(
     "--check",
     "mode",
-    type=click.Choice(["exact"]),
+    type=click.Choice(["fast", "exact", "proof"]),
     default="exact",
     show_default=True,
-    help="Equivalence test: exact rank tests modulo a 63-bit prime.",
+    help="Equivalence test: fast = float64 at random points; exact = rank tests modulo a "
+    "63-bit prime; proof = exact, then a symbolic certificate for each correct equation.",
 )
 @click.option(
     "--time-limit",
@@ -81,7 +82,7 @@ def check(
     from .report import render
 
     try:
-        results = [check_file(f, time_limit=time_limit, seed=seed) for f in files]
+        results = [check_file(f, time_limit=time_limit, seed=seed, mode=mode) for f in files]
         render(fmt, results, sys.stdout)
     except BrokenPipeError:  # the reader went away (| head): nothing more to say
         sys.stderr.close()

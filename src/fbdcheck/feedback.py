@@ -112,7 +112,12 @@ def explain(verdict: EquationVerdict, judge: Judge) -> Feedback:
         if verdict.kinematic:
             message = "wrong: this kinematic relation does not follow from the constraints"
             return Feedback("constraints", message)
-        return Feedback(ref.label, message, [Diagnosis("reference", f"expected: {expected}")])
+        diagnosis = [Diagnosis("reference", f"expected: {expected}")]
+        if verdict.rounding:
+            hint = f"matches if you meant {verdict.rounding} — rounding? Write the exact value."
+            message = f"wrong as written, but it {hint}"
+            diagnosis.insert(0, Diagnosis("rounding", hint))
+        return Feedback(ref.label, message, diagnosis)
     if kind == "vacuous":
         return Feedback(None, f"vacuous: {verdict.reason}; it carries no information")
     if kind == "undecided":

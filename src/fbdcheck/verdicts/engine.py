@@ -21,6 +21,7 @@ import sympy
 from flint import nmod_mat
 
 from .field import PRIME, FieldPoint, Resample
+from .floating import FloatPoint, close, float_rank
 
 SLOTS = ("first", "second")
 ATTEMPTS = 8
@@ -60,9 +61,58 @@ def time_limit(seconds: float | None) -> Iterator[None]:
 
 
 def rank(rows: list[list[int]], width: int) -> int:
+    """The rank of a matrix over F_p (python-flint's nmod_mat)."""
     if not rows:
         return 0
     return nmod_mat(len(rows), width, [v for row in rows for v in row], PRIME).rank()
+
+
+class ModularBackend:
+    """``exact``: values in F_p, ranks by nmod_mat; equal means equal."""
+
+    name = "exact"
+
+    def point(self, seed: str) -> FieldPoint:
+        return FieldPoint(seed)
+
+    def coefficient(self, point: FieldPoint, expr: sympy.Expr) -> int:
+        return point.value(expr)
+
+    def rank(self, rows: list[list[int]], width: int) -> int:
+        return rank(rows, width)
+
+    def equal(self, a: int, b: int, scale: float = 0.0) -> bool:  # noqa: ARG002
+        return (a - b) % PRIME == 0
+
+    def ratio(self, a: int, b: int) -> int:
+        return a * pow(b, -1, PRIME) % PRIME
+
+
+class FloatBackend:
+    """``fast``: float64 values, a relative zero level and a relative pivot tolerance."""
+
+    name = "fast"
+
+    def __init__(self, fixed: dict[sympy.Symbol, float] | None = None):
+        self.fixed = fixed or {}
+
+    def point(self, seed: str) -> FloatPoint:
+        return FloatPoint(seed, self.fixed)
+
+    def coefficient(self, point: FloatPoint, expr: sympy.Expr) -> complex:
+        return point.coefficient(expr)
+
+    def rank(self, rows: list[list[complex]], width: int) -> int:
+        return float_rank(rows, width)
+
+    def equal(self, a: complex, b: complex, scale: float = 0.0) -> bool:
+        return close(a, b, scale)
+
+    def ratio(self, a: complex, b: complex) -> complex:
+        return a / b
+
+
+Backend = ModularBackend | FloatBackend
 
 
 @dataclass
@@ -75,8 +125,8 @@ class Row:
 
 @dataclass
 class Sample:
-    point: FieldPoint
-    reference: list[list[int]]
+    point: FieldPoint | FloatPoint
+    reference: list[list]
     approximate: bool
 
 
@@ -93,7 +143,14 @@ class Membership:
 class RankTester:
     """Rank tests of equations against a fixed set of reference expressions."""
 
-    def __init__(self, reference: list[sympy.Expr], unknowns: list[sympy.Symbol], seed: str = "0"):
+    def __init__(
+        self,
+        reference: list[sympy.Expr],
+        unknowns: list[sympy.Symbol],
+        seed: str = "0",
+        backend: Backend | None = None,
+    ):
+        self.backend = backend or ModularBackend()
         self.unknowns = unknowns
         self.width = len(unknowns) + 1
         self.reference = [self.row(e) for e in reference]
@@ -114,8 +171,9 @@ class RankTester:
     def sample(self, slot: int, attempt: int) -> Sample:
         key = (slot, attempt)
         if key not in self._samples:
-            point = FieldPoint(f"{self.seed}/{SLOTS[slot]}/{attempt}")
-            rows = [[point.value(c) for c in r.coefficients] for r in self.reference]
+            point = self.backend.point(f"{self.seed}/{SLOTS[slot]}/{attempt}")
+            value = self.backend.coefficient
+            rows = [[value(point, c) for c in r.coefficients] for r in self.reference]
             self._samples[key] = Sample(point, rows, point.approximate)
         return self._samples[key]
 
@@ -125,11 +183,12 @@ class RankTester:
             try:
                 s = self.sample(slot, attempt)
                 s.point.approximate = False
-                values = [s.point.value(c) for c in row.coefficients]
+                values = [self.backend.coefficient(s.point, c) for c in row.coefficients]
                 total = s.point.value(row.expr)
-                unknowns = [s.point.value(u) for u in self.unknowns]
-                expected = values[-1] + sum(v * u for v, u in zip(values, unknowns, strict=False))
-                linear = total == expected % PRIME
+                terms = [v * s.point.value(u) for v, u in zip(values, self.unknowns, strict=False)]
+                terms.append(values[-1])
+                scale = max(abs(t) for t in terms) if isinstance(total, complex) else 0.0
+                linear = self.backend.equal(total, sum(terms), scale)
                 return s, values, linear
             except Resample:
                 continue
@@ -149,16 +208,15 @@ class RankTester:
             found.append((s, values))
         if all(not any(v) for _, v in found):
             return Membership("zero", approximate=approximate)
-        spans = [
-            rank(s.reference + [v], self.width) == rank(s.reference, self.width) for s, v in found
-        ]
+        r = self.backend.rank
+        spans = [r(s.reference + [v], self.width) == r(s.reference, self.width) for s, v in found]
         if spans[0] != spans[1]:
             return Membership("disagree", approximate=approximate)
         if not spans[0]:
             return Membership("not_in_span", approximate=approximate)
         for i in range(len(self.reference)):
             if all(
-                any(s.reference[i]) and rank([s.reference[i], v], self.width) == 1 for s, v in found
+                any(s.reference[i]) and r([s.reference[i], v], self.width) == 1 for s, v in found
             ):
                 return Membership("in_span", proportional_to=i, approximate=approximate)
         involved = [i for i in range(len(self.reference)) if self._needed(i, found[0])]
@@ -167,7 +225,8 @@ class RankTester:
     def _needed(self, i: int, found: tuple[Sample, list[int]]) -> bool:
         s, v = found
         rest = s.reference[:i] + s.reference[i + 1 :]
-        return rank(rest + [v], self.width) != rank(rest, self.width)
+        r = self.backend.rank
+        return r(rest + [v], self.width) != r(rest, self.width)
 
     def agreement(self, row: Row) -> list[int]:
         """Per reference row, how many non-zero coefficients of ``row`` equal it, best scaled.
@@ -179,17 +238,15 @@ class RankTester:
             s, values, _ = self.evaluate(row, 0)
         except Resample:
             return [0] * len(self.reference)
+        b = self.backend
         counts = []
         for ref in s.reference:
             best = 0
             for r, v in zip(ref, values, strict=True):
                 if r and v:
-                    scale = v * pow(r, -1, PRIME) % PRIME
-                    same = sum(
-                        (a or b) and scale * a % PRIME == b
-                        for a, b in zip(ref, values, strict=True)
-                    )
-                    best = max(best, same)
+                    k = b.ratio(v, r)
+                    pairs = zip(ref, values, strict=True)
+                    best = max(best, sum(bool(x or y) and b.equal(k * x, y) for x, y in pairs))
             counts.append(best)
         return counts
 
@@ -198,7 +255,8 @@ class RankTester:
         for slot in range(len(SLOTS)):
             for attempt in range(ATTEMPTS):
                 try:
-                    if self.sample(slot, attempt).point.value(expr) != 0:
+                    point = self.sample(slot, attempt).point
+                    if self.backend.coefficient(point, expr):
                         return False
                     break
                 except Resample:
@@ -213,14 +271,14 @@ class RankTester:
             for attempt in range(ATTEMPTS):
                 point = self.sample(slot, attempt).point
                 try:
-                    a = [[point.value(c) for c in r.coefficients[:-1]] for r in rows]
+                    value = self.backend.coefficient
+                    a = [[value(point, c) for c in r.coefficients[:-1]] for r in rows]
                     break
                 except Resample:
                     continue
             else:
                 return list(range(n))
-            base = rank(a, n)
-            free.update(
-                j for j in range(n) if rank(a + [[int(k == j) for k in range(n)]], n) != base
-            )
+            r = self.backend.rank
+            base = r(a, n)
+            free.update(j for j in range(n) if r(a + [[int(k == j) for k in range(n)]], n) != base)
         return sorted(free)

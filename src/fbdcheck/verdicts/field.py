@@ -30,6 +30,7 @@ from functools import reduce
 import sympy
 
 L = reduce(lambda a, b: a * b // math.gcd(a, b), range(1, 33))  # lcm(1..32)
+LAMBDA = L * 10**60  # denominators allowed in non-π arguments: decimals to 60 places
 PRIME = 9220455659362147201
 """A prime below 2⁶³; see :func:`_find_prime` for how it was chosen."""
 
@@ -229,16 +230,21 @@ class FieldPoint:
         return field_square_root(self.value(base))
 
     def exponential(self, argument: sympy.Expr, imaginary: bool) -> int:
-        """e^{i·argument} (or e^{argument}), as a product over the monomials of the argument."""
+        """e^{i·argument} (or e^{argument}), as a product over the monomials of the argument.
+
+        A multiple c·π becomes the root of unity ζ^{c·L}; any other monomial b
+        has its own random base u_b standing for e^{i·b/Λ} with Λ = L·10⁶⁰, so
+        arguments like θ/3 or the instant 1e-20 stay exact.
+        """
         out = 1
         for term in sympy.Add.make_args(sympy.expand(argument)):
             coefficient, monomial = term.as_coeff_Mul()
-            if not coefficient.is_Rational or (L * coefficient).q != 1:
-                return self.opaque(sympy.exp(sympy.I * argument if imaginary else argument))
-            power = int(L * coefficient)
             if imaginary and monomial is sympy.pi:
-                base = ZETA  # e^{iπ/L}
+                scale, base = L, ZETA  # e^{iπ/L}
             else:
-                base = self.random(("exp", imaginary, sympy.srepr(monomial)))
-            out = out * pow(base, power % (PRIME - 1), PRIME) % PRIME
+                scale, base = LAMBDA, self.random(("exp", imaginary, sympy.srepr(monomial)))
+            if not coefficient.is_Rational or (scale * coefficient).q != 1:
+                return self.opaque(sympy.exp(sympy.I * argument if imaginary else argument))
+            power = int(scale * coefficient) % (PRIME - 1)
+            out = out * pow(base, power, PRIME) % PRIME
         return out

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from fractions import Fraction
 
 import sympy
 
@@ -10,11 +11,22 @@ from ..expressions import coordinate_symbol
 from ..load import InputInvalid
 from ..mechanics import Mechanics
 from ..mechanics.model import Parsed
-from .engine import CheckTimeout, Membership, RankTester, Row, time_limit
+from .engine import (
+    Backend,
+    CheckTimeout,
+    FloatBackend,
+    Membership,
+    ModularBackend,
+    RankTester,
+    Row,
+    time_limit,
+)
+from .proof import certify
 
 VERDICTS = ("matches", "combination", "wrong", "vacuous", "undecided", "unparsed")
 CORRECT = ("matches", "combination")
 DEFAULT_TIME_LIMIT = 5.0
+MODES = ("fast", "exact", "proof")
 
 
 @dataclass
@@ -28,6 +40,7 @@ class EquationVerdict:
     assumptions: list[str] = field(default_factory=list)
     kinematic: bool = False
     row: Row | None = None
+    rounding: str = ""  # "1/3 for 0.3333333333, to 1e-10": right if the decimals were exact
 
     @property
     def correct(self) -> bool:
@@ -60,8 +73,17 @@ def clear_denominators(
 class Judge:
     """Judges equations against the reference of one scene."""
 
-    def __init__(self, mech: Mechanics, seed: str = "0", time_limit: float = DEFAULT_TIME_LIMIT):
+    def __init__(
+        self,
+        mech: Mechanics,
+        seed: str = "0",
+        time_limit: float = DEFAULT_TIME_LIMIT,
+        mode: str = "exact",
+    ):
+        if mode not in MODES:
+            raise ValueError(f"unknown mode {mode!r}; expected one of {', '.join(MODES)}")
         self.mech = mech
+        self.mode = mode
         self.time_limit = time_limit
         self.unknowns = mech.unknowns
         self.instant = self._instant()
@@ -111,12 +133,30 @@ class Judge:
             exprs = [r.residual for r in self.mech.reference]
             exprs += [e for _, e in self.mech.reduction.implicit]
             prepared = [self.prepare(e, values, instant)[0] for e in exprs]
-            self._testers[key] = RankTester(prepared, self.unknowns, self.seed)
+            self._testers[key] = RankTester(prepared, self.unknowns, self.seed, self.backend())
         return self._testers[key]
 
     def membership(self, residual: sympy.Expr, values: bool = False, instant: bool = True):
         tester = self.tester_for(values, instant)
         return tester.membership(tester.row(self.prepare(residual, values, instant)[0]))
+
+    def backend(self) -> Backend:
+        """Field arithmetic for ``exact`` and ``proof``; float64 (at given values) for ``fast``."""
+        if self.mode == "fast":
+            values = self.mech.model.given_values
+            return FloatBackend({k: float(v) for k, v in values.items() if v.is_number})
+        return ModularBackend()
+
+    def _proved(self, row: Row, found: Membership) -> bool:
+        """In ``proof`` mode, whether sympy certifies the rank test's finding."""
+        if self.mode != "proof":
+            return True
+        try:
+            return certify(self.tester, row, found)
+        except CheckTimeout:
+            raise
+        except Exception:  # sympy failing to simplify is "not proved", not a crash
+            return False
 
     @property
     def accelerations(self) -> list[sympy.Symbol]:
@@ -146,6 +186,12 @@ class Judge:
         verdict = EquationVerdict(
             index, parsed, "wrong", assumptions=assumptions, kinematic=kinematic, row=row
         )
+        if found.status in ("zero", "in_span") and not self._proved(row, found):
+            verdict.verdict = "undecided"
+            verdict.reason = (
+                "the exact test finds it correct, but sympy could not prove it symbolically"
+            )
+            return verdict
         if found.status == "zero":
             if self.tester.is_zero(residual):
                 verdict.verdict, verdict.reason = "vacuous", "it reduces to 0 = 0"
@@ -196,6 +242,8 @@ class Judge:
             if again.status == "zero":
                 verdict.verdict, verdict.reason = "vacuous", "it restates a given value"
                 return verdict
+        if verdict.parsed.decimal:
+            verdict.rounding = self._rounding(residual)
         if found.approximate:
             verdict.verdict = "undecided"
             verdict.reason = (
@@ -210,6 +258,22 @@ class Judge:
             )
         return verdict
 
+    def _rounding(self, residual: sympy.Expr) -> str:
+        """If replacing long decimals by nearby simple fractions makes it correct, say how."""
+        swaps, worst = {}, 0.0
+        for r in residual.atoms(sympy.Rational):
+            if int(r.q) <= 1000 or sympy.factorint(int(r.q)).keys() - {2, 5}:
+                continue
+            near = Fraction(int(r.p), int(r.q)).limit_denominator(1000)
+            error = abs(float((Fraction(int(r.p), int(r.q)) - near) / near)) if near else 1.0
+            if 0 < error <= 1e-6:
+                swaps[r] = sympy.Rational(near.numerator, near.denominator)
+                worst = max(worst, error)
+        if not swaps or self.membership(residual.xreplace(swaps)).status != "in_span":
+            return ""
+        pairs = ", ".join(f"{v} for {float(k)!r}" for k, v in swaps.items())
+        return f"{pairs}, to {worst:.0e}"
+
     def undetermined(self, verdicts: list[EquationVerdict]) -> list[sympy.Symbol]:
         """Unknowns that the correct equations (with the constraints) leave undetermined."""
         rows = [v.row for v in verdicts if v.correct and v.row is not None]
@@ -217,9 +281,11 @@ class Judge:
         with time_limit(self.time_limit):
             return [self.unknowns[j] for j in self.tester.undetermined(rows)]
 
-    def reference_undetermined(self) -> list[sympy.Symbol]:
+    def reference_undetermined(self, instant: bool = True) -> list[sympy.Symbol]:
+        """Unknowns the reference itself leaves free (at the instant, or in general)."""
+        tester = self.tester_for(instant=instant)
         with time_limit(self.time_limit):
-            return [self.unknowns[j] for j in self.tester.undetermined(self.tester.reference)]
+            return [self.unknowns[j] for j in tester.undetermined(tester.reference)]
 
     def answer(self, quantity: Parsed, value: Parsed) -> AnswerVerdict:
         if quantity.error or value.error:
