@@ -1,0 +1,18 @@
+title: Rod pinned at one end, checked at pi/2 - 1e-10
+given: {m: kg, L: m, g: m/s^2}
+coordinates: {theta: rad}
+points:
+  O: [0, 0]
+  C: [L/2*sin(theta), -L/2*cos(theta)]
+bodies:
+  rod: {mass: m, center: C, inertia: m*L^2/12, angle: theta}
+forces:
+  pin: {body: rod, at: O, vector: [Ox, Oy]}
+gravity: [0, -g]
+unknowns: [Ox, Oy]
+moments: {rod: O}
+instant: {theta: pi/2 - 1e-10}
+equations:
+  - Ox = m*L/2*(cos(theta)*theta'' - sin(theta)*theta'^2)
+  - Oy - m*g = m*L/2*(sin(theta)*theta'' + cos(theta)*theta'^2)
+  - -m*g*L/2*sin(theta) = m*L^2/3*theta''

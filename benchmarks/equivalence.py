@@ -1,0 +1,139 @@
+"""Every equivalence mode, and two sympy-based peers, on the labelled corpus, side by side.
+
+    python benchmarks/equivalence.py [--json] [--every K] [--time-limit S]
+
+Modes: fbdcheck's ``fast``, ``exact`` and ``proof``. Peers, as other graders
+check an equation (Andes-style, by substituting the solution of the reference
+system): ``simplify`` — ``sympy.simplify(e.subs(solution)) == 0`` — and
+``equals`` — ``e.subs(solution).equals(0)``. The reference and its solution are
+derived once per scene, outside the timings; each check is timed alone, under
+the same time limit, in this one process.
+
+"wrong" counts decisive verdicts that contradict the label (a correct equation
+rejected or a wrong one accepted); "undecided" counts honest non-answers.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import time
+from collections import defaultdict
+from pathlib import Path
+
+import sympy
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+from corpus import CASES, load_judge, parsed, scene_sources  # noqa: E402
+
+from fbdcheck.verdicts import CheckTimeout, time_limit  # noqa: E402
+
+MODES = ("fast", "exact", "proof")
+PEERS = ("simplify", "equals")
+CORRECT = {"matches", "combination"}
+
+
+def peer_verdict(peer: str, expr: sympy.Expr) -> str:
+    if peer == "simplify":
+        return "correct" if sympy.simplify(expr) == 0 else "wrong"
+    same = expr.equals(0)
+    return "undecided" if same is None else ("correct" if same else "wrong")
+
+
+def solve_reference(judge, seconds: float) -> dict | None:  # noqa: ANN001
+    """The peers' first step: the reference system solved symbolically (None if too slow)."""
+    try:
+        with time_limit(seconds):
+            (solution,) = sympy.linsolve(judge.reference, judge.unknowns)
+    except CheckTimeout:
+        return None
+    return dict(zip(judge.unknowns, solution, strict=True))
+
+
+def run(cases: list[dict], seconds: float) -> dict[str, list[tuple[dict, str, float]]]:
+    sources = scene_sources()
+    by_scene: dict[str, list[dict]] = defaultdict(list)
+    for case in cases:
+        by_scene[case["scene"]].append(case)
+    results: dict[str, list[tuple[dict, str, float]]] = defaultdict(list)
+    for scene, group in by_scene.items():
+        judges = {mode: load_judge(sources[scene], mode) for mode in MODES}
+        exact = judges["exact"]
+        for judge in judges.values():  # warm each engine on the scene's own first equation
+            judge.equation(1, parsed(judge, group[0]["equation"]))
+        solved = solve_reference(exact, 10 * seconds)
+        for case in group:
+            for mode, judge in judges.items():
+                p = parsed(judge, case["equation"])
+                judge.time_limit = seconds
+                started = time.perf_counter()
+                verdict = judge.equation(1, p).verdict
+                elapsed = time.perf_counter() - started
+                label = ("correct" if verdict in CORRECT
+                         else "wrong" if verdict == "wrong" else "undecided")  # fmt: skip
+                results[mode].append((case, label, elapsed))
+            p = parsed(exact, case["equation"])
+            for peer in PEERS:
+                if solved is None:  # the peer never got a solution to substitute
+                    results[peer].append((case, "undecided", seconds))
+                    continue
+                substituted = exact.prepare(p.lhs - p.rhs)[0].xreplace(solved)
+                started = time.perf_counter()
+                try:
+                    with time_limit(seconds):
+                        label = peer_verdict(peer, substituted)
+                except CheckTimeout:
+                    label = "undecided"
+                results[peer].append((case, label, time.perf_counter() - started))
+    return results
+
+
+def summary(results: dict[str, list[tuple[dict, str, float]]]) -> dict[str, dict]:
+    table = {}
+    for name, rows in results.items():
+        ms = sorted(1000 * t for _, _, t in rows)
+        table[name] = {
+            "cases": len(rows),
+            "wrong": sum(label not in (case["truth"], "undecided") for case, label, _ in rows),
+            "undecided": sum(label == "undecided" for _, label, _ in rows),
+            "median_ms": round(statistics.median(ms), 3),
+            "p95_ms": round(ms[min(len(ms) - 1, int(0.95 * len(ms)))], 3),
+        }
+    base = table["exact"]["median_ms"]
+    for row in table.values():
+        row["ratio_to_exact"] = round(row["median_ms"] / base, 2)
+    return table
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument("--every", type=int, default=1, help="use every K-th case (a quick run)")
+    parser.add_argument("--time-limit", type=float, default=10.0, help="seconds per check")
+    args = parser.parse_args()
+    cases = json.loads(CASES.read_text())[:: args.every]
+    results = run(cases, args.time_limit)
+    table = summary(results)
+    if args.json:
+        print(json.dumps(table, indent=2))
+        return
+    print(f"{len(cases)} cases ({sum(c['truth'] == 'correct' for c in cases)} correct equations)")
+    print(f"{'method':<10} {'wrong':>6} {'undecided':>10} {'median ms':>10} {'p95 ms':>9} "
+          f"{'× exact':>8}")  # fmt: skip
+    for name, row in table.items():
+        print(f"{name:<10} {row['wrong']:>6} {row['undecided']:>10} {row['median_ms']:>10.2f} "
+              f"{row['p95_ms']:>9.2f} {row['ratio_to_exact']:>8.1f}")  # fmt: skip
+    for name, rows in results.items():
+        misses = [(c, label) for c, label, _ in rows if label not in (c["truth"], "undecided")]
+        if misses:
+            print(f"\n{name} gets these wrong:")
+            for case, label in misses:
+                print(f"  #{case['id']} {case['scene']} [{case['kind']}] {case['equation']} "
+                      f"(truth {case['truth']}, said {label})")  # fmt: skip
+
+
+if __name__ == "__main__":
+    main()
