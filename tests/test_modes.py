@@ -79,3 +79,24 @@ def test_cli_accepts_the_three_modes():
         )
         assert result.exit_code == 0, result.output
     assert CliRunner().invoke(cli.main, ["check", "--check", "guess", "x.yaml"]).exit_code == 2
+
+
+def test_outside_the_exact_test_the_float_opinion_is_labelled(variant):
+    result = variant("rolling-disk-icr", "  - N = m*g*cos(beta)\n", "  - N = m*g*abs(cos(beta))\n")
+    e = result.equations[1]
+    assert e.verdict == "undecided"
+    assert "floating-point check finds it correct" in e.message
+    wrong = variant("rolling-disk-icr", "  - N = m*g*cos(beta)\n", "  - N = m*g*abs(sin(beta))\n")
+    assert "finds it does not hold" in wrong.equations[1].message
+
+
+def test_a_derivation_that_runs_too_long_is_stopped(monkeypatch, tmp_path):
+    import fbdcheck.check as check
+
+    def forever(model):
+        while True:
+            pass
+
+    monkeypatch.setattr(check, "derive", forever)
+    result = check.check_file(PROBLEMS / "yo-yo.yaml", time_limit=0.1)
+    assert result.status == "invalid" and "took longer" in result.errors[0].message

@@ -13,8 +13,11 @@ from .feedback import Diagnosis, explain, show
 from .load import InputInvalid, SourceError, read_problem_file
 from .mechanics import DegreesOfFreedom, build_model, derive
 from .scene import build_scene
-from .verdicts import Judge
+from .verdicts import CheckTimeout, Judge
+from .verdicts import time_limit as verdict_time_limit
 from .verdicts.judge import DEFAULT_TIME_LIMIT
+
+DERIVATION_TIME_FACTOR = 4  # the scene's derivation may take this many per-equation limits
 
 
 @dataclass
@@ -63,11 +66,17 @@ def check_file(
     try:
         scene = build_scene(read_problem_file(path))
         result.title = scene.title
-        model = build_model(scene)
-        mech = derive(model)
-        judge = Judge(mech, seed=seed, time_limit=time_limit, mode=mode)
+        with verdict_time_limit(DERIVATION_TIME_FACTOR * time_limit):
+            model = build_model(scene)
+            mech = derive(model)
+            judge = Judge(mech, seed=seed, time_limit=time_limit, mode=mode)
     except InputInvalid as exc:
         result.status, result.errors = "invalid", exc.errors
+        return result
+    except CheckTimeout:
+        limit = DERIVATION_TIME_FACTOR * time_limit
+        message = f"deriving the reference took longer than {limit:g} s; the scene is too large"
+        result.status, result.errors = "invalid", [SourceError(1, 1, message)]
         return result
     result.dof = mech.dof
     verdicts = [judge.equation(i, p) for i, p in enumerate(model.equations, start=1)]

@@ -88,7 +88,7 @@ class Judge:
         self.unknowns = mech.unknowns
         self.instant = self._instant()
         self.seed = seed
-        self._testers: dict[tuple[bool, bool], RankTester] = {}
+        self._testers: dict[tuple[bool, bool, str], RankTester] = {}
         self.tester = self.tester_for()
         self.reference = [row.expr for row in self.tester.reference]
 
@@ -126,23 +126,41 @@ class Judge:
             e = e.xreplace(self.mech.model.given_values)
         return clear_denominators(e, self.unknowns)
 
-    def tester_for(self, values: bool = False, instant: bool = True) -> RankTester:
+    def tester_for(
+        self, values: bool = False, instant: bool = True, mode: str | None = None
+    ) -> RankTester:
         """The rank test of the reference, with or without given values and the instant."""
-        key = (values, instant)
+        key = (values, instant, mode or self.mode)
         if key not in self._testers:
             exprs = [r.residual for r in self.mech.reference]
             exprs += [e for _, e in self.mech.reduction.implicit]
             prepared = [self.prepare(e, values, instant)[0] for e in exprs]
-            self._testers[key] = RankTester(prepared, self.unknowns, self.seed, self.backend())
+            backend = self.backend(mode or self.mode)
+            self._testers[key] = RankTester(prepared, self.unknowns, self.seed, backend)
         return self._testers[key]
 
-    def membership(self, residual: sympy.Expr, values: bool = False, instant: bool = True):
-        tester = self.tester_for(values, instant)
+    def membership(
+        self,
+        residual: sympy.Expr,
+        values: bool = False,
+        instant: bool = True,
+        mode: str | None = None,
+    ) -> Membership:
+        tester = self.tester_for(values, instant, mode)
         return tester.membership(tester.row(self.prepare(residual, values, instant)[0]))
 
-    def backend(self) -> Backend:
+    def _float_opinion(self, residual: sympy.Expr) -> str:
+        """The labelled fallback: what the float64 test says (reported, never a verdict)."""
+        status = self.membership(residual, mode="fast").status
+        if status in ("in_span", "zero"):
+            return "a floating-point check finds it correct"
+        if status == "not_in_span":
+            return "a floating-point check finds it does not hold"
+        return "a floating-point check cannot decide either"
+
+    def backend(self, mode: str) -> Backend:
         """Field arithmetic for ``exact`` and ``proof``; float64 (at given values) for ``fast``."""
-        if self.mode == "fast":
+        if mode == "fast":
             values = self.mech.model.given_values
             return FloatBackend({k: float(v) for k, v in values.items() if v.is_number})
         return ModularBackend()
@@ -247,8 +265,8 @@ class Judge:
         if found.approximate:
             verdict.verdict = "undecided"
             verdict.reason = (
-                "it involves abs(), inverse trigonometric functions, logarithms or "
-                "roots that the exact test cannot decide"
+                "it involves abs(), inverse trigonometric functions, logarithms or roots "
+                "that the exact test cannot decide; " + self._float_opinion(residual)
             )
         elif self.mech.reduction.implicit:
             verdict.verdict = "undecided"
