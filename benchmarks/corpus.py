@@ -60,8 +60,12 @@ EXTREMES = [
     ("small-angle", "m*g*L/2*sin(theta) + m*L^2/3*theta'' = 0", "correct", "small_angle"),
     ("small-angle", "Ox = m*L/2*(theta'' - theta*theta'^2)", "wrong", "small_angle"),
     ("near-right-angle", "Ox = -m*L/2*sin(theta)*theta'^2", "wrong", "near_right_angle"),
-    ("near-right-angle", "Ox = m*L/2*(sin(pi/2 - theta)*theta'' - sin(theta)*theta'^2)",
-     "correct", "near_right_angle"),
+    (
+        "near-right-angle",
+        "Ox = m*L/2*(sin(pi/2 - theta)*theta'' - sin(theta)*theta'^2)",
+        "correct",
+        "near_right_angle",
+    ),
     ("near-right-angle", "-m*g*L/2 = m*L^2/3*theta''", "wrong", "near_right_angle"),
     ("yo-yo", "0.3333333333*m*r^2*theta'' = 2/3*T*r", "wrong", "rounding"),
     ("yo-yo", "0.5*m*r^2*theta'' = T*r", "correct", "decimal"),
@@ -69,7 +73,7 @@ EXTREMES = [
     ("rolling-disk-icr", "0.6666666667*m*R^2*theta'' = 4/9*m*g*R*sin(beta)", "wrong", "rounding"),
     ("crank", "P = m*L*cos(theta)*theta''", "wrong", "missing_centripetal"),
     ("crank", "P/cos(theta) = m*L*(theta'' - tan(theta)*theta'^2)", "correct", "trig_identity"),
-]  # fmt: skip
+]
 
 
 def scene_sources() -> dict[str, str]:
@@ -106,8 +110,9 @@ def oracle(judge: Judge, text: str, seeds: tuple[int, ...] = (11, 23)) -> str:
     for seed in seeds:
         rng = random.Random(seed)
         symbols = set().union(residual.free_symbols, *(r.free_symbols for r in reference))
-        point = {s: sympy.Rational(rng.randint(300, 1700), 1000) for s in symbols
-                 if s not in unknowns}  # fmt: skip
+        point = {
+            s: sympy.Rational(rng.randint(300, 1700), 1000) for s in symbols if s not in unknowns
+        }
 
         rows = [coefficients(r, unknowns, point) for r in reference]
         a = mpmath.matrix([r[:-1] for r in rows])
@@ -136,25 +141,39 @@ def constructions(lhs: str, rhs: str, other: tuple[str, str] | None, given: str,
     if other is not None:
         lhs2, rhs2 = other
         yield f"({lhs}) + 2*({lhs2}) = ({rhs}) + 2*({rhs2})", "correct", "combination"
-        yield (f"({lhs}) - {q}'*cos({q})*({lhs2}) = ({rhs}) - {q}'*cos({q})*({rhs2})",
-               "correct", "state_combination")  # fmt: skip
+        yield (
+            f"({lhs}) - {q}'*cos({q})*({lhs2}) = ({rhs}) - {q}'*cos({q})*({rhs2})",
+            "correct",
+            "state_combination",
+        )
         yield f"({lhs}) + 2*({lhs2}) = ({rhs}) + 2*({rhs2}) + {given}", "wrong", "near_miss"
     if f"sin({q})" in lhs + rhs:
         twice = f"2*sin({q}/2)*cos({q}/2)"
-        yield (f"{lhs.replace(f'sin({q})', twice)} = {rhs.replace(f'sin({q})', twice)}",
-               "correct", "trig_identity")  # fmt: skip
-        yield (f"{lhs.replace(f'sin({q})', f'cos({q})', 1)} = {rhs}"
-               if f"sin({q})" in lhs else f"{lhs} = {rhs.replace(f'sin({q})', f'cos({q})', 1)}",
-               "wrong", "moment_arm")  # fmt: skip
+        yield (
+            f"{lhs.replace(f'sin({q})', twice)} = {rhs.replace(f'sin({q})', twice)}",
+            "correct",
+            "trig_identity",
+        )
+        yield (
+            f"{lhs.replace(f'sin({q})', f'cos({q})', 1)} = {rhs}"
+            if f"sin({q})" in lhs
+            else f"{lhs} = {rhs.replace(f'sin({q})', f'cos({q})', 1)}",
+            "wrong",
+            "moment_arm",
+        )
     yield f"{lhs} = {rhs} + {given}/1000", "wrong", "extra_term"
     yield f"{lhs} = {rhs} + {given}*1e-9", "wrong", "tiny_wrong_term"
     if rhs.strip() != "0":
         yield f"{lhs} = -({rhs})", "wrong", "sign"
     yield f"2*({lhs}) = {rhs}", "wrong", "factor"
     if "'^2" in lhs + rhs:
-        yield (f"{lhs.replace(chr(39) + '^2', chr(39) + '^2*0', 1)} = {rhs}"
-               if "'^2" in lhs else f"{lhs} = {rhs.replace(chr(39) + '^2', chr(39) + '^2*0', 1)}",
-               "wrong", "missing_centripetal")  # fmt: skip
+        yield (
+            f"{lhs.replace(chr(39) + '^2', chr(39) + '^2*0', 1)} = {rhs}"
+            if "'^2" in lhs
+            else f"{lhs} = {rhs.replace(chr(39) + '^2', chr(39) + '^2*0', 1)}",
+            "wrong",
+            "missing_centripetal",
+        )
 
 
 def generate() -> tuple[list[dict], list[dict]]:
@@ -172,8 +191,10 @@ def generate() -> tuple[list[dict], list[dict]]:
             if name in ("wide-range", "cancellation", "small-angle", "near-right-angle"):
                 candidates = [(f"{lhs} = {rhs}", "correct", "hand_derived")]
             else:
-                candidates = [(f"{lhs} = {rhs}", "correct", "hand_derived"),
-                              *constructions(lhs, rhs, other, given, q)]  # fmt: skip
+                candidates = [
+                    (f"{lhs} = {rhs}", "correct", "hand_derived"),
+                    *constructions(lhs, rhs, other, given, q),
+                ]
             for equation, truth, kind in candidates:
                 entry = {"scene": name, "equation": equation, "truth": truth, "kind": kind}
                 (cases if oracle(judge, equation) == truth else dropped).append(entry)
@@ -196,9 +217,8 @@ def main() -> None:
         sources = scene_sources()
         cases = json.loads(CASES.read_text())
         bad = [
-            c for c in cases
-            if oracle(load_judge(sources[c["scene"]]), c["equation"]) != c["truth"]
-        ]  # fmt: skip
+            c for c in cases if oracle(load_judge(sources[c["scene"]]), c["equation"]) != c["truth"]
+        ]
         print(f"{len(cases)} cases, {len(bad)} labels contradicted by the oracle")
         raise SystemExit(1 if bad else 0)
     cases, dropped = generate()

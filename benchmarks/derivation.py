@@ -79,9 +79,15 @@ def main() -> None:
         for n in range(1, args.max_n + 1):
             ours = time_fbdcheck(n, Path(d))
             kane = time_kane(n) if n <= args.kane_max_n else None
-            rows.append({"n": n, "equations": 3 * n, "fbdcheck_s": round(ours, 4),
-                         "kane_s": None if kane is None else round(kane, 4),
-                         "ratio": None if kane is None else round(ours / kane, 3)})  # fmt: skip
+            rows.append(
+                {
+                    "n": n,
+                    "equations": 3 * n,
+                    "fbdcheck_s": round(ours, 4),
+                    "kane_s": None if kane is None else round(kane, 4),
+                    "ratio": None if kane is None else round(ours / kane, 3),
+                }
+            )
     if args.json:
         print(json.dumps(rows, indent=2))
         return

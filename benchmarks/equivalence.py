@@ -72,8 +72,13 @@ def run(cases: list[dict], seconds: float) -> dict[str, list[tuple[dict, str, fl
                 started = time.perf_counter()
                 verdict = judge.equation(1, p).verdict
                 elapsed = time.perf_counter() - started
-                label = ("correct" if verdict in CORRECT
-                         else "wrong" if verdict == "wrong" else "undecided")  # fmt: skip
+                label = (
+                    "correct"
+                    if verdict in CORRECT
+                    else "wrong"
+                    if verdict == "wrong"
+                    else "undecided"
+                )
                 results[mode].append((case, label, elapsed))
             p = parsed(exact, case["equation"])
             for peer in PEERS:
@@ -121,18 +126,24 @@ def main() -> None:
         print(json.dumps(table, indent=2))
         return
     print(f"{len(cases)} cases ({sum(c['truth'] == 'correct' for c in cases)} correct equations)")
-    print(f"{'method':<10} {'wrong':>6} {'undecided':>10} {'median ms':>10} {'p95 ms':>9} "
-          f"{'× exact':>8}")  # fmt: skip
+    print(
+        f"{'method':<10} {'wrong':>6} {'undecided':>10} {'median ms':>10} {'p95 ms':>9} "
+        f"{'× exact':>8}"
+    )
     for name, row in table.items():
-        print(f"{name:<10} {row['wrong']:>6} {row['undecided']:>10} {row['median_ms']:>10.2f} "
-              f"{row['p95_ms']:>9.2f} {row['ratio_to_exact']:>8.1f}")  # fmt: skip
+        print(
+            f"{name:<10} {row['wrong']:>6} {row['undecided']:>10} {row['median_ms']:>10.2f} "
+            f"{row['p95_ms']:>9.2f} {row['ratio_to_exact']:>8.1f}"
+        )
     for name, rows in results.items():
         misses = [(c, label) for c, label, _ in rows if label not in (c["truth"], "undecided")]
         if misses:
             print(f"\n{name} gets these wrong:")
             for case, label in misses:
-                print(f"  #{case['id']} {case['scene']} [{case['kind']}] {case['equation']} "
-                      f"(truth {case['truth']}, said {label})")  # fmt: skip
+                print(
+                    f"  #{case['id']} {case['scene']} [{case['kind']}] {case['equation']} "
+                    f"(truth {case['truth']}, said {label})"
+                )
 
 
 if __name__ == "__main__":

@@ -42,8 +42,10 @@ def pendulum(n: int) -> str:
         out.append(f"  J{i}: {position(i, '')}")
         out.append(f"  C{i}: {position(i, 'L/2')}")
     out.append("bodies:")
-    out += [f"  link{i}: {{mass: m, center: C{i}, inertia: m*L^2/12, angle: theta{i}}}"
-            for i in range(1, n + 1)]  # fmt: skip
+    out += [
+        f"  link{i}: {{mass: m, center: C{i}, inertia: m*L^2/12, angle: theta{i}}}"
+        for i in range(1, n + 1)
+    ]
     out.append("forces:")
     for i in range(1, n + 1):
         out.append(f"  pin{i}: {{body: link{i}, at: J{i}, vector: [X{i}, Y{i}]}}")
@@ -63,8 +65,9 @@ def pendulum(n: int) -> str:
         sum_y = f"Y{i} + Y{i + 1}" if i < n else f"Y{i}"
         out.append(f"  - X{i}{below_x} = m*({ax})")
         out.append(f"  - Y{i}{below_y} - m*g = m*({ay})")
-        out.append(f"  - -L/2*(sin(theta{i})*({sum_y}) + cos(theta{i})*({sum_x}))"
-                   f" = m*L^2/12*theta{i}''")  # fmt: skip
+        out.append(
+            f"  - -L/2*(sin(theta{i})*({sum_y}) + cos(theta{i})*({sum_x})) = m*L^2/12*theta{i}''"
+        )
     return "\n".join(out) + "\n"
 
 

@@ -34,8 +34,11 @@ def main() -> None:
     commands = {"import sympy (baseline)": [sys.executable, "-c", "import sympy"]}
     for name in PROBLEMS:
         commands[f"fbdcheck {name}"] = [
-            sys.executable, "-m", "fbdcheck", str(ROOT / "problems" / f"{name}.yaml")
-        ]  # fmt: skip
+            sys.executable,
+            "-m",
+            "fbdcheck",
+            str(ROOT / "problems" / f"{name}.yaml"),
+        ]
     times: dict[str, list[float]] = {name: [] for name in commands}
     for _ in range(args.repeat):
         for name, cmd in commands.items():
@@ -43,8 +46,15 @@ def main() -> None:
     medians = {name: statistics.median(t) for name, t in times.items()}
     base = medians["import sympy (baseline)"]
     if args.json:
-        print(json.dumps({n: {"median_s": round(m, 4), "ratio": round(m / base, 2)}
-                          for n, m in medians.items()}, indent=2))  # fmt: skip
+        print(
+            json.dumps(
+                {
+                    n: {"median_s": round(m, 4), "ratio": round(m / base, 2)}
+                    for n, m in medians.items()
+                },
+                indent=2,
+            )
+        )
         return
     print(f"{'command':<34} {'median s':>9} {'ratio':>7}")
     for name, m in medians.items():

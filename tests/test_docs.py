@@ -8,7 +8,14 @@ import re
 import pytest
 
 import fbdcheck
-from fbdcheck.scene import BODY_KEYS, COUPLE_KEYS, FORCE_KEYS, GIVEN_KEYS, TOP_LEVEL_KEYS
+from fbdcheck.scene import (
+    BODY_KEYS,
+    COUPLE_KEYS,
+    FORCE_KEYS,
+    GIVEN_KEYS,
+    SPRING_KEYS,
+    TOP_LEVEL_KEYS,
+)
 
 from .conftest import ROOT
 
@@ -23,7 +30,7 @@ def test_docstring_examples(name):
 
 def test_format_reference_documents_every_key_with_an_example():
     text = (ROOT / "docs" / "format.md").read_text()
-    for key in (*TOP_LEVEL_KEYS, *BODY_KEYS, *FORCE_KEYS, *COUPLE_KEYS, *GIVEN_KEYS):
+    for key in (*TOP_LEVEL_KEYS, *BODY_KEYS, *FORCE_KEYS, *COUPLE_KEYS, *GIVEN_KEYS, *SPRING_KEYS):
         assert re.search(rf"^#+ .*`{re.escape(key)}`", text, re.M), f"no section for {key}"
         assert re.search(rf"^\s*-?\s*{re.escape(key)}:", text, re.M), f"no example of {key}:"
 

@@ -52,7 +52,7 @@ def test_every_problem_is_reported_at_once():
 def test_norway_problem_words_stay_text():
     msgs = errors(GOOD.replace("w: {body: b,", "w: {on: b,"))
     assert any("unknown key 'on'" in m for m in msgs)
-    assert any("has no body" in m for m in msgs)
+    assert any("needs body: B" in m for m in msgs)
     msgs = errors(GOOD.replace("body: b,", "body: no,"))
     assert any("'no' is not a declared body" in m and "boolean" in m for m in msgs)
 

@@ -82,6 +82,31 @@ def aimed_at(verdict: EquationVerdict, judge: Judge) -> int | None:
     return max(range(len(reference)), key=score)
 
 
+ENERGY_WRONG = (
+    "wrong: as an energy equation its time derivative does not follow from the equations of "
+    "motion — {} work here, so T + V is not constant: include that work (notes EQ 16, "
+    "W = ΔT + ΔV)"
+)
+ENERGY_WRONG_CONSERVATIVE = (
+    "wrong: as an energy equation its time derivative does not follow from the equations of "
+    "motion; the forces here do no net non-conservative work, so check T (EQ 12–14, or "
+    "½·I_ICR·ω² where valid, EQ 15) and V (EQ 11)"
+)
+
+
+def looks_like_energy(verdict: EquationVerdict) -> bool:
+    """A relation with a product of rates (x'^2, x'*theta'): meant as T + V = const."""
+    if verdict.parsed.lhs is None:
+        return False
+    residual = sympy.expand(verdict.parsed.lhs - verdict.parsed.rhs)
+    rates = [s for s in residual.free_symbols if str(s).endswith("'")]
+    if not rates:
+        return False
+    return (
+        sympy.Poly(residual, *rates).total_degree() >= 2 if residual.is_polynomial(*rates) else True
+    )
+
+
 def explain(verdict: EquationVerdict, judge: Judge) -> Feedback:
     """The target label, a one-line message and any diagnoses for one equation verdict."""
     labels = judge.labels
@@ -96,6 +121,14 @@ def explain(verdict: EquationVerdict, judge: Judge) -> Feedback:
     if kind == "matches":
         label = labels[verdict.target] if verdict.target is not None else None
         return Feedback(label, f"matches {label}" + notes)
+    if verdict.first_integral and kind == "combination":
+        return Feedback(
+            "energy",
+            "correct first integral (an energy or momentum equation): its time derivative "
+            f"is a combination of the equations of motion{notes}",
+        )
+    if verdict.first_integral:
+        return Feedback("energy", f"wrong: {verdict.reason}")
     if kind == "combination":
         used = ", ".join(labels[i] for i in verdict.involved) or "the reference equations"
         return Feedback(None, f"correct: a combination of {used}" + notes)
@@ -109,6 +142,14 @@ def explain(verdict: EquationVerdict, judge: Judge) -> Feedback:
             f"wrong: it does not follow from the free-body diagram; it looks aimed at "
             f"{ref.label}, which reads {expected}"
         )
+        if verdict.kinematic and looks_like_energy(verdict):
+            working = judge.working_forces()
+            if working:
+                names = ", ".join(working)
+                message = ENERGY_WRONG.format(f"{names} {'does' if len(working) == 1 else 'do'}")
+            else:
+                message = ENERGY_WRONG_CONSERVATIVE
+            return Feedback("energy", message, [Diagnosis("energy", message)])
         if verdict.kinematic:
             message = "wrong: this kinematic relation does not follow from the constraints"
             return Feedback("constraints", message)

@@ -26,6 +26,7 @@ TOP_LEVEL_KEYS = (
     "bodies",
     "forces",
     "couples",
+    "springs",
     "gravity",
     "unknowns",
     "constraints",
@@ -33,10 +34,21 @@ TOP_LEVEL_KEYS = (
     "equations",
     "answers",
     "instant",
+    "initial",
     "tolerance",
 )
 BODY_KEYS = ("mass", "center", "inertia", "angle")
-FORCE_KEYS = ("body", "at", "vector")
+FORCE_KEYS = ("body", "between", "at", "vector")
+SPRING_KEYS = (
+    "body",
+    "between",
+    "at",
+    "anchor",
+    "stiffness",
+    "natural_length",
+    "damping",
+    "length",
+)
 COUPLE_KEYS = ("body", "moment")
 GIVEN_KEYS = ("unit", "value")
 CENTER = "C"
@@ -83,6 +95,21 @@ class Force:
     body: Scalar
     at: Scalar | None  # None: the body's centre
     vector: list[Scalar]
+    reaction_on: Scalar | None = None  # `between: [A, B]`: B feels the opposite force
+
+
+@dataclass
+class Spring:
+    """A linear spring and/or damper from point ``at[0]`` of ``bodies[0]`` to the other end."""
+
+    name: Scalar
+    bodies: list[Scalar]  # one body (the other end is the fixed ``anchor``) or two
+    at: list[Scalar]  # the attachment point on each body
+    anchor: Scalar | None
+    stiffness: Scalar | None
+    natural_length: Scalar | None
+    damping: Scalar | None
+    length: Scalar | None
 
 
 @dataclass
@@ -104,6 +131,7 @@ class Scene:
     bodies: dict[str, Body] = field(default_factory=dict)
     forces: list[Force] = field(default_factory=list)
     couples: list[Couple] = field(default_factory=list)
+    springs: list[Spring] = field(default_factory=list)
     gravity: list[Scalar] | None = None
     unknowns: list[Scalar] = field(default_factory=list)
     constraints: list[Scalar] = field(default_factory=list)
@@ -111,6 +139,7 @@ class Scene:
     equations: list[Scalar] = field(default_factory=list)
     answers: list[tuple[Scalar, Scalar]] = field(default_factory=list)
     instant: list[tuple[Scalar, Scalar]] = field(default_factory=list)
+    initial: list[tuple[Scalar, Scalar]] = field(default_factory=list)
     tolerance: Scalar | None = None
 
 
@@ -188,6 +217,7 @@ class _Builder:
         self.bodies(root, scene)
         self.forces(root, scene)
         self.couples(root, scene)
+        self.springs(root, scene)
         self.gravity(root, scene)
         for item in self.sequence(root.get("unknowns"), "unknowns"):
             s = self.scalar(item, "an unknown")
@@ -202,7 +232,7 @@ class _Builder:
                 if s is not None:
                     target.append(s)
         self.moments(root, scene)
-        for key in ("answers", "instant"):
+        for key in ("answers", "instant", "initial"):
             m = self.mapping(root.get(key), key)
             for k, v in m.entries if m else []:
                 s = self.scalar(v, f"{key}: {k.text}")
@@ -340,6 +370,28 @@ class _Builder:
             if mass is not None and center is not None:
                 scene.bodies[key.text] = Body(key, mass, center, inertia, angle)
 
+    def acted_on(self, spec: Mapping, key: Scalar, scene: Scene, what: str, count: int = 2):
+        """The bodies a force or spring acts on: ``body: B`` or ``between: [A, B]``."""
+        body, between = spec.get("body"), spec.get("between")
+        if (body is None) == (between is None):
+            self.error(
+                key,
+                f"{what} {key.text!r} needs body: B, or between: [A, B] for an "
+                "interaction (not both)",
+            )
+            return None
+        if body is not None:
+            b = self.scalar(body, "body")
+            return [b] if self.body_ref(b, scene, "body") else None
+        items = [self.scalar(n, "a body") for n in self.sequence(between, "between")]
+        if len(items) != count or any(i is None for i in items):
+            self.error(between, f"between: names exactly {count} bodies, like [A, B]")
+            return None
+        if items[0].text == items[1].text:
+            self.error(between, "between: names the same body twice")
+            return None
+        return items if all(self.body_ref(i, scene, "between") for i in items) else None
+
     def forces(self, root: Mapping, scene: Scene) -> None:
         m = self.mapping(root.get("forces"), "forces")
         for key, value in m.entries if m else []:
@@ -347,16 +399,66 @@ class _Builder:
             if spec is None or not self.name(key, "force"):
                 continue
             self.keys(spec, FORCE_KEYS, f"force {key.text!r}")
-            body = self.scalar(spec.get("body"), "body")
-            if spec.get("body") is None:
-                self.error(key, f"force {key.text!r} has no body: (the body it acts on)")
+            bodies = self.acted_on(spec, key, scene, "force")
             at = self.scalar(spec.get("at"), "at")
-            ok = self.body_ref(body, scene, "body")
+            ok = bodies is not None
             if at is not None and not self.point_ref(at, scene, "at"):
                 ok = False
+            if bodies is not None and len(bodies) == 2 and at is None:
+                self.error(key, f"interaction {key.text!r} needs at: (the point where it acts)")
+                ok = False
             vec = self.vector(spec.get("vector"), f"vector of force {key.text}", key)
-            if ok and vec is not None and body is not None:
-                scene.forces.append(Force(key, body, at, vec))
+            if ok and vec is not None and bodies:
+                reaction = bodies[1] if len(bodies) == 2 else None
+                scene.forces.append(Force(key, bodies[0], at, vec, reaction))
+
+    def springs(self, root: Mapping, scene: Scene) -> None:
+        m = self.mapping(root.get("springs"), "springs")
+        for key, value in m.entries if m else []:
+            spec = self.mapping(value, f"spring {key.text}")
+            if spec is None or not self.name(key, "spring"):
+                continue
+            self.keys(spec, SPRING_KEYS, f"spring {key.text!r}")
+            bodies = self.acted_on(spec, key, scene, "spring")
+            at_node = spec.get("at")
+            points = (
+                [self.scalar(n, "a point") for n in self.sequence(at_node, "at")]
+                if isinstance(at_node, Sequence)
+                else [self.scalar(at_node, "at")]
+            )
+            anchor = self.scalar(spec.get("anchor"), "anchor")
+            if bodies is None:
+                continue
+            if len(points) != len(bodies) or any(p is None for p in points):
+                where = "at: [P, Q], one point per body" if len(bodies) == 2 else "at: P"
+                self.error(at_node or key, f"spring {key.text!r} needs {where}")
+                continue
+            if (len(bodies) == 1) != (anchor is not None):
+                self.error(
+                    key,
+                    f"spring {key.text!r} on one body needs anchor: (its fixed "
+                    "end); between two bodies it has none",
+                )
+                continue
+            ends = [*points, anchor] if anchor is not None else points
+            if not all(self.point_ref(p, scene, "at") for p in ends):
+                continue
+            stiffness, damping = (self.scalar(spec.get(k), k) for k in ("stiffness", "damping"))
+            if stiffness is None and damping is None:
+                self.error(key, f"spring {key.text!r} needs stiffness:, damping: or both")
+                continue
+            scene.springs.append(
+                Spring(
+                    key,
+                    bodies,
+                    points,
+                    anchor,
+                    stiffness,
+                    self.scalar(spec.get("natural_length"), "natural_length"),
+                    damping,
+                    self.scalar(spec.get("length"), "length"),
+                )
+            )
 
     def couples(self, root: Mapping, scene: Scene) -> None:
         m = self.mapping(root.get("couples"), "couples")

@@ -22,6 +22,7 @@ from ..expressions import (
 )
 from ..load import InputInvalid, Scalar, SourceError
 from ..scene import CENTER, Scene
+from .kinematics import time_derivative
 
 Vector = tuple[sympy.Expr, sympy.Expr]
 
@@ -56,6 +57,7 @@ class ForceModel:
     at: str
     vector: Vector
     source: Scalar
+    kind: str = "applied"  # "applied", "reaction" (of a between:), "spring", "weight"
 
 
 @dataclass
@@ -98,6 +100,7 @@ class Model:
     equations: list[Parsed]
     answers: list[tuple[Parsed, Parsed]]  # (quantity, value)
     instant: dict[sympy.Symbol, sympy.Expr] = field(default_factory=dict)
+    initial: dict[sympy.Symbol, sympy.Expr] = field(default_factory=dict)  # for first integrals
     tolerance: sympy.Rational = sympy.Rational(1, 1000)
 
     @property
@@ -184,12 +187,27 @@ class _ModelBuilder:
             if vec is not None and body is not None:
                 at = f.at.text if f.at is not None else body.center.text
                 forces.append(ForceModel(f.name.text, f.body.text, at, vec, f.name))
+                if f.reaction_on is not None:  # Newton's third law: equal and opposite
+                    opposite = (-vec[0], -vec[1])
+                    forces.append(
+                        ForceModel(
+                            f"{f.name.text} (on {f.reaction_on.text})",
+                            f.reaction_on.text,
+                            at,
+                            opposite,
+                            f.name,
+                            "reaction",
+                        )
+                    )
+        forces += self.spring_forces()
         if scene.gravity is not None:
             g = self.vector(scene.gravity)
             if g is not None:
                 for name, b in bodies.items():
                     weight = (b.mass * g[0], b.mass * g[1])
-                    forces.append(ForceModel(f"weight of {name}", name, b.center, weight, b.source))
+                    forces.append(
+                        ForceModel(f"weight of {name}", name, b.center, weight, b.source, "weight")
+                    )
         couples = []
         for c in scene.couples:
             moment = self.expr(c.moment)
@@ -217,7 +235,7 @@ class _ModelBuilder:
                 self.errors.append(node.error("a constraint must relate coordinates (x, x')"))
                 continue
             constraints.append((node, residual))
-        instant = self.instant()
+        instant, initial = self.state("instant"), self.state("initial")
         tolerance = sympy.Rational(1, 1000)
         if scene.tolerance is not None:
             tol = self.expr(scene.tolerance, Namespace(time=False))
@@ -246,29 +264,94 @@ class _ModelBuilder:
             equations=[self.equation(e) for e in scene.equations],
             answers=[(self.expression_item(q), self.expression_item(v)) for q, v in scene.answers],
             instant=instant,
+            initial=initial,
             tolerance=tolerance,
         )
 
-    def instant(self) -> dict[sympy.Symbol, sympy.Expr]:
-        instant: dict[sympy.Symbol, sympy.Expr] = {}
-        constants = Namespace(given=self.ns.given, time=False)
-        for key, value in self.scene.instant:
-            try:
-                symbol = parse_expression(
-                    key.text, Namespace(coordinates=self.ns.coordinates, time=False)
+    def spring_forces(self) -> list[ForceModel]:
+        """Each spring/damper pulls its ends together by k·(ℓ − ℓ0) + c·ℓ' along the spring."""
+        out: list[ForceModel] = []
+        coordinates = list(self.scene.coordinates)
+        for spring in self.scene.springs:
+            ends = [*spring.at, *([spring.anchor] if spring.anchor is not None else [])]
+            p, q = (self.vector(self.scene.points[e.text]) for e in ends)
+            if p is None or q is None:
+                continue
+            d = (q[0] - p[0], q[1] - p[1])
+            length = self.spring_length(spring, d)
+            if length is None:
+                continue
+            tension = sympy.Integer(0)
+            if spring.stiffness is not None:
+                k = self.expr(spring.stiffness)
+                rest = self.expr(spring.natural_length) if spring.natural_length else 0
+                if k is None or rest is None:
+                    continue
+                tension += k * (length - rest)
+            if spring.damping is not None:
+                c = self.expr(spring.damping)
+                if c is None:
+                    continue
+                tension += c * time_derivative(length, coordinates)
+            pull = (tension * d[0] / length, tension * d[1] / length)
+            first = ForceModel(
+                f"spring {spring.name.text}",
+                spring.bodies[0].text,
+                spring.at[0].text,
+                pull,
+                spring.name,
+                "spring",
+            )
+            out.append(first)
+            if len(spring.bodies) == 2:
+                out.append(
+                    ForceModel(
+                        f"spring {spring.name.text} (other end)",
+                        spring.bodies[1].text,
+                        spring.at[1].text,
+                        (-pull[0], -pull[1]),
+                        spring.name,
+                        "spring",
+                    )
                 )
+        return out
+
+    def spring_length(self, spring, d: Vector) -> sympy.Expr | None:  # noqa: ANN001
+        """The stated ``length:`` (checked against the ends) or √(d·d)."""
+        squared = d[0] ** 2 + d[1] ** 2
+        if spring.length is None:
+            return sympy.sqrt(squared)
+        length = self.expr(spring.length)
+        if length is not None and sympy.trigsimp(sympy.expand(length**2 - squared)) != 0:
+            self.errors.append(
+                spring.length.error(
+                    f"length: {spring.length.text} is not the distance between the spring's ends "
+                    f"(its square should be {sympy.sstr(sympy.factor(squared))})"
+                )
+            )
+            return None
+        return length
+
+    def state(self, key_name: str) -> dict[sympy.Symbol, sympy.Expr]:
+        """``instant:`` or ``initial:`` — values of coordinates and rates."""
+        state: dict[sympy.Symbol, sympy.Expr] = {}
+        constants = Namespace(given=self.ns.given, time=False)
+        rates = Namespace(coordinates=self.ns.coordinates, time=False)
+        for key, value in getattr(self.scene, key_name):
+            try:
+                symbol = parse_expression(key.text, rates)
             except ExpressionError as exc:
                 self.errors.append(locate(key, exc.offset, exc.message))
                 continue
             if not symbol.is_Symbol or str(symbol).endswith("''"):
                 self.errors.append(
-                    key.error("instant: keys are coordinates or their rates (x, x')")
+                    key.error(f"{key_name}: keys are coordinates or their rates (x, x')")
                 )
                 continue
             v = self.expr(value, constants)
             if v is not None:
-                instant[symbol] = v
-        return instant
+                state[symbol] = v
+        return state
 
 
 def build_model(scene: Scene) -> Model:

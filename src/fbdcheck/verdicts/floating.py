@@ -22,12 +22,20 @@ ZERO_LEVEL = 1e-10
 PIVOT_TOLERANCE = 1e-8
 
 _FUNCTIONS = {
-    sympy.sin: cmath.sin, sympy.cos: cmath.cos, sympy.tan: cmath.tan, sympy.exp: cmath.exp,
-    sympy.log: cmath.log, sympy.asin: cmath.asin, sympy.acos: cmath.acos,
-    sympy.atan: cmath.atan, sympy.Abs: abs, sympy.sign: lambda z: (z > 0) - (z < 0),
-    sympy.cot: lambda z: 1 / cmath.tan(z), sympy.sec: lambda z: 1 / cmath.cos(z),
+    sympy.sin: cmath.sin,
+    sympy.cos: cmath.cos,
+    sympy.tan: cmath.tan,
+    sympy.exp: cmath.exp,
+    sympy.log: cmath.log,
+    sympy.asin: cmath.asin,
+    sympy.acos: cmath.acos,
+    sympy.atan: cmath.atan,
+    sympy.Abs: abs,
+    sympy.sign: lambda z: (z > 0) - (z < 0),
+    sympy.cot: lambda z: 1 / cmath.tan(z),
+    sympy.sec: lambda z: 1 / cmath.cos(z),
     sympy.csc: lambda z: 1 / cmath.sin(z),
-}  # fmt: skip
+}
 
 
 class FloatPoint:

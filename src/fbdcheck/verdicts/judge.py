@@ -10,6 +10,7 @@ import sympy
 from ..expressions import coordinate_symbol
 from ..load import InputInvalid
 from ..mechanics import Mechanics
+from ..mechanics.energy import nonconservative_power
 from ..mechanics.model import Parsed
 from .engine import (
     Backend,
@@ -40,6 +41,7 @@ class EquationVerdict:
     assumptions: list[str] = field(default_factory=list)
     kinematic: bool = False
     row: Row | None = None
+    first_integral: bool = False  # an energy or momentum equation, checked through its rate
     rounding: str = ""  # "1/3 for 0.3333333333, to 1e-10": right if the decimals were exact
 
     @property
@@ -101,13 +103,14 @@ class Judge:
         return out
 
     def _instant(self) -> dict[sympy.Symbol, sympy.Expr]:
+        """The instant, after checking that it (and any initial state) fixes free coordinates."""
         model, red = self.mech.model, self.mech.reduction
         errors = []
-        for key, _ in model.scene.instant:
+        for key, _ in [*model.scene.instant, *model.scene.initial]:
             if coordinate_symbol(key.text.rstrip("'"), key.text.count("'")) in red.substitutions:
                 errors.append(
                     key.error(
-                        f"{key.text} is fixed by a constraint; give the instant in the free "
+                        f"{key.text} is fixed by a constraint; give the state in the free "
                         f"coordinates ({', '.join(red.free_positions)})"
                     )
                 )
@@ -253,6 +256,10 @@ class Judge:
                 "constant of integration is not fixed by them"
             )
             return verdict
+        if verdict.kinematic:
+            integral = self._first_integral(verdict, residual)
+            if integral is not None:
+                return integral
         if self.mech.model.given_values:
             again = self.membership(residual, values=True)
             if again.status == "in_span":
@@ -291,6 +298,33 @@ class Judge:
             return ""
         pairs = ", ".join(f"{v} for {float(k)!r}" for k, v in swaps.items())
         return f"{pairs}, to {worst:.0e}"
+
+    def _first_integral(
+        self, verdict: EquationVerdict, residual: sympy.Expr
+    ) -> EquationVerdict | None:
+        """An energy (or momentum) equation: right if its time derivative follows (EQ 18)."""
+        rate = self.mech.reduction.derivative(residual)
+        if self.membership(rate, instant=False).status not in ("in_span", "zero"):
+            return None
+        verdict.verdict, verdict.first_integral = "combination", True
+        verdict.row = self.tester.row(self.prepare(rate)[0])  # the power equation it implies
+        initial = self.mech.model.initial
+        if not initial:
+            verdict.reason = "its constant is not checked: the problem gives no initial: state"
+            return verdict
+        at_start = self.mech.reduction.reduce(residual).xreplace(initial)
+        if self.tester.is_zero(at_start):
+            verdict.reason = "its constant matches the initial state"
+        else:
+            verdict.verdict = "wrong"
+            verdict.reason = "its rate is right but its constant is not: at the initial state"
+            verdict.reason += " the two sides differ"
+        return verdict
+
+    def working_forces(self) -> list[str]:
+        """Forces and couples whose power is not identically zero on the motion."""
+        powers = nonconservative_power(self.mech.model, self.mech.reduction)
+        return [name for name, p in powers if not self.tester.is_zero(p)]
 
     def undetermined(self, verdicts: list[EquationVerdict]) -> list[sympy.Symbol]:
         """Unknowns that the correct equations (with the constraints) leave undetermined."""

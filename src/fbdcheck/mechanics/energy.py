@@ -1,0 +1,46 @@
+"""Power of the forces that are not conservative: what makes T + V change (notes §3–4).
+
+Weights, other constant forces and spring stiffness are conservative (their
+work is −ΔV); every other force or couple contributes F·v_P at its material
+point (EQ 10, EQ 17). A
+rolling contact force does no work (its point is at rest); kinetic friction
+and dampers do.
+"""
+
+from __future__ import annotations
+
+import sympy
+
+from .kinematics import Reduction
+from .model import Model, Vector
+from .newton_euler import body_kinematics
+
+
+def material_velocity(model: Model, red: Reduction, body: str, point: str) -> Vector:
+    """Velocity of the body's material point at ``point``: v_C + ω × (r_P − r_C)."""
+    kin = body_kinematics(model, red, body)
+    p = tuple(red.reduce(c) for c in model.points[point])
+    r = (p[0] - kin.position[0], p[1] - kin.position[1])
+    return (kin.velocity[0] - kin.omega * r[1], kin.velocity[1] + kin.omega * r[0])
+
+
+def nonconservative_power(model: Model, red: Reduction) -> list[tuple[str, sympy.Expr]]:
+    """(name, power) of each force and couple that can do non-conservative work."""
+    out = []
+    varying = {str(u) for u in model.unknowns} | set(model.coordinates) | {"t"}
+    for f in model.forces:
+        if f.kind in ("weight", "spring") and not _is_damped(model, f.source.text):
+            continue
+        names = {str(s).rstrip("'") for c in f.vector for s in c.free_symbols}
+        if not names & varying:  # a constant force: its work is −ΔV of V = −F·r
+            continue
+        v = material_velocity(model, red, f.body, f.at)
+        out.append((f.name, red.reduce(f.vector[0] * v[0] + f.vector[1] * v[1])))
+    for c in model.couples:
+        omega = body_kinematics(model, red, c.body).omega
+        out.append((f"couple {c.name}", red.reduce(c.moment * omega)))
+    return out
+
+
+def _is_damped(model: Model, name: str) -> bool:
+    return any(s.name.text == name and s.damping is not None for s in model.scene.springs)
