@@ -43,6 +43,37 @@ HAND_DERIVED = {
     "ladder-icr": ["ladder: forces along x", "ladder: forces along y", "ladder: moments about ICR"],
     "yo-yo": ["yoyo: forces along y", "yoyo: moments about C"],
     "driven-wheel": ["wheel: forces along x", "wheel: forces along y", "wheel: moments about C"],
+    "atwood-massive-pulley": [
+        "block1: forces along y",
+        "block2: forces along y",
+        "pulley: moments about O",
+        "pulley: forces along x",
+        "pulley: forces along y",
+    ],
+    "double-pendulum-rods": [
+        "rod1: forces along x",
+        "rod1: forces along y",
+        "rod1: moments about O",
+        "rod2: forces along x",
+        "rod2: forces along y",
+        "rod2: moments about J",
+    ],
+    "disk-on-moving-plank": [
+        "disk: forces along x",
+        "disk: forces along y",
+        "disk: moments about C",
+        "plank: forces along x",
+        "plank: forces along y",
+    ],
+    "spring-mass-incline-damped": ["block: forces along x", "block: forces along y"],
+    "cart-pendulum": [
+        "cart: forces along x",
+        "cart: forces along y",
+        "rod: forces along x",
+        "rod: forces along y",
+        "rod: moments about C",
+    ],
+    "rolling-cylinder-energy": ["energy", "cylinder: forces along y", "cylinder: forces along x"],
     "disk-rolling-with-slip": [
         "disk: forces along x",
         "disk: forces along y",
@@ -60,6 +91,13 @@ DOF = {  # coordinates, constraints, dof, unknowns
     "block-rough-incline": (1, 0, 1, 2),
     "dumbbell": (3, 0, 3, 3),
     "rod-pinned": (1, 0, 1, 3),
+    # multi-body, hand-counted: coordinates, independent constraints, DOF, q'' + forces
+    "atwood-massive-pulley": (3, 2, 1, 7),
+    "double-pendulum-rods": (2, 0, 2, 6),
+    "disk-on-moving-plank": (3, 1, 2, 6),
+    "spring-mass-incline-damped": (1, 0, 1, 2),
+    "cart-pendulum": (2, 0, 2, 5),
+    "rolling-cylinder-energy": (2, 1, 1, 4),
     "yo-yo": (2, 1, 1, 3),
     "disk-rolling-with-slip": (2, 0, 2, 3),
 }
@@ -80,6 +118,9 @@ def test_hand_derived_equations_match_the_reference(name):
     labels = judge.labels
     for parsed, expected in zip(mech.model.equations, HAND_DERIVED[name], strict=True):
         v = judge.equation(1, parsed)
+        if expected == "energy":  # a first integral: right through its time derivative
+            assert (v.verdict, v.first_integral) == ("combination", True), parsed.text
+            continue
         assert v.verdict == "matches", (parsed.text, v.verdict)
         got = "constraints" if v.kinematic else labels[v.target]
         assert got == expected
@@ -182,6 +223,11 @@ def lagrange_equations(mech):
 
 LAGRANGIAN = [
     "driven-wheel",
+    "atwood-massive-pulley",
+    "double-pendulum-rods",
+    "spring-mass-incline-damped",
+    "cart-pendulum",
+    "rolling-cylinder-energy",
     "rolling-disk-icr",
     "rolling-disk-center",
     "rod-pinned",

@@ -12,6 +12,7 @@ from pathlib import Path
 from .feedback import Diagnosis, explain, show
 from .load import InputInvalid, SourceError, read_problem_file
 from .mechanics import DegreesOfFreedom, build_model, derive
+from .mechanics.interactions import third_law_mismatches
 from .scene import build_scene
 from .verdicts import CheckTimeout, Judge
 from .verdicts import time_limit as verdict_time_limit
@@ -95,6 +96,7 @@ def check_file(
         )
         if v.parsed.error is not None:
             result.errors.append(v.parsed.error)
+    result.problems += third_law_mismatches(model)
     not_fixed = judge.reference_undetermined()
     if not_fixed and model.instant and not judge.reference_undetermined(instant=False):
         names = ", ".join(map(str, not_fixed))

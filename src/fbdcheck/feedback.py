@@ -70,16 +70,41 @@ def aimed_at(verdict: EquationVerdict, judge: Judge) -> int | None:
     agree = judge.tester.agreement(verdict.row)[: len(reference)]
     mine = verdict.row.expr.free_symbols
 
+    named = written & set(judge.accelerations)
+
     def score(i: int) -> tuple[float, int, float]:
         accelerations = set(reference[i].accelerations)
-        named = written & set(judge.accelerations)
         return (
-            jaccard(named, accelerations),
+            jaccard(named, accelerations) if named else 0.0,
             agree[i],
             jaccard(mine, judge.reference[i].free_symbols),
         )
 
     return max(range(len(reference)), key=score)
+
+
+def constraint_attempt(verdict: EquationVerdict, judge: Judge) -> str | None:
+    """The constraint a wrong acceleration-level relation restates, if it is one.
+
+    It names accelerations, no unknown force, and no constant the constraints
+    do not use (so ``y2'' = y1''`` qualifies, ``m*y1'' = m*g`` does not).
+    """
+    if verdict.parsed.lhs is None or not judge.mech.model.constraints:
+        return None
+    written = (verdict.parsed.lhs - verdict.parsed.rhs).free_symbols
+    if not written & set(judge.accelerations) or written & set(judge.mech.model.unknowns):
+        return None
+    constants = {s for s in written if str(s).rstrip("'") not in judge.mech.model.coordinates}
+    best, best_score = None, 0.0
+    for node, residual in judge.mech.model.constraints:
+        if not constants <= residual.free_symbols:
+            continue
+        coordinates = {str(s).rstrip("'") for s in residual.free_symbols}
+        named = {str(s).rstrip("'") for s in written} - {str(c) for c in constants}
+        score = jaccard(named, coordinates & set(judge.mech.model.coordinates))
+        if score > best_score:
+            best, best_score = node.text, score
+    return best
 
 
 ENERGY_WRONG = (
@@ -132,6 +157,12 @@ def explain(verdict: EquationVerdict, judge: Judge) -> Feedback:
     if kind == "combination":
         used = ", ".join(labels[i] for i in verdict.involved) or "the reference equations"
         return Feedback(None, f"correct: a combination of {used}" + notes)
+    if kind == "wrong" and (constraint := constraint_attempt(verdict, judge)):
+        message = (
+            f"wrong: it does not follow from the constraint {constraint} "
+            "(differentiated to acceleration level)"
+        )
+        return Feedback("constraints", message)
     if kind == "wrong":
         i = aimed_at(verdict, judge)
         if i is None:

@@ -31,7 +31,7 @@ _FUNCTIONS = {
     sympy.acos: cmath.acos,
     sympy.atan: cmath.atan,
     sympy.Abs: abs,
-    sympy.sign: lambda z: (z > 0) - (z < 0),
+    sympy.sign: lambda z: (z.real > 0) - (z.real < 0),
     sympy.cot: lambda z: 1 / cmath.tan(z),
     sympy.sec: lambda z: 1 / cmath.cos(z),
     sympy.csc: lambda z: 1 / cmath.sin(z),

@@ -1,0 +1,153 @@
+"""Systems of bodies, internal forces, springs and dampers, energy: right and wrong."""
+
+import pytest
+
+from fbdcheck.load import InputInvalid, parse_yaml
+from fbdcheck.mechanics import build_model
+from fbdcheck.scene import build_scene
+
+from .conftest import PROBLEMS, problem_text
+
+WRONG_VARIANTS = [
+    # a wrong constraint, written by the student as an equation
+    ("atwood-massive-pulley", "  - Ox = 0\n", "  - Ox = 0\n  - y2'' = y1''\n", "constraints"),
+    # the pulley treated as massless on one side of the moment equation
+    ("atwood-massive-pulley", "r*T1 - r*T2 = M*r^2/2*theta''", "r*T1 - r*T2 = 0",
+     "pulley: moments about O"),
+    # the internal force with the wrong sign on one body
+    ("cart-pendulum", "  - M*X'' = -Px", "  - M*X'' = Px", "cart: forces along x"),
+    # rod 2 about the moving joint J without m*r_JC x a_J (EQ 8 where it fails)
+    ("double-pendulum-rods",
+     " + m*L^2/2*(cos(theta2 - theta1)*theta1'' + sin(theta2 - theta1)*theta1'^2)", "",
+     "rod2: moments about J"),
+    # spring force with the wrong sign; damper left out
+    ("spring-mass-incline-damped", "- k*(x - l0) - c*x'", "+ k*(x - l0) - c*x'",
+     "block: forces along x"),
+    ("spring-mass-incline-damped", "- k*(x - l0) - c*x'", "- k*(x - l0)", "block: forces along x"),
+    # the plank's friction reaction forgotten
+    ("disk-on-moving-plank", "M*X'' = P - F", "M*X'' = P", "plank: forces along x"),
+    # energy: the rotational kinetic energy left out
+    ("rolling-cylinder-energy", " + 1/2*(m*R^2/2)*theta'^2", "", "energy"),
+]  # fmt: skip
+
+
+@pytest.mark.parametrize(("problem", "old", "new", "target"), WRONG_VARIANTS)
+def test_wrong_variants_are_rejected_and_named(variant, problem, old, new, target):
+    result = variant(problem, old, new)
+    wrong = [e for e in result.equations if e.verdict == "wrong"]
+    assert [e.target for e in wrong] == [target], [(e.text, e.message) for e in result.equations]
+    assert result.status == "fail"
+
+
+def test_internal_force_with_the_same_sign_on_both_bodies(variant):
+    result = variant(
+        "cart-pendulum",
+        "  pin:   {between: [rod, cart], at: P, vector: [Px, Py]}",
+        "  pin:   {body: rod, at: P, vector: [Px, Py]}\n"
+        "  pin_on_cart: {body: cart, at: P, vector: [Px, Py]}",
+    )
+    assert result.status == "fail"
+    (problem,) = result.problems
+    assert "same sign on both bodies" in problem and "third law" in problem
+
+
+def test_separately_drawn_bodies_that_agree_pass(variant):
+    result = variant(
+        "cart-pendulum",
+        "  pin:   {between: [rod, cart], at: P, vector: [Px, Py]}",
+        "  pin:   {body: rod, at: P, vector: [Px, Py]}\n"
+        "  pin_on_cart: {body: cart, at: P, vector: [-Px, -Py]}",
+    )
+    assert result.status == "pass" and result.problems == []
+
+
+def test_conservative_energy_with_friction_present_is_wrong_and_says_why(variant):
+    result = variant(
+        "disk-rolling-with-slip",
+        "  - N = m*g\n",
+        "  - N = m*g\n  - 1/2*m*x'^2 + 1/4*m*R^2*theta'^2 = 0\n",
+    )
+    e = result.equations[2]
+    assert e.verdict == "wrong" and e.target == "energy"
+    assert "friction does work" in e.message
+
+
+def test_energy_constant_is_checked_at_the_initial_state(variant):
+    result = variant(
+        "rolling-cylinder-energy", "- m*g*sin(beta)*x = 0", "- m*g*sin(beta)*x = m*g*R"
+    )
+    assert result.equations[0].verdict == "wrong"
+    assert "constant is not" in result.equations[0].message
+    no_initial = variant("rolling-cylinder-energy", 'initial: {theta: 0, "theta\'": 0}\n', "")
+    assert no_initial.equations[0].verdict == "combination"
+    assert "not checked" in no_initial.equations[0].message
+
+
+def test_a_momentum_first_integral_is_correct(check_yaml):
+    text = problem_text("cart-pendulum").replace(
+        "equations:\n", "equations:\n  - M*X' + m*(X' + L/2*cos(theta)*theta') = 0\n"
+    )
+    result = check_yaml(text)
+    assert result.equations[0].verdict == "combination"
+    assert "first integral" in result.equations[0].message
+
+
+def test_the_energy_equation_counts_toward_sufficiency(variant):
+    result = variant("rolling-cylinder-energy", "  - m*x'' = m*g*sin(beta) - F\n", "")
+    assert result.undetermined == ["F"]  # x'' is fixed by the energy equation's rate
+
+
+def scene_errors(text):
+    with pytest.raises(InputInvalid) as info:
+        build_model(build_scene(parse_yaml(text)))
+    return [e.message for e in info.value.errors]
+
+
+def test_between_and_spring_validation():
+    base = problem_text("cart-pendulum")
+    assert any("exactly 2 bodies" in m for m in scene_errors(base.replace("[rod, cart]", "[rod]")))
+    assert any(
+        "same body twice" in m for m in scene_errors(base.replace("[rod, cart]", "[rod, rod]"))
+    )
+    assert any(
+        "needs at:" in m
+        for m in scene_errors(base.replace(", at: P, vector: [Px", ", vector: [Px"))
+    )
+    assert any(
+        "not both" in m
+        for m in scene_errors(
+            base.replace("{between: [rod, cart],", "{body: rod, between: [rod, cart],")
+        )
+    )
+    spring = problem_text("spring-mass-incline-damped")
+    assert any(
+        "not the distance" in m for m in scene_errors(spring.replace("length: x}", "length: 2*x}"))
+    )
+    assert any("anchor" in m for m in scene_errors(spring.replace(" anchor: O,", "")))
+    assert any(
+        "stiffness:, damping:" in m
+        for m in scene_errors(spring.replace("stiffness: k, natural_length: l0, damping: c, ", ""))
+    )
+
+
+def test_spring_without_a_stated_length_is_never_wrong(check_yaml):
+    text = problem_text("spring-mass-incline-damped").replace(", length: x}", "}")
+    result = check_yaml(text)
+    # k*(x - l0) assumes x > 0, while the distance is |x|: honest, not wrong
+    assert [e.verdict for e in result.equations] == ["undecided", "matches"]
+    assert "floating-point check" in result.equations[0].message
+
+
+def test_all_new_problems_pass_and_the_count_is_right():
+    from fbdcheck.check import check_file
+
+    names = [
+        "atwood-massive-pulley",
+        "double-pendulum-rods",
+        "disk-on-moving-plank",
+        "spring-mass-incline-damped",
+        "cart-pendulum",
+        "rolling-cylinder-energy",
+    ]
+    for name in names:
+        assert check_file(PROBLEMS / f"{name}.yaml").status == "pass", name
