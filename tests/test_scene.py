@@ -86,5 +86,10 @@ def test_constraints_must_relate_coordinates():
     assert any("position or velocity" in m for m in errors(GOOD + "constraints: [\"x'' = 0\"]\n"))
 
 
-def test_dimension_three_is_refused_clearly():
-    assert any("not supported yet" in m for m in errors("dimension: 3\n" + GOOD))
+def test_dimension_is_two_or_three_and_vectors_follow_it():
+    assert any("must be 2 or 3" in m for m in errors("dimension: 4\n" + GOOD))
+    assert any("a 3D vector has 3" in m for m in errors("dimension: 3\n" + GOOD))
+    assert build_scene(parse_yaml(GOOD)).dimension == 2
+    spatial = GOOD.replace("C: [x, y]", "C: [x, y, 0]").replace("P: [x, 0]", "P: [x, 0, 0]")
+    spatial = spatial.replace("[0, -m*g]", "[0, -m*g, 0]")
+    assert build_scene(parse_yaml(spatial)).dimension == 3  # inferred from the points

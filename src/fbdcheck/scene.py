@@ -26,6 +26,8 @@ TOP_LEVEL_KEYS = (
     "bodies",
     "forces",
     "couples",
+    "frames",
+    "speeds",
     "springs",
     "gravity",
     "unknowns",
@@ -37,7 +39,11 @@ TOP_LEVEL_KEYS = (
     "initial",
     "tolerance",
 )
-BODY_KEYS = ("mass", "center", "inertia", "angle")
+BODY_KEYS = ("mass", "center", "inertia", "angle", "frame", "about")
+FRAME_KEYS = ("parent", "angle", "rotations")
+VECTOR_KEYS = ("in", "from", "components")
+AXES = ("x", "y", "z")
+INERTIAL = "N"
 FORCE_KEYS = ("body", "between", "at", "vector")
 SPRING_KEYS = (
     "body",
@@ -77,12 +83,33 @@ class Coordinate:
 
 
 @dataclass
+class VectorSpec:
+    """Components, in the inertial frame or in ``frame``; a point may be ``origin`` + vector."""
+
+    components: list[Scalar]
+    node: Node
+    frame: Scalar | None = None
+    origin: Scalar | None = None
+
+
+@dataclass
+class Frame:
+    """A frame rotating relative to its parent: successive body-fixed rotations."""
+
+    name: Scalar
+    parent: Scalar | None  # None: the inertial frame N
+    rotations: list[tuple[Scalar, Scalar]]  # (axis x|y|z, angle expression)
+
+
+@dataclass
 class Body:
     name: Scalar
     mass: Scalar
     center: Scalar
-    inertia: Scalar | None
+    inertia: Scalar | list[Scalar] | list[list[Scalar]] | None
     angle: Scalar | None
+    frame: Scalar | None = None  # 3D: the body-fixed frame
+    about: Scalar | None = None  # the point the inertia is given about (default: the centre)
 
     @property
     def is_particle(self) -> bool:
@@ -94,7 +121,7 @@ class Force:
     name: Scalar
     body: Scalar
     at: Scalar | None  # None: the body's centre
-    vector: list[Scalar]
+    vector: VectorSpec
     reaction_on: Scalar | None = None  # `between: [A, B]`: B feels the opposite force
 
 
@@ -116,7 +143,7 @@ class Spring:
 class Couple:
     name: Scalar
     body: Scalar
-    moment: Scalar
+    moment: Scalar | VectorSpec  # planar: a scalar (ccw); 3D: a vector
 
 
 @dataclass
@@ -127,12 +154,14 @@ class Scene:
     dimension: int = 2
     given: dict[str, Given] = field(default_factory=dict)
     coordinates: dict[str, Coordinate] = field(default_factory=dict)
-    points: dict[str, list[Scalar]] = field(default_factory=dict)
+    speeds: dict[str, Scalar] = field(default_factory=dict)  # generalized speeds, as rates
+    frames: dict[str, Frame] = field(default_factory=dict)
+    points: dict[str, VectorSpec] = field(default_factory=dict)
     bodies: dict[str, Body] = field(default_factory=dict)
     forces: list[Force] = field(default_factory=list)
     couples: list[Couple] = field(default_factory=list)
     springs: list[Spring] = field(default_factory=list)
-    gravity: list[Scalar] | None = None
+    gravity: VectorSpec | None = None
     unknowns: list[Scalar] = field(default_factory=list)
     constraints: list[Scalar] = field(default_factory=list)
     moments: dict[str, Scalar] = field(default_factory=dict)
@@ -210,9 +239,15 @@ class _Builder:
         title = root.get("title")
         if isinstance(title, Scalar):
             scene.title = title.text
-        self.dimension(root.get("dimension"), scene)
+        self.dimension(root, scene)
         self.given(root, scene)
         self.coordinates(root, scene)
+        m = self.mapping(root.get("speeds"), "speeds")
+        for key, value in m.entries if m else []:
+            expr = self.scalar(value, f"speed {key.text}")
+            if self.name(key, "speed") and expr is not None:
+                scene.speeds[key.text] = expr
+        self.frames(root, scene)
         self.points(root, scene)
         self.bodies(root, scene)
         self.forces(root, scene)
@@ -242,14 +277,72 @@ class _Builder:
         self.duplicate_names(scene)
         return scene
 
-    def dimension(self, node: Node | None, scene: Scene) -> None:
-        s = self.scalar(node, "dimension")
-        if s is None:
+    def dimension(self, root: Mapping, scene: Scene) -> None:
+        """Stated, or 3 if the scene has rotations or a 3-component point, else 2."""
+        s = self.scalar(root.get("dimension"), "dimension")
+        if s is not None:
+            if s.text in ("2", "3"):
+                scene.dimension = int(s.text)
+            else:
+                self.error(s, f"dimension must be 2 or 3, not {s.text!r}")
             return
-        if s.text == "3":
-            self.error(s, "3D problems are not supported yet; this version checks planar scenes")
-        elif s.text != "2":
-            self.error(s, f"dimension must be 2 or 3, not {s.text!r}")
+        frames, points = root.get("frames"), root.get("points")
+        if isinstance(frames, Mapping) and any(
+            isinstance(f, Mapping) and f.get("rotations") is not None for _, f in frames.entries
+        ):
+            scene.dimension = 3
+        elif isinstance(points, Mapping) and any(
+            isinstance(v, Sequence) and len(v.items) == 3 for _, v in points.entries
+        ):
+            scene.dimension = 3
+
+    def frames(self, root: Mapping, scene: Scene) -> None:
+        m = self.mapping(root.get("frames"), "frames")
+        for key, value in m.entries if m else []:
+            spec = self.mapping(value, f"frame {key.text}")
+            if spec is None or not self.name(key, "frame"):
+                continue
+            if key.text == INERTIAL:
+                self.error(key, "'N' is the inertial frame; it needs no declaration")
+                continue
+            self.keys(spec, FRAME_KEYS, f"frame {key.text!r}")
+            parent = self.scalar(spec.get("parent"), "parent")
+            if parent is not None and parent.text != INERTIAL and parent.text not in scene.frames:
+                hint = did_you_mean(parent.text, [INERTIAL, *scene.frames])
+                self.error(parent, f"parent {parent.text!r} is not a frame declared above{hint}")
+                continue
+            rotations = self.rotations(spec, key, scene)
+            if rotations is not None:
+                scene.frames[key.text] = Frame(key, parent, rotations)
+
+    def rotations(self, spec: Mapping, key: Scalar, scene: Scene):  # noqa: ANN201
+        angle, rotations = spec.get("angle"), spec.get("rotations")
+        if (angle is None) == (rotations is None):
+            self.error(
+                key,
+                f"frame {key.text!r} needs angle: (about z) or rotations: [[axis, "
+                "angle], ...] (not both)",
+            )
+            return None
+        if angle is not None:
+            a = self.scalar(angle, "angle")
+            return [(Scalar(a.line, a.column, text="z"), a)] if a is not None else None
+        out = []
+        for item in self.sequence(rotations, "rotations"):
+            if not isinstance(item, Sequence) or len(item.items) != 2:
+                self.error(item, "each rotation is [axis, angle], like [z, psi]")
+                return None
+            axis, a = (self.scalar(i, "rotation") for i in item.items)
+            if axis is None or a is None:
+                return None
+            if axis.text not in AXES:
+                self.error(axis, f"rotation axis must be x, y or z, not {axis.text!r}")
+                return None
+            out.append((axis, a))
+        if out and scene.dimension == 2 and any(axis.text != "z" for axis, _ in out):
+            self.error(key, "a planar frame rotates about z only")
+            return None
+        return out
 
     def given(self, root: Mapping, scene: Scene) -> None:
         m = self.mapping(root.get("given"), "given")
@@ -282,22 +375,56 @@ class _Builder:
                     key, self.scalar(value, f"unit of {key.text}")
                 )
 
-    def vector(self, node: Node | None, what: str, at: Node) -> list[Scalar] | None:
+    def vector(
+        self,
+        node: Node | None,
+        what: str,
+        at: Node,
+        scene: Scene | None = None,
+        point: bool = False,
+    ) -> VectorSpec | None:
+        """``[x, y(, z)]``, or ``{in: B, components: [...]}`` (points also ``from: P``)."""
         if node is None:
             self.error(at, f"{what} is missing")
             return None
+        n = scene.dimension if scene is not None else 2
+        frame = origin = None
+        if isinstance(node, Mapping) and scene is not None:
+            self.keys(node, VECTOR_KEYS if point else VECTOR_KEYS[:1] + VECTOR_KEYS[2:], what)
+            frame = self.scalar(node.get("in"), "in")
+            if frame is not None and frame.text != INERTIAL and frame.text not in scene.frames:
+                hint = did_you_mean(frame.text, [INERTIAL, *scene.frames])
+                self.error(frame, f"{frame.text!r} is not a declared frame{hint}")
+                return None
+            origin = self.scalar(node.get("from"), "from")
+            if origin is not None and origin.text not in scene.points:
+                self.error(
+                    origin,
+                    f"from: {origin.text!r} is not a point declared above"
+                    + did_you_mean(origin.text, list(scene.points)),
+                )
+                return None
+            components = node.get("components")
+            if components is None:
+                self.error(node, f"{what} needs components: [...]")
+                return None
+            node = components
         if not isinstance(node, Sequence):
             self.error(node, f"{what} must be a list of components like [Fx, Fy]")
             return None
-        if len(node.items) != 2:
+        if len(node.items) != n:
+            example = "[x, y]" if n == 2 else "[x, y, z]"
+            kind = "a planar vector" if n == 2 else "a 3D vector"
             self.error(
                 node,
                 f"{what} has {len(node.items)} component{'s' if len(node.items) != 1 else ''}; "
-                "a planar vector has 2: [x, y]",
+                f"{kind} has {n}: {example}",
             )
             return None
         parts = [self.scalar(item, f"a component of {what}") for item in node.items]
-        return None if any(p is None for p in parts) else parts  # type: ignore[return-value]
+        if any(p is None for p in parts):
+            return None
+        return VectorSpec(parts, node, frame, origin)  # type: ignore[arg-type]
 
     def points(self, root: Mapping, scene: Scene) -> None:
         m = self.mapping(root.get("points"), "points")
@@ -307,7 +434,7 @@ class _Builder:
             if key.text == ICR:
                 self.error(key, "'ICR' is reserved: it names the instantaneous centre of rotation")
                 continue
-            vec = self.vector(value, f"point {key.text}", key)
+            vec = self.vector(value, f"point {key.text}", key, scene, point=True)
             if vec is not None:
                 scene.points[key.text] = vec
 
@@ -358,17 +485,62 @@ class _Builder:
                 )
             if center is not None and not self.point_ref(center, scene, "center"):
                 center = None
-            inertia = self.scalar(spec.get("inertia"), "inertia")
-            angle = self.scalar(spec.get("angle"), "angle")
-            if inertia is not None and angle is None:
-                self.error(key, f"rigid body {key.text!r} needs angle: (its orientation, ccw)")
-            if inertia is None and angle is not None:
-                self.error(
-                    angle,
-                    f"body {key.text!r} has an angle but no inertia: (a particle has no angle)",
-                )  # noqa: E501
-            if mass is not None and center is not None:
-                scene.bodies[key.text] = Body(key, mass, center, inertia, angle)
+            if scene.dimension == 3:
+                body = self.spatial_body(key, spec, mass, center, scene)
+            else:
+                body = self.planar_body(key, spec, mass, center)
+            if body is not None:
+                scene.bodies[key.text] = body
+
+    def planar_body(self, key: Scalar, spec: Mapping, mass, center) -> Body | None:  # noqa: ANN001
+        inertia = self.scalar(spec.get("inertia"), "inertia")
+        angle = self.scalar(spec.get("angle"), "angle")
+        for extra in ("frame", "about"):
+            if spec.get(extra) is not None:
+                self.error(spec.get(extra), f"{extra}: is for 3D bodies (dimension: 3)")
+        if inertia is not None and angle is None:
+            self.error(key, f"rigid body {key.text!r} needs angle: (its orientation, ccw)")
+        if inertia is None and angle is not None:
+            self.error(
+                angle, f"body {key.text!r} has an angle but no inertia: (a particle has none)"
+            )
+        if mass is None or center is None:
+            return None
+        return Body(key, mass, center, inertia, angle)
+
+    def spatial_body(self, key: Scalar, spec: Mapping, mass, center, scene: Scene):  # noqa: ANN001, ANN201
+        """A 3D body: inertia [I1, I2, I3] (principal, in ``frame``) or a 3×3 tensor."""
+        node, frame = spec.get("inertia"), self.scalar(spec.get("frame"), "frame")
+        about = self.scalar(spec.get("about"), "about")
+        if spec.get("angle") is not None:
+            self.error(spec.get("angle"), "a 3D body's orientation is its frame: (not angle:)")
+        inertia = None
+        if node is not None:
+            rows = node.items if isinstance(node, Sequence) else []
+            if len(rows) == 3 and all(isinstance(r, Scalar) for r in rows):
+                inertia = [self.scalar(r, "a principal moment") for r in rows]
+            elif len(rows) == 3 and all(
+                isinstance(r, Sequence) and len(r.items) == 3 for r in rows
+            ):
+                inertia = [[self.scalar(c, "an inertia component") for c in r.items] for r in rows]
+            else:
+                self.error(node, "a 3D inertia is [I1, I2, I3] (principal) or a 3×3 [[...], ...]")
+                return None
+            if frame is None:
+                self.error(key, f"rigid body {key.text!r} needs frame: (its body-fixed frame)")
+                return None
+        if frame is not None and frame.text not in scene.frames:
+            self.error(
+                frame,
+                f"{frame.text!r} is not a declared frame"
+                + did_you_mean(frame.text, list(scene.frames)),
+            )
+            return None
+        if about is not None and not self.point_ref(about, scene, "about"):
+            return None
+        if mass is None or center is None:
+            return None
+        return Body(key, mass, center, inertia, None, frame, about)
 
     def acted_on(self, spec: Mapping, key: Scalar, scene: Scene, what: str, count: int = 2):
         """The bodies a force or spring acts on: ``body: B`` or ``between: [A, B]``."""
@@ -407,7 +579,7 @@ class _Builder:
             if bodies is not None and len(bodies) == 2 and at is None:
                 self.error(key, f"interaction {key.text!r} needs at: (the point where it acts)")
                 ok = False
-            vec = self.vector(spec.get("vector"), f"vector of force {key.text}", key)
+            vec = self.vector(spec.get("vector"), f"vector of force {key.text}", key, scene)
             if ok and vec is not None and bodies:
                 reaction = bodies[1] if len(bodies) == 2 else None
                 scene.forces.append(Force(key, bodies[0], at, vec, reaction))
@@ -468,16 +640,20 @@ class _Builder:
                 continue
             self.keys(spec, COUPLE_KEYS, f"couple {key.text!r}")
             body = self.scalar(spec.get("body"), "body")
-            moment = self.scalar(spec.get("moment"), "moment")
             if spec.get("moment") is None:
                 self.error(key, f"couple {key.text!r} has no moment:")
+                continue
+            if scene.dimension == 3:
+                moment = self.vector(spec.get("moment"), f"moment of couple {key.text}", key, scene)
+            else:
+                moment = self.scalar(spec.get("moment"), "moment")
             if self.body_ref(body, scene, "body") and body and moment:
                 scene.couples.append(Couple(key, body, moment))
 
     def gravity(self, root: Mapping, scene: Scene) -> None:
         node = root.get("gravity")
         if node is not None:
-            scene.gravity = self.vector(node, "gravity", node)
+            scene.gravity = self.vector(node, "gravity", node, scene)
 
     def moments(self, root: Mapping, scene: Scene) -> None:
         m = self.mapping(root.get("moments"), "moments")
@@ -497,6 +673,7 @@ class _Builder:
         groups = [
             ("given", [g.name for g in scene.given.values()]),
             ("coordinate", [c.name for c in scene.coordinates.values()]),
+            ("speed", [Scalar(v.line, v.column, text=k) for k, v in scene.speeds.items()]),
             ("unknown", scene.unknowns),
         ]
         for kind, names in groups:

@@ -13,14 +13,20 @@ import sympy
 
 from .kinematics import Reduction
 from .model import Model, Vector
-from .newton_euler import body_kinematics
+from .newton_euler import body_kinematics, cross3, sub
+
+
+def dot(a: Vector, b: Vector) -> sympy.Expr:
+    return sum((x * y for x, y in zip(a, b, strict=True)), sympy.Integer(0))
 
 
 def material_velocity(model: Model, red: Reduction, body: str, point: str) -> Vector:
     """Velocity of the body's material point at ``point``: v_C + ω × (r_P − r_C)."""
     kin = body_kinematics(model, red, body)
     p = tuple(red.reduce(c) for c in model.points[point])
-    r = (p[0] - kin.position[0], p[1] - kin.position[1])
+    r = sub(p, kin.position)
+    if model.dimension == 3:
+        return tuple(v + w for v, w in zip(kin.velocity, cross3(kin.omega, r), strict=True))
     return (kin.velocity[0] - kin.omega * r[1], kin.velocity[1] + kin.omega * r[0])
 
 
@@ -35,10 +41,11 @@ def nonconservative_power(model: Model, red: Reduction) -> list[tuple[str, sympy
         if not names & varying:  # a constant force: its work is −ΔV of V = −F·r
             continue
         v = material_velocity(model, red, f.body, f.at)
-        out.append((f.name, red.reduce(f.vector[0] * v[0] + f.vector[1] * v[1])))
+        out.append((f.name, red.reduce(dot(f.vector, v))))
     for c in model.couples:
         omega = body_kinematics(model, red, c.body).omega
-        out.append((f"couple {c.name}", red.reduce(c.moment * omega)))
+        power = dot(c.moment, omega) if model.dimension == 3 else c.moment * omega
+        out.append((f"couple {c.name}", red.reduce(power)))
     return out
 
 

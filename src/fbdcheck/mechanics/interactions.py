@@ -24,10 +24,9 @@ def third_law_mismatches(model: Model) -> list[str]:
             shared = _symbols(a) & _symbols(b) & unknowns
             if not shared:
                 continue
-            total = [sympy.expand(a.vector[k] + b.vector[k]) for k in (0, 1)]
-            if total == [0, 0]:
+            if all(sympy.expand(x + y) == 0 for x, y in zip(a.vector, b.vector, strict=True)):
                 continue
-            same = [sympy.expand(a.vector[k] - b.vector[k]) for k in (0, 1)] == [0, 0]
+            same = all(sympy.expand(x - y) == 0 for x, y in zip(a.vector, b.vector, strict=True))
             names = ", ".join(sorted(map(str, shared)))
             out.append(
                 f"forces {a.name!r} on {a.body} and {b.name!r} on {b.body} act at {a.at} and "
@@ -39,4 +38,4 @@ def third_law_mismatches(model: Model) -> list[str]:
 
 
 def _symbols(force: ForceModel) -> set[sympy.Symbol]:
-    return force.vector[0].free_symbols | force.vector[1].free_symbols
+    return set().union(*(c.free_symbols for c in force.vector))

@@ -21,10 +21,10 @@ from ..expressions import (
     parse_expression,
 )
 from ..load import InputInvalid, Scalar, SourceError
-from ..scene import CENTER, Scene
+from ..scene import CENTER, INERTIAL, Scene, VectorSpec
 from .kinematics import time_derivative
 
-Vector = tuple[sympy.Expr, sympy.Expr]
+Vector = tuple[sympy.Expr, ...]  # components in the inertial frame N: 2 planar, 3 in 3D
 
 
 def locate(node: Scalar, offset: int, message: str) -> SourceError:
@@ -44,10 +44,25 @@ class BodyModel:
     inertia: sympy.Expr | None  # about the centre, planar scalar; None: a particle
     angle: sympy.Expr | None
     source: Scalar
+    rotation: sympy.Matrix | None = None  # 3D: body-frame components -> N components
+    frame: str | None = None  # 3D: the body-fixed frame
+    inertia_tensor: sympy.Matrix | None = None  # 3D: I_C in the body frame's components
 
     @property
     def is_particle(self) -> bool:
-        return self.inertia is None
+        return self.inertia is None and self.inertia_tensor is None
+
+
+def rotation(axis: str, angle: sympy.Expr, dimension: int) -> sympy.Matrix:
+    """Components in the parent frame of the unit vectors of a frame turned by ``angle``."""
+    c, s = sympy.cos(angle), sympy.sin(angle)
+    if dimension == 2:
+        return sympy.Matrix([[c, -s], [s, c]])
+    if axis == "x":
+        return sympy.Matrix([[1, 0, 0], [0, c, -s], [0, s, c]])
+    if axis == "y":
+        return sympy.Matrix([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+    return sympy.Matrix([[c, -s, 0], [s, c, 0], [0, 0, 1]])
 
 
 @dataclass
@@ -64,7 +79,7 @@ class ForceModel:
 class CoupleModel:
     name: str
     body: str
-    moment: sympy.Expr
+    moment: sympy.Expr | Vector  # planar: a scalar; 3D: a vector
     source: Scalar
 
 
@@ -102,6 +117,12 @@ class Model:
     instant: dict[sympy.Symbol, sympy.Expr] = field(default_factory=dict)
     initial: dict[sympy.Symbol, sympy.Expr] = field(default_factory=dict)  # for first integrals
     tolerance: sympy.Rational = sympy.Rational(1, 1000)
+    dimension: int = 2
+    frames: dict[str, sympy.Matrix] = field(default_factory=dict)  # N components of each basis
+    frame_chain: dict[str, tuple[str, list[tuple[str, sympy.Expr]]]] = field(
+        default_factory=dict
+    )  # frame -> (parent, [(axis, angle), ...])
+    speeds: dict[sympy.Symbol, sympy.Expr] = field(default_factory=dict)  # w, w' -> in q, q', q''
 
     @property
     def time(self) -> sympy.Symbol:
@@ -114,9 +135,12 @@ class _ModelBuilder:
         self.errors: list[SourceError] = []
         self.ns = Namespace(
             given=set(scene.given),
-            coordinates=set(scene.coordinates),
+            coordinates=set(scene.coordinates) | set(scene.speeds),
             unknowns={u.text for u in scene.unknowns},
         )
+        self.frames: dict[str, sympy.Matrix] = {INERTIAL: sympy.eye(scene.dimension)}
+        self.frame_chain: dict[str, tuple[str, list[tuple[str, sympy.Expr]]]] = {}
+        self.points: dict[str, Vector] = {}
 
     def expr(self, node: Scalar, ns: Namespace | None = None) -> sympy.Expr | None:
         try:
@@ -125,11 +149,79 @@ class _ModelBuilder:
             self.errors.append(locate(node, exc.offset, exc.message))
             return None
 
-    def vector(self, nodes: list[Scalar]) -> Vector | None:
-        parts = [self.expr(n) for n in nodes]
+    def vector(self, spec: VectorSpec) -> Vector | None:
+        """Components in N: turned out of ``in:`` frame, added to ``from:`` point."""
+        parts = [self.expr(n) for n in spec.components]
         if any(p is None for p in parts):
             return None
-        return (parts[0], parts[1])  # type: ignore[return-value]
+        column = sympy.Matrix(parts)
+        if spec.frame is not None:
+            if spec.frame.text not in self.frames:
+                return None
+            column = self.frames[spec.frame.text] * column
+        if spec.origin is not None:
+            if spec.origin.text not in self.points:
+                return None
+            column += sympy.Matrix(self.points[spec.origin.text])
+        return tuple(column)
+
+    def build_frames(self) -> None:
+        for name, frame in self.scene.frames.items():
+            parent = frame.parent.text if frame.parent is not None else INERTIAL
+            if parent not in self.frames:
+                continue
+            matrix = self.frames[parent]
+            chain = []
+            for axis, node in frame.rotations:
+                angle = self.expr(node)
+                if angle is None:
+                    break
+                chain.append((axis.text, angle))
+                matrix = matrix * rotation(axis.text, angle, self.scene.dimension)
+            else:
+                self.frames[name] = matrix
+                self.frame_chain[name] = (parent, chain)
+
+    def body(self, name: str, b) -> BodyModel | None:  # noqa: ANN001
+        mass = self.expr(b.mass)
+        if mass is None:
+            return None
+        if self.scene.dimension == 2:
+            inertia = self.expr(b.inertia) if b.inertia is not None else None
+            angle = self.expr(b.angle) if b.angle is not None else None
+            if (b.inertia is not None and inertia is None) or (
+                b.angle is not None and angle is None
+            ):
+                return None
+            return BodyModel(name, mass, b.center.text, inertia, angle, b.name)
+        if b.inertia is None:
+            return BodyModel(name, mass, b.center.text, None, None, b.name)
+        r = self.frames.get(b.frame.text)
+        rows = b.inertia if isinstance(b.inertia[0], list) else None
+        entries = [[self.expr(c) for c in row] for row in rows] if rows else None
+        principal = None if rows else [self.expr(c) for c in b.inertia]
+        if r is None or (entries and any(e is None for row in entries for e in row)):
+            return None
+        if principal is not None and any(e is None for e in principal):
+            return None
+        tensor = sympy.Matrix(entries) if entries else sympy.diag(*principal)
+        if b.about is not None and b.about.text != b.center.text:
+            offset = sympy.Matrix(self.points[b.center.text]) - sympy.Matrix(
+                self.points[b.about.text]
+            )
+            d = sympy.simplify(r.T * offset)  # the centre from the pivot, in the body frame
+            tensor = tensor - mass * ((d.T * d)[0] * sympy.eye(3) - d * d.T)  # parallel axis
+        return BodyModel(
+            name,
+            mass,
+            b.center.text,
+            None,
+            None,
+            b.name,
+            r,
+            frame=b.frame.text,
+            inertia_tensor=tensor,
+        )
 
     def equation(self, node: Scalar, ns: Namespace | None = None) -> Parsed:
         try:
@@ -164,22 +256,17 @@ class _ModelBuilder:
                 value = self.expr(g.value, constants_only)
                 if value is not None:
                     given_values[sympy.Symbol(name, positive=True)] = value
-        points: dict[str, Vector] = {}
-        for name, comps in scene.points.items():
-            vec = self.vector(comps)
+        self.build_frames()
+        for name, spec in scene.points.items():
+            vec = self.vector(spec)
             if vec is not None:
-                points[name] = vec
+                self.points[name] = vec
+        points = self.points
         bodies: dict[str, BodyModel] = {}
         for name, b in scene.bodies.items():
-            mass = self.expr(b.mass)
-            inertia = self.expr(b.inertia) if b.inertia is not None else None
-            angle = self.expr(b.angle) if b.angle is not None else None
-            if (
-                mass is not None
-                and (b.inertia is None or inertia is not None)
-                and (b.angle is None or angle is not None)
-            ):
-                bodies[name] = BodyModel(name, mass, b.center.text, inertia, angle, b.name)
+            body = self.body(name, b)
+            if body is not None:
+                bodies[name] = body
         forces: list[ForceModel] = []
         for f in scene.forces:
             vec = self.vector(f.vector)
@@ -188,7 +275,7 @@ class _ModelBuilder:
                 at = f.at.text if f.at is not None else body.center.text
                 forces.append(ForceModel(f.name.text, f.body.text, at, vec, f.name))
                 if f.reaction_on is not None:  # Newton's third law: equal and opposite
-                    opposite = (-vec[0], -vec[1])
+                    opposite = tuple(-v for v in vec)
                     forces.append(
                         ForceModel(
                             f"{f.name.text} (on {f.reaction_on.text})",
@@ -204,13 +291,13 @@ class _ModelBuilder:
             g = self.vector(scene.gravity)
             if g is not None:
                 for name, b in bodies.items():
-                    weight = (b.mass * g[0], b.mass * g[1])
+                    weight = tuple(b.mass * gi for gi in g)
                     forces.append(
                         ForceModel(f"weight of {name}", name, b.center, weight, b.source, "weight")
                     )
         couples = []
         for c in scene.couples:
-            moment = self.expr(c.moment)
+            moment = self.vector(c.moment) if scene.dimension == 3 else self.expr(c.moment)
             if moment is not None:
                 couples.append(CoupleModel(c.name.text, c.body.text, moment, c.name))
         constraints = []
@@ -266,6 +353,10 @@ class _ModelBuilder:
             instant=instant,
             initial=initial,
             tolerance=tolerance,
+            dimension=scene.dimension,
+            frames=self.frames,
+            frame_chain=self.frame_chain,
+            speeds=self.speeds(),
         )
 
     def spring_forces(self) -> list[ForceModel]:
@@ -274,10 +365,10 @@ class _ModelBuilder:
         coordinates = list(self.scene.coordinates)
         for spring in self.scene.springs:
             ends = [*spring.at, *([spring.anchor] if spring.anchor is not None else [])]
-            p, q = (self.vector(self.scene.points[e.text]) for e in ends)
+            p, q = (self.points.get(e.text) for e in ends)
             if p is None or q is None:
                 continue
-            d = (q[0] - p[0], q[1] - p[1])
+            d = tuple(b - a for a, b in zip(p, q, strict=True))
             length = self.spring_length(spring, d)
             if length is None:
                 continue
@@ -293,7 +384,7 @@ class _ModelBuilder:
                 if c is None:
                     continue
                 tension += c * time_derivative(length, coordinates)
-            pull = (tension * d[0] / length, tension * d[1] / length)
+            pull = tuple(tension * di / length for di in d)
             first = ForceModel(
                 f"spring {spring.name.text}",
                 spring.bodies[0].text,
@@ -309,7 +400,7 @@ class _ModelBuilder:
                         f"spring {spring.name.text} (other end)",
                         spring.bodies[1].text,
                         spring.at[1].text,
-                        (-pull[0], -pull[1]),
+                        tuple(-v for v in pull),
                         spring.name,
                         "spring",
                     )
@@ -318,7 +409,7 @@ class _ModelBuilder:
 
     def spring_length(self, spring, d: Vector) -> sympy.Expr | None:  # noqa: ANN001
         """The stated ``length:`` (checked against the ends) or √(d·d)."""
-        squared = d[0] ** 2 + d[1] ** 2
+        squared = sum(di**2 for di in d)
         if spring.length is None:
             return sympy.sqrt(squared)
         length = self.expr(spring.length)
@@ -331,6 +422,21 @@ class _ModelBuilder:
             )
             return None
         return length
+
+    def speeds(self) -> dict[sympy.Symbol, sympy.Expr]:
+        """Generalized speeds (``w1: psi'*sin(theta) + ...``) and their rates, in coordinates."""
+        out: dict[sympy.Symbol, sympy.Expr] = {}
+        rates = Namespace(given=self.ns.given, coordinates=set(self.scene.coordinates))
+        for name, node in self.scene.speeds.items():
+            value = self.expr(node, rates)
+            if value is None:
+                continue
+            if any(coordinate_symbol(q, 2) in value.free_symbols for q in self.scene.coordinates):
+                self.errors.append(node.error("a speed is written with rates (x'), not x''"))
+                continue
+            out[coordinate_symbol(name)] = value
+            out[coordinate_symbol(name, 1)] = time_derivative(value, list(self.scene.coordinates))
+        return out
 
     def state(self, key_name: str) -> dict[sympy.Symbol, sympy.Expr]:
         """``instant:`` or ``initial:`` — values of coordinates and rates."""

@@ -20,7 +20,7 @@ from ..expressions import coordinate_symbol
 from ..load import InputInvalid
 from ..scene import CENTER, ICR
 from .kinematics import Reduction
-from .model import Model, Vector
+from .model import Model, Vector, rotation
 
 
 def cross(a: Vector, b: Vector) -> sympy.Expr:
@@ -29,7 +29,12 @@ def cross(a: Vector, b: Vector) -> sympy.Expr:
 
 
 def sub(a: Vector, b: Vector) -> Vector:
-    return (a[0] - b[0], a[1] - b[1])
+    return tuple(x - y for x, y in zip(a, b, strict=True))
+
+
+def cross3(a: Vector, b: Vector) -> Vector:
+    """a × b for 3D vectors."""
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
 @dataclass
@@ -51,6 +56,8 @@ class ReferenceEquation:
     def label(self) -> str:
         if self.kind == "moment":
             return f"{self.body}: moments about {self.point}"
+        if self.kind.startswith("moment"):
+            return f"{self.body}: moments about {self.point}, along the body's {self.kind[-1]} axis"
         return f"{self.body}: forces along {self.kind[-1]}"
 
 
@@ -59,18 +66,43 @@ class BodyKinematics:
     position: Vector
     velocity: Vector
     acceleration: Vector
-    omega: sympy.Expr
-    alpha: sympy.Expr
+    omega: sympy.Expr | Vector  # planar: a scalar (ccw); 3D: a vector in N components
+    alpha: sympy.Expr | Vector
+    body_omega: Vector | None = None  # 3D: ω in the body frame's components
 
 
 def body_kinematics(model: Model, red: Reduction, body: str) -> BodyKinematics:
+    """Centre position, velocity, acceleration; ω and α (scalars planar, vectors in 3D)."""
     b = model.bodies[body]
-    r = (red.reduce(model.points[b.center][0]), red.reduce(model.points[b.center][1]))
-    v = (red.derivative(r[0]), red.derivative(r[1]))
-    a = (red.derivative(v[0]), red.derivative(v[1]))
-    omega = red.derivative(b.angle) if b.angle is not None else sympy.Integer(0)
-    alpha = red.derivative(omega)
-    return BodyKinematics(r, v, a, omega, alpha)
+    r = tuple(red.reduce(c) for c in model.points[b.center])
+    v = tuple(red.derivative(c) for c in r)
+    a = tuple(red.derivative(c) for c in v)
+    if model.dimension == 2:
+        omega = red.derivative(b.angle) if b.angle is not None else sympy.Integer(0)
+        return BodyKinematics(r, v, a, omega, red.derivative(omega))
+    if b.rotation is None:
+        zero = (sympy.Integer(0),) * 3
+        return BodyKinematics(r, v, a, zero, zero)
+    rot = b.rotation.applyfunc(red.reduce)
+    body_rate = [red.reduce(c) for c in frame_rate(model, red, b.frame)]
+    omega = tuple(rot * sympy.Matrix(body_rate))
+    return BodyKinematics(r, v, a, omega, tuple(red.derivative(c) for c in omega), tuple(body_rate))
+
+
+def frame_rate(model: Model, red: Reduction, name: str) -> sympy.Matrix:
+    """ω of frame ``name`` in N, in its own components: each rotation's rate, carried through
+    the rotations after it (the derivative of a rotation sequence, without simplifying)."""
+    if name not in model.frame_chain:
+        return sympy.zeros(3, 1)
+    parent, chain = model.frame_chain[name]
+    turns = [rotation(axis, angle, 3) for axis, angle in chain]
+    after = sympy.eye(3)
+    rate = sympy.zeros(3, 1)
+    for (axis, angle), turn in zip(reversed(chain), reversed(turns), strict=True):
+        unit = sympy.Matrix([int(axis == "x"), int(axis == "y"), int(axis == "z")])
+        rate += after.T * unit * red.derivative(angle)
+        after = turn * after
+    return rate + after.T * frame_rate(model, red, parent)
 
 
 def instantaneous_center(kin: BodyKinematics) -> Vector | None:
@@ -89,6 +121,9 @@ def moment_point(model: Model, body: str, kin: BodyKinematics) -> tuple[str, Vec
     name = node.text if node is not None else CENTER
     if name == CENTER:
         return CENTER, kin.position
+    if name == ICR and model.dimension == 3:
+        assert node is not None
+        raise InputInvalid([node.error("ICR is a planar idea; in 3D take moments about a point")])
     if name == ICR:
         icr = instantaneous_center(kin)
         if icr is None:
@@ -106,30 +141,28 @@ def reference_equations(model: Model, red: Reduction) -> list[ReferenceEquation]
     """ΣF = m·a_C per body and ΣM_Q = I_C·α + m·r_QC × a_C per rigid body, reduced."""
     equations: list[ReferenceEquation] = []
 
-    def accelerations(*exprs: sympy.Expr) -> frozenset[sympy.Symbol]:
-        names = {str(s) for e in exprs for s in sympy.sympify(e).free_symbols}
-        return frozenset(coordinate_symbol(q, 2) for q in model.coordinates if q in names)
-
     for name, body in model.bodies.items():
         kin = body_kinematics(model, red, name)
-        translation = accelerations(*model.points[body.center])
+        translation = accelerations(model, *model.points[body.center])
         forces = [f for f in model.forces if f.body == name]
-        total = (
-            sum((f.vector[0] for f in forces), sympy.Integer(0)),
-            sum((f.vector[1] for f in forces), sympy.Integer(0)),
+        total = tuple(
+            sum((f.vector[k] for f in forces), sympy.Integer(0)) for k in range(model.dimension)
         )
-        for axis, k in (("x", 0), ("y", 1)):
+        for axis, k in zip("xyz", range(model.dimension), strict=False):
             force = ReferenceEquation(
                 name,
                 f"force {axis}",
                 None,
                 red.reduce(total[k]),
                 body.mass * kin.acceleration[k],
-                accelerations(model.points[body.center][k]),
+                accelerations(model, model.points[body.center][k]),
             )
             if force.residual != 0:  # 0 = 0 (nothing acts or moves along this axis) says nothing
                 equations.append(force)
         if body.is_particle:
+            continue
+        if model.dimension == 3:
+            equations += spatial_moments(model, red, name, kin, forces, translation)
             continue
         point, q = moment_point(model, name, kin)
         applied = sum(
@@ -139,7 +172,7 @@ def reference_equations(model: Model, red: Reduction) -> list[ReferenceEquation]
         inertia = body.inertia * kin.alpha + body.mass * cross(
             sub(kin.position, q), kin.acceleration
         )
-        rotation = accelerations(body.angle)
+        rotation = accelerations(model, body.angle)
         if point != CENTER:
             rotation |= translation
         equations.append(
@@ -148,3 +181,44 @@ def reference_equations(model: Model, red: Reduction) -> list[ReferenceEquation]
             )
         )
     return equations
+
+
+def accelerations(model: Model, *exprs: sympy.Expr) -> frozenset[sympy.Symbol]:
+    """The accelerations of the coordinates that ``exprs`` mention (for aiming feedback)."""
+    names = {str(s) for e in exprs for s in sympy.sympify(e).free_symbols}
+    return frozenset(coordinate_symbol(q, 2) for q in model.coordinates if q in names)
+
+
+def spatial_moments(
+    model: Model, red: Reduction, name: str, kin: BodyKinematics, forces: list, translation
+) -> list[ReferenceEquation]:  # noqa: ANN001
+    """ΣM_Q = I_C·α + ω × (I_C·ω) + m·r_QC × a_C, three components in N (DESIGN §2)."""
+    body = model.bodies[name]
+    point, q = moment_point(model, name, kin)
+    applied = [sympy.Integer(0)] * 3
+    for f in forces:
+        arm = cross3(sub(model.points[f.at], q), f.vector)
+        applied = [a + b for a, b in zip(applied, arm, strict=True)]
+    for c in model.couples:
+        if c.body == name:
+            applied = [a + b for a, b in zip(applied, c.moment, strict=True)]
+    # Euler's form, in the body frame: I·α + ω × (I·ω) + m·r_QC × a_C, with I constant there
+    to_body = body.rotation.applyfunc(red.reduce).T
+    inertia = body.inertia_tensor
+    w = sympy.Matrix(kin.body_omega)
+    dw = w.applyfunc(red.derivative)  # α in body components (ω × ω = 0)
+    gyroscopic = sympy.Matrix(cross3(tuple(w), tuple(inertia * w)))
+    transport = to_body * sympy.Matrix(cross3(sub(kin.position, q), kin.acceleration))
+    rhs_b = inertia * dw + gyroscopic + body.mass * transport
+    applied_b = to_body * sympy.Matrix(applied)
+    rotation = accelerations(model, *body.rotation)
+    if point != CENTER:
+        rotation |= translation
+    out = []
+    for k, axis in enumerate("xyz"):
+        equation = ReferenceEquation(
+            name, f"moment {axis}", point, red.reduce(applied_b[k]), red.reduce(rhs_b[k]), rotation
+        )
+        if equation.residual != 0:
+            out.append(equation)
+    return out

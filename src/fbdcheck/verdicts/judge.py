@@ -122,6 +122,8 @@ class Judge:
         self, expr: sympy.Expr, values: bool = False, instant: bool = True
     ) -> tuple[sympy.Expr, list[str]]:
         """Reduce to free coordinates, apply the instant (and given values), clear denominators."""
+        if self.mech.model.speeds:  # generalized speeds -> coordinate rates
+            expr = expr.xreplace(self.mech.model.speeds)
         e = self.mech.reduction.reduce(expr)
         if instant and self.instant:
             e = e.xreplace(self.instant)
@@ -181,8 +183,9 @@ class Judge:
 
     @property
     def accelerations(self) -> list[sympy.Symbol]:
-        """The accelerations of all coordinates, free or not."""
-        return [coordinate_symbol(q, 2) for q in self.mech.model.coordinates]
+        """The accelerations of all coordinates, free or not (and rates of generalized speeds)."""
+        speeds = [s for s in self.mech.model.speeds if str(s).endswith("'")]
+        return [coordinate_symbol(q, 2) for q in self.mech.model.coordinates] + speeds
 
     def is_kinematic(self, expr: sympy.Expr) -> bool:
         """No unknown force and no acceleration: a relation among coordinates and rates."""
