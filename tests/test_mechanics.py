@@ -74,6 +74,16 @@ HAND_DERIVED = {
         "rod: moments about C",
     ],
     "rolling-cylinder-energy": ["energy", "cylinder: forces along y", "cylinder: forces along x"],
+    "torque-free-axisymmetric": [
+        f"body: moments about C, along the body's {a} axis" for a in "xyz"
+    ],
+    "spinning-top": [
+        *(f"top: moments about O, along the body's {a} axis" for a in "xyz"),
+        "top: forces along x",
+        "top: forces along y",
+        "top: forces along z",
+    ],
+    "bead-rotating-hoop": ["combination"] * 3,  # components along the turning hoop's axes
     "disk-rolling-with-slip": [
         "disk: forces along x",
         "disk: forces along y",
@@ -120,6 +130,9 @@ def test_hand_derived_equations_match_the_reference(name):
         v = judge.equation(1, parsed)
         if expected == "energy":  # a first integral: right through its time derivative
             assert (v.verdict, v.first_integral) == ("combination", True), parsed.text
+            continue
+        if expected == "combination":
+            assert v.verdict == "combination", (parsed.text, v.verdict)
             continue
         assert v.verdict == "matches", (parsed.text, v.verdict)
         got = "constraints" if v.kinematic else labels[v.target]

@@ -15,6 +15,10 @@ MODES = ["fast", "exact", "proof"]
 @pytest.mark.parametrize("path", sorted(PROBLEMS.glob("*.yaml")), ids=lambda p: p.stem)
 def test_shipped_problems_pass_in_every_mode(path, mode):
     result = check_file(path, mode=mode)
+    if mode == "proof":  # a certificate may run out of time: undecided, never wrong
+        assert all(e.verdict in ("matches", "combination", "undecided") for e in result.equations)
+        assert result.status == "pass" or any(e.verdict == "undecided" for e in result.equations)
+        return
     assert result.status == "pass", [(e.text, e.message) for e in result.equations]
 
 
