@@ -13,8 +13,10 @@ from fbdcheck.scene import (
     COUPLE_KEYS,
     FORCE_KEYS,
     GIVEN_KEYS,
+    FRAME_KEYS,
     SPRING_KEYS,
     TOP_LEVEL_KEYS,
+    VECTOR_KEYS,
 )
 
 from .conftest import ROOT
@@ -30,7 +32,16 @@ def test_docstring_examples(name):
 
 def test_format_reference_documents_every_key_with_an_example():
     text = (ROOT / "docs" / "format.md").read_text()
-    for key in (*TOP_LEVEL_KEYS, *BODY_KEYS, *FORCE_KEYS, *COUPLE_KEYS, *GIVEN_KEYS, *SPRING_KEYS):
+    for key in (
+        *TOP_LEVEL_KEYS,
+        *BODY_KEYS,
+        *FORCE_KEYS,
+        *COUPLE_KEYS,
+        *GIVEN_KEYS,
+        *SPRING_KEYS,
+        *FRAME_KEYS,
+        *VECTOR_KEYS,
+    ):
         assert re.search(rf"^#+ .*`{re.escape(key)}`", text, re.M), f"no section for {key}"
         assert re.search(rf"^\s*-?\s*{re.escape(key)}:", text, re.M), f"no example of {key}:"
 
