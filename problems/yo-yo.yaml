@@ -11,8 +11,10 @@ forces:
   string: {body: yoyo, at: P, vector: [0, T]}
 gravity: [0, -g]
 unknowns: [T]
+contacts:
+  string: {body: yoyo, at: P, kind: rolling}   # where the string leaves, the rim is at rest
 constraints:
-  - y' = r*theta'       # P, on the unwinding string, has zero velocity
+  - y' = r*theta'       # what the contact gives; fbdcheck checks it against the geometry
 moments: {yoyo: C}
 equations:
   - m*y'' = m*g - T

@@ -10,6 +10,7 @@ import pytest
 import fbdcheck
 from fbdcheck.scene import (
     BODY_KEYS,
+    CONTACT_KEYS,
     COUPLE_KEYS,
     FORCE_KEYS,
     FRAME_KEYS,
@@ -40,6 +41,7 @@ def test_format_reference_documents_every_key_with_an_example():
         *GIVEN_KEYS,
         *SPRING_KEYS,
         *FRAME_KEYS,
+        *CONTACT_KEYS,
         *VECTOR_KEYS,
     ):
         assert re.search(rf"^#+ .*`{re.escape(key)}`", text, re.M), f"no section for {key}"

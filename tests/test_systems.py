@@ -151,3 +151,54 @@ def test_all_new_problems_pass_and_the_count_is_right():
     ]
     for name in names:
         assert check_file(PROBLEMS / f"{name}.yaml").status == "pass", name
+
+
+def test_a_constraint_that_contradicts_the_contact_is_flagged(variant):
+    result = variant("yo-yo", "  - y' = r*theta'", "  - y = -r*theta")
+    assert result.status == "fail"
+    (problem,) = result.problems
+    assert "y = -r*theta does not follow from the contact 'string'" in problem
+    # the equations are still judged against the contact's physics, and are right
+    assert [e.verdict for e in result.equations] == ["matches", "matches"]
+
+
+def test_the_position_form_of_the_contact_constraint_is_accepted(variant):
+    result = variant("yo-yo", "  - y' = r*theta'", "  - y = r*theta")
+    assert result.status == "pass" and result.problems == []
+
+
+def test_a_contact_alone_supplies_the_constraint(variant):
+    result = variant("yo-yo", "constraints:\n  - y' = r*theta'", "constraints: []")
+    assert result.status == "pass" and result.dof.constraints == 1
+
+
+def test_slider_and_pin_contacts(check_yaml):
+    text = problem_text("block-rough-incline").replace(
+        "coordinates: {x: m}", "coordinates: {x: m, y: m}"
+    ).replace("  C: [x, 0]", "  C: [x, y]") + (
+        "contacts:\n  slope: {body: block, at: C, kind: slider, normal: [0, 1]}\n"
+    )
+    result = check_yaml(text)
+    assert result.status == "pass" and result.dof.constraints == 1
+    pinned = (
+        problem_text("rod-pinned")
+        .replace("coordinates: {theta: rad}", "coordinates: {theta: rad, xo: m}")
+        .replace("  O: [0, 0]", "  O: [xo, 0]")
+        .replace(
+            "  C: [L/2*sin(theta), -L/2*cos(theta)]", "  C: [xo + L/2*sin(theta), -L/2*cos(theta)]"
+        )
+        + "contacts:\n  hinge: {body: rod, at: O, kind: pin}\n"
+    )
+    result = check_yaml(pinned)
+    assert result.status == "pass" and result.dof.dof == 1
+
+
+def test_contact_validation():
+    base = problem_text("yo-yo")
+    assert any(
+        "kind must be one of" in m
+        for m in scene_errors(base.replace("kind: rolling", "kind: roll"))
+    )
+    assert any(
+        "did you mean 'P'" in m for m in scene_errors(base.replace("at: P, kind", "at: Q, kind"))
+    )

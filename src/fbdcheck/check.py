@@ -97,6 +97,7 @@ def check_file(
         if v.parsed.error is not None:
             result.errors.append(v.parsed.error)
     result.problems += third_law_mismatches(model)
+    result.problems += [c.message for c in mech.contradictions]
     not_fixed = judge.reference_undetermined()
     if not_fixed and model.instant and not judge.reference_undetermined(instant=False):
         names = ", ".join(map(str, not_fixed))

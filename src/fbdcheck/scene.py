@@ -27,6 +27,7 @@ TOP_LEVEL_KEYS = (
     "forces",
     "couples",
     "frames",
+    "contacts",
     "speeds",
     "springs",
     "gravity",
@@ -41,6 +42,8 @@ TOP_LEVEL_KEYS = (
 )
 BODY_KEYS = ("mass", "center", "inertia", "angle", "frame", "about")
 FRAME_KEYS = ("parent", "angle", "rotations")
+CONTACT_KEYS = ("body", "at", "kind", "normal")
+CONTACT_KINDS = ("rolling", "pin", "slider")
 VECTOR_KEYS = ("in", "from", "components")
 AXES = ("x", "y", "z")
 INERTIAL = "N"
@@ -140,6 +143,18 @@ class Spring:
 
 
 @dataclass
+class Contact:
+    """A kinematic fact: the body's material point at ``at`` is at rest (rolling, pin) or
+    slides along a surface (slider: no velocity along ``normal``)."""
+
+    name: Scalar
+    body: Scalar
+    at: Scalar
+    kind: Scalar
+    normal: VectorSpec | None = None
+
+
+@dataclass
 class Couple:
     name: Scalar
     body: Scalar
@@ -161,6 +176,7 @@ class Scene:
     forces: list[Force] = field(default_factory=list)
     couples: list[Couple] = field(default_factory=list)
     springs: list[Spring] = field(default_factory=list)
+    contacts: list[Contact] = field(default_factory=list)
     gravity: VectorSpec | None = None
     unknowns: list[Scalar] = field(default_factory=list)
     constraints: list[Scalar] = field(default_factory=list)
@@ -253,6 +269,7 @@ class _Builder:
         self.forces(root, scene)
         self.couples(root, scene)
         self.springs(root, scene)
+        self.contacts(root, scene)
         self.gravity(root, scene)
         for item in self.sequence(root.get("unknowns"), "unknowns"):
             s = self.scalar(item, "an unknown")
@@ -649,6 +666,33 @@ class _Builder:
                 moment = self.scalar(spec.get("moment"), "moment")
             if self.body_ref(body, scene, "body") and body and moment:
                 scene.couples.append(Couple(key, body, moment))
+
+    def contacts(self, root: Mapping, scene: Scene) -> None:
+        m = self.mapping(root.get("contacts"), "contacts")
+        for key, value in m.entries if m else []:
+            spec = self.mapping(value, f"contact {key.text}")
+            if spec is None or not self.name(key, "contact"):
+                continue
+            self.keys(spec, CONTACT_KEYS, f"contact {key.text!r}")
+            body, at = self.scalar(spec.get("body"), "body"), self.scalar(spec.get("at"), "at")
+            kind = self.scalar(spec.get("kind"), "kind")
+            if body is None or at is None or kind is None:
+                self.error(key, f"contact {key.text!r} needs body:, at: and kind:")
+                continue
+            if kind.text not in CONTACT_KINDS:
+                self.error(
+                    kind,
+                    f"kind must be one of {', '.join(CONTACT_KINDS)}"
+                    + did_you_mean(kind.text, CONTACT_KINDS),
+                )
+                continue
+            normal = None
+            if kind.text == "slider":
+                normal = self.vector(spec.get("normal"), "normal", key, scene)
+                if normal is None:
+                    continue
+            if self.body_ref(body, scene, "body") and self.point_ref(at, scene, "at"):
+                scene.contacts.append(Contact(key, body, at, kind, normal))
 
     def gravity(self, root: Mapping, scene: Scene) -> None:
         node = root.get("gravity")

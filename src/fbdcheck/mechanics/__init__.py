@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import sympy
 
+from .contacts import Contradiction, checked_constraints
 from .dof import DegreesOfFreedom, degrees_of_freedom
 from .kinematics import Reduction, reduce_constraints, time_derivative
 from .model import Model, build_model
@@ -20,6 +21,7 @@ class Mechanics:
     reduction: Reduction
     reference: list[ReferenceEquation]
     dof: DegreesOfFreedom
+    contradictions: list[Contradiction] = field(default_factory=list)  # student vs contacts
 
     @property
     def unknowns(self) -> list[sympy.Symbol]:
@@ -29,9 +31,11 @@ class Mechanics:
 
 def derive(model: Model) -> Mechanics:
     """Reduce the constraints and derive the reference equations of a model."""
-    red = reduce_constraints(model.constraints, model.coordinates)
+    constraints, contradictions = checked_constraints(model)
+    red = reduce_constraints(constraints, model.coordinates)
     reference = reference_equations(model, red)
-    return Mechanics(model, red, reference, degrees_of_freedom(model, red, len(reference)))
+    dof = degrees_of_freedom(model, red, len(reference))
+    return Mechanics(model, red, reference, dof, contradictions)
 
 
 __all__ = [

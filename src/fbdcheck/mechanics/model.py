@@ -123,6 +123,7 @@ class Model:
         default_factory=dict
     )  # frame -> (parent, [(axis, angle), ...])
     speeds: dict[sympy.Symbol, sympy.Expr] = field(default_factory=dict)  # w, w' -> in q, q', q''
+    contact_normals: dict[str, Vector] = field(default_factory=dict)  # slider contacts
 
     @property
     def time(self) -> sympy.Symbol:
@@ -357,6 +358,11 @@ class _ModelBuilder:
             frames=self.frames,
             frame_chain=self.frame_chain,
             speeds=self.speeds(),
+            contact_normals={
+                c.name.text: v
+                for c in scene.contacts
+                if c.normal is not None and (v := self.vector(c.normal)) is not None
+            },
         )
 
     def spring_forces(self) -> list[ForceModel]:

@@ -1,0 +1,74 @@
+"""Contacts as kinematic facts: the constraints a contact implies, from the geometry.
+
+A rolling contact or a pin says the body's material point there is at rest:
+v_C + ω × (r_P − r_C) = 0, each component a velocity-level constraint. A slider
+says it has no velocity along the surface normal. The student's own
+constraints are then checked against these: ``y = -r*theta`` for a yo-yo whose
+contact gives ``y' = r*theta'`` is flagged, and not used.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy
+
+from ..load import Scalar
+from .energy import dot, material_velocity
+from .kinematics import Reduction, reduce_constraints, time_derivative
+from .model import Model
+
+
+@dataclass
+class Contradiction:
+    constraint: Scalar  # the student's constraint
+    contact: str
+    implied: str  # what the contacts give, as text
+
+    @property
+    def message(self) -> str:
+        return (
+            f"the constraint {self.constraint.text} does not follow from the contact "
+            f"{self.contact!r}, which gives {self.implied}"
+        )
+
+
+def contact_constraints(model: Model) -> list[tuple[Scalar, sympy.Expr]]:
+    """Velocity-level constraints implied by the declared contacts (structural zeros dropped)."""
+    identity = Reduction(model.coordinates)
+    out = []
+    for contact in model.scene.contacts:
+        v = material_velocity(model, identity, contact.body.text, contact.at.text)
+        if contact.kind.text == "slider":
+            parts = [dot(v, model.contact_normals[contact.name.text])]
+        else:
+            parts = list(v)
+        out += [(contact.name, sympy.expand(p)) for p in parts if sympy.expand(p) != 0]
+    return out
+
+
+def checked_constraints(
+    model: Model,
+) -> tuple[list[tuple[Scalar, sympy.Expr]], list[Contradiction]]:
+    """The constraints to use (the contacts' and the student's consistent ones) and the rest."""
+    implied = contact_constraints(model)
+    if not implied:
+        return model.constraints, []
+    by_contacts = reduce_constraints(implied, model.coordinates)
+    kept, wrong = [], []
+    for node, residual in model.constraints:
+        velocity = any(
+            sympy.Symbol(q + "'", real=True) in residual.free_symbols for q in model.coordinates
+        )
+        rate = residual if velocity else time_derivative(residual, model.coordinates)
+        if _vanishes(by_contacts.reduce(rate)):
+            kept.append((node, residual))
+        else:
+            text = " and ".join(f"{sympy.sstr(e)} = 0" for _, e in implied)
+            wrong.append(Contradiction(node, implied[0][0].text, text.replace("**", "^")))
+    return kept + implied, wrong
+
+
+def _vanishes(expr: sympy.Expr) -> bool:
+    expr = sympy.expand(expr)
+    return expr == 0 or sympy.trigsimp(expr) == 0
