@@ -200,5 +200,5 @@ def test_contact_validation():
         for m in scene_errors(base.replace("kind: rolling", "kind: roll"))
     )
     assert any(
-        "did you mean 'P'" in m for m in scene_errors(base.replace("at: P, kind", "at: Q, kind"))
+        "not a declared point" in m for m in scene_errors(base.replace("at: P, kind", "at: Q, kind"))
     )
