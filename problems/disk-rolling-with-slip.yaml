@@ -9,7 +9,7 @@ bodies:
   disk: {mass: m, center: C, inertia: m*R^2/2, angle: -theta}
 forces:
   normal:   {body: disk, at: P, vector: [0, N]}
-  friction: {body: disk, at: P, vector: [-mu*N, 0]}
+  friction: {body: disk, at: P, friction: {mu: mu, normal: N, slip: [1, 0]}}
 gravity: [0, -g]
 unknowns: [N]
 moments: {disk: C}

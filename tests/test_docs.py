@@ -14,6 +14,7 @@ from fbdcheck.scene import (
     COUPLE_KEYS,
     FORCE_KEYS,
     FRAME_KEYS,
+    FRICTION_KEYS,
     GIVEN_KEYS,
     SPRING_KEYS,
     TOP_LEVEL_KEYS,
@@ -42,6 +43,7 @@ def test_format_reference_documents_every_key_with_an_example():
         *SPRING_KEYS,
         *FRAME_KEYS,
         *CONTACT_KEYS,
+        *FRICTION_KEYS,
         *VECTOR_KEYS,
     ):
         assert re.search(rf"^#+ .*`{re.escape(key)}`", text, re.M), f"no section for {key}"

@@ -200,5 +200,16 @@ def test_contact_validation():
         for m in scene_errors(base.replace("kind: rolling", "kind: roll"))
     )
     assert any(
-        "not a declared point" in m for m in scene_errors(base.replace("at: P, kind", "at: Q, kind"))
+        "not a declared point" in m
+        for m in scene_errors(base.replace("at: P, kind", "at: Q, kind"))
     )
+
+
+def test_kinetic_friction_opposes_the_stated_slip(variant):
+    reversed_slip = variant("disk-rolling-with-slip", "slip: [1, 0]", "slip: [-1, 0]")
+    assert [e.verdict for e in reversed_slip.equations].count("wrong") == 2  # x and moment
+    both = variant("disk-rolling-with-slip", "friction: {mu:", "vector: [0, 0], friction: {mu:")
+    assert both.status == "invalid" and "give one" in both.errors[0].message
+    missing = variant("disk-rolling-with-slip", "{mu: mu, normal: N, slip: [1, 0]}", "{mu: mu}")
+    assert missing.status == "invalid"
+    assert any("needs mu:, normal:" in e.message for e in missing.errors)

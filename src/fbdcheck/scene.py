@@ -47,7 +47,8 @@ CONTACT_KINDS = ("rolling", "pin", "slider")
 VECTOR_KEYS = ("in", "from", "components")
 AXES = ("x", "y", "z")
 INERTIAL = "N"
-FORCE_KEYS = ("body", "between", "at", "vector")
+FORCE_KEYS = ("body", "between", "at", "vector", "friction")
+FRICTION_KEYS = ("mu", "normal", "slip")
 SPRING_KEYS = (
     "body",
     "between",
@@ -93,6 +94,14 @@ class VectorSpec:
     node: Node
     frame: Scalar | None = None
     origin: Scalar | None = None
+
+
+@dataclass
+class FrictionSpec(VectorSpec):
+    """Kinetic friction: magnitude mu*normal, opposite to the slip direction (components)."""
+
+    mu: Scalar | None = None
+    normal: Scalar | None = None
 
 
 @dataclass
@@ -596,10 +605,31 @@ class _Builder:
             if bodies is not None and len(bodies) == 2 and at is None:
                 self.error(key, f"interaction {key.text!r} needs at: (the point where it acts)")
                 ok = False
-            vec = self.vector(spec.get("vector"), f"vector of force {key.text}", key, scene)
+            friction = spec.get("friction")
+            if friction is not None and spec.get("vector") is not None:
+                self.error(key, f"force {key.text!r} has vector: and friction: — give one")
+                continue
+            if friction is not None:
+                vec = self.kinetic_friction(friction, key, scene)
+            else:
+                vec = self.vector(spec.get("vector"), f"vector of force {key.text}", key, scene)
             if ok and vec is not None and bodies:
                 reaction = bodies[1] if len(bodies) == 2 else None
                 scene.forces.append(Force(key, bodies[0], at, vec, reaction))
+
+    def kinetic_friction(self, node: Node, key: Scalar, scene: Scene) -> VectorSpec | None:
+        """``friction: {mu, normal, slip}``: μ·N against the stated slip direction."""
+        spec = self.mapping(node, f"friction of {key.text}")
+        if spec is None:
+            return None
+        self.keys(spec, FRICTION_KEYS, f"friction of {key.text!r}")
+        mu, normal = self.scalar(spec.get("mu"), "mu"), self.scalar(spec.get("normal"), "normal")
+        slip = self.vector(spec.get("slip"), "slip direction", node, scene)
+        if mu is None or normal is None or slip is None:
+            if spec.get("mu") is None or spec.get("normal") is None:
+                self.error(node, "friction needs mu:, normal: (the normal force) and slip:")
+            return None
+        return FrictionSpec(slip.components, slip.node, slip.frame, None, mu, normal)
 
     def springs(self, root: Mapping, scene: Scene) -> None:
         m = self.mapping(root.get("springs"), "springs")

@@ -21,7 +21,7 @@ from ..expressions import (
     parse_expression,
 )
 from ..load import InputInvalid, Scalar, SourceError
-from ..scene import CENTER, INERTIAL, Scene, VectorSpec
+from ..scene import CENTER, INERTIAL, FrictionSpec, Scene, VectorSpec
 from .kinematics import time_derivative
 
 Vector = tuple[sympy.Expr, ...]  # components in the inertial frame N: 2 planar, 3 in 3D
@@ -156,6 +156,11 @@ class _ModelBuilder:
         if any(p is None for p in parts):
             return None
         column = sympy.Matrix(parts)
+        if isinstance(spec, FrictionSpec):  # −μ·N along the unit slip direction
+            mu, normal = self.expr(spec.mu), self.expr(spec.normal)
+            if mu is None or normal is None:
+                return None
+            column = -mu * normal * column / sympy.sqrt(sum(p**2 for p in parts))
         if spec.frame is not None:
             if spec.frame.text not in self.frames:
                 return None
