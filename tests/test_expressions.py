@@ -105,3 +105,11 @@ def test_large_literal_powers_are_bounded():
     with pytest.raises(ExpressionError, match="1000 digits"):
         parse("((10^60)^60)^60")
     assert parse("10^60") == 10**60
+
+
+def test_internal_conversion_refuses_text():
+    from fbdcheck.expressions import as_expr
+
+    assert as_expr(3) == sympy.Integer(3) and as_expr(m) is m
+    with pytest.raises(TypeError):
+        as_expr("__import__('os')")

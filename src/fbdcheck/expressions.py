@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Iterable
 from dataclasses import dataclass, field
 from fractions import Fraction
 
@@ -422,6 +421,14 @@ def has_decimal(text: str) -> bool:
     return any(t.kind == "number" and not t.text.isdigit() for t in tokenize(text))
 
 
-def names_in(text: str) -> Iterable[str]:
-    """The names a text mentions (functions and constants excluded), without parsing it."""
-    return [t.text for t in tokenize(text) if t.kind == "name" and t.text not in RESERVED]
+def as_expr(value: sympy.Basic | int) -> sympy.Expr:
+    """A sympy object or a Python integer as a sympy expression; text is refused.
+
+    Internal code passes coefficients that may be plain ints; student text only
+    ever reaches sympy through the parser above.
+    """
+    if isinstance(value, sympy.Basic):
+        return value
+    if isinstance(value, int):
+        return sympy.Integer(value)
+    raise TypeError(f"not an expression: {type(value).__name__}")

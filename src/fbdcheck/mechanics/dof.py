@@ -33,8 +33,8 @@ class DegreesOfFreedom:
 def degrees_of_freedom(model: Model, red: Reduction, newton_euler: int) -> DegreesOfFreedom:
     """Count coordinates, constraints and unknowns of a scene.
 
-    >>> # a disk rolling without slipping: x, theta; x = R*theta; unknowns N, F
-    >>> # -> dof 1, unknowns x'', theta'', N, F, equations 3 + 1
+    A disk rolling without slipping (x, theta; x = R*theta; unknowns N, F) has
+    1 DOF, 4 unknowns (x'', theta'', N, F) and 3 + 1 equations: it squares away.
     """
     accelerations = [str(coordinate_symbol(q, 2)) for q in model.coordinates]
     unknowns = accelerations + [str(u) for u in model.unknowns]

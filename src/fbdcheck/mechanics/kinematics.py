@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 
 import sympy
 
-from ..expressions import coordinate_symbol
+from ..expressions import as_expr, coordinate_symbol
 from ..load import Scalar
 
 T = sympy.Symbol("t", real=True)
@@ -54,7 +54,7 @@ class Reduction:
     redundant: list[int] = field(default_factory=list)
 
     def reduce(self, expr: sympy.Expr) -> sympy.Expr:
-        return sympy.sympify(expr).xreplace(self.substitutions) if self.substitutions else expr
+        return as_expr(expr).xreplace(self.substitutions) if self.substitutions else expr
 
     def derivative(self, expr: sympy.Expr) -> sympy.Expr:
         """d/dt on the constraint manifold."""

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import sympy
 
-from ..expressions import coordinate_symbol
+from ..expressions import as_expr, coordinate_symbol
 from ..load import InputInvalid
 from ..scene import CENTER, ICR
 from .kinematics import Reduction
@@ -185,7 +185,7 @@ def reference_equations(model: Model, red: Reduction) -> list[ReferenceEquation]
 
 def accelerations(model: Model, *exprs: sympy.Expr) -> frozenset[sympy.Symbol]:
     """The accelerations of the coordinates that ``exprs`` mention (for aiming feedback)."""
-    names = {str(s) for e in exprs for s in sympy.sympify(e).free_symbols}
+    names = {str(s) for e in exprs for s in as_expr(e).free_symbols}
     return frozenset(coordinate_symbol(q, 2) for q in model.coordinates if q in names)
 
 

@@ -269,8 +269,8 @@ class RankTester:
         free: set[int] = set()
         for slot in range(len(SLOTS)):
             for attempt in range(ATTEMPTS):
-                point = self.sample(slot, attempt).point
                 try:
+                    point = self.sample(slot, attempt).point
                     value = self.backend.coefficient
                     a = [[value(point, c) for c in r.coefficients[:-1]] for r in rows]
                     break

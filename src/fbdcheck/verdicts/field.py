@@ -29,6 +29,8 @@ from functools import reduce
 
 import sympy
 
+from ..expressions import as_expr
+
 L = reduce(lambda a, b: a * b // math.gcd(a, b), range(1, 33))  # lcm(1..32)
 LAMBDA = L * 10**60  # denominators allowed in non-π arguments: decimals to 60 places
 PRIME = 9220455659362147201
@@ -138,7 +140,7 @@ class FieldPoint:
 
     def value(self, expr: sympy.Expr) -> int:
         """The value of ``expr`` at this point; raises :class:`Resample` where undefined."""
-        expr = sympy.sympify(expr)
+        expr = as_expr(expr)
         hit = self.cache.get(expr)
         if hit is not None:
             self.approximate = self.approximate or hit[1]

@@ -16,6 +16,7 @@ import random
 
 import sympy
 
+from ..expressions import as_expr
 from .field import Resample
 
 ZERO_LEVEL = 1e-10
@@ -59,7 +60,7 @@ class FloatPoint:
         return self.values[s]
 
     def value(self, expr: sympy.Expr) -> complex:
-        expr = sympy.sympify(expr)
+        expr = as_expr(expr)
         hit = self.cache.get(expr)
         if hit is None:
             try:
