@@ -84,6 +84,14 @@ HAND_DERIVED = {
         "top: forces along z",
     ],
     "bead-rotating-hoop": ["combination"] * 3,  # components along the turning hoop's axes
+    "coin-rolling-3d": [
+        "coin: forces along x",
+        "coin: forces along y",
+        "coin: forces along z",
+        "combination",  # lean-frame components: the coin's x and z axes spin with it
+        "coin: moments about C, along the body's y axis",
+        "combination",
+    ],
     "disk-rolling-with-slip": [
         "disk: forces along x",
         "disk: forces along y",
@@ -108,6 +116,7 @@ DOF = {  # coordinates, constraints, dof, unknowns
     "spring-mass-incline-damped": (1, 0, 1, 2),
     "cart-pendulum": (2, 0, 2, 5),
     "rolling-cylinder-energy": (2, 1, 1, 4),
+    "coin-rolling-3d": (5, 2, 3, 8),  # two non-holonomic rolling constraints
     "yo-yo": (2, 1, 1, 3),
     "disk-rolling-with-slip": (2, 0, 2, 3),
 }

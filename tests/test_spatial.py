@@ -77,6 +77,18 @@ WRONG_VARIANTS = [
     ("spinning-top", "A0*w2' + (A0 - C3)*w3*w1 =", "A0*w2' ="),
     # I_C used about the tip: the parallel-axis term m*l^2 missing
     ("spinning-top", "A0*w1' + (C3 - A0)*w2*w3", "(A0 - m*l^2)*w1' + (C3 - A0 + m*l^2)*w2*w3"),
+    # the coin: Ω_L × (I·ω) left out of the lean-frame Euler equation about the coin's axis
+    (
+        "coin-rolling-3d",
+        " + m*R^2/2*theta'*(psi'*sin(theta) + phi') - m*R^2/4*psi'*theta'*sin(theta) = 0",
+        " = 0",
+    ),
+    # the coin: the contact force's moment arm taken from the centre's height, not R
+    (
+        "coin-rolling-3d",
+        "= -R*(cos(psi)*Fx + sin(psi)*Fy)",
+        "= -R*cos(theta)*(cos(psi)*Fx + sin(psi)*Fy)",
+    ),
     # the Coriolis force on the bead forgotten
     ("bead-rotating-hoop", "N2 = 2*m*Omega*R*cos(theta)*theta'", "N2 = 0"),
     # the centrifugal term forgotten
@@ -116,3 +128,8 @@ def test_frames_and_vectors_are_validated(check_yaml):
     assert "needs frame:" in bad.errors[0].message
     bad = check_yaml(base.replace("moments: {top: O}", "moments: {top: ICR}"))
     assert "planar idea" in bad.errors[0].message
+
+
+def test_an_identically_zero_contact_component_is_not_a_constraint():
+    d = judge_of("coin-rolling-3d").mech.dof
+    assert (d.constraints, d.dof) == (2, 3) and d.squares_away

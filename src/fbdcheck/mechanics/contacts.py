@@ -34,7 +34,7 @@ class Contradiction:
 
 
 def contact_constraints(model: Model) -> list[tuple[Scalar, sympy.Expr]]:
-    """Velocity-level constraints implied by the declared contacts (structural zeros dropped)."""
+    """Velocity-level constraints implied by the declared contacts (identities dropped)."""
     identity = Reduction(model.coordinates)
     out = []
     for contact in model.scene.contacts:
@@ -43,7 +43,7 @@ def contact_constraints(model: Model) -> list[tuple[Scalar, sympy.Expr]]:
             parts = [dot(v, model.contact_normals[contact.name.text])]
         else:
             parts = list(v)
-        out += [(contact.name, sympy.expand(p)) for p in parts if sympy.expand(p) != 0]
+        out += [(contact.name, sympy.expand(p)) for p in parts if not _vanishes(p)]
     return out
 
 

@@ -89,6 +89,8 @@ def _linear_solution(expr: sympy.Expr, symbol: sympy.Symbol) -> sympy.Expr | Non
     coefficient = sympy.diff(expr, symbol)
     if symbol in coefficient.free_symbols or coefficient == 0:
         return None
+    if sympy.trigsimp(coefficient) == 0:  # zero in disguise: solving would divide by 0
+        return None
     rest = expr.xreplace({symbol: 0})
     return -rest / coefficient
 
