@@ -84,6 +84,13 @@ HAND_DERIVED = {
         "top: forces along z",
     ],
     "bead-rotating-hoop": ["combination"] * 3,  # components along the turning hoop's axes
+    "spinning-top-steady-precession": [
+        "combination",  # about the line of nodes
+        *(f"top: moments about O, along the body's {a} axis" for a in "xyz"),
+        "top: forces along x",
+        "top: forces along y",
+        "top: forces along z",
+    ],
     "coin-rolling-3d": [
         "coin: forces along x",
         "coin: forces along y",

@@ -89,6 +89,12 @@ WRONG_VARIANTS = [
         "= -R*(cos(psi)*Fx + sin(psi)*Fy)",
         "= -R*cos(theta)*(cos(psi)*Fx + sin(psi)*Fy)",
     ),
+    # steady precession without the A0*psi'^2*cos(theta) term
+    (
+        "spinning-top-steady-precession",
+        "(m*g*l + A0*psi'^2*cos(theta) - C3*psi'*(psi'*cos(theta) + phi'))\n",
+        "(m*g*l - C3*psi'*(psi'*cos(theta) + phi'))\n",
+    ),
     # the Coriolis force on the bead forgotten
     ("bead-rotating-hoop", "N2 = 2*m*Omega*R*cos(theta)*theta'", "N2 = 0"),
     # the centrifugal term forgotten
