@@ -139,3 +139,28 @@ def test_frames_and_vectors_are_validated(check_yaml):
 def test_an_identically_zero_contact_component_is_not_a_constraint():
     d = judge_of("coin-rolling-3d").mech.dof
     assert (d.constraints, d.dof) == (2, 3) and d.squares_away
+
+
+AXIS_ANGLE = """\
+title: A rotor turning about a fixed skew axis (an axis-angle frame)
+given: {m: kg, A: kg*m^2, C3: kg*m^2, tau: N*m}
+coordinates: {phi: rad}
+frames:
+  K: {axis: [1, 1, 0], angle: phi}
+points:
+  G: [0, 0, 0]
+bodies:
+  rotor: {mass: m, center: G, frame: K, inertia: [A, A, C3]}
+couples:
+  drive: {body: rotor, moment: [tau, tau, 0]}
+equations:
+  - A*phi'' = sqrt(2)*tau
+"""
+
+
+def test_axis_angle_frames(check_yaml):
+    # the axis (1, 1, 0)/sqrt(2) lies in the symmetric plane: inertia A about it
+    assert check_yaml(AXIS_ANGLE).status == "pass"
+    assert check_yaml(AXIS_ANGLE.replace("A*phi''", "C3*phi''")).equations[0].verdict == "wrong"
+    bad = check_yaml(AXIS_ANGLE.replace("axis: [1, 1, 0]", "axis: [0, 0, 0]"))
+    assert bad.status == "invalid" and "non-zero direction" in bad.errors[0].message

@@ -41,7 +41,7 @@ TOP_LEVEL_KEYS = (
     "tolerance",
 )
 BODY_KEYS = ("mass", "center", "inertia", "angle", "frame", "about")
-FRAME_KEYS = ("parent", "angle", "rotations")
+FRAME_KEYS = ("parent", "angle", "axis", "rotations")
 CONTACT_KEYS = ("body", "at", "kind", "normal")
 CONTACT_KINDS = ("rolling", "pin", "slider")
 VECTOR_KEYS = ("in", "from", "components")
@@ -111,6 +111,7 @@ class Frame:
     name: Scalar
     parent: Scalar | None  # None: the inertial frame N
     rotations: list[tuple[Scalar, Scalar]]  # (axis x|y|z, angle expression)
+    axis: list[Scalar] | None = None  # axis-angle: one turn by ``angle`` about this axis
 
 
 @dataclass
@@ -338,8 +339,17 @@ class _Builder:
                 self.error(parent, f"parent {parent.text!r} is not a frame declared above{hint}")
                 continue
             rotations = self.rotations(spec, key, scene)
+            axis = None
+            if spec.get("axis") is not None and spec.get("angle") is not None:
+                if scene.dimension != 3:
+                    self.error(spec.get("axis"), "a planar frame turns about z: give angle: only")
+                    continue
+                vec = self.vector(spec.get("axis"), "axis", key, scene)
+                if vec is None:
+                    continue
+                axis = vec.components
             if rotations is not None:
-                scene.frames[key.text] = Frame(key, parent, rotations)
+                scene.frames[key.text] = Frame(key, parent, rotations, axis)
 
     def rotations(self, spec: Mapping, key: Scalar, scene: Scene):  # noqa: ANN201
         angle, rotations = spec.get("angle"), spec.get("rotations")
@@ -353,6 +363,9 @@ class _Builder:
         if angle is not None:
             a = self.scalar(angle, "angle")
             return [(Scalar(a.line, a.column, text="z"), a)] if a is not None else None
+        if spec.get("axis") is not None:
+            self.error(spec.get("axis"), "axis: goes with angle: (a turn about that axis)")
+            return None
         out = []
         for item in self.sequence(rotations, "rotations"):
             if not isinstance(item, Sequence) or len(item.items) != 2:

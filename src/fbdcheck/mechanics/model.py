@@ -53,9 +53,24 @@ class BodyModel:
         return self.inertia is None and self.inertia_tensor is None
 
 
-def rotation(axis: str, angle: sympy.Expr, dimension: int) -> sympy.Matrix:
-    """Components in the parent frame of the unit vectors of a frame turned by ``angle``."""
+def unit(axis: str | Vector) -> sympy.Matrix:
+    """The unit vector of a coordinate axis or of a direction."""
+    if isinstance(axis, str):
+        return sympy.Matrix([int(axis == "x"), int(axis == "y"), int(axis == "z")])
+    k = sympy.Matrix(axis)
+    return k / sympy.sqrt((k.T * k)[0])
+
+
+def rotation(axis: str | Vector, angle: sympy.Expr, dimension: int) -> sympy.Matrix:
+    """Components in the parent frame of the unit vectors of a frame turned by ``angle``.
+
+    ``axis`` is x, y or z, or a direction (Rodrigues: c·E + s·[k]× + (1 − c)·k·kᵀ).
+    """
     c, s = sympy.cos(angle), sympy.sin(angle)
+    if not isinstance(axis, str):
+        k = unit(axis)
+        cross = sympy.Matrix([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+        return c * sympy.eye(3) + s * cross + (1 - c) * k * k.T
     if dimension == 2:
         return sympy.Matrix([[c, -s], [s, c]])
     if axis == "x":
@@ -119,7 +134,7 @@ class Model:
     tolerance: sympy.Rational = sympy.Rational(1, 1000)
     dimension: int = 2
     frames: dict[str, sympy.Matrix] = field(default_factory=dict)  # N components of each basis
-    frame_chain: dict[str, tuple[str, list[tuple[str, sympy.Expr]]]] = field(
+    frame_chain: dict[str, tuple[str, list[tuple[str | Vector, sympy.Expr]]]] = field(
         default_factory=dict
     )  # frame -> (parent, [(axis, angle), ...])
     speeds: dict[sympy.Symbol, sympy.Expr] = field(default_factory=dict)  # w, w' -> in q, q', q''
@@ -178,12 +193,23 @@ class _ModelBuilder:
                 continue
             matrix = self.frames[parent]
             chain = []
+            direction = None
+            if frame.axis is not None:
+                parts = [self.expr(c) for c in frame.axis]
+                if any(p is None for p in parts):
+                    continue
+                if any(p.free_symbols for p in parts) or all(p == 0 for p in parts):
+                    self.errors.append(
+                        frame.name.error("axis: must be a constant, non-zero direction")
+                    )
+                    continue
+                direction = tuple(parts)
             for axis, node in frame.rotations:
                 angle = self.expr(node)
                 if angle is None:
                     break
-                chain.append((axis.text, angle))
-                matrix = matrix * rotation(axis.text, angle, self.scene.dimension)
+                chain.append((direction or axis.text, angle))
+                matrix = matrix * rotation(direction or axis.text, angle, self.scene.dimension)
             else:
                 self.frames[name] = matrix
                 self.frame_chain[name] = (parent, chain)

@@ -20,7 +20,7 @@ from ..expressions import as_expr, coordinate_symbol
 from ..load import InputInvalid
 from ..scene import CENTER, ICR
 from .kinematics import Reduction
-from .model import Model, Vector, rotation
+from .model import Model, Vector, rotation, unit
 
 
 def cross(a: Vector, b: Vector) -> sympy.Expr:
@@ -99,8 +99,7 @@ def frame_rate(model: Model, red: Reduction, name: str) -> sympy.Matrix:
     after = sympy.eye(3)
     rate = sympy.zeros(3, 1)
     for (axis, angle), turn in zip(reversed(chain), reversed(turns), strict=True):
-        unit = sympy.Matrix([int(axis == "x"), int(axis == "y"), int(axis == "z")])
-        rate += after.T * unit * red.derivative(angle)
+        rate += after.T * unit(axis) * red.derivative(angle)
         after = turn * after
     return rate + after.T * frame_rate(model, red, parent)
 
