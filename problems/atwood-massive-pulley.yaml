@@ -20,8 +20,10 @@ forces:
   axle: {body: pulley, at: O, vector: [Ox, Oy]}
 gravity: [0, -g]
 unknowns: [T1, T2, Ox, Oy]
+contacts:
+  rope: {kind: string, between: [block1, block2], at: [C1, C2], over: [A, B], lengths: [y1, y2]}
 constraints:
-  - y2 = -y1           # inextensible string
+  - y2 = -y1           # inextensible string (checked against the contact)
   - y1 = r*theta       # no slip on the pulley
 moments: {pulley: O}
 equations:

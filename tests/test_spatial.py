@@ -164,3 +164,9 @@ def test_axis_angle_frames(check_yaml):
     assert check_yaml(AXIS_ANGLE.replace("A*phi''", "C3*phi''")).equations[0].verdict == "wrong"
     bad = check_yaml(AXIS_ANGLE.replace("axis: [1, 1, 0]", "axis: [0, 0, 0]"))
     assert bad.status == "invalid" and "non-zero direction" in bad.errors[0].message
+
+
+def test_a_speed_written_with_accelerations_is_refused(check_yaml):
+    base = (PROBLEMS / "torque-free-axisymmetric.yaml").read_text()
+    bad = check_yaml(base.replace("w3: psi'*cos(theta) + phi'", "w3: psi''*cos(theta) + phi'"))
+    assert bad.status == "invalid" and "not x''" in bad.errors[0].message

@@ -213,3 +213,19 @@ def test_kinetic_friction_opposes_the_stated_slip(variant):
     missing = variant("disk-rolling-with-slip", "{mu: mu, normal: N, slip: [1, 0]}", "{mu: mu}")
     assert missing.status == "invalid"
     assert any("needs mu:, normal:" in e.message for e in missing.errors)
+
+
+def test_string_over_a_pulley_is_a_kinematic_fact(variant):
+    wrong = variant("atwood-massive-pulley", "  - y2 = -y1 ", "  - y2 = y1  ")
+    assert wrong.status == "fail"
+    assert any("y2 = y1 does not follow from the contact 'rope'" in p for p in wrong.problems)
+    # the no-slip constraint on the pulley is about theta, which the string does not tie: kept
+    assert not any("r*theta" in p for p in wrong.problems)
+    alone = variant(
+        "atwood-massive-pulley",
+        "  - y2 = -y1           # inextensible string (checked against the contact)\n",
+        "",
+    )
+    assert alone.status == "pass" and alone.dof.dof == 1
+    bad_length = variant("atwood-massive-pulley", "lengths: [y1, y2]", "lengths: [y1, 2*y2]")
+    assert bad_length.status == "invalid" and "not the distance" in bad_length.errors[0].message

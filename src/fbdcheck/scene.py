@@ -42,8 +42,8 @@ TOP_LEVEL_KEYS = (
 )
 BODY_KEYS = ("mass", "center", "inertia", "angle", "frame", "about")
 FRAME_KEYS = ("parent", "angle", "axis", "rotations")
-CONTACT_KEYS = ("body", "at", "kind", "normal")
-CONTACT_KINDS = ("rolling", "pin", "slider")
+CONTACT_KEYS = ("body", "between", "at", "kind", "normal", "over", "lengths")
+CONTACT_KINDS = ("rolling", "pin", "slider", "string")
 VECTOR_KEYS = ("in", "from", "components")
 AXES = ("x", "y", "z")
 INERTIAL = "N"
@@ -162,6 +162,11 @@ class Contact:
     at: Scalar
     kind: Scalar
     normal: VectorSpec | None = None
+    # string: from ``at`` on ``body`` over fixed points ``over`` to ``other_at`` on ``other``
+    other: Scalar | None = None
+    other_at: Scalar | None = None
+    over: list[Scalar] | None = None
+    lengths: list[Scalar] | None = None  # the two strand lengths (optional, checked)
 
 
 @dataclass
@@ -717,17 +722,22 @@ class _Builder:
             if spec is None or not self.name(key, "contact"):
                 continue
             self.keys(spec, CONTACT_KEYS, f"contact {key.text!r}")
-            body, at = self.scalar(spec.get("body"), "body"), self.scalar(spec.get("at"), "at")
             kind = self.scalar(spec.get("kind"), "kind")
-            if body is None or at is None or kind is None:
-                self.error(key, f"contact {key.text!r} needs body:, at: and kind:")
-                continue
-            if kind.text not in CONTACT_KINDS:
+            if kind is not None and kind.text not in CONTACT_KINDS:
                 self.error(
                     kind,
                     f"kind must be one of {', '.join(CONTACT_KINDS)}"
                     + did_you_mean(kind.text, CONTACT_KINDS),
                 )
+                continue
+            if kind is not None and kind.text == "string":
+                contact = self.string_contact(key, spec, kind, scene)
+                if contact is not None:
+                    scene.contacts.append(contact)
+                continue
+            body, at = self.scalar(spec.get("body"), "body"), self.scalar(spec.get("at"), "at")
+            if body is None or at is None or kind is None:
+                self.error(key, f"contact {key.text!r} needs body:, at: and kind:")
                 continue
             normal = None
             if kind.text == "slider":
@@ -736,6 +746,36 @@ class _Builder:
                     continue
             if self.body_ref(body, scene, "body") and self.point_ref(at, scene, "at"):
                 scene.contacts.append(Contact(key, body, at, kind, normal))
+
+    def string_contact(self, key: Scalar, spec: Mapping, kind: Scalar, scene: Scene):  # noqa: ANN201
+        """``{kind: string, between: [A, B], at: [P, Q], over: [S, T], lengths: [l1, l2]}``."""
+        bodies = self.acted_on(spec, key, scene, "string")
+        lists = {}
+        for name in ("at", "over", "lengths"):
+            node = spec.get(name)
+            items = [self.scalar(n, name) for n in self.sequence(node, name)] if node else []
+            if name != "lengths" or node is not None:
+                if len(items) != 2 or any(i is None for i in items):
+                    self.error(node or key, f"a string needs {name}: [first, second]")
+                    return None
+            lists[name] = items
+        if bodies is None or len(bodies) != 2:
+            self.error(key, "a string joins two bodies: between: [A, B]")
+            return None
+        if not all(self.point_ref(p, scene, "at") for p in [*lists["at"], *lists["over"]]):
+            return None
+        first, second = lists["at"]
+        return Contact(
+            key,
+            bodies[0],
+            first,
+            kind,
+            None,
+            bodies[1],
+            second,
+            lists["over"],
+            lists["lengths"] or None,
+        )
 
     def gravity(self, root: Mapping, scene: Scene) -> None:
         node = root.get("gravity")

@@ -2,9 +2,12 @@
 
 A rolling contact or a pin says the body's material point there is at rest:
 v_C + ω × (r_P − r_C) = 0, each component a velocity-level constraint. A slider
-says it has no velocity along the surface normal. The student's own
-constraints are then checked against these: ``y = -r*theta`` for a yo-yo whose
-contact gives ``y' = r*theta'`` is flagged, and not used.
+says it has no velocity along the surface normal; an inextensible string over
+a fixed pulley, that its two strands' lengths change by opposite amounts. The
+student's constraints among the coordinates the contacts relate are checked
+against these: ``y = -r*theta`` for a yo-yo whose contact gives
+``y' = r*theta'`` is flagged, and not used. A constraint on other coordinates
+(no slip on the pulley) is an additional fact and is kept.
 """
 
 from __future__ import annotations
@@ -38,6 +41,9 @@ def contact_constraints(model: Model) -> list[tuple[Scalar, sympy.Expr]]:
     identity = Reduction(model.coordinates)
     out = []
     for contact in model.scene.contacts:
+        if contact.kind.text == "string":
+            out.append((contact.name, sympy.expand(string_rate(model, identity, contact))))
+            continue
         v = material_velocity(model, identity, contact.body.text, contact.at.text)
         if contact.kind.text == "slider":
             parts = [dot(v, model.contact_normals[contact.name.text])]
@@ -45,6 +51,20 @@ def contact_constraints(model: Model) -> list[tuple[Scalar, sympy.Expr]]:
             parts = list(v)
         out += [(contact.name, sympy.expand(p)) for p in parts if not _vanishes(p)]
     return out
+
+
+def string_rate(model: Model, identity: Reduction, contact) -> sympy.Expr:  # noqa: ANN001
+    """d/dt of the two strand lengths of a string over a fixed pulley: Σ u·v = 0."""
+    total = sympy.Integer(0)
+    ends = [
+        (contact.body.text, contact.at.text, contact.over[0]),
+        (contact.other.text, contact.other_at.text, contact.over[1]),
+    ]
+    for i, (body, at, fixed) in enumerate(ends):
+        d = tuple(p - q for p, q in zip(model.points[at], model.points[fixed.text], strict=True))
+        length = model.string_lengths.get((contact.name.text, i), sympy.sqrt(dot(d, d)))
+        total += dot(d, material_velocity(model, identity, body, at)) / length
+    return sympy.together(total)
 
 
 def checked_constraints(
@@ -55,18 +75,25 @@ def checked_constraints(
     if not implied:
         return model.constraints, []
     by_contacts = reduce_constraints(implied, model.coordinates)
+    related = set().union(*(_coordinates(model, e) for _, e in implied))
     kept, wrong = [], []
     for node, residual in model.constraints:
         velocity = any(
             sympy.Symbol(q + "'", real=True) in residual.free_symbols for q in model.coordinates
         )
         rate = residual if velocity else time_derivative(residual, model.coordinates)
-        if _vanishes(by_contacts.reduce(rate)):
+        # a relation among coordinates the contacts do not tie is an additional fact
+        if _vanishes(by_contacts.reduce(rate)) or not _coordinates(model, residual) <= related:
             kept.append((node, residual))
         else:
             text = " and ".join(f"{sympy.sstr(e)} = 0" for _, e in implied)
             wrong.append(Contradiction(node, implied[0][0].text, text.replace("**", "^")))
     return kept + implied, wrong
+
+
+def _coordinates(model: Model, expr: sympy.Expr) -> set[str]:
+    names = {str(s).rstrip("'") for s in expr.free_symbols}
+    return names & set(model.coordinates)
 
 
 def _vanishes(expr: sympy.Expr) -> bool:

@@ -139,6 +139,7 @@ class Model:
     )  # frame -> (parent, [(axis, angle), ...])
     speeds: dict[sympy.Symbol, sympy.Expr] = field(default_factory=dict)  # w, w' -> in q, q', q''
     contact_normals: dict[str, Vector] = field(default_factory=dict)  # slider contacts
+    string_lengths: dict[tuple[str, int], sympy.Expr] = field(default_factory=dict)
 
     @property
     def time(self) -> sympy.Symbol:
@@ -365,6 +366,12 @@ class _ModelBuilder:
         for name, b in bodies.items():
             if b.center != CENTER and b.center not in points:
                 self.errors.append(b.source.error(f"centre of {name!r} is not a known point"))
+        speeds, lengths = self.speeds(), self.string_lengths()
+        normals = {
+            c.name.text: v
+            for c in scene.contacts
+            if c.normal is not None and (v := self.vector(c.normal)) is not None
+        }
         if self.errors:
             raise InputInvalid(sorted(set(self.errors), key=lambda e: (e.line, e.column)))
         return Model(
@@ -388,12 +395,9 @@ class _ModelBuilder:
             dimension=scene.dimension,
             frames=self.frames,
             frame_chain=self.frame_chain,
-            speeds=self.speeds(),
-            contact_normals={
-                c.name.text: v
-                for c in scene.contacts
-                if c.normal is not None and (v := self.vector(c.normal)) is not None
-            },
+            speeds=speeds,
+            string_lengths=lengths,
+            contact_normals=normals,
         )
 
     def spring_forces(self) -> list[ForceModel]:
@@ -446,19 +450,38 @@ class _ModelBuilder:
 
     def spring_length(self, spring, d: Vector) -> sympy.Expr | None:  # noqa: ANN001
         """The stated ``length:`` (checked against the ends) or √(d·d)."""
-        squared = sum(di**2 for di in d)
         if spring.length is None:
-            return sympy.sqrt(squared)
-        length = self.expr(spring.length)
+            return sympy.sqrt(sum(di**2 for di in d))
+        return self.stated_length(spring.length, d)
+
+    def stated_length(self, node: Scalar, d: Vector) -> sympy.Expr | None:
+        """A length the author states, checked: its square must be d·d."""
+        squared = sum(di**2 for di in d)
+        length = self.expr(node)
         if length is not None and sympy.trigsimp(sympy.expand(length**2 - squared)) != 0:
             self.errors.append(
-                spring.length.error(
-                    f"length: {spring.length.text} is not the distance between the spring's ends "
+                node.error(
+                    f"length {node.text} is not the distance between the ends "
                     f"(its square should be {sympy.sstr(sympy.factor(squared))})"
                 )
             )
             return None
         return length
+
+    def string_lengths(self) -> dict[tuple[str, int], sympy.Expr]:
+        """The stated strand lengths of strings, each checked against its two end points."""
+        out = {}
+        for c in self.scene.contacts:
+            for i, node in enumerate(c.lengths or []):
+                at = (c.at, c.other_at)[i]
+                p, q = self.points.get(at.text), self.points.get(c.over[i].text)
+                if p is None or q is None:
+                    continue
+                d = tuple(a - b for a, b in zip(p, q, strict=True))
+                length = self.stated_length(node, d)
+                if length is not None:
+                    out[(c.name.text, i)] = length
+        return out
 
     def speeds(self) -> dict[sympy.Symbol, sympy.Expr]:
         """Generalized speeds (``w1: psi'*sin(theta) + ...``) and their rates, in coordinates."""
