@@ -229,3 +229,25 @@ def test_string_over_a_pulley_is_a_kinematic_fact(variant):
     assert alone.status == "pass" and alone.dof.dof == 1
     bad_length = variant("atwood-massive-pulley", "lengths: [y1, y2]", "lengths: [y1, 2*y2]")
     assert bad_length.status == "invalid" and "not the distance" in bad_length.errors[0].message
+
+
+def test_planar_frames_points_and_forces_in_a_turning_frame(check_yaml):
+    text = problem_text("rod-pinned").replace(
+        "points:\n  O: [0, 0]\n  C: [L/2*sin(theta), -L/2*cos(theta)]",
+        "frames:\n  R: {angle: theta}\npoints:\n  O: [0, 0]\n"
+        "  C: {from: O, in: R, components: [0, -L/2]}",
+    )
+    assert check_yaml(text).status == "pass"  # the same rod, its centre given in its own frame
+    along = text.replace("vector: [Ox, Oy]", "vector: {in: R, components: [Pt, Pn]}").replace(
+        "unknowns: [Ox, Oy]", "unknowns: [Pt, Pn]"
+    )
+    along = along[: along.index("equations:")] + (
+        "equations:\n"
+        "  - Pt - m*g*sin(theta) = m*L/2*theta''\n"
+        "  - Pn - m*g*cos(theta) = m*L/2*theta'^2\n"
+        "  - -m*g*L/2*sin(theta) = m*L^2/3*theta''\n"
+    )
+    result = check_yaml(along)
+    assert result.status == "pass"  # tangential and centripetal, in the rod's frame
+    dropped = check_yaml(along.replace("m*L/2*theta'^2", "0"))
+    assert [e.verdict for e in dropped.equations] == ["combination", "wrong", "matches"]
