@@ -141,10 +141,6 @@ class Model:
     contact_normals: dict[str, Vector] = field(default_factory=dict)  # slider contacts
     string_lengths: dict[tuple[str, int], sympy.Expr] = field(default_factory=dict)
 
-    @property
-    def time(self) -> sympy.Symbol:
-        return sympy.Symbol("t", real=True)
-
 
 class _ModelBuilder:
     def __init__(self, scene: Scene):
