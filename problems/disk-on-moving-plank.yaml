@@ -15,8 +15,10 @@ forces:
   floor:   {body: plank, vector: [0, Nf]}
 gravity: [0, -g]
 unknowns: [F, N, Nf]
+contacts:
+  grip: {between: [disk, plank], at: Q, kind: rolling}   # the two contact points move together
 constraints:
-  - x' - R*theta' = X'     # the contact points move together
+  - x' - R*theta' = X'     # what the contact gives (checked against it)
 moments: {disk: C}
 equations:
   - m*x'' = F

@@ -251,3 +251,32 @@ def test_planar_frames_points_and_forces_in_a_turning_frame(check_yaml):
     assert result.status == "pass"  # tangential and centripetal, in the rod's frame
     dropped = check_yaml(along.replace("m*L/2*theta'^2", "0"))
     assert [e.verdict for e in dropped.equations] == ["combination", "wrong", "matches"]
+
+
+def test_contacts_between_two_bodies(variant, check_yaml):
+    # rolling on a moving plank: the two contact points move together
+    wrong = variant("disk-on-moving-plank", "  - x' - R*theta' = X'", "  - x' + R*theta' = X'")
+    assert any("does not follow from the contact 'grip'" in p for p in wrong.problems)
+    alone = variant(
+        "disk-on-moving-plank",
+        "  - x' - R*theta' = X'     # what the contact gives (checked against it)\n",
+        "",
+    )
+    assert alone.status == "pass" and alone.dof.dof == 2
+    # a pin shared by two bodies: the rod's top end E (its own coordinate xr) moves with the cart
+    shared = (
+        problem_text("cart-pendulum")
+        .replace("coordinates: {X: m, theta: rad}", "coordinates: {X: m, theta: rad, xr: m}")
+        .replace(
+            "  C: [X + L/2*sin(theta), -L/2*cos(theta)]",
+            "  E: [xr, 0]\n  C: [xr + L/2*sin(theta), -L/2*cos(theta)]",
+        )
+        .replace("between: [rod, cart], at: P,", "between: [rod, cart], at: E,")
+        .replace(
+            "moments: {rod: C}",
+            "moments: {rod: C}\ncontacts:\n  hinge: {between: [rod, cart], at: E, kind: pin}",
+        )
+    )
+    result = check_yaml(shared)
+    assert (result.dof.coordinates, result.dof.constraints, result.dof.dof) == (3, 1, 2)
+    assert result.status == "pass", [(e.text, e.message) for e in result.equations]

@@ -155,7 +155,8 @@ class Spring:
 @dataclass
 class Contact:
     """A kinematic fact: the body's material point at ``at`` is at rest (rolling, pin) or
-    slides along a surface (slider: no velocity along ``normal``)."""
+    slides along a surface (slider: no velocity along ``normal``) — relative to the
+    ``other`` body's material point there, when the contact is ``between`` two bodies."""
 
     name: Scalar
     body: Scalar
@@ -735,17 +736,21 @@ class _Builder:
                 if contact is not None:
                     scene.contacts.append(contact)
                 continue
-            body, at = self.scalar(spec.get("body"), "body"), self.scalar(spec.get("at"), "at")
-            if body is None or at is None or kind is None:
-                self.error(key, f"contact {key.text!r} needs body:, at: and kind:")
+            at = self.scalar(spec.get("at"), "at")
+            if at is None or kind is None:
+                self.error(key, f"contact {key.text!r} needs body: (or between:), at: and kind:")
                 continue
+            bodies = self.acted_on(spec, key, scene, "contact")
             normal = None
             if kind.text == "slider":
                 normal = self.vector(spec.get("normal"), "normal", key, scene)
                 if normal is None:
                     continue
-            if self.body_ref(body, scene, "body") and self.point_ref(at, scene, "at"):
-                scene.contacts.append(Contact(key, body, at, kind, normal))
+            if bodies and self.point_ref(at, scene, "at"):
+                other = bodies[1] if len(bodies) == 2 else None  # the two move together at P
+                scene.contacts.append(
+                    Contact(key, bodies[0], at, kind, normal, other, at if other else None)
+                )
 
     def string_contact(self, key: Scalar, spec: Mapping, kind: Scalar, scene: Scene):  # noqa: ANN201
         """``{kind: string, between: [A, B], at: [P, Q], over: [S, T], lengths: [l1, l2]}``."""

@@ -45,6 +45,9 @@ def contact_constraints(model: Model) -> list[tuple[Scalar, sympy.Expr]]:
             out.append((contact.name, sympy.expand(string_rate(model, identity, contact))))
             continue
         v = material_velocity(model, identity, contact.body.text, contact.at.text)
+        if contact.other is not None:  # relative to the other body's point there
+            w = material_velocity(model, identity, contact.other.text, contact.at.text)
+            v = tuple(a - b for a, b in zip(v, w, strict=True))
         if contact.kind.text == "slider":
             parts = [dot(v, model.contact_normals[contact.name.text])]
         else:
