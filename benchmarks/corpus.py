@@ -100,11 +100,18 @@ def coefficients(expr: sympy.Expr, unknowns: list, point: dict) -> list:
 
 
 def oracle(judge: Judge, text: str, seeds: tuple[int, ...] = (11, 23)) -> str:
-    """'correct' or 'wrong', by substituting the 60-digit numeric reference solution."""
+    """ "correct" or "wrong", by substituting the 120-digit numeric reference solution."""
     p = parsed(judge, text)
     residual = judge.prepare(p.lhs - p.rhs)[0]
     unknowns = judge.unknowns
-    reference = judge.reference
+    if not residual.free_symbols & set(unknowns) and residual != 0:
+        return first_integral_oracle(judge, p.lhs - p.rhs, seeds)
+    return "correct" if _verdicts(judge, residual, seeds) else "wrong"
+
+
+def _verdicts(judge: Judge, residual: sympy.Expr, seeds: tuple[int, ...]) -> bool:
+    """Whether the residual vanishes once the 120-digit reference solution is substituted."""
+    unknowns, reference = judge.unknowns, judge.reference
     mpmath.mp.dps = 120
     verdicts = []
     for seed in seeds:
@@ -113,7 +120,6 @@ def oracle(judge: Judge, text: str, seeds: tuple[int, ...] = (11, 23)) -> str:
         point = {
             s: sympy.Rational(rng.randint(300, 1700), 1000) for s in symbols if s not in unknowns
         }
-
         rows = [coefficients(r, unknowns, point) for r in reference]
         a = mpmath.matrix([r[:-1] for r in rows])
         b = mpmath.matrix([-r[-1] for r in rows])
@@ -122,7 +128,27 @@ def oracle(judge: Judge, text: str, seeds: tuple[int, ...] = (11, 23)) -> str:
         terms = [s[j] * solution[j] for j in range(len(unknowns))] + [s[-1]]
         scale = max(abs(t) for t in terms)
         verdicts.append(abs(sum(terms)) <= mpmath.mpf(10) ** -90 * max(scale, 1))
-    return "correct" if all(verdicts) else "wrong"
+    return all(verdicts)
+
+
+def first_integral_oracle(judge: Judge, raw: sympy.Expr, seeds: tuple[int, ...]) -> str:
+    """A relation without accelerations or unknowns: its rate must follow from the equations
+    of motion (checked as above) and it must hold at the initial state, where one is given."""
+    red = judge.mech.reduction
+    if red.reduce(raw) != 0 and not _holds(judge, judge.prepare(red.derivative(raw))[0], seeds):
+        return "wrong"
+    initial = judge.mech.model.initial
+    if initial:
+        at_start = red.reduce(raw).xreplace(initial)
+        rng = random.Random(seeds[0])
+        point = {s: sympy.Rational(rng.randint(300, 1700), 1000) for s in at_start.free_symbols}
+        if abs(sympy.N(at_start.xreplace(point), 120)) > sympy.Float(10) ** -90:
+            return "wrong"
+    return "correct"
+
+
+def _holds(judge: Judge, residual: sympy.Expr, seeds: tuple[int, ...]) -> bool:
+    return _verdicts(judge, residual, seeds)
 
 
 def equations_of(text: str) -> list[str]:

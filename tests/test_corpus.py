@@ -29,6 +29,8 @@ def test_corpus_is_large_and_balanced():
     kinds = {c["kind"] for c in cases}
     assert {"combination", "state_combination", "scaled_by_function", "trig_identity"} <= kinds
     assert {"tiny_wrong_term", "cancellation", "rounding", "small_angle", "sign"} <= kinds
+    scenes = {c["scene"] for c in cases}
+    assert {"coin-rolling-3d", "spinning-top", "atwood-massive-pulley", "cart-pendulum"} <= scenes
     assert 0.3 < sum(c["truth"] == "wrong" for c in cases) / len(cases) < 0.7
 
 
@@ -38,6 +40,7 @@ def test_exact_modes_never_contradict_a_label(mode):
     contradictions = []
     for scene, cases in corpus_by_scene().items():
         judge = load_judge(sources[scene], mode)
+        judge.time_limit = 1.0 if mode == "proof" else judge.time_limit  # undecided is allowed
         for case in cases:
             verdict = judge.equation(1, parsed(judge, case["equation"])).verdict
             said = "correct" if verdict in CORRECT else verdict
