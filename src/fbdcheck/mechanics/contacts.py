@@ -18,7 +18,7 @@ import sympy
 
 from ..load import Scalar
 from .energy import dot, material_velocity
-from .kinematics import Reduction, reduce_constraints, time_derivative
+from .kinematics import Reduction, reduce_constraints, time_derivative, vanishes
 from .model import Model
 
 
@@ -52,7 +52,7 @@ def contact_constraints(model: Model) -> list[tuple[Scalar, sympy.Expr]]:
             parts = [dot(v, model.contact_normals[contact.name.text])]
         else:
             parts = list(v)
-        out += [(contact.name, sympy.expand(p)) for p in parts if not _vanishes(p)]
+        out += [(contact.name, sympy.expand(p)) for p in parts if not vanishes(p)]
     return out
 
 
@@ -86,7 +86,7 @@ def checked_constraints(
         )
         rate = residual if velocity else time_derivative(residual, model.coordinates)
         # a relation among coordinates the contacts do not tie is an additional fact
-        if _vanishes(by_contacts.reduce(rate)) or not _coordinates(model, residual) <= related:
+        if vanishes(by_contacts.reduce(rate)) or not _coordinates(model, residual) <= related:
             kept.append((node, residual))
         else:
             text = " and ".join(f"{sympy.sstr(e)} = 0" for _, e in implied)
@@ -97,8 +97,3 @@ def checked_constraints(
 def _coordinates(model: Model, expr: sympy.Expr) -> set[str]:
     names = {str(s).rstrip("'") for s in expr.free_symbols}
     return names & set(model.coordinates)
-
-
-def _vanishes(expr: sympy.Expr) -> bool:
-    expr = sympy.expand(expr)
-    return expr == 0 or sympy.trigsimp(expr) == 0

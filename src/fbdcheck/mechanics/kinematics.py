@@ -25,6 +25,12 @@ from ..load import Scalar
 T = sympy.Symbol("t", real=True)
 
 
+def vanishes(expr: sympy.Expr) -> bool:
+    """Whether an expression is zero, structurally or after expanding and trigsimp."""
+    expr = sympy.expand(expr)
+    return expr == 0 or sympy.trigsimp(expr) == 0
+
+
 def time_derivative(expr: sympy.Expr, coordinates: list[str]) -> sympy.Expr:
     """d/dt of an expression in coordinates, their rates and time."""
     total = sympy.diff(expr, T)
@@ -87,9 +93,7 @@ def _linear_solution(expr: sympy.Expr, symbol: sympy.Symbol) -> sympy.Expr | Non
     if symbol not in expr.free_symbols:
         return None
     coefficient = sympy.diff(expr, symbol)
-    if symbol in coefficient.free_symbols or coefficient == 0:
-        return None
-    if sympy.trigsimp(coefficient) == 0:  # zero in disguise: solving would divide by 0
+    if symbol in coefficient.free_symbols or vanishes(coefficient):  # no division by a zero
         return None
     rest = expr.xreplace({symbol: 0})
     return -rest / coefficient

@@ -22,7 +22,7 @@ from ..expressions import (
 )
 from ..load import InputInvalid, Scalar, SourceError
 from ..scene import CENTER, INERTIAL, FrictionSpec, Scene, VectorSpec
-from .kinematics import time_derivative
+from .kinematics import time_derivative, vanishes
 
 Vector = tuple[sympy.Expr, ...]  # components in the inertial frame N: 2 planar, 3 in 3D
 
@@ -454,7 +454,7 @@ class _ModelBuilder:
         """A length the author states, checked: its square must be d·d."""
         squared = sum(di**2 for di in d)
         length = self.expr(node)
-        if length is not None and sympy.trigsimp(sympy.expand(length**2 - squared)) != 0:
+        if length is not None and not vanishes(length**2 - squared):
             self.errors.append(
                 node.error(
                     f"length {node.text} is not the distance between the ends "
