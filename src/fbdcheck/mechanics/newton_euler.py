@@ -12,7 +12,7 @@ kinematics (so the student's EQ 8 shortcut is judged, not assumed).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import sympy
 
@@ -20,7 +20,7 @@ from ..expressions import as_expr, coordinate_symbol
 from ..load import InputInvalid
 from ..scene import CENTER, ICR
 from .kinematics import Reduction
-from .model import Model, Vector, rotation, unit
+from .model import ForceModel, Model, Vector, rotation, unit
 
 
 def cross(a: Vector, b: Vector) -> sympy.Expr:
@@ -37,16 +37,40 @@ def cross3(a: Vector, b: Vector) -> Vector:
     return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
+APPLIED = ("force", "couple")  # roles on the left-hand side; the rest are inertia terms
+
+
+@dataclass
+class Term:
+    """One named contribution to a reference equation, reduced.
+
+    ``role`` is ``force`` or ``couple`` (left-hand side: a component or a moment),
+    ``inertia`` (m·a_C along an axis, or I_C·α), ``transport`` (m·r_QC × a_C, EQ 9)
+    or ``gyroscopic`` (ω × I_C·ω). The diagnosis of wrong equations edits these.
+    """
+
+    role: str
+    name: str
+    expr: sympy.Expr
+    force: ForceModel | None = None
+
+
 @dataclass
 class ReferenceEquation:
     """One reference equation ``lhs = rhs`` (forces or moments = inertia terms), reduced."""
 
     body: str
-    kind: str  # "force x", "force y", "moment"
+    kind: str  # "force x", "force y", "moment"; 3D "moment x" ... along the body axes
     point: str | None
-    lhs: sympy.Expr
-    rhs: sympy.Expr
+    terms: list[Term]
     accelerations: frozenset[sympy.Symbol] = frozenset()  # in the diagram's own coordinates
+    origin: Vector | None = None  # the moment point's position (planar moment equations)
+    lhs: sympy.Expr = field(init=False)
+    rhs: sympy.Expr = field(init=False)
+
+    def __post_init__(self) -> None:
+        self.lhs = sum((t.expr for t in self.terms if t.role in APPLIED), sympy.Integer(0))
+        self.rhs = sum((t.expr for t in self.terms if t.role not in APPLIED), sympy.Integer(0))
 
     @property
     def residual(self) -> sympy.Expr:
@@ -144,16 +168,15 @@ def reference_equations(model: Model, red: Reduction) -> list[ReferenceEquation]
         kin = body_kinematics(model, red, name)
         translation = accelerations(model, *model.points[body.center])
         forces = [f for f in model.forces if f.body == name]
-        total = tuple(
-            sum((f.vector[k] for f in forces), sympy.Integer(0)) for k in range(model.dimension)
-        )
         for axis, k in zip("xyz", range(model.dimension), strict=False):
+            terms = [Term("force", f.name, red.reduce(f.vector[k]), f) for f in forces]
+            terms = [t for t in terms if t.expr != 0]
+            terms.append(Term("inertia", name, body.mass * kin.acceleration[k]))
             force = ReferenceEquation(
                 name,
                 f"force {axis}",
                 None,
-                red.reduce(total[k]),
-                body.mass * kin.acceleration[k],
+                terms,
                 accelerations(model, model.points[body.center][k]),
             )
             if force.residual != 0:  # 0 = 0 (nothing acts or moves along this axis) says nothing
@@ -164,21 +187,20 @@ def reference_equations(model: Model, red: Reduction) -> list[ReferenceEquation]
             equations += spatial_moments(model, red, name, kin, forces, translation)
             continue
         point, q = moment_point(model, name, kin)
-        applied = sum(
-            (cross(sub(model.points[f.at], q), f.vector) for f in forces), sympy.Integer(0)
-        )
-        applied += sum((c.moment for c in model.couples if c.body == name), sympy.Integer(0))
-        inertia = body.inertia * kin.alpha + body.mass * cross(
-            sub(kin.position, q), kin.acceleration
-        )
+        terms = [
+            Term("force", f.name, red.reduce(cross(sub(model.points[f.at], q), f.vector)), f)
+            for f in forces
+        ]
+        terms = [t for t in terms if t.expr != 0]
+        terms += [Term("couple", c.name, c.moment) for c in model.couples if c.body == name]
+        terms.append(Term("inertia", name, body.inertia * kin.alpha))
+        if point != CENTER:
+            transport = body.mass * cross(sub(kin.position, q), kin.acceleration)
+            terms.append(Term("transport", name, red.reduce(transport)))
         rotation = accelerations(model, body.angle)
         if point != CENTER:
             rotation |= translation
-        equations.append(
-            ReferenceEquation(
-                name, "moment", point, red.reduce(applied), red.reduce(inertia), rotation
-            )
-        )
+        equations.append(ReferenceEquation(name, "moment", point, terms, rotation, q))
     return equations
 
 
@@ -194,13 +216,6 @@ def spatial_moments(
     """ΣM_Q = I_C·α + ω × (I_C·ω) + m·r_QC × a_C, three components in N (DESIGN §2)."""
     body = model.bodies[name]
     point, q = moment_point(model, name, kin)
-    applied = [sympy.Integer(0)] * 3
-    for f in forces:
-        arm = cross3(sub(model.points[f.at], q), f.vector)
-        applied = [a + b for a, b in zip(applied, arm, strict=True)]
-    for c in model.couples:
-        if c.body == name:
-            applied = [a + b for a, b in zip(applied, c.moment, strict=True)]
     # Euler's form, in the body frame: I·α + ω × (I·ω) + m·r_QC × a_C, with I constant there
     to_body = body.rotation.applyfunc(red.reduce).T
     inertia = body.inertia_tensor
@@ -208,16 +223,23 @@ def spatial_moments(
     dw = w.applyfunc(red.derivative)  # α in body components (ω × ω = 0)
     gyroscopic = sympy.Matrix(cross3(tuple(w), tuple(inertia * w)))
     transport = to_body * sympy.Matrix(cross3(sub(kin.position, q), kin.acceleration))
-    rhs_b = inertia * dw + gyroscopic + body.mass * transport
-    applied_b = to_body * sympy.Matrix(applied)
+    arms = [
+        (f, to_body * sympy.Matrix(cross3(sub(model.points[f.at], q), f.vector))) for f in forces
+    ]
+    couples = [(c, to_body * sympy.Matrix(c.moment)) for c in model.couples if c.body == name]
     rotation = accelerations(model, *body.rotation)
     if point != CENTER:
         rotation |= translation
     out = []
     for k, axis in enumerate("xyz"):
-        equation = ReferenceEquation(
-            name, f"moment {axis}", point, red.reduce(applied_b[k]), red.reduce(rhs_b[k]), rotation
-        )
+        terms = [Term("force", f.name, red.reduce(arm[k]), f) for f, arm in arms]
+        terms += [Term("couple", c.name, red.reduce(m[k])) for c, m in couples]
+        terms = [t for t in terms if t.expr != 0]
+        terms.append(Term("inertia", name, red.reduce((inertia * dw)[k])))
+        terms.append(Term("gyroscopic", name, red.reduce(gyroscopic[k])))
+        if point != CENTER:
+            terms.append(Term("transport", name, red.reduce(body.mass * transport[k])))
+        equation = ReferenceEquation(name, f"moment {axis}", point, terms, rotation)
         if equation.residual != 0:
             out.append(equation)
     return out
