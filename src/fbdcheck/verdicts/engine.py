@@ -222,6 +222,40 @@ class RankTester:
         involved = [i for i in range(len(self.reference)) if self._needed(i, found[0])]
         return Membership("in_span", involved=involved, approximate=approximate)
 
+    def explains(self, row: Row, index: int, replacement: Row) -> int:
+        """How well an edit of reference row ``index`` explains ``row``: 2 if ``row`` is the
+        edited equation rescaled, 1 if it lies in the span of the reference so edited, else 0.
+
+        A wrong equation that does is explained by the edit (a mistake of the
+        reference equation it aimed at); tested at both points, like membership.
+        """
+        r = self.backend.rank
+        n = self.width - 1
+        strength = 2
+        for slot in range(len(SLOTS)):
+            try:
+                s, values, linear = self.evaluate(row, slot)
+                edited = [self.backend.coefficient(s.point, c) for c in replacement.coefficients]
+            except Resample:
+                return 0
+            if not linear or not any(edited):
+                return 0
+            if r([edited, values], self.width) == 1:  # the edited equation itself, rescaled
+                continue
+            strength = 1
+            rows = [*s.reference[:index], edited, *s.reference[index + 1 :]]
+            if r([v[:n] for v in rows], n) != r([v[:n] for v in s.reference], n):
+                # the edit leaves an unknown undetermined (a reaction dropped from the only
+                # equation it is in): the span then holds every equation free of it
+                return 0
+            if not any(v[n] for v in rows):
+                # the edited system is homogeneous: its solution is U = 0, which every
+                # equation without a constant term satisfies
+                return 0
+            if r([*rows, values], self.width) != r(rows, self.width):
+                return 0
+        return strength
+
     def _needed(self, i: int, found: tuple[Sample, list[int]]) -> bool:
         s, v = found
         rest = s.reference[:i] + s.reference[i + 1 :]

@@ -11,6 +11,7 @@ from ..expressions import coordinate_symbol
 from ..load import InputInvalid
 from ..mechanics import Mechanics
 from ..mechanics.energy import nonconservative_power
+from ..mechanics.mistakes import Mistake, candidate_mistakes
 from ..mechanics.model import Parsed
 from .engine import (
     Backend,
@@ -93,6 +94,7 @@ class Judge:
         self._testers: dict[tuple[bool, bool, str], RankTester] = {}
         self.tester = self.tester_for()
         self.reference = [row.expr for row in self.tester.reference]
+        self.memo: dict = {}  # per-scene caches of later stages (feedback's tidied equations)
 
     @property
     def labels(self) -> list[str]:
@@ -323,6 +325,41 @@ class Judge:
             verdict.reason = "its rate is right but its constant is not: at the initial state"
             verdict.reason += " the two sides differ"
         return verdict
+
+    def explanations(self, row: Row, targets: list[int]) -> list[Mistake]:
+        """The mistakes that explain a wrong equation's row.
+
+        Each candidate edits one reference equation (mechanics.mistakes). Edits
+        whose result *is* the student's equation (rescaled) win, from every target
+        (one equation can be two mistakes: ``m*g*sin(beta) = m*R*theta''`` is the
+        force equation without friction and the moment equation with I_C for I_P);
+        otherwise the edits of the first target (the one most resembling the
+        equation) under which the row lies in the edited reference's span — only
+        that one: an edit elsewhere can change the solution so that it happens to
+        satisfy the row, which explains nothing. The same kind about the same
+        force is reported once.
+        """
+        model, red, reference = self.mech.model, self.mech.reduction, self.mech.reference
+        exact: list[Mistake] = []
+        spanned: list[Mistake] = []
+        for i in targets:
+            found: dict[int, dict[tuple[str, str, str], Mistake]] = {1: {}, 2: {}}
+            for mistake in candidate_mistakes(model, red, reference, i, self.is_identity):
+                key = (mistake.kind, mistake.subject, mistake.point)
+                if key in found[2] or key in found[1]:
+                    continue
+                edited = self.tester.row(self.prepare(mistake.residual)[0])
+                strength = self.tester.explains(row, i, edited)
+                if strength:
+                    found[strength][key] = mistake
+            exact += found[2].values()
+            if found[1] and i == targets[0]:
+                spanned = list(found[1].values())
+        return exact or spanned
+
+    def is_identity(self, expr: sympy.Expr) -> bool:
+        """Whether an expression in the scene's coordinates vanishes on the motion."""
+        return self.tester.is_zero(self.prepare(expr, instant=False)[0])
 
     def working_forces(self) -> list[str]:
         """Forces and couples whose power is not identically zero on the motion."""

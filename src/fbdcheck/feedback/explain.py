@@ -1,8 +1,9 @@
 """Stage 6: words for verdicts — what each equation is, and for a wrong one, what it missed.
 
-The diagnosis here names the reference equation a wrong equation was aimed at
-(the one sharing most of its unknowns and symbols) and shows it; finer
-diagnoses (sign, missing force, parallel axis ...) build on this.
+A wrong equation is aimed at the reference equation sharing most of its
+accelerations and coefficients; the candidate mistakes of that equation (then
+of the others) are tested exactly, and the ones that explain it are named
+(feedback.mistakes has the words). Otherwise the expected equation is shown.
 """
 
 from __future__ import annotations
@@ -11,13 +12,9 @@ from dataclasses import dataclass, field
 
 import sympy
 
-from .verdicts import CheckTimeout, EquationVerdict, Judge, time_limit
-
-
-@dataclass
-class Diagnosis:
-    kind: str
-    message: str
+from ..mechanics.mistakes import Mistake
+from ..verdicts import CheckTimeout, EquationVerdict, Judge, time_limit
+from .mistakes import Diagnosis, describe, show
 
 
 @dataclass
@@ -25,11 +22,6 @@ class Feedback:
     target: str | None
     message: str
     diagnosis: list[Diagnosis] = field(default_factory=list)
-
-
-def show(expr: sympy.Expr) -> str:
-    """An expression in the input syntax: ``3*R^2*m*theta''/2``."""
-    return sympy.sstr(expr).replace("**", "^")
 
 
 def tidy(expr: sympy.Expr, unknowns: list[sympy.Symbol]) -> sympy.Expr:
@@ -56,7 +48,13 @@ def jaccard(a: set, b: set) -> float:
 
 
 def aimed_at(verdict: EquationVerdict, judge: Judge) -> int | None:
-    """The reference equation a wrong equation most resembles.
+    """The reference equation a wrong equation most resembles (see :func:`ranked_targets`)."""
+    ranked = ranked_targets(verdict, judge)
+    return ranked[0] if ranked else None
+
+
+def ranked_targets(verdict: EquationVerdict, judge: Judge) -> list[int]:
+    """The reference equations, the one a wrong equation most resembles first.
 
     First by the accelerations it names in the diagram's own coordinates
     (θ'' points at a moment equation, x'' at a force equation), then by the
@@ -64,7 +62,7 @@ def aimed_at(verdict: EquationVerdict, judge: Judge) -> int | None:
     term leaves the others intact), then by shared symbols.
     """
     if verdict.row is None or verdict.parsed.lhs is None or not judge.mech.reference:
-        return None
+        return []
     reference = judge.mech.reference
     written = (verdict.parsed.lhs - verdict.parsed.rhs).free_symbols
     agree = judge.tester.agreement(verdict.row)[: len(reference)]
@@ -80,7 +78,18 @@ def aimed_at(verdict: EquationVerdict, judge: Judge) -> int | None:
             jaccard(mine, judge.reference[i].free_symbols),
         )
 
-    return max(range(len(reference)), key=score)
+    return sorted(range(len(reference)), key=score, reverse=True)
+
+
+def mistakes_in(verdict: EquationVerdict, judge: Judge, ranked: list[int]) -> list[Mistake]:
+    """The mistakes that explain a wrong equation, searched within the time limit."""
+    if verdict.row is None:
+        return []
+    try:
+        with time_limit(judge.time_limit):
+            return judge.explanations(verdict.row, ranked)
+    except CheckTimeout:
+        return []
 
 
 def constraint_attempt(verdict: EquationVerdict, judge: Judge) -> str | None:
@@ -132,6 +141,43 @@ def looks_like_energy(verdict: EquationVerdict) -> bool:
     )
 
 
+def wrong(verdict: EquationVerdict, judge: Judge, ranked: list[int]) -> Feedback:
+    """A wrong equation: an energy slip, a kinematic one, rounding, or the named mistakes of
+    the reference equation it was aimed at (else that equation, shown)."""
+    if verdict.kinematic and looks_like_energy(verdict):
+        working = judge.working_forces()
+        if working:
+            names = ", ".join(working)
+            message = ENERGY_WRONG.format(f"{names} {'does' if len(working) == 1 else 'do'}")
+        else:
+            message = ENERGY_WRONG_CONSERVATIVE
+        return Feedback("energy", message, [Diagnosis("energy", message)])
+    if verdict.kinematic:
+        message = "wrong: this kinematic relation does not follow from the constraints"
+        return Feedback("constraints", message)
+    found = [] if verdict.rounding else mistakes_in(verdict, judge, ranked)
+    row = found[0].row if found else ranked[0]
+    ref = judge.mech.reference[row]
+    key = ("reference text", row)
+    if key not in judge.memo:  # tidying takes trigsimp: once per reference equation
+        judge.memo[key] = equation_text(ref.lhs, ref.rhs, judge.unknowns)
+    expected = judge.memo[key]
+    diagnosis = [describe(m, judge.mech.reference[m.row]) for m in found]
+    diagnosis.append(Diagnosis("reference", expected))
+    if verdict.rounding:
+        hint = f"matches if you meant {verdict.rounding} — rounding? Write the exact value."
+        return Feedback(
+            ref.label, f"wrong as written, but it {hint}", [Diagnosis("rounding", hint), *diagnosis]
+        )
+    if found:
+        return Feedback(ref.label, f"wrong: {diagnosis[0].message}", diagnosis)
+    message = (
+        f"wrong: it does not follow from the free-body diagram; it looks aimed at "
+        f"{ref.label}, which reads {expected}"
+    )
+    return Feedback(ref.label, message, diagnosis)
+
+
 def explain(verdict: EquationVerdict, judge: Judge) -> Feedback:
     """The target label, a one-line message and any diagnoses for one equation verdict."""
     labels = judge.labels
@@ -164,32 +210,10 @@ def explain(verdict: EquationVerdict, judge: Judge) -> Feedback:
         )
         return Feedback("constraints", message)
     if kind == "wrong":
-        i = aimed_at(verdict, judge)
-        if i is None:
+        ranked = ranked_targets(verdict, judge)
+        if not ranked:
             return Feedback(None, "wrong: it does not follow from the free-body diagram")
-        ref = judge.mech.reference[i]
-        expected = equation_text(ref.lhs, ref.rhs, judge.unknowns)
-        message = (
-            f"wrong: it does not follow from the free-body diagram; it looks aimed at "
-            f"{ref.label}, which reads {expected}"
-        )
-        if verdict.kinematic and looks_like_energy(verdict):
-            working = judge.working_forces()
-            if working:
-                names = ", ".join(working)
-                message = ENERGY_WRONG.format(f"{names} {'does' if len(working) == 1 else 'do'}")
-            else:
-                message = ENERGY_WRONG_CONSERVATIVE
-            return Feedback("energy", message, [Diagnosis("energy", message)])
-        if verdict.kinematic:
-            message = "wrong: this kinematic relation does not follow from the constraints"
-            return Feedback("constraints", message)
-        diagnosis = [Diagnosis("reference", f"expected: {expected}")]
-        if verdict.rounding:
-            hint = f"matches if you meant {verdict.rounding} — rounding? Write the exact value."
-            message = f"wrong as written, but it {hint}"
-            diagnosis.insert(0, Diagnosis("rounding", hint))
-        return Feedback(ref.label, message, diagnosis)
+        return wrong(verdict, judge, ranked)
     if kind == "vacuous":
         return Feedback(None, f"vacuous: {verdict.reason}; it carries no information")
     if kind == "undecided":

@@ -1,0 +1,291 @@
+"""Candidate mistakes: each reference equation edited the way students get it wrong.
+
+A wrong student equation is explained by a mistake when it lies in the span of
+the reference system with the equation it aimed at replaced by the mistaken
+one (the verdict engine decides that, exactly). Each :class:`Mistake` names
+its kind — the JSON ``diagnosis[].kind`` of docs/feedback.md — the force or
+term involved, and the correct and the mistaken term for the message.
+``benchmarks/diagnoses.py`` makes every candidate of every shipped problem
+into a student equation and checks that its kind comes back.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+
+import sympy
+
+from ..expressions import coordinate_symbol
+from ..scene import ICR
+from .kinematics import Reduction
+from .model import Model
+from .newton_euler import (
+    APPLIED,
+    ReferenceEquation,
+    Term,
+    body_kinematics,
+    cross,
+    instantaneous_center,
+    sub,
+)
+
+MAX_OTHER_POINTS = 8  # lever arms and moment points tried per equation
+
+
+@dataclass
+class Mistake:
+    kind: str
+    row: int  # the reference equation it edits
+    residual: sympy.Expr  # the edited equation, lhs − rhs
+    subject: str = ""  # the force, couple or body concerned
+    correct: sympy.Expr | None = None  # the right term
+    written: sympy.Expr | None = None  # the mistaken term (None: left out)
+    point: str = ""  # another point involved (lever arm, moment point)
+    detail: str = ""  # which variant of the kind (for the message)
+
+
+def residual_with(eq: ReferenceEquation, term: Term | None, new: sympy.Expr | None) -> sympy.Expr:
+    """The equation with ``term`` replaced by ``new`` (dropped if None), or ``new`` added."""
+    total = sympy.Integer(0)
+    for t in eq.terms:
+        expr = t.expr if t is not term else (new if new is not None else sympy.Integer(0))
+        total += expr if t.role in APPLIED else -expr
+    if term is None and new is not None:
+        total += new
+    return total
+
+
+def swap_sin_cos(expr: sympy.Expr) -> sympy.Expr:
+    """sin ↔ cos throughout (the classic component or lever-arm slip)."""
+    swaps: dict[sympy.Expr, sympy.Expr] = {}
+    for f in expr.atoms(sympy.sin, sympy.cos):
+        other = sympy.cos if isinstance(f, sympy.sin) else sympy.sin
+        swaps[f] = other(*f.args)
+    return expr.xreplace(swaps)
+
+
+def velocity_parts(expr: sympy.Expr, rates: set[sympy.Symbol]) -> dict[str, sympy.Expr]:
+    """The acceleration-free parts of an inertia term: centripetal (a rate squared, or a
+    prescribed rotation's Ω²) and Coriolis (a product of two different rates, or rate × Ω)."""
+    parts = {"missing_centripetal": sympy.Integer(0), "missing_coriolis": sympy.Integer(0)}
+    for monomial in sympy.Add.make_args(sympy.expand(expr)):
+        names = {str(s) for s in monomial.free_symbols}
+        if any(n.endswith("''") for n in names):
+            continue
+        powers = [monomial.as_powers_dict().get(r, 0) for r in rates if r in monomial.free_symbols]
+        degree = sum(powers)
+        centripetal = degree in (0, 2) and len(powers) <= 1
+        parts["missing_centripetal" if centripetal else "missing_coriolis"] += monomial
+    return parts
+
+
+def gravity_symbols(model: Model) -> set[sympy.Symbol]:
+    """Given symbols that are an acceleration of gravity (named g, or in m/s^2)."""
+    out = set()
+    for name, symbol in model.given.items():
+        unit = model.scene.given[name].unit
+        text = unit.text.replace(" ", "").replace("**", "^") if unit is not None else ""
+        if name == "g" or text == "m/s^2":
+            out.add(symbol)
+    return out
+
+
+def candidate_mistakes(
+    model: Model,
+    red: Reduction,
+    reference: list[ReferenceEquation],
+    row: int,
+    is_zero: Callable[[sympy.Expr], bool] = lambda e: sympy.expand(e) == 0,
+) -> Iterator[Mistake]:
+    """The mistakes of one reference equation, most common first.
+
+    ``is_zero`` decides identities (the verdict engine's exact test is passed in)
+    — it tells a parallel-axis slip from a missing transport term.
+    """
+    eq = reference[row]
+    rates = {coordinate_symbol(q, 1) for q in model.coordinates} | set(model.speeds)
+    gravity = gravity_symbols(model)
+    moment = eq.kind.startswith("moment")
+    axis = "xyz".index(eq.kind[-1]) if eq.kind.startswith("force") else None
+
+    def edit(kind: str, term: Term | None, new: sympy.Expr | None, **details) -> Mistake:
+        return Mistake(kind, row, residual_with(eq, term, new), **details)
+
+    for t in eq.terms:
+        if t.role not in APPLIED:
+            continue
+        yield edit("sign", t, -t.expr, subject=t.name, correct=t.expr, written=-t.expr)
+        missing = "missing_force" if t.role == "force" else "missing_couple"
+        yield edit(missing, t, None, subject=t.name, correct=t.expr)
+        if t.force is None:
+            continue
+        for g in gravity & t.expr.free_symbols:
+            written = t.expr.xreplace({g: 1})
+            yield edit(
+                "mass_for_weight", t, written, subject=t.name, correct=t.expr, written=written
+            )
+        swapped = swap_sin_cos(t.expr)
+        if swapped != t.expr:
+            kind = "moment_arm" if moment else "component"
+            yield edit(kind, t, swapped, subject=t.name, correct=t.expr, written=swapped)
+        if axis is not None:
+            components = [red.reduce(c) for c in t.force.vector]
+            if sum(c != 0 for c in components) >= 2:
+                size = sympy.sqrt(sum(c**2 for c in components))
+                for written in (size, -size):
+                    yield edit(
+                        "mass_for_weight",
+                        t,
+                        written,
+                        subject=t.name,
+                        correct=t.expr,
+                        written=written,
+                    )
+        if moment and eq.origin is not None:
+            yield from lever_arms(model, red, eq, t, edit)
+
+    if moment and eq.origin is not None:
+        yield from moment_point_mistakes(model, red, eq, row, is_zero, edit)
+    for t in eq.terms:
+        if t.role == "inertia" and t.expr != 0:
+            yield edit("missing_inertia", t, None, subject=eq.body, correct=t.expr)
+        if t.role in ("inertia", "transport"):
+            for kind, part in velocity_parts(t.expr, rates).items():
+                if part != 0:
+                    yield edit(kind, t, t.expr - part, subject=eq.body, correct=part)
+        if t.role == "gyroscopic" and t.expr != 0:
+            yield edit("missing_gyroscopic", t, None, subject=eq.body, correct=t.expr)
+        if t.role == "transport" and moment and eq.origin is None:  # 3D: about a point Q ≠ C
+            fixed = all(
+                red.reduce(c).free_symbols.isdisjoint(rates | _positions(model))
+                for c in model.points.get(eq.point, ())
+            )
+            kind = "parallel_axis" if fixed else "missing_transport_term"
+            yield edit(kind, t, None, subject=eq.body, correct=t.expr, point=eq.point or "")
+    yield from extra_forces(model, red, eq, axis, edit)
+
+
+def _positions(model: Model) -> set[sympy.Symbol]:
+    return {coordinate_symbol(q) for q in model.coordinates}
+
+
+def lever_arms(model: Model, red: Reduction, eq: ReferenceEquation, t: Term, edit) -> Iterator:  # noqa: ANN001
+    """A force's moment with a wrong lever arm: one component of r × F only, or taken as
+    if the force acted at another point of the scene."""
+    assert t.force is not None and eq.origin is not None
+    r = sub(model.points[t.force.at], eq.origin)
+    f = t.force.vector
+    halves = [red.reduce(r[0] * f[1]), red.reduce(-r[1] * f[0])]
+    if all(h != 0 for h in halves):
+        for written in halves:
+            yield edit(
+                "moment_arm",
+                t,
+                written,
+                subject=t.name,
+                correct=t.expr,
+                written=written,
+                detail="half",
+            )
+    others = [p for p in model.points if p != t.force.at][:MAX_OTHER_POINTS]
+    for p in others:
+        written = red.reduce(cross(sub(model.points[p], eq.origin), f))
+        if written != t.expr:
+            yield edit(
+                "moment_arm",
+                t,
+                written,
+                subject=t.name,
+                correct=t.expr,
+                written=written,
+                point=p,
+                detail="point",
+            )
+
+
+def moment_point_mistakes(
+    model: Model, red: Reduction, eq: ReferenceEquation, row: int, is_zero, edit
+) -> Iterator[Mistake]:  # noqa: ANN001
+    """Planar moment equations: the inertia side about the wrong point (parallel axis,
+    transport term, EQ 8 where it fails) and forces and inertia about different points."""
+    assert eq.origin is not None
+    body = model.bodies[eq.body]
+    kin = body_kinematics(model, red, eq.body)
+    inertia = next(t for t in eq.terms if t.role == "inertia")
+    transport = next((t for t in eq.terms if t.role == "transport"), None)
+    d2 = sum(c**2 for c in sub(kin.position, eq.origin))
+    steiner = red.reduce(body.mass * d2 * kin.alpha)  # m·d²·α: the parallel-axis part
+    if transport is not None:
+        eq8 = is_zero(transport.expr - steiner)  # ΣM_Q = I_Q·α holds here
+        kind = "parallel_axis" if eq8 else "missing_transport_term"
+        yield edit(kind, transport, None, subject=eq.body, correct=transport.expr, point=eq.point)
+        if not eq8:
+            icr = instantaneous_center(kin)
+            at_icr = eq.point == ICR or (
+                icr is not None and all(is_zero(a - b) for a, b in zip(icr, eq.origin, strict=True))
+            )
+            kind = "icr_misuse" if at_icr else "missing_transport_term"
+            yield edit(
+                kind,
+                transport,
+                steiner,
+                subject=eq.body,
+                correct=transport.expr - steiner,
+                written=steiner,
+                point=eq.point,
+                detail="eq8",
+            )
+    points = [p for p in model.points if model.points[p] != eq.origin][:MAX_OTHER_POINTS]
+    for p in points:
+        if p == body.center:
+            continue
+        d2 = sum(c**2 for c in sub(model.points[p], kin.position))
+        wrong_inertia = red.reduce(body.mass * d2 * kin.alpha)
+        yield edit(
+            "parallel_axis",
+            inertia,
+            inertia.expr + wrong_inertia,
+            subject=eq.body,
+            correct=inertia.expr,
+            written=inertia.expr + wrong_inertia,
+            point=p,
+        )
+    for p in points:
+        q = model.points[p]
+        forces = [t for t in eq.terms if t.role == "force"]
+        about_p = sum(
+            (red.reduce(cross(sub(model.points[t.force.at], q), t.force.vector)) for t in forces),
+            sympy.Integer(0),
+        )
+        couples = sum((t.expr for t in eq.terms if t.role == "couple"), sympy.Integer(0))
+        yield Mistake("wrong_point", row, about_p + couples - eq.rhs, subject=eq.body, point=p)
+        inertia_about_p = inertia.expr + red.reduce(
+            body.mass * cross(sub(kin.position, q), kin.acceleration)
+        )
+        if p != body.center:  # about C it is the missing transport term, found above
+            yield Mistake(
+                "wrong_point",
+                row,
+                eq.lhs - inertia_about_p,
+                subject=eq.body,
+                point=p,
+                detail="inertia",
+            )
+
+
+def extra_forces(
+    model: Model, red: Reduction, eq: ReferenceEquation, axis: int | None, edit
+) -> Iterator[Mistake]:  # noqa: ANN001
+    """A force that acts on another body put into this body's sum."""
+    for f in model.forces:
+        if f.body == eq.body:
+            continue
+        if axis is not None:
+            term = red.reduce(f.vector[axis])
+        elif eq.origin is not None:
+            term = red.reduce(cross(sub(model.points[f.at], eq.origin), f.vector))
+        else:
+            continue
+        if term != 0:
+            yield edit("extra_force", None, term, subject=f.name, written=term, point=f.body)
