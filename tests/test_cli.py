@@ -35,7 +35,7 @@ def test_text_report_shows_dof_table_and_names_the_wrong_equation(tmp_path):
     assert result.exit_code == 1
     assert "degrees of freedom" in result.output and "squares away" in result.output
     assert "m*y'' = m*g + T" in result.output and "wrong" in result.output
-    assert "T has the wrong sign in ΣF_y on yoyo" in result.output
+    assert "string has the wrong sign in ΣF_y on yoyo" in " ".join(result.output.split())
 
 
 def test_json_document_follows_the_contract():

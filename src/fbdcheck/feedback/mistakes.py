@@ -70,7 +70,10 @@ def describe(m: Mistake, eq: ReferenceEquation) -> Diagnosis:
     what = f"the couple {m.subject}" if m.kind == "missing_couple" else m.subject
     text: str
     if m.kind == "sign":
-        text = f"{m.subject} has the wrong sign in {where}: its term is {right}, not {wrote}"
+        text = (
+            f"{m.subject} has the wrong sign in {where}: flip the sign of its term "
+            f"({right.removeprefix('-')}) relative to the other terms"
+        )
     elif m.kind in ("missing_force", "missing_couple"):
         text = f"{what} is missing from {where}: add its term {right}"
         if m.kind == "missing_couple":
