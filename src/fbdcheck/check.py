@@ -11,7 +11,7 @@ from pathlib import Path
 
 from .feedback import Diagnosis, explain, show
 from .load import InputInvalid, SourceError, read_problem_file
-from .mechanics import DegreesOfFreedom, build_model, derive
+from .mechanics import DegreesOfFreedom, Mechanics, build_model, derive
 from .mechanics.interactions import third_law_mismatches
 from .scene import build_scene
 from .verdicts import CheckTimeout, Judge
@@ -96,6 +96,7 @@ def check_file(
         )
         if v.parsed.error is not None:
             result.errors.append(v.parsed.error)
+    result.problems += unit_problems(mech)
     result.problems += third_law_mismatches(model)
     result.problems += [c.message for c in mech.contradictions]
     not_fixed = judge.reference_undetermined()
@@ -129,6 +130,19 @@ def check_file(
             result.errors.append(quantity.error or value.error)  # type: ignore[arg-type]
     result.status = status_of(result)
     return result
+
+
+def unit_problems(mech: Mechanics) -> list[str]:
+    """Reference equations (and constraints) whose terms disagree in dimension: the units in
+    given: or coordinates: are inconsistent with the scene."""
+    out = []
+    checks = [(r.label, r.lhs, r.rhs) for r in mech.reference]
+    checks += [(f"the constraint {node.text!r}", e, 0) for node, e in mech.model.constraints]
+    for label, lhs, rhs in checks:
+        mismatch = mech.dimensions.equation(lhs, rhs)
+        if mismatch is not None:
+            out.append(f"units: in {label}, {mismatch}; check the units in given: and coordinates:")
+    return out
 
 
 def status_of(result: FileResult) -> str:

@@ -163,13 +163,16 @@ def wrong(verdict: EquationVerdict, judge: Judge, ranked: list[int]) -> Feedback
         judge.memo[key] = equation_text(ref.lhs, ref.rhs, judge.unknowns)
     expected = judge.memo[key]
     diagnosis = [describe(m, judge.mech.reference[m.row]) for m in found]
+    mismatch = judge.mech.dimensions.equation(verdict.parsed.lhs, verdict.parsed.rhs)
+    if mismatch is not None:
+        diagnosis.append(Diagnosis("dimension", f"dimensions disagree: {mismatch}"))
     diagnosis.append(Diagnosis("reference", expected))
     if verdict.rounding:
         hint = f"matches if you meant {verdict.rounding} — rounding? Write the exact value."
         return Feedback(
             ref.label, f"wrong as written, but it {hint}", [Diagnosis("rounding", hint), *diagnosis]
         )
-    if found:
+    if found or mismatch is not None:
         return Feedback(ref.label, f"wrong: {diagnosis[0].message}", diagnosis)
     message = (
         f"wrong: it does not follow from the free-body diagram; it looks aimed at "

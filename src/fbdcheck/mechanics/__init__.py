@@ -6,7 +6,9 @@ from dataclasses import dataclass, field
 
 import sympy
 
+from ..load import InputInvalid
 from .contacts import Contradiction, checked_constraints
+from .dimensions import Dimensions
 from .dof import DegreesOfFreedom, degrees_of_freedom
 from .kinematics import Reduction, reduce_constraints, time_derivative
 from .model import Model, build_model
@@ -21,6 +23,7 @@ class Mechanics:
     reduction: Reduction
     reference: list[ReferenceEquation]
     dof: DegreesOfFreedom
+    dimensions: Dimensions
     contradictions: list[Contradiction] = field(default_factory=list)  # student vs contacts
 
     @property
@@ -31,15 +34,19 @@ class Mechanics:
 
 def derive(model: Model) -> Mechanics:
     """Reduce the constraints and derive the reference equations of a model."""
+    dimensions = Dimensions(model)
+    if dimensions.errors:
+        raise InputInvalid(dimensions.errors)
     constraints, contradictions = checked_constraints(model)
     red = reduce_constraints(constraints, model.coordinates)
     reference = reference_equations(model, red)
     dof = degrees_of_freedom(model, red, len(reference))
-    return Mechanics(model, red, reference, dof, contradictions)
+    return Mechanics(model, red, reference, dof, dimensions, contradictions)
 
 
 __all__ = [
     "DegreesOfFreedom",
+    "Dimensions",
     "Mechanics",
     "Model",
     "Reduction",
