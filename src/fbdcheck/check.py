@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .feedback import Diagnosis, explain, show
+from .feedback import Diagnosis, explain, explain_answer, show
 from .load import InputInvalid, SourceError, read_problem_file
 from .mechanics import DegreesOfFreedom, Mechanics, build_model, derive
 from .mechanics.interactions import third_law_mismatches
@@ -40,6 +40,7 @@ class AnswerResult:
     given: str
     line: int
     message: str = ""
+    diagnosis: list[Diagnosis] = field(default_factory=list)
 
 
 @dataclass
@@ -124,6 +125,7 @@ def check_file(
                 value.text,
                 value.source.line,
                 a.reason,
+                explain_answer(a, judge),
             )
         )
         if a.verdict == "unparsed":

@@ -14,6 +14,7 @@ import sympy
 
 from ..mechanics.mistakes import Mistake
 from ..verdicts import CheckTimeout, EquationVerdict, Judge, time_limit
+from ..verdicts.judge import AnswerVerdict
 from .mistakes import Diagnosis, describe, show
 
 
@@ -222,3 +223,12 @@ def explain(verdict: EquationVerdict, judge: Judge) -> Feedback:
     if kind == "undecided":
         return Feedback(None, f"undecided: {verdict.reason}")
     return Feedback(None, f"cannot parse: {verdict.reason}")
+
+
+def explain_answer(answer: AnswerVerdict, judge: Judge) -> list[Diagnosis]:
+    """For a wrong answer, the mistakes that would give it: ``what you get if ...``."""
+    out = []
+    for m in answer.mistakes:
+        d = describe(m, judge.mech.reference[m.row])
+        out.append(Diagnosis(d.kind, f"this is what you get if {d.message}"))
+    return out

@@ -46,6 +46,7 @@ def file_document(r: FileResult) -> dict[str, Any]:
                 "given": a.given,
                 "line": a.line,
                 "message": a.message,
+                "diagnosis": [{"kind": d.kind, "message": d.message} for d in a.diagnosis],
             }
             for a in r.answers
         ],

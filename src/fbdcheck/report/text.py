@@ -79,6 +79,10 @@ def _render_file(console, r: FileResult) -> None:  # noqa: ANN001
         mark = MARK.get(e.verdict, "✗")
         console.print(f"  [{s}]{mark}[/{s}] {e.index:>2}  line {e.line:<4} {escape(e.text)}")
         console.print(Padding(Text(e.message, style=s), (0, 0, 0, 11)))
+        for d in e.diagnosis[1:]:
+            label = "expected" if d.kind == "reference" else "also"
+            if d.message not in e.message:
+                console.print(Padding(Text(f"{label}: {d.message}"), (0, 0, 0, 11)))
     if r.undetermined:
         console.print(
             f"  [red]Your correct equations leave {escape(', '.join(r.undetermined))} "
@@ -99,4 +103,6 @@ def _render_file(console, r: FileResult) -> None:  # noqa: ANN001
             f"  [{s}]{mark} {escape(a.quantity)} = {escape(a.given)}: "
             f"{a.verdict}{reason}{expected}[/{s}]"
         )
+        for d in a.diagnosis:
+            console.print(Padding(Text(d.message), (0, 0, 0, 4)))
     console.print(f"  [{style}]{word}[/{style}]\n")

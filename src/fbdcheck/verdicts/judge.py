@@ -57,6 +57,7 @@ class AnswerVerdict:
     verdict: str  # "correct", "wrong", "undecided", "unparsed"
     expected: sympy.Expr | None = None
     reason: str = ""
+    mistakes: list[Mistake] = field(default_factory=list)  # edits that give this answer
 
 
 def clear_denominators(
@@ -399,7 +400,25 @@ class Judge:
             result.verdict, result.reason = "correct", "within the tolerance"
         elif found.status != "not_in_span" or found.approximate:
             result.verdict, result.reason = "undecided", f"the rank test gave {found.status}"
+        else:
+            row = self.tester.row(self.prepare(quantity.lhs - value.lhs)[0])  # type: ignore[operator]
+            result.mistakes = self.answer_mistakes(row)
         return result
+
+    def answer_mistakes(self, row: Row) -> list[Mistake]:
+        """The single mistakes, anywhere in the reference, whose edited system gives this answer
+        (an answer is solved from all the equations, so the slip can be in any of them)."""
+        model, red, reference = self.mech.model, self.mech.reduction, self.mech.reference
+        found: dict[tuple[str, str, str, int], Mistake] = {}
+        for i in range(len(reference)):
+            for mistake in candidate_mistakes(model, red, reference, i, self.is_identity):
+                key = (mistake.kind, mistake.subject, mistake.point, i)
+                if key in found:
+                    continue
+                edited = self.tester.row(self.prepare(mistake.residual)[0])
+                if self.tester.explains(row, i, edited):
+                    found[key] = mistake
+        return list(found.values())
 
     def expected(self, quantity: sympy.Expr) -> sympy.Expr | None:
         """The quantity solved from the reference system, or None if it is not determined."""
