@@ -9,14 +9,19 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import sympy
+
+from .expressions import TIME, coordinate_symbol
 from .feedback import Diagnosis, explain, explain_answer, show
+from .feedback.diagram import compare_diagrams
 from .load import InputInvalid, SourceError, read_problem_file
 from .mechanics import DegreesOfFreedom, Mechanics, build_model, derive
 from .mechanics.interactions import third_law_mismatches
+from .mechanics.model import Parsed
 from .scene import build_scene
 from .verdicts import CheckTimeout, Judge
 from .verdicts import time_limit as verdict_time_limit
-from .verdicts.judge import DEFAULT_TIME_LIMIT
+from .verdicts.judge import DEFAULT_TIME_LIMIT, AnswerVerdict, EquationVerdict
 
 DERIVATION_TIME_FACTOR = 4  # the scene's derivation may take this many per-equation limits
 
@@ -30,6 +35,15 @@ class EquationResult:
     target: str | None
     message: str
     diagnosis: list[Diagnosis] = field(default_factory=list)
+    own_verdict: str | None = None  # with --key: the verdict against the student's own diagram
+    own_message: str | None = None
+
+
+@dataclass
+class KeyReport:
+    path: str
+    diagram: list[Diagnosis] = field(default_factory=list)  # how the diagram differs
+    unknowns: dict[str, str] = field(default_factory=dict)  # student's unknown -> key's terms
 
 
 @dataclass
@@ -54,16 +68,33 @@ class FileResult:
     answers: list[AnswerResult] = field(default_factory=list)
     undetermined: list[str] = field(default_factory=list)
     problems: list[str] = field(default_factory=list)  # scene-level findings
+    key: KeyReport | None = None  # with --key: how the diagram and equations compare
 
     @property
     def exit_code(self) -> int:
         return {"pass": 0, "fail": 1, "invalid": 2}[self.status]
 
 
-def check_file(
-    path: str | Path, time_limit: float = DEFAULT_TIME_LIMIT, seed: str = "0", mode: str = "exact"
-) -> FileResult:
-    """Load, derive and judge one problem file."""
+@dataclass
+class Key:
+    """An instructor's key, derived once: the true scene a submission is graded against."""
+
+    path: str
+    judge: Judge
+
+
+class KeyInvalid(Exception):
+    """The key itself cannot be checked; ``result`` says why (file, line, column)."""
+
+    def __init__(self, result: FileResult):
+        super().__init__(f"the key {result.path} is not valid")
+        self.result = result
+
+
+def load(
+    path: str | Path, time_limit: float, seed: str, mode: str
+) -> tuple[FileResult, Judge | None]:
+    """Load, build and derive one file: its result so far and its judge (None if invalid)."""
     result = FileResult(str(path))
     try:
         scene = build_scene(read_problem_file(path))
@@ -74,12 +105,37 @@ def check_file(
             judge = Judge(mech, seed=seed, time_limit=time_limit, mode=mode)
     except InputInvalid as exc:
         result.status, result.errors = "invalid", exc.errors
-        return result
+        return result, None
     except CheckTimeout:
         limit = DERIVATION_TIME_FACTOR * time_limit
         message = f"deriving the reference took longer than {limit:g} s; the scene is too large"
         result.status, result.errors = "invalid", [SourceError(1, 1, message)]
+        return result, None
+    return result, judge
+
+
+def load_key(
+    path: str | Path, time_limit: float = DEFAULT_TIME_LIMIT, seed: str = "0", mode: str = "exact"
+) -> Key:
+    """Derive a key once (raises :class:`KeyInvalid`), to grade any number of submissions."""
+    result, judge = load(path, time_limit, seed, mode)
+    if judge is None:
+        raise KeyInvalid(result)
+    return Key(str(path), judge)
+
+
+def check_file(
+    path: str | Path,
+    time_limit: float = DEFAULT_TIME_LIMIT,
+    seed: str = "0",
+    mode: str = "exact",
+    key: Key | None = None,
+) -> FileResult:
+    """Load, derive and judge one problem file (against a key's scene too, if given)."""
+    result, judge = load(path, time_limit, seed, mode)
+    if judge is None:
         return result
+    mech, model = judge.mech, judge.mech.model
     result.dof = mech.dof
     verdicts = [judge.equation(i, p) for i, p in enumerate(model.equations, start=1)]
     for v in verdicts:
@@ -115,8 +171,10 @@ def check_file(
         )
     if model.equations:
         result.undetermined = [str(u) for u in judge.undetermined(verdicts)]
+    answers = []
     for quantity, value in model.answers:
         a = judge.answer(quantity, value)
+        answers.append(a)
         result.answers.append(
             AnswerResult(
                 quantity.text,
@@ -130,8 +188,83 @@ def check_file(
         )
         if a.verdict == "unparsed":
             result.errors.append(quantity.error or value.error)  # type: ignore[arg-type]
+    if key is not None and not result.errors:
+        against_key(result, judge, verdicts, answers, key)
     result.status = status_of(result)
     return result
+
+
+def translated(parsed: Parsed, renaming: dict, key: Judge) -> Parsed | str:
+    """A student's equation or answer in the key's unknowns, or why it cannot be."""
+    if parsed.lhs is None:
+        return "it did not parse"
+    exprs = [parsed.lhs] + ([parsed.rhs] if parsed.rhs is not None else [])
+    out = [e.xreplace(renaming) for e in exprs]
+    model = key.mech.model
+    known = set(model.given.values()) | set(model.unknowns) | set(key.accelerations)
+    known |= {coordinate_symbol(q, k) for q in model.coordinates for k in range(2)}
+    known |= set(model.speeds) | {sympy.Symbol(TIME, real=True)}
+    foreign = sorted({str(s) for e in out for s in e.free_symbols} - {str(s) for s in known})
+    if foreign:
+        return f"it uses {', '.join(foreign)}, which the key's scene does not have"
+    return Parsed(parsed.source, out[0], out[1] if len(out) > 1 else None, decimal=parsed.decimal)
+
+
+def against_key(
+    result: FileResult,
+    judge: Judge,
+    verdicts: list[EquationVerdict],
+    answers: list[AnswerVerdict],
+    key: Key,
+) -> None:
+    """Compare the diagram with the key's and judge every equation by the key's physics."""
+    comparison = compare_diagrams(judge, key.judge)
+    renaming = comparison.renaming
+    result.key = KeyReport(
+        key.path, comparison.findings, {str(k): show(v) for k, v in renaming.items()}
+    )
+    wrong_diagram = bool(comparison.findings)
+    key_rows = []
+    for v, e in zip(verdicts, result.equations, strict=True):
+        e.own_verdict, e.own_message = e.verdict, e.message
+        parsed = translated(v.parsed, renaming, key.judge)
+        if isinstance(parsed, str):
+            e.message += f" (not judged against the key: {parsed})"
+            continue
+        kv = key.judge.equation(v.index, parsed)
+        if kv.correct and kv.row is not None:
+            key_rows.append(kv)
+        fb = explain(kv, key.judge)
+        own_correct = v.correct
+        e.verdict, e.target = kv.verdict, fb.target
+        if kv.verdict == "undecided":
+            e.verdict, e.target = v.verdict, e.target
+            e.message += f" (against the key: {fb.message})"
+        elif kv.correct and not own_correct and v.verdict == "wrong":
+            e.message = f"{fb.message} — but it does not follow from your own diagram"
+            e.diagnosis = []
+        elif not kv.correct and own_correct and wrong_diagram:
+            e.message = (
+                f"right for your diagram, but your diagram differs from the key's; for the "
+                f"problem it is {fb.message}"
+            )
+            summary = "; ".join(d.message for d in comparison.findings)
+            e.diagnosis = [*fb.diagnosis, Diagnosis("diagram", summary)]
+        else:
+            e.message, e.diagnosis = fb.message, fb.diagnosis
+    if verdicts:
+        with_key = key.judge.undetermined(key_rows)
+        result.undetermined = [str(u) for u in with_key]
+    for a, r in zip(answers, result.answers, strict=True):
+        quantity = translated(a.quantity, renaming, key.judge)
+        value = translated(a.value, renaming, key.judge)
+        if isinstance(quantity, str) or isinstance(value, str):
+            continue
+        ka = key.judge.answer(quantity, value)
+        if ka.verdict in ("correct", "wrong"):
+            r.verdict = ka.verdict
+            r.expected = show(ka.expected) if ka.expected is not None else None
+            r.diagnosis = explain_answer(ka, key.judge)
 
 
 def unit_problems(mech: Mechanics) -> list[str]:
@@ -155,5 +288,6 @@ def status_of(result: FileResult) -> str:
         or any(a.verdict != "correct" for a in result.answers)
         or result.undetermined
         or result.problems
+        or (result.key is not None and result.key.diagram)
     )
     return "fail" if mistakes else "pass"

@@ -70,19 +70,41 @@ def main(ctx: click.Context, debug: bool) -> None:
     help="Seconds allowed per equation before it is reported undecided.",
 )
 @click.option("--seed", default="0", show_default=True, help="Seed of the random sample points.")
+@click.option(
+    "--key",
+    "key_path",
+    type=click.Path(dir_okay=False),
+    help="An instructor's key: compare each diagram with it and judge the equations by its "
+    "physics as well.",
+)
 @click.pass_context
 def check(
-    ctx: click.Context, files: tuple[str, ...], fmt: str, mode: str, time_limit: float, seed: str
+    ctx: click.Context,
+    files: tuple[str, ...],
+    fmt: str,
+    mode: str,
+    time_limit: float,
+    seed: str,
+    key_path: str | None,
 ) -> None:
     """Check each FILE: DOF count, every equation, every answer.
 
     Exit status: 0 all correct, 1 mistakes found, 2 input not checkable, 3 internal error.
     """
-    from .check import check_file
+    from .check import KeyInvalid, check_file, load_key
     from .report import render
 
     try:
-        results = [check_file(f, time_limit=time_limit, seed=seed, mode=mode) for f in files]
+        key = None
+        if key_path is not None:
+            try:
+                key = load_key(key_path, time_limit=time_limit, seed=seed, mode=mode)
+            except KeyInvalid as exc:
+                exc.result.title = f"(the key) {exc.result.title}".strip()
+                render(fmt, [exc.result], sys.stdout)
+                ctx.exit(2)
+        options = {"time_limit": time_limit, "seed": seed, "mode": mode, "key": key}
+        results = [check_file(f, **options) for f in files]
         render(fmt, results, sys.stdout)
     except BrokenPipeError:  # the reader went away (| head): nothing more to say
         sys.stderr.close()

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import sympy
 
+from ..expressions import TIME as TIME_NAME
 from ..expressions import coordinate_symbol
 from ..load import Scalar, SourceError
 from .model import Model
@@ -170,7 +171,7 @@ class Dimensions:
     """The dimension of every symbol of a model that has one stated or implied."""
 
     def __init__(self, model: Model):
-        self.symbols: dict[sympy.Symbol, Dimension] = {sympy.Symbol("t"): TIME}
+        self.symbols: dict[sympy.Symbol, Dimension] = {sympy.Symbol(TIME_NAME, real=True): TIME}
         self.errors: list[SourceError] = []
         scene = model.scene
         for name, given in scene.given.items():

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 from typing import Any, TextIO
 
-from ..check import FileResult
+from ..check import FileResult, KeyReport
 
 
 def file_document(r: FileResult) -> dict[str, Any]:
@@ -35,6 +35,11 @@ def file_document(r: FileResult) -> dict[str, Any]:
                 "target": e.target,
                 "message": e.message,
                 "diagnosis": [{"kind": d.kind, "message": d.message} for d in e.diagnosis],
+                **(
+                    {"own_verdict": e.own_verdict, "own_message": e.own_message}
+                    if r.key is not None
+                    else {}
+                ),
             }
             for e in r.equations
         ],
@@ -52,6 +57,16 @@ def file_document(r: FileResult) -> dict[str, Any]:
         ],
         "undetermined": r.undetermined,
         "problems": r.problems,
+        **({"key": key_document(r.key)} if r.key is not None else {}),
+    }
+
+
+def key_document(k: KeyReport) -> dict:
+    """With ``--key``: the diagram's differences and the renaming of the unknowns."""
+    return {
+        "path": k.path,
+        "diagram": [{"kind": d.kind, "message": d.message} for d in k.diagram],
+        "unknowns": k.unknowns,
     }
 
 

@@ -72,6 +72,15 @@ def _render_file(console, r: FileResult) -> None:  # noqa: ANN001
         console.print(_dof_table(r))
     for p in r.problems:
         console.print(f"  [red]{escape(p)}[/red]")
+    if r.key is not None:
+        console.print(f"  [bold underline]Diagram against the key[/] ({escape(r.key.path)})")
+        for d in r.key.diagram:
+            console.print(f"  [red]✗ {escape(d.message)}[/red]")
+        if not r.key.diagram:
+            console.print("  [green]✓ the same forces and couples as the key's[/green]")
+        renamed = [f"{k} = {v}" for k, v in r.key.unknowns.items() if k != v]
+        if renamed:
+            console.print(f"  your unknowns in the key's terms: {escape(', '.join(renamed))}")
     if r.equations:
         console.print("  [bold underline]Equations[/]")
     for e in r.equations:

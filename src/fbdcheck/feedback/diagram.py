@@ -1,0 +1,319 @@
+"""A student's free-body diagram compared with the instructor's key (``--key``).
+
+Bodies are matched by name (or, one body each, to each other); forces by the
+body they act on and the position of their point of application, both
+compared exactly on the key's motion. A known force must have the key's
+vector (its negative is ``wrong_direction``); unknown reactions at one point
+are compared as a whole — the student's unknowns solved for in terms of the
+key's — so their names and senses are free (``N`` ↔ ``N_A``, ``F`` ↔ ``−F``)
+and one student force may stand for two of the key's (``[Fx, Fy]`` at a pin).
+The solution is the renaming used to judge the student's equations against
+the key's physics.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy
+
+from ..mechanics.model import CoupleModel, ForceModel, Model, Vector
+from ..verdicts import Judge
+from .mistakes import Diagnosis, show
+
+DIAGRAM_KINDS = (
+    "missing_force",
+    "extra_force",
+    "wrong_direction",
+    "wrong_point_of_application",
+    "missing_couple",
+    "extra_couple",
+    "missing_body",
+    "different_forces",
+)
+
+
+@dataclass
+class Comparison:
+    """What differs between the diagrams, and the student's unknowns in the key's terms."""
+
+    findings: list[Diagnosis] = field(default_factory=list)
+    renaming: dict[sympy.Symbol, sympy.Expr] = field(default_factory=dict)
+    bodies: dict[str, str] = field(default_factory=dict)  # student body -> key body
+
+
+def unknowns_in(expr: sympy.Expr | Vector, model: Model) -> set[sympy.Symbol]:
+    parts = expr if isinstance(expr, tuple) else (expr,)
+    return set().union(*(sympy.sympify(p).free_symbols for p in parts)) & set(model.unknowns)
+
+
+class DiagramComparer:
+    def __init__(self, student: Judge, key: Judge):
+        self.student, self.key = student, key
+        self.s, self.k = student.mech.model, key.mech.model
+        self.out = Comparison()
+
+    def same(self, a: sympy.Expr, b: sympy.Expr) -> bool:
+        """Equal on the key's motion (its constraints), exactly."""
+        return self.key.is_identity(sympy.sympify(a) - sympy.sympify(b))
+
+    def same_vector(self, a: Vector, b: Vector) -> bool:
+        return len(a) == len(b) and all(self.same(x, y) for x, y in zip(a, b, strict=True))
+
+    def position(self, model: Model, f: ForceModel) -> Vector:
+        return model.points[f.at]
+
+    def report(self, kind: str, message: str) -> None:
+        self.out.findings.append(Diagnosis(kind, message))
+
+    def match_bodies(self) -> None:
+        key_bodies, student_bodies = list(self.k.bodies), list(self.s.bodies)
+        for name in student_bodies:
+            if name in self.k.bodies:
+                self.out.bodies[name] = name
+        if len(key_bodies) == len(student_bodies) == 1 and not self.out.bodies:
+            self.out.bodies[student_bodies[0]] = key_bodies[0]
+        for name in key_bodies:
+            if name not in self.out.bodies.values():
+                self.report("missing_body", f"the key has a body {name!r} that your diagram lacks")
+
+    def compare(self) -> Comparison:
+        self.match_bodies()
+        for student_body, key_body in self.out.bodies.items():
+            self.forces(student_body, key_body)
+            self.couples(student_body, key_body)
+        return self.out
+
+    def forces(self, student_body: str, key_body: str) -> None:
+        mine = [f for f in self.s.forces if f.body == student_body]
+        theirs = [f for f in self.k.forces if f.body == key_body]
+        known_mine = [f for f in mine if not unknowns_in(f.vector, self.s)]
+        known_theirs = [f for f in theirs if not unknowns_in(f.vector, self.k)]
+        self.known_forces(known_mine, known_theirs, key_body)
+        self.reactions(
+            [f for f in mine if f not in known_mine],
+            [f for f in theirs if f not in known_theirs],
+            key_body,
+        )
+
+    def known_forces(self, mine: list[ForceModel], theirs: list[ForceModel], body: str) -> None:
+        left = list(mine)
+        unplaced = []
+        for f in theirs:
+            at = self.position(self.k, f)
+            here = [g for g in left if self.same_vector(self.position(self.s, g), at)]
+            equal = next((g for g in here if self.same_vector(g.vector, f.vector)), None)
+            if equal is not None:
+                left.remove(equal)
+                continue
+            reversed_ = next(
+                (g for g in here if self.same_vector(g.vector, tuple(-c for c in f.vector))), None
+            )
+            if reversed_ is not None:
+                left.remove(reversed_)
+                self.report(
+                    "wrong_direction",
+                    f"{reversed_.name} on {body} points the wrong way: the key has "
+                    f"[{', '.join(show(c) for c in f.vector)}]",
+                )
+                continue
+            unplaced.append(f)
+        for f in unplaced:
+            elsewhere = next((g for g in left if self.same_vector(g.vector, f.vector)), None)
+            if elsewhere is not None:
+                left.remove(elsewhere)
+                self.report(
+                    "wrong_point_of_application",
+                    f"{elsewhere.name} on {body} acts at the wrong point: it is applied at "
+                    f"{f.at} in the key, at {elsewhere.at} in your diagram",
+                )
+            else:
+                self.report(
+                    "missing_force",
+                    f"{f.name} on {body} is missing from your diagram: "
+                    f"[{', '.join(show(c) for c in f.vector)}] at {f.at}",
+                )
+        for g in left:
+            self.report(
+                "extra_force",
+                f"{g.name} on {body} is not in the key: the key has no such force at {g.at}",
+            )
+
+    def groups(self, model: Model, forces: list[ForceModel]) -> list[list[ForceModel]]:
+        """Forces grouped by the position of their point of application."""
+        out: list[list[ForceModel]] = []
+        for f in forces:
+            for group in out:
+                if self.same_vector(self.position(model, group[0]), self.position(model, f)):
+                    group.append(f)
+                    break
+            else:
+                out.append([f])
+        return out
+
+    def solve(self, mine: list[ForceModel], theirs: list[ForceModel]) -> dict | None:
+        """The student's unknowns in terms of the key's making the two sums equal, if unique."""
+        return self.solve_sums(
+            [tuple(f.vector) for f in mine], [tuple(f.vector) for f in theirs], self.k.dimension
+        )
+
+    def solve_sums(self, mine: list, theirs: list, width: int) -> dict | None:
+        zero = tuple(sympy.Integer(0) for _ in range(width))
+        total_mine = tuple(sum(c, sympy.Integer(0)) for c in zip(zero, *mine, strict=True))
+        total_theirs = tuple(sum(c, sympy.Integer(0)) for c in zip(zero, *theirs, strict=True))
+        # the key's unknowns become placeholders, so a shared name (F and F) cannot clash
+        placeholders = {u: sympy.Dummy(str(u)) for u in unknowns_in(total_theirs, self.k)}
+        total_theirs = tuple(sympy.sympify(c).xreplace(placeholders) for c in total_theirs)
+        variables = sorted(unknowns_in(total_mine, self.s), key=str)
+        equations = [sympy.expand(a - b) for a, b in zip(total_mine, total_theirs, strict=True)]
+        if not variables:
+            return None
+        solution = sympy.linsolve(equations, variables)
+        if not isinstance(solution, sympy.FiniteSet) or len(solution) != 1:
+            return None
+        values = next(iter(solution))
+        if any(v.free_symbols & set(variables) for v in values):
+            return None  # under-determined: an extra unknown the key's forces do not fix
+        back = {d: u for u, d in placeholders.items()}
+        renaming = {
+            var: sympy.simplify(v).xreplace(back) for var, v in zip(variables, values, strict=True)
+        }
+        # check: the sums must agree identically on the motion, not just generically solve
+        for a, b in zip(total_mine, total_theirs, strict=True):
+            if not self.same(sympy.sympify(a).xreplace(renaming), sympy.sympify(b).xreplace(back)):
+                return None
+        return renaming
+
+    def reactions(self, mine: list[ForceModel], theirs: list[ForceModel], body: str) -> None:
+        """Forces with unknowns, compared per point of application, as sums.
+
+        What one point lacks and another has in excess is the same force drawn at
+        the wrong point when the two solve into each other.
+        """
+        my_groups = self.groups(self.s, mine)
+        missing: list[ForceModel] = []
+        for group in self.groups(self.k, theirs):
+            at = self.position(self.k, group[0])
+            here = next(
+                (g for g in my_groups if self.same_vector(self.position(self.s, g[0]), at)), None
+            )
+            if here is None:
+                missing += group
+                continue
+            my_groups.remove(here)
+            missing += self.reaction_group(here, group, body, my_groups)
+        extra = [f for g in my_groups for f in g]
+        for f in missing:
+            moved = next((g for g in extra if self.solve([g], [f]) is not None), None)
+            if moved is not None:
+                extra.remove(moved)
+                self.out.renaming.update(self.solve([moved], [f]) or {})
+                self.report(
+                    "wrong_point_of_application",
+                    f"{moved.name} on {body} acts at the wrong point: at {f.at} in the key, "
+                    f"at {moved.at} in your diagram",
+                )
+                continue
+            self.report(
+                "missing_force",
+                f"{f.name} on {body} at {f.at} is missing from your diagram "
+                f"(the key has [{', '.join(show(c) for c in f.vector)}])",
+            )
+        for f in extra:
+            self.report("extra_force", f"{f.name} on {body} at {f.at} is not in the key's diagram")
+
+    def reaction_group(
+        self,
+        here: list[ForceModel],
+        group: list[ForceModel],
+        body: str,
+        elsewhere: list[list[ForceModel]],
+    ) -> list[ForceModel]:
+        """Match the forces at one point; return the key's forces missing there (an excess
+        of the student's is put back into ``elsewhere``)."""
+        renaming = self.solve(here, group)
+        if renaming is not None:
+            self.out.renaming.update(renaming)
+            return []
+        pairs = self.pairwise(here, group)  # collinear forces at one point: match one by one
+        if pairs is not None:
+            self.out.renaming.update(pairs)
+            return []
+        for f in group:  # one of the key's forces left out?
+            rest = [g for g in group if g is not f]
+            renaming = self.solve(here, rest) if rest else None
+            if renaming is not None:
+                self.out.renaming.update(renaming)
+                return [f]
+        for f in here:  # or one too many drawn?
+            rest = [g for g in here if g is not f]
+            renaming = self.solve(rest, group) if rest else None
+            if renaming is not None:
+                self.out.renaming.update(renaming)
+                elsewhere.append([f])
+                return []
+        names = ", ".join(f.name for f in here)
+        expected = ", ".join(f.name for f in group)
+        self.report(
+            "different_forces",
+            f"the forces on {body} at {here[0].at} ({names}) do not match the key's ({expected}):"
+            " they cannot be the same forces with other names or senses",
+        )
+        return []
+
+    def pairwise(self, here: list[ForceModel], group: list[ForceModel]) -> dict | None:
+        """Each of the key's forces matched to one of the student's, if all pair up."""
+        if len(here) != len(group):
+            return None
+        left, renaming = list(here), {}
+        for f in group:
+            g = next((g for g in left if self.solve([g], [f]) is not None), None)
+            if g is None:
+                return None
+            left.remove(g)
+            renaming.update(self.solve([g], [f]) or {})
+        return renaming
+
+    def couples(self, student_body: str, key_body: str) -> None:
+        mine = [c for c in self.s.couples if c.body == student_body]
+        theirs = [c for c in self.k.couples if c.body == key_body]
+        left = list(mine)
+        for c in theirs:
+            match = self.matching_couple(c, left)
+            if match is None:
+                self.report(
+                    "missing_couple",
+                    f"the couple {c.name} on {key_body} is missing from your diagram "
+                    f"(the key has {show(sympy.sympify(c.moment))})",
+                )
+                continue
+            left.remove(match)
+        for c in left:
+            self.report("extra_couple", f"the couple {c.name} on {key_body} is not in the key")
+
+    def matching_couple(self, c: CoupleModel, candidates: list[CoupleModel]) -> CoupleModel | None:
+        def parts(m: CoupleModel) -> tuple:
+            return m.moment if isinstance(m.moment, tuple) else (m.moment,)
+
+        for d in candidates:
+            if not unknowns_in(parts(c), self.k) and self.same_vector(parts(d), parts(c)):
+                return d
+            if unknowns_in(parts(c), self.k):
+                renaming = self.solve_sums([parts(d)], [parts(c)], len(parts(c)))
+                if renaming is not None:
+                    self.out.renaming.update(renaming)
+                    return d
+        for d in candidates:
+            if self.same_vector(parts(d), tuple(-x for x in parts(c))):
+                self.report(
+                    "wrong_direction",
+                    f"the couple {d.name} turns the wrong way: the key has "
+                    f"{show(sympy.sympify(c.moment))}",
+                )
+                return d
+        return None
+
+
+def compare_diagrams(student: Judge, key: Judge) -> Comparison:
+    """How the student's diagram differs from the key's, and the renaming of unknowns."""
+    return DiagramComparer(student, key).compare()
