@@ -12,7 +12,7 @@ into a student equation and checks that its kind comes back.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import sympy
 
@@ -43,6 +43,7 @@ class Mistake:
     written: sympy.Expr | None = None  # the mistaken term (None: left out)
     point: str = ""  # another point involved (lever arm, moment point)
     detail: str = ""  # which variant of the kind (for the message)
+    also: dict[int, sympy.Expr] = field(default_factory=dict)  # other rows edited alike
 
 
 def residual_with(eq: ReferenceEquation, term: Term | None, new: sympy.Expr | None) -> sympy.Expr:
@@ -131,8 +132,8 @@ def candidate_mistakes(
             yield edit(kind, t, swapped, subject=t.name, correct=t.expr, written=swapped)
         if axis is not None:
             components = [red.reduce(c) for c in t.force.vector]
-            if sum(c != 0 for c in components) >= 2:
-                size = sympy.sqrt(sum(c**2 for c in components))
+            size = magnitude(components)
+            if size is not None:
                 for written in (size, -size):
                     yield edit(
                         "mass_for_weight",
@@ -141,14 +142,18 @@ def candidate_mistakes(
                         subject=t.name,
                         correct=t.expr,
                         written=written,
+                        detail="magnitude",
                     )
         if moment and eq.origin is not None:
             yield from lever_arms(model, red, eq, t, edit)
 
     if moment and eq.origin is not None:
         yield from moment_point_mistakes(model, red, eq, row, is_zero, edit)
+    dynamic = set(model.unknowns) | {s for s in eq.residual.free_symbols if str(s).endswith("'")}
+    dynamic -= rates
     for t in eq.terms:
-        if t.role == "inertia" and t.expr != 0:
+        statics = residual_with(eq, t, None)
+        if t.role == "inertia" and t.expr != 0 and statics.free_symbols & dynamic:
             yield edit("missing_inertia", t, None, subject=eq.body, correct=t.expr)
         if t.role in ("inertia", "transport"):
             for kind, part in velocity_parts(t.expr, rates).items():
@@ -164,6 +169,45 @@ def candidate_mistakes(
             kind = "parallel_axis" if fixed else "missing_transport_term"
             yield edit(kind, t, None, subject=eq.body, correct=t.expr, point=eq.point or "")
     yield from extra_forces(model, red, eq, axis, edit)
+    yield from body_wide(model, reference, row, rates)
+
+
+def body_wide(
+    model: Model, reference: list[ReferenceEquation], row: int, rates: set[sympy.Symbol]
+) -> Iterator[Mistake]:
+    """A velocity term left out of the body's acceleration everywhere — in every component
+    (a student resolving along a rotating axis combines several inertial ones)."""
+    body = reference[row].body
+    rows = [i for i, r in enumerate(reference) if r.body == body]
+    for kind in ("missing_centripetal", "missing_coriolis", "missing_gyroscopic"):
+        edits: dict[int, sympy.Expr] = {}
+        dropped = sympy.Integer(0)
+        for i in rows:
+            eq = reference[i]
+            total = eq.residual
+            for t in eq.terms:
+                if kind == "missing_gyroscopic" and t.role == "gyroscopic":
+                    part = t.expr
+                elif kind != "missing_gyroscopic" and t.role in ("inertia", "transport"):
+                    part = velocity_parts(t.expr, rates)[kind]
+                else:
+                    continue
+                total += part  # an inertia-side term: residual = lhs − rhs
+                dropped = dropped if i != row else dropped + part
+            if total != eq.residual:
+                edits[i] = total
+        if len(edits) >= 2 and row in edits:
+            also = {i: e for i, e in edits.items() if i != row}
+            yield Mistake(kind, row, edits[row], subject=body, correct=dropped, also=also)
+
+
+def magnitude(components: list[sympy.Expr]) -> sympy.Expr | None:
+    """|F| of a force with two or more non-zero components, if it simplifies (m*g, not a root
+    of squares)."""
+    if sum(c != 0 for c in components) < 2 or sum(sympy.count_ops(c) for c in components) > 40:
+        return None
+    size = sympy.sqrt(sympy.factor(sympy.trigsimp(sum(c**2 for c in components))))
+    return None if isinstance(size, sympy.Pow) and size.exp == sympy.Rational(1, 2) else size
 
 
 def _positions(model: Model) -> set[sympy.Symbol]:

@@ -222,9 +222,10 @@ class RankTester:
         involved = [i for i in range(len(self.reference)) if self._needed(i, found[0])]
         return Membership("in_span", involved=involved, approximate=approximate)
 
-    def explains(self, row: Row, index: int, replacement: Row) -> int:
+    def explains(self, row: Row, index: int, replacement: Row, also: dict | None = None) -> int:
         """How well an edit of reference row ``index`` explains ``row``: 2 if ``row`` is the
         edited equation rescaled, 1 if it lies in the span of the reference so edited, else 0.
+        ``also`` replaces further rows (index -> Row) in the same edit.
 
         A wrong equation that does is explained by the edit (a mistake of the
         reference equation it aimed at); tested at both points, like membership.
@@ -244,6 +245,8 @@ class RankTester:
                 continue
             strength = 1
             rows = [*s.reference[:index], edited, *s.reference[index + 1 :]]
+            for j, other in (also or {}).items():
+                rows[j] = [self.backend.coefficient(s.point, c) for c in other.coefficients]
             if r([v[:n] for v in rows], n) != r([v[:n] for v in s.reference], n):
                 # the edit leaves an unknown undetermined (a reaction dropped from the only
                 # equation it is in): the span then holds every equation free of it

@@ -95,6 +95,7 @@ class Judge:
         self._testers: dict[tuple[bool, bool, str], RankTester] = {}
         self.tester = self.tester_for()
         self.reference = [row.expr for row in self.tester.reference]
+        self._candidates: dict[int, list] = {}
         self.memo: dict = {}  # per-scene caches of later stages (feedback's tidied equations)
 
     @property
@@ -340,23 +341,35 @@ class Judge:
         satisfy the row, which explains nothing. The same kind about the same
         force is reported once.
         """
-        model, red, reference = self.mech.model, self.mech.reduction, self.mech.reference
         exact: list[Mistake] = []
         spanned: list[Mistake] = []
         for i in targets:
             found: dict[int, dict[tuple[str, str, str], Mistake]] = {1: {}, 2: {}}
-            for mistake in candidate_mistakes(model, red, reference, i, self.is_identity):
+            for mistake, edited, also in self.candidates(i):
                 key = (mistake.kind, mistake.subject, mistake.point)
                 if key in found[2] or key in found[1]:
                     continue
-                edited = self.tester.row(self.prepare(mistake.residual)[0])
-                strength = self.tester.explains(row, i, edited)
+                strength = self.tester.explains(row, i, edited, also)
                 if strength:
                     found[strength][key] = mistake
             exact += found[2].values()
             if found[1] and i == targets[0]:
                 spanned = list(found[1].values())
         return exact or spanned
+
+    def candidates(self, i: int) -> list[tuple[Mistake, Row, dict[int, Row]]]:
+        """The candidate mistakes of reference row ``i`` with their rows, made once per scene."""
+        if i not in self._candidates:
+            model, red, reference = self.mech.model, self.mech.reduction, self.mech.reference
+            self._candidates[i] = [
+                (
+                    m,
+                    self.tester.row(self.prepare(m.residual)[0]),
+                    {j: self.tester.row(self.prepare(e)[0]) for j, e in m.also.items()},
+                )
+                for m in candidate_mistakes(model, red, reference, i, self.is_identity)
+            ]
+        return self._candidates[i]
 
     def is_identity(self, expr: sympy.Expr) -> bool:
         """Whether an expression in the scene's coordinates vanishes on the motion."""
@@ -408,15 +421,11 @@ class Judge:
     def answer_mistakes(self, row: Row) -> list[Mistake]:
         """The single mistakes, anywhere in the reference, whose edited system gives this answer
         (an answer is solved from all the equations, so the slip can be in any of them)."""
-        model, red, reference = self.mech.model, self.mech.reduction, self.mech.reference
         found: dict[tuple[str, str, str, int], Mistake] = {}
-        for i in range(len(reference)):
-            for mistake in candidate_mistakes(model, red, reference, i, self.is_identity):
+        for i in range(len(self.mech.reference)):
+            for mistake, edited, also in self.candidates(i):
                 key = (mistake.kind, mistake.subject, mistake.point, i)
-                if key in found:
-                    continue
-                edited = self.tester.row(self.prepare(mistake.residual)[0])
-                if self.tester.explains(row, i, edited):
+                if key not in found and self.tester.explains(row, i, edited, also):
                     found[key] = mistake
         return list(found.values())
 
