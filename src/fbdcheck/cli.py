@@ -97,14 +97,13 @@ def check(
     try:
         key = None
         if key_path is not None:
-            try:
-                key = load_key(key_path, time_limit=time_limit, seed=seed, mode=mode)
-            except KeyInvalid as exc:
-                exc.result.title = f"(the key) {exc.result.title}".strip()
-                render(fmt, [exc.result], sys.stdout)
-                ctx.exit(2)
+            key = load_key(key_path, time_limit=time_limit, seed=seed, mode=mode)
         options = {"time_limit": time_limit, "seed": seed, "mode": mode, "key": key}
         results = [check_file(f, **options) for f in files]
+        render(fmt, results, sys.stdout)
+    except KeyInvalid as exc:  # the key cannot be checked: nothing can be graded against it
+        exc.result.title = f"(the key) {exc.result.title}".strip()
+        results = [exc.result]
         render(fmt, results, sys.stdout)
     except BrokenPipeError:  # the reader went away (| head): nothing more to say
         sys.stderr.close()

@@ -1,0 +1,190 @@
+"""Grading against an instructor's key (issue 5, part 3): the diagram compared, unknowns
+renamed, equations judged by the key's physics."""
+
+import json
+
+import pytest
+from click.testing import CliRunner
+
+from fbdcheck.check import KeyInvalid, check_file, load_key
+from fbdcheck.cli import main
+
+from .conftest import PROBLEMS, problem_text
+
+KEY = PROBLEMS / "rolling-disk-icr.yaml"
+
+
+@pytest.fixture
+def graded(tmp_path):
+    """Check a submission (the key's text with replacements) against a shipped key."""
+
+    def run(replacements: list[tuple[str, str]], key=KEY):
+        text = key.read_text()
+        for old, new in replacements:
+            assert old in text, old
+            text = text.replace(old, new)
+        path = tmp_path / "submission.yaml"
+        path.write_text(text)
+        return check_file(path, key=load_key(key))
+
+    return run
+
+
+def kinds(result):
+    return [d.kind for d in result.key.diagram]
+
+
+@pytest.mark.parametrize("path", sorted(PROBLEMS.glob("*.yaml")), ids=lambda p: p.stem)
+def test_every_shipped_problem_matches_itself_as_a_key(path):
+    result = check_file(path, key=load_key(path))
+    assert result.status == "pass", (result.key.diagram, result.problems)
+    assert result.key.diagram == []
+    assert all(v == k for k, v in result.key.unknowns.items())
+
+
+def test_renamed_unknowns_and_a_reversed_reaction_sense_are_free(graded):
+    result = graded(
+        [
+            ("[0, N]", "[0, N_A]"),
+            ("[-F, 0]", "[Ff, 0]"),
+            ("unknowns: [N, F]", "unknowns: [N_A, Ff]"),
+            ("m*g*sin(beta) - F", "m*g*sin(beta) + Ff"),
+            ("  - N = m*g", "  - N_A = m*g"),
+            ("  F: m*g*sin(beta)/3", "  Ff: -m*g*sin(beta)/3"),
+        ]
+    )
+    assert result.status == "pass"
+    assert result.key.unknowns == {"N_A": "N", "Ff": "-F"}
+    assert [e.verdict for e in result.equations] == ["matches"] * 3
+
+
+def test_a_correct_diagram_with_different_names_everywhere_passes(graded):
+    result = graded(
+        [
+            ("disk", "wheel"),
+            ("  C: [x, R]", "  G: [x, R]"),
+            ("center: C", "center: G"),
+            ("at: C", "at: G"),
+            ("  P: [x, 0]", "  Q: [x, 0]"),
+            ("at: P", "at: Q"),
+            ("weight:", "W:"),
+            ("[0, N]", "[0, R_n]"),
+            ("unknowns: [N, F]", "unknowns: [R_n, F]"),
+            ("  - N = m*g", "  - R_n = m*g"),
+        ]
+    )
+    assert result.status == "pass", (result.key.diagram, [e.message for e in result.equations])
+    assert result.key.unknowns["R_n"] == "N"
+
+
+def test_a_missing_friction_force_is_named_and_the_equations_told_so(graded):
+    result = graded(
+        [
+            ("  friction: {body: disk, at: P, vector: [-F, 0]}\n", ""),
+            ("unknowns: [N, F]", "unknowns: [N]"),
+            ("m*x'' = m*g*sin(beta) - F", "m*x'' = m*g*sin(beta)"),
+            ("  F: m*g*sin(beta)/3\n", ""),
+        ]
+    )
+    assert result.status == "fail"
+    assert kinds(result) == ["missing_force"]
+    assert "friction" in result.key.diagram[0].message
+    first = result.equations[0]
+    assert first.own_verdict == "matches"  # right for the student's own diagram ...
+    assert first.verdict == "wrong"  # ... but not for the problem
+    assert first.message.startswith("right for your diagram, but your diagram differs")
+    assert "diagram" in [d.kind for d in first.diagnosis]
+    assert "missing_force" in [d.kind for d in first.diagnosis]
+
+
+def test_a_reversed_known_force_is_named_and_correct_equations_still_pass(graded):
+    result = graded(
+        [("vector: [m*g*sin(beta), -m*g*cos(beta)]", "vector: [-m*g*sin(beta), m*g*cos(beta)]")]
+    )
+    assert kinds(result) == ["wrong_direction"]
+    assert result.status == "fail"
+    first = result.equations[0]
+    assert first.verdict == "matches" and first.own_verdict == "wrong"
+    assert "does not follow from your own diagram" in first.message
+    assert first.diagnosis == []  # a correct equation gets no diagnosis
+
+
+def test_a_force_at_the_wrong_point_is_named(graded):
+    result = graded([("normal:   {body: disk, at: P", "normal:   {body: disk, at: C")])
+    assert kinds(result) == ["wrong_point_of_application"]
+    assert "at P in the key, at C in your diagram" in result.key.diagram[0].message
+
+
+def test_an_extra_force_is_named(graded):
+    result = graded(
+        [
+            ("unknowns: [N, F]", "unknowns: [N, F, D]"),
+            ("forces:\n", "forces:\n  drag: {body: disk, at: C, vector: [-D, 0]}\n"),
+        ]
+    )
+    assert "extra_force" in kinds(result)
+
+
+def test_a_missing_couple_is_named(graded):
+    result = graded(
+        [
+            (
+                "  motor: {body: wheel, moment: -tau}",
+                "  # (the student forgot the motor)",
+            )
+        ],
+        key=PROBLEMS / "driven-wheel.yaml",
+    )
+    assert kinds(result) == ["missing_couple"]
+
+
+def test_pin_components_drawn_as_one_force_match_the_keys_two(graded, tmp_path):
+    text = problem_text("rod-pinned").replace(
+        "  pin: {body: rod, at: O, vector: [Ox, Oy]}",
+        "  px: {body: rod, at: O, vector: [H, 0]}\n  py: {body: rod, at: O, vector: [0, V]}",
+    )
+    text = text.replace("unknowns: [Ox, Oy]", "unknowns: [H, V]").replace("Ox =", "H =")
+    text = text.replace("Oy - m*g", "V - m*g")
+    path = tmp_path / "split.yaml"
+    path.write_text(text)
+    result = check_file(path, key=load_key(PROBLEMS / "rod-pinned.yaml"))
+    assert result.status == "pass", result.key.diagram
+    assert result.key.unknowns == {"H": "Ox", "V": "Oy"}
+
+
+def test_an_invalid_key_is_an_input_error(tmp_path):
+    bad = tmp_path / "key.yaml"
+    bad.write_text("title: broken\nbodies: [\n")
+    with pytest.raises(KeyInvalid):
+        load_key(bad)
+    result = CliRunner().invoke(main, ["check", str(KEY), "--key", str(bad)])
+    assert result.exit_code == 2
+    assert "key.yaml:" in result.output
+
+
+def test_json_report_carries_the_comparison(tmp_path):
+    text = KEY.read_text().replace("vector: [-F, 0]", "vector: [F, 0]")
+    path = tmp_path / "s.yaml"
+    path.write_text(text)
+    result = CliRunner().invoke(main, ["check", str(path), "--key", str(KEY), "--format", "json"])
+    doc = json.loads(result.output)["files"][0]
+    assert doc["key"]["unknowns"] == {"F": "-F", "N": "N"}
+    assert doc["key"]["diagram"] == []
+    first = doc["equations"][0]
+    assert first["own_verdict"] == "wrong" and first["verdict"] == "wrong"  # - F with F reversed
+    assert result.exit_code == 1
+
+
+def test_equations_with_symbols_the_key_lacks_are_not_judged_by_it(graded):
+    result = graded(
+        [
+            (
+                "given: {m: kg, R: m, g: m/s^2, beta: rad}",
+                "given: {m: kg, R: m, g: m/s^2, beta: rad, k: 1}",
+            ),
+            ("  - N = m*g*cos(beta)", "  - k*N = k*m*g*cos(beta)"),
+        ]
+    )
+    second = result.equations[1]
+    assert second.verdict == "matches"  # its own verdict stands, with the reason it was kept
+    assert "not judged against the key: it uses k" in second.message
