@@ -55,3 +55,16 @@ def test_readme_opens_with_the_two_commands():
     blocks = re.findall(r"```(?:sh|bash|console)\n(.*?)```", readme, re.S)
     assert "fbdcheck problems/" in blocks[0]
     assert "pip install" in blocks[1] and ".[test]" in blocks[1] and "pytest" in blocks[1]
+
+
+def test_feedback_doc_has_every_diagnosis_kind_with_an_example():
+    from fbdcheck.feedback.diagram import DIAGRAM_KINDS
+    from fbdcheck.feedback.mistakes import KINDS
+
+    text = (ROOT / "docs" / "feedback.md").read_text()
+    for kind in KINDS:
+        assert f"### `{kind}`" in text, kind
+        section = text.split(f"### `{kind}`", 1)[1].split("\n### ", 1)[0]
+        assert ">" in section or '"' in section, f"{kind}: no example message"
+    for kind in DIAGRAM_KINDS:
+        assert f"| `{kind}` |" in text, kind

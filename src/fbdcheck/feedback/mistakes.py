@@ -12,6 +12,7 @@ import sympy
 
 from ..mechanics.mistakes import Mistake
 from ..mechanics.newton_euler import ReferenceEquation
+from ..verdicts import CheckTimeout, time_limit
 
 KINDS = (
     "sign",
@@ -48,6 +49,15 @@ def show(expr: sympy.Expr) -> str:
     return sympy.sstr(expr).replace("**", "^")
 
 
+def simple(expr: sympy.Expr) -> sympy.Expr:
+    """A term as short as a brief trigsimp makes it (a student reads it)."""
+    try:
+        with time_limit(0.5):
+            return sympy.factor(sympy.trigsimp(sympy.expand(expr)))
+    except CheckTimeout:
+        return expr
+
+
 def rates_in(expr: sympy.Expr) -> list[str]:
     return sorted(str(s) for s in expr.free_symbols if str(s).endswith("'") and "''" not in str(s))
 
@@ -63,10 +73,10 @@ def sum_name(eq: ReferenceEquation) -> str:
 def describe(m: Mistake, eq: ReferenceEquation) -> Diagnosis:
     """The diagnosis of one mistake of reference equation ``eq``, e.g. ``friction is missing
     from ΣF_x on disk: add its term -F``."""
-    where = sum_name(eq)
+    where = sum_name(eq) if not m.also else f"the equations of {eq.body}"
     about = eq.point or "C"
-    right = show(m.correct) if m.correct is not None else ""
-    wrote = show(m.written) if m.written is not None else ""
+    right = show(simple(m.correct)) if m.correct is not None else ""
+    wrote = show(simple(m.written)) if m.written is not None else ""
     what = f"the couple {m.subject}" if m.kind == "missing_couple" else m.subject
     text: str
     if m.kind == "sign":
@@ -85,7 +95,8 @@ def describe(m: Mistake, eq: ReferenceEquation) -> Diagnosis:
         )
     elif m.kind == "mass_for_weight" and m.detail == "magnitude":
         text = (
-            f"the magnitude of {m.subject} ({wrote}) is used where its component belongs: "
+            f"the magnitude of {m.subject} ({wrote.removeprefix('-')}) is used where its "
+            "component belongs: "
             f"in {where} it is {right}"
         )
     elif m.kind == "mass_for_weight":
@@ -112,7 +123,7 @@ def describe(m: Mistake, eq: ReferenceEquation) -> Diagnosis:
     elif m.kind == "parallel_axis" and m.point and m.point != about:
         text = (
             f"the moment of inertia about {m.point} is used where the one about the centre of "
-            f"mass belongs: remove {show(m.written - m.correct)} "  # type: ignore[operator]
+            f"mass belongs: remove {show(simple(m.written - m.correct))} "  # type: ignore[operator]
             "(parallel-axis theorem, I_P = I_C + m·d²; notes EQ 7)"
         )
     elif m.kind == "parallel_axis":
