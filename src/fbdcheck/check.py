@@ -44,6 +44,10 @@ class KeyReport:
     path: str
     diagram: list[Diagnosis] = field(default_factory=list)  # how the diagram differs
     unknowns: dict[str, str] = field(default_factory=dict)  # student's unknown -> key's terms
+    covered: list[bool] = field(default_factory=list)  # per key reference equation
+    aimed: list[list[str]] = field(default_factory=list)  # kinds of wrong equations aimed at it
+    answers: dict[str, str] = field(default_factory=dict)  # key's quantity -> verdict
+    same_dof: bool = False  # the student's diagram has the key's DOF and squares away
 
 
 @dataclass
@@ -61,6 +65,7 @@ class AnswerResult:
 class FileResult:
     path: str
     title: str = ""
+    student: str = ""  # the student: field, if the file has one
     status: str = "pass"  # "pass", "fail", "invalid"
     errors: list[SourceError] = field(default_factory=list)
     dof: DegreesOfFreedom | None = None
@@ -99,6 +104,7 @@ def load(
     try:
         scene = build_scene(read_problem_file(path))
         result.title = scene.title
+        result.student = scene.student.text if scene.student is not None else ""
         with verdict_time_limit(DERIVATION_TIME_FACTOR * time_limit):
             model = build_model(scene)
             mech = derive(model)
@@ -224,7 +230,9 @@ def against_key(
         key.path, comparison.findings, {str(k): show(v) for k, v in renaming.items()}
     )
     wrong_diagram = bool(comparison.findings)
+    labels = [r.label for r in key.judge.mech.reference]
     key_rows = []
+    judged: list[EquationResult] = []  # the equations the key could judge
     for v, e in zip(verdicts, result.equations, strict=True):
         e.own_verdict, e.own_message = e.verdict, e.message
         parsed = translated(v.parsed, renaming, key.judge)
@@ -232,6 +240,7 @@ def against_key(
             e.message += f" (not judged against the key: {parsed})"
             continue
         kv = key.judge.equation(v.index, parsed)
+        judged.append(e)
         if kv.correct and kv.row is not None:
             key_rows.append(kv)
         fb = explain(kv, key.judge)
@@ -252,15 +261,30 @@ def against_key(
             e.diagnosis = [*fb.diagnosis, Diagnosis("diagram", summary)]
         else:
             e.message, e.diagnosis = fb.message, fb.diagnosis
+    n = len(key.judge.mech.reference)
+    result.key.aimed = [[] for _ in range(n)]
+    for e in judged:
+        if e.verdict == "wrong" and e.target in labels:
+            result.key.aimed[labels.index(e.target)] += [d.kind for d in e.diagnosis]
+    constraints = key.judge.tester.reference[n:]
+    rows = [kv.row for kv in key_rows if kv.row is not None]
+    with verdict_time_limit(key.judge.time_limit):
+        result.key.covered = key.judge.tester.covered([*rows, *constraints])[:n]
     if verdicts:
         with_key = key.judge.undetermined(key_rows)
         result.undetermined = [str(u) for u in with_key]
+    own, theirs = judge.mech.dof, key.judge.mech.dof
+    result.key.same_dof = own.dof == theirs.dof and own.squares_away
     for a, r in zip(answers, result.answers, strict=True):
         quantity = translated(a.quantity, renaming, key.judge)
         value = translated(a.value, renaming, key.judge)
         if isinstance(quantity, str) or isinstance(value, str):
             continue
         ka = key.judge.answer(quantity, value)
+        for key_quantity, _ in key.judge.mech.model.answers:
+            q = key_quantity.lhs
+            if q is not None and any(key.judge.is_identity(quantity.lhs - s * q) for s in (1, -1)):
+                result.key.answers[key_quantity.text] = ka.verdict
         if ka.verdict in ("correct", "wrong"):
             r.verdict = ka.verdict
             r.expected = show(ka.expected) if ka.expected is not None else None

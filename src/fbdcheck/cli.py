@@ -48,7 +48,7 @@ def main(ctx: click.Context, debug: bool) -> None:
 @click.option(
     "--format",
     "fmt",
-    type=click.Choice(["text", "json"]),
+    type=click.Choice(["text", "json", "markdown"]),
     default="text",
     show_default=True,
     help="Report format.",
@@ -118,3 +118,81 @@ def check(
         )
         ctx.exit(EXIT_INTERNAL)
     ctx.exit(max(r.exit_code for r in results))
+
+
+GRADE_FORMATS = ("csv", "jsonl", "gradescope", "prairielearn")
+
+
+@main.command()
+@click.argument("key", type=click.Path(dir_okay=False))
+@click.argument("submissions", nargs=-1, required=True)
+@click.option("-o", "--output", type=click.Path(), help="Gradebook file (default: stdout).")
+@click.option(
+    "--format",
+    "fmt",
+    type=click.Choice(GRADE_FORMATS),
+    default="csv",
+    show_default=True,
+    help="Format of -o: a CSV gradebook, JSON lines, or an LMS results.json (Gradescope, "
+    "PrairieLearn; with several submissions -o is a folder of STUDENT.json).",
+)
+@click.option("-j", "--jobs", type=click.IntRange(min=1), help="Parallel checks [all cores].")
+@click.option("--rubric", "rubric_path", type=click.Path(dir_okay=False), help="Rubric file.")
+@click.option("--feedback", type=click.Path(file_okay=False), help="Write STUDENT.md here.")
+@click.option("--summary", type=click.Path(dir_okay=False), help="Class summary (.md or .json).")
+@click.option("--jsonl", type=click.Path(dir_okay=False), help="Also write JSON lines here.")
+@click.option("--store", type=click.Path(dir_okay=False), help="Result store [next to -o].")
+@click.option("--fresh", is_flag=True, help="Ignore stored results; grade everything again.")
+@click.option(
+    "--check",
+    "mode",
+    type=click.Choice(["fast", "exact", "proof"]),
+    default="exact",
+    show_default=True,
+    help="Equivalence test (as for check).",
+)
+@click.option(
+    "--time-limit",
+    type=click.FloatRange(min=0.1),
+    default=5.0,
+    show_default=True,
+    help="Seconds per equation.",
+)
+@click.option(
+    "--submission-time-limit",
+    type=click.FloatRange(min=0.1),
+    default=60.0,
+    show_default=True,
+    help="Seconds per submission, wall clock; past it the submission is ungradable.",
+)
+@click.option(
+    "--memory-limit",
+    type=click.IntRange(min=64),
+    default=2048,
+    show_default=True,
+    help="Megabytes a submission's check may allocate.",
+)
+@click.option("--seed", default="0", show_default=True, help="Seed of the random sample points.")
+@click.option("--scheduler", help="Grade on a Dask cluster at this address (fbdcheck[dask]).")
+@click.pass_context
+def grade(ctx: click.Context, key: str, submissions: tuple[str, ...], **o) -> None:  # noqa: ANN003
+    """Grade SUBMISSIONS (files, folders, globs) against KEY.
+
+    \b
+    fbdcheck grade key.yaml submissions/ -o grades.csv --feedback feedback/ --summary summary.md
+    fbdcheck grade key.yaml /autograder/submission --format gradescope \\
+        -o /autograder/results/results.json
+
+    Exit status: 0 every submission has a row (graded or ungradable), 2 the key,
+    rubric or arguments cannot be used, 3 internal error.
+    """
+    from .cli_grade import run_grade
+
+    try:
+        code = run_grade(key, list(submissions), o)
+    except Exception as exc:  # an internal failure is a bug: say so briefly, exit 3
+        if ctx.obj.get("debug"):
+            raise
+        click.echo(f"fbdcheck: internal error: {type(exc).__name__}: {exc}", err=True)
+        code = EXIT_INTERNAL
+    ctx.exit(code)

@@ -39,7 +39,10 @@ TOP_LEVEL_KEYS = (
     "instant",
     "initial",
     "tolerance",
+    "student",
+    "rubric",
 )
+RUBRIC_KEYS = ("force", "dof", "equation", "answer", "partial")
 BODY_KEYS = ("mass", "center", "inertia", "angle", "frame", "about")
 FRAME_KEYS = ("parent", "angle", "axis", "rotations")
 CONTACT_KEYS = ("body", "between", "at", "kind", "normal", "over", "lengths")
@@ -182,6 +185,8 @@ class Scene:
     """A problem as the student described it; every leaf remembers its line and column."""
 
     title: str = ""
+    student: Scalar | None = None  # who submitted it (batch grading)
+    rubric: Mapping | None = None  # a key's points per part (validated by grading)
     dimension: int = 2
     given: dict[str, Given] = field(default_factory=dict)
     coordinates: dict[str, Coordinate] = field(default_factory=dict)
@@ -271,6 +276,12 @@ class _Builder:
         title = root.get("title")
         if isinstance(title, Scalar):
             scene.title = title.text
+        if root.get("student") is not None:
+            scene.student = self.scalar(root.get("student"), "student")
+        if root.get("rubric") is not None:
+            scene.rubric = self.mapping(root.get("rubric"), "rubric")
+            if scene.rubric is not None:
+                self.keys(scene.rubric, RUBRIC_KEYS, "rubric")
         self.dimension(root, scene)
         self.given(root, scene)
         self.coordinates(root, scene)

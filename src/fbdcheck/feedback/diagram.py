@@ -63,8 +63,9 @@ class DiagramComparer:
     def position(self, model: Model, f: ForceModel) -> Vector:
         return model.points[f.at]
 
-    def report(self, kind: str, message: str) -> None:
-        self.out.findings.append(Diagnosis(kind, message))
+    def report(self, kind: str, message: str, subject: str = "") -> None:
+        """A finding; ``subject`` names the key's force or couple it concerns ("" for extras)."""
+        self.out.findings.append(Diagnosis(kind, message, subject))
 
     def match_bodies(self) -> None:
         key_bodies, student_bodies = list(self.k.bodies), list(self.s.bodies)
@@ -75,7 +76,11 @@ class DiagramComparer:
             self.out.bodies[student_bodies[0]] = key_bodies[0]
         for name in key_bodies:
             if name not in self.out.bodies.values():
-                self.report("missing_body", f"the key has a body {name!r} that your diagram lacks")
+                self.report(
+                    "missing_body",
+                    f"the key has a body {name!r} that your diagram lacks",
+                    subject=name,
+                )
 
     def compare(self) -> Comparison:
         self.match_bodies()
@@ -115,6 +120,7 @@ class DiagramComparer:
                     "wrong_direction",
                     f"{reversed_.name} on {body} points the wrong way: the key has "
                     f"[{', '.join(show(c) for c in f.vector)}]",
+                    subject=f.name,
                 )
                 continue
             unplaced.append(f)
@@ -126,17 +132,20 @@ class DiagramComparer:
                     "wrong_point_of_application",
                     f"{elsewhere.name} on {body} acts at the wrong point: it is applied at "
                     f"{f.at} in the key, at {elsewhere.at} in your diagram",
+                    subject=f.name,
                 )
             else:
                 self.report(
                     "missing_force",
                     f"{f.name} on {body} is missing from your diagram: "
                     f"[{', '.join(show(c) for c in f.vector)}] at {f.at}",
+                    subject=f.name,
                 )
         for g in left:
             self.report(
                 "extra_force",
                 f"{g.name} on {body} is not in the key: the key has no such force at {g.at}",
+                subject="",
             )
 
     def groups(self, model: Model, forces: list[ForceModel]) -> list[list[ForceModel]]:
@@ -212,15 +221,21 @@ class DiagramComparer:
                     "wrong_point_of_application",
                     f"{moved.name} on {body} acts at the wrong point: at {f.at} in the key, "
                     f"at {moved.at} in your diagram",
+                    subject=f.name,
                 )
                 continue
             self.report(
                 "missing_force",
                 f"{f.name} on {body} at {f.at} is missing from your diagram "
                 f"(the key has [{', '.join(show(c) for c in f.vector)}])",
+                subject=f.name,
             )
         for f in extra:
-            self.report("extra_force", f"{f.name} on {body} at {f.at} is not in the key's diagram")
+            self.report(
+                "extra_force",
+                f"{f.name} on {body} at {f.at} is not in the key's diagram",
+                subject="",
+            )
 
     def reaction_group(
         self,
@@ -258,6 +273,7 @@ class DiagramComparer:
             "different_forces",
             f"the forces on {body} at {here[0].at} ({names}) do not match the key's ({expected}):"
             " they cannot be the same forces with other names or senses",
+            subject=", ".join(f.name for f in group),
         )
         return []
 
@@ -285,11 +301,14 @@ class DiagramComparer:
                     "missing_couple",
                     f"the couple {c.name} on {key_body} is missing from your diagram "
                     f"(the key has {show(sympy.sympify(c.moment))})",
+                    subject=c.name,
                 )
                 continue
             left.remove(match)
         for c in left:
-            self.report("extra_couple", f"the couple {c.name} on {key_body} is not in the key")
+            self.report(
+                "extra_couple", f"the couple {c.name} on {key_body} is not in the key", subject=""
+            )
 
     def matching_couple(self, c: CoupleModel, candidates: list[CoupleModel]) -> CoupleModel | None:
         def parts(m: CoupleModel) -> tuple:
@@ -309,6 +328,7 @@ class DiagramComparer:
                     "wrong_direction",
                     f"the couple {d.name} turns the wrong way: the key has "
                     f"{show(sympy.sympify(c.moment))}",
+                    subject=c.name,
                 )
                 return d
         return None

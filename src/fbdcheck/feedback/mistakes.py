@@ -42,6 +42,7 @@ KINDS = (
 class Diagnosis:
     kind: str
     message: str
+    subject: str = ""  # the force, couple or body concerned (for rubrics)
 
 
 def show(expr: sympy.Expr) -> str:

@@ -7,11 +7,16 @@ from typing import TextIO
 
 from ..check import FileResult
 from .jsondoc import render_json
+from .markdown import render_markdown
 from .text import render_text
 
 Reporter = Callable[[list[FileResult], TextIO], None]
 
-REPORTERS: dict[str, Reporter] = {"text": render_text, "json": render_json}
+REPORTERS: dict[str, Reporter] = {
+    "text": render_text,
+    "json": render_json,
+    "markdown": render_markdown,
+}
 
 
 def render(name: str, results: list[FileResult], stream: TextIO) -> None:

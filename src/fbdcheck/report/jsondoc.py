@@ -23,6 +23,7 @@ def file_document(r: FileResult) -> dict[str, Any]:
     return {
         "path": r.path,
         "title": r.title,
+        **({"student": r.student} if r.student else {}),
         "status": r.status,
         "errors": [{"line": e.line, "column": e.column, "message": e.message} for e in r.errors],
         "dof": dof,

@@ -300,6 +300,27 @@ class RankTester:
                     continue
         return True
 
+    def covered(self, rows: list[Row]) -> list[bool]:
+        """Per reference row, whether it lies in the span of ``rows`` (at both points): the
+        reference equations a student's correct equations account for."""
+        covered = [True] * len(self.reference)
+        for slot in range(len(SLOTS)):
+            for attempt in range(ATTEMPTS):
+                try:
+                    s = self.sample(slot, attempt)
+                    value = self.backend.coefficient
+                    a = [[value(s.point, c) for c in r.coefficients] for r in rows]
+                    break
+                except Resample:
+                    continue
+            else:
+                return [False] * len(self.reference)
+            r = self.backend.rank
+            base = r(a, self.width)
+            for i, ref in enumerate(s.reference):
+                covered[i] = covered[i] and r([*a, ref], self.width) == base
+        return covered
+
     def undetermined(self, rows: list[Row]) -> list[int]:
         """Indices of the unknowns that ``rows`` leave undetermined."""
         n = len(self.unknowns)

@@ -1,0 +1,201 @@
+"""What a batch writes: a CSV gradebook, JSON lines, feedback files, a class summary, and
+the results files of Gradescope and PrairieLearn — each written atomically.
+
+Every writer is a function of the sorted records alone, so the same inputs give
+byte-identical files.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import re
+import tempfile
+from collections import defaultdict
+from pathlib import Path
+
+from ..report.markdown import markdown_document
+
+HISTOGRAM_BINS = 10
+
+
+def write_atomic(path: str | Path, text: str) -> None:
+    """Write a file so that a reader sees the old one or the new one, never half of either."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def number(x: float) -> str:
+    return f"{x:g}"
+
+
+def gradebook_csv(records: list[dict], columns: list[str]) -> str:
+    """One row per student: id, score, max, one column per rubric part, status, reason."""
+    out = io.StringIO()
+    w = csv.writer(out, lineterminator="\n")
+    w.writerow(["student", "score", "max", *columns, "status", "reason"])
+    for r in records:
+        parts = [number(r["parts"][c]) if c in r["parts"] else "" for c in columns]
+        w.writerow(
+            [r["student"], number(r["score"]), number(r["max"]), *parts, r["status"], r["reason"]]
+        )
+    return out.getvalue()
+
+
+def json_lines(records: list[dict]) -> str:
+    return "".join(json.dumps(r, sort_keys=True, ensure_ascii=False) + "\n" for r in records)
+
+
+def safe_name(student: str) -> str:
+    """A file name for a student id (``a/b c`` -> ``a_b_c``)."""
+    return re.sub(r"[^A-Za-z0-9._-]+", "_", student).strip("._") or "student"
+
+
+def feedback_markdown(record: dict) -> str:
+    """The student's feedback: their score, then what ``fbdcheck check`` would say."""
+    head = f"**{record['student']}**: {number(record['score'])} / {number(record['max'])}"
+    if record["status"] == "ungradable":
+        head += f" — not graded: {record['reason']}"
+    body = markdown_document(record["result"]) if record.get("result") else ""
+    return f"{head}\n\n{body}" if body else head + "\n"
+
+
+def diagnosis_kinds(record: dict) -> set[str]:
+    """The diagnosis kinds in one record (equations, answers, the diagram against the key)."""
+    doc = record.get("result") or {}
+    kinds = {d["kind"] for e in doc.get("equations", []) for d in e["diagnosis"]}
+    kinds |= {d["kind"] for a in doc.get("answers", []) for d in a.get("diagnosis", [])}
+    kinds |= {d["kind"] for d in (doc.get("key") or {}).get("diagram", [])}
+    return kinds - {"reference"}
+
+
+def summary(records: list[dict]) -> dict:
+    """Score distribution and how often each diagnosis kind occurred, with where."""
+    graded = [r for r in records if r["status"] == "graded"]
+    bins = [0] * HISTOGRAM_BINS
+    for r in graded:
+        fraction = r["score"] / r["max"] if r["max"] else 0.0
+        bins[min(HISTOGRAM_BINS - 1, int(fraction * HISTOGRAM_BINS))] += 1
+    where: dict[str, list[str]] = defaultdict(list)
+    for r in records:
+        for kind in sorted(diagnosis_kinds(r)):
+            where[kind].append(r["student"])
+    scores = sorted(r["score"] for r in graded)
+    return {
+        "submissions": len(records),
+        "graded": len(graded),
+        "ungradable": [
+            {"student": r["student"], "reason": r["reason"]}
+            for r in records
+            if r["status"] != "graded"
+        ],
+        "mean": round(sum(scores) / len(scores), 6) if scores else None,
+        "median": scores[len(scores) // 2] if scores else None,
+        "max": records[0]["max"] if records else None,
+        "histogram": [
+            {"from": i / HISTOGRAM_BINS, "to": (i + 1) / HISTOGRAM_BINS, "count": n}
+            for i, n in enumerate(bins)
+        ],
+        "kinds": {
+            k: {"count": len(v), "submissions": v}
+            for k, v in sorted(where.items(), key=lambda kv: (-len(kv[1]), kv[0]))
+        },
+    }
+
+
+def summary_markdown(s: dict) -> str:
+    lines = [
+        "# Class summary",
+        "",
+        f"{s['graded']} of {s['submissions']} submissions graded; "
+        f"mean {s['mean']}, median {s['median']} of {s['max']}.",
+        "",
+        "## Scores",
+        "",
+        "| fraction of the points | submissions |",
+        "|---|---:|",
+    ]
+    lines += [
+        f"| {b['from']:.1f}–{b['to']:.1f} | {b['count']} {'█' * b['count']} |"
+        for b in s["histogram"]
+    ]
+    lines += ["", "## Mistakes", "", "| kind | submissions | who |", "|---|---:|---|"]
+    lines += [
+        f"| `{k}` | {v['count']} | {', '.join(v['submissions'])} |" for k, v in s["kinds"].items()
+    ]
+    if s["ungradable"]:
+        lines += ["", "## Not graded", ""]
+        lines += [f"- {u['student']}: {u['reason']}" for u in s["ungradable"]]
+    return "\n".join(lines) + "\n"
+
+
+def gradescope_results(record: dict) -> dict:
+    """Gradescope's autograder ``results.json``: a score and one test per rubric part."""
+    if record["status"] == "ungradable":
+        return {
+            "score": 0.0,
+            "output": f"Your submission could not be graded: {record['reason']}",
+            "tests": [],
+        }
+    tests = []
+    doc = record["result"] or {}
+    feedback = feedback_markdown(record)
+    for i, (name, points) in enumerate(record["parts"].items(), start=1):
+        most = part_max(record, name)
+        tests.append(
+            {
+                "name": name,
+                "number": str(i),
+                "score": points,
+                "max_score": most,
+                "status": "passed" if points >= most else "failed",
+                "visibility": "visible",
+            }
+        )
+    return {
+        "score": record["score"],
+        "output": feedback,
+        "output_format": "md",
+        "visibility": "visible",
+        "tests": tests,
+        "extra_data": {"status": doc.get("status")},
+    }
+
+
+def part_max(record: dict, name: str) -> float:
+    return record.get("part_max", {}).get(name, 0.0)
+
+
+def prairielearn_results(record: dict) -> dict:
+    """PrairieLearn's external grader ``results.json``: score in [0, 1]; an unparsable file
+    is not gradable (it costs no attempt) and says why in ``format_errors``."""
+    if record["status"] == "ungradable":
+        errors = record.get("format_errors") or [record["reason"]]
+        return {"gradable": False, "format_errors": errors, "message": record["reason"]}
+    total = record["max"] or 1.0
+    return {
+        "gradable": True,
+        "score": round(max(0.0, min(1.0, record["score"] / total)), 6),
+        "message": f"{number(record['score'])} / {number(record['max'])}",
+        "output": feedback_markdown(record),
+        "tests": [
+            {"name": name, "points": points, "max_points": part_max(record, name)}
+            for name, points in record["parts"].items()
+        ],
+    }
+
+
+def dump(document: dict) -> str:
+    return json.dumps(document, indent=2, sort_keys=True, ensure_ascii=False) + "\n"

@@ -1,0 +1,176 @@
+"""Points per part of a problem, and a submission's score (docs/grading.md).
+
+The parts come from the key: each force and couple of its diagram, the DOF
+count, each reference equation (covered when the student's correct equations
+span it), each answer. A ``rubric:`` section in the key, or a rubric file,
+sets the points; ``partial`` gives a fraction of an equation's points for a
+wrong equation aimed at it whose diagnosis is of a given kind.
+
+>>> Rubric().equation
+Fraction(2, 1)
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass, field
+from fractions import Fraction
+from pathlib import Path
+
+from ..check import FileResult, Key
+from ..feedback.mistakes import KINDS
+from ..load import InputInvalid, Mapping, Scalar, SourceError, read_problem_file
+from ..scene import RUBRIC_KEYS
+
+DEFAULT_PARTIAL = {
+    "sign": Fraction(1, 2),
+    "component": Fraction(1, 2),
+    "moment_arm": Fraction(1, 2),
+    "mass_for_weight": Fraction(1, 2),
+    "missing_centripetal": Fraction(1, 2),
+    "missing_coriolis": Fraction(1, 2),
+    "missing_gyroscopic": Fraction(1, 2),
+    "parallel_axis": Fraction(1, 2),
+    "rounding": Fraction(3, 4),
+    "missing_force": Fraction(1, 4),
+    "extra_force": Fraction(1, 4),
+}
+
+
+@dataclass
+class Rubric:
+    """Points per force (or couple), for the DOF count, per equation and per answer."""
+
+    force: Fraction = Fraction(1)
+    dof: Fraction = Fraction(1)
+    equation: Fraction = Fraction(2)
+    answer: Fraction = Fraction(2)
+    partial: dict[str, Fraction] = field(default_factory=lambda: dict(DEFAULT_PARTIAL))
+
+    def digest(self) -> str:
+        """A stable hash, for the result store."""
+        text = json.dumps(
+            {
+                "force": str(self.force),
+                "dof": str(self.dof),
+                "equation": str(self.equation),
+                "answer": str(self.answer),
+                "partial": {k: str(v) for k, v in sorted(self.partial.items())},
+            },
+            sort_keys=True,
+        )
+        return hashlib.sha256(text.encode()).hexdigest()
+
+
+def number(node: Scalar, what: str, errors: list[SourceError], at_most: Fraction | None = None):
+    """A non-negative exact number from its source text (``0.5`` is 1/2)."""
+    try:
+        value = Fraction(node.text.strip())
+    except (ValueError, ZeroDivisionError):
+        errors.append(node.error(f"{what} must be a number, not {node.text!r}"))
+        return None
+    if value < 0 or (at_most is not None and value > at_most):
+        limit = f" and at most {at_most}" if at_most is not None else ""
+        errors.append(node.error(f"{what} must be at least 0{limit}"))
+        return None
+    return value
+
+
+def rubric_from(node: Mapping | None) -> Rubric:
+    """A rubric from a ``rubric:`` mapping (defaults for what it leaves out)."""
+    rubric = Rubric()
+    if node is None:
+        return rubric
+    errors: list[SourceError] = []
+    for key, value in node.entries:
+        if key.text == "partial":
+            if not isinstance(value, Mapping):
+                errors.append(value.error("partial must be a mapping: kind -> fraction"))
+                continue
+            for kind, fraction in value.entries:
+                if kind.text not in KINDS:
+                    errors.append(kind.error(f"unknown diagnosis kind {kind.text!r}"))
+                elif not isinstance(fraction, Scalar):
+                    errors.append(fraction.error("a fraction must be a number"))
+                elif (
+                    f := number(fraction, f"partial {kind.text}", errors, Fraction(1))
+                ) is not None:
+                    rubric.partial[kind.text] = f
+        elif key.text in RUBRIC_KEYS and isinstance(value, Scalar):
+            if (points := number(value, key.text, errors)) is not None:
+                setattr(rubric, key.text, points)
+        elif key.text in RUBRIC_KEYS:
+            errors.append(value.error(f"{key.text} must be a number of points"))
+        else:
+            errors.append(key.error(f"unknown rubric key {key.text!r}; expected {RUBRIC_KEYS}"))
+    if errors:
+        raise InputInvalid(errors)
+    return rubric
+
+
+def read_rubric(path: str | Path) -> Rubric:
+    """A rubric file: the ``rubric:`` mapping at the top level, or under ``rubric:``."""
+    root = read_problem_file(path)
+    inner = root.get("rubric")
+    return rubric_from(inner if isinstance(inner, Mapping) else root)
+
+
+@dataclass
+class Part:
+    name: str  # a column of the gradebook: "force weight", "dof", "equation disk: ...", ...
+    points: Fraction
+    max: Fraction
+
+
+@dataclass
+class Score:
+    parts: list[Part]
+
+    @property
+    def total(self) -> Fraction:
+        return max(Fraction(0), sum((p.points for p in self.parts), Fraction(0)))
+
+    @property
+    def max(self) -> Fraction:
+        return sum((p.max for p in self.parts), Fraction(0))
+
+
+def part_names(key: Key) -> list[str]:
+    """The gradebook's columns for a key, in a fixed order."""
+    model = key.judge.mech.model
+    names = [f"force {f.name}" for f in model.forces]
+    names += [f"couple {c.name}" for c in model.couples]
+    names += ["extra forces", "dof"]
+    names += [f"equation {r.label}" for r in key.judge.mech.reference]
+    names += [f"answer {q.text}" for q, _ in model.answers]
+    return names
+
+
+def score(result: FileResult, key: Key, rubric: Rubric) -> Score:
+    """The points a graded submission earns, part by part."""
+    assert result.key is not None
+    model = key.judge.mech.model
+    lost = {d.subject for d in result.key.diagram if d.subject and d.kind != "extra_force"}
+    parts = [
+        Part(f"force {f.name}", rubric.force * (f.name not in lost), rubric.force)
+        for f in model.forces
+    ]
+    parts += [
+        Part(f"couple {c.name}", rubric.force * (c.name not in lost), rubric.force)
+        for c in model.couples
+    ]
+    extras = sum(d.kind in ("extra_force", "extra_couple") for d in result.key.diagram)
+    parts.append(Part("extra forces", -rubric.force * extras, Fraction(0)))
+    parts.append(Part("dof", rubric.dof * result.key.same_dof, rubric.dof))
+    for i, reference in enumerate(key.judge.mech.reference):
+        if i < len(result.key.covered) and result.key.covered[i]:
+            earned = rubric.equation
+        else:
+            kinds = result.key.aimed[i] if i < len(result.key.aimed) else []
+            earned = rubric.equation * max((rubric.partial.get(k, 0) for k in kinds), default=0)
+        parts.append(Part(f"equation {reference.label}", Fraction(earned), rubric.equation))
+    for quantity, _ in model.answers:
+        right = result.key.answers.get(quantity.text) == "correct"
+        parts.append(Part(f"answer {quantity.text}", rubric.answer * right, rubric.answer))
+    return Score(parts)
