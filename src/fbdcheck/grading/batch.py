@@ -49,6 +49,7 @@ class Grader:
     key_bytes: bytes
     rubric: Rubric
     options: Options
+    rubric_bytes: bytes | None = None  # a rubric file's bytes (None: from the key)
 
     @classmethod
     def load(cls, key_path: str | Path, options: Options, rubric_path: str | Path | None = None):
@@ -57,7 +58,8 @@ class Grader:
             rubric = read_rubric(rubric_path)
         else:
             rubric = rubric_from(key.judge.mech.model.scene.rubric)
-        grader = cls(key, Path(key_path).read_bytes(), rubric, options)
+        rubric_bytes = Path(rubric_path).read_bytes() if rubric_path is not None else None
+        grader = cls(key, Path(key_path).read_bytes(), rubric, options, rubric_bytes)
         grader.warm()
         return grader
 
@@ -75,10 +77,15 @@ class Grader:
             data, self.key_bytes, self.rubric.digest(), __version__, self.options.digest()
         )
 
-    def grade_one(self, submission: Submission) -> dict:
-        """Check one submission against the key and score it (run in a child process)."""
+    def grade_one(self, submission: Submission, source: str | None = None) -> dict:
+        """Check one submission against the key and score it (run in a child process).
+
+        ``source`` is the file to read when it is a copy of ``submission.path`` (a
+        cluster worker's); the record names the original either way.
+        """
         o = self.options
-        result = check_file(submission.path, o.time_limit, o.seed, o.mode, key=self.key)
+        result = check_file(source or submission.path, o.time_limit, o.seed, o.mode, key=self.key)
+        result.path = submission.path
         doc = file_document(result)
         if result.status == "invalid":
             errors = [f"line {e.line}, column {e.column}: {e.message}" for e in result.errors]
