@@ -114,6 +114,8 @@ def parse_yaml(text: str, name: str = "<string>") -> Mapping:
         raise InputInvalid([SourceError(1, 1, f"input is larger than {MAX_FILE_BYTES} bytes")])
     try:
         root = yaml.compose(text, Loader=_SAFE_LOADER)
+    except RecursionError:
+        raise InputInvalid([SourceError(1, 1, "the YAML is nested too deeply")]) from None
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line, col = (mark.line + 1, mark.column + 1) if mark else (1, 1)
@@ -123,7 +125,10 @@ def parse_yaml(text: str, name: str = "<string>") -> Mapping:
     if root is None:
         raise InputInvalid([SourceError(1, 1, "the file is empty; expected a problem mapping")])
     errors: list[SourceError] = []
-    tree = _Converter(errors).convert(root)
+    try:
+        tree = _Converter(errors).convert(root)
+    except RecursionError:
+        raise InputInvalid([SourceError(1, 1, "the YAML is nested too deeply")]) from None
     if not errors and not isinstance(tree, Mapping):
         errors.append(tree.error("the file must be a mapping of keys (title:, bodies:, ...)"))
     if errors:
