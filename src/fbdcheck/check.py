@@ -12,7 +12,7 @@ from pathlib import Path
 import sympy
 
 from .expressions import TIME, coordinate_symbol
-from .feedback import Diagnosis, explain, explain_answer, show
+from .feedback import Diagnosis, Feedback, explain, explain_answer, show
 from .feedback.diagram import compare_diagrams
 from .load import InputInvalid, SourceError, read_problem_file
 from .mechanics import DegreesOfFreedom, Mechanics, build_model, derive
@@ -23,7 +23,10 @@ from .verdicts import CheckTimeout, Judge
 from .verdicts import time_limit as verdict_time_limit
 from .verdicts.judge import DEFAULT_TIME_LIMIT, AnswerVerdict, EquationVerdict
 
-DERIVATION_TIME_FACTOR = 4  # the scene's derivation may take this many per-equation limits
+DERIVATION_TIME_FACTOR = 4
+OWN_WRONG = Feedback(
+    None, "wrong: it does not follow from your own diagram"
+)  # the scene's derivation may take this many per-equation limits
 
 
 @dataclass
@@ -145,7 +148,9 @@ def check_file(
     result.dof = mech.dof
     verdicts = [judge.equation(i, p) for i, p in enumerate(model.equations, start=1)]
     for v in verdicts:
-        fb = explain(v, judge)
+        # against a key, a wrong equation is explained by the key's physics; its own
+        # diagnosis is made only if the key cannot judge it (against_key)
+        fb = OWN_WRONG if key is not None and v.verdict == "wrong" else explain(v, judge)
         result.equations.append(
             EquationResult(
                 v.index,
@@ -236,10 +241,14 @@ def against_key(
     for v, e in zip(verdicts, result.equations, strict=True):
         e.own_verdict, e.own_message = e.verdict, e.message
         parsed = translated(v.parsed, renaming, key.judge)
-        if isinstance(parsed, str):
+        kv = key.judge.equation(v.index, parsed) if not isinstance(parsed, str) else None
+        if e.message == OWN_WRONG.message and (kv is None or kv.verdict == "undecided"):
+            fb = explain(v, judge)  # the key cannot judge it: say what is wrong by its own
+            e.target, e.message, e.diagnosis = fb.target, fb.message, fb.diagnosis
+            e.own_message = e.message
+        if kv is None:
             e.message += f" (not judged against the key: {parsed})"
             continue
-        kv = key.judge.equation(v.index, parsed)
         judged.append(e)
         if kv.correct and kv.row is not None:
             key_rows.append(kv)

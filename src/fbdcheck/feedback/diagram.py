@@ -185,7 +185,8 @@ class DiagramComparer:
             return None  # under-determined: an extra unknown the key's forces do not fix
         back = {d: u for u, d in placeholders.items()}
         renaming = {
-            var: sympy.simplify(v).xreplace(back) for var, v in zip(variables, values, strict=True)
+            var: sympy.factor_terms(v).xreplace(back)
+            for var, v in zip(variables, values, strict=True)
         }
         # check: the sums must agree identically on the motion, not just generically solve
         for a, b in zip(total_mine, total_theirs, strict=True):

@@ -6,6 +6,7 @@ concept with its place in the course notes.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import sympy
@@ -50,8 +51,10 @@ def show(expr: sympy.Expr) -> str:
     return sympy.sstr(expr).replace("**", "^")
 
 
+@functools.lru_cache(maxsize=8192)
 def simple(expr: sympy.Expr) -> sympy.Expr:
-    """A term as short as a brief trigsimp makes it (a student reads it)."""
+    """A term as short as a brief trigsimp makes it (a student reads it); remembered, since a
+    key's mistakes are described again for every submission graded against it."""
     try:
         with time_limit(0.5):
             return sympy.factor(sympy.trigsimp(sympy.expand(expr)))

@@ -14,6 +14,7 @@ from pathlib import Path
 
 from .. import __version__
 from ..check import Key, check_file, load_key
+from ..feedback.mistakes import describe
 from ..report.jsondoc import file_document
 from ..verdicts.judge import DEFAULT_TIME_LIMIT
 from .isolation import Limits, run_isolated
@@ -64,9 +65,12 @@ class Grader:
         return grader
 
     def warm(self) -> None:
-        """Make the key's candidate mistakes once, before forking, so children share them."""
-        for i in range(len(self.key.judge.mech.reference)):
-            self.key.judge.candidates(i)
+        """Make and word the key's candidate mistakes once, before forking, so that every
+        child inherits them instead of making them again."""
+        reference = self.key.judge.mech.reference
+        for i in range(len(reference)):
+            for mistake, _, _ in self.key.judge.candidates(i):
+                describe(mistake, reference[i])
 
     @property
     def columns(self) -> list[str]:

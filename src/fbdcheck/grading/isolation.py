@@ -1,10 +1,11 @@
-"""Run each submission in its own forked process, under a time and a memory limit.
+"""Run submissions in forked worker processes, each under a time and a memory limit.
 
-A forked child inherits the parent's imports and the key's derived reference
-(copy-on-write), so it starts in milliseconds; it returns one JSON document on
-a pipe. A child that runs past its wall-clock limit is killed; one that dies
-(a crash, the memory limit) or prints nothing becomes an ``ungradable``
-record with the reason, and the batch goes on.
+A forked worker inherits the parent's imports and the key's derived reference
+(copy-on-write) and checks one submission after another, answering each with
+one JSON document on a pipe. A worker that runs past a submission's
+wall-clock limit is killed and replaced; one that dies (a crash, the memory
+limit) is replaced too, and its submission becomes an ``ungradable`` record
+with the reason. The batch goes on.
 """
 
 from __future__ import annotations
@@ -39,24 +40,49 @@ def _virtual_size() -> int:
     return 0
 
 
-def _child(work: Work, task: object, limits: Limits, out: int) -> None:  # pragma: no cover
-    """In the forked child: limit memory, do the work, write the answer, exit at once."""
+def _limit_memory(limits: Limits) -> None:
+    if limits.memory_mb:
+        cap = _virtual_size() + limits.memory_mb * 1024 * 1024
+        resource.setrlimit(resource.RLIMIT_AS, (cap, cap))
+
+
+def _answer(work: Work, task: object, limits: Limits) -> bytes:
+    try:
+        answer = work(task)
+    except MemoryError:
+        answer = {"ungradable": f"the memory limit ({limits.memory_mb} MB) was exceeded"}
+    except Exception as exc:  # noqa: BLE001 - anything in a child is a reason, not a crash
+        answer = {"ungradable": f"internal error: {type(exc).__name__}: {exc}"}
+    return json.dumps(answer).encode()
+
+
+def _read_exactly(fd: int, n: int) -> bytes | None:
+    data = b""
+    while len(data) < n:
+        chunk = os.read(fd, n - len(data))
+        if not chunk:
+            return None
+        data += chunk
+    return data
+
+
+def _write_all(fd: int, data: bytes) -> None:
+    view = memoryview(data)
+    while view:
+        view = view[os.write(fd, view) :]
+
+
+def _worker(
+    work: Work, tasks: list, limits: Limits, inbox: int, outbox: int
+) -> None:  # pragma: no cover
+    """A forked worker: take task numbers from ``inbox``, answer each on ``outbox``."""
     code = 0
     try:
         signal.signal(signal.SIGINT, signal.SIG_DFL)
-        if limits.memory_mb:
-            cap = _virtual_size() + limits.memory_mb * 1024 * 1024
-            resource.setrlimit(resource.RLIMIT_AS, (cap, cap))
-        try:
-            answer = work(task)
-        except MemoryError:
-            answer = {"ungradable": f"the memory limit ({limits.memory_mb} MB) was exceeded"}
-        except BaseException as exc:  # noqa: BLE001 - anything in a child is a reason, not a crash
-            answer = {"ungradable": f"internal error: {type(exc).__name__}: {exc}"}
-        data = json.dumps(answer).encode()
-        view = memoryview(data)
-        while view:
-            view = view[os.write(out, view) :]
+        _limit_memory(limits)
+        while (head := _read_exactly(inbox, 4)) is not None:
+            data = _answer(work, tasks[int.from_bytes(head, "big")], limits)
+            _write_all(outbox, len(data).to_bytes(4, "big") + data)
     except BaseException:  # noqa: BLE001
         code = 70
     finally:
@@ -64,70 +90,107 @@ def _child(work: Work, task: object, limits: Limits, out: int) -> None:  # pragm
 
 
 @dataclass
-class _Running:
-    task: object
+class _Worker:
     pid: int
-    fd: int
-    deadline: float
-    chunks: list[bytes]
+    inbox: int  # the parent writes task numbers here
+    outbox: int  # and reads answers here
+    buffer: bytes = b""
+    task: int | None = None
+    deadline: float = 0.0
 
 
 def run_isolated(
     tasks: Iterable[object], work: Work, jobs: int, limits: Limits
 ) -> Iterator[tuple[object, dict]]:
-    """Yield ``(task, answer)`` as children finish; at most ``jobs`` at a time.
+    """Yield ``(task, answer)`` as tasks finish, on at most ``jobs`` forked workers.
 
-    ``answer`` is what ``work`` returned, or ``{"ungradable": reason}``.
+    ``answer`` is what ``work`` returned, or ``{"ungradable": reason}``. A worker
+    past its deadline is killed and replaced; so is one that dies.
     """
-    pending = list(tasks)
-    pending.reverse()
-    running: dict[int, _Running] = {}
+    tasks = list(tasks)
+    pending = list(range(len(tasks)))[::-1]
     selector = selectors.DefaultSelector()
+    workers: dict[int, _Worker] = {}  # by outbox fd
+
+    def spawn() -> None:
+        to_child, inbox = os.pipe()
+        outbox, from_child = os.pipe()
+        pid = os.fork()
+        if pid == 0:  # pragma: no cover - the child
+            os.close(inbox)
+            os.close(outbox)
+            for w in workers.values():
+                os.close(w.inbox)
+                os.close(w.outbox)
+            _worker(work, tasks, limits, to_child, from_child)
+        os.close(to_child)
+        os.close(from_child)
+        workers[outbox] = _Worker(pid, inbox, outbox)
+        selector.register(outbox, selectors.EVENT_READ)
+
+    def retire(w: _Worker) -> str:
+        """Stop a worker; why it stopped, if it died."""
+        selector.unregister(w.outbox)
+        os.close(w.outbox)
+        os.close(w.inbox)
+        del workers[w.outbox]
+        try:
+            os.kill(w.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        _, status = os.waitpid(w.pid, 0)
+        if os.WIFSIGNALED(status) and os.WTERMSIG(status) != signal.SIGKILL:
+            return f"the check crashed (killed by {signal.Signals(os.WTERMSIG(status)).name})"
+        if os.WIFEXITED(status) and os.WEXITSTATUS(status) != 0:
+            return f"the check crashed (exit status {os.WEXITSTATUS(status)})"
+        return "the check crashed (killed)"
+
+    def assign(w: _Worker) -> None:
+        w.task = pending.pop()
+        w.deadline = time.monotonic() + limits.seconds
+        _write_all(w.inbox, w.task.to_bytes(4, "big"))
+
     try:
-        while pending or running:
-            while pending and len(running) < max(1, jobs):
-                task = pending.pop()
-                read, write = os.pipe()
-                pid = os.fork()
-                if pid == 0:  # pragma: no cover - the child
-                    os.close(read)
-                    _child(work, task, limits, write)
-                os.close(write)
-                running[read] = _Running(task, pid, read, time.monotonic() + limits.seconds, [])
-                selector.register(read, selectors.EVENT_READ)
-            timeout = max(0.0, min(r.deadline for r in running.values()) - time.monotonic())
+        for _ in range(min(max(1, jobs), len(tasks))):
+            spawn()
+        for w in list(workers.values()):
+            if pending:
+                assign(w)
+        while any(w.task is not None for w in workers.values()):
+            busy = [w for w in workers.values() if w.task is not None]
+            timeout = max(0.0, min(w.deadline for w in busy) - time.monotonic())
             for key, _ in selector.select(timeout):
-                r = running[key.fd]
-                chunk = os.read(key.fd, 1 << 16)
-                if chunk:
-                    r.chunks.append(chunk)
+                w = workers[key.fd]
+                chunk = os.read(w.outbox, 1 << 16)
+                if not chunk:  # the worker died with a task
+                    task, reason = w.task, retire(w)
+                    yield tasks[task], {"ungradable": reason}
+                    if pending:
+                        spawn()
+                        assign(next(reversed(workers.values())))
                     continue
-                yield r.task, _finish(selector, running, r, limits)
+                w.buffer += chunk
+                while len(w.buffer) >= 4:
+                    size = int.from_bytes(w.buffer[:4], "big")
+                    if len(w.buffer) < 4 + size:
+                        break
+                    data, w.buffer = w.buffer[4 : 4 + size], w.buffer[4 + size :]
+                    task, w.task = w.task, None
+                    yield tasks[task], json.loads(data)
+                    if pending:
+                        assign(w)
             now = time.monotonic()
-            for r in [r for r in running.values() if r.deadline <= now]:
-                os.kill(r.pid, signal.SIGKILL)
-                _finish(selector, running, r, limits)
-                yield r.task, {"ungradable": f"the time limit ({limits.seconds:g} s) was exceeded"}
+            for w in [w for w in workers.values() if w.task is not None and w.deadline <= now]:
+                task = w.task
+                retire(w)
+                yield (
+                    tasks[task],
+                    {"ungradable": f"the time limit ({limits.seconds:g} s) was exceeded"},
+                )
+                if pending:
+                    spawn()
+                    assign(next(reversed(workers.values())))
     finally:
-        for r in list(running.values()):
-            os.kill(r.pid, signal.SIGKILL)
-            _finish(selector, running, r, limits)
+        for w in list(workers.values()):
+            retire(w)
         selector.close()
-
-
-def _finish(selector, running: dict[int, _Running], r: _Running, limits: Limits) -> dict:  # noqa: ANN001
-    """Reap a child; its answer, or why there is none."""
-    selector.unregister(r.fd)
-    os.close(r.fd)
-    del running[r.fd]
-    _, status = os.waitpid(r.pid, 0)
-    data = b"".join(r.chunks)
-    if os.WIFSIGNALED(status):
-        name = signal.Signals(os.WTERMSIG(status)).name
-        return {"ungradable": f"the check crashed (killed by {name})"}
-    if os.WEXITSTATUS(status) != 0 or not data:
-        return {"ungradable": f"the check crashed (exit status {os.WEXITSTATUS(status)})"}
-    try:
-        return json.loads(data)
-    except ValueError:
-        return {"ungradable": "the check crashed (its answer was cut short)"}
