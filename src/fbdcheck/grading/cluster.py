@@ -38,17 +38,23 @@ def _grader(
     return _GRADERS[ident]
 
 
-def grade_remote(task: tuple) -> dict:
-    """On a worker: one submission's record, graded in a forked child."""
-    key_name, key_bytes, rubric_bytes, options, student, original, data = task
+CHUNK = 16  # submissions per cluster task: one forked worker checks them in turn
+
+
+def grade_remote(chunk: tuple) -> list[dict]:
+    """On a worker: the answers for a chunk of submissions, checked in a forked child."""
+    key_name, key_bytes, rubric_bytes, options, items = chunk
     grader = _grader(key_name, key_bytes, rubric_bytes, options)
     with tempfile.TemporaryDirectory(prefix="fbdcheck-sub-") as folder:
-        copy = Path(folder) / Path(original).name
-        copy.write_bytes(data)
-        submission = Submission(student, original)
-        work = lambda s: grader.grade_one(s, str(copy))  # noqa: E731
-        ((_, answer),) = run_isolated([submission], work, 1, options.limits)
-    return answer
+        tasks = []
+        for i, (student, original, data) in enumerate(items):
+            copy = Path(folder) / str(i) / Path(original).name
+            copy.parent.mkdir()
+            copy.write_bytes(data)
+            tasks.append((Submission(student, original), str(copy)))
+        work = lambda t: grader.grade_one(*t)  # noqa: E731
+        answers = dict(run_isolated(tasks, work, 1, options.limits))
+    return [answers[t] for t in tasks]
 
 
 def grade_on_cluster(address: str, grader: Grader, submissions: list[Submission]) -> list[dict]:
@@ -56,12 +62,14 @@ def grade_on_cluster(address: str, grader: Grader, submissions: list[Submission]
     from dask.distributed import Client
 
     g = grader
-    tasks = [
-        (g.key.path, g.key_bytes, g.rubric_bytes, g.options, s.student, s.path, read(s.path))
-        for s in submissions
+    items = [(s.student, s.path, read(s.path)) for s in submissions]
+    chunks = [
+        (g.key.path, g.key_bytes, g.rubric_bytes, g.options, items[i : i + CHUNK])
+        for i in range(0, len(items), CHUNK)
     ]
     with Client(address) as client:
-        answers = client.gather(client.map(grade_remote, tasks, pure=False))
+        parts = client.gather(client.map(grade_remote, chunks, pure=False))
+    answers = [a for part in parts for a in part]
     records = [grader.record(s, a) for s, a in zip(submissions, answers, strict=True)]
     return sorted(records, key=lambda r: (r["student"], r["path"]))
 
