@@ -321,3 +321,14 @@ def test_dask_local_cluster_gives_the_local_records(tmp_path):
     with LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=None) as cluster:
         remote = grade_on_cluster(cluster.scheduler_address, grader, submissions)
     assert json.dumps(remote, sort_keys=True) == json.dumps(local, sort_keys=True)
+
+
+def test_the_cli_keeps_its_store_beside_the_gradebook(tmp_path):
+    subs = make_class(tmp_path / "subs", names={"alice": KEY_TEXT})
+    out = tmp_path / "out" / "grades.csv"
+    assert run("grade", KEY, subs, "-o", out).exit_code == 0
+    store = ResultStore(tmp_path / "out" / ".fbdcheck-store.sqlite")
+    assert store.db.execute("SELECT COUNT(*) FROM results").fetchone() == (1,)
+    first = out.read_bytes()
+    assert run("grade", KEY, subs, "-o", out, "--fresh").exit_code == 0
+    assert out.read_bytes() == first

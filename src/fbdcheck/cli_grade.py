@@ -53,29 +53,21 @@ def run_grade(key: str, arguments: list[str], o: dict) -> int:
     if not submissions:
         click.echo("fbdcheck: no submissions found (*.yaml, *.yml)", err=True)
         return 2
-    store = None if o["fresh"] and not o["store"] else ResultStore(store_path(o))
     if o["scheduler"]:
         from .grading.cluster import grade_on_cluster
 
         records = grade_on_cluster(o["scheduler"], grader, submissions)
     else:
-        with progress_bar(len(submissions)) as advance:
-            records = grade(grader, submissions, None if o["fresh"] else store, advance)
-    if store is not None:
-        if o["fresh"]:  # the fresh results replace the stored ones
-            for s, r in zip(submissions, records_by_path(records, submissions), strict=True):
-                if r["status"] == "graded":
-                    store.put(grader.store_key(Path(s.path).read_bytes()), r)
-        store.close()
+        store = ResultStore(store_path(o))
+        try:
+            with progress_bar(len(submissions)) as advance:
+                records = grade(grader, submissions, store, advance, fresh=o["fresh"])
+        finally:
+            store.close()
     write_outputs(records, grader, o, len(submissions))
     graded = sum(r["status"] == "graded" for r in records)
     click.echo(f"fbdcheck: {graded} of {len(records)} submissions graded", err=True)
     return 0
-
-
-def records_by_path(records: list[dict], submissions) -> list[dict]:  # noqa: ANN001
-    by_path = {r["path"]: r for r in records}
-    return [by_path[s.path] for s in submissions]
 
 
 def store_path(o: dict) -> str:

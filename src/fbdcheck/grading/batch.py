@@ -136,8 +136,10 @@ def grade(
     submissions: list[Submission],
     store: ResultStore | None = None,
     progress: Progress | None = None,
+    fresh: bool = False,
 ) -> list[dict]:
-    """Every submission's record, sorted by student; from the store where unchanged."""
+    """Every submission's record, sorted by student; from the store where unchanged
+    (``fresh``: everything checked again, and the store updated)."""
     records: dict[int, dict] = {}
     todo: list[tuple[int, Submission, str]] = []
     for i, s in enumerate(submissions):
@@ -147,7 +149,7 @@ def grade(
             records[i] = grader.record(s, {"ungradable": f"cannot read the file: {exc.strerror}"})
             continue
         key = grader.store_key(data)
-        stored = store.get(key) if store is not None else None
+        stored = store.get(key) if store is not None and not fresh else None
         if stored is not None:
             records[i] = grader.record(s, stored)
         else:
