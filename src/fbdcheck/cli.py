@@ -43,6 +43,35 @@ def main(ctx: click.Context, debug: bool) -> None:
     ctx.obj = {"debug": debug}
 
 
+def check_options(command):  # noqa: ANN001, ANN201
+    """--check, --time-limit and --seed: how equations are compared (check and grade)."""
+    options = [
+        click.option(
+            "--check",
+            "mode",
+            type=click.Choice(["fast", "exact", "proof"]),
+            default="exact",
+            show_default=True,
+            help="Equivalence test: fast = float64 at random points; exact = rank tests modulo "
+            "a 63-bit prime; proof = exact, then a symbolic certificate for each correct "
+            "equation.",
+        ),
+        click.option(
+            "--time-limit",
+            type=click.FloatRange(min=0.1),
+            default=5.0,
+            show_default=True,
+            help="Seconds allowed per equation before it is reported undecided.",
+        ),
+        click.option(
+            "--seed", default="0", show_default=True, help="Seed of the random sample points."
+        ),
+    ]
+    for option in reversed(options):
+        command = option(command)
+    return command
+
+
 @main.command()
 @click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
 @click.option(
@@ -53,23 +82,7 @@ def main(ctx: click.Context, debug: bool) -> None:
     show_default=True,
     help="Report format.",
 )
-@click.option(
-    "--check",
-    "mode",
-    type=click.Choice(["fast", "exact", "proof"]),
-    default="exact",
-    show_default=True,
-    help="Equivalence test: fast = float64 at random points; exact = rank tests modulo a "
-    "63-bit prime; proof = exact, then a symbolic certificate for each correct equation.",
-)
-@click.option(
-    "--time-limit",
-    type=click.FloatRange(min=0.1),
-    default=5.0,
-    show_default=True,
-    help="Seconds allowed per equation before it is reported undecided.",
-)
-@click.option("--seed", default="0", show_default=True, help="Seed of the random sample points.")
+@check_options
 @click.option(
     "--key",
     "key_path",
@@ -143,21 +156,7 @@ GRADE_FORMATS = ("csv", "jsonl", "gradescope", "prairielearn")
 @click.option("--jsonl", type=click.Path(dir_okay=False), help="Also write JSON lines here.")
 @click.option("--store", type=click.Path(dir_okay=False), help="Result store [next to -o].")
 @click.option("--fresh", is_flag=True, help="Ignore stored results; grade everything again.")
-@click.option(
-    "--check",
-    "mode",
-    type=click.Choice(["fast", "exact", "proof"]),
-    default="exact",
-    show_default=True,
-    help="Equivalence test (as for check).",
-)
-@click.option(
-    "--time-limit",
-    type=click.FloatRange(min=0.1),
-    default=5.0,
-    show_default=True,
-    help="Seconds per equation.",
-)
+@check_options
 @click.option(
     "--submission-time-limit",
     type=click.FloatRange(min=0.1),
@@ -172,7 +171,6 @@ GRADE_FORMATS = ("csv", "jsonl", "gradescope", "prairielearn")
     show_default=True,
     help="Megabytes a submission's check may allocate.",
 )
-@click.option("--seed", default="0", show_default=True, help="Seed of the random sample points.")
 @click.option("--scheduler", help="Grade on a Dask cluster at this address (fbdcheck[dask]).")
 @click.pass_context
 def grade(ctx: click.Context, key: str, submissions: tuple[str, ...], **o) -> None:  # noqa: ANN003

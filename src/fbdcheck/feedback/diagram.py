@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 
 import sympy
 
+from ..expressions import as_expr
 from ..mechanics.model import CoupleModel, ForceModel, Model, Vector
 from ..verdicts import Judge
 from .mistakes import Diagnosis, show
@@ -42,9 +43,16 @@ class Comparison:
     bodies: dict[str, str] = field(default_factory=dict)  # student body -> key body
 
 
+def moment_text(moment: sympy.Expr | Vector) -> str:
+    """A couple's moment: a scalar in a plane, ``[Mx, My, Mz]`` in 3D."""
+    if isinstance(moment, tuple):
+        return f"[{', '.join(show(c) for c in moment)}]"
+    return show(moment)
+
+
 def unknowns_in(expr: sympy.Expr | Vector, model: Model) -> set[sympy.Symbol]:
     parts = expr if isinstance(expr, tuple) else (expr,)
-    return set().union(*(sympy.sympify(p).free_symbols for p in parts)) & set(model.unknowns)
+    return set().union(*(as_expr(p).free_symbols for p in parts)) & set(model.unknowns)
 
 
 class DiagramComparer:
@@ -55,7 +63,7 @@ class DiagramComparer:
 
     def same(self, a: sympy.Expr, b: sympy.Expr) -> bool:
         """Equal on the key's motion (its constraints), exactly."""
-        return self.key.is_identity(sympy.sympify(a) - sympy.sympify(b))
+        return self.key.is_identity(as_expr(a) - as_expr(b))
 
     def same_vector(self, a: Vector, b: Vector) -> bool:
         return len(a) == len(b) and all(self.same(x, y) for x, y in zip(a, b, strict=True))
@@ -172,7 +180,7 @@ class DiagramComparer:
         total_theirs = tuple(sum(c, sympy.Integer(0)) for c in zip(zero, *theirs, strict=True))
         # the key's unknowns become placeholders, so a shared name (F and F) cannot clash
         placeholders = {u: sympy.Dummy(str(u)) for u in unknowns_in(total_theirs, self.k)}
-        total_theirs = tuple(sympy.sympify(c).xreplace(placeholders) for c in total_theirs)
+        total_theirs = tuple(as_expr(c).xreplace(placeholders) for c in total_theirs)
         variables = sorted(unknowns_in(total_mine, self.s), key=str)
         equations = [sympy.expand(a - b) for a, b in zip(total_mine, total_theirs, strict=True)]
         if not variables:
@@ -190,7 +198,7 @@ class DiagramComparer:
         }
         # check: the sums must agree identically on the motion, not just generically solve
         for a, b in zip(total_mine, total_theirs, strict=True):
-            if not self.same(sympy.sympify(a).xreplace(renaming), sympy.sympify(b).xreplace(back)):
+            if not self.same(as_expr(a).xreplace(renaming), as_expr(b).xreplace(back)):
                 return None
         return renaming
 
@@ -301,7 +309,7 @@ class DiagramComparer:
                 self.report(
                     "missing_couple",
                     f"the couple {c.name} on {key_body} is missing from your diagram "
-                    f"(the key has {show(sympy.sympify(c.moment))})",
+                    f"(the key has {moment_text(c.moment)})",
                     subject=c.name,
                 )
                 continue
@@ -327,8 +335,7 @@ class DiagramComparer:
             if self.same_vector(parts(d), tuple(-x for x in parts(c))):
                 self.report(
                     "wrong_direction",
-                    f"the couple {d.name} turns the wrong way: the key has "
-                    f"{show(sympy.sympify(c.moment))}",
+                    f"the couple {d.name} turns the wrong way: the key has {moment_text(c.moment)}",
                     subject=c.name,
                 )
                 return d

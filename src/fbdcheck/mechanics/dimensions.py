@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import sympy
 
 from ..expressions import TIME as TIME_NAME
-from ..expressions import coordinate_symbol
+from ..expressions import as_expr, coordinate_symbol
 from ..load import Scalar, SourceError
 from .model import Model
 
@@ -201,7 +201,7 @@ class Dimensions:
             sources += [(c, MOMENT) for c in moments]
         for u in model.unknowns:
             for expr, dimension in sources:
-                if u not in sympy.sympify(expr).free_symbols:
+                if u not in as_expr(expr).free_symbols:
                     continue
                 coefficient = sympy.diff(expr, u)
                 d = self.of(coefficient) if u not in coefficient.free_symbols else None
@@ -214,7 +214,7 @@ class Dimensions:
 
         Raises :class:`DimensionMismatch` at the first inconsistent sum or argument.
         """
-        expr = sympy.sympify(expr)
+        expr = as_expr(expr)
         if expr.is_Number or expr is sympy.pi or expr.is_NumberSymbol:
             return DIMENSIONLESS
         if expr.is_Symbol:

@@ -113,39 +113,30 @@ def candidate_mistakes(
     def edit(kind: str, term: Term | None, new: sympy.Expr | None, **details) -> Mistake:
         return Mistake(kind, row, residual_with(eq, term, new), **details)
 
+    def misread(kind: str, t: Term, written: sympy.Expr, **details) -> Mistake:
+        """A force's or couple's term written wrongly."""
+        return edit(kind, t, written, subject=t.name, correct=t.expr, written=written, **details)
+
     for t in eq.terms:
         if t.role not in APPLIED:
             continue
-        yield edit("sign", t, -t.expr, subject=t.name, correct=t.expr, written=-t.expr)
+        yield misread("sign", t, -t.expr)
         missing = "missing_force" if t.role == "force" else "missing_couple"
         yield edit(missing, t, None, subject=t.name, correct=t.expr)
         if t.force is None:
             continue
         for g in gravity & t.expr.free_symbols:
-            written = t.expr.xreplace({g: 1})
-            yield edit(
-                "mass_for_weight", t, written, subject=t.name, correct=t.expr, written=written
-            )
+            yield misread("mass_for_weight", t, t.expr.xreplace({g: 1}))
         swapped = swap_sin_cos(t.expr)
         if swapped != t.expr:
-            kind = "moment_arm" if moment else "component"
-            yield edit(kind, t, swapped, subject=t.name, correct=t.expr, written=swapped)
+            yield misread("moment_arm" if moment else "component", t, swapped)
         if axis is not None:
-            components = [red.reduce(c) for c in t.force.vector]
-            size = magnitude(components)
+            size = magnitude([red.reduce(c) for c in t.force.vector])
             if size is not None:
-                for written in (size, -size):
-                    yield edit(
-                        "mass_for_weight",
-                        t,
-                        written,
-                        subject=t.name,
-                        correct=t.expr,
-                        written=written,
-                        detail="magnitude",
-                    )
+                yield misread("mass_for_weight", t, size, detail="magnitude")
+                yield misread("mass_for_weight", t, -size, detail="magnitude")
         if moment and eq.origin is not None:
-            yield from lever_arms(model, red, eq, t, edit)
+            yield from lever_arms(model, red, eq, t, misread)
 
     if moment and eq.origin is not None:
         yield from moment_point_mistakes(model, red, eq, row, is_zero, edit)
@@ -214,7 +205,9 @@ def _positions(model: Model) -> set[sympy.Symbol]:
     return {coordinate_symbol(q) for q in model.coordinates}
 
 
-def lever_arms(model: Model, red: Reduction, eq: ReferenceEquation, t: Term, edit) -> Iterator:  # noqa: ANN001
+def lever_arms(
+    model: Model, red: Reduction, eq: ReferenceEquation, t: Term, misread
+) -> Iterator[Mistake]:  # noqa: ANN001
     """A force's moment with a wrong lever arm: one component of r × F only, or taken as
     if the force acted at another point of the scene."""
     assert t.force is not None and eq.origin is not None
@@ -223,29 +216,11 @@ def lever_arms(model: Model, red: Reduction, eq: ReferenceEquation, t: Term, edi
     halves = [red.reduce(r[0] * f[1]), red.reduce(-r[1] * f[0])]
     if all(h != 0 for h in halves):
         for written in halves:
-            yield edit(
-                "moment_arm",
-                t,
-                written,
-                subject=t.name,
-                correct=t.expr,
-                written=written,
-                detail="half",
-            )
-    others = [p for p in model.points if p != t.force.at][:MAX_OTHER_POINTS]
-    for p in others:
+            yield misread("moment_arm", t, written, detail="half")
+    for p in [p for p in model.points if p != t.force.at][:MAX_OTHER_POINTS]:
         written = red.reduce(cross(sub(model.points[p], eq.origin), f))
         if written != t.expr:
-            yield edit(
-                "moment_arm",
-                t,
-                written,
-                subject=t.name,
-                correct=t.expr,
-                written=written,
-                point=p,
-                detail="point",
-            )
+            yield misread("moment_arm", t, written, point=p, detail="point")
 
 
 def moment_point_mistakes(
