@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Atwood machine with a massive pulley (the string does not slip)
 # y1, y2: how far each block has dropped; the pulley (a uniform disk) turns by theta.
 given: {m1: kg, m2: kg, M: kg, r: m, g: m/s^2}

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Bead on a hoop spun at a constant rate about its vertical diameter (a moving frame)
 # The hoop's frame H turns at Omega about the vertical z; theta is the bead's angle from the bottom.
 given: {m: kg, R: m, g: m/s^2, Omega: rad/s}

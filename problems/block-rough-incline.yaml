@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Block sliding down a rough incline (kinetic friction)
 # Axes along and normal to the incline; the block slides down (x' > 0).
 given: {m: kg, g: m/s^2, beta: rad, mu: 1}

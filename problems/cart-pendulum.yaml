@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Rod pinned to a cart that rolls freely (an internal pin force)
 # X: the cart's position; theta: the rod's angle from the downward vertical.
 given: {M: kg, m: kg, L: m, g: m/s^2}

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Coin rolling without slipping on a horizontal table (3D)
 # Heading psi about the vertical, lean theta about the heading frame's x axis, spin phi about
 # the coin's axis (the lean frame's y axis). The centre is at height R*cos(theta) above the

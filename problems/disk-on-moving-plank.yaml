@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Disk rolling without slipping on a plank that slides on a frictionless floor
 # A known horizontal force P pulls the plank; x is the disk's centre, X the plank's.
 given: {m: kg, M: kg, R: m, h: m, g: m/s^2, P: N}

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Disk launched sliding on a rough floor (rolling with slip)
 # The contact point slides forward (x' > R*theta'), so kinetic friction mu*N acts backwards.
 given: {m: kg, R: m, g: m/s^2, mu: 1}

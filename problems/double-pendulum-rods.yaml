@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Double pendulum of two uniform rods (the pin between them declared once)
 # theta1, theta2 from the downward vertical; the joint J is the end of rod 1.
 given: {m: kg, L: m, g: m/s^2}

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Wheel driven by a motor torque, rolling without slipping on level ground
 given: {m: kg, R: m, g: m/s^2, tau: N*m}
 coordinates: {x: m, theta: rad}

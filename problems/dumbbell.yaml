@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: The dumbbell of notes §1.1 — two point masses on a light rod, pushed at one end
 # Masses m at P and Q, a distance 2*l apart; C is the midpoint; no gravity.
 # A known force of magnitude f pushes P perpendicular to the rod.

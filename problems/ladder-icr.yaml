@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Ladder sliding on a frictionless wall and floor (moments about the ICR)
 # theta is the angle between the ladder and the floor; A on the floor, B on the wall.
 given: {m: kg, L: m, g: m/s^2}

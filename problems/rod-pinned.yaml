@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Uniform rod pinned at one end, swinging in a vertical plane
 # theta from the downward vertical, counter-clockwise.
 given: {m: kg, L: m, g: m/s^2}

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Uniform rod pinned at one end, released from rest in the horizontal position
 # theta from the downward vertical; at release theta = pi/2 and theta' = 0.
 given: {m: kg, L: m, g: m/s^2}

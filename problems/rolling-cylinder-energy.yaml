@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Cylinder released from rest on an incline — the energy method
 # x down the slope; released at x = 0 (theta = 0) from rest.
 given: {m: kg, R: m, g: m/s^2, beta: rad}

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Uniform disk rolling without slipping down an incline (moments about the ICR)
 # Axes along and normal to the incline; x measured down the slope.
 given: {m: kg, R: m, g: m/s^2, beta: rad}

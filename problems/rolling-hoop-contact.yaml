@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Thin hoop rolling without slipping down an incline (moments about the contact point)
 given: {m: kg, R: m, g: m/s^2, beta: rad}
 coordinates: {x: m, theta: rad}

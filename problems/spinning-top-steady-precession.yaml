@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Heavy top in steady precession — nutation at an instant of no nodding
 # At the instant theta' = 0. Steady precession is theta'' = 0: m*g*l + A0*psi'^2*cos(theta) = C3*w3*psi'.
 # 3-1-3 Euler angles: precession psi, nutation theta, spin phi. The centre of mass C is a

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Heavy symmetric top on a fixed tip (Euler's equations about the tip)
 # 3-1-3 Euler angles: precession psi, nutation theta, spin phi. The centre of mass C is a
 # distance l up the symmetry axis from the tip O; A0 and C3 are moments of inertia about O.

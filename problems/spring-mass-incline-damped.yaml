@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Block on a smooth incline, held by a spring and a damper anchored up the slope
 # x: distance of the block from the anchor O, measured down the slope (x > 0).
 given: {m: kg, k: N/m, c: N*s/m, l0: m, g: m/s^2, beta: rad}

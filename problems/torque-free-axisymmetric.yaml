@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Torque-free axisymmetric body (Euler's equations in body-frame speeds)
 given: {m: kg, A: kg*m^2, C3: kg*m^2}
 coordinates: {psi: rad, theta: rad, phi: rad}

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Unbalanced wheel rolling without slipping (moments about the contact point)
 # Geometric centre O at (R*theta, R); the mass centre C sits a distance e from O.
 # EQ 8 (sum of moments about the contact point = I_P*alpha) fails here: it misses m*R*e*sin(theta)*theta'^2.

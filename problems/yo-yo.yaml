@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Yo-yo falling as its string unwinds from a fixed ceiling
 # y is the drop of the centre; the string leaves the left of the rim at P, vertically.
 given: {m: kg, r: m, g: m/s^2}

@@ -49,7 +49,7 @@ def test_json_document_follows_the_contract():
     )
     e = f["equations"][0]
     assert {"index", "line", "text", "verdict", "target", "message", "diagnosis"} <= set(e)
-    assert (e["index"], e["line"], e["verdict"]) == (1, 19, "matches")
+    assert (e["index"], e["line"], e["verdict"]) == (1, 20, "matches")
     assert set(f["answers"][0]) >= {"quantity", "verdict", "expected", "given"}
 
 

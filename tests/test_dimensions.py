@@ -46,7 +46,7 @@ def test_an_unknown_unit_is_a_located_error(check_yaml):
     result = check_yaml(text)
     assert result.status == "invalid"
     (error,) = result.errors
-    assert (error.line, "unknown unit 'metre'") == (3, error.message[:20])
+    assert (error.line, "unknown unit 'metre'") == (4, error.message[:20])
 
 
 def dimension_messages(result):

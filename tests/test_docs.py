@@ -16,6 +16,7 @@ from fbdcheck.scene import (
     FRAME_KEYS,
     FRICTION_KEYS,
     GIVEN_KEYS,
+    LINT_KEYS,
     RUBRIC_KEYS,
     SPRING_KEYS,
     TOP_LEVEL_KEYS,
@@ -47,6 +48,7 @@ def test_format_reference_documents_every_key_with_an_example():
         *FRICTION_KEYS,
         *VECTOR_KEYS,
         *RUBRIC_KEYS,
+        *LINT_KEYS,
     ):
         assert re.search(rf"^#+ .*`{re.escape(key)}`", text, re.M), f"no section for {key}"
         assert re.search(rf"^\s*-?\s*{re.escape(key)}:", text, re.M), f"no example of {key}:"

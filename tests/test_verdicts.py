@@ -218,7 +218,7 @@ def test_instant_equations_are_checked_at_the_instant(variant):
 def test_unparsed_equation_makes_the_file_invalid_but_checks_the_rest(variant):
     result = variant("rolling-disk-icr", "N = m*g*cos(beta)", "N = m g cos(beta)")
     assert verdicts(result) == ["matches", "unparsed", "matches"]
-    assert result.status == "invalid" and result.errors[0].line == 20
+    assert result.status == "invalid" and result.errors[0].line == 21
 
 
 def test_icr_of_a_body_that_does_not_rotate(check_yaml):

@@ -194,3 +194,24 @@ def grade(ctx: click.Context, key: str, submissions: tuple[str, ...], **o) -> No
         click.echo(f"fbdcheck: internal error: {type(exc).__name__}: {exc}", err=True)
         code = EXIT_INTERNAL
     ctx.exit(code)
+
+
+@main.command()
+@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write it here.")
+def schema(output: str | None) -> None:
+    """Print the JSON Schema (draft-07) of the problem format, for editors.
+
+    \b
+    Point the YAML language server at it with a first line such as
+      # yaml-language-server: $schema=fbd.schema.json
+    (fbdcheck schema -o fbd.schema.json writes it beside your files).
+    """
+    from .schema import packaged_schema
+
+    text = packaged_schema()
+    if output:
+        from pathlib import Path
+
+        Path(output).write_text(text, encoding="utf-8")
+    else:
+        click.echo(text, nl=False)

@@ -41,8 +41,10 @@ TOP_LEVEL_KEYS = (
     "tolerance",
     "student",
     "rubric",
+    "lint",
 )
 RUBRIC_KEYS = ("force", "dof", "equation", "answer", "partial")
+LINT_KEYS = ("disable",)
 BODY_KEYS = ("mass", "center", "inertia", "angle", "frame", "about")
 FRAME_KEYS = ("parent", "angle", "axis", "rotations")
 CONTACT_KEYS = ("body", "between", "at", "kind", "normal", "over", "lengths")
@@ -187,6 +189,7 @@ class Scene:
     title: str = ""
     student: Scalar | None = None  # who submitted it (batch grading)
     rubric: Mapping | None = None  # a key's points per part (validated by grading)
+    lint_disable: list[Scalar] = field(default_factory=list)  # lint checks silenced here
     dimension: int = 2
     given: dict[str, Given] = field(default_factory=dict)
     coordinates: dict[str, Coordinate] = field(default_factory=dict)
@@ -282,6 +285,12 @@ class _Builder:
             scene.rubric = self.mapping(root.get("rubric"), "rubric")
             if scene.rubric is not None:
                 self.keys(scene.rubric, RUBRIC_KEYS, "rubric")
+        lint = self.mapping(root.get("lint"), "lint") if root.get("lint") is not None else None
+        if lint is not None:
+            self.keys(lint, LINT_KEYS, "lint")
+            for item in self.sequence(lint.get("disable"), "lint disable"):
+                if (s := self.scalar(item, "a check id")) is not None:
+                    scene.lint_disable.append(s)
         self.dimension(root, scene)
         self.given(root, scene)
         self.coordinates(root, scene)
