@@ -29,3 +29,4 @@ equations:
   - m*R^2/4*theta'' + m*R^2/4*psi'^2*sin(theta)*cos(theta) - m*R^2/2*psi'*cos(theta)*(psi'*sin(theta) + phi') = R*(-sin(psi)*cos(theta)*Fx + cos(psi)*cos(theta)*Fy + sin(theta)*Fz)
   - m*R^2/2*(psi''*sin(theta) + psi'*theta'*cos(theta) + phi'') = -R*(cos(psi)*Fx + sin(psi)*Fy)
   - m*R^2/4*(psi''*cos(theta) - psi'*theta'*sin(theta)) + m*R^2/2*theta'*(psi'*sin(theta) + phi') - m*R^2/4*psi'*theta'*sin(theta) = 0
+lint: {disable: [no-answers]}   # its accelerations have no short closed form to ask for

@@ -29,3 +29,4 @@ equations:
   - Rx = m*l*((cos(psi)*psi'' - sin(psi)*psi'^2)*sin(theta) + 2*cos(psi)*cos(theta)*psi'*theta' + sin(psi)*(cos(theta)*theta'' - sin(theta)*theta'^2))
   - Ry = m*l*((sin(psi)*psi'' + cos(psi)*psi'^2)*sin(theta) + 2*sin(psi)*cos(theta)*psi'*theta' - cos(psi)*(cos(theta)*theta'' - sin(theta)*theta'^2))
   - Rz - m*g = m*l*(-sin(theta)*theta'' - cos(theta)*theta'^2)
+lint: {disable: [no-answers]}   # its accelerations have no short closed form to ask for

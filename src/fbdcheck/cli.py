@@ -44,32 +44,55 @@ def main(ctx: click.Context, debug: bool) -> None:
 
 
 def check_options(command):  # noqa: ANN001, ANN201
-    """--check, --time-limit and --seed: how equations are compared (check and grade)."""
+    """--check, --time-limit and --seed: how equations are compared (check, grade, lint).
+
+    Their defaults come from .fbdcheck.yaml or [tool.fbdcheck] when those set them
+    (fbdcheck.config); a flag on the command line wins.
+    """
     options = [
         click.option(
             "--check",
             "mode",
             type=click.Choice(["fast", "exact", "proof"]),
-            default="exact",
-            show_default=True,
+            default=None,
             help="Equivalence test: fast = float64 at random points; exact = rank tests modulo "
             "a 63-bit prime; proof = exact, then a symbolic certificate for each correct "
-            "equation.",
+            "equation.  [default: exact]",
         ),
         click.option(
             "--time-limit",
             type=click.FloatRange(min=0.1),
-            default=5.0,
-            show_default=True,
-            help="Seconds allowed per equation before it is reported undecided.",
+            default=None,
+            help="Seconds allowed per equation before it is reported undecided.  [default: 5]",
         ),
         click.option(
-            "--seed", default="0", show_default=True, help="Seed of the random sample points."
+            "--seed", default=None, help="Seed of the random sample points.  [default: 0]"
         ),
     ]
     for option in reversed(options):
         command = option(command)
     return command
+
+
+def settings(ctx: click.Context, **given):  # noqa: ANN003, ANN201
+    """Each option as given on the command line, else from the configuration, else its
+    default: ``settings(ctx, mode=mode, ...)`` returns them in that order."""
+    from .config import ConfigError, find_config
+
+    try:
+        config = find_config()
+    except ConfigError as exc:
+        raise click.UsageError(str(exc)) from None
+    defaults = {
+        "mode": ("check", "exact"),
+        "time_limit": ("time_limit", 5.0),
+        "seed": ("seed", "0"),
+    }
+    out = []
+    for name, value in given.items():
+        key, default = defaults.get(name, (name, None))
+        out.append(value if value is not None else config.get(key, default))
+    return out
 
 
 @main.command()
@@ -107,6 +130,7 @@ def check(
     from .check import KeyInvalid, check_file, load_key
     from .report import render
 
+    mode, time_limit, seed = settings(ctx, mode=mode, time_limit=time_limit, seed=seed)
     try:
         key = None
         if key_path is not None:
@@ -186,6 +210,9 @@ def grade(ctx: click.Context, key: str, submissions: tuple[str, ...], **o) -> No
     """
     from .cli_grade import run_grade
 
+    o["mode"], o["time_limit"], o["seed"] = settings(
+        ctx, mode=o["mode"], time_limit=o["time_limit"], seed=o["seed"]
+    )
     try:
         code = run_grade(key, list(submissions), o)
     except Exception as exc:  # an internal failure is a bug: say so briefly, exit 3
@@ -215,3 +242,104 @@ def schema(output: str | None) -> None:
         Path(output).write_text(text, encoding="utf-8")
     else:
         click.echo(text, nl=False)
+
+
+LINT_FORMATS = ("text", "parsable", "github", "junit", "json")
+
+
+@main.command()
+@click.argument("paths", nargs=-1, required=True)
+@click.option(
+    "--format",
+    "fmt",
+    type=click.Choice(LINT_FORMATS),
+    default=None,
+    help="Output: text (grouped by file), parsable (file:line:col: [level] message (id)), "
+    "github (workflow annotations; the default when GITHUB_ACTIONS is set), junit (XML), "
+    "json.  [default: text]",
+)
+@click.option("--strict", is_flag=True, default=None, help="Warnings count as errors.")
+@click.option("--disable", multiple=True, help="Skip a check (by id); may be repeated.")
+@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write the report here.")
+@check_options
+@click.pass_context
+def lint(
+    ctx: click.Context,
+    paths: tuple[str, ...],
+    fmt: str | None,
+    strict: bool | None,
+    disable: tuple[str, ...],
+    output: str | None,
+    mode: str | None,
+    time_limit: float | None,
+    seed: str | None,
+) -> None:
+    """Check problem keys: valid, every symbol used, units consistent, the scene squares
+    away, every equation and answer verifies, the equations determine every unknown.
+
+    Folders are searched for *.yaml and *.yml (or the configured patterns). The checks
+    and their ids are in docs/checks.md; a file silences one with lint: {disable: [id]}.
+
+    Exit status: 0 no errors (warnings too, with --strict), 1 errors found, 2 a file
+    cannot be checked (or a usage error), 3 internal error.
+    """
+    import os
+
+    from .lint import NoFiles, exit_code, find_files, lint_file
+    from .lint.formats import FORMATS
+
+    mode, time_limit, seed = settings(ctx, mode=mode, time_limit=time_limit, seed=seed)
+    (patterns, config_disable, config_strict, config_fmt) = settings(
+        ctx, patterns=None, disable=None, strict=None, format=None
+    )
+    if fmt is None:
+        fmt = "github" if os.environ.get("GITHUB_ACTIONS") == "true" else (config_fmt or "text")
+    strict = bool(strict if strict is not None else config_strict)
+    try:
+        files = find_files(list(paths), tuple(patterns or ("*.yaml", "*.yml")))
+    except NoFiles as exc:
+        raise click.UsageError(str(exc)) from None
+    off = frozenset(disable) | frozenset(config_disable or ())
+    try:
+        results = [lint_file(f, off, mode, time_limit, seed) for f in files]
+        if strict:
+            for ff in results:
+                for finding in ff.findings:
+                    finding.level = "error"
+        if output:
+            with open(output, "w", encoding="utf-8") as stream:
+                FORMATS[fmt](results, stream)
+        else:
+            FORMATS[fmt](results, sys.stdout)
+    except Exception as exc:  # an internal failure is a bug: say so briefly, exit 3
+        if ctx.obj.get("debug"):
+            raise
+        click.echo(f"fbdcheck: internal error: {type(exc).__name__}: {exc}", err=True)
+        ctx.exit(EXIT_INTERNAL)
+    ctx.exit(exit_code(results))
+
+
+TEMPLATES = ("particle", "rolling-body", "pendulum", "two-bodies")
+
+
+@main.command()
+@click.argument("kind", type=click.Choice(TEMPLATES))
+@click.argument("file", type=click.Path(dir_okay=False))
+@click.option("--force", is_flag=True, help="Overwrite FILE if it exists.")
+def new(kind: str, file: str, force: bool) -> None:
+    """Write a starter problem of KIND to FILE: a complete, checked example to edit.
+
+    Its first line points the editor's YAML language server at fbdcheck's schema,
+    so mistakes are underlined as you type.
+    """
+    from importlib import resources
+    from pathlib import Path
+
+    target = Path(file)
+    if target.exists() and not force:
+        raise click.UsageError(f"{file} exists; use --force to overwrite it")
+    package = resources.files("fbdcheck")
+    text = package.joinpath("templates", f"{kind}.yaml").read_text(encoding="utf-8")
+    schema = Path(str(package.joinpath("fbd.schema.json"))).resolve()
+    target.write_text(text.replace("{schema}", schema.as_uri()), encoding="utf-8")
+    click.echo(f"wrote {file}: fbdcheck {file} checks it", err=True)

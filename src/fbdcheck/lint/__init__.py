@@ -1,0 +1,80 @@
+"""``fbdcheck lint``: every key in a problem set well posed and verified against itself.
+
+>>> sorted(REGISTRY)[:3]
+['invalid', 'modeline', 'no-answers']
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..check import check_file
+from ..load import InputInvalid, read_problem_file
+from ..scene import build_scene
+from .checks import REGISTRY, Context, FileFindings, Finding
+
+DEFAULT_PATTERNS = ("*.yaml", "*.yml")
+
+
+class NoFiles(ValueError):
+    pass
+
+
+def find_files(paths: list[str], patterns: tuple[str, ...] = DEFAULT_PATTERNS) -> list[Path]:
+    """The files named, and the files matching ``patterns`` below the folders named."""
+    out: list[Path] = []
+    for p in map(Path, paths):
+        if p.is_dir():
+            out += sorted({f for pattern in patterns for f in p.rglob(pattern) if f.is_file()})
+        elif p.is_file():
+            out.append(p)
+        else:
+            raise NoFiles(f"{p}: no such file or folder")
+    return out
+
+
+def lint_file(
+    path: str | Path,
+    disable: frozenset[str] = frozenset(),
+    mode: str = "exact",
+    time_limit: float = 5.0,
+    seed: str = "0",
+) -> FileFindings:
+    """Run every check not disabled (here, or by the file's ``lint: disable:``) on one key."""
+    result = check_file(path, time_limit=time_limit, seed=seed, mode=mode)
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        text = ""
+    tree = scene = None
+    if result.status != "invalid":
+        try:
+            tree = read_problem_file(path)
+            scene = build_scene(tree)
+        except InputInvalid:
+            pass
+    ctx = Context(str(path), text, result, tree, scene)
+    silenced = set(disable) | ({s.text for s in scene.lint_disable} if scene else set())
+    out = FileFindings(str(path))
+    for check in REGISTRY.values():
+        if check.id in silenced:
+            continue
+        out.checks.append(check.id)
+        if result.errors and check.id != "invalid":
+            continue  # an invalid file: only its errors, located
+        for line, column, message in check.run(ctx):
+            out.findings.append(Finding(check.id, check.level, line, column, message))
+    out.findings.sort(key=lambda f: (f.line, f.column, f.check))
+    return out
+
+
+def exit_code(files: list[FileFindings], strict: bool = False) -> int:
+    """2 if a file cannot be checked, 1 if a check found an error (or, ``strict``, a
+    warning), else 0 (DESIGN.md §5)."""
+    if any(f.check == "invalid" for ff in files for f in ff.findings):
+        return 2
+    failing = ("error", "warning") if strict else ("error",)
+    return int(any(f.level in failing for ff in files for f in ff.findings))
+
+
+__all__ = ["REGISTRY", "FileFindings", "Finding", "NoFiles", "exit_code", "find_files", "lint_file"]

@@ -1,0 +1,250 @@
+"""The checks of ``fbdcheck lint``: one small function each, registered with an id and a
+default level; its docstring is its documentation (docs/checks.md is made from them).
+
+A check takes the :class:`Context` of one key and yields :class:`Finding` s.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
+
+from ..check import FileResult
+from ..load import Mapping, Node, Scalar, Sequence
+from ..scene import Scene
+
+LEVELS = ("error", "warning")
+MODELINE = "# yaml-language-server: $schema="
+IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+
+
+@dataclass
+class Finding:
+    check: str
+    level: str
+    line: int
+    column: int
+    message: str
+
+
+@dataclass
+class Context:
+    """One problem file, as lint sees it: the text, the parsed tree, the check's result."""
+
+    path: str
+    text: str
+    result: FileResult
+    tree: Mapping | None = None
+    scene: Scene | None = None
+
+
+@dataclass
+class Check:
+    id: str
+    level: str
+    run: Callable[[Context], Iterator[tuple[int, int, str]]]
+
+    @property
+    def doc(self) -> str:
+        return (self.run.__doc__ or "").strip()
+
+
+REGISTRY: dict[str, Check] = {}
+
+
+def check(id: str, level: str):  # noqa: A002, ANN201
+    """Register a check: ``@check("unused-symbol", "warning")``."""
+    assert level in LEVELS
+
+    def register(run: Callable[[Context], Iterator[tuple[int, int, str]]]):  # noqa: ANN202
+        REGISTRY[id] = Check(id, level, run)
+        return run
+
+    return register
+
+
+@check("invalid", "error")
+def invalid(ctx: Context) -> Iterator[tuple[int, int, str]]:
+    """The file cannot be checked: invalid YAML, an unknown key, an undeclared symbol, an
+    expression that does not parse, a unit fbdcheck does not know. Each error is reported
+    at its line and column; nothing else is checked until they are mended."""
+    for e in ctx.result.errors:
+        yield e.line, e.column, e.message
+
+
+@check("modeline", "warning")
+def modeline(ctx: Context) -> Iterator[tuple[int, int, str]]:
+    """The file does not start with ``# yaml-language-server: $schema=...``, so an editor
+    cannot underline mistakes as the student types (``fbdcheck schema`` prints the schema;
+    ``fbdcheck new`` writes files that have the line)."""
+    if not ctx.text.startswith(MODELINE):
+        yield 1, 1, f"the first line should be '{MODELINE}<path or URL of fbd.schema.json>'"
+
+
+@check("title", "warning")
+def title(ctx: Context) -> Iterator[tuple[int, int, str]]:
+    """The key has no ``title:``; reports and gradebooks name it by its file only."""
+    if ctx.scene is not None and not ctx.scene.title:
+        yield 1, 1, "the problem has no title:"
+
+
+@check("unused-symbol", "warning")
+def unused_symbol(ctx: Context) -> Iterator[tuple[int, int, str]]:
+    """A given constant, coordinate or unknown is declared but used nowhere — not in a
+    point, body, force, constraint, equation or answer. Usually a slip (a misspelt name in
+    ``given:``, an unknown that no force carries)."""
+    if ctx.tree is None:
+        return
+    declared: list[Scalar] = []
+    for section in ("given", "coordinates"):
+        node = ctx.tree.get(section)
+        if isinstance(node, Mapping):
+            declared += [k for k, _ in node.entries]
+        elif isinstance(node, Sequence):
+            declared += [i for i in node.items if isinstance(i, Scalar)]
+    unknowns = ctx.tree.get("unknowns")
+    if isinstance(unknowns, Sequence):
+        declared += [i for i in unknowns.items if isinstance(i, Scalar)]
+    used: set[str] = set()
+    for key, value in ctx.tree.entries:
+        if key.text not in ("given", "coordinates", "unknowns", "title", "lint", "rubric"):
+            used |= identifiers(value)
+    for name in declared:
+        if name.text not in used:
+            yield name.line, name.column, f"{name.text!r} is declared but never used"
+
+
+def identifiers(node: Node) -> set[str]:
+    """Every name in the scalars (and mapping keys) below a node."""
+    if isinstance(node, Scalar):
+        return set(IDENTIFIER.findall(node.text))
+    if isinstance(node, Sequence):
+        return set().union(*(identifiers(i) for i in node.items)) if node.items else set()
+    if isinstance(node, Mapping):
+        out: set[str] = set()
+        for k, v in node.entries:
+            out |= identifiers(k) | identifiers(v)
+        return out
+    return set()
+
+
+@check("units", "error")
+def units(ctx: Context) -> Iterator[tuple[int, int, str]]:
+    """The units in ``given:`` and ``coordinates:`` are inconsistent with the scene: a
+    reference equation or a constraint adds terms of different dimensions (docs/feedback.md,
+    ``dimension``)."""
+    for p in ctx.result.problems:
+        if p.startswith("units:"):
+            yield section_line(ctx, "given"), 1, p
+
+
+@check("squares-away", "error")
+def squares_away(ctx: Context) -> Iterator[tuple[int, int, str]]:
+    """The scene does not square away: its Newton–Euler equations and constraints leave an
+    unknown undetermined (a reaction on a body that can move freely along it, say), or lose
+    rank at the stated instant."""
+    for p in ctx.result.problems:
+        if "square away" in p or "lose rank" in p:
+            yield section_line(ctx, "unknowns"), 1, p
+
+
+@check("physics", "error")
+def physics(ctx: Context) -> Iterator[tuple[int, int, str]]:
+    """The scene contradicts itself: forces drawn separately on two bodies that break
+    Newton's third law, or a constraint that contradicts a declared contact."""
+    for p in ctx.result.problems:
+        if not (p.startswith("units:") or "square away" in p or "lose rank" in p):
+            yield 1, 1, p
+
+
+@check("wrong-equation", "error")
+def wrong_equation(ctx: Context) -> Iterator[tuple[int, int, str]]:
+    """An equation of the key does not follow from its own diagram. The key's solution must
+    verify against itself before students see it."""
+    for e in ctx.result.equations:
+        if e.verdict == "wrong":
+            yield e.line, 1, f"equation {e.index} ({e.text}) is {e.message}"
+
+
+@check("undecided-equation", "warning")
+def undecided_equation(ctx: Context) -> Iterator[tuple[int, int, str]]:
+    """An equation of the key could not be decided (a time limit, abs() or an inverse
+    function): students' equations aimed at it may be undecided too."""
+    for e in ctx.result.equations:
+        if e.verdict == "undecided":
+            yield e.line, 1, f"equation {e.index} ({e.text}): {e.message}"
+
+
+@check("vacuous-equation", "warning")
+def vacuous_equation(ctx: Context) -> Iterator[tuple[int, int, str]]:
+    """An equation of the key carries no information (0 = 0, or a restated given)."""
+    for e in ctx.result.equations:
+        if e.verdict == "vacuous":
+            yield e.line, 1, f"equation {e.index} ({e.text}): {e.message}"
+
+
+@check("underdetermined", "error")
+def underdetermined(ctx: Context) -> Iterator[tuple[int, int, str]]:
+    """The key's correct equations (with the constraints) do not determine every unknown:
+    its solution is incomplete, so answers and grading have nothing to compare with."""
+    if ctx.result.undetermined and not ctx.result.errors:
+        names = ", ".join(ctx.result.undetermined)
+        yield section_line(ctx, "equations"), 1, f"the equations leave {names} undetermined"
+
+
+@check("no-equations", "warning")
+def no_equations(ctx: Context) -> Iterator[tuple[int, int, str]]:
+    """The key has no ``equations:``, so it cannot verify against itself."""
+    if ctx.scene is not None and not ctx.scene.equations:
+        yield 1, 1, "the key has no equations:"
+
+
+@check("wrong-answer", "error")
+def wrong_answer(ctx: Context) -> Iterator[tuple[int, int, str]]:
+    """An answer of the key does not follow from its equations of motion."""
+    for a in ctx.result.answers:
+        if a.verdict == "wrong":
+            expected = f"; the reference gives {a.expected}" if a.expected else ""
+            yield a.line, 1, f"the answer {a.quantity} = {a.given} is wrong{expected}"
+
+
+@check("undecided-answer", "warning")
+def undecided_answer(ctx: Context) -> Iterator[tuple[int, int, str]]:
+    """An answer of the key could not be decided."""
+    for a in ctx.result.answers:
+        if a.verdict == "undecided":
+            yield a.line, 1, f"the answer {a.quantity} = {a.given} is undecided: {a.message}"
+
+
+@check("no-answers", "warning")
+def no_answers(ctx: Context) -> Iterator[tuple[int, int, str]]:
+    """The key has no ``answers:``; grading then awards nothing for final results."""
+    if ctx.scene is not None and not ctx.result.errors and not ctx.result.answers:
+        yield 1, 1, "the key has no answers:"
+
+
+@check("unknown-check", "warning")
+def unknown_check(ctx: Context) -> Iterator[tuple[int, int, str]]:
+    """``lint: disable:`` names a check that does not exist (a typo silences nothing)."""
+    if ctx.scene is None:
+        return
+    for s in ctx.scene.lint_disable:
+        if s.text not in REGISTRY:
+            yield s.line, s.column, f"there is no check {s.text!r}"
+
+
+def section_line(ctx: Context, key: str) -> int:
+    """The line of a top-level key (1 if it is absent)."""
+    if ctx.tree is not None:
+        for k, _ in ctx.tree.entries:
+            if k.text == key:
+                return k.line
+    return 1
+
+
+@dataclass
+class FileFindings:
+    path: str
+    findings: list[Finding] = field(default_factory=list)
+    checks: list[str] = field(default_factory=list)  # the checks that ran (for JUnit)

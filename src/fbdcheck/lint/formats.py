@@ -1,0 +1,137 @@
+"""How lint findings are written: for people, for tools, for CI (one registry).
+
+- ``text``: grouped by file (rich; colour only on a terminal);
+- ``parsable``: ``file:line:col: [level] message (check-id)``, one per line;
+- ``github``: workflow commands (``::error file=…,line=…,col=…,title=…::…``), which
+  GitHub Actions shows as annotations on the lines;
+- ``junit``: JUnit XML, one testsuite per file, one testcase per check;
+- ``json``: ``{"files": [{"path", "findings": [{"check", "level", "line", "column",
+  "message"}]}]}``.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable
+from typing import TextIO
+from xml.etree import ElementTree as ET
+
+from .checks import FileFindings
+
+
+def parsable(files: list[FileFindings], out: TextIO) -> None:
+    for ff in files:
+        for f in ff.findings:
+            out.write(f"{ff.path}:{f.line}:{f.column}: [{f.level}] {f.message} ({f.check})\n")
+
+
+def _escape_data(text: str) -> str:
+    return text.replace("%", "%25").replace("\r", "%0D").replace("\n", "%0A")
+
+
+def _escape_property(text: str) -> str:
+    return _escape_data(text).replace(":", "%3A").replace(",", "%2C")
+
+
+def github(files: list[FileFindings], out: TextIO) -> None:
+    for ff in files:
+        for f in ff.findings:
+            command = "error" if f.level == "error" else "warning"
+            props = ",".join(
+                [
+                    f"file={_escape_property(ff.path)}",
+                    f"line={f.line}",
+                    f"col={f.column}",
+                    f"title={_escape_property(f.check)}",
+                ]
+            )
+            out.write(f"::{command} {props}::{_escape_data(f.message)}\n")
+
+
+def junit(files: list[FileFindings], out: TextIO) -> None:
+    suites = ET.Element("testsuites", name="fbdcheck lint")
+    total_tests = total_failures = 0
+    for ff in files:
+        failures = 0
+        suite = ET.SubElement(suites, "testsuite", name=ff.path)
+        for check in ff.checks:
+            case = ET.SubElement(suite, "testcase", name=check, classname=ff.path)
+            found = [f for f in ff.findings if f.check == check]
+            errors = [f for f in found if f.level == "error"]
+            if errors:
+                failures += 1
+                text = "\n".join(f"{ff.path}:{f.line}:{f.column}: {f.message}" for f in errors)
+                failure = ET.SubElement(case, "failure", message=errors[0].message, type=check)
+                failure.text = text
+            warnings = [f for f in found if f.level != "error"]
+            if warnings:
+                system_out = ET.SubElement(case, "system-out")
+                system_out.text = "\n".join(
+                    f"{ff.path}:{f.line}:{f.column}: warning: {f.message}" for f in warnings
+                )
+        suite.set("tests", str(len(ff.checks)))
+        suite.set("failures", str(failures))
+        suite.set("errors", "0")
+        total_tests += len(ff.checks)
+        total_failures += failures
+    suites.set("tests", str(total_tests))
+    suites.set("failures", str(total_failures))
+    ET.indent(suites)
+    out.write('<?xml version="1.0" encoding="UTF-8"?>\n')
+    out.write(ET.tostring(suites, encoding="unicode"))
+    out.write("\n")
+
+
+def as_json(files: list[FileFindings], out: TextIO) -> None:
+    doc = {
+        "files": [
+            {
+                "path": ff.path,
+                "findings": [
+                    {
+                        "check": f.check,
+                        "level": f.level,
+                        "line": f.line,
+                        "column": f.column,
+                        "message": f.message,
+                    }
+                    for f in ff.findings
+                ],
+            }
+            for ff in files
+        ]
+    }
+    json.dump(doc, out, indent=2, ensure_ascii=False)
+    out.write("\n")
+
+
+def text(files: list[FileFindings], out: TextIO) -> None:
+    from rich.console import Console
+    from rich.markup import escape
+
+    console = Console(file=out, highlight=False)
+    errors = warnings = 0
+    for ff in files:
+        if not ff.findings:
+            continue
+        console.print(f"[bold]{escape(ff.path)}[/bold]")
+        for f in ff.findings:
+            style = "red" if f.level == "error" else "yellow"
+            console.print(
+                f"  {f.line}:{f.column}  [{style}]{f.level}[/{style}]  {escape(f.message)}"
+                f"  [dim]({f.check})[/dim]",
+                soft_wrap=True,
+            )
+            errors += f.level == "error"
+            warnings += f.level != "error"
+    clean = sum(not ff.findings for ff in files)
+    console.print(f"{len(files)} files: {errors} errors, {warnings} warnings; {clean} files clean")
+
+
+FORMATS: dict[str, Callable[[list[FileFindings], TextIO], None]] = {
+    "text": text,
+    "parsable": parsable,
+    "github": github,
+    "junit": junit,
+    "json": as_json,
+}

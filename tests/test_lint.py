@@ -1,0 +1,263 @@
+"""fbdcheck lint, the schema, configuration, pre-commit and fbdcheck new (issue 7)."""
+
+import json
+from pathlib import Path
+from xml.etree import ElementTree as ET
+
+import jsonschema
+import pytest
+import yaml
+from click.testing import CliRunner
+
+from fbdcheck.cli import TEMPLATES, main
+from fbdcheck.lint import REGISTRY, lint_file
+from fbdcheck.lint.docs import checks_markdown
+from fbdcheck.schema import build_schema, packaged_schema
+
+from .conftest import PROBLEMS, ROOT, problem_text
+
+SCHEMA = json.loads(packaged_schema())
+VALIDATOR = jsonschema.Draft7Validator(SCHEMA)
+CLEAN = problem_text("rolling-disk-icr")
+
+
+def run(*args, env=None):
+    return CliRunner().invoke(main, [str(a) for a in args], env=env, catch_exceptions=False)
+
+
+def test_the_packaged_schema_is_made_from_docs_format_md():
+    jsonschema.Draft7Validator.check_schema(SCHEMA)
+    assert SCHEMA == build_schema((ROOT / "docs" / "format.md").read_text())
+    mass = SCHEMA["properties"]["bodies"]["additionalProperties"]["properties"]["mass"]
+    assert mass["description"] and mass["examples"]
+    assert run("schema").output == packaged_schema()
+
+
+@pytest.mark.parametrize("path", sorted(PROBLEMS.glob("*.yaml")), ids=lambda p: p.stem)
+def test_every_shipped_problem_validates_and_starts_with_the_modeline(path):
+    text = path.read_text()
+    assert text.startswith("# yaml-language-server: $schema=")
+    assert not list(VALIDATOR.iter_errors(yaml.safe_load(text)))
+
+
+MALFORMED = [
+    ("an unknown key", "moments: {disk: ICR}", "moment: {disk: ICR}"),
+    ("a body without a mass", "disk: {mass: m, center: C,", "disk: {center: C,"),
+    ("an unknown force key", "{body: disk, at: P, vector: [0, N]}", "{on: disk, vector: [0, N]}"),
+    ("unknowns not a list", "unknowns: [N, F]", "unknowns: N"),
+    ("a bad dimension", "title:", "dimension: 4\ntitle:"),
+    ("a bad contact kind", "moments:", "contacts: {c: {body: disk, at: P, kind: glue}}\nmoments:"),
+    ("a partial credit above 1", "moments:", "rubric: {partial: {sign: 2}}\nmoments:"),
+    ("a vector of four", "[0, N]", "[0, N, 0, 0]"),
+]
+
+
+@pytest.mark.parametrize("what,old,new", MALFORMED, ids=[m[0] for m in MALFORMED])
+def test_the_schema_rejects_malformed_files(what, old, new):
+    assert not list(VALIDATOR.iter_errors(yaml.safe_load(CLEAN)))
+    assert old in CLEAN
+    assert list(VALIDATOR.iter_errors(yaml.safe_load(CLEAN.replace(old, new, 1)))), what
+
+
+def test_docs_checks_md_is_generated_from_the_registry():
+    assert (ROOT / "docs" / "checks.md").read_text() == checks_markdown()
+    assert all(c.doc for c in REGISTRY.values())
+
+
+# each check, and an edit of a clean key that makes it fire
+FIRES = {
+    "invalid": ("moments: {disk: ICR}", "moments: {disk: Q}"),
+    "modeline": ("# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json\n", ""),
+    "title": (
+        "title: Uniform disk rolling without slipping down an incline (moments about the ICR)\n",
+        "",
+    ),
+    "unused-symbol": ("beta: rad}", "beta: rad, mu: 1}"),
+    "units": ("R: m,", "R: kg,"),
+    "squares-away": ("  friction: {body: disk, at: P, vector: [-F, 0]}\n", ""),
+    "wrong-equation": ("N = m*g*cos(beta)", "N = m*g"),
+    "vacuous-equation": ("  - N = m*g*cos(beta)\n", "  - N = m*g*cos(beta)\n  - 0 = 0\n"),
+    "underdetermined": ("  - N = m*g*cos(beta)\n", ""),
+    "no-equations": (
+        "equations:\n  - m*x'' = m*g*sin(beta) - F\n  - N = m*g*cos(beta)\n"
+        "  - 3/2*m*R^2*theta'' = m*g*R*sin(beta)\n",
+        "",
+    ),
+    "wrong-answer": ("x'': 2/3*g*sin(beta)", "x'': g*sin(beta)"),
+    "no-answers": ("answers:\n  x'': 2/3*g*sin(beta)\n  F: m*g*sin(beta)/3\n", ""),
+    "unknown-check": ("title:", "lint: {disable: [no-such-check]}\ntitle:"),
+    "physics": ("contacts", "contacts"),  # replaced below: a contact the constraint breaks
+    "undecided-equation": ("  - N = m*g*cos(beta)\n", "  - N = m*g*cos(beta)\n  - abs(N) = N\n"),
+    "undecided-answer": ("F: m*g*sin(beta)/3", "F: abs(F)"),
+}
+
+
+def key_with(tmp_path: Path, old: str, new: str, text: str = CLEAN) -> Path:
+    assert old in text, old
+    path = tmp_path / "key.yaml"
+    path.write_text(text.replace(old, new, 1))
+    return path
+
+
+@pytest.mark.parametrize("check_id", sorted(REGISTRY))
+def test_each_check_fires_on_its_mistake_and_not_on_a_clean_key(tmp_path, check_id):
+    clean = tmp_path / "clean.yaml"
+    clean.write_text(CLEAN)
+    assert lint_file(clean).findings == []
+    if check_id == "physics":
+        text = problem_text("yo-yo")
+        path = key_with(tmp_path, "  - y' = r*theta'", "  - y = -r*theta", text)
+    else:
+        path = key_with(tmp_path, *FIRES[check_id])
+    found = {f.check for f in lint_file(path).findings}
+    assert check_id in found, found
+
+
+def test_a_file_can_silence_a_check_for_itself(tmp_path):
+    path = key_with(tmp_path, "beta: rad}", "beta: rad, mu: 1}")
+    assert [f.check for f in lint_file(path).findings] == ["unused-symbol"]
+    text = path.read_text() + "lint: {disable: [unused-symbol]}\n"
+    path.write_text(text)
+    assert lint_file(path).findings == []
+
+
+@pytest.fixture
+def problem_set(tmp_path):
+    """A folder with a clean key, a key with a wrong equation and an unused symbol, a
+    broken file, and a file the default patterns skip."""
+    folder = tmp_path / "keys"
+    (folder / "week1").mkdir(parents=True)
+    (folder / "clean.yaml").write_text(CLEAN)
+    (folder / "week1" / "wrong.yml").write_text(
+        CLEAN.replace("N = m*g*cos(beta)", "N = m*g").replace("beta: rad}", "beta: rad, mu: 1}")
+    )
+    (folder / "week1" / "broken.yaml").write_text(CLEAN.replace("[0, N]", "[0, N"))
+    (folder / "notes.txt").write_text("not a problem")
+    return folder
+
+
+def wrong_line() -> int:
+    return next(i for i, line in enumerate(CLEAN.split("\n"), 1) if "N = m*g*cos(beta)" in line)
+
+
+def test_github_annotations_carry_file_line_and_column(problem_set):
+    result = run("lint", problem_set, "--format", "github")
+    lines = result.output.strip().split("\n")
+    wrong = problem_set / "week1" / "wrong.yml"
+    assert f"::error file={wrong},line={wrong_line()},col=1,title=wrong-equation::" in (
+        result.output
+    )
+    assert any(
+        line.startswith(f"::warning file={wrong},line=4,col=") and "title=unused-symbol" in line
+        for line in lines
+    )
+    broken = problem_set / "week1" / "broken.yaml"
+    assert any(line.startswith(f"::error file={broken},line=") for line in lines)
+    assert result.exit_code == 2  # a file that cannot be checked
+
+
+def test_github_is_the_default_inside_github_actions(problem_set):
+    result = run(
+        "lint", problem_set / "clean.yaml", "--disable", "modeline", env={"GITHUB_ACTIONS": "true"}
+    )
+    assert result.output == "" and result.exit_code == 0
+    result = run("lint", problem_set / "week1" / "wrong.yml", env={"GITHUB_ACTIONS": "true"})
+    assert result.output.startswith("::") and result.exit_code == 1
+
+
+def test_junit_xml_parses_and_counts_the_failures(problem_set):
+    result = run("lint", problem_set, "--format", "junit")
+    root = ET.fromstring(result.output)
+    suites = {s.get("name"): s for s in root.iter("testsuite")}
+    assert len(suites) == 3  # notes.txt is not a problem file
+    wrong = suites[str(problem_set / "week1" / "wrong.yml")]
+    assert wrong.get("tests") == str(len(REGISTRY))
+    failed = [c.get("name") for c in wrong.iter("testcase") if c.find("failure") is not None]
+    assert failed == ["wrong-equation", "underdetermined"]  # the wrong one leaves N free
+    assert wrong.get("failures") == "2"
+    assert suites[str(problem_set / "clean.yaml")].get("failures") == "0"
+    assert int(root.get("failures")) == sum(int(s.get("failures")) for s in suites.values())
+
+
+def test_strict_makes_warnings_errors(tmp_path):
+    path = key_with(tmp_path, "beta: rad}", "beta: rad, mu: 1}")
+    assert run("lint", path).exit_code == 0
+    strict = run("lint", path, "--strict", "--format", "parsable")
+    assert strict.exit_code == 1
+    assert strict.output.startswith(f"{path}:4:") and "[error]" in strict.output
+    assert strict.output.rstrip().endswith("(unused-symbol)")
+
+
+def test_json_and_text_formats(problem_set):
+    doc = json.loads(run("lint", problem_set, "--format", "json").output)
+    by_path = {Path(f["path"]).name: f["findings"] for f in doc["files"]}
+    assert by_path["clean.yaml"] == []
+    found = {f["check"] for f in by_path["wrong.yml"]}
+    assert found == {"wrong-equation", "underdetermined", "unused-symbol"}
+    text = run("lint", problem_set).output
+    assert "3 files: " in text and "1 files clean" in text
+
+
+def test_configuration_from_a_parent_folder_and_flags_win(problem_set, monkeypatch):
+    (problem_set / ".fbdcheck.yaml").write_text("strict: true\nformat: parsable\n")
+    monkeypatch.chdir(problem_set / "week1")
+    result = run("lint", "wrong.yml")
+    assert (
+        result.exit_code == 1 and "[error]" in result.output and "(unused-symbol)" in result.output
+    )
+    assert run("lint", "wrong.yml", "--format", "json").output.startswith("{")
+    off = "disable: [unused-symbol, wrong-equation, underdetermined]\n"
+    (problem_set / ".fbdcheck.yaml").write_text(off)
+    assert run("lint", "wrong.yml").exit_code == 0
+    (problem_set / ".fbdcheck.yaml").write_text("stric: true\n")
+    result = CliRunner().invoke(main, ["lint", "wrong.yml"])
+    assert result.exit_code == 2 and "unknown setting 'stric'" in result.output
+
+
+def test_configuration_from_pyproject(tmp_path, monkeypatch):
+    (tmp_path / "pyproject.toml").write_text(
+        '[tool.fbdcheck]\nstrict = true\npatterns = ["*.yml"]\n'
+    )
+    (tmp_path / "a.yaml").write_text(CLEAN.replace("beta: rad}", "beta: rad, mu: 1}"))
+    (tmp_path / "b.yml").write_text(CLEAN.replace("beta: rad}", "beta: rad, mu: 1}"))
+    monkeypatch.chdir(tmp_path)
+    result = run("lint", ".", "--format", "parsable")
+    assert "b.yml" in result.output and "a.yaml" not in result.output
+    assert result.exit_code == 1
+
+
+def test_check_reads_its_defaults_from_the_configuration(tmp_path, monkeypatch):
+    (tmp_path / ".fbdcheck.yaml").write_text("check: fast\n")
+    path = tmp_path / "p.yaml"
+    path.write_text(CLEAN.replace("N = m*g*cos(beta)", "N = m*g*cos(beta) + 1e-12*m*g"))
+    monkeypatch.chdir(tmp_path)
+    assert run("check", path).exit_code == 0  # fast mode is fooled by the tiny wrong term
+    assert run("check", path, "--check", "exact").exit_code == 1
+
+
+@pytest.mark.parametrize("kind", TEMPLATES)
+def test_new_writes_a_starter_that_checks_and_lints_clean(tmp_path, kind):
+    path = tmp_path / f"{kind}.yaml"
+    assert run("new", kind, path).exit_code == 0
+    text = path.read_text()
+    assert text.startswith("# yaml-language-server: $schema=file://")
+    schema_file = text.split("$schema=file://", 1)[1].split("\n", 1)[0]
+    assert Path(schema_file).is_file()
+    assert run("check", path).exit_code == 0
+    assert lint_file(path).findings == []
+    assert not list(VALIDATOR.iter_errors(yaml.safe_load(text)))
+    again = CliRunner().invoke(main, ["new", kind, str(path)])
+    assert again.exit_code == 2 and "exists" in again.output
+
+
+def test_pre_commit_hooks_name_the_two_commands():
+    hooks = {h["id"]: h for h in yaml.safe_load((ROOT / ".pre-commit-hooks.yaml").read_text())}
+    assert set(hooks) == {"fbdcheck-lint", "fbdcheck-check"}
+    assert hooks["fbdcheck-lint"]["entry"].startswith("fbdcheck lint")
+    assert hooks["fbdcheck-check"]["entry"].startswith("fbdcheck check")
+    assert all(h["language"] == "python" and "yaml" in h["types"] for h in hooks.values())
+
+
+def test_the_shipped_problem_set_lints_clean():
+    result = run("lint", PROBLEMS, "--strict")
+    assert result.exit_code == 0, result.output
