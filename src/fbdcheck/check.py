@@ -17,7 +17,7 @@ from .feedback.diagram import compare_diagrams
 from .load import InputInvalid, SourceError, read_problem_file
 from .mechanics import DegreesOfFreedom, Mechanics, build_model, derive
 from .mechanics.interactions import third_law_mismatches
-from .mechanics.model import Parsed
+from .mechanics.model import Model, Parsed
 from .scene import build_scene
 from .verdicts import CheckTimeout, Judge
 from .verdicts import time_limit as verdict_time_limit
@@ -40,6 +40,7 @@ class EquationResult:
     diagnosis: list[Diagnosis] = field(default_factory=list)
     own_verdict: str | None = None  # with --key: the verdict against the student's own diagram
     own_message: str | None = None
+    sides: tuple | None = field(default=None, repr=False)  # (lhs, rhs) as parsed, for typesetting
 
 
 @dataclass
@@ -77,6 +78,7 @@ class FileResult:
     undetermined: list[str] = field(default_factory=list)
     problems: list[str] = field(default_factory=list)  # scene-level findings
     key: KeyReport | None = None  # with --key: how the diagram and equations compare
+    model: Model | None = field(default=None, repr=False)  # for the picture (not serialized)
 
     @property
     def exit_code(self) -> int:
@@ -145,6 +147,7 @@ def check_file(
     if judge is None:
         return result
     mech, model = judge.mech, judge.mech.model
+    result.model = model
     result.dof = mech.dof
     verdicts = [judge.equation(i, p) for i, p in enumerate(model.equations, start=1)]
     for v in verdicts:
@@ -160,6 +163,7 @@ def check_file(
                 fb.target,
                 fb.message,
                 fb.diagnosis,
+                sides=(v.parsed.lhs, v.parsed.rhs) if v.parsed.lhs is not None else None,
             )
         )
         if v.parsed.error is not None:

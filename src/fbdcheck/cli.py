@@ -100,11 +100,12 @@ def settings(ctx: click.Context, **given):  # noqa: ANN003, ANN201
 @click.option(
     "--format",
     "fmt",
-    type=click.Choice(["text", "json", "markdown"]),
+    type=click.Choice(["text", "json", "markdown", "html"]),
     default="text",
     show_default=True,
-    help="Report format.",
+    help="Report format (html: one self-contained page with the picture and typeset equations).",
 )
+@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write the report here.")
 @check_options
 @click.option(
     "--key",
@@ -122,6 +123,7 @@ def check(
     time_limit: float,
     seed: str,
     key_path: str | None,
+    output: str | None,
 ) -> None:
     """Check each FILE: DOF count, every equation, every answer.
 
@@ -137,7 +139,11 @@ def check(
             key = load_key(key_path, time_limit=time_limit, seed=seed, mode=mode)
         options = {"time_limit": time_limit, "seed": seed, "mode": mode, "key": key}
         results = [check_file(f, **options) for f in files]
-        render(fmt, results, sys.stdout)
+        if output:
+            with open(output, "w", encoding="utf-8") as stream:
+                render(fmt, results, stream)
+        else:
+            render(fmt, results, sys.stdout)
     except KeyInvalid as exc:  # the key cannot be checked: nothing can be graded against it
         exc.result.title = f"(the key) {exc.result.title}".strip()
         results = [exc.result]
@@ -178,6 +184,9 @@ GRADE_FORMATS = ("csv", "jsonl", "gradescope", "prairielearn")
 @click.option("--feedback", type=click.Path(file_okay=False), help="Write STUDENT.md here.")
 @click.option("--summary", type=click.Path(dir_okay=False), help="Class summary (.md or .json).")
 @click.option("--jsonl", type=click.Path(dir_okay=False), help="Also write JSON lines here.")
+@click.option(
+    "--html", type=click.Path(file_okay=False), help="Write STUDENT.html and index.html here."
+)
 @click.option("--store", type=click.Path(dir_okay=False), help="Result store [next to -o].")
 @click.option("--fresh", is_flag=True, help="Ignore stored results; grade everything again.")
 @check_options
@@ -343,3 +352,49 @@ def new(kind: str, file: str, force: bool) -> None:
     schema = Path(str(package.joinpath("fbd.schema.json"))).resolve()
     target.write_text(text.replace("{schema}", schema.as_uri()), encoding="utf-8")
     click.echo(f"wrote {file}: fbdcheck {file} checks it", err=True)
+
+
+@main.command()
+@click.argument("file", type=click.Path(dir_okay=False))
+@click.option(
+    "-o", "--output", required=True, type=click.Path(dir_okay=False), help="fbd.svg or fbd.png."
+)
+@click.option("--at", "at", multiple=True, help="A coordinate's value: --at theta=0.3 (repeat).")
+@click.pass_context
+def draw(ctx: click.Context, file: str, output: str, at: tuple[str, ...]) -> None:
+    """Draw FILE's free-body diagram: bodies, points, forces at their points of application
+    (unknown reactions dashed, in their assumed sense), couples, the moment point, the axes.
+
+    PNG needs the draw extra (pip install 'fbdcheck[draw]'); SVG needs nothing.
+    """
+    from pathlib import Path
+
+    from .check import load
+    from .drawing import DrawError, draw_png, draw_svg
+
+    values = {}
+    for item in at:
+        name, _, number = item.partition("=")
+        try:
+            values[name.strip()] = float(number)
+        except ValueError:
+            raise click.UsageError(f"--at {item}: expected NAME=NUMBER") from None
+    result, judge = load(file, 5.0, "0", "exact")
+    if judge is None:
+        for e in result.errors:
+            click.echo(f"fbdcheck: {e.format(file)}", err=True)
+        ctx.exit(2)
+    try:
+        svg = draw_svg(judge.mech.model, values)
+        if output.lower().endswith(".png"):
+            Path(output).write_bytes(draw_png(svg))
+        else:
+            Path(output).write_text(svg, encoding="utf-8")
+    except DrawError as exc:
+        click.echo(f"fbdcheck: {exc}", err=True)
+        ctx.exit(2)
+    except Exception as exc:  # an internal failure is a bug: say so briefly, exit 3
+        if ctx.obj.get("debug"):
+            raise
+        click.echo(f"fbdcheck: internal error: {type(exc).__name__}: {exc}", err=True)
+        ctx.exit(EXIT_INTERNAL)

@@ -31,6 +31,7 @@ def run_grade(key: str, arguments: list[str], o: dict) -> int:
         time_limit=o["time_limit"],
         limits=Limits(o["submission_time_limit"], o["memory_limit"]),
         jobs=o["jobs"] or os.cpu_count() or 1,
+        html=bool(o["html"]),
     )
     try:
         grader = Grader.load(key, options, o["rubric_path"])
@@ -140,3 +141,15 @@ def write_outputs(records: list[dict], grader: Grader, o: dict, count: int) -> N
         s = outputs.summary(records)
         text = outputs.dump(s) if o["summary"].endswith(".json") else outputs.summary_markdown(s)
         outputs.write_atomic(o["summary"], text)
+    if o["html"]:
+        from .report.html import class_page
+
+        links = {}
+        for r in records:
+            name = outputs.safe_name(r["student"]) + ".html"
+            links[r["student"]] = name
+            outputs.write_atomic(
+                Path(o["html"]) / name, r.get("html") or outputs.ungradable_page(r)
+            )
+        page = class_page(outputs.summary(records), records, links)
+        outputs.write_atomic(Path(o["html"]) / "index.html", page)

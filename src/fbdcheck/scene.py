@@ -42,6 +42,7 @@ TOP_LEVEL_KEYS = (
     "student",
     "rubric",
     "lint",
+    "draw",
 )
 RUBRIC_KEYS = ("force", "dof", "equation", "answer", "partial")
 LINT_KEYS = ("disable",)
@@ -190,6 +191,7 @@ class Scene:
     student: Scalar | None = None  # who submitted it (batch grading)
     rubric: Mapping | None = None  # a key's points per part (validated by grading)
     lint_disable: list[Scalar] = field(default_factory=list)  # lint checks silenced here
+    draw: dict[Scalar, Scalar] = field(default_factory=dict)  # the configuration drawn
     dimension: int = 2
     given: dict[str, Given] = field(default_factory=dict)
     coordinates: dict[str, Coordinate] = field(default_factory=dict)
@@ -285,6 +287,17 @@ class _Builder:
             scene.rubric = self.mapping(root.get("rubric"), "rubric")
             if scene.rubric is not None:
                 self.keys(scene.rubric, RUBRIC_KEYS, "rubric")
+        draw = self.mapping(root.get("draw"), "draw") if root.get("draw") is not None else None
+        for key, value in draw.entries if draw else []:
+            number = self.scalar(value, f"draw {key.text}")
+            if number is None:
+                continue
+            try:
+                float(number.text)
+            except ValueError:
+                self.error(number, f"draw: {key.text} must be a number, not {number.text!r}")
+                continue
+            scene.draw[key] = number
         lint = self.mapping(root.get("lint"), "lint") if root.get("lint") is not None else None
         if lint is not None:
             self.keys(lint, LINT_KEYS, "lint")

@@ -179,6 +179,7 @@ def structure() -> dict:
         "initial": documented({"type": "object", "additionalProperties": EXPR}, "initial"),
         "tolerance": documented(EXPR, "tolerance"),
         "rubric": rubric,
+        "draw": named({"type": "number"}, "draw"),
         "lint": obj(
             {"disable": documented({"type": "array", "items": {"type": "string"}}, "lint/disable")},
             doc="lint",

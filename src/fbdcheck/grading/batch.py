@@ -15,6 +15,7 @@ from pathlib import Path
 from .. import __version__
 from ..check import Key, check_file, load_key
 from ..feedback.mistakes import describe
+from ..report.html import file_page
 from ..report.jsondoc import file_document
 from ..verdicts.judge import DEFAULT_TIME_LIMIT
 from .isolation import Limits, run_isolated
@@ -32,9 +33,10 @@ class Options:
     time_limit: float = DEFAULT_TIME_LIMIT  # per equation
     limits: Limits = field(default_factory=Limits)  # per submission
     jobs: int = 1
+    html: bool = False  # make each student's HTML report too
 
     def digest(self) -> str:
-        return digest(self.mode, self.seed, repr(self.time_limit))
+        return digest(self.mode, self.seed, repr(self.time_limit), str(self.html))
 
 
 def exact(x) -> float:  # noqa: ANN001
@@ -95,7 +97,9 @@ class Grader:
             errors = [f"line {e.line}, column {e.column}: {e.message}" for e in result.errors]
             return {"ungradable": "; ".join(errors), "format_errors": errors, "result": doc}
         s = score(result, self.key, self.rubric)
+        html = {"html": file_page(result, heading=result.student or submission.student)}
         return {
+            **(html if o.html else {}),
             "student": result.student,
             "score": exact(s.total),
             "max": exact(s.max),
@@ -117,6 +121,7 @@ class Grader:
             "part_max": answer.get("part_max", {}),
             "format_errors": answer.get("format_errors", []),
             "result": answer.get("result"),
+            **({"html": answer["html"]} if "html" in answer else {}),
         }
         return record
 

@@ -199,3 +199,16 @@ def prairielearn_results(record: dict) -> dict:
 
 def dump(document: dict) -> str:
     return json.dumps(document, indent=2, sort_keys=True, ensure_ascii=False) + "\n"
+
+
+def ungradable_page(record: dict) -> str:
+    """The HTML page of a submission without a report: why it was not graded."""
+    from html import escape
+
+    from ..report.html import page
+
+    body = [
+        f"<h1>{escape(record['student'])}</h1>",
+        f"<p>Not graded: {escape(record['reason'])}</p>",
+    ]
+    return page(record["student"], body)

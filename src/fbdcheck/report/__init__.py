@@ -6,6 +6,7 @@ from collections.abc import Callable
 from typing import TextIO
 
 from ..check import FileResult
+from .html import render_html
 from .jsondoc import render_json
 from .markdown import render_markdown
 from .text import render_text
@@ -16,6 +17,7 @@ REPORTERS: dict[str, Reporter] = {
     "text": render_text,
     "json": render_json,
     "markdown": render_markdown,
+    "html": render_html,
 }
 
 
