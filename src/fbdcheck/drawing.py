@@ -220,8 +220,8 @@ def overlaps(a: tuple, b: tuple) -> bool:
 def place(picture: Picture, text: str, near: tuple[float, float], of: str, own=None) -> None:  # noqa: ANN001
     """A label near a point where it crosses no arrow (but its own) and no other label."""
     width = 0.6 * FONT * len(text)
-    for radius in (8, 16, 26, 40, 60):
-        for angle in range(0, 360, 30):
+    for radius in (8, 16, 26, 40, 60, 85, 115, 150, 190):
+        for angle in range(0, 360, 15):
             dx = radius * math.cos(math.radians(angle))
             dy = radius * math.sin(math.radians(angle))
             x = near[0] + dx - (width if dx < 0 else 0)

@@ -125,13 +125,13 @@ def file_page(r: FileResult, picture: str | None = None, heading: str = "") -> s
         items = "".join(
             f'<li><span class="kind">{escape(d.kind)}</span> {escape(d.message)}</li>'
             for d in e.diagnosis
-            if d.message not in e.message
         )
+        said = escape(e.message) if not e.diagnosis else escape(e.target or "")
         body.append(
             f'<li class="equation {css_class(e.verdict)}" data-verdict="{e.verdict}">'
             f"{equation_math(e.sides, e.text)}"
             f'<p><span class="verdict">{escape(e.verdict)}</span> (line {e.line}): '
-            f"{escape(e.message)}</p>" + (f"<ul>{items}</ul>" if items else "") + "</li>"
+            f"{said}</p>" + (f"<ul>{items}</ul>" if items else "") + "</li>"
         )
     if r.equations:
         body.append("</ol>")
