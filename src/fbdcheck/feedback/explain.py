@@ -48,12 +48,6 @@ def jaccard(a: set, b: set) -> float:
     return len(a & b) / len(a | b) if a | b else 1.0
 
 
-def aimed_at(verdict: EquationVerdict, judge: Judge) -> int | None:
-    """The reference equation a wrong equation most resembles (see :func:`ranked_targets`)."""
-    ranked = ranked_targets(verdict, judge)
-    return ranked[0] if ranked else None
-
-
 def ranked_targets(verdict: EquationVerdict, judge: Judge) -> list[int]:
     """The reference equations, the one a wrong equation most resembles first.
 
