@@ -80,6 +80,16 @@ def test_one_arrow_and_one_label_per_force_at_the_right_places():
     assert arrows["normal"].get("data-unknown") == "true"
 
 
+def test_the_draw_section_sets_the_configuration_and_the_flag_wins(tmp_path):
+    path = tmp_path / "rod.yaml"
+    path.write_text(problem_text("rod-pinned") + "draw: {theta: 0}\n")
+    o = points(ET.fromstring(draw_svg(model_of(path))))["O"]
+    c = points(ET.fromstring(draw_svg(model_of(path))))["C"]
+    assert c[0] == pytest.approx(o[0])  # theta = 0: hanging straight down
+    swung = points(ET.fromstring(draw_svg(model_of(path), {"theta": 1.0})))
+    assert swung["C"][0] != pytest.approx(swung["O"][0])
+
+
 def test_a_given_configuration_moves_the_picture():
     down, swung = svg_of("rod-pinned", {"theta": 0.0}), svg_of("rod-pinned", {"theta": 1.0})
     o, c = points(down)["O"], points(down)["C"]

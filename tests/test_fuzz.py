@@ -8,7 +8,7 @@ import string
 import tempfile
 from pathlib import Path
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from fbdcheck.check import check_file
@@ -148,13 +148,18 @@ FUZZ = settings(
 )
 
 
+TOP = (PROBLEMS / "spinning-top.yaml").read_text()
+
+
 @FUZZ
 @given(mutated())
+@example(TOP.replace("components: [0, 0, l]", "components: [(0, 0, l]"))  # found by the fuzzer
 def test_mutated_problems_never_raise(text):
     check_text(text)
 
 
 @FUZZ
 @given(GENERATED)
+@example("draw:\n  title: 0\n")  # found by the fuzzer
 def test_generated_documents_never_raise(text):
     check_text(text)

@@ -84,7 +84,7 @@ def configuration(model: Model, at: dict[str, float] | None = None) -> dict[symp
             values[coordinate_symbol(name, order)] = 0.0
     for symbol, value in model.instant.items():
         values[symbol] = float(value.xreplace(values))
-    stated = {k.text: float(v.text) for k, v in scene.draw.items()}
+    stated = {k: float(v.text) for k, v in scene.draw.items()}
     for key, value in {**stated, **(at or {})}.items():
         symbol = coordinate_symbol(key) if key in scene.coordinates else None
         symbol = symbol or model.given.get(key)

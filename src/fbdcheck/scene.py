@@ -191,7 +191,7 @@ class Scene:
     student: Scalar | None = None  # who submitted it (batch grading)
     rubric: Mapping | None = None  # a key's points per part (validated by grading)
     lint_disable: list[Scalar] = field(default_factory=list)  # lint checks silenced here
-    draw: dict[Scalar, Scalar] = field(default_factory=dict)  # the configuration drawn
+    draw: dict[str, Scalar] = field(default_factory=dict)  # the configuration drawn: name -> value
     dimension: int = 2
     given: dict[str, Given] = field(default_factory=dict)
     coordinates: dict[str, Coordinate] = field(default_factory=dict)
@@ -297,7 +297,7 @@ class _Builder:
             except ValueError:
                 self.error(number, f"draw: {key.text} must be a number, not {number.text!r}")
                 continue
-            scene.draw[key] = number
+            scene.draw[key.text] = number
         lint = self.mapping(root.get("lint"), "lint") if root.get("lint") is not None else None
         if lint is not None:
             self.keys(lint, LINT_KEYS, "lint")

@@ -235,6 +235,8 @@ class _ModelBuilder:
             return None
         tensor = sympy.Matrix(entries) if entries else sympy.diag(*principal)
         if b.about is not None and b.about.text != b.center.text:
+            if b.center.text not in self.points or b.about.text not in self.points:
+                return None  # a point that did not parse: its error is reported already
             offset = sympy.Matrix(self.points[b.center.text]) - sympy.Matrix(
                 self.points[b.about.text]
             )
