@@ -188,3 +188,13 @@ def test_equations_with_symbols_the_key_lacks_are_not_judged_by_it(graded):
     second = result.equations[1]
     assert second.verdict == "matches"  # its own verdict stands, with the reason it was kept
     assert "not judged against the key: it uses k" in second.message
+
+
+def test_renamed_bodies_in_a_system_match_by_mass_and_centre(tmp_path):
+    key = PROBLEMS / "cart-pendulum.yaml"
+    text = key.read_text().replace("cart", "trolley").replace("rod", "bar")
+    path = tmp_path / "renamed.yaml"
+    path.write_text(text)
+    result = check_file(path, key=load_key(key))
+    assert result.key.diagram == [], result.key.diagram
+    assert result.status == "pass"

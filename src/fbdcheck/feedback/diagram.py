@@ -1,6 +1,7 @@
 """A student's free-body diagram compared with the instructor's key (``--key``).
 
-Bodies are matched by name (or, one body each, to each other); forces by the
+Bodies are matched by name (or, one body each, to each other; or by the same mass
+and centre); forces by the
 body they act on and the position of their point of application, both
 compared exactly on the key's motion. A known force must have the key's
 vector (its negative is ``wrong_direction``); unknown reactions at one point
@@ -82,6 +83,19 @@ class DiagramComparer:
                 self.out.bodies[name] = name
         if len(key_bodies) == len(student_bodies) == 1 and not self.out.bodies:
             self.out.bodies[student_bodies[0]] = key_bodies[0]
+        for name in key_bodies:  # renamed bodies: the same mass and centre
+            if name in self.out.bodies.values():
+                continue
+            kb = self.k.bodies[name]
+            for other in student_bodies:
+                sb = self.s.bodies[other]
+                if (
+                    other not in self.out.bodies
+                    and self.same(sb.mass, kb.mass)
+                    and self.same_vector(self.s.points[sb.center], self.k.points[kb.center])
+                ):
+                    self.out.bodies[other] = name
+                    break
         for name in key_bodies:
             if name not in self.out.bodies.values():
                 self.report(
