@@ -86,7 +86,6 @@ FIRES = {
     "wrong-answer": ("x'': 2/3*g*sin(beta)", "x'': g*sin(beta)"),
     "no-answers": ("answers:\n  x'': 2/3*g*sin(beta)\n  F: m*g*sin(beta)/3\n", ""),
     "unknown-check": ("title:", "lint: {disable: [no-such-check]}\ntitle:"),
-    "physics": ("contacts", "contacts"),  # replaced below: a contact the constraint breaks
     "undecided-equation": ("  - N = m*g*cos(beta)\n", "  - N = m*g*cos(beta)\n  - abs(N) = N\n"),
     "undecided-answer": ("F: m*g*sin(beta)/3", "F: abs(F)"),
 }
@@ -104,7 +103,7 @@ def test_each_check_fires_on_its_mistake_and_not_on_a_clean_key(tmp_path, check_
     clean = tmp_path / "clean.yaml"
     clean.write_text(CLEAN)
     assert lint_file(clean).findings == []
-    if check_id == "physics":
+    if check_id == "physics":  # a constraint that breaks the yo-yo's declared contact
         text = problem_text("yo-yo")
         path = key_with(tmp_path, "  - y' = r*theta'", "  - y = -r*theta", text)
     else:
