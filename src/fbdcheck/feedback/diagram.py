@@ -45,7 +45,7 @@ class Comparison:
 
 
 def moment_text(moment: sympy.Expr | Vector) -> str:
-    """A couple's moment: a scalar in a plane, ``[Mx, My, Mz]`` in 3D."""
+    """A vector as ``[Fx, Fy]``; a couple's moment: a scalar in a plane, ``[Mx, My, Mz]`` in 3D."""
     if isinstance(moment, tuple):
         return f"[{', '.join(show(c) for c in moment)}]"
     return show(moment)
@@ -75,6 +75,18 @@ class DiagramComparer:
     def report(self, kind: str, message: str, subject: str = "") -> None:
         """A finding; ``subject`` names the key's force or couple it concerns ("" for extras)."""
         self.out.findings.append(Diagnosis(kind, message, subject))
+
+    def missing(self, f: ForceModel, body: str) -> None:
+        """The key's force ``f`` is not in the student's diagram."""
+        message = (
+            f"{f.name} on {body} at {f.at} is missing from your diagram "
+            f"(the key has {moment_text(f.vector)})"
+        )
+        self.report("missing_force", message, subject=f.name)
+
+    def extra(self, f: ForceModel, body: str) -> None:
+        """The student's force ``f`` is not in the key's diagram."""
+        self.report("extra_force", f"{f.name} on {body} at {f.at} is not in the key's diagram")
 
     def match_bodies(self) -> None:
         key_bodies, student_bodies = list(self.k.bodies), list(self.s.bodies)
@@ -141,7 +153,7 @@ class DiagramComparer:
                 self.report(
                     "wrong_direction",
                     f"{reversed_.name} on {body} points the wrong way: the key has "
-                    f"[{', '.join(show(c) for c in f.vector)}]",
+                    f"{moment_text(f.vector)}",
                     subject=f.name,
                 )
                 continue
@@ -157,18 +169,9 @@ class DiagramComparer:
                     subject=f.name,
                 )
             else:
-                self.report(
-                    "missing_force",
-                    f"{f.name} on {body} is missing from your diagram: "
-                    f"[{', '.join(show(c) for c in f.vector)}] at {f.at}",
-                    subject=f.name,
-                )
+                self.missing(f, body)
         for g in left:
-            self.report(
-                "extra_force",
-                f"{g.name} on {body} is not in the key: the key has no such force at {g.at}",
-                subject="",
-            )
+            self.extra(g, body)
 
     def groups(self, model: Model, forces: list[ForceModel]) -> list[list[ForceModel]]:
         """Forces grouped by the position of their point of application."""
@@ -247,18 +250,9 @@ class DiagramComparer:
                     subject=f.name,
                 )
                 continue
-            self.report(
-                "missing_force",
-                f"{f.name} on {body} at {f.at} is missing from your diagram "
-                f"(the key has [{', '.join(show(c) for c in f.vector)}])",
-                subject=f.name,
-            )
+            self.missing(f, body)
         for f in extra:
-            self.report(
-                "extra_force",
-                f"{f.name} on {body} at {f.at} is not in the key's diagram",
-                subject="",
-            )
+            self.extra(f, body)
 
     def reaction_group(
         self,

@@ -10,7 +10,6 @@ from pathlib import Path
 
 from ..check import check_file
 from ..load import InputInvalid, read_problem_file
-from ..scene import build_scene
 from .checks import REGISTRY, Context, FileFindings, Finding
 
 DEFAULT_PATTERNS = ("*.yaml", "*.yml")
@@ -46,11 +45,11 @@ def lint_file(
         text = Path(path).read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError):
         text = ""
-    tree = scene = None
-    if result.status != "invalid":
+    scene = result.model.scene if result.model is not None else None
+    tree = None
+    if scene is not None:  # the located tree, for checks that look at the text's names
         try:
             tree = read_problem_file(path)
-            scene = build_scene(tree)
         except InputInvalid:
             pass
     ctx = Context(str(path), text, result, tree, scene)
