@@ -4,6 +4,7 @@ FBDCHECK_PORTABLE=1)."""
 
 from __future__ import annotations
 
+import gc
 import os
 import subprocess
 import sys
@@ -13,7 +14,7 @@ import pytest
 import sympy
 
 from fbdcheck.check import check_file
-from fbdcheck.deadline import OutOfTime, checkpoint, limit, within
+from fbdcheck.deadline import OutOfTime, checkpoint, has_alarm, limit, within
 from fbdcheck.watchdog import Overrun, Watchdog
 
 from .conftest import PROBLEMS
@@ -38,6 +39,13 @@ equations:
 def busy() -> None:
     a, b, c, d = sympy.symbols("a b c d")
     sympy.expand((a + b + c + d) ** 60)
+
+
+def spin(seconds: float) -> None:
+    """Pure-Python work for ``seconds`` (where an alarm can arrive)."""
+    end = time.monotonic() + seconds
+    while time.monotonic() < end:
+        pass
 
 
 def test_a_limit_interrupts_sympy():
@@ -253,3 +261,41 @@ def test_a_deadline_escaping_to_the_cli_is_an_internal_error(monkeypatch):
     monkeypatch.setattr("fbdcheck.check.check_files", escaping)
     done = CliRunner().invoke(main, ["check", str(PROBLEMS / "yo-yo.yaml")])
     assert done.exit_code == 3 and "internal error: OutOfTime" in done.output
+
+
+@pytest.mark.skipif(not has_alarm(), reason="the alarm is what could be dropped")
+def test_a_deadline_passing_in_a_gc_callback_is_raised_after_it(monkeypatch):
+    """Python prints and drops an exception raised in a gc callback ("Exception ignored in
+    gc_callback"): the alarm waits until the collection is over, then counts."""
+    dropped = []
+    monkeypatch.setattr(sys, "unraisablehook", dropped.append)
+
+    def slow_callback(phase: str, info: dict) -> None:
+        if phase == "start":
+            spin(0.3)
+
+    gc.callbacks.append(slow_callback)
+    try:
+        with pytest.raises(OutOfTime):
+            with limit(0.1, "the file"):
+                gc.collect()
+                busy()
+    finally:
+        gc.callbacks.remove(slow_callback)
+    assert dropped == []
+
+
+@pytest.mark.skipif(not has_alarm(), reason="the alarm is what could be dropped")
+def test_a_deadline_passing_in_a_finalizer_is_raised_after_it(monkeypatch):
+    dropped = []
+    monkeypatch.setattr(sys, "unraisablehook", dropped.append)
+
+    class Slow:
+        def __del__(self) -> None:
+            spin(0.3)
+
+    with pytest.raises(OutOfTime):
+        with limit(0.1, "the file"):
+            Slow()  # finalized at once, in __del__, past the deadline
+            busy()
+    assert dropped == []

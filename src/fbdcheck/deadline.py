@@ -4,8 +4,10 @@ A file is checked inside ``limit(budget, "the file")``; each step inside it
 (an equation, a diagnosis, the picture) takes a shorter ``limit`` of its own,
 never later than the file's. When a deadline passes, :class:`OutOfTime` is
 raised in the running code — by a *repeating* ``SIGALRM`` where the platform
-has one, so an ``except`` (or a ``__del__``) that swallows one alarm gets the
-next 50 ms later, and the deadline cannot be eaten. ``OutOfTime`` derives from
+has one, so an ``except`` that swallows one alarm gets the next 50 ms later, and
+the deadline cannot be eaten. An alarm is never raised where Python would only
+print and drop it (inside a garbage-collector pass or a ``__del__``): it waits for
+the next one. ``OutOfTime`` derives from
 ``BaseException`` so that library code's ``except Exception`` lets it through.
 
 Where there is no ``SIGALRM`` (Windows) or off the main thread, deadlines are
@@ -25,6 +27,7 @@ the example took longer than 0.05 s
 
 from __future__ import annotations
 
+import gc
 import math
 import os
 import signal
@@ -99,9 +102,41 @@ def _expired() -> Deadline | None:
     return next((d for d in _local.stack if now >= d.at), None)
 
 
+class _Collecting:
+    """Whether the garbage collector is running (its callbacks and the finalizers it
+    calls print an exception and drop it)."""
+
+    now = False
+
+    @classmethod
+    def callback(cls, phase: str, info: dict) -> None:  # noqa: ARG003
+        cls.now = phase == "start"
+
+
+gc.callbacks.append(_Collecting.callback)
+
+FRAMES_LOOKED_AT = 64
+
+
+def _would_be_dropped(frame) -> bool:  # noqa: ANN001
+    """Whether an exception raised in ``frame`` would be dropped: inside a gc pass or in a
+    ``__del__`` (looked for in the innermost frames)."""
+    if _Collecting.now:
+        return True
+    for _ in range(FRAMES_LOOKED_AT):
+        if frame is None:
+            return False
+        if frame.f_code.co_name == "__del__":
+            return True
+        frame = frame.f_back
+    return False
+
+
 def _on_alarm(signum, frame) -> None:  # noqa: ARG001
     passed = _expired()
     if passed is not None:
+        if _would_be_dropped(frame):
+            return  # the repeating alarm raises it again 50 ms later, where it counts
         raise OutOfTime(passed)
     _arm()  # woken early (a deadline was popped meanwhile): wait for the next one
 
