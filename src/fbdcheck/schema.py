@@ -1,9 +1,11 @@
 """The JSON Schema (draft-07) of the problem format, for editors (``fbdcheck schema``).
 
-The structure is written here; every description and example comes from
-docs/format.md — the section of each key, its first paragraph and its YAML
-example — so the two cannot drift. ``python -m fbdcheck.schema docs/format.md``
-regenerates the packaged ``fbd.schema.json``; a test checks it is current.
+The structure is written here, one builder per section; its top-level keys, each
+spec's keys and the contact kinds come from the scene's tables (``fbdcheck.scene``).
+Every description and example comes from docs/format.md — the section of each key,
+its first paragraph and its YAML example — so the two cannot drift.
+``python -m fbdcheck.schema docs/format.md`` regenerates the packaged
+``fbd.schema.json``; a test checks it is current.
 """
 
 from __future__ import annotations
@@ -11,10 +13,27 @@ from __future__ import annotations
 import json
 import re
 import sys
+from collections.abc import Callable
 from importlib import resources
 from pathlib import Path
 
 import yaml
+
+from .scene import (
+    BODY_KEYS,
+    CONTACT_KEYS,
+    CONTACT_KINDS,
+    COUPLE_KEYS,
+    FORCE_KEYS,
+    FRAME_KEYS,
+    FRICTION_KEYS,
+    GIVEN_KEYS,
+    LINT_KEYS,
+    RUBRIC_KEYS,
+    SPRING_KEYS,
+    TOP_LEVEL_KEYS,
+    VECTOR_KEYS,
+)
 
 SCHEMA_FILE = "fbd.schema.json"
 SCHEMA_ID = "https://fbdcheck.example.org/fbd.schema.json"
@@ -22,6 +41,7 @@ NAME = {"type": "string", "pattern": r"^[A-Za-z_][A-Za-z0-9_]*$"}
 EXPR = {"type": ["string", "number"]}
 EXPRS = {"type": "array", "items": EXPR}
 NAMES = {"type": "array", "items": NAME}
+ENDS = {"oneOf": [NAME, NAMES]}
 
 
 def obj(properties: dict, required: list[str] | None = None, doc: str = "") -> dict:
@@ -43,11 +63,13 @@ def named(value: dict, doc: str = "") -> dict:
 
 
 def documented(node: dict, doc: str) -> dict:
+    """``node`` marked with the section of docs/format.md that documents it."""
     return {**node, "$doc": doc}
 
 
 def vector(doc: str = "") -> dict:
-    spec = obj(
+    spec = keyed(
+        VECTOR_KEYS,
         {
             "in": documented(NAME, "points/in"),
             "from": documented(NAME, "points/from"),
@@ -61,25 +83,103 @@ def vector(doc: str = "") -> dict:
     return out
 
 
-def structure() -> dict:
-    """The schema without its words: ``$doc`` marks where each section's text goes."""
-    unit = {"type": ["string", "number"]}
-    frame = obj(
+SectionSchema = Callable[[], dict]
+SECTION_SCHEMAS: dict[str, SectionSchema] = {}
+"""Each section's schema, by name; :func:`structure` lists them in ``TOP_LEVEL_KEYS`` order."""
+
+
+def section(name: str) -> Callable[[SectionSchema], SectionSchema]:
+    """Register the schema of the section ``name`` (a top-level key of the scene table)."""
+
+    def register(build: SectionSchema) -> SectionSchema:
+        SECTION_SCHEMAS[name] = build
+        return build
+
+    return register
+
+
+def keyed(
+    keys: tuple[str, ...], properties: dict, required: list[str] | None = None, doc: str = ""
+) -> dict:
+    """:func:`obj` with exactly the scene's ``keys`` for a spec, in their order."""
+    if set(properties) != set(keys):
+        raise ValueError(f"schema keys {sorted(properties)} are not the scene's {sorted(keys)}")
+    return obj({k: properties[k] for k in keys}, required, doc)
+
+
+def simple(name: str, node: dict) -> None:
+    """Register a section whose schema is one documented node."""
+    section(name)(lambda: documented(node, name))
+
+
+UNIT = {"type": ["string", "number"]}
+TEXTS = {"type": "array", "items": {"type": "string"}}
+VALUES = {"type": "object", "additionalProperties": EXPR}
+for _name, _node in (
+    ("title", {"type": "string"}),
+    ("student", {"type": ["string", "number"]}),
+    ("dimension", {"enum": [2, 3]}),
+    ("unknowns", NAMES),
+    ("constraints", EXPRS),
+    ("equations", TEXTS),
+    ("answers", VALUES),
+    ("instant", VALUES),
+    ("initial", VALUES),
+    ("tolerance", EXPR),
+):
+    simple(_name, _node)
+
+
+@section("given")
+def given_schema() -> dict:
+    """A unit, or ``{unit, value}``."""
+    spec = keyed(GIVEN_KEYS, {"unit": UNIT, "value": EXPR}, doc="given/unit and value")
+    return named({"oneOf": [UNIT, spec]}, "given")
+
+
+@section("coordinates")
+def coordinates_schema() -> dict:
+    """Names with their units, or a plain list of names."""
+    return {"oneOf": [named(UNIT), NAMES], "$doc": "coordinates"}
+
+
+@section("speeds")
+def speeds_schema() -> dict:
+    """Names of generalized speeds, each an expression."""
+    return named(EXPR, "speeds")
+
+
+@section("frames")
+def frames_schema() -> dict:
+    """Frames: a parent and an angle, rotations, or an axis and an angle."""
+    rotations = {"type": "array", "items": {"type": "array", "items": EXPR, "minItems": 2}}
+    frame = keyed(
+        FRAME_KEYS,
         {
             "parent": documented(NAME, "frames/parent"),
             "angle": EXPR,
             "axis": documented(EXPRS, "frames/axis"),
-            "rotations": documented(
-                {"type": "array", "items": {"type": "array", "items": EXPR, "minItems": 2}},
-                "frames/rotations",
-            ),
-        }
+            "rotations": documented(rotations, "frames/rotations"),
+        },
     )
+    return named(frame, "frames")
+
+
+@section("points")
+def points_schema() -> dict:
+    """Points, each a vector (components, or ``{in, from, components}``)."""
+    return named(vector(), "points")
+
+
+@section("bodies")
+def bodies_schema() -> dict:
+    """Bodies: a mass and a centre, an inertia with an angle (planar) or a frame (3D)."""
     inertia = {
         "oneOf": [EXPR, EXPRS, {"type": "array", "items": EXPRS}],
         "$doc": "bodies/inertia",
     }
-    body = obj(
+    body = keyed(
+        BODY_KEYS,
         {
             "mass": documented(EXPR, "bodies/mass"),
             "center": documented(NAME, "bodies/center"),
@@ -90,8 +190,14 @@ def structure() -> dict:
         },
         ["mass", "center"],
     )
-    ends = {"oneOf": [NAME, NAMES]}
-    friction = obj(
+    return named(body, "bodies")
+
+
+@section("forces")
+def forces_schema() -> dict:
+    """Forces: on a body or between two, at a point, a vector or kinetic friction."""
+    friction = keyed(
+        FRICTION_KEYS,
         {
             "mu": documented(EXPR, "forces/friction/mu"),
             "normal": documented(EXPR, "forces/friction/normal"),
@@ -100,97 +206,112 @@ def structure() -> dict:
         ["mu", "normal", "slip"],
         "forces/friction",
     )
-    force = obj(
+    force = keyed(
+        FORCE_KEYS,
         {
             "body": documented(NAME, "forces/body"),
             "between": documented(NAMES, "forces/between"),
-            "at": documented(ends, "forces/at"),
+            "at": documented(ENDS, "forces/at"),
             "vector": vector("forces/vector"),
             "friction": friction,
-        }
+        },
     )
-    couple = obj(
-        {"body": NAME, "moment": documented({"oneOf": [EXPR, EXPRS]}, "couples/moment")},
-        ["body", "moment"],
-    )
-    spring = obj(
+    return named(force, "forces")
+
+
+@section("couples")
+def couples_schema() -> dict:
+    """Couples: a body and a moment (a scalar, or a 3D vector)."""
+    moment = documented({"oneOf": [EXPR, EXPRS]}, "couples/moment")
+    couple = keyed(COUPLE_KEYS, {"body": NAME, "moment": moment}, ["body", "moment"])
+    return named(couple, "couples")
+
+
+@section("springs")
+def springs_schema() -> dict:
+    """Springs and dampers: their ends, stiffness, natural length, damping."""
+    spring = keyed(
+        SPRING_KEYS,
         {
             "body": NAME,
             "between": NAMES,
-            "at": ends,
+            "at": ENDS,
             "anchor": documented(NAME, "springs/anchor"),
             "stiffness": documented(EXPR, "springs/stiffness"),
             "natural_length": documented(EXPR, "springs/natural_length"),
             "damping": documented(EXPR, "springs/damping"),
             "length": documented(EXPR, "springs/length"),
-        }
+        },
     )
-    contact = obj(
+    return named(spring, "springs")
+
+
+@section("contacts")
+def contacts_schema() -> dict:
+    """Contacts: a kind (from the scene's table of kinds) and what that kind takes."""
+    contact = keyed(
+        CONTACT_KEYS,
         {
             "body": NAME,
             "between": NAMES,
-            "at": ends,
-            "kind": documented({"enum": ["rolling", "pin", "slider", "string"]}, "contacts/kind"),
+            "at": ENDS,
+            "kind": documented({"enum": list(CONTACT_KINDS)}, "contacts/kind"),
             "normal": documented(EXPRS, "contacts/normal"),
             "over": documented(NAMES, "contacts/over"),
             "lengths": documented(EXPRS, "contacts/lengths"),
         },
         ["kind"],
     )
-    given = {
-        "oneOf": [
-            unit,
-            obj({"unit": unit, "value": EXPR}, doc="given/unit and value"),
-        ]
-    }
-    rubric = obj(
-        {
-            "force": documented({"type": "number", "minimum": 0}, "rubric/force"),
-            "dof": documented({"type": "number", "minimum": 0}, "rubric/dof"),
-            "equation": documented({"type": "number", "minimum": 0}, "rubric/equation"),
-            "answer": documented({"type": "number", "minimum": 0}, "rubric/answer"),
-            "partial": documented(
-                named({"type": "number", "minimum": 0, "maximum": 1}), "rubric/partial"
-            ),
-        },
-        doc="rubric",
-    )
-    top = {
-        "title": documented({"type": "string"}, "title"),
-        "student": documented({"type": ["string", "number"]}, "student"),
-        "dimension": documented({"enum": [2, 3]}, "dimension"),
-        "given": named(given, "given"),
-        "coordinates": {"oneOf": [named(unit), NAMES], "$doc": "coordinates"},
-        "speeds": named(EXPR, "speeds"),
-        "frames": named(frame, "frames"),
-        "points": named(vector(), "points"),
-        "bodies": named(body, "bodies"),
-        "forces": named(force, "forces"),
-        "couples": named(couple, "couples"),
-        "springs": named(spring, "springs"),
-        "contacts": named(contact, "contacts"),
-        "gravity": vector("gravity"),
-        "unknowns": documented(NAMES, "unknowns"),
-        "constraints": documented(EXPRS, "constraints"),
-        "moments": named(NAME, "moments"),
-        "equations": documented({"type": "array", "items": {"type": "string"}}, "equations"),
-        "answers": documented({"type": "object", "additionalProperties": EXPR}, "answers"),
-        "instant": documented({"type": "object", "additionalProperties": EXPR}, "instant"),
-        "initial": documented({"type": "object", "additionalProperties": EXPR}, "initial"),
-        "tolerance": documented(EXPR, "tolerance"),
-        "rubric": rubric,
-        "draw": named({"type": "number"}, "draw"),
-        "lint": obj(
-            {"disable": documented({"type": "array", "items": {"type": "string"}}, "lint/disable")},
-            doc="lint",
-        ),
-    }
+    return named(contact, "contacts")
+
+
+@section("gravity")
+def gravity_schema() -> dict:
+    """Gravity, a vector."""
+    return vector("gravity")
+
+
+@section("moments")
+def moments_schema() -> dict:
+    """For each body, the point its moments are taken about."""
+    return named(NAME, "moments")
+
+
+@section("rubric")
+def rubric_schema() -> dict:
+    """A key's points per part, and partial credit per diagnosis kind."""
+    points = {"type": "number", "minimum": 0}
+    fraction = named({"type": "number", "minimum": 0, "maximum": 1})
+    properties = {k: documented(points, f"rubric/{k}") for k in RUBRIC_KEYS if k != "partial"}
+    properties["partial"] = documented(fraction, "rubric/partial")
+    return keyed(RUBRIC_KEYS, properties, doc="rubric")
+
+
+@section("draw")
+def draw_schema() -> dict:
+    """The configuration drawn: a number for each name."""
+    return named({"type": "number"}, "draw")
+
+
+@section("lint")
+def lint_schema() -> dict:
+    """The lint checks silenced in this file."""
+    return keyed(LINT_KEYS, {"disable": documented(TEXTS, "lint/disable")}, doc="lint")
+
+
+def structure() -> dict:
+    """The schema without its words: ``$doc`` marks where each section's text goes.
+
+    Its top-level keys are the scene's sections, in ``TOP_LEVEL_KEYS`` order.
+    """
+    if set(SECTION_SCHEMAS) != set(TOP_LEVEL_KEYS):
+        raise ValueError(f"no schema for {set(TOP_LEVEL_KEYS) ^ set(SECTION_SCHEMAS)}")
     return {
         "$schema": "http://json-schema.org/draft-07/schema#",
         "$id": SCHEMA_ID,
         "title": "fbdcheck problem file (version 1)",
         "type": "object",
-        "properties": top,
+        "properties": {name: SECTION_SCHEMAS[name]() for name in TOP_LEVEL_KEYS},
         "required": ["bodies"],
         "additionalProperties": False,
     }
@@ -271,6 +392,7 @@ def build_schema(markdown: str) -> dict:
 
 
 def schema_text(schema: dict) -> str:
+    """The schema as the packaged file spells it."""
     return json.dumps(schema, indent=2, ensure_ascii=False) + "\n"
 
 

@@ -8,28 +8,48 @@ student's constraints among the coordinates the contacts relate are checked
 against these: ``y = -r*theta`` for a yo-yo whose contact gives
 ``y' = r*theta'`` is flagged, and not used. A constraint on other coordinates
 (no slip on the pulley) is an additional fact and is kept.
+
+Each kind of :class:`~fbdcheck.scene.ContactKind` has its module here, named after
+it (``rolling``, ``pin``, ``slider``, ``string``), whose ``constraints`` function
+:data:`CONSTRAINTS` registers under the kind.
+
+>>> sorted(kind.value for kind in CONSTRAINTS)
+['pin', 'rolling', 'slider', 'string']
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from importlib import import_module
 
 import sympy
 
-from ..load import Scalar
-from .energy import dot, material_velocity
-from .kinematics import Reduction, reduce_constraints, time_derivative, vanishes
-from .model import Model
+from ...load import Scalar
+from ...scene import Contact, ContactKind
+from ..kinematics import Reduction, reduce_constraints, time_derivative, vanishes
+from ..model import Model
+
+ConstraintRule = Callable[[Model, Reduction, Contact], list[sympy.Expr]]
+
+CONSTRAINTS: dict[ContactKind, ConstraintRule] = {
+    kind: import_module(f"{__name__}.{kind.value}").constraints for kind in ContactKind
+}
+"""Each contact kind's constraint function: its velocity-level constraints, given the
+model, the identity reduction and the contact (from the module named after the kind)."""
 
 
 @dataclass
 class Contradiction:
+    """A student's constraint that does not follow from the declared contacts."""
+
     constraint: Scalar  # the student's constraint
     contact: str
     implied: str  # what the contacts give, as text
 
     @property
     def message(self) -> str:
+        """The sentence the report shows."""
         return (
             f"the constraint {self.constraint.text} does not follow from the contact "
             f"{self.contact!r}, which gives {self.implied}"
@@ -41,33 +61,9 @@ def contact_constraints(model: Model) -> list[tuple[Scalar, sympy.Expr]]:
     identity = Reduction(model.coordinates)
     out = []
     for contact in model.scene.contacts:
-        if contact.kind.text == "string":
-            out.append((contact.name, sympy.expand(string_rate(model, identity, contact))))
-            continue
-        v = material_velocity(model, identity, contact.body.text, contact.at.text)
-        if contact.other is not None:  # relative to the other body's point there
-            w = material_velocity(model, identity, contact.other.text, contact.at.text)
-            v = tuple(a - b for a, b in zip(v, w, strict=True))
-        if contact.kind.text == "slider":
-            parts = [dot(v, model.contact_normals[contact.name.text])]
-        else:
-            parts = list(v)
-        out += [(contact.name, sympy.expand(p)) for p in parts if not vanishes(p)]
+        rule = CONSTRAINTS[ContactKind(contact.kind.text)]
+        out += [(contact.name, e) for e in rule(model, identity, contact)]
     return out
-
-
-def string_rate(model: Model, identity: Reduction, contact) -> sympy.Expr:  # noqa: ANN001
-    """d/dt of the two strand lengths of a string over a fixed pulley: Σ u·v = 0."""
-    total = sympy.Integer(0)
-    ends = [
-        (contact.body.text, contact.at.text, contact.over[0]),
-        (contact.other.text, contact.other_at.text, contact.over[1]),
-    ]
-    for i, (body, at, fixed) in enumerate(ends):
-        d = tuple(p - q for p, q in zip(model.points[at], model.points[fixed.text], strict=True))
-        length = model.string_lengths.get((contact.name.text, i), sympy.sqrt(dot(d, d)))
-        total += dot(d, material_velocity(model, identity, body, at)) / length
-    return sympy.together(total)
 
 
 def checked_constraints(
@@ -95,5 +91,6 @@ def checked_constraints(
 
 
 def _coordinates(model: Model, expr: sympy.Expr) -> set[str]:
+    """The coordinates ``expr`` depends on (directly or through their rates)."""
     names = {str(s).rstrip("'") for s in expr.free_symbols}
     return names & set(model.coordinates)

@@ -1,0 +1,116 @@
+"""Section readers for what acts on the bodies: forces (given by components or as
+kinetic friction), couples, springs and dampers, and gravity."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from ..load import Mapping, Node, Scalar, Sequence, cut, quote
+from .objects import Couple, Force, FrictionSpec, Scene, Spring, VectorSpec
+from .references import SceneReader
+
+if TYPE_CHECKING:
+    from .sections import Section
+
+
+def read_forces(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
+    """``forces: {F: {body | between, at, vector | friction}}``."""
+    node = root.get(section.name)
+    for key, spec in r.named_specs(node, section.name, section.item, section.keys):
+        bodies = r.acted_on(spec, key, scene, "force")
+        at = r.scalar(spec.get("at"), "at")
+        ok = bodies is not None
+        if at is not None and not r.point_ref(at, scene, "at"):
+            ok = False
+        if bodies is not None and len(bodies) == 2 and at is None:
+            r.error(key, f"interaction {quote(key.text)} needs at: (the point where it acts)")
+            ok = False
+        friction = spec.get("friction")
+        if friction is not None and spec.get("vector") is not None:
+            r.error(key, f"force {quote(key.text)} has vector: and friction: — give one")
+            continue
+        if friction is not None:
+            vec = kinetic_friction(r, friction, key, scene, section.parts["friction"])
+        else:
+            vec = r.vector(spec.get("vector"), f"vector of force {cut(key.text)}", key, scene)
+        if ok and vec is not None and bodies:
+            reaction = bodies[1] if len(bodies) == 2 else None
+            scene.forces.append(Force(key, bodies[0], at, vec, reaction))
+
+
+def kinetic_friction(
+    r: SceneReader, node: Node, key: Scalar, scene: Scene, allowed: tuple[str, ...]
+) -> VectorSpec | None:
+    """``friction: {mu, normal, slip}``: μ·N against the stated slip direction."""
+    spec = r.mapping(node, f"friction of {cut(key.text)}")
+    if spec is None:
+        return None
+    r.keys(spec, allowed, f"friction of {quote(key.text)}")
+    mu, normal = r.scalar(spec.get("mu"), "mu"), r.scalar(spec.get("normal"), "normal")
+    slip = r.vector(spec.get("slip"), "slip direction", node, scene)
+    if mu is None or normal is None or slip is None:
+        if spec.get("mu") is None or spec.get("normal") is None:
+            r.error(node, "friction needs mu:, normal: (the normal force) and slip:")
+        return None
+    return FrictionSpec(slip.components, slip.node, slip.frame, None, mu, normal)
+
+
+def read_couples(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
+    """``couples: {M: {body, moment}}``; planar, a scalar (ccw); 3D, a vector."""
+    node = root.get(section.name)
+    for key, spec in r.named_specs(node, section.name, section.item, section.keys):
+        body = r.scalar(spec.get("body"), "body")
+        if spec.get("moment") is None:
+            r.error(key, f"couple {quote(key.text)} has no moment:")
+            continue
+        if scene.dimension == 3:
+            moment = r.vector(spec.get("moment"), f"moment of couple {cut(key.text)}", key, scene)
+        else:
+            moment = r.scalar(spec.get("moment"), "moment")
+        if r.body_ref(body, scene, "body") and body and moment:
+            scene.couples.append(Couple(key, body, moment))
+
+
+def read_springs(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
+    """``springs: {s: {body + anchor | between, at, stiffness, damping, ...}}``."""
+    node = root.get(section.name)
+    for key, spec in r.named_specs(node, section.name, section.item, section.keys):
+        bodies = r.acted_on(spec, key, scene, "spring")
+        at_node = spec.get("at")
+        points = (
+            [r.scalar(n, "a point") for n in r.sequence(at_node, "at")]
+            if isinstance(at_node, Sequence)
+            else [r.scalar(at_node, "at")]
+        )
+        anchor = r.scalar(spec.get("anchor"), "anchor")
+        if bodies is None:
+            continue
+        if len(points) != len(bodies) or any(p is None for p in points):
+            where = "at: [P, Q], one point per body" if len(bodies) == 2 else "at: P"
+            r.error(at_node or key, f"spring {quote(key.text)} needs {where}")
+            continue
+        if (len(bodies) == 1) != (anchor is not None):
+            r.error(
+                key,
+                f"spring {quote(key.text)} on one body needs anchor: (its fixed "
+                "end); between two bodies it has none",
+            )
+            continue
+        ends = [*points, anchor] if anchor is not None else points
+        if not all(r.point_ref(p, scene, "at") for p in ends):
+            continue
+        stiffness, damping = (r.scalar(spec.get(k), k) for k in ("stiffness", "damping"))
+        if stiffness is None and damping is None:
+            r.error(key, f"spring {quote(key.text)} needs stiffness:, damping: or both")
+            continue
+        natural_length = r.scalar(spec.get("natural_length"), "natural_length")
+        length = r.scalar(spec.get("length"), "length")
+        spring = Spring(key, bodies, points, anchor, stiffness, natural_length, damping, length)
+        scene.springs.append(spring)
+
+
+def read_gravity(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
+    """``gravity: [gx, gy]``: each body's weight, mass × gravity, at its centre."""
+    node = root.get(section.name)
+    if node is not None:
+        scene.gravity = r.vector(node, section.name, node, scene)

@@ -1,0 +1,60 @@
+"""Section readers for what is about the file rather than the physics: its title, the
+student, a key's rubric, the configuration drawn and the lint checks silenced."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from ..load import Mapping, Scalar, cut, quote
+from .nodes import finite_number
+from .objects import Scene
+from .references import SceneReader
+
+if TYPE_CHECKING:
+    from .sections import Section
+
+
+def read_title(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
+    """``title:``, any single value (anything else is ignored)."""
+    title = root.get(section.name)
+    if isinstance(title, Scalar):
+        scene.title = title.text
+
+
+def read_student(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
+    """``student:``, who submitted the file (batch grading)."""
+    scene.student = r.scalar(root.get(section.name), section.name)
+
+
+def read_rubric(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
+    """``rubric:``, a key's points per part; its numbers readable (grading checks the rest)."""
+    scene.rubric = r.mapping(root.get(section.name), section.name)
+    if scene.rubric is not None:
+        r.keys(scene.rubric, section.keys, section.name)
+        r.literals(scene.rubric)
+
+
+def read_draw(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
+    """``draw: {name: number}``, the configuration drawn; each value a finite number."""
+    for key, value in r.entries(root.get(section.name), section.name):
+        number = r.scalar(value, f"draw {cut(key.text)}")
+        if number is None:
+            continue
+        if not finite_number(number.text):
+            r.error(
+                number,
+                f"draw: {cut(key.text)} must be a finite number, not {quote(number.text)}",
+            )
+            continue
+        scene.draw[key.text] = number
+
+
+def read_lint(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
+    """``lint: {disable: [ids]}``, the lint checks silenced in this file."""
+    lint = r.mapping(root.get(section.name), section.name)
+    if lint is None:
+        return
+    r.keys(lint, section.keys, section.name)
+    for item in r.sequence(lint.get("disable"), "lint disable"):
+        if (s := r.scalar(item, "a check id")) is not None:
+            scene.lint_disable.append(s)

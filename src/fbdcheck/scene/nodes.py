@@ -1,0 +1,189 @@
+"""The node reader: YAML-shape primitives that check a node and record located errors.
+
+Nothing here knows what a body or a force is: a :class:`NodeReader` checks that a
+node is a mapping, a list or a single value, that a mapping has only the allowed
+keys, that a name is plain — and :meth:`NodeReader.named_specs` walks a section of
+``name: {spec}`` entries, the shape most sections share.
+
+>>> from fbdcheck.load import parse_yaml
+>>> r = NodeReader()
+>>> [k.text for k, _ in r.named_specs(parse_yaml("a: {x: 1}\\n2b: {}\\n"), "s", "item", ("x",))]
+['a']
+>>> [e.message for e in r.errors]
+["item name '2b' must be a plain name (letters, digits, _)"]
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+
+from ..load import BOOLEAN_WORDS, Mapping, Node, Scalar, Sequence, SourceError, cut, quote
+
+MAX_HINT_NAME = 100  # longer words get no "did you mean" (difflib is quadratic in length)
+
+
+def did_you_mean(word: str, choices: list[str] | tuple[str, ...]) -> str:
+    """``"; did you mean 'P'?"`` when a close match exists, else ``""``."""
+    from difflib import get_close_matches
+
+    if len(word) > MAX_HINT_NAME:
+        return ""
+    names = [c for c in choices if len(c) <= MAX_HINT_NAME]
+    close = get_close_matches(word, names, n=1, cutoff=0.5)
+    return f"; did you mean {quote(close[0])}?" if close else ""
+
+
+def listing(names: list[str], most: int = 10) -> str:
+    """The first ``most`` names, comma-separated, each cut short: ``"A, B, C, …"``."""
+    shown = [cut(n, 20) for n in names[:most]]
+    return ", ".join(shown + (["…"] if len(names) > most else []))
+
+
+def size(node: Node | None) -> int:
+    """The number of entries of a mapping or items of a list (0 for anything else)."""
+    if isinstance(node, Mapping):
+        return len(node.entries)
+    if isinstance(node, Sequence):
+        return len(node.items)
+    return 0
+
+
+def finite_number(text: str) -> bool:
+    """A decimal number that is finite and small enough to read (``nan``, ``1e999`` are not)."""
+    from ..expressions import literal_error
+
+    try:
+        value = float(text)
+    except ValueError:
+        return False
+    return math.isfinite(value) and literal_error(text.strip()) is None
+
+
+class NodeReader:
+    """Checks the shape of nodes; every problem found is appended to :attr:`errors`."""
+
+    def __init__(self) -> None:
+        self.errors: list[SourceError] = []
+
+    def error(self, node: Node, message: str) -> None:
+        """Record ``message`` at the line and column of ``node``."""
+        self.errors.append(node.error(message))
+
+    def mapping(self, node: Node | None, what: str) -> Mapping | None:
+        """``node`` as a mapping (an empty value is an empty mapping), or None."""
+        if node is None:
+            return None
+        if isinstance(node, Mapping):
+            return node
+        if isinstance(node, Scalar) and node.kind == "null":
+            return Mapping(node.line, node.column)
+        self.error(node, f"{what} must be a mapping (name: value)")
+        return None
+
+    def sequence(self, node: Node | None, what: str) -> list[Node]:
+        """The items of ``node`` as a list (an empty value has none)."""
+        if node is None:
+            return []
+        if isinstance(node, Sequence):
+            return node.items
+        if isinstance(node, Scalar) and node.kind == "null":
+            return []
+        self.error(node, f"{what} must be a list (one '- item' per line)")
+        return []
+
+    def scalar(self, node: Node | None, what: str) -> Scalar | None:
+        """``node`` as a single, non-empty value (a quoted empty string counts), or None."""
+        if node is None:
+            return None
+        if isinstance(node, Scalar):
+            if node.kind == "null" and not node.quoted:
+                self.error(node, f"{what} is empty")
+                return None
+            return node
+        self.error(node, f"{what} must be a single value, not a {type(node).__name__.lower()}")
+        return None
+
+    def keys(self, mapping: Mapping, allowed: tuple[str, ...], what: str) -> None:
+        """Each key of ``mapping`` one of ``allowed``; an unknown one gets a hint."""
+        for key, _ in mapping.entries:
+            if key.text not in allowed:
+                hint = did_you_mean(key.text, allowed)
+                if key.text.lower() in BOOLEAN_WORDS and not hint:
+                    hint = (
+                        " (note: YAML 1.1 reads this word as a boolean; fbdcheck keeps it as text)"
+                    )
+                if not hint:
+                    hint = f"; expected one of: {', '.join(allowed)}"
+                self.error(key, f"unknown key {quote(key.text)} in {what}{hint}")
+
+    def name(self, key: Scalar, what: str) -> bool:
+        """Whether ``key`` is a plain name (letters, digits, _; not starting with a digit)."""
+        text = key.text
+        if (
+            not text
+            or not (text[0].isalpha() or text[0] == "_")
+            or not text.replace("_", "a").isalnum()
+        ):
+            self.error(key, f"{what} name {quote(text)} must be a plain name (letters, digits, _)")
+            return False
+        return True
+
+    def entries(self, node: Node | None, what: str) -> list[tuple[Scalar, Node]]:
+        """The ``key: value`` entries of a mapping section (none if absent or not a mapping)."""
+        m = self.mapping(node, what)
+        return m.entries if m else []
+
+    def named(
+        self, node: Node | None, what: str, item: str, reserved: dict[str, str] | None = None
+    ) -> Iterator[tuple[Scalar, Node]]:
+        """The ``name: value`` entries of section ``what`` whose name is plain and not
+        ``reserved`` (a reserved name is reported with its message)."""
+        for key, value in self.entries(node, what):
+            if not self.name(key, item):
+                continue
+            if reserved and key.text in reserved:
+                self.error(key, reserved[key.text])
+                continue
+            yield key, value
+
+    def named_specs(
+        self,
+        node: Node | None,
+        what: str,
+        item: str,
+        allowed: tuple[str, ...],
+        *,
+        name_first: bool = False,
+        reserved: dict[str, str] | None = None,
+    ) -> Iterator[tuple[Scalar, Mapping]]:
+        """The ``name: {spec}`` entries of section ``what``: each value a mapping, each name
+        plain and not ``reserved``, each spec's keys checked against ``allowed``.
+
+        The value is checked before the name (and a bad value hides a bad name), unless
+        ``name_first``; a reserved name is reported with its message, its keys unchecked.
+        """
+        for key, value in self.entries(node, what):
+            if name_first and not self.name(key, item):
+                continue
+            spec = self.mapping(value, f"{item} {cut(key.text)}")
+            if spec is None or not (name_first or self.name(key, item)):
+                continue
+            if reserved and key.text in reserved:
+                self.error(key, reserved[key.text])
+                continue
+            self.keys(spec, allowed, f"{item} {quote(key.text)}")
+            yield key, spec
+
+    def literals(self, node: Node) -> None:
+        """Each number in ``node`` (and below) small enough to read (a rubric's points)."""
+        from ..expressions import literal_error
+
+        if isinstance(node, Mapping):
+            for _, value in node.entries:
+                self.literals(value)
+        elif isinstance(node, Sequence):
+            for item in node.items:
+                self.literals(item)
+        elif isinstance(node, Scalar) and (problem := literal_error(node.text.strip())):
+            self.error(node, problem)

@@ -1,0 +1,158 @@
+"""The validated scene's objects: what the student drew, every leaf still located text."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..load import Mapping, Node, Scalar
+
+INERTIAL = "N"  # the inertial frame, never declared
+CENTER = "C"  # a body's centre of mass, in moments:
+ICR = "ICR"  # the instantaneous centre of rotation, in moments:
+AXES = ("x", "y", "z")
+
+
+@dataclass
+class Given:
+    """A given quantity: its unit and, optionally, its value."""
+
+    name: Scalar
+    unit: Scalar | None
+    value: Scalar | None
+
+
+@dataclass
+class Coordinate:
+    """A generalized coordinate and its unit (if stated)."""
+
+    name: Scalar
+    unit: Scalar | None
+
+
+@dataclass
+class VectorSpec:
+    """Components, in the inertial frame or in ``frame``; a point may be ``origin`` + vector."""
+
+    components: list[Scalar]
+    node: Node
+    frame: Scalar | None = None
+    origin: Scalar | None = None
+
+
+@dataclass
+class FrictionSpec(VectorSpec):
+    """Kinetic friction: magnitude mu*normal, opposite to the slip direction (components)."""
+
+    mu: Scalar | None = None
+    normal: Scalar | None = None
+
+
+@dataclass
+class Frame:
+    """A frame rotating relative to its parent: successive body-fixed rotations."""
+
+    name: Scalar
+    parent: Scalar | None  # None: the inertial frame N
+    rotations: list[tuple[Scalar, Scalar]]  # (axis x|y|z, angle expression)
+    axis: list[Scalar] | None = None  # axis-angle: one turn by ``angle`` about this axis
+
+
+@dataclass
+class Body:
+    """A rigid body (with inertia) or a particle (without)."""
+
+    name: Scalar
+    mass: Scalar
+    center: Scalar
+    inertia: Scalar | list[Scalar] | list[list[Scalar]] | None
+    angle: Scalar | None
+    frame: Scalar | None = None  # 3D: the body-fixed frame
+    about: Scalar | None = None  # the point the inertia is given about (default: the centre)
+
+    @property
+    def is_particle(self) -> bool:
+        """No inertia: a point mass."""
+        return self.inertia is None
+
+
+@dataclass
+class Force:
+    """A force on a body at a point; ``between`` two bodies, a pair (third law)."""
+
+    name: Scalar
+    body: Scalar
+    at: Scalar | None  # None: the body's centre
+    vector: VectorSpec
+    reaction_on: Scalar | None = None  # `between: [A, B]`: B feels the opposite force
+
+
+@dataclass
+class Spring:
+    """A linear spring and/or damper from point ``at[0]`` of ``bodies[0]`` to the other end."""
+
+    name: Scalar
+    bodies: list[Scalar]  # one body (the other end is the fixed ``anchor``) or two
+    at: list[Scalar]  # the attachment point on each body
+    anchor: Scalar | None
+    stiffness: Scalar | None
+    natural_length: Scalar | None
+    damping: Scalar | None
+    length: Scalar | None
+
+
+@dataclass
+class Contact:
+    """A kinematic fact: the body's material point at ``at`` is at rest (rolling, pin) or
+    slides along a surface (slider: no velocity along ``normal``) — relative to the
+    ``other`` body's material point there, when the contact is ``between`` two bodies."""
+
+    name: Scalar
+    body: Scalar
+    at: Scalar
+    kind: Scalar
+    normal: VectorSpec | None = None
+    # string: from ``at`` on ``body`` over fixed points ``over`` to ``other_at`` on ``other``
+    other: Scalar | None = None
+    other_at: Scalar | None = None
+    over: list[Scalar] | None = None
+    lengths: list[Scalar] | None = None  # the two strand lengths (optional, checked)
+
+
+@dataclass
+class Couple:
+    """A pure moment on a body."""
+
+    name: Scalar
+    body: Scalar
+    moment: Scalar | VectorSpec  # planar: a scalar (ccw); 3D: a vector
+
+
+@dataclass
+class Scene:
+    """A problem as the student described it; every leaf remembers its line and column."""
+
+    title: str = ""
+    student: Scalar | None = None  # who submitted it (batch grading)
+    rubric: Mapping | None = None  # a key's points per part (validated by grading)
+    lint_disable: list[Scalar] = field(default_factory=list)  # lint checks silenced here
+    draw: dict[str, Scalar] = field(default_factory=dict)  # the configuration drawn: name -> value
+    dimension: int = 2
+    given: dict[str, Given] = field(default_factory=dict)
+    coordinates: dict[str, Coordinate] = field(default_factory=dict)
+    speeds: dict[str, Scalar] = field(default_factory=dict)  # generalized speeds, as rates
+    frames: dict[str, Frame] = field(default_factory=dict)
+    points: dict[str, VectorSpec] = field(default_factory=dict)
+    bodies: dict[str, Body] = field(default_factory=dict)
+    forces: list[Force] = field(default_factory=list)
+    couples: list[Couple] = field(default_factory=list)
+    springs: list[Spring] = field(default_factory=list)
+    contacts: list[Contact] = field(default_factory=list)
+    gravity: VectorSpec | None = None
+    unknowns: list[Scalar] = field(default_factory=list)
+    constraints: list[Scalar] = field(default_factory=list)
+    moments: dict[str, Scalar] = field(default_factory=dict)
+    equations: list[Scalar] = field(default_factory=list)
+    answers: list[tuple[Scalar, Scalar]] = field(default_factory=list)
+    instant: list[tuple[Scalar, Scalar]] = field(default_factory=list)
+    initial: list[tuple[Scalar, Scalar]] = field(default_factory=list)
+    tolerance: Scalar | None = None

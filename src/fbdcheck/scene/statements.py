@@ -1,0 +1,60 @@
+"""Section readers for what the student states: the unknowns, the constraints and
+equations, the point each body's moments are taken about, the answers, the instant
+and initial values, and the tolerance."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from ..load import Mapping, Scalar, cut, quote
+from .objects import CENTER, ICR, Scene
+from .references import SceneReader
+
+if TYPE_CHECKING:
+    from .sections import Section
+
+
+def read_unknowns(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
+    """``unknowns: [name, ...]``, each a plain name."""
+    for item in r.sequence(root.get(section.name), section.name):
+        s = r.scalar(item, "an unknown")
+        if s is not None and r.name(s, section.item):
+            scene.unknowns.append(s)
+
+
+def read_texts(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
+    """``constraints:`` or ``equations:``, a list of texts (parsed in the next stage)."""
+    target: list[Scalar] = getattr(scene, section.name)
+    for item in r.sequence(root.get(section.name), section.name):
+        s = r.scalar(item, section.item)
+        if s is not None:
+            target.append(s)
+
+
+def read_moments(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
+    """``moments: {body: point}``: C, ICR or a declared point, for a rigid body."""
+    for key, value in r.entries(root.get(section.name), section.name):
+        point = r.scalar(value, f"moment point of {cut(key.text)}")
+        if not r.body_ref(key, scene, "moments for") or point is None:
+            continue
+        if scene.bodies[key.text].is_particle:
+            r.error(
+                key,
+                f"{quote(key.text)} is a particle (no inertia:), so it has no moment equation",
+            )
+        elif point.text in (CENTER, ICR) or r.point_ref(point, scene, "moment point"):
+            scene.moments[key.text] = point
+
+
+def read_values(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
+    """``answers:``, ``instant:`` or ``initial:``, a mapping of expression -> value."""
+    target: list[tuple[Scalar, Scalar]] = getattr(scene, section.name)
+    for k, v in r.entries(root.get(section.name), section.name):
+        s = r.scalar(v, f"{section.name}: {cut(k.text)}")
+        if s is not None:
+            target.append((k, s))
+
+
+def read_tolerance(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
+    """``tolerance:``, a single value (checked as a number in the next stage)."""
+    scene.tolerance = r.scalar(root.get(section.name), section.name)

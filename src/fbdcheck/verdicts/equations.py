@@ -1,0 +1,222 @@
+"""The verdict on one student equation: matches, combination, wrong, vacuous, undecided.
+
+The equation is prepared like the reference (:mod:`.references`) and its row
+tested for membership in the reference span. What is not in the span may
+still be right in a weaker sense — a kinematic relation whose rate follows
+from the constraints, an energy equation whose rate is a combination (a first
+integral), an equation right for the given values — or be undecidable by the
+exact test; each case says so in its reason.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from fractions import Fraction
+
+import sympy
+
+from ..deadline import OutOfTime, limit
+from ..mechanics.model import Parsed
+from .engine import Membership, Row
+from .proof import certify
+from .references import DEFAULT_TIME_LIMIT, PreparedReference
+
+VERDICTS = ("matches", "combination", "wrong", "vacuous", "undecided", "unparsed")
+CORRECT = ("matches", "combination")
+
+UNDECIDABLE = {  # Membership.status -> why the rank test gives no verdict
+    "nonlinear": "it is not linear in the unknowns ({unknowns}), so the rank test does not apply",
+    "undefined": "it is undefined (division by zero) at every sample point",
+    "disagree": "the two independent sample points disagree",
+}
+
+
+@dataclass
+class EquationVerdict:
+    index: int  # 1-based, in file order
+    parsed: Parsed
+    verdict: str
+    target: int | None = None  # the reference equation it is proportional to
+    involved: list[int] = field(default_factory=list)  # reference rows of a combination
+    reason: str = ""
+    assumptions: list[str] = field(default_factory=list)
+    kinematic: bool = False
+    row: Row | None = None
+    first_integral: bool = False  # an energy or momentum equation, checked through its rate
+    rounding: str = ""  # "1/3 for 0.3333333333, to 1e-10": right if the decimals were exact
+
+    @property
+    def correct(self) -> bool:
+        return self.verdict in CORRECT
+
+
+class EquationJudge:
+    """Judges student equations against a prepared reference, each under a time limit."""
+
+    def __init__(self, prepared: PreparedReference, time_limit: float = DEFAULT_TIME_LIMIT):
+        self.prepared = prepared
+        self.time_limit = time_limit
+
+    def equation(self, index: int, parsed: Parsed) -> EquationVerdict:
+        """The verdict on equation ``index`` (``undecided`` when its time runs out)."""
+        if parsed.error is not None:
+            return EquationVerdict(index, parsed, "unparsed", reason=parsed.error.message)
+        try:
+            with limit(self.time_limit):
+                return self._equation(index, parsed)
+        except OutOfTime as exc:
+            return EquationVerdict(index, parsed, "undecided", reason=str(exc))
+
+    def _equation(self, index: int, parsed: Parsed) -> EquationVerdict:
+        prepared, tester = self.prepared, self.prepared.tester
+        residual = parsed.lhs - parsed.rhs  # type: ignore[operator]
+        kinematic = prepared.is_kinematic(residual)
+        expr, assumptions = prepared.prepare(residual)
+        row = tester.row(expr)
+        found = tester.membership(row)
+        verdict = EquationVerdict(
+            index, parsed, "wrong", assumptions=assumptions, kinematic=kinematic, row=row
+        )
+        if found.status in ("zero", "in_span") and not self._proved(row, found):
+            verdict.verdict = "undecided"
+            verdict.reason = (
+                "the exact test finds it correct, but sympy could not prove it symbolically"
+            )
+            return verdict
+        if found.status == "zero":
+            if tester.is_zero(residual):
+                verdict.verdict, verdict.reason = "vacuous", "it reduces to 0 = 0"
+            else:
+                verdict.verdict, verdict.kinematic = "matches", True
+            return verdict
+        if found.status == "in_span":
+            correct(verdict, found)
+            if prepared.instant:
+                general = prepared.membership(residual, instant=False)
+                if general.status != "in_span":
+                    verdict.reason = "it holds at the given instant, not in general"
+            return verdict
+        if found.status == "not_in_span":
+            return self._not_in_span(verdict, residual, found)
+        verdict.verdict = "undecided"
+        unknowns = ", ".join(map(str, prepared.unknowns))
+        verdict.reason = UNDECIDABLE[found.status].format(unknowns=unknowns)
+        return verdict
+
+    def _proved(self, row: Row, found: Membership) -> bool:
+        """In ``proof`` mode, whether sympy certifies the rank test's finding."""
+        if self.prepared.mode != "proof":
+            return True
+        try:
+            return certify(self.prepared.tester, row, found)
+        except OutOfTime:
+            raise
+        except Exception:  # sympy failing to simplify is "not proved", not a crash
+            return False
+
+    def _not_in_span(
+        self, verdict: EquationVerdict, residual: sympy.Expr, found: Membership
+    ) -> EquationVerdict:
+        prepared = self.prepared
+        red = prepared.mech.reduction
+        if verdict.kinematic and prepared.tester.is_zero(
+            prepared.prepare(red.derivative(residual))[0]
+        ):
+            verdict.verdict = "undecided"
+            verdict.reason = (
+                "its time derivative follows from the constraints, but the "
+                "constant of integration is not fixed by them"
+            )
+            return verdict
+        if verdict.kinematic:
+            integral = first_integral(prepared, verdict, residual)
+            if integral is not None:
+                return integral
+        if prepared.mech.model.given_values:
+            again = prepared.membership(residual, values=True)
+            if again.status == "in_span":
+                return correct(verdict, again, "correct for the given values")
+            if again.status == "zero":
+                verdict.verdict, verdict.reason = "vacuous", "it restates a given value"
+                return verdict
+        if verdict.parsed.decimal:
+            verdict.rounding = rounding(prepared, residual)
+        return self._unproven(verdict, residual, found)
+
+    def _unproven(
+        self, verdict: EquationVerdict, residual: sympy.Expr, found: Membership
+    ) -> EquationVerdict:
+        """Wrong — unless the test cannot prove it so (approximate values, implicit constraints)."""
+        if found.approximate:
+            verdict.verdict = "undecided"
+            verdict.reason = (
+                "it involves abs(), inverse trigonometric functions, logarithms or roots "
+                "that the exact test cannot decide; " + float_opinion(self.prepared, residual)
+            )
+        elif self.prepared.mech.reduction.implicit:
+            verdict.verdict = "undecided"
+            verdict.reason = (
+                "a constraint could not be solved for a coordinate, so the sample points do "
+                "not satisfy it and the test cannot prove the equation wrong"
+            )
+        return verdict
+
+
+def correct(verdict: EquationVerdict, found: Membership, note: str = "") -> EquationVerdict:
+    """Mark a verdict correct: ``matches`` one reference row, or a ``combination``."""
+    verdict.verdict = "matches" if found.proportional_to is not None else "combination"
+    verdict.target = found.proportional_to
+    verdict.involved = found.involved
+    verdict.reason = note
+    return verdict
+
+
+def float_opinion(prepared: PreparedReference, residual: sympy.Expr) -> str:
+    """The labelled fallback: what the float64 test says (reported, never a verdict)."""
+    status = prepared.membership(residual, mode="fast").status
+    if status in ("in_span", "zero"):
+        return "a floating-point check finds it correct"
+    if status == "not_in_span":
+        return "a floating-point check finds it does not hold"
+    return "a floating-point check cannot decide either"
+
+
+def rounding(prepared: PreparedReference, residual: sympy.Expr) -> str:
+    """If replacing long decimals by nearby simple fractions makes it correct, say how."""
+    swaps, worst = {}, 0.0
+    for r in residual.atoms(sympy.Rational):
+        if int(r.q) <= 1000 or sympy.factorint(int(r.q)).keys() - {2, 5}:
+            continue
+        near = Fraction(int(r.p), int(r.q)).limit_denominator(1000)
+        error = abs(float((Fraction(int(r.p), int(r.q)) - near) / near)) if near else 1.0
+        if 0 < error <= 1e-6:
+            swaps[r] = sympy.Rational(near.numerator, near.denominator)
+            worst = max(worst, error)
+    if not swaps or prepared.membership(residual.xreplace(swaps)).status != "in_span":
+        return ""
+    pairs = ", ".join(f"{v} for {float(k)!r}" for k, v in swaps.items())
+    return f"{pairs}, to {worst:.0e}"
+
+
+def first_integral(
+    prepared: PreparedReference, verdict: EquationVerdict, residual: sympy.Expr
+) -> EquationVerdict | None:
+    """An energy (or momentum) equation: right if its time derivative follows (EQ 18)."""
+    red = prepared.mech.reduction
+    rate = red.derivative(residual)
+    if prepared.membership(rate, instant=False).status not in ("in_span", "zero"):
+        return None
+    verdict.verdict, verdict.first_integral = "combination", True
+    verdict.row = prepared.tester.row(prepared.prepare(rate)[0])  # the power equation it implies
+    initial = prepared.mech.model.initial
+    if not initial:
+        verdict.reason = "its constant is not checked: the problem gives no initial: state"
+        return verdict
+    at_start = red.reduce(residual).xreplace(initial)
+    if prepared.tester.is_zero(at_start):
+        verdict.reason = "its constant matches the initial state"
+    else:
+        verdict.verdict = "wrong"
+        verdict.reason = "its rate is right but its constant is not: at the initial state"
+        verdict.reason += " the two sides differ"
+    return verdict

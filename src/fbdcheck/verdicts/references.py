@@ -1,0 +1,168 @@
+"""The reference equations of one scene, prepared for the rank tests of a mode.
+
+Preparing an expression reduces it to the free coordinates (through the
+constraints and any generalized speeds), evaluates it at the problem's instant
+(and, on request, at the given values) and clears denominators that contain
+unknowns. The prepared reference rows, and one :class:`RankTester` per
+(values, instant, mode), are made once per scene and shared by every verdict.
+"""
+
+from __future__ import annotations
+
+import sympy
+
+from ..load import InputInvalid
+from ..mechanics import Mechanics
+from ..mechanics.symbols import coordinate_symbol
+from .engine import Backend, FloatBackend, Membership, ModularBackend, RankTester
+from .modes import DEFAULT_MODE, MODES  # the registry of --check modes
+
+DEFAULT_TIME_LIMIT = 5.0  # seconds per equation, answer or sufficiency test
+
+
+def clear_denominators(
+    expr: sympy.Expr, unknowns: list[sympy.Symbol]
+) -> tuple[sympy.Expr, list[str]]:
+    """``m*g*cos(beta)/N - 1`` -> ``m*g*cos(beta) - N``, noting the assumption ``N ≠ 0``."""
+    u = set(unknowns)
+    if not any(p.exp.is_negative and p.base.free_symbols & u for p in expr.atoms(sympy.Pow)):
+        return expr, []
+    numerator, denominator = sympy.fraction(sympy.together(expr))
+    assumptions = [
+        f"{sympy.sstr(d)} ≠ 0" for d in sympy.Mul.make_args(denominator) if d.free_symbols & u
+    ]
+    return sympy.expand(numerator) if numerator.is_Add else numerator, assumptions
+
+
+def at_state(expr: sympy.Expr, state: dict[sympy.Symbol, sympy.Expr]) -> sympy.Expr:
+    """``expr`` at a state, keeping ``sin(pi/5)`` as it is: sympy would write it as the nested
+    radical ``sqrt(5/8 - sqrt(5)/8)``, whose branch the field cannot know, while the field
+    evaluates the sine of a rational multiple of π exactly (a root of unity)."""
+    kept = {
+        f: f.func(f.args[0].xreplace(state), evaluate=False)
+        for f in expr.atoms(sympy.sin, sympy.cos, sympy.tan, sympy.exp)
+        if f.args[0].free_symbols & state.keys()
+    }
+    return expr.xreplace(kept).xreplace(state)
+
+
+def checked_mode(mode: str) -> str:
+    """``mode`` if it is one of the registered :data:`MODES`; else ``ValueError``."""
+    if mode not in MODES:
+        raise ValueError(f"unknown mode {mode!r}; expected one of {', '.join(MODES)}")
+    return mode
+
+
+def checked_instant(mech: Mechanics) -> dict[sympy.Symbol, sympy.Expr]:
+    """The instant, after checking that it (and any initial state) fixes free coordinates."""
+    model, red = mech.model, mech.reduction
+    errors = []
+    for key, _ in [*model.scene.instant, *model.scene.initial]:
+        if coordinate_symbol(key.text.rstrip("'"), key.text.count("'")) in red.substitutions:
+            errors.append(
+                key.error(
+                    f"{key.text} is fixed by a constraint; give the state in the free "
+                    f"coordinates ({', '.join(red.free_positions)})"
+                )
+            )
+    if errors:
+        raise InputInvalid(errors)
+    return model.instant
+
+
+def backend_for(mech: Mechanics, mode: str) -> Backend:
+    """Field arithmetic for ``exact`` and ``proof``; float64 (at given values) for ``fast``."""
+    if mode == "fast":
+        values = mech.model.given_values
+        return FloatBackend({k: float(v) for k, v in values.items() if v.is_number})
+    return ModularBackend()
+
+
+class PreparedReference:
+    """The reference rows of one scene (Newton–Euler, then implicit constraints), prepared.
+
+    ``tester`` is the rank test in the scene's own mode, at the instant and
+    without given values; :meth:`tester_for` makes (once) the others.
+    """
+
+    def __init__(self, mech: Mechanics, seed: str = "0", mode: str = DEFAULT_MODE):
+        self.mech = mech
+        self.mode = checked_mode(mode)
+        self.seed = seed
+        self.unknowns = mech.unknowns
+        self.instant = checked_instant(mech)
+        self._testers: dict[tuple[bool, bool, str], RankTester] = {}
+        self.tester = self.tester_for()
+        self.reference = [row.expr for row in self.tester.reference]
+
+    @property
+    def newton_euler(self) -> int:
+        """How many reference rows are Newton–Euler equations (the rest: constraints)."""
+        return len(self.mech.reference)
+
+    @property
+    def labels(self) -> list[str]:
+        """A label per reference row: the equation, or the constraint differentiated."""
+        out = [r.label for r in self.mech.reference]
+        students = {id(c) for c in self.mech.model.scene.constraints}
+        for i, _ in self.mech.reduction.implicit:
+            source = self.mech.reduction.sources[i]
+            what = "constraint" if id(source) in students else "contact"
+            out.append(f"{what} {source.text!r}, differentiated")
+        return out
+
+    def prepare(
+        self, expr: sympy.Expr, values: bool = False, instant: bool = True
+    ) -> tuple[sympy.Expr, list[str]]:
+        """Reduce to free coordinates, apply the instant (and given values), clear denominators."""
+        if self.mech.model.speeds:  # generalized speeds -> coordinate rates
+            expr = expr.xreplace(self.mech.model.speeds)
+        e = self.mech.reduction.reduce(expr)
+        if instant and self.instant:
+            e = at_state(e, self.instant)
+        if values and self.mech.model.given_values:
+            e = e.xreplace(self.mech.model.given_values)
+        return clear_denominators(e, self.unknowns)
+
+    def tester_for(
+        self, values: bool = False, instant: bool = True, mode: str | None = None
+    ) -> RankTester:
+        """The rank test of the reference, with or without given values and the instant."""
+        key = (values, instant, mode or self.mode)
+        if key not in self._testers:
+            exprs = [r.residual for r in self.mech.reference]
+            exprs += [e for _, e in self.mech.reduction.implicit]
+            prepared = [self.prepare(e, values, instant)[0] for e in exprs]
+            backend = backend_for(self.mech, mode or self.mode)
+            self._testers[key] = RankTester(prepared, self.unknowns, self.seed, backend)
+        return self._testers[key]
+
+    def membership(
+        self,
+        residual: sympy.Expr,
+        values: bool = False,
+        instant: bool = True,
+        mode: str | None = None,
+    ) -> Membership:
+        """Whether ``residual`` lies in the span of the reference so prepared."""
+        tester = self.tester_for(values, instant, mode)
+        return tester.membership(tester.row(self.prepare(residual, values, instant)[0]))
+
+    def backend(self, mode: str) -> Backend:
+        """The arithmetic of ``mode`` for this scene."""
+        return backend_for(self.mech, mode)
+
+    @property
+    def accelerations(self) -> list[sympy.Symbol]:
+        """The accelerations of all coordinates, free or not (and rates of generalized speeds)."""
+        speeds = [s for s in self.mech.model.speeds if str(s).endswith("'")]
+        return [coordinate_symbol(q, 2) for q in self.mech.model.coordinates] + speeds
+
+    def is_kinematic(self, expr: sympy.Expr) -> bool:
+        """No unknown force and no acceleration: a relation among coordinates and rates."""
+        unknowns = set(self.accelerations) | set(self.mech.model.unknowns)
+        return not expr.free_symbols & unknowns
+
+    def is_identity(self, expr: sympy.Expr) -> bool:
+        """Whether an expression in the scene's coordinates vanishes on the motion."""
+        return self.tester.is_zero(self.prepare(expr, instant=False)[0])

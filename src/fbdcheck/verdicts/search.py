@@ -1,0 +1,85 @@
+"""The mistake search: which single slip in the reference explains a wrong row.
+
+Candidates come from :func:`fbdcheck.mechanics.mistakes.candidate_mistakes`
+(each one reference equation edited the way students get it wrong); here they
+are prepared as rows once per scene and tested exactly with
+:meth:`RankTester.explains`.
+"""
+
+from __future__ import annotations
+
+from ..mechanics.mistakes import Mistake, candidate_mistakes
+from .engine import Row
+from .references import PreparedReference
+
+Candidate = tuple[Mistake, Row, dict[int, Row]]  # the mistake, its edited row, rows it also edits
+
+
+class MistakeSearch:
+    """Finds the mistakes that explain a wrong equation's or answer's row."""
+
+    def __init__(self, prepared: PreparedReference):
+        self.prepared = prepared
+        self._candidates: dict[int, list[Candidate]] = {}
+
+    def candidates(self, i: int) -> list[Candidate]:
+        """The candidate mistakes of reference row ``i`` with their rows, made once per scene."""
+        if i not in self._candidates:
+            prepared = self.prepared
+            mech, tester = prepared.mech, prepared.tester
+            self._candidates[i] = [
+                (
+                    m,
+                    tester.row(prepared.prepare(m.residual)[0]),
+                    {j: tester.row(prepared.prepare(e)[0]) for j, e in m.also.items()},
+                )
+                for m in candidate_mistakes(
+                    mech.model, mech.reduction, mech.reference, i, prepared.is_identity
+                )
+            ]
+        return self._candidates[i]
+
+    def explanations(self, row: Row, targets: list[int]) -> list[Mistake]:
+        """The mistakes that explain a wrong equation's row.
+
+        Each candidate edits one reference equation (mechanics.mistakes). Edits
+        whose result *is* the student's equation (rescaled) win, from every target
+        (one equation can be two mistakes: ``m*g*sin(beta) = m*R*theta''`` is the
+        force equation without friction and the moment equation with I_C for I_P);
+        otherwise the edits of the first target (the one most resembling the
+        equation) under which the row lies in the edited reference's span — only
+        that one: an edit elsewhere can change the solution so that it happens to
+        satisfy the row, which explains nothing. The same kind about the same
+        force is reported once.
+        """
+        exact: list[Mistake] = []
+        spanned: list[Mistake] = []
+        for i in targets:
+            found = self._explaining(row, i)
+            exact += found[2].values()
+            if found[1] and i == targets[0]:
+                spanned = list(found[1].values())
+        return exact or spanned
+
+    def _explaining(self, row: Row, i: int) -> dict[int, dict[tuple[str, str, str], Mistake]]:
+        """The candidates of row ``i`` that explain ``row``, by strength (2 exact, 1 in span)."""
+        found: dict[int, dict[tuple[str, str, str], Mistake]] = {1: {}, 2: {}}
+        for mistake, edited, also in self.candidates(i):
+            key = (mistake.kind, mistake.subject, mistake.point)
+            if key in found[2] or key in found[1]:
+                continue
+            strength = self.prepared.tester.explains(row, i, edited, also)
+            if strength:
+                found[strength][key] = mistake
+        return found
+
+    def answer_mistakes(self, row: Row) -> list[Mistake]:
+        """The single mistakes, anywhere in the reference, whose edited system gives this answer
+        (an answer is solved from all the equations, so the slip can be in any of them)."""
+        found: dict[tuple[str, str, str, int], Mistake] = {}
+        for i in range(self.prepared.newton_euler):
+            for mistake, edited, also in self.candidates(i):
+                key = (mistake.kind, mistake.subject, mistake.point, i)
+                if key not in found and self.prepared.tester.explains(row, i, edited, also):
+                    found[key] = mistake
+        return list(found.values())

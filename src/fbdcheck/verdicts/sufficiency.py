@@ -1,0 +1,36 @@
+"""Sufficiency: which unknowns the student's correct equations still leave free.
+
+The correct equations' rows, with the constraints that stay implicit, must
+determine every unknown (rank = number of unknowns, DESIGN §4); the same test
+of the reference itself says whether the problem does.
+"""
+
+from __future__ import annotations
+
+import sympy
+
+from ..deadline import limit
+from .equations import EquationVerdict
+from .references import DEFAULT_TIME_LIMIT, PreparedReference
+
+
+class Sufficiency:
+    """Rank tests of what a set of equations determines, under a time limit."""
+
+    def __init__(self, prepared: PreparedReference, time_limit: float = DEFAULT_TIME_LIMIT):
+        self.prepared = prepared
+        self.time_limit = time_limit
+
+    def undetermined(self, verdicts: list[EquationVerdict]) -> list[sympy.Symbol]:
+        """Unknowns that the correct equations (with the constraints) leave undetermined."""
+        tester = self.prepared.tester
+        rows = [v.row for v in verdicts if v.correct and v.row is not None]
+        rows += tester.reference[self.prepared.newton_euler :]
+        with limit(self.time_limit):
+            return [self.prepared.unknowns[j] for j in tester.undetermined(rows)]
+
+    def reference_undetermined(self, instant: bool = True) -> list[sympy.Symbol]:
+        """Unknowns the reference itself leaves free (at the instant, or in general)."""
+        tester = self.prepared.tester_for(instant=instant)
+        with limit(self.time_limit):
+            return [self.prepared.unknowns[j] for j in tester.undetermined(tester.reference)]
