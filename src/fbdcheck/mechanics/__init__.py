@@ -12,7 +12,7 @@ from .dimensions import Dimensions
 from .dof import DegreesOfFreedom, degrees_of_freedom
 from .kinematics import Reduction, reduce_constraints, time_derivative
 from .model import Model, build_model
-from .newton_euler import ReferenceEquation, reference_equations
+from .newton_euler import EquationKind, ReferenceEquation, reference_equations
 
 
 @dataclass
@@ -47,6 +47,7 @@ def derive(model: Model) -> Mechanics:
 __all__ = [
     "DegreesOfFreedom",
     "Dimensions",
+    "EquationKind",
     "Mechanics",
     "Model",
     "Reduction",

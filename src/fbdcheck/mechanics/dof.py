@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..expressions import coordinate_symbol
 from .kinematics import Reduction
 from .model import Model
+from .symbols import coordinate_symbol
 
 
 @dataclass

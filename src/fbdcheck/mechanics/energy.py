@@ -12,12 +12,11 @@ from __future__ import annotations
 import sympy
 
 from .kinematics import Reduction
-from .model import Model, Vector
-from .newton_euler import body_kinematics, cross3, sub
+from .model import Model
+from .newton_euler import body_kinematics
+from .vectors import Vector, cross3, dot, spin, sub
 
-
-def dot(a: Vector, b: Vector) -> sympy.Expr:
-    return sum((x * y for x, y in zip(a, b, strict=True)), sympy.Integer(0))
+__all__ = ["dot", "material_velocity", "nonconservative_power"]  # dot: re-exported (contacts)
 
 
 def material_velocity(model: Model, red: Reduction, body: str, point: str) -> Vector:
@@ -25,9 +24,8 @@ def material_velocity(model: Model, red: Reduction, body: str, point: str) -> Ve
     kin = body_kinematics(model, red, body)
     p = tuple(red.reduce(c) for c in model.points[point])
     r = sub(p, kin.position)
-    if model.dimension == 3:
-        return tuple(v + w for v, w in zip(kin.velocity, cross3(kin.omega, r), strict=True))
-    return (kin.velocity[0] - kin.omega * r[1], kin.velocity[1] + kin.omega * r[0])
+    turning = cross3(kin.omega, r) if model.dimension == 3 else spin(kin.omega, r)
+    return tuple(v + w for v, w in zip(kin.velocity, turning, strict=True))
 
 
 def nonconservative_power(model: Model, red: Reduction) -> list[tuple[str, sympy.Expr]]:

@@ -19,10 +19,11 @@ from dataclasses import dataclass, field
 
 import sympy
 
-from ..expressions import as_expr, coordinate_symbol
+from ..expressions import as_expr
 from ..load import Scalar
+from .symbols import TIME_SYMBOL, coordinate_symbol
 
-T = sympy.Symbol("t", real=True)
+T = TIME_SYMBOL
 
 
 def vanishes(expr: sympy.Expr) -> bool:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import sympy
 
@@ -16,7 +17,6 @@ from ..expressions import (
     RESERVED,
     ExpressionError,
     Namespace,
-    coordinate_symbol,
     has_decimal,
     parse_equation,
     parse_expression,
@@ -24,8 +24,24 @@ from ..expressions import (
 from ..load import InputInvalid, Scalar, SourceError
 from ..scene import CENTER, INERTIAL, FrictionSpec, Scene, VectorSpec
 from .kinematics import time_derivative, vanishes
+from .symbols import coordinate_symbol, given_symbol, unknown_symbol
+from .vectors import Vector, negated, rotation, scaled, squared_length, sub, unit
 
-Vector = tuple[sympy.Expr, ...]  # components in the inertial frame N: 2 planar, 3 in 3D
+if TYPE_CHECKING:  # annotations only: the scene's item classes
+    from ..scene import Body, Frame, Spring
+
+__all__ = [  # Vector, rotation and unit are re-exported: they lived here before .vectors
+    "BodyModel",
+    "CoupleModel",
+    "ForceModel",
+    "Model",
+    "Parsed",
+    "Vector",
+    "build_model",
+    "locate",
+    "rotation",
+    "unit",
+]
 
 
 def locate(node: Scalar, offset: int, message: str) -> SourceError:
@@ -52,33 +68,6 @@ class BodyModel:
     @property
     def is_particle(self) -> bool:
         return self.inertia is None and self.inertia_tensor is None
-
-
-def unit(axis: str | Vector) -> sympy.Matrix:
-    """The unit vector of a coordinate axis or of a direction."""
-    if isinstance(axis, str):
-        return sympy.Matrix([int(axis == "x"), int(axis == "y"), int(axis == "z")])
-    k = sympy.Matrix(axis)
-    return k / sympy.sqrt((k.T * k)[0])
-
-
-def rotation(axis: str | Vector, angle: sympy.Expr, dimension: int) -> sympy.Matrix:
-    """Components in the parent frame of the unit vectors of a frame turned by ``angle``.
-
-    ``axis`` is x, y or z, or a direction (Rodrigues: c·E + s·[k]× + (1 − c)·k·kᵀ).
-    """
-    c, s = sympy.cos(angle), sympy.sin(angle)
-    if not isinstance(axis, str):
-        k = unit(axis)
-        cross = sympy.Matrix([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-        return c * sympy.eye(3) + s * cross + (1 - c) * k * k.T
-    if dimension == 2:
-        return sympy.Matrix([[c, -s], [s, c]])
-    if axis == "x":
-        return sympy.Matrix([[1, 0, 0], [0, c, -s], [0, s, c]])
-    if axis == "y":
-        return sympy.Matrix([[c, 0, s], [0, 1, 0], [-s, 0, c]])
-    return sympy.Matrix([[c, -s, 0], [s, c, 0], [0, 0, 1]])
 
 
 @dataclass
@@ -143,7 +132,14 @@ class Model:
     string_lengths: dict[tuple[str, int], sympy.Expr] = field(default_factory=dict)
 
 
-class _ModelBuilder:
+class _SceneReader:
+    """Reads single items of the scene into sympy, collecting every error.
+
+    The builder's reading half: an expression, a vector, an equation, a frame,
+    a body, a spring's tension, a constraint. It holds what later readings refer
+    to: the frames and the points read so far.
+    """
+
     def __init__(self, scene: Scene):
         self.scene = scene
         self.errors: list[SourceError] = []
@@ -158,6 +154,7 @@ class _ModelBuilder:
         self.points: dict[str, Vector] = {}
 
     def expr(self, node: Scalar, ns: Namespace | None = None) -> sympy.Expr | None:
+        """An expression of the scene, or None (its error kept)."""
         try:
             return parse_expression(node.text, ns or self.ns)
         except ExpressionError as exc:
@@ -181,7 +178,7 @@ class _ModelBuilder:
                     )
                 )
                 return None
-            column = -mu * normal * column / sympy.sqrt(sum(p**2 for p in parts))
+            column = -mu * normal * column / sympy.sqrt(squared_length(parts))
         if spec.frame is not None:
             if spec.frame.text not in self.frames:
                 return None
@@ -192,78 +189,8 @@ class _ModelBuilder:
             column += sympy.Matrix(self.points[spec.origin.text])
         return tuple(column)
 
-    def build_frames(self) -> None:
-        for name, frame in self.scene.frames.items():
-            parent = frame.parent.text if frame.parent is not None else INERTIAL
-            if parent not in self.frames:
-                continue
-            matrix = self.frames[parent]
-            chain = []
-            direction = None
-            if frame.axis is not None:
-                parts = [self.expr(c) for c in frame.axis]
-                if any(p is None for p in parts):
-                    continue
-                if any(p.free_symbols for p in parts) or all(p == 0 for p in parts):
-                    self.errors.append(
-                        frame.name.error("axis: must be a constant, non-zero direction")
-                    )
-                    continue
-                direction = tuple(parts)
-            for axis, node in frame.rotations:
-                angle = self.expr(node, self.positions)
-                if angle is None:
-                    break
-                chain.append((direction or axis.text, angle))
-                matrix = matrix * rotation(direction or axis.text, angle, self.scene.dimension)
-            else:
-                self.frames[name] = matrix
-                self.frame_chain[name] = (parent, chain)
-
-    def body(self, name: str, b) -> BodyModel | None:  # noqa: ANN001
-        mass = self.expr(b.mass, self.positions)
-        if mass is None:
-            return None
-        if self.scene.dimension == 2:
-            inertia = self.expr(b.inertia, self.positions) if b.inertia is not None else None
-            angle = self.expr(b.angle, self.positions) if b.angle is not None else None
-            if (b.inertia is not None and inertia is None) or (
-                b.angle is not None and angle is None
-            ):
-                return None
-            return BodyModel(name, mass, b.center.text, inertia, angle, b.name)
-        if b.inertia is None:
-            return BodyModel(name, mass, b.center.text, None, None, b.name)
-        r = self.frames.get(b.frame.text)
-        rows = b.inertia if isinstance(b.inertia[0], list) else None
-        entries = [[self.expr(c, self.positions) for c in row] for row in rows] if rows else None
-        principal = None if rows else [self.expr(c, self.positions) for c in b.inertia]
-        if r is None or (entries and any(e is None for row in entries for e in row)):
-            return None
-        if principal is not None and any(e is None for e in principal):
-            return None
-        tensor = sympy.Matrix(entries) if entries else sympy.diag(*principal)
-        if b.about is not None and b.about.text != b.center.text:
-            if b.center.text not in self.points or b.about.text not in self.points:
-                return None  # a point that did not parse: its error is reported already
-            offset = sympy.Matrix(self.points[b.center.text]) - sympy.Matrix(
-                self.points[b.about.text]
-            )
-            d = sympy.simplify(r.T * offset)  # the centre from the pivot, in the body frame
-            tensor = tensor - mass * ((d.T * d)[0] * sympy.eye(3) - d * d.T)  # parallel axis
-        return BodyModel(
-            name,
-            mass,
-            b.center.text,
-            None,
-            None,
-            b.name,
-            r,
-            frame=b.frame.text,
-            inertia_tensor=tensor,
-        )
-
     def equation(self, node: Scalar, ns: Namespace | None = None) -> Parsed:
+        """An equation ``lhs = rhs``; a parse error is kept in the result."""
         try:
             lhs, rhs = parse_equation(node.text, ns or self.ns)
             return Parsed(node, lhs, rhs, decimal=has_decimal(node.text))
@@ -271,199 +198,16 @@ class _ModelBuilder:
             return Parsed(node, error=locate(node, exc.offset, exc.message))
 
     def expression_item(self, node: Scalar) -> Parsed:
+        """A quantity or value of an answer; a parse error is kept in the result."""
         try:
             value = parse_expression(node.text, self.ns)
             return Parsed(node, value, decimal=has_decimal(node.text))
         except ExpressionError as exc:
             return Parsed(node, error=locate(node, exc.offset, exc.message))
 
-    def build(self) -> Model:
-        scene = self.scene
-        for name in [*scene.given, *scene.coordinates, *(u.text for u in scene.unknowns)]:
-            if name in RESERVED or name == "t":
-                node = (
-                    scene.given[name].name
-                    if name in scene.given
-                    else scene.coordinates[name].name
-                    if name in scene.coordinates
-                    else next(u for u in scene.unknowns if u.text == name)
-                )
-                self.errors.append(node.error(f"{name!r} is reserved (a function, pi or time t)"))
-        constants_only = Namespace(given=self.ns.given, time=False)
-        given_values: dict[sympy.Symbol, sympy.Expr] = {}
-        for name, g in scene.given.items():
-            if g.value is not None:
-                value = self.expr(g.value, constants_only)
-                if value is not None:
-                    given_values[sympy.Symbol(name, positive=True)] = value
-        self.build_frames()
-        for name, spec in scene.points.items():
-            vec = self.vector(spec, self.positions)
-            if vec is not None:
-                self.points[name] = vec
-        points = self.points
-        bodies: dict[str, BodyModel] = {}
-        for name, b in scene.bodies.items():
-            body = self.body(name, b)
-            if body is not None:
-                bodies[name] = body
-        forces: list[ForceModel] = []
-        for f in scene.forces:
-            vec = self.vector(f.vector)
-            body = scene.bodies.get(f.body.text)
-            if vec is not None and body is not None:
-                at = f.at.text if f.at is not None else body.center.text
-                forces.append(ForceModel(f.name.text, f.body.text, at, vec, f.name))
-                if f.reaction_on is not None:  # Newton's third law: equal and opposite
-                    opposite = tuple(-v for v in vec)
-                    forces.append(
-                        ForceModel(
-                            f"{f.name.text} (on {f.reaction_on.text})",
-                            f.reaction_on.text,
-                            at,
-                            opposite,
-                            f.name,
-                            "reaction",
-                        )
-                    )
-        forces += self.spring_forces()
-        if scene.gravity is not None:
-            g = self.vector(scene.gravity)
-            if g is not None:
-                for name, b in bodies.items():
-                    weight = tuple(b.mass * gi for gi in g)
-                    forces.append(
-                        ForceModel(f"weight of {name}", name, b.center, weight, b.source, "weight")
-                    )
-        couples = []
-        for c in scene.couples:
-            moment = self.vector(c.moment) if scene.dimension == 3 else self.expr(c.moment)
-            if moment is not None:
-                couples.append(CoupleModel(c.name.text, c.body.text, moment, c.name))
-        constraints = []
-        for node in scene.constraints:
-            parsed = self.equation(node)
-            if parsed.error:
-                self.errors.append(parsed.error)
-                continue
-            residual = parsed.lhs - parsed.rhs  # type: ignore[operator]
-            if any(coordinate_symbol(q, 2) in residual.free_symbols for q in scene.coordinates):
-                self.errors.append(
-                    node.error(
-                        "constraints are written at position or velocity level, not with x''"
-                    )
-                )
-                continue
-            if not any(
-                coordinate_symbol(q, k) in residual.free_symbols
-                for q in scene.coordinates
-                for k in (0, 1)
-            ):
-                self.errors.append(node.error("a constraint must relate coordinates (x, x')"))
-                continue
-            constraints.append((node, residual))
-        instant, initial = self.state("instant"), self.state("initial")
-        tolerance = sympy.Rational(1, 1000)
-        if scene.tolerance is not None:
-            tol = self.expr(scene.tolerance, Namespace(time=False))
-            if tol is not None and not (tol.is_Rational and tol > 0):
-                self.errors.append(scene.tolerance.error("tolerance must be a positive number"))
-            elif tol is not None:
-                tolerance = tol
-        for name, b in bodies.items():
-            if b.center != CENTER and b.center not in points:
-                self.errors.append(b.source.error(f"centre of {name!r} is not a known point"))
-        speeds, lengths = self.speeds(), self.string_lengths()
-        normals = {
-            c.name.text: v
-            for c in scene.contacts
-            if c.normal is not None and (v := self.vector(c.normal)) is not None
-        }
-        if self.errors:
-            raise InputInvalid(sorted(set(self.errors), key=lambda e: (e.line, e.column)))
-        return Model(
-            scene=scene,
-            namespace=self.ns,
-            coordinates=list(scene.coordinates),
-            given={n: sympy.Symbol(n, positive=True) for n in scene.given},
-            given_values=given_values,
-            unknowns=[sympy.Symbol(u.text, real=True) for u in scene.unknowns],
-            points=points,
-            bodies=bodies,
-            forces=forces,
-            couples=couples,
-            constraints=constraints,
-            moment_points=dict(scene.moments),
-            equations=[self.equation(e) for e in scene.equations],
-            answers=[(self.expression_item(q), self.expression_item(v)) for q, v in scene.answers],
-            instant=instant,
-            initial=initial,
-            tolerance=tolerance,
-            dimension=scene.dimension,
-            frames=self.frames,
-            frame_chain=self.frame_chain,
-            speeds=speeds,
-            string_lengths=lengths,
-            contact_normals=normals,
-        )
-
-    def spring_forces(self) -> list[ForceModel]:
-        """Each spring/damper pulls its ends together by k·(ℓ − ℓ0) + c·ℓ' along the spring."""
-        out: list[ForceModel] = []
-        coordinates = list(self.scene.coordinates)
-        for spring in self.scene.springs:
-            ends = [*spring.at, *([spring.anchor] if spring.anchor is not None else [])]
-            p, q = (self.points.get(e.text) for e in ends)
-            if p is None or q is None:
-                continue
-            d = tuple(b - a for a, b in zip(p, q, strict=True))
-            length = self.spring_length(spring, d)
-            if length is None:
-                continue
-            tension = sympy.Integer(0)
-            if spring.stiffness is not None:
-                k = self.expr(spring.stiffness)
-                rest = self.expr(spring.natural_length) if spring.natural_length else 0
-                if k is None or rest is None:
-                    continue
-                tension += k * (length - rest)
-            if spring.damping is not None:
-                c = self.expr(spring.damping)
-                if c is None:
-                    continue
-                tension += c * time_derivative(length, coordinates)
-            pull = tuple(tension * di / length for di in d)
-            first = ForceModel(
-                f"spring {spring.name.text}",
-                spring.bodies[0].text,
-                spring.at[0].text,
-                pull,
-                spring.name,
-                "spring",
-            )
-            out.append(first)
-            if len(spring.bodies) == 2:
-                out.append(
-                    ForceModel(
-                        f"spring {spring.name.text} (other end)",
-                        spring.bodies[1].text,
-                        spring.at[1].text,
-                        tuple(-v for v in pull),
-                        spring.name,
-                        "spring",
-                    )
-                )
-        return out
-
-    def spring_length(self, spring, d: Vector) -> sympy.Expr | None:  # noqa: ANN001
-        """The stated ``length:`` (checked against the ends) or √(d·d)."""
-        if spring.length is None:
-            return sympy.sqrt(sum(di**2 for di in d))
-        return self.stated_length(spring.length, d)
-
     def stated_length(self, node: Scalar, d: Vector) -> sympy.Expr | None:
         """A length the author states, checked: its square must be d·d."""
-        squared = sum(di**2 for di in d)
+        squared = squared_length(d)
         length = self.expr(node)
         if length is not None and not vanishes(length**2 - squared):
             self.errors.append(
@@ -474,36 +218,6 @@ class _ModelBuilder:
             )
             return None
         return length
-
-    def string_lengths(self) -> dict[tuple[str, int], sympy.Expr]:
-        """The stated strand lengths of strings, each checked against its two end points."""
-        out = {}
-        for c in self.scene.contacts:
-            for i, node in enumerate(c.lengths or []):
-                at = (c.at, c.other_at)[i]
-                p, q = self.points.get(at.text), self.points.get(c.over[i].text)
-                if p is None or q is None:
-                    continue
-                d = tuple(a - b for a, b in zip(p, q, strict=True))
-                length = self.stated_length(node, d)
-                if length is not None:
-                    out[(c.name.text, i)] = length
-        return out
-
-    def speeds(self) -> dict[sympy.Symbol, sympy.Expr]:
-        """Generalized speeds (``w1: psi'*sin(theta) + ...``) and their rates, in coordinates."""
-        out: dict[sympy.Symbol, sympy.Expr] = {}
-        rates = Namespace(given=self.ns.given, coordinates=set(self.scene.coordinates))
-        for name, node in self.scene.speeds.items():
-            value = self.expr(node, rates)
-            if value is None:
-                continue
-            if any(coordinate_symbol(q, 2) in value.free_symbols for q in self.scene.coordinates):
-                self.errors.append(node.error("a speed is written with rates (x'), not x''"))
-                continue
-            out[coordinate_symbol(name)] = value
-            out[coordinate_symbol(name, 1)] = time_derivative(value, list(self.scene.coordinates))
-        return out
 
     def state(self, key_name: str) -> dict[sympy.Symbol, sympy.Expr]:
         """``instant:`` or ``initial:`` — values of coordinates and rates."""
@@ -525,6 +239,368 @@ class _ModelBuilder:
             if v is not None:
                 state[symbol] = v
         return state
+
+    def frame(self, frame: Frame, parent: str) -> tuple[sympy.Matrix, list] | None:
+        """The rotation matrix and chain of one frame, or None if a part did not parse."""
+        matrix = self.frames[parent]
+        chain = []
+        direction = None
+        if frame.axis is not None:
+            parts = [self.expr(c) for c in frame.axis]
+            if any(p is None for p in parts):
+                return None
+            if any(p.free_symbols for p in parts) or all(p == 0 for p in parts):
+                self.errors.append(frame.name.error("axis: must be a constant, non-zero direction"))
+                return None
+            direction = tuple(parts)
+        for axis, node in frame.rotations:
+            angle = self.expr(node, self.positions)
+            if angle is None:
+                return None
+            chain.append((direction or axis.text, angle))
+            matrix = matrix * rotation(direction or axis.text, angle, self.scene.dimension)
+        return matrix, chain
+
+    def planar_body(self, name: str, b: Body) -> BodyModel | None:
+        """A planar body: scalar I_C about its centre and its angle (a particle: neither)."""
+        mass = self.expr(b.mass, self.positions)
+        if mass is None:
+            return None
+        inertia = self.expr(b.inertia, self.positions) if b.inertia is not None else None
+        angle = self.expr(b.angle, self.positions) if b.angle is not None else None
+        if (b.inertia is not None and inertia is None) or (b.angle is not None and angle is None):
+            return None
+        return BodyModel(name, mass, b.center.text, inertia, angle, b.name)
+
+    def spatial_body(self, name: str, b: Body) -> BodyModel | None:
+        """A 3D body: its frame and I_C in that frame's components (a particle: neither)."""
+        mass = self.expr(b.mass, self.positions)
+        if mass is None:
+            return None
+        if b.inertia is None:
+            return BodyModel(name, mass, b.center.text, None, None, b.name)
+        r = self.frames.get(b.frame.text)
+        tensor = self.inertia_tensor(b, mass, r)
+        if r is None or tensor is None:
+            return None
+        return BodyModel(
+            name, mass, b.center.text, None, None, b.name, r, b.frame.text, inertia_tensor=tensor
+        )
+
+    def inertia_tensor(
+        self, b: Body, mass: sympy.Expr, r: sympy.Matrix | None
+    ) -> sympy.Matrix | None:
+        """I_C in body components: a full matrix or principal moments, moved from ``about:``
+        to the centre by the parallel-axis theorem."""
+        rows = b.inertia if isinstance(b.inertia[0], list) else None
+        entries = [[self.expr(c, self.positions) for c in row] for row in rows] if rows else None
+        principal = None if rows else [self.expr(c, self.positions) for c in b.inertia]
+        if r is None or (entries and any(e is None for row in entries for e in row)):
+            return None
+        if principal is not None and any(e is None for e in principal):
+            return None
+        tensor = sympy.Matrix(entries) if entries else sympy.diag(*principal)
+        if b.about is None or b.about.text == b.center.text:
+            return tensor
+        if b.center.text not in self.points or b.about.text not in self.points:
+            return None  # a point that did not parse: its error is reported already
+        offset = sympy.Matrix(self.points[b.center.text]) - sympy.Matrix(self.points[b.about.text])
+        d = sympy.simplify(r.T * offset)  # the centre from the pivot, in the body frame
+        return tensor - mass * ((d.T * d)[0] * sympy.eye(3) - d * d.T)  # parallel axis
+
+    def tension(self, spring: Spring, length: sympy.Expr) -> sympy.Expr | None:
+        """k·(ℓ − ℓ0) + c·ℓ' of a spring of length ℓ, or None if a part did not parse."""
+        tension = sympy.Integer(0)
+        if spring.stiffness is not None:
+            k = self.expr(spring.stiffness)
+            rest = self.expr(spring.natural_length) if spring.natural_length else 0
+            if k is None or rest is None:
+                return None
+            tension += k * (length - rest)
+        if spring.damping is not None:
+            c = self.expr(spring.damping)
+            if c is None:
+                return None
+            tension += c * time_derivative(length, list(self.scene.coordinates))
+        return tension
+
+    def spring_length(self, spring: Spring, d: Vector) -> sympy.Expr | None:
+        """The stated ``length:`` (checked against the ends) or √(d·d)."""
+        if spring.length is None:
+            return sympy.sqrt(squared_length(d))
+        return self.stated_length(spring.length, d)
+
+    def constraint(self, node: Scalar) -> sympy.Expr | None:
+        """One constraint's residual, or None (its error kept)."""
+        parsed = self.equation(node)
+        if parsed.error:
+            self.errors.append(parsed.error)
+            return None
+        residual = parsed.lhs - parsed.rhs  # type: ignore[operator]
+        coordinates = self.scene.coordinates
+        if any(coordinate_symbol(q, 2) in residual.free_symbols for q in coordinates):
+            self.errors.append(
+                node.error("constraints are written at position or velocity level, not with x''")
+            )
+            return None
+        if not any(
+            coordinate_symbol(q, k) in residual.free_symbols for q in coordinates for k in (0, 1)
+        ):
+            self.errors.append(node.error("a constraint must relate coordinates (x, x')"))
+            return None
+        return residual
+
+
+class _ModelBuilder(_SceneReader):
+    """Builds the :class:`Model` of a scene in named phases, each filling its part.
+
+    :meth:`build` runs them in order (frames before the points given in them,
+    points before bodies and forces) and raises all scene errors together.
+    """
+
+    def __init__(self, scene: Scene):
+        super().__init__(scene)
+        self.given_values: dict[sympy.Symbol, sympy.Expr] = {}
+        self.bodies: dict[str, BodyModel] = {}
+        self.forces: list[ForceModel] = []
+        self.couples: list[CoupleModel] = []
+        self.constraints: list[tuple[Scalar, sympy.Expr]] = []
+        self.instant: dict[sympy.Symbol, sympy.Expr] = {}
+        self.initial: dict[sympy.Symbol, sympy.Expr] = {}
+        self.tolerance: sympy.Rational = sympy.Rational(1, 1000)
+        self.speeds: dict[sympy.Symbol, sympy.Expr] = {}
+        self.string_lengths: dict[tuple[str, int], sympy.Expr] = {}
+        self.contact_normals: dict[str, Vector] = {}
+
+    def build(self) -> Model:
+        """Every phase in order, then the model (or :class:`InputInvalid`)."""
+        self._check_names()
+        self._initialize_given_values()
+        self._initialize_frames()
+        self._initialize_points()
+        self._initialize_bodies()
+        self._initialize_forces()
+        self._initialize_couples()
+        self._initialize_constraints()
+        self._initialize_states()
+        self._initialize_tolerance()
+        self._check_centres()
+        self._initialize_speeds()
+        self._initialize_string_lengths()
+        self._initialize_contact_normals()
+        self._raise_errors()
+        return self._model()
+
+    def _check_names(self) -> None:
+        """No given, coordinate or unknown may be a function name, pi or time t."""
+        scene = self.scene
+        for name in [*scene.given, *scene.coordinates, *(u.text for u in scene.unknowns)]:
+            if name in RESERVED or name == "t":
+                node = (
+                    scene.given[name].name
+                    if name in scene.given
+                    else scene.coordinates[name].name
+                    if name in scene.coordinates
+                    else next(u for u in scene.unknowns if u.text == name)
+                )
+                self.errors.append(node.error(f"{name!r} is reserved (a function, pi or time t)"))
+
+    def _initialize_given_values(self) -> None:
+        """The stated values of given symbols (constants only)."""
+        constants_only = Namespace(given=self.ns.given, time=False)
+        for name, g in self.scene.given.items():
+            if g.value is not None:
+                value = self.expr(g.value, constants_only)
+                if value is not None:
+                    self.given_values[given_symbol(name)] = value
+
+    def _initialize_frames(self) -> None:
+        """Each frame's unit vectors in N and its chain of rotations from its parent."""
+        for name, frame in self.scene.frames.items():
+            parent = frame.parent.text if frame.parent is not None else INERTIAL
+            if parent not in self.frames:
+                continue
+            built = self.frame(frame, parent)
+            if built is not None:
+                self.frames[name], chain = built
+                self.frame_chain[name] = (parent, chain)
+
+    def _initialize_points(self) -> None:
+        """Point positions in N (positions only: no rates)."""
+        for name, spec in self.scene.points.items():
+            vec = self.vector(spec, self.positions)
+            if vec is not None:
+                self.points[name] = vec
+
+    def _initialize_bodies(self) -> None:
+        """Mass, centre and inertia of every body that parsed."""
+        for name, b in self.scene.bodies.items():
+            body = (
+                self.planar_body(name, b)
+                if self.scene.dimension == 2
+                else self.spatial_body(name, b)
+            )
+            if body is not None:
+                self.bodies[name] = body
+
+    def _initialize_forces(self) -> None:
+        """Applied forces (with their reactions), then springs and dampers, then weights."""
+        self.forces += self._applied_forces()
+        self.forces += self._spring_forces()
+        self.forces += self._weights()
+
+    def _applied_forces(self) -> list[ForceModel]:
+        """The declared forces; one ``between:`` bodies also acts, opposite, on the other."""
+        out: list[ForceModel] = []
+        for f in self.scene.forces:
+            vec = self.vector(f.vector)
+            body = self.scene.bodies.get(f.body.text)
+            if vec is None or body is None:
+                continue
+            at = f.at.text if f.at is not None else body.center.text
+            out.append(ForceModel(f.name.text, f.body.text, at, vec, f.name))
+            if f.reaction_on is not None:  # Newton's third law: equal and opposite
+                name = f"{f.name.text} (on {f.reaction_on.text})"
+                out.append(
+                    ForceModel(name, f.reaction_on.text, at, negated(vec), f.name, "reaction")
+                )
+        return out
+
+    def _spring_forces(self) -> list[ForceModel]:
+        """Each spring/damper pulls its ends together by k·(ℓ − ℓ0) + c·ℓ' along the spring."""
+        out: list[ForceModel] = []
+        for spring in self.scene.springs:
+            ends = [*spring.at, *([spring.anchor] if spring.anchor is not None else [])]
+            p, q = (self.points.get(e.text) for e in ends)
+            if p is None or q is None:
+                continue
+            d = sub(q, p)
+            length = self.spring_length(spring, d)
+            tension = None if length is None else self.tension(spring, length)
+            if tension is None:
+                continue
+            pull = tuple(tension * di / length for di in d)
+            name, source = f"spring {spring.name.text}", spring.name
+            at, bodies = spring.at, spring.bodies
+            out.append(ForceModel(name, bodies[0].text, at[0].text, pull, source, "spring"))
+            if len(bodies) == 2:
+                other = f"{name} (other end)"
+                far = negated(pull)
+                out.append(ForceModel(other, bodies[1].text, at[1].text, far, source, "spring"))
+        return out
+
+    def _weights(self) -> list[ForceModel]:
+        """m·g at the centre of every body, if the scene has gravity."""
+        if self.scene.gravity is None:
+            return []
+        g = self.vector(self.scene.gravity)
+        if g is None:
+            return []
+        return [
+            ForceModel(f"weight of {name}", name, b.center, scaled(b.mass, g), b.source, "weight")
+            for name, b in self.bodies.items()
+        ]
+
+    def _initialize_couples(self) -> None:
+        """Couples: a scalar moment in a planar scene, a vector in 3D."""
+        for c in self.scene.couples:
+            moment = self.vector(c.moment) if self.scene.dimension == 3 else self.expr(c.moment)
+            if moment is not None:
+                self.couples.append(CoupleModel(c.name.text, c.body.text, moment, c.name))
+
+    def _initialize_constraints(self) -> None:
+        """The student's constraints as residuals, at position or velocity level."""
+        for node in self.scene.constraints:
+            residual = self.constraint(node)
+            if residual is not None:
+                self.constraints.append((node, residual))
+
+    def _initialize_states(self) -> None:
+        """The ``instant:`` to evaluate at and the ``initial:`` state of first integrals."""
+        self.instant, self.initial = self.state("instant"), self.state("initial")
+
+    def _initialize_tolerance(self) -> None:
+        """The relative tolerance of decimal answers (default 1e-3)."""
+        node = self.scene.tolerance
+        if node is None:
+            return
+        tol = self.expr(node, Namespace(time=False))
+        if tol is not None and not (tol.is_Rational and tol > 0):
+            self.errors.append(node.error("tolerance must be a positive number"))
+        elif tol is not None:
+            self.tolerance = tol
+
+    def _check_centres(self) -> None:
+        """Every body's centre is C or a known point."""
+        for name, b in self.bodies.items():
+            if b.center != CENTER and b.center not in self.points:
+                self.errors.append(b.source.error(f"centre of {name!r} is not a known point"))
+
+    def _initialize_speeds(self) -> None:
+        """Generalized speeds (``w1: psi'*sin(theta) + ...``) and their rates, in coordinates."""
+        rates = Namespace(given=self.ns.given, coordinates=set(self.scene.coordinates))
+        coordinates = list(self.scene.coordinates)
+        for name, node in self.scene.speeds.items():
+            value = self.expr(node, rates)
+            if value is None:
+                continue
+            if any(coordinate_symbol(q, 2) in value.free_symbols for q in coordinates):
+                self.errors.append(node.error("a speed is written with rates (x'), not x''"))
+                continue
+            self.speeds[coordinate_symbol(name)] = value
+            self.speeds[coordinate_symbol(name, 1)] = time_derivative(value, coordinates)
+
+    def _initialize_string_lengths(self) -> None:
+        """The stated strand lengths of strings, each checked against its two end points."""
+        for c in self.scene.contacts:
+            for i, node in enumerate(c.lengths or []):
+                at = (c.at, c.other_at)[i]
+                p, q = self.points.get(at.text), self.points.get(c.over[i].text)
+                if p is None or q is None:
+                    continue
+                length = self.stated_length(node, sub(p, q))
+                if length is not None:
+                    self.string_lengths[(c.name.text, i)] = length
+
+    def _initialize_contact_normals(self) -> None:
+        """The normals of slider contacts, in N."""
+        for c in self.scene.contacts:
+            if c.normal is not None and (v := self.vector(c.normal)) is not None:
+                self.contact_normals[c.name.text] = v
+
+    def _raise_errors(self) -> None:
+        """All scene errors together, in source order."""
+        if self.errors:
+            raise InputInvalid(sorted(set(self.errors), key=lambda e: (e.line, e.column)))
+
+    def _model(self) -> Model:
+        """The model, with the student's equations and answers parsed one by one."""
+        scene = self.scene
+        return Model(
+            scene=scene,
+            namespace=self.ns,
+            coordinates=list(scene.coordinates),
+            given={n: given_symbol(n) for n in scene.given},
+            given_values=self.given_values,
+            unknowns=[unknown_symbol(u.text) for u in scene.unknowns],
+            points=self.points,
+            bodies=self.bodies,
+            forces=self.forces,
+            couples=self.couples,
+            constraints=self.constraints,
+            moment_points=dict(scene.moments),
+            equations=[self.equation(e) for e in scene.equations],
+            answers=[(self.expression_item(q), self.expression_item(v)) for q, v in scene.answers],
+            instant=self.instant,
+            initial=self.initial,
+            tolerance=self.tolerance,
+            dimension=scene.dimension,
+            frames=self.frames,
+            frame_chain=self.frame_chain,
+            speeds=self.speeds,
+            string_lengths=self.string_lengths,
+            contact_normals=self.contact_normals,
+        )
 
 
 def build_model(scene: Scene) -> Model:

@@ -13,29 +13,99 @@ kinematics (so the student's EQ 8 shortcut is judged, not assumed).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from enum import Enum
 
 import sympy
 
-from ..expressions import as_expr, coordinate_symbol
+from ..expressions import as_expr
 from ..load import InputInvalid
 from ..scene import CENTER, ICR
 from .kinematics import Reduction
-from .model import ForceModel, Model, Vector, rotation, unit
+from .model import ForceModel, Model
+from .symbols import coordinate_symbol
+from .vectors import Vector, cross, cross3, rotation, sub, unit
+
+__all__ = [  # cross, cross3 and sub are re-exported: they lived here before mechanics.vectors
+    "APPLIED",
+    "BodyKinematics",
+    "EquationKind",
+    "ReferenceEquation",
+    "Term",
+    "accelerations",
+    "body_kinematics",
+    "cross",
+    "cross3",
+    "frame_rate",
+    "instantaneous_center",
+    "moment_point",
+    "reference_equations",
+    "spatial_moments",
+    "sub",
+]
 
 
-def cross(a: Vector, b: Vector) -> sympy.Expr:
-    """The z-component of a × b for planar vectors."""
-    return a[0] * b[1] - a[1] * b[0]
+class EquationKind(str, Enum):
+    """What a reference equation balances: forces along an axis of N, or moments about its
+    point (planar; in 3D along an axis of the body frame). The values are the strings of the
+    JSON output and of older code (``"force x"``, ``"moment"``, ``"moment z"`` ...)."""
+
+    FORCE_X = "force x"
+    FORCE_Y = "force y"
+    FORCE_Z = "force z"
+    MOMENT = "moment"
+    MOMENT_X = "moment x"
+    MOMENT_Y = "moment y"
+    MOMENT_Z = "moment z"
+
+    __hash__ = str.__hash__  # equal to its string, so it hashes like it
+
+    def __str__(self) -> str:
+        return self.value
+
+    def __format__(self, spec: str) -> str:
+        return format(self.value, spec)
+
+    @classmethod
+    def force(cls, axis: str) -> EquationKind:
+        """Forces along ``axis`` (x, y or z)."""
+        return cls(f"force {axis}")
+
+    @classmethod
+    def moment(cls, axis: str | None = None) -> EquationKind:
+        """Planar moments (no axis), or 3D moments along the body's ``axis``."""
+        return cls("moment" if axis is None else f"moment {axis}")
+
+    @property
+    def is_force(self) -> bool:
+        """ΣF along an axis of N."""
+        return self in _FORCE_KINDS
+
+    @property
+    def is_moment(self) -> bool:
+        """ΣM about the equation's point."""
+        return not self.is_force
+
+    @property
+    def axis(self) -> str | None:
+        """x, y or z; None for a planar moment equation (about the normal of the plane)."""
+        return _AXES[self]
+
+    @property
+    def axis_index(self) -> int | None:
+        """0, 1 or 2 for the axis; None for a planar moment equation."""
+        return None if self.axis is None else "xyz".index(self.axis)
 
 
-def sub(a: Vector, b: Vector) -> Vector:
-    return tuple(x - y for x, y in zip(a, b, strict=True))
-
-
-def cross3(a: Vector, b: Vector) -> Vector:
-    """a × b for 3D vectors."""
-    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
-
+_FORCE_KINDS = frozenset({EquationKind.FORCE_X, EquationKind.FORCE_Y, EquationKind.FORCE_Z})
+_AXES: dict[EquationKind, str | None] = {
+    EquationKind.FORCE_X: "x",
+    EquationKind.FORCE_Y: "y",
+    EquationKind.FORCE_Z: "z",
+    EquationKind.MOMENT: None,
+    EquationKind.MOMENT_X: "x",
+    EquationKind.MOMENT_Y: "y",
+    EquationKind.MOMENT_Z: "z",
+}
 
 APPLIED = ("force", "couple")  # roles on the left-hand side; the rest are inertia terms
 
@@ -60,7 +130,7 @@ class ReferenceEquation:
     """One reference equation ``lhs = rhs`` (forces or moments = inertia terms), reduced."""
 
     body: str
-    kind: str  # "force x", "force y", "moment"; 3D "moment x" ... along the body axes
+    kind: EquationKind  # equal to "force x", "force y", "moment"; 3D "moment x" ...
     point: str | None
     terms: list[Term]
     accelerations: frozenset[sympy.Symbol] = frozenset()  # in the diagram's own coordinates
@@ -77,12 +147,23 @@ class ReferenceEquation:
         return self.lhs - self.rhs
 
     @property
+    def is_force(self) -> bool:
+        """ΣF along an axis (else a moment equation)."""
+        return self.kind.is_force
+
+    @property
+    def axis(self) -> str | None:
+        """The axis of the equation; None for a planar moment equation."""
+        return self.kind.axis
+
+    @property
     def label(self) -> str:
-        if self.kind == "moment":
-            return f"{self.body}: moments about {self.point}"
-        if self.kind.startswith("moment"):
-            return f"{self.body}: moments about {self.point}, along the body's {self.kind[-1]} axis"
-        return f"{self.body}: forces along {self.kind[-1]}"
+        if self.kind.is_force:
+            return f"{self.body}: forces along {self.kind.axis}"
+        about = f"{self.body}: moments about {self.point}"
+        return (
+            about if self.kind.axis is None else f"{about}, along the body's {self.kind.axis} axis"
+        )
 
 
 @dataclass
@@ -174,7 +255,7 @@ def reference_equations(model: Model, red: Reduction) -> list[ReferenceEquation]
             terms.append(Term("inertia", name, body.mass * kin.acceleration[k]))
             force = ReferenceEquation(
                 name,
-                f"force {axis}",
+                EquationKind.force(axis),
                 None,
                 terms,
                 accelerations(model, model.points[body.center][k]),
@@ -200,7 +281,7 @@ def reference_equations(model: Model, red: Reduction) -> list[ReferenceEquation]
         rotation = accelerations(model, body.angle)
         if point != CENTER:
             rotation |= translation
-        equations.append(ReferenceEquation(name, "moment", point, terms, rotation, q))
+        equations.append(ReferenceEquation(name, EquationKind.moment(), point, terms, rotation, q))
     return equations
 
 
@@ -239,7 +320,7 @@ def spatial_moments(
         terms.append(Term("gyroscopic", name, red.reduce(gyroscopic[k])))
         if point != CENTER:
             terms.append(Term("transport", name, red.reduce(body.mass * transport[k])))
-        equation = ReferenceEquation(name, f"moment {axis}", point, terms, rotation)
+        equation = ReferenceEquation(name, EquationKind.moment(axis), point, terms, rotation)
         if equation.residual != 0:
             out.append(equation)
     return out

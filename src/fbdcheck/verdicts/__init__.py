@@ -7,9 +7,9 @@ __all__ = [
     "CORRECT",
     "VERDICTS",
     "AnswerVerdict",
-    "CheckTimeout",
+    "CheckTimeout",  # an alias of deadline.OutOfTime, kept for feedback/ (to be removed)
     "EquationVerdict",
     "Judge",
     "RankTester",
-    "time_limit",
+    "time_limit",  # an alias of deadline.limit, kept for feedback/ (to be removed)
 ]
