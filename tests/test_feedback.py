@@ -14,7 +14,7 @@ from corpus import CASES, load_judge, parsed, scene_sources  # noqa: E402
 from diagnoses import cases  # noqa: E402
 
 from fbdcheck.feedback import explain  # noqa: E402
-from fbdcheck.feedback.mistakes import KINDS  # noqa: E402
+from fbdcheck.feedback.wording import KINDS  # noqa: E402
 
 SHIPPED = sorted(PROBLEMS.glob("*.yaml"))
 

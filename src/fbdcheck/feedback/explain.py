@@ -3,7 +3,7 @@
 A wrong equation is aimed at the reference equation sharing most of its
 accelerations and coefficients; the candidate mistakes of that equation (then
 of the others) are tested exactly, and the ones that explain it are named
-(feedback.mistakes has the words). Otherwise the expected equation is shown.
+(feedback.wording has the words). Otherwise the expected equation is shown.
 """
 
 from __future__ import annotations
@@ -12,10 +12,12 @@ from dataclasses import dataclass, field
 
 import sympy
 
+from ..deadline import OutOfTime, limit
 from ..mechanics.mistakes import Mistake
-from ..verdicts import CheckTimeout, EquationVerdict, Judge, time_limit
+from ..verdicts import EquationVerdict, Judge
 from ..verdicts.judge import AnswerVerdict
-from .mistakes import Diagnosis, describe, show
+from .kinds import Diagnosis, finding
+from .wording import describe, show
 
 
 @dataclass
@@ -31,9 +33,9 @@ def tidy(expr: sympy.Expr, unknowns: list[sympy.Symbol]) -> sympy.Expr:
     out = sympy.Integer(0)
     for key, coefficient in terms.items():
         try:
-            with time_limit(0.5):
+            with limit(0.5):
                 coefficient = sympy.factor(sympy.trigsimp(coefficient))
-        except (CheckTimeout, Exception):  # noqa: BLE001 - too slow, or sympy failing: as it is
+        except (OutOfTime, Exception):  # noqa: BLE001 - too slow, or sympy failing: as it is
             pass
         out += coefficient * key
     return out
@@ -81,9 +83,9 @@ def mistakes_in(verdict: EquationVerdict, judge: Judge, ranked: list[int]) -> li
     if verdict.row is None:
         return []
     try:
-        with time_limit(judge.time_limit):
+        with limit(judge.time_limit):
             return judge.explanations(verdict.row, ranked)
-    except CheckTimeout:
+    except OutOfTime:
         return []
 
 
@@ -146,7 +148,7 @@ def wrong(verdict: EquationVerdict, judge: Judge, ranked: list[int]) -> Feedback
             message = ENERGY_WRONG.format(f"{names} {'does' if len(working) == 1 else 'do'}")
         else:
             message = ENERGY_WRONG_CONSERVATIVE
-        return Feedback("energy", message, [Diagnosis("energy", message)])
+        return Feedback("energy", message, [finding("energy", message)])
     if verdict.kinematic:
         message = "wrong: this kinematic relation does not follow from the constraints"
         return Feedback("constraints", message)
@@ -160,12 +162,12 @@ def wrong(verdict: EquationVerdict, judge: Judge, ranked: list[int]) -> Feedback
     diagnosis = [describe(m, judge.mech.reference[m.row]) for m in found]
     mismatch = judge.mech.dimensions.equation(verdict.parsed.lhs, verdict.parsed.rhs)
     if mismatch is not None:
-        diagnosis.append(Diagnosis("dimension", f"dimensions disagree: {mismatch}"))
-    diagnosis.append(Diagnosis("reference", expected))
+        diagnosis.append(finding("dimension", f"dimensions disagree: {mismatch}"))
+    diagnosis.append(finding("reference", expected))
     if verdict.rounding:
         hint = f"matches if you meant {verdict.rounding} — rounding? Write the exact value."
         return Feedback(
-            ref.label, f"wrong as written, but it {hint}", [Diagnosis("rounding", hint), *diagnosis]
+            ref.label, f"wrong as written, but it {hint}", [finding("rounding", hint), *diagnosis]
         )
     if found or mismatch is not None:
         return Feedback(ref.label, f"wrong: {diagnosis[0].message}", diagnosis)

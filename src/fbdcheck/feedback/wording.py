@@ -1,49 +1,27 @@
 """What to tell a student about a mistake the verdict engine found (docs/feedback.md).
 
 Every message says what to change, in the student's own symbols, and names the
-concept with its place in the course notes.
+concept with its place in the course notes. Each kind is registered here
+(feedback.kinds), in the order of docs/feedback.md: a message function for a
+kind of :class:`Mistake`, a declaration for a kind worded elsewhere. The
+docstrings are the kinds' sections of docs/feedback.md.
 """
 
 from __future__ import annotations
 
 import functools
-from dataclasses import dataclass
+from fractions import Fraction
 
 import sympy
 
+from ..deadline import OutOfTime, limit
 from ..mechanics.mistakes import Mistake
 from ..mechanics.newton_euler import ReferenceEquation
-from ..verdicts import CheckTimeout, time_limit
+from .kinds import REGISTRY, Diagnosis, declare, diagnosis
 
-KINDS = (
-    "sign",
-    "missing_force",
-    "missing_couple",
-    "extra_force",
-    "parallel_axis",
-    "missing_transport_term",
-    "icr_misuse",
-    "missing_centripetal",
-    "missing_coriolis",
-    "missing_gyroscopic",
-    "missing_inertia",
-    "moment_arm",
-    "component",
-    "mass_for_weight",
-    "wrong_point",
-    "dimension",
-    "rounding",
-    "energy",
-    "diagram",
-    "reference",
-)
+HALF, QUARTER = Fraction(1, 2), Fraction(1, 4)
 
-
-@dataclass
-class Diagnosis:
-    kind: str
-    message: str
-    subject: str = ""  # the force, couple or body concerned (for rubrics)
+__all__ = ["KINDS", "REGISTRY", "Diagnosis", "describe", "show", "simple", "sum_name"]
 
 
 def show(expr: sympy.Expr) -> str:
@@ -56,13 +34,14 @@ def simple(expr: sympy.Expr) -> sympy.Expr:
     """A term as short as a brief trigsimp makes it (a student reads it); remembered, since a
     key's mistakes are described again for every submission graded against it."""
     try:
-        with time_limit(0.5):
+        with limit(0.5):
             return sympy.factor(sympy.trigsimp(sympy.expand(expr)))
-    except (CheckTimeout, Exception):  # noqa: BLE001 - too slow, or sympy failing: as it is
+    except (OutOfTime, Exception):  # noqa: BLE001 - too slow, or sympy failing: as it is
         return expr
 
 
 def rates_in(expr: sympy.Expr) -> list[str]:
+    """The first-derivative rates in an expression, by name: ``["theta'"]``."""
     return sorted(str(s) for s in expr.free_symbols if str(s).endswith("'") and "''" not in str(s))
 
 
@@ -74,120 +53,374 @@ def sum_name(eq: ReferenceEquation) -> str:
     return f"ΣM_{eq.point} on {eq.body}{along}"
 
 
+def right(m: Mistake) -> str:
+    """The right term, as a student reads it ("" if the mistake has none)."""
+    return show(simple(m.correct)) if m.correct is not None else ""
+
+
+def wrote(m: Mistake) -> str:
+    """The mistaken term, as a student reads it ("" if it was left out)."""
+    return show(simple(m.written)) if m.written is not None else ""
+
+
+def about(eq: ReferenceEquation) -> str:
+    """The point a moment equation is about (C for the centre of mass)."""
+    return eq.point or "C"
+
+
 def describe(m: Mistake, eq: ReferenceEquation) -> Diagnosis:
     """The diagnosis of one mistake of reference equation ``eq``, e.g. ``friction is missing
     from ΣF_x on disk: add its term -F``."""
     where = sum_name(eq) if not m.also else f"the equations of {eq.body}"
-    about = eq.point or "C"
-    right = show(simple(m.correct)) if m.correct is not None else ""
-    wrote = show(simple(m.written)) if m.written is not None else ""
-    what = f"the couple {m.subject}" if m.kind == "missing_couple" else m.subject
-    text: str
-    if m.kind == "sign":
-        text = (
-            f"{m.subject} has the wrong sign in {where}: flip the sign of its term "
-            f"({right.removeprefix('-')}) relative to the other terms"
-        )
-    elif m.kind in ("missing_force", "missing_couple"):
-        text = f"{what} is missing from {where}: add its term {right}"
-        if m.kind == "missing_couple":
-            text += " (a couple adds the same moment about every point, notes §2.1)"
-    elif m.kind == "extra_force":
-        text = (
-            f"{m.subject} acts on {m.point}, not on {eq.body}: remove its term {wrote} from "
-            f"{where} (each body's equations take only the forces on that body)"
-        )
-    elif m.kind == "mass_for_weight" and m.detail == "magnitude":
-        text = (
-            f"the magnitude of {m.subject} ({wrote.removeprefix('-')}) is used where its "
-            "component belongs: "
-            f"in {where} it is {right}"
-        )
-    elif m.kind == "mass_for_weight":
-        text = f"mass written where the weight belongs: {m.subject} gives {right}, not {wrote}"
-    elif m.kind == "component":
-        text = (
-            f"sin and cos are swapped in the component of {m.subject}: it is {right}, not {wrote}"
-        )
-    elif m.kind == "moment_arm" and m.detail == "point":
-        text = (
-            f"the moment of {m.subject} about {about} is taken as if it acted at {m.point}: with "
-            f"its true point of application the moment is {right}, not {wrote}"
-        )
-    elif m.kind == "moment_arm" and m.detail == "half":
-        text = (
-            f"wrong lever arm for {m.subject}: its moment about {about} is r × F = {right} "
-            f"(both r_x·F_y and −r_y·F_x count), not {wrote}"
-        )
-    elif m.kind == "moment_arm":
-        text = (
-            f"sin and cos are swapped in the lever arm of {m.subject}: its moment about {about} "
-            f"is {right}, not {wrote}"
-        )
-    elif m.kind == "parallel_axis" and m.point and m.point != about:
-        text = (
+    entry = REGISTRY.get(m.kind)
+    if entry is None or entry.words is None:  # pragma: no cover - every made kind has words
+        return Diagnosis(m.kind, f"{m.kind} in {where}")
+    return Diagnosis(m.kind, entry.words(m, eq, where))
+
+
+@diagnosis("sign", partial=HALF)
+def sign(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """A force or couple with the wrong sign relative to the other terms.
+    `rolling-disk-icr`, `m*x'' = m*g*sin(beta) + F`:
+
+    > friction has the wrong sign in ΣF_x on disk: flip the sign of its term (F) relative to
+    > the other terms
+    """
+    return (
+        f"{m.subject} has the wrong sign in {where}: flip the sign of its term "
+        f"({right(m).removeprefix('-')}) relative to the other terms"
+    )
+
+
+@diagnosis(
+    "missing_force",
+    partial=QUARTER,
+    diagram="friction on disk at P is missing from your diagram (the key has [-F, 0])",
+)
+def missing_force(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """A force left out of a sum. `rolling-disk-icr`, `m*x'' = m*g*sin(beta)`:
+
+    > friction is missing from ΣF_x on disk: add its term -F
+    """
+    return f"{m.subject} is missing from {where}: add its term {right(m)}"
+
+
+@diagnosis(
+    "missing_couple",
+    diagram="the couple motor on wheel is missing from your diagram (the key has -tau)",
+)
+def missing_couple(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """A couple left out of a moment equation. `driven-wheel`, `1/2*m*R^2*theta'' = -F*R`:
+
+    > the couple motor is missing from ΣM_C on wheel: add its term -tau (a couple adds the same
+    > moment about every point, notes §2.1)
+    """
+    return (
+        f"the couple {m.subject} is missing from {where}: add its term {right(m)}"
+        " (a couple adds the same moment about every point, notes §2.1)"
+    )
+
+
+@diagnosis(
+    "extra_force",
+    partial=QUARTER,
+    diagram="drag on disk at C is not in the key's diagram",
+    extra=True,
+)
+def extra_force(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """A force on another body put into this body's sum. `atwood-massive-pulley`,
+    `m1*y1'' = m1*g - T1 + T2`:
+
+    > strand2_on_pulley acts on pulley, not on block1: remove its term -T2 from ΣF_y on block1
+    > (each body's equations take only the forces on that body)
+    """
+    return (
+        f"{m.subject} acts on {m.point}, not on {eq.body}: remove its term {wrote(m)} from "
+        f"{where} (each body's equations take only the forces on that body)"
+    )
+
+
+@diagnosis("parallel_axis", partial=HALF)
+def parallel_axis(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """I_C used where the moment of inertia about the moment point belongs
+    (I_Q = I_C + m·d²), or I about another point used about C.
+    `rolling-disk-icr`, `1/2*m*R^2*theta'' = m*g*R*sin(beta)`:
+
+    > the moment of inertia about ICR is I_C + m·d² (parallel-axis theorem): the m·d²·α term
+    > -R^2*m*theta'' is missing from ΣM_ICR on disk
+    """
+    if m.point and m.point != about(eq):
+        return (
             f"the moment of inertia about {m.point} is used where the one about the centre of "
             f"mass belongs: remove {show(simple(m.written - m.correct))} "  # type: ignore[operator]
             "(parallel-axis theorem, I_P = I_C + m·d²; notes EQ 7)"
         )
-    elif m.kind == "parallel_axis":
-        text = (
-            f"the moment of inertia about {about} is I_C + m·d² (parallel-axis theorem): the "
-            f"m·d²·α term {right} is missing from {where}"
-        )
-    elif m.kind == "missing_transport_term" and m.detail == "eq8":
-        text = (
-            f"ΣM = I·α about {about} holds only about the centre of mass or a valid "
-            f"instantaneous centre; about {about} the term {right} is missing — use "
+    return (
+        f"the moment of inertia about {about(eq)} is I_C + m·d² (parallel-axis theorem): the "
+        f"m·d²·α term {right(m)} is missing from {where}"
+    )
+
+
+@diagnosis("missing_transport_term")
+def missing_transport_term(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """Moments about a point that is neither the centre of mass nor a valid
+    instantaneous centre without m·r_QC × a_C (EQ 9). `double-pendulum-rods`,
+    rod 2 about the moving joint J, `-m*g*L/2*sin(theta2) = m*L^2/3*theta2''`:
+
+    > ΣM = I·α about J holds only about the centre of mass or a valid instantaneous centre;
+    > about J the term L^2*m*(-theta1'^2*sin(theta1 - theta2) + theta1''*cos(theta1 -
+    > theta2))/2 is missing — use ΣM_Q = I_C·α + m·r_QC × a_C (notes EQ 9, §2.3.3: moments
+    > about a point that is neither the centre of mass nor the instantaneous centre)
+    """
+    q = about(eq)
+    if m.detail == "eq8":
+        return (
+            f"ΣM = I·α about {q} holds only about the centre of mass or a valid "
+            f"instantaneous centre; about {q} the term {right(m)} is missing — use "
             "ΣM_Q = I_C·α + m·r_QC × a_C (notes EQ 9, §2.3.3: moments about a point that is "
             "neither the centre of mass nor the instantaneous centre)"
         )
-    elif m.kind == "missing_transport_term":
-        text = (
-            f"{about} is neither the centre of mass nor the instantaneous centre, so the "
-            f"moment equation needs the term m·r_{about}C × a_C = {right} (notes EQ 9, §2.3.3: "
-            "moments about a point that is neither the centre of mass nor the instantaneous "
-            "centre)"
+    return (
+        f"{q} is neither the centre of mass nor the instantaneous centre, so the "
+        f"moment equation needs the term m·r_{q}C × a_C = {right(m)} (notes EQ 9, §2.3.3: "
+        "moments about a point that is neither the centre of mass nor the instantaneous "
+        "centre)"
+    )
+
+
+@diagnosis("icr_misuse")
+def icr_misuse(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """ΣM_ICR = I_ICR·α (EQ 8) used where it does not hold, with the reason and when
+    it would. `unbalanced-wheel`, about the contact point without the
+    `m*R*e*sin(theta)*theta'^2` term:
+
+    > ΣM_ICR = I_ICR·α (notes EQ 8) does not hold here: the contact point's acceleration is
+    > not along the line to the centre of mass, so m·r_ICR,C × a_ICR =
+    > R*e*m*theta'^2*sin(theta) is missing. EQ 8 holds only when that term vanishes — e.g.
+    > the centre of mass at the geometric centre (here it does when theta' = 0); otherwise
+    > use EQ 9 or moments about C
+    """
+    rates = rates_in(m.correct) if m.correct is not None else []
+    when = f" (here it does when {' = '.join(rates)} = 0)" if rates else ""
+    return (
+        "ΣM_ICR = I_ICR·α (notes EQ 8) does not hold here: the contact point's acceleration "
+        f"is not along the line to the centre of mass, so m·r_ICR,C × a_ICR = {right(m)} is "
+        "missing. EQ 8 holds only when that term vanishes — e.g. the centre of mass at the "
+        f"geometric centre{when}; otherwise use EQ 9 or moments about C"
+    )
+
+
+@diagnosis("missing_centripetal", partial=HALF)
+def missing_centripetal(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """The centripetal part of an acceleration left out (a rate squared, or Ω² of a
+    prescribed rotation). `unbalanced-wheel`, `F = m*(R*theta'' + e*cos(theta)*theta'')`:
+
+    > the centripetal part of the acceleration is missing from ΣF_x on wheel:
+    > -e*m*theta'^2*sin(theta) (a point on a rotating body accelerates towards the centre at
+    > r·ω²)
+    """
+    return (
+        f"the centripetal part of the acceleration is missing from {where}: {right(m)} "
+        "(a point on a rotating body accelerates towards the centre at r·ω²)"
+    )
+
+
+@diagnosis("missing_coriolis", partial=HALF)
+def missing_coriolis(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """The Coriolis part left out (a product of two rates, or a rate and Ω). When the
+    student resolves along a rotating axis, the slip is looked for in all of the
+    body's equations at once. `bead-rotating-hoop`, `N2 = 0`:
+
+    > the Coriolis part of the acceleration is missing from the equations of bead:
+    > -2*Omega*R*m*theta'*sin(Omega*t)*cos(theta) (2·ω × v_rel in the five-term acceleration,
+    > notes §1.0)
+    """
+    return (
+        f"the Coriolis part of the acceleration is missing from {where}: {right(m)} "
+        "(2·ω × v_rel in the five-term acceleration, notes §1.0)"
+    )
+
+
+@diagnosis("missing_gyroscopic", partial=HALF)
+def missing_gyroscopic(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """ω × (I_C·ω) left out of a 3D moment equation. `torque-free-axisymmetric`, `A*w1' = 0`:
+
+    > the gyroscopic term ω × (I_C·ω) is missing from ΣM_C on body along its x axis: along
+    > this axis it is -(A - C3)*(…)/4 (Euler's equations; notes EQ 4)
+    """
+    return (
+        f"the gyroscopic term ω × (I_C·ω) is missing from {where}: along this axis it is "
+        f"{right(m)} (Euler's equations; notes EQ 4)"
+    )
+
+
+@diagnosis("missing_inertia")
+def missing_inertia(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """The inertia side written as zero (statics for a body with mass).
+    `atwood-massive-pulley`, `r*T1 - r*T2 = 0`:
+
+    > the inertia side of ΣM_O on pulley is missing: pulley has mass, so the sum is
+    > M*r^2*theta''/2, not 0 (only a massless or non-accelerating body is in balance)
+    """
+    return (
+        f"the inertia side of {where} is missing: {eq.body} has mass, so the sum is "
+        f"{right(m)}, not 0 (only a massless or non-accelerating body is in balance)"
+    )
+
+
+@diagnosis("moment_arm", partial=HALF)
+def moment_arm(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """A wrong lever arm: sin and cos swapped, one half of r × F only, or the force
+    taken as if it acted at another point. `rod-pinned`,
+    `-m*g*L/2*cos(theta) = m*L^2/3*theta''`:
+
+    > sin and cos are swapped in the lever arm of weight of rod: its moment about O is
+    > -L*g*m*sin(theta)/2, not -L*g*m*cos(theta)/2
+    """
+    if m.detail == "point":
+        return (
+            f"the moment of {m.subject} about {about(eq)} is taken as if it acted at "
+            f"{m.point}: with its true point of application the moment is {right(m)}, "
+            f"not {wrote(m)}"
         )
-    elif m.kind == "icr_misuse":
-        rates = rates_in(m.correct) if m.correct is not None else []
-        when = f" (here it does when {' = '.join(rates)} = 0)" if rates else ""
-        text = (
-            "ΣM_ICR = I_ICR·α (notes EQ 8) does not hold here: the contact point's acceleration "
-            f"is not along the line to the centre of mass, so m·r_ICR,C × a_ICR = {right} is "
-            "missing. EQ 8 holds only when that term vanishes — e.g. the centre of mass at the "
-            f"geometric centre{when}; otherwise use EQ 9 or moments about C"
+    if m.detail == "half":
+        return (
+            f"wrong lever arm for {m.subject}: its moment about {about(eq)} is r × F = "
+            f"{right(m)} (both r_x·F_y and −r_y·F_x count), not {wrote(m)}"
         )
-    elif m.kind == "missing_centripetal":
-        text = (
-            f"the centripetal part of the acceleration is missing from {where}: {right} "
-            "(a point on a rotating body accelerates towards the centre at r·ω²)"
+    return (
+        f"sin and cos are swapped in the lever arm of {m.subject}: its moment about "
+        f"{about(eq)} is {right(m)}, not {wrote(m)}"
+    )
+
+
+@diagnosis("component", partial=HALF)
+def component(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """Sin and cos swapped in a force's component. `rolling-disk-icr`,
+    `m*x'' = m*g*cos(beta) - F`:
+
+    > sin and cos are swapped in the component of weight: it is g*m*sin(beta), not
+    > g*m*cos(beta)
+    """
+    return (
+        f"sin and cos are swapped in the component of {m.subject}: it is {right(m)}, not {wrote(m)}"
+    )
+
+
+@diagnosis("mass_for_weight", partial=HALF)
+def mass_for_weight(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """m where m·g belongs, or a force's magnitude used for its component.
+    `rolling-disk-icr`, `N = m*cos(beta)`:
+
+    > mass written where the weight belongs: weight gives -g*m*cos(beta), not -m*cos(beta)
+
+    and `N = m*g`:
+
+    > the magnitude of weight (g*m) is used where its component belongs: in ΣF_y on disk it
+    > is -g*m*cos(beta)
+    """
+    if m.detail == "magnitude":
+        return (
+            f"the magnitude of {m.subject} ({wrote(m).removeprefix('-')}) is used where its "
+            f"component belongs: in {where} it is {right(m)}"
         )
-    elif m.kind == "missing_coriolis":
-        text = (
-            f"the Coriolis part of the acceleration is missing from {where}: {right} "
-            "(2·ω × v_rel in the five-term acceleration, notes §1.0)"
+    return f"mass written where the weight belongs: {m.subject} gives {right(m)}, not {wrote(m)}"
+
+
+@diagnosis("wrong_point")
+def wrong_point(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """The forces' moments taken about one point and the inertia side about another
+    (or about a point other than the declared one). A *correct* moment equation
+    about any point is not a mistake: it is a `combination` of the reference.
+
+    > the moments of the forces are taken about C, but this equation is about ICR (as
+    > declared in moments:): take every moment about ICR
+    """
+    q = about(eq)
+    if m.detail == "inertia":
+        return (
+            f"the forces' moments are about {q} but the inertia side is about {m.point}: "
+            f"take both about the same point ({q}, as declared)"
         )
-    elif m.kind == "missing_gyroscopic":
-        text = (
-            f"the gyroscopic term ω × (I_C·ω) is missing from {where}: along this axis it is "
-            f"{right} (Euler's equations; notes EQ 4)"
-        )
-    elif m.kind == "missing_inertia":
-        text = (
-            f"the inertia side of {where} is missing: {eq.body} has mass, so the sum is "
-            f"{right}, not 0 (only a massless or non-accelerating body is in balance)"
-        )
-    elif m.kind == "wrong_point" and m.detail == "inertia":
-        text = (
-            f"the forces' moments are about {about} but the inertia side is about {m.point}: "
-            f"take both about the same point ({about}, as declared)"
-        )
-    elif m.kind == "wrong_point":
-        text = (
-            f"the moments of the forces are taken about {m.point}, but this equation is about "
-            f"{about} (as declared in moments:): take every moment about {about}"
-        )
-    else:  # pragma: no cover - every kind the generator makes has a message above
-        text = f"{m.kind} in {where}"
-    return Diagnosis(m.kind, text)
+    return (
+        f"the moments of the forces are taken about {m.point}, but this equation is about "
+        f"{q} (as declared in moments:): take every moment about {q}"
+    )
+
+
+DIMENSION = declare(
+    "dimension",
+    """Terms of different dimensions, term by term, from the units in `given:` and
+    `coordinates:` (unknown forces are newtons, N·m in couples).
+    `rolling-disk-center`-like, `m*theta'' = m*g*R*sin(beta)`:
+
+    > dimensions disagree: m*theta'' is kg/s² but R*g*m*sin(beta) is kg·m²/s² (N·m): terms of
+    > one equation must have the same dimension
+
+    and `N = m*g*cos(R)`:
+
+    > dimensions disagree: the argument R of cos(R) is m; it must be dimensionless
+
+    Units are products and quotients of `kg m s rad N J W Pa Hz` (and `1`) with
+    integer powers: `m/s^2`, `kg*m^2`, `N*s/m`. An unknown unit is an input error
+    at its line and column. A symbol without a unit is never guessed: terms with
+    it are not dimension-checked.""",
+)
+ROUNDING = declare(
+    "rounding",
+    """A decimal that would be right as a simple fraction: "matches if you meant 1/3
+    for 0.3333333333, to 1e-10 — rounding? Write the exact value.\"""",
+    partial=Fraction(3, 4),
+)
+ENERGY = declare(
+    "energy",
+    """An energy equation whose rate does not follow from the equations of motion,
+    naming the forces that do work (friction, dampers): "… friction does work here,
+    so T + V is not constant: include that work (notes EQ 16, W = ΔT + ΔV)".""",
+)
+REFERENCE = declare(
+    "reference",
+    """Always last for a wrong equation: the reference equation it was aimed at, as it
+    should read. `rolling-disk-icr`, `m*x'' = m*g*sin(beta) + F`:
+
+    > -F + g*m*sin(beta) = R*m*theta''
+
+    (the text report prints it as `expected: …`).""",
+)
+declare(  # made by check.py, from the findings of feedback.diagram
+    "diagram",
+    """With `--key`, on an equation that is right for the student's own diagram but
+    wrong for the problem: what differs between the diagrams ("friction on disk at
+    P is missing from your diagram (the key has [-F, 0])"). See below.""",
+)
+
+# Findings of the diagram comparison only (feedback.diagram words them).
+declare(
+    "wrong_direction",
+    equation=False,
+    diagram="weight on disk points the wrong way: the key has [g*m*sin(beta), -g*m*cos(beta)]",
+)
+declare(
+    "wrong_point_of_application",
+    equation=False,
+    diagram="normal on disk acts at the wrong point: at P in the key, at C in your diagram",
+)
+declare(
+    "extra_couple",
+    equation=False,
+    diagram="the couple brake on wheel is not in the key",
+    extra=True,
+)
+declare(
+    "missing_body",
+    equation=False,
+    diagram="the key has a body 'pulley' that your diagram lacks",
+)
+declare(
+    "different_forces",
+    equation=False,
+    diagram="the forces on disk at P (contact) do not match the key's (normal, friction) …",
+)
+
+KINDS = tuple(k.name for k in REGISTRY.values() if k.equation)
+"""The kinds of an equation's diagnosis (the JSON ``diagnosis[].kind``)."""

@@ -20,23 +20,13 @@ from pathlib import Path
 
 from ..check import FileResult, Key
 from ..expressions import literal_error
-from ..feedback.mistakes import KINDS
+from ..feedback.kinds import is_extra
+from ..feedback.wording import REGISTRY
 from ..load import InputInvalid, Mapping, Scalar, SourceError, read_problem_file
 from ..scene import RUBRIC_KEYS
 
-DEFAULT_PARTIAL = {
-    "sign": Fraction(1, 2),
-    "component": Fraction(1, 2),
-    "moment_arm": Fraction(1, 2),
-    "mass_for_weight": Fraction(1, 2),
-    "missing_centripetal": Fraction(1, 2),
-    "missing_coriolis": Fraction(1, 2),
-    "missing_gyroscopic": Fraction(1, 2),
-    "parallel_axis": Fraction(1, 2),
-    "rounding": Fraction(3, 4),
-    "missing_force": Fraction(1, 4),
-    "extra_force": Fraction(1, 4),
-}
+DEFAULT_PARTIAL = {k.name: k.partial for k in REGISTRY.values() if k.equation and k.partial}
+"""The registry's default partial credit, for the kinds that have some (the others: 0)."""
 
 
 @dataclass
@@ -82,6 +72,12 @@ def number(node: Scalar, what: str, errors: list[SourceError], at_most: Fraction
     return value
 
 
+def accepts(kind: str) -> bool:
+    """Whether a rubric's ``partial:`` may name this diagnosis kind (an equation's kind)."""
+    entry = REGISTRY.get(kind)
+    return entry is not None and entry.equation
+
+
 def rubric_from(node: Mapping | None) -> Rubric:
     """A rubric from a ``rubric:`` mapping (defaults for what it leaves out)."""
     rubric = Rubric()
@@ -94,7 +90,7 @@ def rubric_from(node: Mapping | None) -> Rubric:
                 errors.append(value.error("partial must be a mapping: kind -> fraction"))
                 continue
             for kind, fraction in value.entries:
-                if kind.text not in KINDS:
+                if not accepts(kind.text):
                     errors.append(kind.error(f"unknown diagnosis kind {kind.text!r}"))
                 elif not isinstance(fraction, Scalar):
                     errors.append(fraction.error("a fraction must be a number"))
@@ -156,7 +152,7 @@ def score(result: FileResult, key: Key, rubric: Rubric) -> Score:
     """The points a graded submission earns, part by part."""
     assert result.key is not None
     model = key.judge.mech.model
-    lost = {d.subject for d in result.key.diagram if d.subject and d.kind != "extra_force"}
+    lost = {d.subject for d in result.key.diagram if d.subject and not is_extra(d.kind)}
     parts = [
         Part(f"force {f.name}", rubric.force * (f.name not in lost), rubric.force)
         for f in model.forces
@@ -165,7 +161,7 @@ def score(result: FileResult, key: Key, rubric: Rubric) -> Score:
         Part(f"couple {c.name}", rubric.force * (c.name not in lost), rubric.force)
         for c in model.couples
     ]
-    extras = sum(d.kind in ("extra_force", "extra_couple") for d in result.key.diagram)
+    extras = sum(is_extra(d.kind) for d in result.key.diagram)
     parts.append(Part("extra forces", -rubric.force * extras, Fraction(0)))
     parts.append(Part("dof", rubric.dof * result.key.same_dof, rubric.dof))
     for i, reference in enumerate(key.judge.mech.reference):

@@ -7,12 +7,17 @@ its kind — the JSON ``diagnosis[].kind`` of docs/feedback.md — the force or
 term involved, and the correct and the mistaken term for the message.
 ``benchmarks/diagnoses.py`` makes every candidate of every shipped problem
 into a student equation and checks that its kind comes back.
+
+The candidates come in families, tried in the order of :data:`GENERATORS`. A
+new kind is made here and registered, with its words, its documentation and
+its default partial credit, in feedback.wording (the registry of kinds).
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
+from typing import Any
 
 import sympy
 
@@ -22,6 +27,7 @@ from .kinematics import Reduction
 from .model import Model
 from .newton_euler import (
     APPLIED,
+    BodyKinematics,
     ReferenceEquation,
     Term,
     body_kinematics,
@@ -92,6 +98,117 @@ def gravity_symbols(model: Model) -> set[sympy.Symbol]:
     return out
 
 
+@dataclass
+class Editing:
+    """One reference equation being edited: what the candidate generators share."""
+
+    model: Model
+    red: Reduction
+    reference: list[ReferenceEquation]
+    row: int
+    is_zero: Callable[[sympy.Expr], bool]
+    eq: ReferenceEquation = field(init=False)
+    rates: set[sympy.Symbol] = field(init=False)  # first derivatives and generalized speeds
+    gravity: set[sympy.Symbol] = field(init=False)
+    moment: bool = field(init=False)
+    axis: int | None = field(init=False)  # a force equation's axis
+
+    def __post_init__(self) -> None:
+        self.eq = eq = self.reference[self.row]
+        model = self.model
+        self.rates = {coordinate_symbol(q, 1) for q in model.coordinates} | set(model.speeds)
+        self.gravity = gravity_symbols(model)
+        self.moment = eq.kind.startswith("moment")
+        self.axis = "xyz".index(eq.kind[-1]) if eq.kind.startswith("force") else None
+
+    def edit(self, kind: str, term: Term | None, new: sympy.Expr | None, **details: Any) -> Mistake:
+        """The equation with ``term`` replaced by ``new`` (see :func:`residual_with`)."""
+        return Mistake(kind, self.row, residual_with(self.eq, term, new), **details)
+
+    def misread(self, kind: str, t: Term, written: sympy.Expr, **details: Any) -> Mistake:
+        """A force's or couple's term written wrongly."""
+        return self.edit(
+            kind, t, written, subject=t.name, correct=t.expr, written=written, **details
+        )
+
+
+def applied_terms(ed: Editing) -> Iterator[Mistake]:
+    """Each force and couple: its sign, left out, and a force's slips of g, sin/cos,
+    magnitude and lever arm."""
+    eq, moment = ed.eq, ed.moment
+    for t in eq.terms:
+        if t.role not in APPLIED:
+            continue
+        yield ed.misread("sign", t, -t.expr)
+        missing = "missing_force" if t.role == "force" else "missing_couple"
+        yield ed.edit(missing, t, None, subject=t.name, correct=t.expr)
+        if t.force is None:
+            continue
+        for g in ed.gravity & t.expr.free_symbols:
+            yield ed.misread("mass_for_weight", t, t.expr.xreplace({g: 1}))
+        swapped = swap_sin_cos(t.expr)
+        if swapped != t.expr:
+            yield ed.misread("moment_arm" if moment else "component", t, swapped)
+        if ed.axis is not None:
+            size = magnitude([ed.red.reduce(c) for c in t.force.vector])
+            if size is not None:
+                yield ed.misread("mass_for_weight", t, size, detail="magnitude")
+                yield ed.misread("mass_for_weight", t, -size, detail="magnitude")
+        if moment and eq.origin is not None:
+            yield from lever_arms(ed.model, ed.red, eq, t, ed.misread)
+
+
+def moment_points(ed: Editing) -> Iterator[Mistake]:
+    """A planar moment equation about the wrong point (see :func:`moment_point_mistakes`)."""
+    if ed.moment and ed.eq.origin is not None:
+        yield from moment_point_mistakes(ed.model, ed.red, ed.eq, ed.row, ed.is_zero, ed.edit)
+
+
+def inertia_side(ed: Editing) -> Iterator[Mistake]:
+    """The inertia side: written as zero, without its velocity parts or gyroscopic term, and
+    in 3D without the transport term about a point Q ≠ C."""
+    eq, model, rates = ed.eq, ed.model, ed.rates
+    dynamic = set(model.unknowns) | {s for s in eq.residual.free_symbols if str(s).endswith("'")}
+    dynamic -= rates
+    for t in eq.terms:
+        statics = residual_with(eq, t, None)
+        if t.role == "inertia" and t.expr != 0 and statics.free_symbols & dynamic:
+            yield ed.edit("missing_inertia", t, None, subject=eq.body, correct=t.expr)
+        if t.role in ("inertia", "transport"):
+            for kind, part in velocity_parts(t.expr, rates).items():
+                if part != 0:
+                    yield ed.edit(kind, t, t.expr - part, subject=eq.body, correct=part)
+        if t.role == "gyroscopic" and t.expr != 0:
+            yield ed.edit("missing_gyroscopic", t, None, subject=eq.body, correct=t.expr)
+        if t.role == "transport" and ed.moment and eq.origin is None:  # 3D: about Q ≠ C
+            fixed = all(
+                ed.red.reduce(c).free_symbols.isdisjoint(rates | _positions(model))
+                for c in model.points.get(eq.point, ())
+            )
+            kind = "parallel_axis" if fixed else "missing_transport_term"
+            yield ed.edit(kind, t, None, subject=eq.body, correct=t.expr, point=eq.point or "")
+
+
+def other_bodies(ed: Editing) -> Iterator[Mistake]:
+    """A force on another body in this body's sum (see :func:`extra_forces`)."""
+    yield from extra_forces(ed.model, ed.red, ed.eq, ed.axis, ed.edit)
+
+
+def whole_body(ed: Editing) -> Iterator[Mistake]:
+    """A velocity term left out of all the body's equations (see :func:`body_wide`)."""
+    yield from body_wide(ed.model, ed.reference, ed.row, ed.rates)
+
+
+GENERATORS: tuple[Callable[[Editing], Iterator[Mistake]], ...] = (
+    applied_terms,
+    moment_points,
+    inertia_side,
+    other_bodies,
+    whole_body,
+)
+"""The families of candidate mistakes, in the order they are tried (most common first)."""
+
+
 def candidate_mistakes(
     model: Model,
     red: Reduction,
@@ -104,63 +221,9 @@ def candidate_mistakes(
     ``is_zero`` decides identities (the verdict engine's exact test is passed in)
     — it tells a parallel-axis slip from a missing transport term.
     """
-    eq = reference[row]
-    rates = {coordinate_symbol(q, 1) for q in model.coordinates} | set(model.speeds)
-    gravity = gravity_symbols(model)
-    moment = eq.kind.startswith("moment")
-    axis = "xyz".index(eq.kind[-1]) if eq.kind.startswith("force") else None
-
-    def edit(kind: str, term: Term | None, new: sympy.Expr | None, **details) -> Mistake:
-        return Mistake(kind, row, residual_with(eq, term, new), **details)
-
-    def misread(kind: str, t: Term, written: sympy.Expr, **details) -> Mistake:
-        """A force's or couple's term written wrongly."""
-        return edit(kind, t, written, subject=t.name, correct=t.expr, written=written, **details)
-
-    for t in eq.terms:
-        if t.role not in APPLIED:
-            continue
-        yield misread("sign", t, -t.expr)
-        missing = "missing_force" if t.role == "force" else "missing_couple"
-        yield edit(missing, t, None, subject=t.name, correct=t.expr)
-        if t.force is None:
-            continue
-        for g in gravity & t.expr.free_symbols:
-            yield misread("mass_for_weight", t, t.expr.xreplace({g: 1}))
-        swapped = swap_sin_cos(t.expr)
-        if swapped != t.expr:
-            yield misread("moment_arm" if moment else "component", t, swapped)
-        if axis is not None:
-            size = magnitude([red.reduce(c) for c in t.force.vector])
-            if size is not None:
-                yield misread("mass_for_weight", t, size, detail="magnitude")
-                yield misread("mass_for_weight", t, -size, detail="magnitude")
-        if moment and eq.origin is not None:
-            yield from lever_arms(model, red, eq, t, misread)
-
-    if moment and eq.origin is not None:
-        yield from moment_point_mistakes(model, red, eq, row, is_zero, edit)
-    dynamic = set(model.unknowns) | {s for s in eq.residual.free_symbols if str(s).endswith("'")}
-    dynamic -= rates
-    for t in eq.terms:
-        statics = residual_with(eq, t, None)
-        if t.role == "inertia" and t.expr != 0 and statics.free_symbols & dynamic:
-            yield edit("missing_inertia", t, None, subject=eq.body, correct=t.expr)
-        if t.role in ("inertia", "transport"):
-            for kind, part in velocity_parts(t.expr, rates).items():
-                if part != 0:
-                    yield edit(kind, t, t.expr - part, subject=eq.body, correct=part)
-        if t.role == "gyroscopic" and t.expr != 0:
-            yield edit("missing_gyroscopic", t, None, subject=eq.body, correct=t.expr)
-        if t.role == "transport" and moment and eq.origin is None:  # 3D: about a point Q ≠ C
-            fixed = all(
-                red.reduce(c).free_symbols.isdisjoint(rates | _positions(model))
-                for c in model.points.get(eq.point, ())
-            )
-            kind = "parallel_axis" if fixed else "missing_transport_term"
-            yield edit(kind, t, None, subject=eq.body, correct=t.expr, point=eq.point or "")
-    yield from extra_forces(model, red, eq, axis, edit)
-    yield from body_wide(model, reference, row, rates)
+    editing = Editing(model, red, reference, row, is_zero)
+    for generate in GENERATORS:
+        yield from generate(editing)
 
 
 def body_wide(
@@ -206,8 +269,12 @@ def _positions(model: Model) -> set[sympy.Symbol]:
 
 
 def lever_arms(
-    model: Model, red: Reduction, eq: ReferenceEquation, t: Term, misread
-) -> Iterator[Mistake]:  # noqa: ANN001
+    model: Model,
+    red: Reduction,
+    eq: ReferenceEquation,
+    t: Term,
+    misread: Callable[..., Mistake],
+) -> Iterator[Mistake]:
     """A force's moment with a wrong lever arm: one component of r × F only, or taken as
     if the force acted at another point of the scene."""
     assert t.force is not None and eq.origin is not None
@@ -224,38 +291,73 @@ def lever_arms(
 
 
 def moment_point_mistakes(
-    model: Model, red: Reduction, eq: ReferenceEquation, row: int, is_zero, edit
-) -> Iterator[Mistake]:  # noqa: ANN001
+    model: Model,
+    red: Reduction,
+    eq: ReferenceEquation,
+    row: int,
+    is_zero: Callable[[sympy.Expr], bool],
+    edit: Callable[..., Mistake],
+) -> Iterator[Mistake]:
     """Planar moment equations: the inertia side about the wrong point (parallel axis,
     transport term, EQ 8 where it fails) and forces and inertia about different points."""
     assert eq.origin is not None
-    body = model.bodies[eq.body]
     kin = body_kinematics(model, red, eq.body)
     inertia = next(t for t in eq.terms if t.role == "inertia")
     transport = next((t for t in eq.terms if t.role == "transport"), None)
-    d2 = sum(c**2 for c in sub(kin.position, eq.origin))
-    steiner = red.reduce(body.mass * d2 * kin.alpha)  # m·d²·α: the parallel-axis part
     if transport is not None:
-        eq8 = is_zero(transport.expr - steiner)  # ΣM_Q = I_Q·α holds here
-        kind = "parallel_axis" if eq8 else "missing_transport_term"
-        yield edit(kind, transport, None, subject=eq.body, correct=transport.expr, point=eq.point)
-        if not eq8:
-            icr = instantaneous_center(kin)
-            at_icr = eq.point == ICR or (
-                icr is not None and all(is_zero(a - b) for a, b in zip(icr, eq.origin, strict=True))
-            )
-            kind = "icr_misuse" if at_icr else "missing_transport_term"
-            yield edit(
-                kind,
-                transport,
-                steiner,
-                subject=eq.body,
-                correct=transport.expr - steiner,
-                written=steiner,
-                point=eq.point,
-                detail="eq8",
-            )
+        yield from transport_slips(model, red, eq, kin, transport, is_zero, edit)
     points = [p for p in model.points if model.points[p] != eq.origin][:MAX_OTHER_POINTS]
+    yield from inertia_about_others(model, red, eq, kin, inertia, points, edit)
+    yield from moments_about_others(model, red, eq, row, kin, inertia, points)
+
+
+def transport_slips(
+    model: Model,
+    red: Reduction,
+    eq: ReferenceEquation,
+    kin: BodyKinematics,
+    transport: Term,
+    is_zero: Callable[[sympy.Expr], bool],
+    edit: Callable[..., Mistake],
+) -> Iterator[Mistake]:
+    """The transport term m·r_QC × a_C left out: a parallel-axis slip where ΣM_Q = I_Q·α
+    holds, else a missing transport term; and I_Q·α written where EQ 8 fails."""
+    assert eq.origin is not None
+    d2 = sum(c**2 for c in sub(kin.position, eq.origin))
+    steiner = red.reduce(model.bodies[eq.body].mass * d2 * kin.alpha)  # m·d²·α
+    eq8 = is_zero(transport.expr - steiner)  # ΣM_Q = I_Q·α holds here
+    kind = "parallel_axis" if eq8 else "missing_transport_term"
+    yield edit(kind, transport, None, subject=eq.body, correct=transport.expr, point=eq.point)
+    if eq8:
+        return
+    icr = instantaneous_center(kin)
+    at_icr = eq.point == ICR or (
+        icr is not None and all(is_zero(a - b) for a, b in zip(icr, eq.origin, strict=True))
+    )
+    kind = "icr_misuse" if at_icr else "missing_transport_term"
+    yield edit(
+        kind,
+        transport,
+        steiner,
+        subject=eq.body,
+        correct=transport.expr - steiner,
+        written=steiner,
+        point=eq.point,
+        detail="eq8",
+    )
+
+
+def inertia_about_others(
+    model: Model,
+    red: Reduction,
+    eq: ReferenceEquation,
+    kin: BodyKinematics,
+    inertia: Term,
+    points: list[str],
+    edit: Callable[..., Mistake],
+) -> Iterator[Mistake]:
+    """I about another point of the scene used where I_C belongs (parallel axis)."""
+    body = model.bodies[eq.body]
     for p in points:
         if p == body.center:
             continue
@@ -270,32 +372,45 @@ def moment_point_mistakes(
             written=inertia.expr + wrong_inertia,
             point=p,
         )
+
+
+def moments_about_others(
+    model: Model,
+    red: Reduction,
+    eq: ReferenceEquation,
+    row: int,
+    kin: BodyKinematics,
+    inertia: Term,
+    points: list[str],
+) -> Iterator[Mistake]:
+    """The forces' moments about another point, or the inertia side about another point."""
+    body = model.bodies[eq.body]
+    forces = [t for t in eq.terms if t.role == "force"]
+    couples = sum((t.expr for t in eq.terms if t.role == "couple"), sympy.Integer(0))
     for p in points:
         q = model.points[p]
-        forces = [t for t in eq.terms if t.role == "force"]
         about_p = sum(
             (red.reduce(cross(sub(model.points[t.force.at], q), t.force.vector)) for t in forces),
             sympy.Integer(0),
         )
-        couples = sum((t.expr for t in eq.terms if t.role == "couple"), sympy.Integer(0))
         yield Mistake("wrong_point", row, about_p + couples - eq.rhs, subject=eq.body, point=p)
+        if p == body.center:  # about C it is the missing transport term, found above
+            continue
         inertia_about_p = inertia.expr + red.reduce(
             body.mass * cross(sub(kin.position, q), kin.acceleration)
         )
-        if p != body.center:  # about C it is the missing transport term, found above
-            yield Mistake(
-                "wrong_point",
-                row,
-                eq.lhs - inertia_about_p,
-                subject=eq.body,
-                point=p,
-                detail="inertia",
-            )
+        yield Mistake(
+            "wrong_point", row, eq.lhs - inertia_about_p, subject=eq.body, point=p, detail="inertia"
+        )
 
 
 def extra_forces(
-    model: Model, red: Reduction, eq: ReferenceEquation, axis: int | None, edit
-) -> Iterator[Mistake]:  # noqa: ANN001
+    model: Model,
+    red: Reduction,
+    eq: ReferenceEquation,
+    axis: int | None,
+    edit: Callable[..., Mistake],
+) -> Iterator[Mistake]:
     """A force that acts on another body put into this body's sum."""
     for f in model.forces:
         if f.body == eq.body:
