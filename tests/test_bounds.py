@@ -263,7 +263,7 @@ def test_pyproject_time_limits_are_checked_too(tmp_path, value):
         ("seed: .nan", ":1:7: seed must be a string or a whole number"),
         ("strict: maybe", ":1:9: strict must be true or false"),
         ("format: xml", ":1:9: format must be one of text, parsable"),
-        ("check: 3", ":1:8: check must be fast, exact or proof"),
+        ("check: 3", ":1:8: check must be one of fast, exact, proof"),
         ("stric: true", ":1:8: unknown setting 'stric'"),
     ],
 )
@@ -288,11 +288,16 @@ def test_good_settings_are_kept(tmp_path):
     }
 
 
-def test_the_lint_formats_settings_accept_are_lints():
-    from fbdcheck.config import LINT_FORMATS
+@pytest.mark.parametrize("name", ["text", "parsable", "github", "junit", "json", "pdf", "yaml"])
+def test_the_settings_accept_exactly_the_registered_lint_formats(tmp_path, name):
     from fbdcheck.lint.formats import FORMATS
 
-    assert set(LINT_FORMATS) == set(FORMATS)
+    (tmp_path / ".fbdcheck.yaml").write_text(f"format: {name}\n")
+    if name in FORMATS:
+        assert find_config(tmp_path).get("format", None) == name
+    else:
+        with pytest.raises(ConfigError, match=":1:9: format must be one of"):
+            find_config(tmp_path)
 
 
 # 4. Numbers are bounded by digits -------------------------------------------------

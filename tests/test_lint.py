@@ -239,9 +239,11 @@ def test_new_writes_a_starter_that_checks_and_lints_clean(tmp_path, kind):
     path = tmp_path / f"{kind}.yaml"
     assert run("new", kind, path).exit_code == 0
     text = path.read_text()
-    assert text.startswith("# yaml-language-server: $schema=file://")
-    schema_file = text.split("$schema=file://", 1)[1].split("\n", 1)[0]
-    assert Path(schema_file).is_file()
+    # relative, so the file works on another machine: the schema is written beside it
+    assert text.startswith("# yaml-language-server: $schema=fbd.schema.json\n")
+    assert json.loads((tmp_path / "fbd.schema.json").read_text()) == json.loads(
+        packaged_schema()
+    )
     assert run("check", path).exit_code == 0
     assert lint_file(path).findings == []
     assert not list(VALIDATOR.iter_errors(yaml.safe_load(text)))

@@ -7,11 +7,17 @@ could not be checked; 3 an internal error (a bug; ``--debug`` shows it).
 from __future__ import annotations
 
 import sys
+from collections.abc import Callable, Iterable, Iterator
+from contextlib import contextmanager
+from typing import TYPE_CHECKING, TextIO
 
 import click
 
 from . import __version__
 from .deadline import OutOfTime
+
+if TYPE_CHECKING:
+    from .config import Settings
 
 EXIT_INTERNAL = 3
 
@@ -87,6 +93,46 @@ class Seconds(click.ParamType):
         return seconds
 
 
+class Registered(click.Choice):
+    """A choice among a registry's names (in its order), read only when needed (the registries live in
+    stages that import sympy; ``fbdcheck --version`` should not wait for it)."""
+
+    def __init__(self, names: Callable[[], Iterable[str]]):
+        self._names = names
+        super().__init__(())
+
+    @property
+    def choices(self) -> tuple[str, ...]:  # type: ignore[override]
+        return tuple(self._names())
+
+    @choices.setter
+    def choices(self, value: object) -> None:  # click's __init__ sets it; the registry wins
+        pass
+
+
+class Described(click.Option):
+    """An option whose help is written from a registry when help is shown."""
+
+    def __init__(self, *args, describe: Callable[[], str], **kwargs):  # noqa: ANN002, ANN003
+        self._describe = describe
+        super().__init__(*args, **kwargs)
+
+    def get_help_record(self, ctx: click.Context) -> tuple[str, str] | None:
+        self.help = self._describe()
+        return super().get_help_record(ctx)
+
+
+def _modes() -> dict[str, str]:
+    from .verdicts.modes import MODES
+
+    return MODES
+
+
+def _modes_help() -> str:
+    ways = "; ".join(f"{name} = {what}" for name, what in _modes().items())
+    return f"Equivalence test: {ways}.  [default: exact]"
+
+
 def check_options(command):  # noqa: ANN001, ANN201
     """--check, --time-limit, --seed and --budget: how equations are compared, and for how
     long (check, grade, lint).
@@ -98,11 +144,10 @@ def check_options(command):  # noqa: ANN001, ANN201
         click.option(
             "--check",
             "mode",
-            type=click.Choice(["fast", "exact", "proof"]),
+            cls=Described,
+            describe=_modes_help,
+            type=Registered(_modes),
             default=None,
-            help="Equivalence test: fast = float64 at random points; exact = rank tests modulo "
-            "a 63-bit prime; proof = exact, then a symbolic certificate for each correct "
-            "equation.  [default: exact]",
         ),
         click.option(
             "--time-limit",
@@ -127,26 +172,31 @@ def check_options(command):  # noqa: ANN001, ANN201
     return command
 
 
-def settings(ctx: click.Context, **given):  # noqa: ANN003, ANN201
-    """Each option as given on the command line, else from the configuration, else its
-    default: ``settings(ctx, mode=mode, ...)`` returns them in that order."""
-    from .config import ConfigError, find_config
+def resolved(**flags) -> Settings:  # noqa: ANN003
+    """The command's settings, resolved once: each flag as given on the command line, else
+    from the configuration, else its default (a bad configuration is a usage error)."""
+    from .config import ConfigError, resolve
 
     try:
-        config = find_config()
+        return resolve(flags)
     except ConfigError as exc:
         raise click.UsageError(str(exc)) from None
-    defaults = {
-        "mode": ("check", "exact"),
-        "time_limit": ("time_limit", 5.0),
-        "seed": ("seed", "0"),
-        "budget": ("budget", 60.0),
-    }
-    out = []
-    for name, value in given.items():
-        key, default = defaults.get(name, (name, None))
-        out.append(value if value is not None else config.get(key, default))
-    return out
+
+
+@contextmanager
+def output(path: str | None) -> Iterator[TextIO]:
+    """Where a command writes its report: the file ``-o`` names, else standard output."""
+    if path is None:
+        yield sys.stdout
+        return
+    with open(path, "w", encoding="utf-8") as stream:
+        yield stream
+
+
+def _reporters() -> dict:
+    from .report import REPORTERS
+
+    return REPORTERS
 
 
 @main.command()
@@ -154,12 +204,14 @@ def settings(ctx: click.Context, **given):  # noqa: ANN003, ANN201
 @click.option(
     "--format",
     "fmt",
-    type=click.Choice(["text", "json", "markdown", "html"]),
+    type=Registered(_reporters),
     default="text",
     show_default=True,
     help="Report format (html: one self-contained page with the picture and typeset equations).",
 )
-@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write the report here.")
+@click.option(
+    "-o", "--output", "output_path", type=click.Path(dir_okay=False), help="Write the report here."
+)
 @check_options
 @click.option(
     "--key",
@@ -178,7 +230,7 @@ def check(
     seed: str,
     budget: float,
     key_path: str | None,
-    output: str | None,
+    output_path: str | None,
 ) -> None:
     """Check each FILE: DOF count, every equation, every answer.
 
@@ -187,28 +239,25 @@ def check(
     from .check import KeyInvalid, check_files, load_key
     from .report import render
 
-    mode, time_limit, seed, budget = settings(
-        ctx, mode=mode, time_limit=time_limit, seed=seed, budget=budget
-    )
+    s = resolved(mode=mode, time_limit=time_limit, seed=seed, budget=budget)
+    options = {"time_limit": s.time_limit, "seed": s.seed, "mode": s.mode}
     try:
         key = None
         if key_path is not None:
-            key = load_key(key_path, time_limit=time_limit, seed=seed, mode=mode, budget=budget)
-        options = {"time_limit": time_limit, "seed": seed, "mode": mode, "key": key}
-        results = list(check_files(files, budget=budget, **options))
+            key = load_key(key_path, budget=s.budget, **options)
+        results = list(check_files(files, budget=s.budget, key=key, **options))
     except KeyInvalid as exc:  # the key cannot be checked: nothing can be graded against it
         exc.result.title = f"(the key) {exc.result.title}".strip()
         results = [exc.result]
-        output = None
-    if output:
-        with open(output, "w", encoding="utf-8") as stream:
-            render(fmt, results, stream)
-    else:
-        render(fmt, results, sys.stdout)
+    with output(output_path) as stream:
+        render(fmt, results, stream)
     ctx.exit(max(r.exit_code for r in results))
 
 
-GRADE_FORMATS = ("csv", "jsonl", "gradescope", "prairielearn")
+def _gradebooks() -> dict:
+    from .grading.gradebooks import GRADEBOOKS
+
+    return GRADEBOOKS
 
 
 @main.command()
@@ -218,7 +267,7 @@ GRADE_FORMATS = ("csv", "jsonl", "gradescope", "prairielearn")
 @click.option(
     "--format",
     "fmt",
-    type=click.Choice(GRADE_FORMATS),
+    type=Registered(_gradebooks),
     default="csv",
     show_default=True,
     help="Format of -o: a CSV gradebook, JSON lines, or an LMS results.json (Gradescope, "
@@ -264,15 +313,14 @@ def grade(ctx: click.Context, key: str, submissions: tuple[str, ...], **o) -> No
     """
     from .cli_grade import run_grade
 
-    o["mode"], o["time_limit"], o["seed"], o["budget"] = settings(
-        ctx, mode=o["mode"], time_limit=o["time_limit"], seed=o["seed"], budget=o["budget"]
-    )
+    s = resolved(mode=o["mode"], time_limit=o["time_limit"], seed=o["seed"], budget=o["budget"])
+    o.update(mode=s.mode, time_limit=s.time_limit, seed=s.seed, budget=s.budget)
     ctx.exit(run_grade(key, list(submissions), o))
 
 
 @main.command()
-@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write it here.")
-def schema(output: str | None) -> None:
+@click.option("-o", "--output", "output_path", type=click.Path(dir_okay=False), help="Write it here.")
+def schema(output_path: str | None) -> None:
     """Print the JSON Schema (draft-07) of the problem format, for editors.
 
     \b
@@ -282,16 +330,20 @@ def schema(output: str | None) -> None:
     """
     from .schema import packaged_schema
 
-    text = packaged_schema()
-    if output:
-        from pathlib import Path
-
-        Path(output).write_text(text, encoding="utf-8")
-    else:
-        click.echo(text, nl=False)
+    with output(output_path) as stream:
+        stream.write(packaged_schema())
 
 
-LINT_FORMATS = ("text", "parsable", "github", "junit", "json")
+def _lint_formats() -> dict:
+    from .lint.formats import FORMATS
+
+    return FORMATS
+
+
+def _lint_checks() -> list[str]:
+    from .config import lint_checks
+
+    return list(lint_checks())
 
 
 @main.command()
@@ -299,15 +351,23 @@ LINT_FORMATS = ("text", "parsable", "github", "junit", "json")
 @click.option(
     "--format",
     "fmt",
-    type=click.Choice(LINT_FORMATS),
+    type=Registered(_lint_formats),
     default=None,
     help="Output: text (grouped by file), parsable (file:line:col: [level] message (id)), "
     "github (workflow annotations; the default when GITHUB_ACTIONS is set), junit (XML), "
     "json.  [default: text]",
 )
 @click.option("--strict", is_flag=True, default=None, help="Warnings count as errors.")
-@click.option("--disable", multiple=True, help="Skip a check (by id); may be repeated.")
-@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write the report here.")
+@click.option(
+    "--disable",
+    multiple=True,
+    metavar="ID",
+    type=Registered(_lint_checks),
+    help="Skip a check (by id, docs/checks.md); may be repeated. 'invalid' cannot be skipped.",
+)
+@click.option(
+    "-o", "--output", "output_path", type=click.Path(dir_okay=False), help="Write the report here."
+)
 @check_options
 @click.pass_context
 def lint(
@@ -316,7 +376,7 @@ def lint(
     fmt: str | None,
     strict: bool | None,
     disable: tuple[str, ...],
-    output: str | None,
+    output_path: str | None,
     mode: str | None,
     time_limit: float | None,
     seed: str | None,
@@ -336,30 +396,23 @@ def lint(
     from .lint import NoFiles, exit_code, find_files, lint_files
     from .lint.formats import FORMATS
 
-    mode, time_limit, seed, budget = settings(
-        ctx, mode=mode, time_limit=time_limit, seed=seed, budget=budget
+    s = resolved(
+        mode=mode, time_limit=time_limit, seed=seed, budget=budget, format=fmt, strict=strict
     )
-    (patterns, config_disable, config_strict, config_fmt) = settings(
-        ctx, patterns=None, disable=None, strict=None, format=None
-    )
-    if fmt is None:
-        fmt = "github" if os.environ.get("GITHUB_ACTIONS") == "true" else (config_fmt or "text")
-    strict = bool(strict if strict is not None else config_strict)
+    actions = os.environ.get("GITHUB_ACTIONS") == "true"
+    fmt = s.format or ("github" if actions else "text")
     try:
-        files = find_files(list(paths), tuple(patterns or ("*.yaml", "*.yml")))
+        files = find_files(list(paths), s.patterns)
     except NoFiles as exc:
         raise click.UsageError(str(exc)) from None
-    off = frozenset(disable) | frozenset(config_disable or ())
-    results = list(lint_files(files, off, mode, time_limit, seed, budget))
-    if strict:
+    off = frozenset(disable) | frozenset(s.disable)
+    results = list(lint_files(files, off, s.mode, s.time_limit, s.seed, s.budget))
+    if s.strict:
         for ff in results:
             for finding in ff.findings:
                 finding.level = "error"
-    if output:
-        with open(output, "w", encoding="utf-8") as stream:
-            FORMATS[fmt](results, stream)
-    else:
-        FORMATS[fmt](results, sys.stdout)
+    with output(output_path) as stream:
+        FORMATS[fmt](results, stream)
     ctx.exit(exit_code(results))
 
 
@@ -373,20 +426,26 @@ TEMPLATES = ("particle", "rolling-body", "pendulum", "two-bodies")
 def new(kind: str, file: str, force: bool) -> None:
     """Write a starter problem of KIND to FILE: a complete, checked example to edit.
 
-    Its first line points the editor's YAML language server at fbdcheck's schema,
-    so mistakes are underlined as you type.
+    Its first line points the editor's YAML language server at fbd.schema.json, written
+    beside FILE (when not there yet), so mistakes are underlined as you type.
     """
     from importlib import resources
     from pathlib import Path
+
+    from .schema import SCHEMA_FILE, packaged_schema
 
     target = Path(file)
     if target.exists() and not force:
         raise click.UsageError(f"{file} exists; use --force to overwrite it")
     package = resources.files("fbdcheck")
     text = package.joinpath("templates", f"{kind}.yaml").read_text(encoding="utf-8")
-    schema = Path(str(package.joinpath("fbd.schema.json"))).resolve()
-    target.write_text(text.replace("{schema}", schema.as_uri()), encoding="utf-8")
-    click.echo(f"wrote {file}: fbdcheck {file} checks it", err=True)
+    target.write_text(text.replace("{schema}", SCHEMA_FILE), encoding="utf-8")
+    schema = target.parent / SCHEMA_FILE  # the modeline is relative: it works on any machine
+    also = ""
+    if not schema.exists():
+        schema.write_text(packaged_schema(), encoding="utf-8")
+        also = f" and {schema}"
+    click.echo(f"wrote {file}{also}: fbdcheck {file} checks it", err=True)
 
 
 @main.command()
@@ -423,8 +482,8 @@ def draw(
             raise click.UsageError(str(exc)) from None
         values[name.strip()] = number.strip()  # read exactly by the drawing (1e400 is finite)
     png = output.lower().endswith(".png")
-    (budget,) = settings(ctx, budget=budget)
-    (done,) = each_within(picture, [file], budget, _not_drawn, values=values, png=png)
+    s = resolved(budget=budget)
+    (done,) = each_within(picture, [file], s.budget, _not_drawn, values=values, png=png)
     if isinstance(done, str):
         click.echo(f"fbdcheck: {done}", err=True)
         ctx.exit(2)

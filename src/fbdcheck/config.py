@@ -15,20 +15,22 @@ gives the defaults; flags on the command line win. Keys (all optional):
 
 A setting of the wrong kind is a :class:`ConfigError` naming the file, the line
 and the column of the setting (``.fbdcheck.yaml:2:13: time_limit must be ...``).
+A command resolves its settings once, into a frozen :class:`Settings`:
+
+>>> resolve({"time_limit": 2.0}, Config(values={"check": "fast", "time_limit": 9}))
+Settings(mode='fast', time_limit=2.0, budget=60.0, seed='0', patterns=('*.yaml', '*.yml'), \
+strict=False, format=None, disable=(), source=None)
 """
 
 from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 
 import yaml
 
-KEYS = ("check", "time_limit", "budget", "seed", "patterns", "strict", "format", "disable")
-CHECKS = ("fast", "exact", "proof")
-LINT_FORMATS = ("text", "parsable", "github", "junit", "json")  # as fbdcheck.lint.formats
 MIN_TIME_LIMIT = 0.1  # seconds, the least --time-limit takes
 MAX_TIME_LIMIT = 86_400.0  # a day; far beyond it the system's timers overflow
 MAX_SEED_LENGTH = 100
@@ -36,6 +38,49 @@ MAX_SEED_LENGTH = 100
 
 class ConfigError(ValueError):
     pass
+
+
+@dataclass(frozen=True)
+class Settings:
+    """Every setting of a command, resolved once: the command line, else the
+    configuration, else these defaults. ``mode`` is written ``check:`` in the files."""
+
+    mode: str = "exact"
+    time_limit: float = 5.0
+    budget: float = 60.0
+    seed: str = "0"
+    patterns: tuple[str, ...] = ("*.yaml", "*.yml")
+    strict: bool = False
+    format: str | None = None  # lint's output format (None: text, or github in Actions)
+    disable: tuple[str, ...] = ()  # lint checks off
+    source: str | None = None  # the file the configured settings came from
+
+
+FIELD_OF = {"check": "mode"}
+"""A setting's name in the files → its :class:`Settings` field, where the two differ."""
+KEYS = tuple(
+    next((k for k, v in FIELD_OF.items() if v == f.name), f.name)
+    for f in fields(Settings)
+    if f.name != "source"
+)
+
+
+def modes() -> tuple[str, ...]:
+    from .verdicts.modes import MODES  # the registry of --check modes
+
+    return tuple(MODES)
+
+
+def lint_formats() -> tuple[str, ...]:
+    from .lint.formats import FORMATS  # the registry of lint's output formats
+
+    return tuple(FORMATS)
+
+
+def lint_checks() -> tuple[str, ...]:
+    from .lint.checks import REGISTRY  # the registry of lint checks
+
+    return tuple(name for name, check in REGISTRY.items() if check.can_disable)
 
 
 @dataclass
@@ -60,9 +105,12 @@ def _problem(key: str, value: object) -> str | None:
     if key in ("patterns", "disable"):
         if not (isinstance(value, list) and all(isinstance(v, str) for v in value)):
             return f"{key} must be a list of strings"
+        unknown = [v for v in value if v not in lint_checks()] if key == "disable" else []
+        if unknown:
+            return f"disable: no lint check is called {_shown(unknown[0])}; see docs/checks.md"
     elif key == "check":
-        if value not in CHECKS:
-            return f"check must be fast, exact or proof, not {_shown(value)}"
+        if value not in modes():
+            return f"check must be one of {', '.join(modes())}, not {_shown(value)}"
     elif key in ("time_limit", "budget"):
         # bool is an int in Python: `true` would be 1 second
         number = isinstance(value, int | float) and not isinstance(value, bool)
@@ -82,8 +130,8 @@ def _problem(key: str, value: object) -> str | None:
         if not isinstance(value, bool):
             return f"strict must be true or false, not {_shown(value)}"
     elif key == "format":
-        if value not in LINT_FORMATS:
-            return f"format must be one of {', '.join(LINT_FORMATS)}, not {_shown(value)}"
+        if value not in lint_formats():
+            return f"format must be one of {', '.join(lint_formats())}, not {_shown(value)}"
     return None
 
 
@@ -186,3 +234,18 @@ def find_config(start: Path | None = None) -> Config:
                 where = _toml_places(text, str(project))
                 return Config(str(project), _validate(values, str(project), where))
     return Config()
+
+
+def resolve(flags: dict[str, object], config: Config | None = None) -> Settings:
+    """The settings: each flag given (not ``None``) wins over the configuration
+    (:func:`find_config` when ``config`` is not given), which wins over the default."""
+    config = find_config() if config is None else config
+    configured = {FIELD_OF.get(k, k): v for k, v in config.values.items()}
+    chosen = {**configured, **{k: v for k, v in flags.items() if v is not None}}
+    for name in ("patterns", "disable"):
+        if name in chosen:
+            chosen[name] = tuple(chosen[name])
+    for name in ("time_limit", "budget"):
+        if name in chosen:
+            chosen[name] = float(chosen[name])
+    return replace(Settings(source=config.source), **chosen)

@@ -98,7 +98,7 @@ def _lint(
     silenced = set(disable) | ({s.text for s in scene.lint_disable} if scene else set())
     out = FileFindings(str(path))
     for check in REGISTRY.values():
-        if check.id in silenced:
+        if check.id in silenced and check.can_disable:
             continue
         out.checks.append(check.id)
         if result.errors and check.id != "invalid":

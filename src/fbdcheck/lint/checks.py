@@ -44,6 +44,7 @@ class Check:
     id: str
     level: str
     run: Callable[[Context], Iterator[tuple[int, int, str]]]
+    can_disable: bool = True  # False: no flag, setting or file can switch it off
 
     @property
     def doc(self) -> str:
@@ -53,22 +54,23 @@ class Check:
 REGISTRY: dict[str, Check] = {}
 
 
-def check(id: str, level: str):  # noqa: A002, ANN201
+def check(id: str, level: str, can_disable: bool = True):  # noqa: A002, ANN201
     """Register a check: ``@check("unused-symbol", "warning")``."""
     assert level in LEVELS
 
     def register(run: Callable[[Context], Iterator[tuple[int, int, str]]]):  # noqa: ANN202
-        REGISTRY[id] = Check(id, level, run)
+        REGISTRY[id] = Check(id, level, run, can_disable)
         return run
 
     return register
 
 
-@check("invalid", "error")
+@check("invalid", "error", can_disable=False)
 def invalid(ctx: Context) -> Iterator[tuple[int, int, str]]:
     """The file cannot be checked: invalid YAML, an unknown key, an undeclared symbol, an
     expression that does not parse, a unit fbdcheck does not know. Each error is reported
-    at its line and column; nothing else is checked until they are mended."""
+    at its line and column; nothing else is checked until they are mended. It cannot be
+    disabled: a file that cannot be read never passes."""
     for e in ctx.result.errors:
         yield e.line, e.column, e.message
 
