@@ -241,9 +241,7 @@ def test_new_writes_a_starter_that_checks_and_lints_clean(tmp_path, kind):
     text = path.read_text()
     # relative, so the file works on another machine: the schema is written beside it
     assert text.startswith("# yaml-language-server: $schema=fbd.schema.json\n")
-    assert json.loads((tmp_path / "fbd.schema.json").read_text()) == json.loads(
-        packaged_schema()
-    )
+    assert json.loads((tmp_path / "fbd.schema.json").read_text()) == json.loads(packaged_schema())
     assert run("check", path).exit_code == 0
     assert lint_file(path).findings == []
     assert not list(VALIDATOR.iter_errors(yaml.safe_load(text)))

@@ -94,8 +94,8 @@ class Seconds(click.ParamType):
 
 
 class Registered(click.Choice):
-    """A choice among a registry's names (in its order), read only when needed (the registries live in
-    stages that import sympy; ``fbdcheck --version`` should not wait for it)."""
+    """A choice among a registry's names (in its order), read only when needed (the
+    registries live in stages that import sympy; ``fbdcheck --version`` need not wait)."""
 
     def __init__(self, names: Callable[[], Iterable[str]]):
         self._names = names
@@ -319,7 +319,9 @@ def grade(ctx: click.Context, key: str, submissions: tuple[str, ...], **o) -> No
 
 
 @main.command()
-@click.option("-o", "--output", "output_path", type=click.Path(dir_okay=False), help="Write it here.")
+@click.option(
+    "-o", "--output", "output_path", type=click.Path(dir_okay=False), help="Write it here."
+)
 def schema(output_path: str | None) -> None:
     """Print the JSON Schema (draft-07) of the problem format, for editors.
 
