@@ -15,10 +15,8 @@ import fbdcheck
 from fbdcheck import expressions, load
 from fbdcheck.config import ConfigError, find_config
 from fbdcheck.expressions import (
-    MAX_NUMBER_DIGITS,
     ExpressionError,
     Namespace,
-    literal_error,
     parse_expression,
     parse_number,
 )
@@ -26,10 +24,12 @@ from fbdcheck.load import (
     MAX_ERRORS,
     MAX_MESSAGE,
     MAX_NODES,
+    MAX_NUMBER_DIGITS,
     MAX_TEXT,
     InputInvalid,
     SourceError,
     bounded,
+    literal_error,
     parse_yaml,
     read_problem_file,
 )
@@ -213,7 +213,7 @@ def test_the_docs_limits_table_has_the_numbers_the_code_uses():
         "expression length": expressions.MAX_LENGTH,
         "nesting": expressions.MAX_DEPTH,
         "exponent": expressions.MAX_EXPONENT,
-        "number digits": expressions.MAX_NUMBER_DIGITS,
+        "number digits": load.MAX_NUMBER_DIGITS,
         "power digits": expressions.MAX_RESULT_DIGITS,
         "value digits": expressions.MAX_VALUE_DIGITS,
         "exponential": expressions.MAX_EXP_ARGUMENT,

@@ -62,8 +62,8 @@ def test_readme_opens_with_the_two_commands():
 
 
 def test_feedback_doc_has_every_diagnosis_kind_with_an_example():
-    from fbdcheck.feedback.diagram import DIAGRAM_KINDS
     from fbdcheck.feedback.mistakes import KINDS
+    from fbdcheck.key.diagram import DIAGRAM_KINDS
 
     text = (ROOT / "docs" / "feedback.md").read_text()
     for kind in KINDS:

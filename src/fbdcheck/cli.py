@@ -1,4 +1,4 @@
-"""Stage 8: the command line (DESIGN.md §5, a contract). Thin: parse flags, call, render.
+"""Stage 8: the command line (docs/design.md §5, a contract). Thin: parse flags, call, render.
 
 Exit codes: 0 everything checked and correct; 1 mistakes found; 2 the input
 could not be checked; 3 an internal error (a bug; ``--debug`` shows it).
@@ -494,13 +494,13 @@ def draw(
 
 def picture(file: str, values: dict[str, str], png: bool, budget: float) -> bytes | str:
     """FILE's diagram as SVG (or PNG) bytes within ``budget`` seconds, or why it cannot be."""
-    from .check import load
+    from .derivation import derive_file
     from .deadline import limit
     from .drawing import DrawError, draw_png, draw_svg
 
     try:
         with limit(budget, "drawing the file"):
-            result, judge = load(file, 5.0, "0", "exact")
+            result, judge = derive_file(file, 5.0, "0", "exact")
             if judge is None:
                 return "\n".join(e.format(file) for e in result.errors)
             svg = draw_svg(judge.mech.model, values)

@@ -2,7 +2,7 @@
 
 No ``eval``, ``sympify`` or ``parse_expr`` ever sees student text. A
 hand-written tokenizer and recursive-descent parser accept exactly the syntax
-of DESIGN.md §3 and build sympy objects directly; everything else is a located
+of docs/design.md §3 and build sympy objects directly; everything else is a located
 :class:`ExpressionError`. Numbers are exact as written (``0.1`` is 1/10).
 
 >>> ns = Namespace(given={"m", "g"}, coordinates={"x"})
@@ -19,11 +19,12 @@ from fractions import Fraction
 
 import sympy
 
+from .load import literal_error
+
 MAX_LENGTH = 2000
 MAX_DEPTH = 40
 MAX_EXPONENT = 64
 MAX_EXPONENT_DENOMINATOR = 16
-MAX_NUMBER_DIGITS = 400
 MAX_EXP_ARGUMENT = 10_000  # exp(c) of a constant c: |c| at most this (exp(exp(10)) is over)
 MAX_RESULT_DIGITS = 1000
 MAX_VALUE_DIGITS = 10_000  # any number of a parsed expression (products of literals, powers)
@@ -175,35 +176,6 @@ def tokenize(text: str) -> list[_Token]:
         pos = m.end()
     tokens.append(_Token("end", "", len(text)))
     return tokens
-
-
-def literal_error(text: str) -> str | None:
-    """Why a number literal is too large to read, or ``None`` (also for what is no number).
-
-    A literal (``1.5e-3``, or a fraction ``a/b`` of two) may have at most
-    ``MAX_NUMBER_DIGITS`` digits and an exponent of at most that size, so its value
-    has a bounded number of digits; the exponent's digits are counted before
-    ``int()`` ever sees them (Python refuses to convert very long ones).
-
-    >>> literal_error("1e401")
-    'number too large: the exponent of 1e401 is over 400 (the limit is 10^±400)'
-    """
-    shown = text if len(text) <= 20 else text[:19] + "…"
-    for part in text.split("/", 1):
-        mantissa, _, exponent = part.strip().lower().partition("e")
-        digits = sum(ch.isdigit() for ch in mantissa)
-        if digits > MAX_NUMBER_DIGITS:
-            return (
-                f"number too large: {shown} has {digits} digits (the limit is {MAX_NUMBER_DIGITS})"
-            )
-        power = exponent.strip().lstrip("+-").replace("_", "").lstrip("0")
-        if power.isascii() and power.isdigit():
-            if len(power) > len(str(MAX_NUMBER_DIGITS)) or int(power) > MAX_NUMBER_DIGITS:
-                return (
-                    f"number too large: the exponent of {shown} is over {MAX_NUMBER_DIGITS} "
-                    f"(the limit is 10^±{MAX_NUMBER_DIGITS})"
-                )
-    return None
 
 
 def parse_number(text: str, offset: int = 0) -> sympy.Rational:

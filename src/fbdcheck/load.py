@@ -26,6 +26,7 @@ MAX_TEXT = MAX_FILE_BYTES  # characters of scalar text, aliases expanded (a plai
 MAX_ERRORS = 50  # errors shown per file; the rest are counted in one last line
 MAX_QUOTE = 60  # characters of a YAML value or key quoted in a message
 MAX_MESSAGE = 500  # characters of any one error message
+MAX_NUMBER_DIGITS = 400  # digits of a number literal, and of its exponent
 
 _STANDARD_TAGS = {
     "tag:yaml.org,2002:" + name
@@ -248,3 +249,32 @@ class _Converter:
             seen[key.text] = key
             mapping.entries.append((key, value))
         return mapping
+
+
+def literal_error(text: str) -> str | None:
+    """Why a number literal is too large to read, or ``None`` (also for what is no number).
+
+    A literal (``1.5e-3``, or a fraction ``a/b`` of two) may have at most
+    ``MAX_NUMBER_DIGITS`` digits and an exponent of at most that size, so its value
+    has a bounded number of digits; the exponent's digits are counted before
+    ``int()`` ever sees them (Python refuses to convert very long ones).
+
+    >>> literal_error("1e401")
+    'number too large: the exponent of 1e401 is over 400 (the limit is 10^±400)'
+    """
+    shown = text if len(text) <= 20 else text[:19] + "…"
+    for part in text.split("/", 1):
+        mantissa, _, exponent = part.strip().lower().partition("e")
+        digits = sum(ch.isdigit() for ch in mantissa)
+        if digits > MAX_NUMBER_DIGITS:
+            return (
+                f"number too large: {shown} has {digits} digits (the limit is {MAX_NUMBER_DIGITS})"
+            )
+        power = exponent.strip().lstrip("+-").replace("_", "").lstrip("0")
+        if power.isascii() and power.isdigit():
+            if len(power) > len(str(MAX_NUMBER_DIGITS)) or int(power) > MAX_NUMBER_DIGITS:
+                return (
+                    f"number too large: the exponent of {shown} is over {MAX_NUMBER_DIGITS} "
+                    f"(the limit is 10^±{MAX_NUMBER_DIGITS})"
+                )
+    return None

@@ -111,7 +111,7 @@ def _lint(
 
 def exit_code(files: list[FileFindings], strict: bool = False) -> int:
     """2 if a file cannot be checked, 1 if a check found an error (or, ``strict``, a
-    warning), else 0 (DESIGN.md §5)."""
+    warning), else 0 (docs/design.md §5)."""
     if any(f.check == "invalid" for ff in files for f in ff.findings):
         return 2
     failing = ("error", "warning") if strict else ("error",)

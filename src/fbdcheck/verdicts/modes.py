@@ -1,4 +1,4 @@
-"""The equivalence tests ``--check`` chooses from (one registry; DESIGN.md §4).
+"""The equivalence tests ``--check`` chooses from (one registry; docs/design.md §4).
 
 Read by the command line, the configuration (``check:``), the JSON output and
 the docs; :class:`~fbdcheck.verdicts.judge.Judge` accepts exactly these names.

@@ -19,9 +19,9 @@ from dataclasses import dataclass, field
 import sympy
 
 from ..expressions import as_expr
+from ..feedback import Diagnosis, show
 from ..mechanics.model import CoupleModel, ForceModel, Model, Vector
 from ..verdicts import Judge
-from .mistakes import Diagnosis, show
 
 DIAGRAM_KINDS = (
     "missing_force",

@@ -1,0 +1,85 @@
+"""One file read, its scene built and its reference equations derived: a
+:class:`~fbdcheck.verdicts.Judge` ready to judge equations (or the located errors).
+
+>>> result, judge = derive_file("problems/yo-yo.yaml", 5.0, "0", "exact")
+>>> (result.title, judge is not None)
+('Yo-yo falling as its string unwinds from a fixed ceiling', True)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from .deadline import OutOfTime, limit
+from .load import InputInvalid, SourceError, read_problem_file
+from .mechanics import build_model, derive
+from .results import FileResult
+from .scene import build_scene
+from .verdicts import Judge
+from .verdicts.judge import DEFAULT_TIME_LIMIT
+
+DERIVATION_TIME_FACTOR = 4  # the scene's derivation may take this many per-equation limits
+DEFAULT_BUDGET = 60.0
+"""Seconds for everything done with one file: reading, deriving, judging, feedback."""
+
+
+def derive_file(
+    path: str | Path, time_limit: float, seed: str, mode: str
+) -> tuple[FileResult, Judge | None]:
+    """Read, build and derive one file: its result so far and its judge (None if invalid)."""
+    result = FileResult(str(path))
+    try:
+        scene = build_scene(read_problem_file(path))
+        result.title = scene.title
+        result.student = scene.student.text if scene.student is not None else ""
+        with limit(DERIVATION_TIME_FACTOR * time_limit, "deriving the reference"):
+            model = build_model(scene)
+            mech = derive(model)
+            judge = Judge(mech, seed=seed, time_limit=time_limit, mode=mode)
+    except InputInvalid as exc:
+        result.status, result.errors = "invalid", exc.errors
+        return result, None
+    except OutOfTime as exc:
+        result.status, result.errors = "invalid", too_large(exc)
+        return result, None
+    return result, judge
+
+
+def too_large(reason: BaseException) -> list[SourceError]:
+    """The error of a file whose reading or derivation ran out of time."""
+    return [SourceError(1, 1, f"{reason}; the scene is too large to check")]
+
+
+@dataclass
+class Key:
+    """An instructor's key, derived once: the true scene a submission is graded against."""
+
+    path: str
+    judge: Judge
+
+
+class KeyInvalid(Exception):
+    """The key itself cannot be checked; ``result`` says why (file, line, column)."""
+
+    def __init__(self, result: FileResult):
+        super().__init__(f"the key {result.path} is not valid")
+        self.result = result
+
+
+def load_key(
+    path: str | Path,
+    time_limit: float = DEFAULT_TIME_LIMIT,
+    seed: str = "0",
+    mode: str = "exact",
+    budget: float | None = DEFAULT_BUDGET,
+) -> Key:
+    """Derive a key once (raises :class:`KeyInvalid`), to grade any number of submissions."""
+    try:
+        with limit(budget, "checking the key"):
+            result, judge = derive_file(path, time_limit, seed, mode)
+    except OutOfTime as exc:  # a repeated alarm after derive_file gave up: the key is too large
+        result, judge = FileResult(str(path), status="invalid", errors=too_large(exc)), None
+    if judge is None:
+        raise KeyInvalid(result)
+    return Key(str(path), judge)

@@ -1,0 +1,181 @@
+"""A student's equations and answers judged by the key's physics, after their diagram has
+been compared with the key's (the renaming of their unknowns into the key's).
+
+:func:`judge_against_key` returns a :class:`KeyJudgement`: new equation and answer
+results for the caller to keep, never changes to the ones it was given.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import sympy
+
+from ..deadline import within
+from ..derivation import Key
+from ..expressions import TIME, coordinate_symbol
+from ..feedback import Diagnosis, Feedback, explain, explain_answer, show
+from ..mechanics.model import Parsed
+from ..results import UNDEFINED, AnswerResult, EquationResult, FileResult, KeyReport
+from ..verdicts import Judge
+from ..verdicts.field import Resample
+from ..verdicts.judge import AnswerVerdict, EquationVerdict
+from .diagram import Comparison, compare_diagrams
+
+OWN_WRONG = Feedback(None, "wrong: it does not follow from your own diagram")
+"""The message of a wrong equation against a key before the key's physics explains it."""
+
+
+@dataclass
+class KeyJudgement:
+    """What the comparison with a key found: the report and the results to use instead."""
+
+    report: KeyReport
+    equations: list[EquationResult]
+    answers: list[AnswerResult]
+    undetermined: list[str] | None = None  # unknowns the equations leave free, by the key
+    problems: list[str] = field(default_factory=list)
+
+
+def translated(parsed: Parsed, renaming: dict, key: Judge) -> Parsed | str:
+    """A student's equation or answer in the key's unknowns, or why it cannot be."""
+    if parsed.lhs is None:
+        return "it did not parse"
+    exprs = [parsed.lhs] + ([parsed.rhs] if parsed.rhs is not None else [])
+    out = [e.xreplace(renaming) for e in exprs]
+    model = key.mech.model
+    known = set(model.given.values()) | set(model.unknowns) | set(key.accelerations)
+    known |= {coordinate_symbol(q, k) for q in model.coordinates for k in range(2)}
+    known |= set(model.speeds) | {sympy.Symbol(TIME, real=True)}
+    foreign = sorted({str(s) for e in out for s in e.free_symbols} - {str(s) for s in known})
+    if foreign:
+        return f"it uses {', '.join(foreign)}, which the key's scene does not have"
+    return Parsed(parsed.source, out[0], out[1] if len(out) > 1 else None, decimal=parsed.decimal)
+
+
+def judge_against_key(
+    result: FileResult,
+    judge: Judge,
+    verdicts: list[EquationVerdict],
+    answers: list[AnswerVerdict],
+    key: Key,
+) -> KeyJudgement:
+    """Compare the diagram with the key's and judge every equation by the key's physics."""
+    comparison = compare_diagrams(judge, key.judge)
+    report = KeyReport(
+        key.path,
+        comparison.findings,
+        {str(k): show(v) for k, v in comparison.renaming.items()},
+    )
+    equations, key_rows, judged = [], [], []
+    for v, e in zip(verdicts, result.equations, strict=True):
+        new, kv = _equation(v, e, judge, key.judge, comparison)
+        equations.append(new)
+        if kv is not None:
+            judged.append(new)
+            if kv.correct and kv.row is not None:
+                key_rows.append(kv)
+    report.aimed = _aimed(judged, key.judge)
+    out = KeyJudgement(report, equations, _answers(answers, result, comparison, key, report))
+    _coverage(out, key.judge, key_rows, bool(verdicts))
+    own, theirs = judge.mech.dof, key.judge.mech.dof
+    report.same_dof = own.dof == theirs.dof and own.squares_away
+    return out
+
+
+def _equation(
+    v: EquationVerdict, e: EquationResult, judge: Judge, key: Judge, comparison: Comparison
+) -> tuple[EquationResult, EquationVerdict | None]:
+    """One equation judged by the key (and the key's verdict, if it could judge it)."""
+    e = replace(e, own_verdict=e.verdict, own_message=e.message)
+    parsed = translated(v.parsed, comparison.renaming, key)
+    kv = key.equation(v.index, parsed) if not isinstance(parsed, str) else None
+    if e.message == OWN_WRONG.message and (kv is None or kv.verdict == "undecided"):
+        fb = explain(v, judge)  # the key cannot judge it: say what is wrong by its own
+        e = replace(e, target=fb.target, message=fb.message, diagnosis=fb.diagnosis)
+        e.own_message = e.message
+    if kv is None:
+        return replace(e, message=f"{e.message} (not judged against the key: {parsed})"), None
+    fb = explain(kv, key)
+    if kv.verdict == "undecided":
+        message = f"{e.message} (against the key: {fb.message})"
+        return replace(e, verdict=v.verdict, message=message), kv
+    e = replace(e, verdict=kv.verdict, target=fb.target)
+    if kv.correct and not v.correct and v.verdict == "wrong":
+        message = f"{fb.message} — but it does not follow from your own diagram"
+        return replace(e, message=message, diagnosis=[]), kv
+    if not kv.correct and v.correct and comparison.findings:
+        message = (
+            f"right for your diagram, but your diagram differs from the key's; for the "
+            f"problem it is {fb.message}"
+        )
+        summary = "; ".join(d.message for d in comparison.findings)
+        return replace(
+            e, message=message, diagnosis=[*fb.diagnosis, Diagnosis("diagram", summary)]
+        ), kv
+    return replace(e, message=fb.message, diagnosis=fb.diagnosis), kv
+
+
+def _aimed(judged: list[EquationResult], key: Judge) -> list[list[str]]:
+    """For each of the key's reference equations, the diagnosis kinds of the wrong
+    equations aimed at it (for partial credit)."""
+    labels = [r.label for r in key.mech.reference]
+    aimed: list[list[str]] = [[] for _ in labels]
+    for e in judged:
+        if e.verdict == "wrong" and e.target in labels:
+            aimed[labels.index(e.target)] += [d.kind for d in e.diagnosis]
+    return aimed
+
+
+def _coverage(
+    out: KeyJudgement, key: Judge, key_rows: list[EquationVerdict], any_equations: bool
+) -> None:
+    """Which of the key's reference equations the right equations cover, and which unknowns
+    they leave free."""
+    n = len(key.mech.reference)
+    constraints = key.tester.reference[n:]
+    rows = [kv.row for kv in key_rows if kv.row is not None]
+    try:
+        covered = within(
+            key.time_limit,
+            "comparing with the key",
+            None,
+            key.tester.covered,
+            [*rows, *constraints],
+        )
+        out.report.covered = covered[:n] if covered is not None else [False] * n
+        if any_equations:
+            out.undetermined = [str(u) for u in key.undetermined(key_rows)]
+    except Resample:  # the key's scene is undefined at every sample point
+        out.report.covered = [False] * n
+        out.problems.append(f"against the key: {UNDEFINED}")
+
+
+def _answers(
+    answers: list[AnswerVerdict],
+    result: FileResult,
+    comparison: Comparison,
+    key: Key,
+    report: KeyReport,
+) -> list[AnswerResult]:
+    """Each answer judged by the key where it can be translated into the key's terms; the
+    report records the verdict of each of the key's quantities the answers give."""
+    out = []
+    for a, r in zip(answers, result.answers, strict=True):
+        quantity = translated(a.quantity, comparison.renaming, key.judge)
+        value = translated(a.value, comparison.renaming, key.judge)
+        if isinstance(quantity, str) or isinstance(value, str):
+            out.append(r)
+            continue
+        ka = key.judge.answer(quantity, value)
+        for key_quantity, _ in key.judge.mech.model.answers:
+            q = key_quantity.lhs
+            if q is not None and any(key.judge.is_identity(quantity.lhs - s * q) for s in (1, -1)):
+                report.answers[key_quantity.text] = ka.verdict
+        out.append(r)
+        if ka.verdict in ("correct", "wrong"):
+            expected = show(ka.expected) if ka.expected is not None else None
+            out[-1] = replace(
+                r, verdict=ka.verdict, expected=expected, diagnosis=explain_answer(ka, key.judge)
+            )
+    return out

@@ -1,0 +1,93 @@
+"""What checking a file found, as plain data: the reporters, the linter and the grader
+read it; it knows nothing of rendering.
+
+>>> FileResult("p.yaml").exit_code
+0
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from .feedback import Diagnosis
+from .load import SourceError
+from .mechanics import DegreesOfFreedom
+from .mechanics.model import Model
+
+UNDEFINED = (
+    "no sample point was found where every expression of the scene is defined "
+    "(a division by zero at the given instant, or square roots of sums, which are defined at "
+    "half the points); equations that depend on them "
+    "are undecided"
+)
+"""The finding of a scene undefined at every sample point (in one wording everywhere)."""
+
+
+@dataclass
+class EquationResult:
+    index: int
+    line: int
+    text: str
+    verdict: str
+    target: str | None
+    message: str
+    diagnosis: list[Diagnosis] = field(default_factory=list)
+    own_verdict: str | None = None  # with --key: the verdict against the student's own diagram
+    own_message: str | None = None
+    sides: tuple | None = field(default=None, repr=False)  # (lhs, rhs) as parsed, for typesetting
+
+
+@dataclass
+class KeyReport:
+    path: str
+    diagram: list[Diagnosis] = field(default_factory=list)  # how the diagram differs
+    unknowns: dict[str, str] = field(default_factory=dict)  # student's unknown -> key's terms
+    covered: list[bool] = field(default_factory=list)  # per key reference equation
+    aimed: list[list[str]] = field(default_factory=list)  # kinds of wrong equations aimed at it
+    answers: dict[str, str] = field(default_factory=dict)  # key's quantity -> verdict
+    same_dof: bool = False  # the student's diagram has the key's DOF and squares away
+
+
+@dataclass
+class AnswerResult:
+    quantity: str
+    verdict: str
+    expected: str | None
+    given: str
+    line: int
+    message: str = ""
+    diagnosis: list[Diagnosis] = field(default_factory=list)
+
+
+@dataclass
+class FileResult:
+    path: str
+    title: str = ""
+    student: str = ""  # the student: field, if the file has one
+    status: str = "pass"  # "pass", "fail", "invalid"
+    errors: list[SourceError] = field(default_factory=list)
+    dof: DegreesOfFreedom | None = None
+    equations: list[EquationResult] = field(default_factory=list)
+    answers: list[AnswerResult] = field(default_factory=list)
+    undetermined: list[str] = field(default_factory=list)
+    problems: list[str] = field(default_factory=list)  # scene-level findings
+    key: KeyReport | None = None  # with --key: how the diagram and equations compare
+    model: Model | None = field(default=None, repr=False)  # for the picture (not serialized)
+
+    @property
+    def exit_code(self) -> int:
+        return {"pass": 0, "fail": 1, "invalid": 2}[self.status]
+
+
+def status_of(result: FileResult) -> str:
+    """``invalid`` (errors), ``fail`` (any mistake, undecided or finding) or ``pass``."""
+    if result.errors:
+        return "invalid"
+    mistakes = (
+        any(e.verdict in ("wrong", "undecided") for e in result.equations)
+        or any(a.verdict != "correct" for a in result.answers)
+        or result.undetermined
+        or result.problems
+        or (result.key is not None and result.key.diagram)
+    )
+    return "fail" if mistakes else "pass"
