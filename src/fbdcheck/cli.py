@@ -494,8 +494,8 @@ def draw(
 
 def picture(file: str, values: dict[str, str], png: bool, budget: float) -> bytes | str:
     """FILE's diagram as SVG (or PNG) bytes within ``budget`` seconds, or why it cannot be."""
-    from .derivation import derive_file
     from .deadline import limit
+    from .derivation import derive_file
     from .drawing import DrawError, draw_png, draw_svg
 
     try:
