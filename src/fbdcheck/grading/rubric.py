@@ -19,10 +19,9 @@ from fractions import Fraction
 from pathlib import Path
 
 from ..check import FileResult, Key
-from ..expressions import literal_error
 from ..feedback.kinds import is_extra
 from ..feedback.wording import REGISTRY
-from ..load import InputInvalid, Mapping, Scalar, SourceError, read_problem_file
+from ..load import InputInvalid, Mapping, Scalar, SourceError, literal_error, read_problem_file
 from ..scene import RUBRIC_KEYS
 
 DEFAULT_PARTIAL = {k.name: k.partial for k in REGISTRY.values() if k.equation and k.partial}

@@ -98,7 +98,7 @@ def _lint(
     silenced = set(disable) | ({s.text for s in scene.lint_disable} if scene else set())
     out = FileFindings(str(path))
     for check in REGISTRY.values():
-        if check.id in silenced:
+        if check.id in silenced and check.can_disable:
             continue
         out.checks.append(check.id)
         if result.errors and check.id != "invalid":
@@ -111,7 +111,7 @@ def _lint(
 
 def exit_code(files: list[FileFindings], strict: bool = False) -> int:
     """2 if a file cannot be checked, 1 if a check found an error (or, ``strict``, a
-    warning), else 0 (DESIGN.md §5)."""
+    warning), else 0 (docs/design.md §5)."""
     if any(f.check == "invalid" for ff in files for f in ff.findings):
         return 2
     failing = ("error", "warning") if strict else ("error",)

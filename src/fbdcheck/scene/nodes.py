@@ -51,7 +51,7 @@ def size(node: Node | None) -> int:
 
 def finite_number(text: str) -> bool:
     """A decimal number that is finite and small enough to read (``nan``, ``1e999`` are not)."""
-    from ..expressions import literal_error
+    from ..load import literal_error
 
     try:
         value = float(text)
@@ -177,7 +177,7 @@ class NodeReader:
 
     def literals(self, node: Node) -> None:
         """Each number in ``node`` (and below) small enough to read (a rubric's points)."""
-        from ..expressions import literal_error
+        from ..load import literal_error
 
         if isinstance(node, Mapping):
             for _, value in node.entries:
