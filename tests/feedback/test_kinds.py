@@ -8,11 +8,11 @@ from fractions import Fraction
 
 import pytest
 
-from fbdcheck.feedback.diagram import DIAGRAM_KINDS
 from fbdcheck.feedback.docs import feedback_markdown, main
 from fbdcheck.feedback.kinds import finding, is_extra
 from fbdcheck.feedback.wording import KINDS, REGISTRY, describe
 from fbdcheck.grading.rubric import DEFAULT_PARTIAL, Rubric, read_rubric
+from fbdcheck.key.diagram import DIAGRAM_KINDS
 from fbdcheck.load import InputInvalid
 from fbdcheck.mechanics.mistakes import candidate_mistakes
 

@@ -387,14 +387,14 @@ REFERENCE = declare(
 
     (the text report prints it as `expected: …`).""",
 )
-declare(  # made by check.py, from the findings of feedback.diagram
+declare(  # made by check.py, from the findings of key.diagram
     "diagram",
     """With `--key`, on an equation that is right for the student's own diagram but
     wrong for the problem: what differs between the diagrams ("friction on disk at
     P is missing from your diagram (the key has [-F, 0])"). See below.""",
 )
 
-# Findings of the diagram comparison only (feedback.diagram words them).
+# Findings of the diagram comparison only (key.diagram words them).
 declare(
     "wrong_direction",
     equation=False,

@@ -20,19 +20,12 @@ import sympy
 
 from ..expressions import as_expr
 from ..feedback import Diagnosis, show
+from ..feedback.kinds import REGISTRY, finding
 from ..mechanics.model import CoupleModel, ForceModel, Model, Vector
 from ..verdicts import Judge
 
-DIAGRAM_KINDS = (
-    "missing_force",
-    "extra_force",
-    "wrong_direction",
-    "wrong_point_of_application",
-    "missing_couple",
-    "extra_couple",
-    "missing_body",
-    "different_forces",
-)
+DIAGRAM_KINDS = tuple(k.name for k in REGISTRY.values() if k.diagram)
+"""The diagnosis kinds a diagram comparison finds (registered in feedback.wording)."""
 
 
 @dataclass
@@ -74,7 +67,7 @@ class DiagramComparer:
 
     def report(self, kind: str, message: str, subject: str = "") -> None:
         """A finding; ``subject`` names the key's force or couple it concerns ("" for extras)."""
-        self.out.findings.append(Diagnosis(kind, message, subject))
+        self.out.findings.append(finding(kind, message, subject))
 
     def missing(self, f: ForceModel, body: str) -> None:
         """The key's force ``f`` is not in the student's diagram."""
