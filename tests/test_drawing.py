@@ -12,8 +12,8 @@ import pytest
 from click.testing import CliRunner
 from PIL import Image
 
-from fbdcheck.check import load
 from fbdcheck.cli import main
+from fbdcheck.derivation import derive_file
 from fbdcheck.drawing import FONT, HEIGHT, WIDTH, crosses, draw_svg
 
 from .conftest import PROBLEMS, problem_text
@@ -22,7 +22,7 @@ NS = {"s": "http://www.w3.org/2000/svg"}
 
 
 def model_of(path: Path):
-    result, judge = load(path, 5.0, "0", "exact")
+    result, judge = derive_file(path, 5.0, "0", "exact")
     assert judge is not None, result.errors
     return judge.mech.model
 

@@ -32,8 +32,6 @@ from .verdicts.field import Resample
 from .verdicts.judge import DEFAULT_TIME_LIMIT, AnswerVerdict, EquationVerdict
 from .watchdog import each_within
 
-load = derive_file  # the old name, until every caller says derive_file
-
 __all__ = [
     "DEFAULT_BUDGET",
     "UNDEFINED",

@@ -47,9 +47,9 @@ def rates_in(expr: sympy.Expr) -> list[str]:
 
 def sum_name(eq: ReferenceEquation) -> str:
     """``ΣF_x on disk``, ``ΣM_P on disk``, ``ΣM_O on top along its x axis``."""
-    if eq.kind.startswith("force"):
-        return f"ΣF_{eq.kind[-1]} on {eq.body}"
-    along = f" along its {eq.kind[-1]} axis" if eq.kind != "moment" else ""
+    if eq.kind.is_force:
+        return f"ΣF_{eq.kind.axis} on {eq.body}"
+    along = f" along its {eq.kind.axis} axis" if eq.kind.axis is not None else ""
     return f"ΣM_{eq.point} on {eq.body}{along}"
 
 

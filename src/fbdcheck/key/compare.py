@@ -9,13 +9,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
-import sympy
-
 from ..deadline import within
 from ..derivation import Key
-from ..expressions import TIME, coordinate_symbol
 from ..feedback import Diagnosis, Feedback, explain, explain_answer, show
 from ..mechanics.model import Parsed
+from ..mechanics.symbols import TIME_SYMBOL, coordinate_symbol
 from ..results import UNDEFINED, AnswerResult, EquationResult, FileResult, KeyReport
 from ..verdicts import Judge
 from ..verdicts.field import Resample
@@ -46,7 +44,7 @@ def translated(parsed: Parsed, renaming: dict, key: Judge) -> Parsed | str:
     model = key.mech.model
     known = set(model.given.values()) | set(model.unknowns) | set(key.accelerations)
     known |= {coordinate_symbol(q, k) for q in model.coordinates for k in range(2)}
-    known |= set(model.speeds) | {sympy.Symbol(TIME, real=True)}
+    known |= set(model.speeds) | {TIME_SYMBOL}
     foreign = sorted({str(s) for e in out for s in e.free_symbols} - {str(s) for s in known})
     if foreign:
         return f"it uses {', '.join(foreign)}, which the key's scene does not have"

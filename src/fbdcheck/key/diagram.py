@@ -21,7 +21,8 @@ import sympy
 from ..expressions import as_expr
 from ..feedback import Diagnosis, show
 from ..feedback.kinds import REGISTRY, finding
-from ..mechanics.model import CoupleModel, ForceModel, Model, Vector
+from ..mechanics.model import CoupleModel, ForceModel, Model
+from ..mechanics.vectors import Vector
 from ..verdicts import Judge
 
 DIAGRAM_KINDS = tuple(k.name for k in REGISTRY.values() if k.diagram)

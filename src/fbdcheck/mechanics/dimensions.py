@@ -18,10 +18,10 @@ from dataclasses import dataclass
 
 import sympy
 
-from ..expressions import TIME as TIME_NAME
-from ..expressions import as_expr, coordinate_symbol
+from ..expressions import as_expr
 from ..load import Scalar, SourceError
 from .model import Model
+from .symbols import TIME_SYMBOL, coordinate_symbol
 
 UNITS = {  # name -> (M, L, T)
     "1": (0, 0, 0),
@@ -172,7 +172,7 @@ class Dimensions:
     """The dimension of every symbol of a model that has one stated or implied."""
 
     def __init__(self, model: Model):
-        self.symbols: dict[sympy.Symbol, Dimension] = {sympy.Symbol(TIME_NAME, real=True): TIME}
+        self.symbols: dict[sympy.Symbol, Dimension] = {TIME_SYMBOL: TIME}
         self.errors: list[SourceError] = []
         scene = model.scene
         for name, given in scene.given.items():

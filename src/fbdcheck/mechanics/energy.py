@@ -16,7 +16,7 @@ from .model import Model
 from .newton_euler import body_kinematics
 from .vectors import Vector, cross3, dot, spin, sub
 
-__all__ = ["dot", "material_velocity", "nonconservative_power"]  # dot: re-exported (contacts)
+__all__ = ["material_velocity", "nonconservative_power"]
 
 
 def material_velocity(model: Model, red: Reduction, body: str, point: str) -> Vector:

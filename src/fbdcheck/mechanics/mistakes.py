@@ -31,10 +31,9 @@ from .newton_euler import (
     ReferenceEquation,
     Term,
     body_kinematics,
-    cross,
     instantaneous_center,
-    sub,
 )
+from .vectors import cross, sub
 
 MAX_OTHER_POINTS = 8  # lever arms and moment points tried per equation
 
@@ -118,8 +117,8 @@ class Editing:
         model = self.model
         self.rates = {coordinate_symbol(q, 1) for q in model.coordinates} | set(model.speeds)
         self.gravity = gravity_symbols(model)
-        self.moment = eq.kind.startswith("moment")
-        self.axis = "xyz".index(eq.kind[-1]) if eq.kind.startswith("force") else None
+        self.moment = eq.kind.is_moment
+        self.axis = eq.kind.axis_index if eq.kind.is_force else None
 
     def edit(self, kind: str, term: Term | None, new: sympy.Expr | None, **details: Any) -> Mistake:
         """The equation with ``term`` replaced by ``new`` (see :func:`residual_with`)."""

@@ -25,22 +25,19 @@ from ..load import InputInvalid, Scalar, SourceError
 from ..scene import CENTER, INERTIAL, FrictionSpec, Scene, VectorSpec
 from .kinematics import time_derivative, vanishes
 from .symbols import coordinate_symbol, given_symbol, unknown_symbol
-from .vectors import Vector, negated, rotation, scaled, squared_length, sub, unit
+from .vectors import Vector, negated, rotation, scaled, squared_length, sub
 
 if TYPE_CHECKING:  # annotations only: the scene's item classes
     from ..scene import Body, Frame, Spring
 
-__all__ = [  # Vector, rotation and unit are re-exported: they lived here before .vectors
+__all__ = [
     "BodyModel",
     "CoupleModel",
     "ForceModel",
     "Model",
     "Parsed",
-    "Vector",
     "build_model",
     "locate",
-    "rotation",
-    "unit",
 ]
 
 

@@ -25,7 +25,7 @@ from .model import ForceModel, Model
 from .symbols import coordinate_symbol
 from .vectors import Vector, cross, cross3, rotation, sub, unit
 
-__all__ = [  # cross, cross3 and sub are re-exported: they lived here before mechanics.vectors
+__all__ = [
     "APPLIED",
     "BodyKinematics",
     "EquationKind",
@@ -33,14 +33,11 @@ __all__ = [  # cross, cross3 and sub are re-exported: they lived here before mec
     "Term",
     "accelerations",
     "body_kinematics",
-    "cross",
-    "cross3",
     "frame_rate",
     "instantaneous_center",
     "moment_point",
     "reference_equations",
     "spatial_moments",
-    "sub",
 ]
 
 

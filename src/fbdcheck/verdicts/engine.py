@@ -15,7 +15,6 @@ from dataclasses import dataclass, field
 import sympy
 from flint import nmod_mat
 
-from ..deadline import OutOfTime, limit
 from ..expressions import as_expr
 from .field import PRIME, FieldPoint, Resample
 from .floating import FloatPoint, close, float_rank
@@ -23,10 +22,6 @@ from .floating import FloatPoint, close, float_rank
 SLOTS = ("first", "second")
 ATTEMPTS = 64  # sample points tried per slot: each square root of a sum is undefined (a
 # non-residue) at half of them, so a scene with three springs needs this many
-
-
-CheckTimeout = OutOfTime  # a step's or the file's deadline passed (see fbdcheck.deadline)
-time_limit = limit
 
 
 def rank(rows: list[list[int]], width: int) -> int:

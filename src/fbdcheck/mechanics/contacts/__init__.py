@@ -29,6 +29,7 @@ from ...load import Scalar
 from ...scene import Contact, ContactKind
 from ..kinematics import Reduction, reduce_constraints, time_derivative, vanishes
 from ..model import Model
+from ..symbols import coordinate_symbol
 
 ConstraintRule = Callable[[Model, Reduction, Contact], list[sympy.Expr]]
 
@@ -78,7 +79,7 @@ def checked_constraints(
     kept, wrong = [], []
     for node, residual in model.constraints:
         velocity = any(
-            sympy.Symbol(q + "'", real=True) in residual.free_symbols for q in model.coordinates
+            coordinate_symbol(q, 1) in residual.free_symbols for q in model.coordinates
         )
         rate = residual if velocity else time_derivative(residual, model.coordinates)
         # a relation among coordinates the contacts do not tie is an additional fact

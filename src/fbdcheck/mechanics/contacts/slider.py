@@ -6,9 +6,9 @@ from __future__ import annotations
 import sympy
 
 from ...scene import Contact
-from ..energy import dot
 from ..kinematics import Reduction
 from ..model import Model
+from ..vectors import dot
 from .relative import nonzero, relative_velocity
 
 

@@ -6,9 +6,10 @@ from __future__ import annotations
 import sympy
 
 from ...scene import Contact
-from ..energy import dot, material_velocity
+from ..energy import material_velocity
 from ..kinematics import Reduction
 from ..model import Model
+from ..vectors import dot
 
 
 def constraints(model: Model, identity: Reduction, contact: Contact) -> list[sympy.Expr]:

@@ -1,0 +1,161 @@
+"""The gradebook formats of ``fbdcheck grade --format``, one :class:`Gradebook` each,
+registered by name in :data:`GRADEBOOKS`.
+
+A gradebook is a class file (the CSV, JSON lines) or one document per submission
+(the LMS ``results.json``: with several submissions ``-o`` is a folder of them).
+Every renderer is a function of the sorted records alone, so the same inputs give
+byte-identical files. Adding a format is one more :class:`Gradebook` in
+:data:`GRADEBOOKS` (and its renderer, here).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from ..report.markdown import escape_text
+from .outputs import cell, dump, feedback_markdown, number, part_max
+
+Render = Callable[[list[dict], list[str]], str]
+"""``(records, rubric columns) -> the text of one file``."""
+
+
+class UnknownGradebook(ValueError):
+    """A format name no gradebook is registered under."""
+
+
+@dataclass(frozen=True)
+class Gradebook:
+    """One ``--format``: its name, a one-line help and how it is rendered."""
+
+    name: str
+    help: str
+    render: Render  # a per-submission gradebook is given one record at a time
+    per_submission: bool = False  # one document per submission (an LMS results.json)
+    extension: str = ".json"  # of each submission's document in the -o folder
+
+    def documents(
+        self, records: list[dict], columns: list[str], names: dict[str, str]
+    ) -> list[tuple[str, str]]:
+        """``(file name, text)`` of each submission's document, named by ``names``
+        (:func:`outputs.file_names`)."""
+        return [(names[r["student"]] + self.extension, self.render([r], columns)) for r in records]
+
+
+def gradebook_csv(records: list[dict], columns: list[str]) -> str:
+    """One row per student: id, score, max, one column per rubric part, status, reason,
+    note (how the student was named when the file's own ``student:`` was not taken)."""
+    out = io.StringIO()
+    w = csv.writer(out, lineterminator="\n")
+    w.writerow([cell(c) for c in ["student", "score", "max", *columns, "status", "reason", "note"]])
+    for r in records:
+        parts = [number(r["parts"][c]) if c in r["parts"] else "" for c in columns]
+        texts = [cell(r[k]) for k in ("status", "reason")] + [cell(r.get("note", ""))]
+        w.writerow([cell(r["student"]), number(r["score"]), number(r["max"]), *parts, *texts])
+    return out.getvalue()
+
+
+def json_lines(records: list[dict], columns: list[str] | None = None) -> str:
+    """One JSON record per line (``columns`` unused: every record has its parts)."""
+    return "".join(json.dumps(r, sort_keys=True, ensure_ascii=False) + "\n" for r in records)
+
+
+def gradescope_results(record: dict) -> dict:
+    """Gradescope's autograder ``results.json``: a score and one test per rubric part."""
+    if record["status"] == "ungradable":
+        return {
+            "score": 0.0,
+            "output": f"Your submission could not be graded: {escape_text(record['reason'])}",
+            "output_format": "md",
+            "tests": [],
+        }
+    tests = []
+    doc = record["result"] or {}
+    feedback = feedback_markdown(record)
+    for i, (name, points) in enumerate(record["parts"].items(), start=1):
+        most = part_max(record, name)
+        tests.append(
+            {
+                "name": name,
+                "number": str(i),
+                "score": points,
+                "max_score": most,
+                "status": "passed" if points >= most else "failed",
+                "visibility": "visible",
+            }
+        )
+    return {
+        "score": record["score"],
+        "output": feedback,
+        "output_format": "md",
+        "visibility": "visible",
+        "tests": tests,
+        "extra_data": {"status": doc.get("status")},
+    }
+
+
+def prairielearn_results(record: dict) -> dict:
+    """PrairieLearn's external grader ``results.json``: score in [0, 1]; an unparsable file
+    is not gradable (it costs no attempt) and says why in ``format_errors``."""
+    if record["status"] == "ungradable":
+        errors = record.get("format_errors") or [record["reason"]]
+        return {"gradable": False, "format_errors": errors, "message": record["reason"]}
+    total = record["max"] or 1.0
+    return {
+        "gradable": True,
+        "score": round(max(0.0, min(1.0, record["score"] / total)), 6),
+        "message": f"{number(record['score'])} / {number(record['max'])}",
+        "output": feedback_markdown(record),
+        "tests": [
+            {"name": name, "points": points, "max_points": part_max(record, name)}
+            for name, points in record["parts"].items()
+        ],
+    }
+
+
+def one_document(make: Callable[[dict], dict]) -> Render:
+    """A renderer of the JSON document ``make`` builds for one submission's record."""
+
+    def render(records: list[dict], columns: list[str]) -> str:
+        (record,) = records
+        return dump(make(record))
+
+    return render
+
+
+GRADEBOOKS: dict[str, Gradebook] = {
+    book.name: book
+    for book in (
+        Gradebook("csv", "a CSV gradebook: one row per student", gradebook_csv),
+        Gradebook("jsonl", "JSON lines: one record per student, with its report", json_lines),
+        Gradebook(
+            "gradescope",
+            "Gradescope's autograder results.json",
+            one_document(gradescope_results),
+            per_submission=True,
+        ),
+        Gradebook(
+            "prairielearn",
+            "PrairieLearn's external grader results.json",
+            one_document(prairielearn_results),
+            per_submission=True,
+        ),
+    )
+}
+
+
+def gradebook(name: str) -> Gradebook:
+    """The gradebook registered as ``name``, or :class:`UnknownGradebook` saying which are."""
+    try:
+        return GRADEBOOKS[name]
+    except KeyError:
+        known = ", ".join(sorted(GRADEBOOKS))
+        raise UnknownGradebook(f"unknown gradebook format {name!r} (known: {known})") from None
+
+
+def formats_help() -> str:
+    """Each format with its help, for ``--format``'s help text."""
+    return "; ".join(f"{b.name}: {b.help}" for b in GRADEBOOKS.values())
