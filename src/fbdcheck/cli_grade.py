@@ -15,30 +15,23 @@ from .grading import (
     NoSubmissions,
     Options,
     ResultStore,
+    Submission,
     find_submissions,
     grade,
     outputs,
 )
+from .grading.gradebooks import GRADEBOOKS, Gradebook, UnknownGradebook, gradebook, json_lines
 from .load import InputInvalid
 
 STORE_NAME = ".fbdcheck-store.sqlite"
 
 
 def run_grade(key: str, arguments: list[str], o: dict) -> int:
-    options = Options(
-        mode=o["mode"],
-        seed=o["seed"],
-        time_limit=o["time_limit"],
-        # the budget ends before the hard kill, so a slow submission still gets its report
-        budget=min(
-            o["budget"], max(o["submission_time_limit"] - 5, o["submission_time_limit"] * 0.75)
-        ),
-        limits=Limits(o["submission_time_limit"], o["memory_limit"]),
-        jobs=o["jobs"] or os.cpu_count() or 1,
-        html=bool(o["html"]),
-    )
+    """``fbdcheck grade KEY ARGUMENTS...`` with the options ``o`` (by parameter name):
+    grade every submission and write the outputs; the exit status."""
+    book = chosen_gradebook(o)
     try:
-        grader = Grader.load(key, options, o["rubric_path"])
+        grader = Grader.load(key, grading_options(o), o["rubric_path"])
     except KeyInvalid as exc:
         for e in exc.result.errors:
             click.echo(f"fbdcheck: the key: {e.format(key)}", err=True)
@@ -58,31 +51,66 @@ def run_grade(key: str, arguments: list[str], o: dict) -> int:
     if not submissions:
         click.echo("fbdcheck: no submissions found (*.yaml, *.yml)", err=True)
         return 2
-    if o["scheduler"]:
-        from .grading.cluster import grade_on_cluster
-
-        records = grade_on_cluster(o["scheduler"], grader, submissions)
-    else:
-        store = ResultStore(store_path(o))
-        try:
-            with progress_bar(len(submissions)) as advance:
-                records = grade(grader, submissions, store, advance, fresh=o["fresh"])
-        finally:
-            store.close()
+    require_output(book, o["output"], len(submissions))  # before any grading
+    records = grade_all(grader, submissions, o)
     write_outputs(records, grader, o, len(submissions))
     graded = sum(r["status"] == "graded" for r in records)
     click.echo(f"fbdcheck: {graded} of {len(records)} submissions graded", err=True)
     return 0
 
 
+def chosen_gradebook(o: dict) -> Gradebook:
+    """The gradebook ``--format`` names; a usage error (exit 2) for a name not registered."""
+    try:
+        return gradebook(o["fmt"])
+    except UnknownGradebook as exc:
+        raise click.UsageError(str(exc)) from None
+
+
+def require_output(book: Gradebook, output: str | None, count: int) -> None:
+    """A usage error (exit 2) for a per-submission gradebook of several submissions
+    without ``-o FOLDER`` to hold their documents."""
+    if book.per_submission and count > 1 and not output:
+        raise click.UsageError(f"--format {book.name} with several submissions needs -o FOLDER")
+
+
+def grading_options(o: dict) -> Options:
+    """The grading options from the command line's."""
+    return Options(
+        mode=o["mode"],
+        seed=o["seed"],
+        time_limit=o["time_limit"],
+        # the budget ends before the hard kill, so a slow submission still gets its report
+        budget=min(
+            o["budget"], max(o["submission_time_limit"] - 5, o["submission_time_limit"] * 0.75)
+        ),
+        limits=Limits(o["submission_time_limit"], o["memory_limit"]),
+        jobs=o["jobs"] or os.cpu_count() or 1,
+        html=bool(o["html"]),
+    )
+
+
+def grade_all(grader: Grader, submissions: list[Submission], o: dict) -> list[dict]:
+    """Every submission's record: on the cluster, or here with the store and a progress bar."""
+    if o["scheduler"]:
+        from .grading.cluster import grade_on_cluster
+
+        return grade_on_cluster(o["scheduler"], grader, submissions)
+    store = ResultStore(store_path(o))
+    try:
+        with progress_bar(len(submissions)) as advance:
+            return grade(grader, submissions, store, advance, fresh=o["fresh"])
+    finally:
+        store.close()
+
+
 def store_path(o: dict) -> str:
+    """The result store: ``--store``, else beside ``-o`` (in it, for a folder of results)."""
     if o["store"]:
         return o["store"]
     if o["output"]:
         out = Path(o["output"])
-        folder = (
-            out if (o["fmt"] in ("gradescope", "prairielearn") and out.is_dir()) else out.parent
-        )
+        folder = out if (GRADEBOOKS[o["fmt"]].per_submission and out.is_dir()) else out.parent
         return str(folder / STORE_NAME)
     return STORE_NAME
 
@@ -114,30 +142,11 @@ class progress_bar:  # noqa: N801 - a context manager used like a function
 
 
 def write_outputs(records: list[dict], grader: Grader, o: dict, count: int) -> None:
-    fmt, output = o["fmt"], o["output"]
+    """Every output asked for: the gradebook, JSON lines, feedback, the summary, HTML."""
     names = outputs.file_names([r["student"] for r in records])  # one file per student
-    if fmt == "csv":
-        text = outputs.gradebook_csv(records, grader.columns)
-    elif fmt == "jsonl":
-        text = outputs.json_lines(records)
-    else:
-        make = outputs.gradescope_results if fmt == "gradescope" else outputs.prairielearn_results
-        if count == 1:
-            text = outputs.dump(make(records[0]))
-        else:
-            if not output:
-                raise click.UsageError(f"--format {fmt} with several submissions needs -o FOLDER")
-            for r in records:
-                name = names[r["student"]] + ".json"
-                outputs.write_atomic(Path(output) / name, outputs.dump(make(r)))
-            text = None
-    if text is not None:
-        if output:
-            outputs.write_atomic(output, text)
-        else:
-            sys.stdout.write(text)
+    write_gradebook(records, grader, o, names, count)
     if o["jsonl"]:
-        outputs.write_atomic(o["jsonl"], outputs.json_lines(records))
+        outputs.write_atomic(o["jsonl"], json_lines(records))
     if o["feedback"]:
         for r in records:
             path = Path(o["feedback"]) / (names[r["student"]] + ".md")
@@ -147,14 +156,35 @@ def write_outputs(records: list[dict], grader: Grader, o: dict, count: int) -> N
         text = outputs.dump(s) if o["summary"].endswith(".json") else outputs.summary_markdown(s)
         outputs.write_atomic(o["summary"], text)
     if o["html"]:
-        from .report.html import class_page
+        write_html(records, Path(o["html"]), names)
 
-        links = {}
-        for r in records:
-            name = names[r["student"]] + ".html"
-            links[r["student"]] = name
-            outputs.write_atomic(
-                Path(o["html"]) / name, r.get("html") or outputs.ungradable_page(r)
-            )
-        page = class_page(outputs.summary(records), records, links)
-        outputs.write_atomic(Path(o["html"]) / "index.html", page)
+
+def write_gradebook(
+    records: list[dict], grader: Grader, o: dict, names: dict[str, str], count: int
+) -> None:
+    """The ``--format`` gradebook to ``-o`` (stdout without): one file, or with several
+    submissions a folder of one document each for a per-submission gradebook."""
+    book, output = GRADEBOOKS[o["fmt"]], o["output"]
+    if book.per_submission and count > 1:
+        require_output(book, output, count)  # run_grade has checked; for direct callers
+        for name, text in book.documents(records, grader.columns, names):
+            outputs.write_atomic(Path(output) / name, text)
+        return
+    text = book.render(records, grader.columns)
+    if output:
+        outputs.write_atomic(output, text)
+    else:
+        sys.stdout.write(text)
+
+
+def write_html(records: list[dict], folder: Path, names: dict[str, str]) -> None:
+    """Each student's page (``STUDENT.html``) and the class page (``index.html``)."""
+    from .report.html import class_page
+
+    links = {}
+    for r in records:
+        name = names[r["student"]] + ".html"
+        links[r["student"]] = name
+        outputs.write_atomic(folder / name, r.get("html") or outputs.ungradable_page(r))
+    page = class_page(outputs.summary(records), records, links)
+    outputs.write_atomic(folder / "index.html", page)

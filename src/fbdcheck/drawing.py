@@ -32,7 +32,7 @@ import sympy
 from .deadline import OutOfTime, checkpoint, limit
 from .expressions import TIME, as_expr, coordinate_symbol
 from .markup import clean, escape
-from .mechanics.model import Model
+from .mechanics.model import CoupleModel, Model
 
 WIDTH, HEIGHT, MARGIN = 640, 480, 70
 FONT = 13
@@ -561,73 +561,32 @@ def draw_svg(
 
 
 def _draw(model: Model, at: dict[str, float | str] | None) -> str:
+    """The SVG at the configuration ``at``: everything placed, then written out."""
     values = configuration(model, at)
     scene = positions(model, values)
     pos = scene.pos
     notes: list[str] = []
     forces = arrows(model, values, scene, notes)
     reach = 0.35 * scene.extent
-    outline = list(pos.values())
-    for name, body in model.bodies.items():  # a round body reaches beyond its points
-        c = pos[body.center]
-        r = max((math.dist(c, pos[f.at]) for f in model.forces if f.body == name), default=0.0)
-        outline += [(c[0] - r, c[1] - r), (c[0] + r, c[1] + r)]
-    canvas = Canvas(outline, reach)
+    canvas = _fitted_canvas(model, pos, reach)
     picture = Picture()
     for name in model.bodies:
         picture.shapes.append(body_shape(model, name, values, canvas, scene, notes))
-    drawn = []
-    seen: dict[tuple, int] = {}
-    for a in forces:
-        length = reach * (0.55 + 0.45 * a.weight)
-        s = canvas(a.start)
-        e = canvas((a.start[0] + length * a.direction[0], a.start[1] + length * a.direction[1]))
-        # arrows along the same line from the same point are set side by side, 8 px apart
-        same = (a.at, round(a.direction[0], 3), round(a.direction[1], 3))
-        k = seen[same] = seen.get(same, -1) + 1
-        nx, ny = -a.direction[1] * 8 * k, -a.direction[0] * 8 * k  # perpendicular, in pixels
-        s, e = (s[0] + nx, s[1] + ny), (e[0] + nx, e[1] + ny)
-        segment = (round(s[0], 2), round(s[1], 2), round(e[0], 2), round(e[1], 2))
-        picture.segments.append(segment)
-        drawn.append((a, segment))
+    drawn = _arrow_segments(forces, canvas, reach, picture)
     for name, p in sorted(pos.items()):
         x, y = canvas(p)
         picture.shapes.append(
             f'<circle class="point" data-point="{escape(name)}" cx="{x}" cy="{y}" r="2.5"/>'
         )
-    senses = []
-    for c in model.couples:
-        value = c.moment if not isinstance(c.moment, tuple) else c.moment[-1]
-        try:
-            moment = number(value, {**values, **{u: _CTX.one for u in model.unknowns}})
-        except NotDrawable as exc:
-            notes.append(f"{c.name} not drawn: {exc}")
-            continue
-        senses.append((c, 1 if moment >= 0 else -1))
+    senses = _couple_senses(model, values, notes)
     axes = axes_svg(picture)
     note_labels(picture, notes)
     couples = [
         couple_svg(picture, c.name, canvas(pos[model.bodies[c.body].center]), sense)
         for c, sense in senses
     ]
-    marks = []
-    for body, node in model.moment_points.items():
-        if node.text in pos:
-            x, y = canvas(pos[node.text])
-            marks.append(
-                f'<g class="moment-point" data-body="{escape(body)}" '
-                f'data-point="{escape(node.text)}"><circle cx="{x}" cy="{y}" r="7"/>'
-                f'<line x1="{x - 7}" y1="{y}" x2="{x + 7}" y2="{y}"/>'
-                f'<line x1="{x}" y1="{y - 7}" x2="{x}" y2="{y + 7}"/></g>'
-            )
-    lines = []
-    for a, (x1, y1, x2, y2) in drawn:
-        dash = ' stroke-dasharray="6 4"' if a.kind == "unknown" else ""
-        lines.append(
-            f'<line class="force" data-force="{escape(a.name)}" data-at="{escape(a.at)}" '
-            f'data-unknown="{str(a.kind == "unknown").lower()}" x1="{x1}" y1="{y1}" x2="{x2}" '
-            f'y2="{y2}" marker-end="url(#head)"{dash}/>'
-        )
+    marks = _moment_marks(model, pos, canvas)
+    lines = [_force_line(a, segment) for a, segment in drawn]
     for a, segment in drawn:
         place(picture, a.name, (segment[2], segment[3]), a.name, segment)
     for name, p in sorted(pos.items()):
@@ -638,6 +597,86 @@ def _draw(model: Model, at: dict[str, float | str] | None) -> str:
         for lb in picture.labels
     ]
     title = escape(model.scene.title or "free-body diagram")
+    return _svg_document(title, picture, axes, lines + couples, marks, texts)
+
+
+def _fitted_canvas(model: Model, pos: dict[str, tuple[float, float]], reach: float) -> Canvas:
+    """The canvas that holds every point, and each round body's rim, with ``reach`` to spare."""
+    outline = list(pos.values())
+    for name, body in model.bodies.items():  # a round body reaches beyond its points
+        c = pos[body.center]
+        r = max((math.dist(c, pos[f.at]) for f in model.forces if f.body == name), default=0.0)
+        outline += [(c[0] - r, c[1] - r), (c[0] + r, c[1] + r)]
+    return Canvas(outline, reach)
+
+
+def _arrow_segments(
+    forces: list[Arrow], canvas: Canvas, reach: float, picture: Picture
+) -> list[tuple[Arrow, tuple[float, float, float, float]]]:
+    """Each arrow's segment in pixels (kept in ``picture`` for label placement); arrows
+    along the same line from the same point are set side by side, 8 px apart."""
+    drawn = []
+    seen: dict[tuple, int] = {}
+    for a in forces:
+        length = reach * (0.55 + 0.45 * a.weight)
+        s = canvas(a.start)
+        e = canvas((a.start[0] + length * a.direction[0], a.start[1] + length * a.direction[1]))
+        same = (a.at, round(a.direction[0], 3), round(a.direction[1], 3))
+        k = seen[same] = seen.get(same, -1) + 1
+        nx, ny = -a.direction[1] * 8 * k, -a.direction[0] * 8 * k  # perpendicular, in pixels
+        s, e = (s[0] + nx, s[1] + ny), (e[0] + nx, e[1] + ny)
+        segment = (round(s[0], 2), round(s[1], 2), round(e[0], 2), round(e[1], 2))
+        picture.segments.append(segment)
+        drawn.append((a, segment))
+    return drawn
+
+
+def _couple_senses(model: Model, values: dict, notes: list[str]) -> list[tuple[CoupleModel, int]]:
+    """Each couple with the sense of its moment (+1 counter-clockwise), unknowns taken as 1;
+    one that cannot be evaluated is a note instead."""
+    senses = []
+    for c in model.couples:
+        value = c.moment if not isinstance(c.moment, tuple) else c.moment[-1]
+        try:
+            moment = number(value, {**values, **{u: _CTX.one for u in model.unknowns}})
+        except NotDrawable as exc:
+            notes.append(f"{c.name} not drawn: {exc}")
+            continue
+        senses.append((c, 1 if moment >= 0 else -1))
+    return senses
+
+
+def _moment_marks(model: Model, pos: dict[str, tuple[float, float]], canvas: Canvas) -> list[str]:
+    """A crossed circle at each body's moment point."""
+    marks = []
+    for body, node in model.moment_points.items():
+        if node.text in pos:
+            x, y = canvas(pos[node.text])
+            marks.append(
+                f'<g class="moment-point" data-body="{escape(body)}" '
+                f'data-point="{escape(node.text)}"><circle cx="{x}" cy="{y}" r="7"/>'
+                f'<line x1="{x - 7}" y1="{y}" x2="{x + 7}" y2="{y}"/>'
+                f'<line x1="{x}" y1="{y - 7}" x2="{x}" y2="{y + 7}"/></g>'
+            )
+    return marks
+
+
+def _force_line(a: Arrow, segment: tuple[float, float, float, float]) -> str:
+    """One force's arrow: dashed for an unknown reaction."""
+    x1, y1, x2, y2 = segment
+    dash = ' stroke-dasharray="6 4"' if a.kind == "unknown" else ""
+    return (
+        f'<line class="force" data-force="{escape(a.name)}" data-at="{escape(a.at)}" '
+        f'data-unknown="{str(a.kind == "unknown").lower()}" x1="{x1}" y1="{y1}" x2="{x2}" '
+        f'y2="{y2}" marker-end="url(#head)"{dash}/>'
+    )
+
+
+def _svg_document(
+    title: str, picture: Picture, axes: str, arrows: list[str], marks: list[str], texts: list[str]
+) -> str:
+    """The SVG document, layer by layer: bodies, points, axes, forces and couples, moment
+    points, labels (``title`` already escaped)."""
     return "\n".join(
         [
             f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {WIDTH} {HEIGHT}" '
@@ -656,8 +695,7 @@ def _draw(model: Model, at: dict[str, float | str] | None) -> str:
             "</g>",
             axes,
             '<g stroke="#b03a2e" stroke-width="2.2" fill="none">',
-            *lines,
-            *couples,
+            *arrows,
             "</g>",
             '<g stroke="#1f618d" stroke-width="1.5" fill="none">',
             *marks,

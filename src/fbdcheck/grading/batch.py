@@ -14,10 +14,11 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from html import escape
 from pathlib import Path
+from typing import SupportsFloat
 
 from .. import __version__
 from ..check import DEFAULT_BUDGET, Key, check_file, load_key
-from ..feedback.mistakes import describe
+from ..feedback.wording import describe
 from ..report.html import file_page
 from ..report.jsondoc import file_document
 from ..verdicts.judge import DEFAULT_TIME_LIMIT
@@ -49,8 +50,8 @@ class Options:
         )
 
 
-def exact(x) -> float:  # noqa: ANN001
-    """A score for the outputs: rounded, so the same fraction always prints the same."""
+def rounded(x: SupportsFloat) -> float:
+    """A score for the outputs, to 6 decimals: the same fraction always prints the same."""
     return round(float(x), 6)
 
 
@@ -112,10 +113,10 @@ class Grader:
         return {
             **(html if o.html else {}),
             "student": result.student,
-            "score": exact(s.total),
-            "max": exact(s.max),
-            "parts": {p.name: exact(p.points) for p in s.parts},
-            "part_max": {p.name: exact(p.max) for p in s.parts},
+            "score": rounded(s.total),
+            "max": rounded(s.max),
+            "parts": {p.name: rounded(p.points) for p in s.parts},
+            "part_max": {p.name: rounded(p.max) for p in s.parts},
             "result": doc,
         }
 
@@ -128,7 +129,7 @@ class Grader:
             "reason": answer.get("ungradable", ""),
             "note": "",  # how the student was named, where the file's own claim was not taken
             "score": answer.get("score", 0.0),
-            "max": answer.get("max", exact(self.max_score())),
+            "max": answer.get("max", rounded(self.max_score())),
             "parts": answer.get("parts", {}),
             "part_max": answer.get("part_max", {}),
             "format_errors": answer.get("format_errors", []),

@@ -120,32 +120,60 @@ def run_isolated(
     if not has_fork():
         yield from _run_spawned(tasks, work, jobs, limits)
         return
-    pending = list(range(len(tasks)))[::-1]
-    selector = selectors.DefaultSelector()
-    workers: dict[int, _Worker] = {}  # by outbox fd
+    yield from _Pool(tasks, work, limits).run(jobs)
 
-    def spawn() -> None:
+
+class _Pool:
+    """The forked workers of one :func:`run_isolated` and the tasks not yet given out."""
+
+    def __init__(self, tasks: list, work: Work, limits: Limits):
+        self.tasks, self.work, self.limits = tasks, work, limits
+        self.pending = list(range(len(tasks)))[::-1]
+        self.selector = selectors.DefaultSelector()
+        self.workers: dict[int, _Worker] = {}  # by outbox fd
+
+    def run(self, jobs: int) -> Iterator[tuple[object, dict]]:
+        """Start the workers, then yield each answer (or reason) until no task is left."""
+        try:
+            for _ in range(min(max(1, jobs), len(self.tasks))):
+                self.spawn()
+            for w in list(self.workers.values()):
+                if self.pending:
+                    self.assign(w)
+            while busy := [w for w in self.workers.values() if w.task is not None]:
+                timeout = max(0.0, min(w.deadline for w in busy) - time.monotonic())
+                for key, _ in self.selector.select(timeout):
+                    yield from self.receive(self.workers[key.fd])
+                yield from self.expire()
+        finally:
+            for w in list(self.workers.values()):
+                self.retire(w)
+            self.selector.close()
+
+    def spawn(self) -> _Worker:
+        """Fork a worker; it has the pipes of no other worker."""
         to_child, inbox = os.pipe()
         outbox, from_child = os.pipe()
         pid = os.fork()
         if pid == 0:  # pragma: no cover - the child
             os.close(inbox)
             os.close(outbox)
-            for w in workers.values():
+            for w in self.workers.values():
                 os.close(w.inbox)
                 os.close(w.outbox)
-            _worker(work, tasks, limits, to_child, from_child)
+            _worker(self.work, self.tasks, self.limits, to_child, from_child)
         os.close(to_child)
         os.close(from_child)
-        workers[outbox] = _Worker(pid, inbox, outbox)
-        selector.register(outbox, selectors.EVENT_READ)
+        worker = self.workers[outbox] = _Worker(pid, inbox, outbox)
+        self.selector.register(outbox, selectors.EVENT_READ)
+        return worker
 
-    def retire(w: _Worker) -> str:
+    def retire(self, w: _Worker) -> str:
         """Stop a worker; why it stopped, if it died."""
-        selector.unregister(w.outbox)
+        self.selector.unregister(w.outbox)
         os.close(w.outbox)
         os.close(w.inbox)
-        del workers[w.outbox]
+        del self.workers[w.outbox]
         try:
             os.kill(w.pid, signal.SIGKILL)
         except ProcessLookupError:
@@ -157,55 +185,47 @@ def run_isolated(
             return f"the check crashed (exit status {os.WEXITSTATUS(status)})"
         return "the check crashed (killed)"
 
-    def assign(w: _Worker) -> None:
-        w.task = pending.pop()
-        w.deadline = time.monotonic() + limits.seconds
+    def assign(self, w: _Worker) -> None:
+        """Give a worker the next pending task, with its deadline."""
+        w.task = self.pending.pop()
+        w.deadline = time.monotonic() + self.limits.seconds
         _write_all(w.inbox, w.task.to_bytes(4, "big"))
 
-    try:
-        for _ in range(min(max(1, jobs), len(tasks))):
-            spawn()
-        for w in list(workers.values()):
-            if pending:
-                assign(w)
-        while any(w.task is not None for w in workers.values()):
-            busy = [w for w in workers.values() if w.task is not None]
-            timeout = max(0.0, min(w.deadline for w in busy) - time.monotonic())
-            for key, _ in selector.select(timeout):
-                w = workers[key.fd]
-                chunk = os.read(w.outbox, 1 << 16)
-                if not chunk:  # the worker died with a task
-                    task, reason = w.task, retire(w)
-                    yield tasks[task], {"ungradable": reason}
-                    if pending:
-                        spawn()
-                        assign(next(reversed(workers.values())))
-                    continue
-                w.buffer += chunk
-                while len(w.buffer) >= 4:
-                    size = int.from_bytes(w.buffer[:4], "big")
-                    if len(w.buffer) < 4 + size:
-                        break
-                    data, w.buffer = w.buffer[4 : 4 + size], w.buffer[4 + size :]
-                    task, w.task = w.task, None
-                    yield tasks[task], json.loads(data)
-                    if pending:
-                        assign(w)
-            now = time.monotonic()
-            for w in [w for w in workers.values() if w.task is not None and w.deadline <= now]:
-                task = w.task
-                retire(w)
-                yield (
-                    tasks[task],
-                    {"ungradable": f"the time limit ({limits.seconds:g} s) was exceeded"},
-                )
-                if pending:
-                    spawn()
-                    assign(next(reversed(workers.values())))
-    finally:
-        for w in list(workers.values()):
-            retire(w)
-        selector.close()
+    def replace(self) -> None:
+        """A new worker for the next pending task, if any (in place of a retired one)."""
+        if self.pending:
+            self.assign(self.spawn())
+
+    def receive(self, w: _Worker) -> Iterator[tuple[object, dict]]:
+        """Read what a worker wrote: each whole answer, or its death with its task."""
+        chunk = os.read(w.outbox, 1 << 16)
+        if not chunk:  # the worker died with a task
+            task, reason = w.task, self.retire(w)
+            yield self.tasks[task], {"ungradable": reason}
+            self.replace()
+            return
+        w.buffer += chunk
+        while len(w.buffer) >= 4:
+            size = int.from_bytes(w.buffer[:4], "big")
+            if len(w.buffer) < 4 + size:
+                break
+            data, w.buffer = w.buffer[4 : 4 + size], w.buffer[4 + size :]
+            task, w.task = w.task, None
+            yield self.tasks[task], json.loads(data)
+            if self.pending:
+                self.assign(w)
+
+    def expire(self) -> Iterator[tuple[object, dict]]:
+        """Kill and replace the workers past their deadline; their tasks are ungradable."""
+        now = time.monotonic()
+        for w in [w for w in self.workers.values() if w.task is not None and w.deadline <= now]:
+            task = w.task
+            self.retire(w)
+            yield (
+                self.tasks[task],
+                {"ungradable": f"the time limit ({self.limits.seconds:g} s) was exceeded"},
+            )
+            self.replace()
 
 
 def _run_spawned(

@@ -1,5 +1,6 @@
-"""What a batch writes: a CSV gradebook, JSON lines, feedback files, a class summary, and
-the results files of Gradescope and PrairieLearn — each written atomically.
+"""What a batch writes besides its gradebook (grading.gradebooks): feedback files, a class
+summary, the HTML page of an ungradable submission — and the helpers the gradebooks share:
+atomic writes, CSV cells, file names.
 
 Every writer is a function of the sorted records alone, so the same inputs give
 byte-identical files.
@@ -12,9 +13,7 @@ names come from :func:`file_names`, which never gives two students one file.
 
 from __future__ import annotations
 
-import csv
 import hashlib
-import io
 import json
 import os
 import re
@@ -62,23 +61,6 @@ def cell(text: str) -> str:
     (after any blanks) with ``=``, ``+``, ``-``, ``@``, a tab or a line break. Numbers
     are written by :func:`number`, never through here, so they stay numbers."""
     return "'" + text if text.lstrip(" ").startswith(FORMULA_STARTS) else text
-
-
-def gradebook_csv(records: list[dict], columns: list[str]) -> str:
-    """One row per student: id, score, max, one column per rubric part, status, reason,
-    note (how the student was named when the file's own ``student:`` was not taken)."""
-    out = io.StringIO()
-    w = csv.writer(out, lineterminator="\n")
-    w.writerow([cell(c) for c in ["student", "score", "max", *columns, "status", "reason", "note"]])
-    for r in records:
-        parts = [number(r["parts"][c]) if c in r["parts"] else "" for c in columns]
-        texts = [cell(r[k]) for k in ("status", "reason")] + [cell(r.get("note", ""))]
-        w.writerow([cell(r["student"]), number(r["score"]), number(r["max"]), *parts, *texts])
-    return out.getvalue()
-
-
-def json_lines(records: list[dict]) -> str:
-    return "".join(json.dumps(r, sort_keys=True, ensure_ascii=False) + "\n" for r in records)
 
 
 def slug(student: str) -> str:
@@ -204,61 +186,8 @@ def summary_markdown(s: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-def gradescope_results(record: dict) -> dict:
-    """Gradescope's autograder ``results.json``: a score and one test per rubric part."""
-    if record["status"] == "ungradable":
-        return {
-            "score": 0.0,
-            "output": f"Your submission could not be graded: {escape_text(record['reason'])}",
-            "output_format": "md",
-            "tests": [],
-        }
-    tests = []
-    doc = record["result"] or {}
-    feedback = feedback_markdown(record)
-    for i, (name, points) in enumerate(record["parts"].items(), start=1):
-        most = part_max(record, name)
-        tests.append(
-            {
-                "name": name,
-                "number": str(i),
-                "score": points,
-                "max_score": most,
-                "status": "passed" if points >= most else "failed",
-                "visibility": "visible",
-            }
-        )
-    return {
-        "score": record["score"],
-        "output": feedback,
-        "output_format": "md",
-        "visibility": "visible",
-        "tests": tests,
-        "extra_data": {"status": doc.get("status")},
-    }
-
-
 def part_max(record: dict, name: str) -> float:
     return record.get("part_max", {}).get(name, 0.0)
-
-
-def prairielearn_results(record: dict) -> dict:
-    """PrairieLearn's external grader ``results.json``: score in [0, 1]; an unparsable file
-    is not gradable (it costs no attempt) and says why in ``format_errors``."""
-    if record["status"] == "ungradable":
-        errors = record.get("format_errors") or [record["reason"]]
-        return {"gradable": False, "format_errors": errors, "message": record["reason"]}
-    total = record["max"] or 1.0
-    return {
-        "gradable": True,
-        "score": round(max(0.0, min(1.0, record["score"] / total)), 6),
-        "message": f"{number(record['score'])} / {number(record['max'])}",
-        "output": feedback_markdown(record),
-        "tests": [
-            {"name": name, "points": points, "max_points": part_max(record, name)}
-            for name, points in record["parts"].items()
-        ],
-    }
 
 
 def dump(document: dict) -> str:

@@ -105,12 +105,33 @@ def file_page(r: FileResult, picture: str | None = None, heading: str = "") -> s
     doc = file_document(r)
     no_picture = ""
     if picture is None and r.model is not None:
-        from ..drawing import DrawError, draw_svg
+        picture, no_picture = _drawn(r)
+    body = _heading_html(r, heading) + _picture_html(picture, no_picture)
+    if r.dof is not None:
+        body += _dof_html(doc["dof"])
+    if r.problems:
+        body.append("<ul>" + "".join(f"<li><b>{escape(p)}</b></li>" for p in r.problems) + "</ul>")
+    if r.key is not None:
+        body.append("<h2>Diagram against the key</h2><ul>")
+        body += [f"<li>{escape(d.message)}</li>" for d in r.key.diagram]
+        body += [] if r.key.diagram else ["<li>the same forces and couples as the key's</li>"]
+        body.append("</ul>")
+    body += _equations_html(r) + _answers_html(r)
+    return page(r.title or r.path, body)
 
-        try:
-            picture = draw_svg(r.model)
-        except DrawError as exc:
-            picture, no_picture = None, str(exc)
+
+def _drawn(r: FileResult) -> tuple[str | None, str]:
+    """The file's picture drawn, or None and why it cannot be."""
+    from ..drawing import DrawError, draw_svg
+
+    try:
+        return draw_svg(r.model), ""
+    except DrawError as exc:
+        return None, str(exc)
+
+
+def _heading_html(r: FileResult, heading: str) -> list[str]:
+    """The title (or ``heading``), the path and status, and the file's errors."""
     body = [f"<h1>{escape(heading or r.title or r.path)}</h1>"]
     body.append(
         f'<p><code>{escape(r.path)}</code> <span class="status {escape(r.status)}">'
@@ -122,34 +143,39 @@ def file_page(r: FileResult, picture: str | None = None, heading: str = "") -> s
             f"<li>line {e.line}, column {e.column}: {escape(e.message)}</li>" for e in r.errors
         ]
         body.append("</ul>")
+    return body
+
+
+def _picture_html(picture: str | None, no_picture: str) -> list[str]:
+    """The picture inline when it is well-formed, else why there is none."""
     if picture and well_formed(picture):
-        body.append(f'<figure aria-label="free-body diagram">{picture}</figure>')
-    elif picture or no_picture:
+        return [f'<figure aria-label="free-body diagram">{picture}</figure>']
+    if picture or no_picture:
         why = escape(no_picture or "the drawing is not well-formed")
-        body.append(f'<p class="no-picture">No picture: {why}</p>')
-    if r.dof is not None:
-        d = doc["dof"]
-        rows = [
-            ("coordinates", d["coordinates"]),
-            ("constraints", d["constraints"]),
-            ("degrees of freedom", d["dof"]),
-            ("unknowns", ", ".join(d["unknowns"])),
-            ("equations available", d["equations_available"]),
-            ("squares away", "yes" if d["squares_away"] else "no"),
-            ("you need", d["equations_needed"]),
-        ]
-        body.append("<h2>Degrees of freedom (notes, TABLE 1)</h2><table>")
-        body += [f"<tr><th>{escape(k)}</th><td>{escape(v)}</td></tr>" for k, v in rows]
-        body.append("</table>")
-    if r.problems:
-        body.append("<ul>" + "".join(f"<li><b>{escape(p)}</b></li>" for p in r.problems) + "</ul>")
-    if r.key is not None:
-        body.append("<h2>Diagram against the key</h2><ul>")
-        body += [f"<li>{escape(d.message)}</li>" for d in r.key.diagram]
-        body += [] if r.key.diagram else ["<li>the same forces and couples as the key's</li>"]
-        body.append("</ul>")
-    if r.equations:
-        body.append("<h2>Equations</h2><ol>")
+        return [f'<p class="no-picture">No picture: {why}</p>']
+    return []
+
+
+def _dof_html(d: dict) -> list[str]:
+    """The DOF table (notes, TABLE 1) of the document's ``dof``."""
+    rows = [
+        ("coordinates", d["coordinates"]),
+        ("constraints", d["constraints"]),
+        ("degrees of freedom", d["dof"]),
+        ("unknowns", ", ".join(d["unknowns"])),
+        ("equations available", d["equations_available"]),
+        ("squares away", "yes" if d["squares_away"] else "no"),
+        ("you need", d["equations_needed"]),
+    ]
+    body = ["<h2>Degrees of freedom (notes, TABLE 1)</h2><table>"]
+    body += [f"<tr><th>{escape(k)}</th><td>{escape(v)}</td></tr>" for k, v in rows]
+    body.append("</table>")
+    return body
+
+
+def _equations_html(r: FileResult) -> list[str]:
+    """Each equation typeset with its verdict and diagnosis; what is left undetermined."""
+    body = ["<h2>Equations</h2><ol>"] if r.equations else []
     for e in r.equations:
         items = "".join(
             f'<li><span class="kind">{escape(d.kind)}</span> {escape(d.message)}</li>'
@@ -167,8 +193,14 @@ def file_page(r: FileResult, picture: str | None = None, heading: str = "") -> s
     if r.undetermined:
         names = escape(", ".join(r.undetermined))
         body.append(f"<p>Your correct equations leave {names} undetermined.</p>")
-    if r.answers:
-        body.append("<h2>Answers</h2><ul>")
+    return body
+
+
+def _answers_html(r: FileResult) -> list[str]:
+    """Each answer with its verdict, the expected value when wrong, and its diagnosis."""
+    if not r.answers:
+        return []
+    body = ["<h2>Answers</h2><ul>"]
     for a in r.answers:
         expected = (
             f"; expected <code>{escape(a.expected)}</code>"
@@ -181,9 +213,8 @@ def file_page(r: FileResult, picture: str | None = None, heading: str = "") -> s
             f"<code>{escape(a.quantity)} = {escape(a.given)}</code>: "
             f"{escape(a.verdict)}{expected}{notes}</li>"
         )
-    if r.answers:
-        body.append("</ul>")
-    return page(r.title or r.path, body)
+    body.append("</ul>")
+    return body
 
 
 def render_html(results: list[FileResult], stream: TextIO) -> None:

@@ -49,6 +49,24 @@ def code_span(text: object) -> str:
 
 def markdown_document(doc: dict) -> str:
     """One file's report in Markdown."""
+    out = _heading_md(doc)
+    if doc.get("dof"):
+        out += _dof_md(doc["dof"])
+    for p in doc.get("problems", []):
+        out.append(f"- **{escape_text(p)}**")
+    key = doc.get("key")
+    if key:
+        out += ["## Diagram against the key", ""]
+        out += [f"- ✗ {escape_text(d['message'])}" for d in key["diagram"]] or [
+            "- ✓ the same as the key's"
+        ]
+        out.append("")
+    out += _equations_md(doc) + _answers_md(doc)
+    return "\n".join(out).rstrip() + "\n"
+
+
+def _heading_md(doc: dict) -> list[str]:
+    """The title, the path and status, and the file's errors."""
     out = [
         f"# {escape_text(doc.get('title') or doc['path'])}",
         "",
@@ -59,33 +77,30 @@ def markdown_document(doc: dict) -> str:
         out.append(f"- line {e['line']}, column {e['column']}: {escape_text(e['message'])}")
     if doc["errors"]:
         out.append("")
-    dof = doc.get("dof")
-    if dof:
-        out += [
-            "## Degrees of freedom (notes, TABLE 1)",
-            "",
-            "| | |",
-            "|---|---|",
-            f"| coordinates | {dof['coordinates']} |",
-            f"| constraints | {dof['constraints']} |",
-            f"| degrees of freedom | {dof['dof']} |",
-            f"| unknowns | {escape_text(', '.join(dof['unknowns']))} |",
-            f"| equations available | {dof['equations_available']} |",
-            f"| squares away | {'yes' if dof['squares_away'] else 'no'} |",
-            f"| you need | {dof['equations_needed']} |",
-            "",
-        ]
-    for p in doc.get("problems", []):
-        out.append(f"- **{escape_text(p)}**")
-    key = doc.get("key")
-    if key:
-        out += ["## Diagram against the key", ""]
-        out += [f"- ✗ {escape_text(d['message'])}" for d in key["diagram"]] or [
-            "- ✓ the same as the key's"
-        ]
-        out.append("")
-    if doc["equations"]:
-        out += ["## Equations", ""]
+    return out
+
+
+def _dof_md(dof: dict) -> list[str]:
+    """The DOF table (notes, TABLE 1)."""
+    return [
+        "## Degrees of freedom (notes, TABLE 1)",
+        "",
+        "| | |",
+        "|---|---|",
+        f"| coordinates | {dof['coordinates']} |",
+        f"| constraints | {dof['constraints']} |",
+        f"| degrees of freedom | {dof['dof']} |",
+        f"| unknowns | {escape_text(', '.join(dof['unknowns']))} |",
+        f"| equations available | {dof['equations_available']} |",
+        f"| squares away | {'yes' if dof['squares_away'] else 'no'} |",
+        f"| you need | {dof['equations_needed']} |",
+        "",
+    ]
+
+
+def _equations_md(doc: dict) -> list[str]:
+    """Each equation with its verdict and diagnosis; what is left undetermined."""
+    out = ["## Equations", ""] if doc["equations"] else []
     for e in doc["equations"]:
         mark = MARK.get(e["verdict"], "✗")
         text, message = code_span(e["text"]), escape_text(e["message"])
@@ -98,8 +113,12 @@ def markdown_document(doc: dict) -> str:
     if doc.get("undetermined"):
         names = escape_text(", ".join(doc["undetermined"]))
         out += [f"Your correct equations leave {names} undetermined: an equation is missing.", ""]
-    if doc["answers"]:
-        out += ["## Answers", ""]
+    return out
+
+
+def _answers_md(doc: dict) -> list[str]:
+    """Each answer with its verdict, the expected value when wrong, and its diagnosis."""
+    out = ["## Answers", ""] if doc["answers"] else []
     for a in doc["answers"]:
         mark = MARK.get(a["verdict"], "✗")
         expected = (
@@ -110,7 +129,7 @@ def markdown_document(doc: dict) -> str:
         given = code_span(f"{a['quantity']} = {a['given']}")
         out.append(f"- {mark} {given}: {escape_text(a['verdict'])}{expected}")
         out += [f"    - {escape_text(d['message'])}" for d in a.get("diagnosis", [])]
-    return "\n".join(out).rstrip() + "\n"
+    return out
 
 
 def render_markdown(results: list[FileResult], stream: TextIO) -> None:

@@ -78,9 +78,7 @@ def checked_constraints(
     related = set().union(*(_coordinates(model, e) for _, e in implied))
     kept, wrong = [], []
     for node, residual in model.constraints:
-        velocity = any(
-            coordinate_symbol(q, 1) in residual.free_symbols for q in model.coordinates
-        )
+        velocity = any(coordinate_symbol(q, 1) in residual.free_symbols for q in model.coordinates)
         rate = residual if velocity else time_derivative(residual, model.coordinates)
         # a relation among coordinates the contacts do not tie is an additional fact
         if vanishes(by_contacts.reduce(rate)) or not _coordinates(model, residual) <= related:
