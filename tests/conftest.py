@@ -1,13 +1,28 @@
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, settings
 
 from fbdcheck.check import FileResult, check_file
 
 ROOT = Path(__file__).resolve().parent.parent
 PROBLEMS = ROOT / "problems"
+
+# Property tests: a quick default for development, the full search in CI
+# (.ci/run sets HYPOTHESIS_PROFILE=ci). Deterministic either way: no example database.
+for name, examples in (("dev", 300), ("ci", 5000)):
+    settings.register_profile(
+        name,
+        max_examples=examples,
+        deadline=None,
+        derandomize=True,
+        database=None,
+        suppress_health_check=list(HealthCheck),
+    )
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "dev"))
 
 
 def problem_text(name: str) -> str:

@@ -8,7 +8,7 @@ import string
 import tempfile
 from pathlib import Path
 
-from hypothesis import HealthCheck, example, given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from fbdcheck.check import check_file
@@ -139,13 +139,7 @@ GENERATED = st.recursive(
     max_leaves=20,
 ).map(lambda v: yaml_of(v if isinstance(v, dict) else {"title": "t", "bodies": v}))
 
-FUZZ = settings(
-    max_examples=5000,
-    deadline=None,
-    derandomize=True,
-    database=None,
-    suppress_health_check=list(HealthCheck),
-)
+FUZZ = settings()  # the profile's (tests/conftest.py): 300 examples by default, 5000 in CI
 
 
 TOP = (PROBLEMS / "spinning-top.yaml").read_text()
