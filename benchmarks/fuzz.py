@@ -2,7 +2,7 @@
 
     python benchmarks/fuzz.py --n 20000 --seed 0 [--budget 10] [--out DIR]
 
-N problem files come from ``tests/scene_generator.py`` (mostly valid scenes of every
+N problem files come from ``tests/support/scene_generator.py`` (mostly valid scenes of every
 family in docs/format.md, a fraction mutated) and are written into a temporary
 folder. Each is checked in a forked child — ``check_file`` (now and then against the
 unmutated scene as a ``--key``, or in ``fast`` or ``proof`` mode), then the JSON,
@@ -47,7 +47,7 @@ from typing import Any
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from tests.scene_generator import Case, all_paths, delete_at, generate_case, render  # noqa: E402
+from tests.support.scene_generator import Case, all_paths, delete_at, generate_case, render  # noqa: E402
 
 import fbdcheck  # noqa: E402
 from fbdcheck.check import KeyInvalid, check_file, load_key  # noqa: E402

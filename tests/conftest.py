@@ -1,15 +1,13 @@
 from __future__ import annotations
 
 import os
-from pathlib import Path
 
 import pytest
 from hypothesis import HealthCheck, settings
 
-from fbdcheck.check import FileResult, check_file
-
-ROOT = Path(__file__).resolve().parent.parent
-PROBLEMS = ROOT / "problems"
+from fbdcheck.check import check_file
+from fbdcheck.results import FileResult
+from tests.support import problem_text
 
 # Property tests: a quick default for development, the full search in CI
 # (.ci/run sets HYPOTHESIS_PROFILE=ci). Deterministic either way: no example database.
@@ -23,10 +21,6 @@ for name, examples in (("dev", 300), ("ci", 5000)):
         suppress_health_check=list(HealthCheck),
     )
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "dev"))
-
-
-def problem_text(name: str) -> str:
-    return (PROBLEMS / f"{name}.yaml").read_text()
 
 
 @pytest.fixture

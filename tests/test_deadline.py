@@ -16,8 +16,7 @@ import sympy
 from fbdcheck.check import check_file
 from fbdcheck.deadline import OutOfTime, checkpoint, has_alarm, limit, within
 from fbdcheck.watchdog import Overrun, Watchdog
-
-from .conftest import PROBLEMS
+from tests.support import PROBLEMS
 
 SLOW = """\
 title: built to be slow
@@ -278,7 +277,7 @@ def test_a_deadline_passing_in_a_gc_callback_is_raised_after_it(monkeypatch):
     try:
         with pytest.raises(OutOfTime):
             with limit(0.1, "the file"):
-                gc.collect()
+                gc.collect(0)
                 busy()
     finally:
         gc.callbacks.remove(slow_callback)
@@ -299,3 +298,18 @@ def test_a_deadline_passing_in_a_finalizer_is_raised_after_it(monkeypatch):
             Slow()  # finalized at once, in __del__, past the deadline
             busy()
     assert dropped == []
+
+
+def test_time_limits_nest_and_keep_the_outer_deadline():
+    with pytest.raises(OutOfTime):
+        with limit(0.3):
+            with limit(30):
+                pass
+            deadline = time.monotonic() + 10
+            while time.monotonic() < deadline:  # only the outer limit can stop this
+                pass
+    with pytest.raises(OutOfTime):
+        with limit(30):
+            with limit(0.2):
+                while True:
+                    pass

@@ -15,8 +15,7 @@ from PIL import Image
 from fbdcheck.cli import main
 from fbdcheck.derivation import derive_file
 from fbdcheck.drawing import FONT, HEIGHT, WIDTH, crosses, draw_svg
-
-from .conftest import PROBLEMS, problem_text
+from tests.support import PROBLEMS, problem_text
 
 NS = {"s": "http://www.w3.org/2000/svg"}
 

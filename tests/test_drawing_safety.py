@@ -33,8 +33,7 @@ from fbdcheck.markup import clean, escape
 from fbdcheck.mechanics import build_model
 from fbdcheck.report.html import class_page, file_page
 from fbdcheck.scene import build_scene
-
-from .conftest import PROBLEMS, problem_text
+from tests.support import PROBLEMS, problem_text
 
 NS = {"s": "http://www.w3.org/2000/svg"}
 HOSTILE = "<script>alert(1)</script></svg></math>&amp;&\"' \x01\x1b[31m\x0b\x7f\x85\ufffe\uffff"

@@ -10,8 +10,7 @@ from click.testing import CliRunner
 
 from fbdcheck import cli
 from fbdcheck.config import Config, Settings, find_config, resolve
-
-from ..conftest import PROBLEMS
+from tests.support import PROBLEMS
 
 BROKEN = "title: broken\nbodies:\n  b: {mass: m, centre: C}\n"
 

@@ -15,8 +15,7 @@ from fbdcheck.grading.rubric import DEFAULT_PARTIAL, Rubric, read_rubric
 from fbdcheck.key.diagram import DIAGRAM_KINDS
 from fbdcheck.load import InputInvalid
 from fbdcheck.mechanics.mistakes import candidate_mistakes
-
-from ..conftest import PROBLEMS, ROOT
+from tests.support import PROBLEMS, ROOT
 
 DOC = ROOT / "docs" / "feedback.md"
 EQUATION_KINDS = [k.name for k in REGISTRY.values() if k.equation]

@@ -17,7 +17,7 @@ from fbdcheck.cli_grade import STORE_NAME, run_grade
 from fbdcheck.grading import GRADEBOOKS, Grader, Options, find_submissions, grade, outputs
 from fbdcheck.grading.gradebooks import Gradebook, UnknownGradebook, formats_help, gradebook
 
-from ..test_grading import GRADESCOPE, KEY, PRAIRIELEARN, SUBMISSIONS, make_class
+from .test_grading import GRADESCOPE, KEY, PRAIRIELEARN, SUBMISSIONS, make_class
 
 
 @pytest.fixture(scope="module")

@@ -33,8 +33,7 @@ from fbdcheck.mechanics.vectors import (
     unit,
 )
 from fbdcheck.scene import INERTIAL, build_scene
-
-from ..conftest import PROBLEMS, problem_text
+from tests.support import PROBLEMS, problem_text
 
 PROBLEM_NAMES = sorted(p.stem for p in PROBLEMS.glob("*.yaml"))
 

@@ -22,8 +22,7 @@ from fbdcheck.scene import (
     build_scene,
 )
 from fbdcheck.schema import SECTION_SCHEMAS, packaged_schema, structure
-
-from ..conftest import ROOT
+from tests.support import ROOT
 
 FORMAT = (ROOT / "docs" / "format.md").read_text()
 SCHEMA = json.loads(packaged_schema())

@@ -18,8 +18,7 @@ from fbdcheck.verdicts.references import PreparedReference, at_state, clear_deno
 from fbdcheck.verdicts.search import MistakeSearch
 from fbdcheck.verdicts.sufficiency import Sufficiency
 from fbdcheck.verdicts.work import working_forces
-
-from ..conftest import PROBLEMS, problem_text
+from tests.support import PROBLEMS, problem_text
 
 SHIPPED = ["rolling-disk-icr", "unbalanced-wheel", "block-rough-incline", "spinning-top"]
 

@@ -3,8 +3,7 @@
 import pytest
 
 from fbdcheck.check import check_file
-
-from .conftest import PROBLEMS
+from tests.support import PROBLEMS
 
 
 def verdicts(result):

@@ -5,8 +5,7 @@ import pytest
 from fbdcheck.load import InputInvalid, parse_yaml
 from fbdcheck.mechanics import build_model
 from fbdcheck.scene import build_scene
-
-from .conftest import PROBLEMS, problem_text
+from tests.support import PROBLEMS, problem_text
 
 WRONG_VARIANTS = [
     # a wrong constraint, written by the student as an equation

@@ -1,39 +1,30 @@
 """The scene fuzzer's quick profile (issue 12): generated files never escape containment.
 
-150 files from ``tests/scene_generator.py`` (fixed seeds, a quarter mutated, every tenth
-checked against its unmutated scene as a key) each go through ``check_file`` and every
-reporter in a forked child (``benchmarks/fuzz.py``). Each must come out ``pass``,
-``fail`` or ``invalid`` with located errors, with well-formed JSON, SVG and MathML —
-no exception, hang or crash. A failure lists each class once, with the seeds that hit
-it: ``python benchmarks/fuzz.py`` finds and reduces more.
+150 files (every third in the quick run) from ``tests/support/scene_generator.py``
+(fixed seeds, a quarter mutated, every tenth checked against its unmutated scene as a
+key) each go through ``check_file`` and every reporter in a forked child
+(``benchmarks/fuzz.py``). Each must come out ``pass``, ``fail`` or ``invalid`` with
+located errors, with well-formed JSON, SVG and MathML — no exception, hang or crash. A
+failure lists each class once, with the seeds that hit it: ``python benchmarks/fuzz.py``
+finds and reduces more.
 """
 
 from __future__ import annotations
 
-import importlib.util
-import sys
 from collections import defaultdict
 
 import pytest
 
-from .conftest import ROOT
-from .scene_generator import FAMILIES, generate_case, render
+from tests.support import sampled
+from tests.support.benchmarks import benchmark
+from tests.support.scene_generator import FAMILIES, generate_case, render
 
-SEEDS = range(150)
+SEEDS = sampled(range(150), 3)  # the quick run: every third seed
 BUDGET = 20.0  # seconds per file, far above the check's own limits
 MEMORY_MB = 1024
 
 
-def load_fuzzer():  # noqa: ANN201 - the benchmark module
-    spec = importlib.util.spec_from_file_location("fbdcheck_fuzz", ROOT / "benchmarks" / "fuzz.py")
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module  # dataclasses look their module up there
-    spec.loader.exec_module(module)
-    return module
-
-
-fuzz = load_fuzzer()
+fuzz = benchmark("fuzz")
 
 
 @pytest.fixture(scope="module")

@@ -10,8 +10,7 @@ from fbdcheck.mechanics.model import Parsed
 from fbdcheck.mechanics.newton_euler import body_kinematics, instantaneous_center
 from fbdcheck.scene import build_scene
 from fbdcheck.verdicts import Judge
-
-from .conftest import PROBLEMS
+from tests.support import PROBLEMS
 
 # Each shipped problem's equations are derived by hand; each must match one
 # reference equation, in this order.

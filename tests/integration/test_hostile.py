@@ -7,8 +7,7 @@ import pytest
 
 from fbdcheck.check import check_file
 from fbdcheck.grading import Grader, Options, find_submissions, grade
-
-from .conftest import PROBLEMS, problem_text
+from tests.support import PROBLEMS, problem_text
 
 KEY = problem_text("rolling-disk-icr")
 EQUATION = "N = m*g*cos(beta)"

@@ -79,25 +79,6 @@ def test_non_residue_constant_roots_are_opaque_not_errors():
     assert point.approximate
 
 
-def test_time_limits_nest_and_keep_the_outer_deadline():
-    import time
-
-    from fbdcheck.verdicts import CheckTimeout, time_limit
-
-    with pytest.raises(CheckTimeout):
-        with time_limit(0.3):
-            with time_limit(30):
-                pass
-            deadline = time.monotonic() + 10
-            while time.monotonic() < deadline:  # only the outer limit can stop this
-                pass
-    with pytest.raises(CheckTimeout):
-        with time_limit(30):
-            with time_limit(0.2):
-                while True:
-                    pass
-
-
 def test_numeric_arguments_are_exact_even_when_tiny():
     r = sympy.Rational(1, 10**20)
     point = FieldPoint(0)

@@ -15,8 +15,7 @@ from click.testing import CliRunner
 from fbdcheck.cli import main
 from fbdcheck.grading import Grader, Limits, Options, ResultStore, find_submissions, grade, outputs
 from fbdcheck.grading.batch import Grader as GraderClass
-
-from .conftest import PROBLEMS
+from tests.support import PROBLEMS
 
 KEY = PROBLEMS / "rolling-disk-icr.yaml"
 KEY_TEXT = KEY.read_text()

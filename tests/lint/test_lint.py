@@ -13,8 +13,7 @@ from fbdcheck.cli import TEMPLATES, main
 from fbdcheck.lint import REGISTRY, lint_file
 from fbdcheck.lint.docs import checks_markdown
 from fbdcheck.schema import build_schema, packaged_schema
-
-from .conftest import PROBLEMS, ROOT, problem_text
+from tests.support import PROBLEMS, ROOT, problem_text
 
 SCHEMA = json.loads(packaged_schema())
 VALIDATOR = jsonschema.Draft7Validator(SCHEMA)

@@ -13,8 +13,7 @@ from hypothesis import strategies as st
 
 from fbdcheck.check import check_file
 from fbdcheck.scene import BODY_KEYS, FORCE_KEYS, TOP_LEVEL_KEYS
-
-from .conftest import PROBLEMS
+from tests.support import PROBLEMS
 
 SOURCES = [p.read_text() for p in sorted(PROBLEMS.glob("*.yaml"))]
 TOKENS = [

@@ -34,8 +34,7 @@ from fbdcheck.load import (
     read_problem_file,
 )
 from fbdcheck.scene import LIMITS, build_scene
-
-from .conftest import PROBLEMS, ROOT, problem_text
+from tests.support import PROBLEMS, ROOT, problem_text
 
 SMALL = problem_text("rolling-disk-icr")
 

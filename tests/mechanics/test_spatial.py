@@ -10,8 +10,7 @@ from fbdcheck.mechanics import build_model, derive
 from fbdcheck.mechanics.model import Parsed
 from fbdcheck.scene import build_scene
 from fbdcheck.verdicts import Judge
-
-from .conftest import PROBLEMS
+from tests.support import PROBLEMS
 
 
 def judge_of(name):

@@ -22,8 +22,7 @@ from fbdcheck.scene import (
     TOP_LEVEL_KEYS,
     VECTOR_KEYS,
 )
-
-from .conftest import ROOT
+from tests.support import ROOT
 
 MODULES = [m.name for m in pkgutil.walk_packages(fbdcheck.__path__, "fbdcheck.")]
 
@@ -72,3 +71,24 @@ def test_feedback_doc_has_every_diagnosis_kind_with_an_example():
         assert ">" in section or '"' in section, f"{kind}: no example message"
     for kind in DIAGRAM_KINDS:
         assert f"| `{kind}` |" in text, kind
+
+
+def load_regenerate():  # noqa: ANN201 - the tools/regenerate.py module
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("regenerate", ROOT / "tools" / "regenerate.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_regenerate_check_finds_a_stale_file_and_writes_nothing(monkeypatch, capsys):
+    regenerate = load_regenerate()
+    before = (ROOT / "docs" / "checks.md").read_text()
+    monkeypatch.setattr(regenerate, "GENERATED", {"docs/checks.md": lambda: before + "stale\n"})
+    assert regenerate.main(["--check"]) == 1
+    assert "docs/checks.md" in capsys.readouterr().err
+    assert (ROOT / "docs" / "checks.md").read_text() == before
+    monkeypatch.setattr(regenerate, "GENERATED", {"docs/checks.md": regenerate.checks_md})
+    assert regenerate.main(["--check"]) == 0  # the real generator: the file is current

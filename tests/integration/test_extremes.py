@@ -2,7 +2,7 @@
 
 import pytest
 
-from .conftest import PROBLEMS
+from tests.support import PROBLEMS
 
 WIDE_RANGE = """\
 title: A speck pushed hard — parameters from 1e-30 to 1e30 in one equation

@@ -8,8 +8,7 @@ from click.testing import CliRunner
 
 from fbdcheck.check import KeyInvalid, check_file, load_key
 from fbdcheck.cli import main
-
-from .conftest import PROBLEMS, problem_text
+from tests.support import PROBLEMS, problem_text
 
 KEY = PROBLEMS / "rolling-disk-icr.yaml"
 

@@ -2,19 +2,21 @@
 equations never get one, and an equation that is no single mistake is not forced into one."""
 
 import json
-import sys
 
 import pytest
 
-from .conftest import PROBLEMS, ROOT
+from fbdcheck.feedback import explain
+from fbdcheck.feedback.wording import KINDS
+from tests.support import PROBLEMS
+from tests.support.benchmarks import corpus, diagnoses
 
-sys.path.insert(0, str(ROOT / "benchmarks"))
-
-from corpus import CASES, load_judge, parsed, scene_sources  # noqa: E402
-from diagnoses import cases  # noqa: E402
-
-from fbdcheck.feedback import explain  # noqa: E402
-from fbdcheck.feedback.wording import KINDS  # noqa: E402
+CASES, load_judge, parsed, scene_sources = (
+    corpus.CASES,
+    corpus.load_judge,
+    corpus.parsed,
+    corpus.scene_sources,
+)
+cases = diagnoses.cases
 
 SHIPPED = sorted(PROBLEMS.glob("*.yaml"))
 

@@ -1,17 +1,22 @@
 """The labelled corpus: exact and proof never contradict a label; fast's misses are known kinds."""
 
 import json
-import sys
 from collections import defaultdict
 
 import pytest
 
-from .conftest import ROOT
+from tests.support import sampled
+from tests.support.benchmarks import corpus
+from tests.support.benchmarks import pendulum as pendulum_module
 
-sys.path.insert(0, str(ROOT / "benchmarks"))
-
-from corpus import CASES, load_judge, parsed, scene_sources  # noqa: E402
-from pendulum import pendulum  # noqa: E402
+CASES, load_judge, parsed, scene_sources = (
+    corpus.CASES,
+    corpus.load_judge,
+    corpus.parsed,
+    corpus.scene_sources,
+)
+pendulum = pendulum_module.pendulum
+PROOF_SAMPLE = 8  # the quick run judges every 8th case in proof mode (the full run: all)
 
 CORRECT = {"matches", "combination"}
 
@@ -41,7 +46,7 @@ def test_exact_modes_never_contradict_a_label(mode):
     for scene, cases in corpus_by_scene().items():
         judge = load_judge(sources[scene], mode)
         judge.time_limit = 1.0 if mode == "proof" else judge.time_limit  # undecided is allowed
-        for case in cases:
+        for case in cases if mode == "exact" else sampled(cases, PROOF_SAMPLE):
             verdict = judge.equation(1, parsed(judge, case["equation"])).verdict
             said = "correct" if verdict in CORRECT else verdict
             if said in ("correct", "wrong") and said != case["truth"]:

@@ -7,8 +7,7 @@ import pytest
 from click.testing import CliRunner
 
 from fbdcheck import cli
-
-from .conftest import PROBLEMS, ROOT
+from tests.support import PROBLEMS, ROOT
 
 
 def run(*args):

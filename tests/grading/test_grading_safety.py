@@ -21,8 +21,7 @@ from fbdcheck.grading.batch import assign_identities
 from fbdcheck.grading.submissions import SubmissionRefused, read_submission
 from fbdcheck.load import MAX_FILE_BYTES
 from fbdcheck.report.markdown import code_span, escape_text, markdown_document
-
-from .conftest import PROBLEMS
+from tests.support import PROBLEMS
 
 KEY = PROBLEMS / "rolling-disk-icr.yaml"
 KEY_TEXT = KEY.read_text()

@@ -281,8 +281,7 @@ def test_draw_at_reads_values_exactly_and_refuses_non_finite_ones(tmp_path):
     from click.testing import CliRunner
 
     from fbdcheck.cli import main
-
-    from .conftest import PROBLEMS
+    from tests.support import PROBLEMS
 
     svg = tmp_path / "fbd.svg"
     pendulum = str(PROBLEMS / "rod-pinned.yaml")

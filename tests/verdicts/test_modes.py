@@ -4,15 +4,17 @@ import pytest
 
 from fbdcheck.check import check_file
 from fbdcheck.verdicts import proof
+from tests.support import PROBLEMS, sampled
 
-from .conftest import PROBLEMS
 from .test_verdicts import WRONG_VARIANTS
 
 MODES = ["fast", "exact", "proof"]
+SHIPPED = sorted(PROBLEMS.glob("*.yaml"))
+# proof mode costs ~15x exact: the quick run certifies every third problem, the full run all
+RUNS = [(p, m) for m in MODES for p in (sampled(SHIPPED, 3) if m == "proof" else SHIPPED)]
 
 
-@pytest.mark.parametrize("mode", MODES)
-@pytest.mark.parametrize("path", sorted(PROBLEMS.glob("*.yaml")), ids=lambda p: p.stem)
+@pytest.mark.parametrize("path, mode", RUNS, ids=lambda x: getattr(x, "stem", x))
 def test_shipped_problems_pass_in_every_mode(path, mode):
     result = check_file(path, mode=mode)
     if mode == "proof":  # a certificate may run out of time: undecided, never wrong
@@ -96,11 +98,12 @@ def test_outside_the_exact_test_the_float_opinion_is_labelled(variant):
 
 def test_a_derivation_that_runs_too_long_is_stopped(monkeypatch, tmp_path):
     import fbdcheck.check as check
+    import fbdcheck.derivation as derivation
 
     def forever(model):
         while True:
             pass
 
-    monkeypatch.setattr(check, "derive", forever)
+    monkeypatch.setattr(derivation, "derive", forever)
     result = check.check_file(PROBLEMS / "yo-yo.yaml", time_limit=0.1)
     assert result.status == "invalid" and "took longer" in result.errors[0].message

@@ -3,8 +3,7 @@
 import pytest
 
 from fbdcheck.mechanics.dimensions import Dimension, UnitError, parse_unit
-
-from .conftest import problem_text
+from tests.support import problem_text
 
 
 @pytest.mark.parametrize(

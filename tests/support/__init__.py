@@ -1,0 +1,30 @@
+"""What the tests share: where the repository's files are, and the shipped problems.
+
+The benchmark scripts the tests reuse are loaded by :mod:`tests.support.benchmarks`;
+generated scenes come from :mod:`tests.support.scene_generator`.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+PROBLEMS = ROOT / "problems"
+
+PROFILE = os.environ.get("HYPOTHESIS_PROFILE", "dev")
+"""``dev`` (the default: quick) or ``ci`` (everything, as .ci/run runs it)."""
+
+
+def problem_text(name: str) -> str:
+    return (PROBLEMS / f"{name}.yaml").read_text()
+
+
+def thorough() -> bool:
+    """Whether this run is the full one (``HYPOTHESIS_PROFILE=ci``)."""
+    return PROFILE == "ci"
+
+
+def sampled(items: list, every: int) -> list:
+    """All of ``items`` in the full run; every ``every``-th (from the first) otherwise."""
+    return list(items) if thorough() else list(items)[::every]
