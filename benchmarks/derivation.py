@@ -21,9 +21,9 @@ import sympy
 from sympy.core.cache import clear_cache
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from pendulum import pendulum  # noqa: E402
+from pendulum import pendulum
 
-from fbdcheck.check import check_file  # noqa: E402
+from fbdcheck.check import check_file
 
 
 def time_fbdcheck(n: int, folder: Path) -> float:

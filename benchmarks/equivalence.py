@@ -43,7 +43,7 @@ def peer_verdict(peer: str, expr: sympy.Expr) -> str:
     return "undecided" if same is None else ("correct" if same else "wrong")
 
 
-def solve_reference(judge, seconds: float) -> dict | None:  # noqa: ANN001
+def solve_reference(judge, seconds: float) -> dict | None:
     """The peers' first step: the reference system solved symbolically (None if too slow)."""
     try:
         with time_limit(seconds):

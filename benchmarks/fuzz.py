@@ -287,12 +287,12 @@ def limit_memory(memory_mb: int) -> None:
 
 def child(
     job: Callable[[dict[str, str]], str], out: int, budget: float, memory_mb: int, dump: Path
-) -> None:  # noqa: E501
+) -> None:
     """In the forked child: run the job, answer one JSON document, exit without cleanup."""
     progress = {"stage": "start"}
     try:
         signal.signal(signal.SIGINT, signal.SIG_DFL)
-        log = open(dump, "w")  # noqa: SIM115 - kept open for faulthandler
+        log = open(dump, "w")
         faulthandler.dump_traceback_later(max(budget - 0.5, 0.1), file=log)
         limit_memory(memory_mb)
         started = time.monotonic()
@@ -301,7 +301,7 @@ def child(
     except MemoryError:
         answer = Outcome("out of memory", "MemoryError", stage=progress["stage"])
         answer.trace = "".join(traceback.format_exc())[-4000:]
-    except BaseException as exc:  # noqa: BLE001 - anything escaping is a finding
+    except BaseException as exc:
         answer = describe(exc, progress["stage"])
     try:
         data = json.dumps(asdict(answer)).encode()

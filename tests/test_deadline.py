@@ -79,7 +79,7 @@ def test_library_except_exception_does_not_swallow_it():
     def library() -> None:
         try:
             busy()
-        except Exception:  # noqa: BLE001 - what sympy does in places
+        except Exception:
             pass
 
     with pytest.raises(OutOfTime):
@@ -116,7 +116,7 @@ def test_a_slow_file_still_gets_its_report_within_the_budget(tmp_path):
     assert any("took longer than" in text for text in [*result.problems, *messages(result)])
 
 
-def messages(result) -> list[str]:  # noqa: ANN001
+def messages(result) -> list[str]:
     return [e.message for e in result.equations]
 
 
@@ -127,7 +127,7 @@ def test_watchdog_kills_an_overrun_and_recovers():
         assert dog.call(abs, (-2,), seconds=30) == 2
 
 
-def portable(*args: str, cwd=None) -> subprocess.CompletedProcess:  # noqa: ANN001
+def portable(*args: str, cwd=None) -> subprocess.CompletedProcess:
     env = {**os.environ, "FBDCHECK_PORTABLE": "1"}
     return subprocess.run(
         [sys.executable, "-m", "fbdcheck", *args],
@@ -254,7 +254,7 @@ def test_a_deadline_escaping_to_the_cli_is_an_internal_error(monkeypatch):
     from fbdcheck.cli import main
     from fbdcheck.deadline import Deadline
 
-    def escaping(*args, **kwargs):  # noqa: ANN002, ANN003
+    def escaping(*args, **kwargs):
         raise OutOfTime(Deadline(0.0, 1.0, "something"))
 
     monkeypatch.setattr("fbdcheck.check.check_files", escaping)

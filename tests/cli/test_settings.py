@@ -15,7 +15,7 @@ from tests.support import PROBLEMS
 BROKEN = "title: broken\nbodies:\n  b: {mass: m, centre: C}\n"
 
 
-def run(*args: object, cwd=None):  # noqa: ANN001, ANN201
+def run(*args: object, cwd=None):
     return CliRunner().invoke(cli.main, [str(a) for a in args])
 
 

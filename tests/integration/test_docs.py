@@ -73,7 +73,7 @@ def test_feedback_doc_has_every_diagnosis_kind_with_an_example():
         assert f"| `{kind}` |" in text, kind
 
 
-def load_regenerate():  # noqa: ANN201 - the tools/regenerate.py module
+def load_regenerate():
     import importlib.util
 
     spec = importlib.util.spec_from_file_location("regenerate", ROOT / "tools" / "regenerate.py")

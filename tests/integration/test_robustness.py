@@ -12,7 +12,7 @@ from fbdcheck.verdicts.field import FieldPoint
 from fbdcheck.verdicts.judge import CORRECT
 
 
-def judged(result) -> list[str]:  # noqa: ANN001
+def judged(result) -> list[str]:
     """Each equation as "ok" (matches or combination) or its verdict."""
     return ["ok" if e.verdict in CORRECT else e.verdict for e in result.equations]
 
