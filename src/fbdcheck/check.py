@@ -86,7 +86,7 @@ def check_file(
 
 def check_files(
     paths: Iterable[str | Path], budget: float = DEFAULT_BUDGET, **options
-) -> Iterator[FileResult]:  # noqa: ANN003
+) -> Iterator[FileResult]:
     """:func:`check_file` for each path, each within its budget by construction (in a
     worker process killed at the budget where alarms cannot interrupt: Windows)."""
     return each_within(check_file, paths, budget, _stopped, **options)
@@ -228,7 +228,7 @@ def _judge_answers(result: FileResult, judge: Judge) -> list[AnswerVerdict]:
     return answers
 
 
-def findings(step: float, what: str, fn, *args) -> list[str]:  # noqa: ANN001
+def findings(step: float, what: str, fn, *args) -> list[str]:
     """``fn(*args)``'s findings within ``step`` seconds; if it takes longer, a finding that
     says it was not done (never a silent pass)."""
     found = within(step, what, None, fn, *args)

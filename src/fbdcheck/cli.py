@@ -9,7 +9,7 @@ from __future__ import annotations
 import sys
 from collections.abc import Callable, Iterable, Iterator
 from contextlib import contextmanager
-from typing import TYPE_CHECKING, TextIO
+from typing import TYPE_CHECKING, TextIO, TypedDict
 
 import click
 
@@ -22,12 +22,20 @@ if TYPE_CHECKING:
 EXIT_INTERNAL = 3
 
 
+class CheckOptions(TypedDict):
+    """The settings ``check`` passes on to deriving the key and checking each file."""
+
+    time_limit: float
+    seed: str
+    mode: str
+
+
 class DefaultToCheck(click.Group):
     """``fbdcheck FILE...`` means ``fbdcheck check FILE...``."""
 
     GROUP_FLAGS = ("--debug", "--version", "-h", "--help")
 
-    def invoke(self, ctx: click.Context):  # noqa: ANN201
+    def invoke(self, ctx: click.Context):
         """The one error boundary: click's own errors and exits pass (usage errors exit
         2); a file that cannot be written exits 2; anything else is a bug and exits 3."""
         try:
@@ -79,7 +87,7 @@ class Seconds(click.ParamType):
 
     name = "seconds"
 
-    def convert(self, value, param, ctx):  # noqa: ANN001, ANN201
+    def convert(self, value, param, ctx):
         import math
 
         from .config import MAX_TIME_LIMIT, MIN_TIME_LIMIT
@@ -102,7 +110,7 @@ class Registered(click.Choice):
         super().__init__(())
 
     @property
-    def choices(self) -> tuple[str, ...]:  # type: ignore[override]
+    def choices(self) -> tuple[str, ...]:
         return tuple(self._names())
 
     @choices.setter
@@ -113,7 +121,7 @@ class Registered(click.Choice):
 class Described(click.Option):
     """An option whose help is written from a registry when help is shown."""
 
-    def __init__(self, *args, describe: Callable[[], str], **kwargs):  # noqa: ANN002, ANN003
+    def __init__(self, *args, describe: Callable[[], str], **kwargs):
         self._describe = describe
         super().__init__(*args, **kwargs)
 
@@ -133,7 +141,7 @@ def _modes_help() -> str:
     return f"Equivalence test: {ways}.  [default: exact]"
 
 
-def check_options(command):  # noqa: ANN001, ANN201
+def check_options(command):
     """--check, --time-limit, --seed and --budget: how equations are compared, and for how
     long (check, grade, lint).
 
@@ -172,7 +180,7 @@ def check_options(command):  # noqa: ANN001, ANN201
     return command
 
 
-def resolved(**flags) -> Settings:  # noqa: ANN003
+def resolved(**flags) -> Settings:
     """The command's settings, resolved once: each flag as given on the command line, else
     from the configuration, else its default (a bad configuration is a usage error)."""
     from .config import ConfigError, resolve
@@ -240,7 +248,7 @@ def check(
     from .report import render
 
     s = resolved(mode=mode, time_limit=time_limit, seed=seed, budget=budget)
-    options = {"time_limit": s.time_limit, "seed": s.seed, "mode": s.mode}
+    options: CheckOptions = {"time_limit": s.time_limit, "seed": s.seed, "mode": s.mode}
     try:
         key = None
         if key_path is not None:
@@ -300,7 +308,7 @@ def _gradebooks() -> dict:
 )
 @click.option("--scheduler", help="Grade on a Dask cluster at this address (fbdcheck[dask]).")
 @click.pass_context
-def grade(ctx: click.Context, key: str, submissions: tuple[str, ...], **o) -> None:  # noqa: ANN003
+def grade(ctx: click.Context, key: str, submissions: tuple[str, ...], **o) -> None:
     """Grade SUBMISSIONS (files, folders, globs) against KEY.
 
     \b
@@ -440,7 +448,7 @@ def new(kind: str, file: str, force: bool) -> None:
     if target.exists() and not force:
         raise click.UsageError(f"{file} exists; use --force to overwrite it")
     package = resources.files("fbdcheck")
-    text = package.joinpath("templates", f"{kind}.yaml").read_text(encoding="utf-8")
+    text = package.joinpath("templates").joinpath(f"{kind}.yaml").read_text(encoding="utf-8")
     target.write_text(text.replace("{schema}", SCHEMA_FILE), encoding="utf-8")
     schema = target.parent / SCHEMA_FILE  # the modeline is relative: it works on any machine
     also = ""

@@ -115,7 +115,7 @@ def store_path(o: dict) -> str:
     return STORE_NAME
 
 
-class progress_bar:  # noqa: N801 - a context manager used like a function
+class progress_bar:
     """A rich progress bar on stderr; ``advance(done, total)``."""
 
     def __init__(self, total: int):
@@ -137,7 +137,7 @@ class progress_bar:  # noqa: N801 - a context manager used like a function
         self.task = self.progress.add_task("grading", total=self.total)
         return lambda done, total: self.progress.update(self.task, completed=done)
 
-    def __exit__(self, *exc) -> None:  # noqa: ANN002
+    def __exit__(self, *exc) -> None:
         self.progress.stop()
 
 

@@ -88,7 +88,7 @@ class Config:
     source: str | None = None  # the file the settings came from
     values: dict = field(default_factory=dict)
 
-    def get(self, key: str, default):  # noqa: ANN001, ANN201
+    def get(self, key: str, default):
         return self.values.get(key, default)
 
 
@@ -112,9 +112,11 @@ def _problem(key: str, value: object) -> str | None:
         if value not in modes():
             return f"check must be one of {', '.join(modes())}, not {_shown(value)}"
     elif key in ("time_limit", "budget"):
-        # bool is an int in Python: `true` would be 1 second
-        number = isinstance(value, int | float) and not isinstance(value, bool)
-        if not (number and math.isfinite(value) and MIN_TIME_LIMIT <= value <= MAX_TIME_LIMIT):
+        if (
+            isinstance(value, bool)  # bool is an int in Python: `true` would be 1 second
+            or not isinstance(value, int | float)
+            or not (math.isfinite(value) and MIN_TIME_LIMIT <= value <= MAX_TIME_LIMIT)
+        ):
             return (
                 f"{key} must be a number of seconds from {MIN_TIME_LIMIT:g} to "
                 f"{MAX_TIME_LIMIT:g}, not {_shown(value)}"
@@ -217,8 +219,8 @@ def find_config(start: Path | None = None) -> Config:
             return Config(str(own), _validate(values, str(own), where))
         project = here / "pyproject.toml"
         if project.is_file():
-            try:
-                import tomllib
+            try:  # tomllib is 3.11+ (mypy checks as 3.10, so it cannot see it)
+                import tomllib  # type: ignore[import-not-found, unused-ignore]
             except ImportError:  # Python 3.10: no tomllib, so pyproject settings are skipped
                 continue
             text = project.read_text(encoding="utf-8")

@@ -70,7 +70,7 @@ class Deadline:
         return time.monotonic() >= self.at
 
 
-class OutOfTime(BaseException):  # noqa: N818 - reads as what happened
+class OutOfTime(BaseException):
     """A deadline passed; ``deadline`` says which (the file's or a step's)."""
 
     def __init__(self, deadline: Deadline):
@@ -109,7 +109,7 @@ class _Collecting:
     now = False
 
     @classmethod
-    def callback(cls, phase: str, info: dict) -> None:  # noqa: ARG003
+    def callback(cls, phase: str, info: dict) -> None:
         cls.now = phase == "start"
 
 
@@ -118,7 +118,7 @@ gc.callbacks.append(_Collecting.callback)
 FRAMES_LOOKED_AT = 64
 
 
-def _would_be_dropped(frame) -> bool:  # noqa: ANN001
+def _would_be_dropped(frame) -> bool:
     """Whether an exception raised in ``frame`` would be dropped: inside a gc pass or in a
     ``__del__`` (looked for in the innermost frames)."""
     if _Collecting.now:
@@ -132,7 +132,7 @@ def _would_be_dropped(frame) -> bool:  # noqa: ANN001
     return False
 
 
-def _on_alarm(signum, frame) -> None:  # noqa: ARG001
+def _on_alarm(signum, frame) -> None:
     passed = _expired()
     if passed is not None:
         if _would_be_dropped(frame):
@@ -196,7 +196,7 @@ def limit(seconds: float | None, what: str = "the check") -> Iterator[Deadline |
             _arm()
 
 
-def within(seconds: float | None, what: str, default, fn, *args):  # noqa: ANN001, ANN201
+def within(seconds: float | None, what: str, default, fn, *args):
     """``fn(*args)`` under ``limit(seconds, what)``, or ``default`` if *that* limit passes.
 
     The file's deadline passing is not swallowed here: it propagates to the

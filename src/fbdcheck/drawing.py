@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import decimal
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any, TypeAlias
 
@@ -120,7 +121,7 @@ def parse_value(value: str | float, where: str) -> Real:
 
 
 def configuration(
-    model: Model, at: dict[str, float | str] | None = None
+    model: Model, at: Mapping[str, float | str] | None = None
 ) -> dict[sympy.Symbol, Real]:
     """Numbers for every symbol: ``at`` (``theta=0.3``), the instant, given values, else
     defaults (0.5 rad for angles, 1 for lengths and other constants).
@@ -513,7 +514,7 @@ def overlaps(a: tuple, b: tuple) -> bool:
     return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
 
 
-def place(picture: Picture, text: str, near: tuple[float, float], of: str, own=None) -> None:  # noqa: ANN001
+def place(picture: Picture, text: str, near: tuple[float, float], of: str, own=None) -> None:
     """A label near a point where it crosses no arrow (but its own) and no other label."""
     text = clean(text)  # measured as it will be written
     width = 0.6 * FONT * len(text)
@@ -539,7 +540,9 @@ def place(picture: Picture, text: str, near: tuple[float, float], of: str, own=N
 
 
 def draw_svg(
-    model: Model, at: dict[str, float | str] | None = None, seconds: float | None = PICTURE_SECONDS
+    model: Model,
+    at: Mapping[str, float | str] | None = None,
+    seconds: float | None = PICTURE_SECONDS,
 ) -> str:
     """The scene's free-body diagram as a self-contained SVG document.
 
@@ -560,7 +563,7 @@ def draw_svg(
         raise DrawError("the scene is nested too deeply to draw") from None
 
 
-def _draw(model: Model, at: dict[str, float | str] | None) -> str:
+def _draw(model: Model, at: Mapping[str, float | str] | None) -> str:
     """The SVG at the configuration ``at``: everything placed, then written out."""
     values = configuration(model, at)
     scene = positions(model, values)

@@ -388,7 +388,7 @@ def _bounded_power(base: sympy.Expr, exponent: sympy.Expr, offset: int) -> sympy
         raise ExpressionError(
             "exponents must be numbers (use exp() for exponentials, sqrt() for roots)", offset
         )
-    p, q = int(exponent.p), int(exponent.q)  # type: ignore[attr-defined]
+    p, q = int(exponent.p), int(exponent.q)
     if abs(p) > MAX_EXPONENT or q > MAX_EXPONENT_DENOMINATOR:
         raise ExpressionError(f"exponent is too large (the limit is {MAX_EXPONENT})", offset)
     coefficient = base if base.is_Rational else base.as_coeff_Mul()[0]

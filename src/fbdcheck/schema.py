@@ -77,7 +77,9 @@ def vector(doc: str = "") -> dict:
         },
         ["components"],
     )
-    out = {"oneOf": [{"type": "array", "items": EXPR, "minItems": 2, "maxItems": 3}, spec]}
+    out: dict[str, object] = {
+        "oneOf": [{"type": "array", "items": EXPR, "minItems": 2, "maxItems": 3}, spec]
+    }
     if doc:
         out["$doc"] = doc
     return out

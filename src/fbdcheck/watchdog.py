@@ -18,9 +18,13 @@ from __future__ import annotations
 import multiprocessing
 from collections.abc import Callable, Iterable, Iterator
 from multiprocessing.connection import Connection
-from typing import Any
+from multiprocessing.process import BaseProcess
+from typing import TYPE_CHECKING, Any
 
 from .deadline import has_alarm, has_fork
+
+if TYPE_CHECKING:  # ForkContext does not exist on Windows
+    from multiprocessing.context import ForkContext, SpawnContext
 
 GRACE = 2.0
 """Seconds a worker may run past the budget (to finish its report) before it is killed."""
@@ -46,7 +50,7 @@ def _serve(connection: Connection) -> None:  # pragma: no cover - runs in the wo
             return
         try:
             connection.send((True, fn(*args, **kwargs)))
-        except Exception as exc:  # noqa: BLE001 - the caller decides what it means
+        except Exception as exc:
             connection.send((False, exc))
 
 
@@ -54,9 +58,11 @@ class Watchdog:
     """Runs picklable calls in one worker process, killing it at a call's hard limit."""
 
     def __init__(self) -> None:
-        method = "fork" if has_fork() else "spawn"
-        self.context = multiprocessing.get_context(method)
-        self.process = None
+        get_context = multiprocessing.get_context
+        self.context: ForkContext | SpawnContext = (
+            get_context("fork") if has_fork() else get_context("spawn")
+        )
+        self.process: BaseProcess | None = None
         self.connection: Connection | None = None
 
     def __enter__(self) -> Watchdog:

@@ -35,7 +35,7 @@ def tidy(expr: sympy.Expr, unknowns: list[sympy.Symbol]) -> sympy.Expr:
         try:
             with limit(0.5):
                 coefficient = sympy.factor(sympy.trigsimp(coefficient))
-        except (OutOfTime, Exception):  # noqa: BLE001 - too slow, or sympy failing: as it is
+        except (OutOfTime, Exception):
             pass
         out += coefficient * key
     return out

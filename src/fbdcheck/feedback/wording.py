@@ -36,7 +36,7 @@ def simple(expr: sympy.Expr) -> sympy.Expr:
     try:
         with limit(0.5):
             return sympy.factor(sympy.trigsimp(sympy.expand(expr)))
-    except (OutOfTime, Exception):  # noqa: BLE001 - too slow, or sympy failing: as it is
+    except (OutOfTime, Exception):
         return expr
 
 

@@ -143,7 +143,7 @@ class Grader:
             record["html"] = html.replace(PATH, escape(submission.path))
         return record
 
-    def max_score(self):  # noqa: ANN201
+    def max_score(self):
         r, model = self.rubric, self.key.judge.mech.model
         forces = len(model.forces) + len(model.couples)
         return (

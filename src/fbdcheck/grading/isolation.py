@@ -23,11 +23,13 @@ import time
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from dataclasses import dataclass
+from typing import Any, Generic, TypeVar
 
 from ..deadline import has_fork
 from ..watchdog import Overrun, Watchdog, WorkerDied
 
-Work = Callable[[object], dict]
+T = TypeVar("T")  # a task: whatever ``work`` takes
+Work = Callable[[Any], dict]
 
 
 @dataclass
@@ -60,7 +62,7 @@ def _answer(work: Work, task: object, limits: Limits) -> bytes:
         answer = work(task)
     except MemoryError:
         answer = {"ungradable": f"the memory limit ({limits.memory_mb} MB) was exceeded"}
-    except Exception as exc:  # noqa: BLE001 - anything in a child is a reason, not a crash
+    except Exception as exc:
         answer = {"ungradable": f"internal error: {type(exc).__name__}: {exc}"}
     return json.dumps(answer).encode()
 
@@ -92,7 +94,7 @@ def _worker(
         while (head := _read_exactly(inbox, 4)) is not None:
             data = _answer(work, tasks[int.from_bytes(head, "big")], limits)
             _write_all(outbox, len(data).to_bytes(4, "big") + data)
-    except BaseException:  # noqa: BLE001
+    except BaseException:
         code = 70
     finally:
         os._exit(code)
@@ -109,30 +111,30 @@ class _Worker:
 
 
 def run_isolated(
-    tasks: Iterable[object], work: Work, jobs: int, limits: Limits
-) -> Iterator[tuple[object, dict]]:
+    tasks: Iterable[T], work: Callable[[T], dict], jobs: int, limits: Limits
+) -> Iterator[tuple[T, dict]]:
     """Yield ``(task, answer)`` as tasks finish, on at most ``jobs`` forked workers.
 
     ``answer`` is what ``work`` returned, or ``{"ungradable": reason}``. A worker
     past its deadline is killed and replaced; so is one that dies.
     """
-    tasks = list(tasks)
+    listed = list(tasks)
     if not has_fork():
-        yield from _run_spawned(tasks, work, jobs, limits)
+        yield from _run_spawned(listed, work, jobs, limits)
         return
-    yield from _Pool(tasks, work, limits).run(jobs)
+    yield from _Pool(listed, work, limits).run(jobs)
 
 
-class _Pool:
+class _Pool(Generic[T]):
     """The forked workers of one :func:`run_isolated` and the tasks not yet given out."""
 
-    def __init__(self, tasks: list, work: Work, limits: Limits):
+    def __init__(self, tasks: list[T], work: Callable[[T], dict], limits: Limits):
         self.tasks, self.work, self.limits = tasks, work, limits
         self.pending = list(range(len(tasks)))[::-1]
         self.selector = selectors.DefaultSelector()
         self.workers: dict[int, _Worker] = {}  # by outbox fd
 
-    def run(self, jobs: int) -> Iterator[tuple[object, dict]]:
+    def run(self, jobs: int) -> Iterator[tuple[T, dict]]:
         """Start the workers, then yield each answer (or reason) until no task is left."""
         try:
             for _ in range(min(max(1, jobs), len(self.tasks))):
@@ -196,11 +198,13 @@ class _Pool:
         if self.pending:
             self.assign(self.spawn())
 
-    def receive(self, w: _Worker) -> Iterator[tuple[object, dict]]:
+    def receive(self, w: _Worker) -> Iterator[tuple[T, dict]]:
         """Read what a worker wrote: each whole answer, or its death with its task."""
         chunk = os.read(w.outbox, 1 << 16)
-        if not chunk:  # the worker died with a task
+        if not chunk:  # the worker died (with a task, unless it was idle)
             task, reason = w.task, self.retire(w)
+            if task is None:  # idle: no submission lost, and no task is pending to restart
+                return
             yield self.tasks[task], {"ungradable": reason}
             self.replace()
             return
@@ -211,15 +215,16 @@ class _Pool:
                 break
             data, w.buffer = w.buffer[4 : 4 + size], w.buffer[4 + size :]
             task, w.task = w.task, None
+            assert task is not None  # a worker answers only the task it was given
             yield self.tasks[task], json.loads(data)
             if self.pending:
                 self.assign(w)
 
-    def expire(self) -> Iterator[tuple[object, dict]]:
+    def expire(self) -> Iterator[tuple[T, dict]]:
         """Kill and replace the workers past their deadline; their tasks are ungradable."""
         now = time.monotonic()
-        for w in [w for w in self.workers.values() if w.task is not None and w.deadline <= now]:
-            task = w.task
+        workers = self.workers.values()
+        for w, task in [(w, t) for w in workers if (t := w.task) is not None and w.deadline <= now]:
             self.retire(w)
             yield (
                 self.tasks[task],
@@ -229,15 +234,15 @@ class _Pool:
 
 
 def _run_spawned(
-    tasks: list, work: Work, jobs: int, limits: Limits
-) -> Iterator[tuple[object, dict]]:
+    tasks: list[T], work: Callable[[T], dict], jobs: int, limits: Limits
+) -> Iterator[tuple[T, dict]]:
     """:func:`run_isolated` without ``fork``: one watchdog worker per job (a thread each)."""
     import threading
 
     local = threading.local()
     dogs: list[Watchdog] = []
 
-    def one(task: object) -> dict:
+    def one(task: T) -> dict:
         if not hasattr(local, "dog"):
             local.dog = Watchdog()
             dogs.append(local.dog)

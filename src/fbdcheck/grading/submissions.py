@@ -22,6 +22,7 @@ from __future__ import annotations
 import glob
 import os
 import stat
+from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -165,7 +166,9 @@ def _glob_root(argument: str) -> Path:
     return Path(*fixed) if fixed else Path(".")
 
 
-def find_submissions(arguments: list[str], exclude: set[Path] = frozenset()) -> list[Submission]:
+def find_submissions(
+    arguments: list[str], exclude: AbstractSet[Path] = frozenset()
+) -> list[Submission]:
     """The submissions named by files, folders and globs, sorted by student.
 
     ``exclude`` leaves out files such as the key itself, if it sits among them (a link
@@ -211,7 +214,7 @@ def find_submissions(arguments: list[str], exclude: set[Path] = frozenset()) -> 
     return sorted(unique.values(), key=lambda s: (s.student, s.path))
 
 
-def _link_to_key(path: Path, refused: str, exclude: set[Path]) -> str:
+def _link_to_key(path: Path, refused: str, exclude: AbstractSet[Path]) -> str:
     """``refused``, or why a link that leads to an excluded file (the key) is refused."""
     if not refused and path.is_symlink() and path.resolve() in exclude:
         return "the file is a symbolic link to the key"

@@ -198,7 +198,7 @@ class DiagramComparer:
             return None
         try:
             solution = sympy.linsolve(equations, variables)
-        except Exception:  # noqa: BLE001 - sympy cannot solve it (NonlinearError): no renaming
+        except Exception:
             return None
         if not isinstance(solution, sympy.FiniteSet) or len(solution) != 1:
             return None

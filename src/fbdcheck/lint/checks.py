@@ -54,11 +54,11 @@ class Check:
 REGISTRY: dict[str, Check] = {}
 
 
-def check(id: str, level: str, can_disable: bool = True):  # noqa: A002, ANN201
+def check(id: str, level: str, can_disable: bool = True):
     """Register a check: ``@check("unused-symbol", "warning")``."""
     assert level in LEVELS
 
-    def register(run: Callable[[Context], Iterator[tuple[int, int, str]]]):  # noqa: ANN202
+    def register(run: Callable[[Context], Iterator[tuple[int, int, str]]]):
         REGISTRY[id] = Check(id, level, run, can_disable)
         return run
 

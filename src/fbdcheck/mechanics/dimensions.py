@@ -88,15 +88,16 @@ class UnitError(ValueError):
 
 def parse_unit(text: str) -> Dimension:
     """``kg*m^2``, ``m/s^2``, ``N*s/m``, ``1`` -> a :class:`Dimension`; else :class:`UnitError`."""
-    tokens = []
+    tokens: list[tuple[str, str]] = []  # (kind, text)
     pos = 0
     while pos < len(text.rstrip()):
         match = TOKEN.match(text, pos)
         if match is None:
             raise UnitError(f"unexpected {text[pos:].strip()[:10]!r} in the unit {text!r}")
-        tokens.append(match)
+        kind = match.lastgroup
+        assert kind is not None  # each alternative of TOKEN is a named group
+        tokens.append((kind, match.group(kind)))
         pos = match.end()
-    tokens = [(m.lastgroup, m.group(m.lastgroup)) for m in tokens]
     if not tokens:
         raise UnitError("empty unit")
     at = 0

@@ -42,7 +42,11 @@ def nonconservative_power(model: Model, red: Reduction) -> list[tuple[str, sympy
         out.append((f.name, red.reduce(dot(f.vector, v))))
     for c in model.couples:
         omega = body_kinematics(model, red, c.body).omega
-        power = dot(c.moment, omega) if model.dimension == 3 else c.moment * omega
+        if model.dimension == 3:
+            power = dot(c.moment, omega)
+        else:  # planar: the moment and ω are scalars
+            assert not isinstance(c.moment, tuple) and not isinstance(omega, tuple)
+            power = c.moment * omega
         out.append((f"couple {c.name}", red.reduce(power)))
     return out
 

@@ -182,7 +182,7 @@ def inertia_side(ed: Editing) -> Iterator[Mistake]:
         if t.role == "transport" and ed.moment and eq.origin is None:  # 3D: about Q ≠ C
             fixed = all(
                 ed.red.reduce(c).free_symbols.isdisjoint(rates | _positions(model))
-                for c in model.points.get(eq.point, ())
+                for c in (model.points.get(eq.point, ()) if eq.point is not None else ())
             )
             kind = "parallel_axis" if fixed else "missing_transport_term"
             yield ed.edit(kind, t, None, subject=eq.body, correct=t.expr, point=eq.point or "")
@@ -384,12 +384,12 @@ def moments_about_others(
 ) -> Iterator[Mistake]:
     """The forces' moments about another point, or the inertia side about another point."""
     body = model.bodies[eq.body]
-    forces = [t for t in eq.terms if t.role == "force"]
+    forces = [t.force for t in eq.terms if t.role == "force" and t.force is not None]
     couples = sum((t.expr for t in eq.terms if t.role == "couple"), sympy.Integer(0))
     for p in points:
         q = model.points[p]
         about_p = sum(
-            (red.reduce(cross(sub(model.points[t.force.at], q), t.force.vector)) for t in forces),
+            (red.reduce(cross(sub(model.points[f.at], q), f.vector)) for f in forces),
             sympy.Integer(0),
         )
         yield Mistake("wrong_point", row, about_p + couples - eq.rhs, subject=eq.body, point=p)

@@ -147,7 +147,7 @@ class _SceneReader:
         )
         self.positions = dataclasses.replace(self.ns, max_order=0)  # no rates in geometry
         self.frames: dict[str, sympy.Matrix] = {INERTIAL: sympy.eye(scene.dimension)}
-        self.frame_chain: dict[str, tuple[str, list[tuple[str, sympy.Expr]]]] = {}
+        self.frame_chain: dict[str, tuple[str, list[tuple[str | Vector, sympy.Expr]]]] = {}
         self.points: dict[str, Vector] = {}
 
     def expr(self, node: Scalar, ns: Namespace | None = None) -> sympy.Expr | None:
@@ -160,8 +160,9 @@ class _SceneReader:
 
     def vector(self, spec: VectorSpec, ns: Namespace | None = None) -> Vector | None:
         """Components in N: turned out of ``in:`` frame, added to ``from:`` point."""
-        parts = [self.expr(n, ns) for n in spec.components]
-        if any(p is None for p in parts):
+        parsed = [self.expr(n, ns) for n in spec.components]
+        parts = tuple(p for p in parsed if p is not None)
+        if len(parts) != len(parsed):
             return None
         column = sympy.Matrix(parts)
         if isinstance(spec, FrictionSpec):  # −μ·N along the unit slip direction
@@ -243,13 +244,14 @@ class _SceneReader:
         chain = []
         direction = None
         if frame.axis is not None:
-            parts = [self.expr(c) for c in frame.axis]
-            if any(p is None for p in parts):
+            parsed = [self.expr(c) for c in frame.axis]
+            parts = tuple(p for p in parsed if p is not None)
+            if len(parts) != len(parsed):
                 return None
             if any(p.free_symbols for p in parts) or all(p == 0 for p in parts):
                 self.errors.append(frame.name.error("axis: must be a constant, non-zero direction"))
                 return None
-            direction = tuple(parts)
+            direction = parts
         for axis, node in frame.rotations:
             angle = self.expr(node, self.positions)
             if angle is None:
@@ -263,7 +265,7 @@ class _SceneReader:
         mass = self.expr(b.mass, self.positions)
         if mass is None:
             return None
-        inertia = self.expr(b.inertia, self.positions) if b.inertia is not None else None
+        inertia = self.expr(b.inertia, self.positions) if isinstance(b.inertia, Scalar) else None
         angle = self.expr(b.angle, self.positions) if b.angle is not None else None
         if (b.inertia is not None and inertia is None) or (b.angle is not None and angle is None):
             return None
@@ -276,12 +278,14 @@ class _SceneReader:
             return None
         if b.inertia is None:
             return BodyModel(name, mass, b.center.text, None, None, b.name)
-        r = self.frames.get(b.frame.text)
+        frame = b.frame
+        assert frame is not None  # the scene gives a body with inertia: its frame:
+        r = self.frames.get(frame.text)
         tensor = self.inertia_tensor(b, mass, r)
         if r is None or tensor is None:
             return None
         return BodyModel(
-            name, mass, b.center.text, None, None, b.name, r, b.frame.text, inertia_tensor=tensor
+            name, mass, b.center.text, None, None, b.name, r, frame.text, inertia_tensor=tensor
         )
 
     def inertia_tensor(
@@ -289,14 +293,17 @@ class _SceneReader:
     ) -> sympy.Matrix | None:
         """I_C in body components: a full matrix or principal moments, moved from ``about:``
         to the centre by the parallel-axis theorem."""
-        rows = b.inertia if isinstance(b.inertia[0], list) else None
+        inertia = b.inertia
+        assert isinstance(inertia, list)  # 3D: principal moments, or the rows of a 3×3
+        rows = [row for row in inertia if isinstance(row, list)]
+        moments = [c for c in inertia if isinstance(c, Scalar)]
         entries = [[self.expr(c, self.positions) for c in row] for row in rows] if rows else None
-        principal = None if rows else [self.expr(c, self.positions) for c in b.inertia]
+        principal = None if rows else [self.expr(c, self.positions) for c in moments]
         if r is None or (entries and any(e is None for row in entries for e in row)):
             return None
         if principal is not None and any(e is None for e in principal):
             return None
-        tensor = sympy.Matrix(entries) if entries else sympy.diag(*principal)
+        tensor = sympy.Matrix(entries) if principal is None else sympy.diag(*principal)
         if b.about is None or b.about.text == b.center.text:
             return tensor
         if b.center.text not in self.points or b.about.text not in self.points:
@@ -501,7 +508,9 @@ class _ModelBuilder(_SceneReader):
     def _initialize_couples(self) -> None:
         """Couples: a scalar moment in a planar scene, a vector in 3D."""
         for c in self.scene.couples:
-            moment = self.vector(c.moment) if self.scene.dimension == 3 else self.expr(c.moment)
+            moment = (  # planar: a scalar; 3D: a vector
+                self.vector(c.moment) if isinstance(c.moment, VectorSpec) else self.expr(c.moment)
+            )
             if moment is not None:
                 self.couples.append(CoupleModel(c.name.text, c.body.text, moment, c.name))
 
@@ -550,7 +559,9 @@ class _ModelBuilder(_SceneReader):
     def _initialize_string_lengths(self) -> None:
         """The stated strand lengths of strings, each checked against its two end points."""
         for c in self.scene.contacts:
-            for i, node in enumerate(c.lengths or []):
+            if c.lengths is None or c.over is None or c.other_at is None:
+                continue  # not a string, or one with no stated lengths
+            for i, node in enumerate(c.lengths):
                 at = (c.at, c.other_at)[i]
                 p, q = self.points.get(at.text), self.points.get(c.over[i].text)
                 if p is None or q is None:

@@ -182,7 +182,7 @@ def body_kinematics(model: Model, red: Reduction, body: str) -> BodyKinematics:
     if model.dimension == 2:
         omega = red.derivative(b.angle) if b.angle is not None else sympy.Integer(0)
         return BodyKinematics(r, v, a, omega, red.derivative(omega))
-    if b.rotation is None:
+    if b.rotation is None or b.frame is None:  # a particle (a rigid body has both)
         zero = (sympy.Integer(0),) * 3
         return BodyKinematics(r, v, a, zero, zero)
     rot = b.rotation.applyfunc(red.reduce)
@@ -271,6 +271,7 @@ def reference_equations(model: Model, red: Reduction) -> list[ReferenceEquation]
         ]
         terms = [t for t in terms if t.expr != 0]
         terms += [Term("couple", c.name, c.moment) for c in model.couples if c.body == name]
+        assert body.inertia is not None  # a planar rigid body
         terms.append(Term("inertia", name, body.inertia * kin.alpha))
         if point != CENTER:
             transport = body.mass * cross(sub(kin.position, q), kin.acceleration)
@@ -290,9 +291,10 @@ def accelerations(model: Model, *exprs: sympy.Expr) -> frozenset[sympy.Symbol]:
 
 def spatial_moments(
     model: Model, red: Reduction, name: str, kin: BodyKinematics, forces: list, translation
-) -> list[ReferenceEquation]:  # noqa: ANN001
+) -> list[ReferenceEquation]:
     """ΣM_Q = I_C·α + ω × (I_C·ω) + m·r_QC × a_C, three components in N (DESIGN §2)."""
     body = model.bodies[name]
+    assert body.rotation is not None  # a 3D rigid body has its frame (and inertia tensor)
     point, q = moment_point(model, name, kin)
     # Euler's form, in the body frame: I·α + ω × (I·ω) + m·r_QC × a_C, with I constant there
     to_body = body.rotation.applyfunc(red.reduce).T

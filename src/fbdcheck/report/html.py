@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import re
 from html.entities import html5
-from typing import TextIO
+from typing import TYPE_CHECKING, TextIO
 from xml.etree import ElementTree
 
 import sympy
@@ -17,6 +17,9 @@ import sympy
 from ..check import FileResult
 from ..markup import clean, escape
 from .jsondoc import file_document
+
+if TYPE_CHECKING:
+    from ..mechanics import Model
 
 STYLE = """
 body { font-family: "DejaVu Sans", system-ui, sans-serif; max-width: 60rem; margin: 2rem auto;
@@ -105,7 +108,7 @@ def file_page(r: FileResult, picture: str | None = None, heading: str = "") -> s
     doc = file_document(r)
     no_picture = ""
     if picture is None and r.model is not None:
-        picture, no_picture = _drawn(r)
+        picture, no_picture = _drawn(r.model)
     body = _heading_html(r, heading) + _picture_html(picture, no_picture)
     if r.dof is not None:
         body += _dof_html(doc["dof"])
@@ -120,12 +123,12 @@ def file_page(r: FileResult, picture: str | None = None, heading: str = "") -> s
     return page(r.title or r.path, body)
 
 
-def _drawn(r: FileResult) -> tuple[str | None, str]:
+def _drawn(model: Model) -> tuple[str | None, str]:
     """The file's picture drawn, or None and why it cannot be."""
     from ..drawing import DrawError, draw_svg
 
     try:
-        return draw_svg(r.model), ""
+        return draw_svg(model), ""
     except DrawError as exc:
         return None, str(exc)
 

@@ -31,7 +31,7 @@ def render_text(results: list[FileResult], stream: TextIO) -> None:
         _render_file(console, r)
 
 
-def _dof_table(r: FileResult):  # noqa: ANN202
+def _dof_table(r: FileResult):
     from rich.markup import escape
     from rich.table import Table
 
@@ -57,7 +57,7 @@ def _dof_table(r: FileResult):  # noqa: ANN202
     return table
 
 
-def _render_file(console, r: FileResult) -> None:  # noqa: ANN001
+def _render_file(console, r: FileResult) -> None:
     from rich.markup import escape
     from rich.padding import Padding
     from rich.text import Text
@@ -83,14 +83,14 @@ def _render_file(console, r: FileResult) -> None:  # noqa: ANN001
             console.print(f"  your unknowns in the key's terms: {escape(', '.join(renamed))}")
     if r.equations:
         console.print("  [bold underline]Equations[/]")
-    for e in r.equations:
-        s = STYLE.get(e.verdict, "")
-        mark = MARK.get(e.verdict, "✗")
-        console.print(f"  [{s}]{mark}[/{s}] {e.index:>2}  line {e.line:<4} {escape(e.text)}")
-        console.print(Padding(Text(e.message, style=s), (0, 0, 0, 11)))
-        for d in e.diagnosis[1:]:
+    for eq in r.equations:
+        s = STYLE.get(eq.verdict, "")
+        mark = MARK.get(eq.verdict, "✗")
+        console.print(f"  [{s}]{mark}[/{s}] {eq.index:>2}  line {eq.line:<4} {escape(eq.text)}")
+        console.print(Padding(Text(eq.message, style=s), (0, 0, 0, 11)))
+        for d in eq.diagnosis[1:]:
             label = "expected" if d.kind == "reference" else "also"
-            if d.message not in e.message:
+            if d.message not in eq.message:
                 console.print(Padding(Text(f"{label}: {d.message}"), (0, 0, 0, 11)))
     if r.undetermined:
         console.print(

@@ -3,7 +3,7 @@ bodies (a principal or full inertia in a body-fixed frame) and particles (no ine
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, cast
 
 from ..load import Mapping, Scalar, Sequence, quote
 from .nodes import did_you_mean
@@ -44,8 +44,8 @@ def planar_body(
     inertia = r.scalar(spec.get("inertia"), "inertia")
     angle = r.scalar(spec.get("angle"), "angle")
     for extra in ("frame", "about"):
-        if spec.get(extra) is not None:
-            r.error(spec.get(extra), f"{extra}: is for 3D bodies (dimension: 3)")
+        if (given := spec.get(extra)) is not None:
+            r.error(given, f"{extra}: is for 3D bodies (dimension: 3)")
     if inertia is not None and angle is None:
         r.error(key, f"rigid body {quote(key.text)} needs angle: (its orientation, ccw)")
     if inertia is None and angle is not None:
@@ -66,17 +66,16 @@ def spatial_body(
     """A 3D body: inertia [I1, I2, I3] (principal, in ``frame``) or a 3×3 tensor."""
     node, frame = spec.get("inertia"), r.scalar(spec.get("frame"), "frame")
     about = r.scalar(spec.get("about"), "about")
-    if spec.get("angle") is not None:
-        r.error(spec.get("angle"), "a 3D body's orientation is its frame: (not angle:)")
-    inertia = None
+    if (angle := spec.get("angle")) is not None:
+        r.error(angle, "a 3D body's orientation is its frame: (not angle:)")
+    inertia: list[Scalar | None] | list[list[Scalar | None]] | None = None
     if node is not None:
         rows = node.items if isinstance(node, Sequence) else []
+        tensor = [row.items for row in rows if isinstance(row, Sequence) and len(row.items) == 3]
         if len(rows) == 3 and all(isinstance(row, Scalar) for row in rows):
             inertia = [r.scalar(row, "a principal moment") for row in rows]
-        elif len(rows) == 3 and all(
-            isinstance(row, Sequence) and len(row.items) == 3 for row in rows
-        ):
-            inertia = [[r.scalar(c, "an inertia component") for c in row.items] for row in rows]
+        elif len(rows) == 3 and len(tensor) == 3:
+            inertia = [[r.scalar(c, "an inertia component") for c in row] for row in tensor]
         else:
             r.error(node, "a 3D inertia is [I1, I2, I3] (principal) or a 3×3 [[...], ...]")
             return None
@@ -94,4 +93,6 @@ def spatial_body(
         return None
     if mass is None or center is None:
         return None
-    return Body(key, mass, center, inertia, None, frame, about)
+    # a None entry had its error recorded, so the scene is rejected before this body is used
+    principal_or_tensor = cast("list[Scalar] | list[list[Scalar]] | None", inertia)
+    return Body(key, mass, center, principal_or_tensor, None, frame, about)

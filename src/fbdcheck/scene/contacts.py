@@ -93,7 +93,7 @@ def read_contacts(r: SceneReader, section: Section, root: Mapping, scene: Scene)
             )
             continue
         kind_spec = CONTACT_KINDS_TABLE[ContactKind(kind.text)] if kind is not None else None
-        if kind_spec is not None and kind_spec.shape == "string":
+        if kind is not None and kind_spec is not None and kind_spec.shape == "string":
             contact = string_contact(r, key, spec, kind, kind_spec, scene)
         else:
             contact = point_contact(r, key, spec, kind, kind_spec, scene)
@@ -131,12 +131,13 @@ def string_contact(
 ) -> Contact | None:
     """``{kind: string, between: [A, B], at: [P, Q], over: [S, T], lengths: [l1, l2]}``."""
     bodies = r.acted_on(spec, key, scene, "string")
-    lists = {}
+    lists: dict[str, list[Scalar]] = {}
     for name in ("at", "over", "lengths"):
         node = spec.get(name)
-        items = [r.scalar(n, name) for n in r.sequence(node, name)] if node else []
+        named = [r.scalar(n, name) for n in r.sequence(node, name)] if node else []
+        items = [i for i in named if i is not None]
         if name in kind_spec.required or node is not None:
-            if len(items) != 2 or any(i is None for i in items):
+            if len(named) != 2 or len(items) != len(named):
                 r.error(node or key, f"a string needs {name}: [first, second]")
                 return None
         lists[name] = items

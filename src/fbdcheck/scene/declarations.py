@@ -83,11 +83,11 @@ def read_frames(r: SceneReader, section: Section, root: Mapping, scene: Scene) -
             continue
         rotations = rotations_of(r, spec, key, scene, section.part_limits["rotations"])
         axis = None
-        if spec.get("axis") is not None and spec.get("angle") is not None:
+        if (axis_node := spec.get("axis")) is not None and spec.get("angle") is not None:
             if scene.dimension != 3:
-                r.error(spec.get("axis"), "a planar frame turns about z: give angle: only")
+                r.error(axis_node, "a planar frame turns about z: give angle: only")
                 continue
-            vec = r.vector(spec.get("axis"), "axis", key, scene)
+            vec = r.vector(axis_node, "axis", key, scene)
             if vec is None:
                 continue
             axis = vec.components
@@ -110,9 +110,10 @@ def rotations_of(
     if angle is not None:
         a = r.scalar(angle, "angle")
         return [(Scalar(a.line, a.column, text="z"), a)] if a is not None else None
-    if spec.get("axis") is not None:
-        r.error(spec.get("axis"), "axis: goes with angle: (a turn about that axis)")
+    if (axis := spec.get("axis")) is not None:
+        r.error(axis, "axis: goes with angle: (a turn about that axis)")
         return None
+    assert rotations is not None  # exactly one of angle and rotations is given
     if size(rotations) > limit:
         r.error(
             rotations,

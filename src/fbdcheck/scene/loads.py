@@ -52,7 +52,7 @@ def kinetic_friction(
         if spec.get("mu") is None or spec.get("normal") is None:
             r.error(node, "friction needs mu:, normal: (the normal force) and slip:")
         return None
-    return FrictionSpec(slip.components, slip.node, slip.frame, None, mu, normal)
+    return FrictionSpec(slip.components, slip.node, slip.frame, None, mu=mu, normal=normal)
 
 
 def read_couples(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
@@ -63,6 +63,7 @@ def read_couples(r: SceneReader, section: Section, root: Mapping, scene: Scene) 
         if spec.get("moment") is None:
             r.error(key, f"couple {quote(key.text)} has no moment:")
             continue
+        moment: Scalar | VectorSpec | None
         if scene.dimension == 3:
             moment = r.vector(spec.get("moment"), f"moment of couple {cut(key.text)}", key, scene)
         else:
@@ -77,15 +78,16 @@ def read_springs(r: SceneReader, section: Section, root: Mapping, scene: Scene) 
     for key, spec in r.named_specs(node, section.name, section.item, section.keys):
         bodies = r.acted_on(spec, key, scene, "spring")
         at_node = spec.get("at")
-        points = (
+        named = (
             [r.scalar(n, "a point") for n in r.sequence(at_node, "at")]
             if isinstance(at_node, Sequence)
             else [r.scalar(at_node, "at")]
         )
+        points = [p for p in named if p is not None]
         anchor = r.scalar(spec.get("anchor"), "anchor")
         if bodies is None:
             continue
-        if len(points) != len(bodies) or any(p is None for p in points):
+        if len(named) != len(bodies) or len(points) != len(named):
             where = "at: [P, Q], one point per body" if len(bodies) == 2 else "at: P"
             r.error(at_node or key, f"spring {quote(key.text)} needs {where}")
             continue

@@ -43,8 +43,8 @@ class VectorSpec:
 class FrictionSpec(VectorSpec):
     """Kinetic friction: magnitude mu*normal, opposite to the slip direction (components)."""
 
-    mu: Scalar | None = None
-    normal: Scalar | None = None
+    mu: Scalar = field(kw_only=True)
+    normal: Scalar = field(kw_only=True)
 
 
 @dataclass

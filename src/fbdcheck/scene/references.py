@@ -57,9 +57,11 @@ class SceneReader(NodeReader):
             return None
         if body is not None:
             b = self.scalar(body, "body")
-            return [b] if self.body_ref(b, scene, "body") else None
-        items = [self.scalar(n, "a body") for n in self.sequence(between, "between")]
-        if len(items) != count or any(i is None for i in items):
+            return [b] if b is not None and self.body_ref(b, scene, "body") else None
+        assert between is not None  # exactly one of body and between is given
+        named = [self.scalar(n, "a body") for n in self.sequence(between, "between")]
+        items = [i for i in named if i is not None]
+        if len(named) != count or len(items) != len(named):
             self.error(between, f"between: names exactly {count} bodies, like [A, B]")
             return None
         if items[0].text == items[1].text:

@@ -60,7 +60,7 @@ class AnswerJudge:
         found = prepared.membership(quantity.lhs - value.lhs)  # type: ignore[operator]
         if found.status in ("in_span", "zero"):  # proven equal: the answer is the expected value
             return AnswerVerdict(quantity, value, "correct", expected=value.lhs)
-        expected = self.expected(quantity.lhs)  # type: ignore[arg-type]
+        expected = self.expected(quantity.lhs)
         result = AnswerVerdict(quantity, value, "wrong", expected=expected)
         if value.decimal and expected is not None and self._close(expected, value.lhs):
             result.verdict, result.reason = "correct", "within the tolerance"
@@ -80,7 +80,7 @@ class AnswerJudge:
         prepared = self.prepared
         try:
             solution = sympy.linsolve(prepared.reference, prepared.unknowns)
-        except Exception:  # noqa: BLE001 - sympy failing to solve (NonlinearError for F^2,
+        except Exception:
             return None  # NotAlgebraic for sin(acos(1/3))) is no expected value, not a crash
         if not isinstance(solution, sympy.FiniteSet) or len(solution) != 1:
             return None
@@ -108,10 +108,10 @@ def tidy(out: sympy.Expr) -> sympy.Expr:
             return sympy.simplify(out)
     except OutOfTime:
         pass
-    except Exception:  # noqa: BLE001 - sympy failing to simplify: the value as it is
+    except Exception:
         return out
     try:
         with limit(SIMPLIFY_SECONDS):
             return sympy.cancel(out)
-    except (OutOfTime, Exception):  # noqa: BLE001
+    except (OutOfTime, Exception):
         return out

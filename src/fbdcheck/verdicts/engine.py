@@ -11,6 +11,7 @@ the constraint manifold; a false accept has probability ≤ degree/p per point.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any, Protocol
 
 import sympy
 from flint import nmod_mat
@@ -45,7 +46,7 @@ class ModularBackend:
     def rank(self, rows: list[list[int]], width: int) -> int:
         return rank(rows, width)
 
-    def equal(self, a: int, b: int, scale: float = 0.0) -> bool:  # noqa: ARG002
+    def equal(self, a: int, b: int, scale: float = 0.0) -> bool:
         return (a - b) % PRIME == 0
 
     def ratio(self, a: int, b: int) -> int:
@@ -76,7 +77,24 @@ class FloatBackend:
         return a / b
 
 
-Backend = ModularBackend | FloatBackend
+class Backend(Protocol):
+    """How a :class:`RankTester` evaluates: :class:`ModularBackend` or :class:`FloatBackend`.
+
+    A backend's values (ints in F_p, or complex floats) and points go only back to the
+    same backend, which the types here cannot pair: they are ``Any``.
+    """
+
+    name: str
+
+    def point(self, seed: str) -> FieldPoint | FloatPoint: ...
+
+    def coefficient(self, point: Any, expr: sympy.Expr) -> Any: ...
+
+    def rank(self, rows: list[list[Any]], width: int) -> int: ...
+
+    def equal(self, a: Any, b: Any, scale: float = 0.0) -> bool: ...
+
+    def ratio(self, a: Any, b: Any) -> Any: ...
 
 
 @dataclass
@@ -115,7 +133,7 @@ class RankTester:
         seed: str = "0",
         backend: Backend | None = None,
     ):
-        self.backend = backend or ModularBackend()
+        self.backend: Backend = backend or ModularBackend()
         self.unknowns = unknowns
         self.width = len(unknowns) + 1
         self.reference = [self.row(e) for e in reference]
@@ -150,7 +168,7 @@ class RankTester:
             self._samples[key] = Sample(point, rows, point.approximate)
         return self._samples[key]
 
-    def evaluate(self, row: Row, slot: int) -> tuple[Sample, list[int], bool]:
+    def evaluate(self, row: Row, slot: int) -> tuple[Sample, list[Any], bool]:
         """The row at a point of this slot where everything is defined; and whether linear."""
         for attempt in range(ATTEMPTS):
             try:
@@ -236,7 +254,7 @@ class RankTester:
                 return 0
         return strength
 
-    def _needed(self, i: int, found: tuple[Sample, list[int]]) -> bool:
+    def _needed(self, i: int, found: tuple[Sample, list[Any]]) -> bool:
         s, v = found
         rest = s.reference[:i] + s.reference[i + 1 :]
         r = self.backend.rank

@@ -159,9 +159,9 @@ class FieldPoint:
         if e.is_Integer:
             return int(e)
         if e.is_Rational:
-            return int(e.p) * inverse(int(e.q))  # type: ignore[attr-defined]
+            return int(e.p) * inverse(int(e.q))
         if e.is_Symbol:
-            root = self.random(("symbol", e.name))  # type: ignore[attr-defined]
+            root = self.random(("symbol", e.name))
             return root * root  # a square, so that √symbol is exact (see square_root)
         if e is sympy.pi:
             return self.random("pi")
@@ -205,9 +205,9 @@ class FieldPoint:
             n = int(exponent)
             b = self.value(base)
             return pow(b, n, PRIME) if n >= 0 else pow(inverse(b), -n, PRIME)
-        if exponent.is_Rational and exponent.q == 2:  # type: ignore[attr-defined]
+        if exponent.is_Rational and exponent.q == 2:
             root = self.square_root(base)
-            n = int(exponent.p)  # type: ignore[attr-defined]
+            n = int(exponent.p)
             return pow(root, n, PRIME) if n >= 0 else pow(inverse(root), -n, PRIME)
         if base is sympy.E:
             return self.exponential(exponent, imaginary=False)
@@ -216,7 +216,7 @@ class FieldPoint:
     def square_root(self, base: sympy.Expr) -> int:
         """√base with a consistent branch: √(a·b) = √a·√b, and √(s²) = s for symbols s."""
         if base.is_Symbol:
-            return self.random(("symbol", base.name))  # type: ignore[attr-defined]
+            return self.random(("symbol", base.name))
         if base.is_Mul:
             out = 1
             for factor in base.args:

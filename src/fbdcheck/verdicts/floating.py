@@ -13,6 +13,7 @@ from __future__ import annotations
 import cmath
 import math
 import random
+from collections.abc import Callable
 
 import sympy
 
@@ -22,7 +23,7 @@ from .field import Resample
 ZERO_LEVEL = 1e-10
 PIVOT_TOLERANCE = 1e-8
 
-_FUNCTIONS = {
+_FUNCTIONS: dict[type[sympy.Function], Callable[[complex], complex]] = {
     sympy.sin: cmath.sin,
     sympy.cos: cmath.cos,
     sympy.tan: cmath.tan,

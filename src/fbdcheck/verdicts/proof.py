@@ -23,7 +23,7 @@ def simplifies_to_zero(expr: sympy.Expr) -> bool:
     return False
 
 
-def pivot_columns(values: list[list], backend, width: int) -> list[int]:  # noqa: ANN001
+def pivot_columns(values: list[list], backend, width: int) -> list[int]:
     """Columns on which the rows (as evaluated at a point) are independent."""
     chosen: list[int] = []
     for col in range(width):

@@ -20,9 +20,11 @@ def constraints(model: Model, identity: Reduction, contact: Contact) -> list[sym
 def string_rate(model: Model, identity: Reduction, contact: Contact) -> sympy.Expr:
     """d/dt of the two strand lengths of a string over a fixed pulley: Σ u·v = 0."""
     total = sympy.Integer(0)
+    other, other_at, over = contact.other, contact.other_at, contact.over
+    assert other is not None and other_at is not None and over is not None  # a string's ends
     ends = [
-        (contact.body.text, contact.at.text, contact.over[0]),
-        (contact.other.text, contact.other_at.text, contact.over[1]),
+        (contact.body.text, contact.at.text, over[0]),
+        (other.text, other_at.text, over[1]),
     ]
     for i, (body, at, fixed) in enumerate(ends):
         d = tuple(p - q for p, q in zip(model.points[at], model.points[fixed.text], strict=True))
