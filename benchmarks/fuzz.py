@@ -50,7 +50,8 @@ sys.path.insert(0, str(ROOT))
 from tests.support.scene_generator import Case, all_paths, delete_at, generate_case, render  # noqa: E402
 
 import fbdcheck  # noqa: E402
-from fbdcheck.check import KeyInvalid, check_file, load_key  # noqa: E402
+from fbdcheck.check import check_file  # noqa: E402
+from fbdcheck.derivation import KeyInvalid, load_key  # noqa: E402
 from fbdcheck.report import REPORTERS  # noqa: E402
 
 PACKAGE = Path(fbdcheck.__file__).resolve().parent

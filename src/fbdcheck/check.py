@@ -13,7 +13,7 @@ from collections.abc import Iterable, Iterator
 from pathlib import Path
 
 from .deadline import OutOfTime, limit, within
-from .derivation import DEFAULT_BUDGET, Key, KeyInvalid, derive_file, load_key, too_large
+from .derivation import DEFAULT_BUDGET, Key, derive_file, too_large
 from .feedback import Feedback, explain, explain_answer, show
 from .key import judge_against_key
 from .key.compare import OWN_WRONG
@@ -24,7 +24,8 @@ from .results import (
     AnswerResult,
     EquationResult,
     FileResult,
-    KeyReport,
+    Problem,
+    ProblemKind,
     status_of,
 )
 from .verdicts import Judge
@@ -32,19 +33,7 @@ from .verdicts.field import Resample
 from .verdicts.judge import DEFAULT_TIME_LIMIT, AnswerVerdict, EquationVerdict
 from .watchdog import each_within
 
-__all__ = [
-    "DEFAULT_BUDGET",
-    "UNDEFINED",
-    "AnswerResult",
-    "EquationResult",
-    "FileResult",
-    "Key",
-    "KeyInvalid",
-    "KeyReport",
-    "check_file",
-    "check_files",
-    "load_key",
-]
+__all__ = ["check_file", "check_files"]
 
 
 def check_file(
@@ -116,7 +105,9 @@ def _out_of_time(result: FileResult, reason: OutOfTime) -> None:
                 quantity.text, "undecided", None, value.text, value.source.line, str(reason)
             )
         )
-    result.problems.append(f"{reason}; the rest of the file was not checked")
+    result.problems.append(
+        Problem(f"{reason}; the rest of the file was not checked", ProblemKind.INCOMPLETE)
+    )
 
 
 def _check(result: FileResult, judge: Judge, key: Key | None) -> None:
@@ -157,13 +148,15 @@ def _judge_equations(result: FileResult, judge: Judge, key: Key | None) -> list[
     return verdicts
 
 
-def _scene_findings(judge: Judge) -> list[str]:
+def _scene_findings(judge: Judge) -> list[Problem]:
     """What is wrong with the scene itself: units, the third law, contradictions, and
     unknowns its Newton–Euler equations leave free."""
     mech, step = judge.mech, judge.time_limit
-    found = findings(step, "checking the units", unit_problems, mech)
-    found += findings(step, "checking Newton's third law", third_law_mismatches, mech.model)
-    found += [c.message for c in mech.contradictions]
+    found = findings(step, "checking the units", ProblemKind.UNITS, unit_problems, mech)
+    found += findings(
+        step, "checking Newton's third law", ProblemKind.PHYSICS, third_law_mismatches, mech.model
+    )
+    found += [Problem(c.message, ProblemKind.PHYSICS) for c in mech.contradictions]
     try:
         not_fixed = within(step, "solving the reference", [], judge.reference_undetermined)
         singular = False
@@ -177,13 +170,19 @@ def _scene_findings(judge: Judge) -> list[str]:
     names = ", ".join(map(str, not_fixed))
     if singular:
         found.append(
-            f"at the given instant the equations lose rank: {names} cannot be determined "
-            "there (a singular configuration), although they can in general"
+            Problem(
+                f"at the given instant the equations lose rank: {names} cannot be determined "
+                "there (a singular configuration), although they can in general",
+                ProblemKind.SQUARES_AWAY,
+            )
         )
     elif not_fixed:
         found.append(
-            f"the diagram does not square away: the Newton–Euler equations of this scene "
-            f"({mech.dof.newton_euler}) and its constraints leave {names} undetermined"
+            Problem(
+                f"the diagram does not square away: the Newton–Euler equations of this scene "
+                f"({mech.dof.newton_euler}) and its constraints leave {names} undetermined",
+                ProblemKind.SQUARES_AWAY,
+            )
         )
     return found
 
@@ -198,7 +197,8 @@ def _equations_determine(result: FileResult, judge: Judge, verdicts: list[Equati
         if UNDEFINED not in result.problems:
             result.problems.append(UNDEFINED)
     if free is None:
-        result.problems.append(f"which unknowns your equations determine took over {step:g} s")
+        late = f"which unknowns your equations determine took over {step:g} s"
+        result.problems.append(Problem(late, ProblemKind.INCOMPLETE))
     result.undetermined = [str(u) for u in free or []]
 
 
@@ -228,11 +228,13 @@ def _judge_answers(result: FileResult, judge: Judge) -> list[AnswerVerdict]:
     return answers
 
 
-def findings(step: float, what: str, fn, *args) -> list[str]:
-    """``fn(*args)``'s findings within ``step`` seconds; if it takes longer, a finding that
-    says it was not done (never a silent pass)."""
+def findings(step: float, what: str, kind: ProblemKind, fn, *args) -> list[Problem]:
+    """``fn(*args)``'s findings (of ``kind``) within ``step`` seconds; if it takes longer, a
+    finding that says it was not done (never a silent pass)."""
     found = within(step, what, None, fn, *args)
-    return found if found is not None else [f"{what} took longer than {step:g} s; not done"]
+    if found is None:
+        return [Problem(f"{what} took longer than {step:g} s; not done", ProblemKind.INCOMPLETE)]
+    return [Problem(message, kind) for message in found]
 
 
 def feedback_for(verdict: EquationVerdict, judge: Judge) -> Feedback:

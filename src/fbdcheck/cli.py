@@ -130,6 +130,13 @@ class Described(click.Option):
         return super().get_help_record(ctx)
 
 
+def _described(what: str, module: str, function: str) -> str:
+    """``what`` followed by each registered name's one line (``module.function()``)."""
+    from importlib import import_module
+
+    return f"{what}: {getattr(import_module(f'fbdcheck.{module}'), function)()}."
+
+
 def _modes() -> dict[str, str]:
     from .verdicts.modes import MODES
 
@@ -215,7 +222,8 @@ def _reporters() -> dict:
     type=Registered(_reporters),
     default="text",
     show_default=True,
-    help="Report format (html: one self-contained page with the picture and typeset equations).",
+    cls=Described,
+    describe=lambda: _described("Report format", "report", "reporters_help"),
 )
 @click.option(
     "-o", "--output", "output_path", type=click.Path(dir_okay=False), help="Write the report here."
@@ -244,7 +252,8 @@ def check(
 
     Exit status: 0 all correct, 1 mistakes found, 2 input not checkable, 3 internal error.
     """
-    from .check import KeyInvalid, check_files, load_key
+    from .check import check_files
+    from .derivation import KeyInvalid, load_key
     from .report import render
 
     s = resolved(mode=mode, time_limit=time_limit, seed=seed, budget=budget)
@@ -278,8 +287,8 @@ def _gradebooks() -> dict:
     type=Registered(_gradebooks),
     default="csv",
     show_default=True,
-    help="Format of -o: a CSV gradebook, JSON lines, or an LMS results.json (Gradescope, "
-    "PrairieLearn; with several submissions -o is a folder of STUDENT.json).",
+    cls=Described,
+    describe=lambda: _described("Format of -o", "grading.gradebooks", "formats_help"),
 )
 @click.option("-j", "--jobs", type=click.IntRange(min=1), help="Parallel checks [all cores].")
 @click.option("--rubric", "rubric_path", type=click.Path(dir_okay=False), help="Rubric file.")
@@ -363,9 +372,8 @@ def _lint_checks() -> list[str]:
     "fmt",
     type=Registered(_lint_formats),
     default=None,
-    help="Output: text (grouped by file), parsable (file:line:col: [level] message (id)), "
-    "github (workflow annotations; the default when GITHUB_ACTIONS is set), junit (XML), "
-    "json.  [default: text]",
+    cls=Described,
+    describe=lambda: _described("Output", "lint.formats", "formats_help") + "  [default: text]",
 )
 @click.option("--strict", is_flag=True, default=None, help="Warnings count as errors.")
 @click.option(

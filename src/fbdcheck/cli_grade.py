@@ -8,7 +8,7 @@ from pathlib import Path
 
 import click
 
-from .check import KeyInvalid
+from .derivation import KeyInvalid
 from .grading import (
     Grader,
     Limits,

@@ -7,6 +7,7 @@ read it; it knows nothing of rendering.
 
 from __future__ import annotations
 
+import enum
 from dataclasses import dataclass, field
 
 from .feedback import Diagnosis
@@ -14,11 +15,43 @@ from .load import SourceError
 from .mechanics import DegreesOfFreedom
 from .mechanics.model import Model
 
-UNDEFINED = (
+
+class ProblemKind(enum.Enum):
+    """What a finding about the scene itself is about (lint reports each kind its own way)."""
+
+    UNITS = "units"  # terms of different dimensions in a reference equation or constraint
+    SQUARES_AWAY = "squares-away"  # unknowns the scene's equations leave free
+    PHYSICS = "physics"  # the scene contradicts itself (third law, a contact)
+    UNDEFINED = "undefined"  # no sample point where the scene is defined
+    INCOMPLETE = "incomplete"  # a step ran out of time: not done
+
+
+class Problem(str):
+    """A finding about the scene: the sentence reports print (it *is* that string, so
+    reports and the JSON document are unchanged) and its :class:`ProblemKind`.
+
+    >>> p = Problem("units: in ΣF_x on b, ...", ProblemKind.UNITS)
+    >>> (p.kind.value, p.startswith("units"))
+    ('units', True)
+    """
+
+    kind: ProblemKind
+
+    def __new__(cls, message: str, kind: ProblemKind) -> Problem:
+        self = super().__new__(cls, message)
+        self.kind = kind
+        return self
+
+    def __reduce__(self) -> tuple:  # worker processes send results back pickled
+        return (Problem, (str(self), self.kind))
+
+
+UNDEFINED = Problem(
     "no sample point was found where every expression of the scene is defined "
     "(a division by zero at the given instant, or square roots of sums, which are defined at "
     "half the points); equations that depend on them "
-    "are undecided"
+    "are undecided",
+    ProblemKind.UNDEFINED,
 )
 """The finding of a scene undefined at every sample point (in one wording everywhere)."""
 
@@ -70,7 +103,7 @@ class FileResult:
     equations: list[EquationResult] = field(default_factory=list)
     answers: list[AnswerResult] = field(default_factory=list)
     undetermined: list[str] = field(default_factory=list)
-    problems: list[str] = field(default_factory=list)  # scene-level findings
+    problems: list[Problem] = field(default_factory=list)  # scene-level findings
     key: KeyReport | None = None  # with --key: how the diagram and equations compare
     model: Model | None = field(default=None, repr=False)  # for the picture (not serialized)
 

@@ -249,7 +249,8 @@ def test_exponential_towers_of_numbers_are_located_errors(check_yaml):
 
 
 def test_a_key_undefined_at_every_float_point_is_said_once(tmp_path):
-    from fbdcheck.check import check_file, load_key
+    from fbdcheck.check import check_file
+    from fbdcheck.derivation import load_key
 
     key = tmp_path / "key.yaml"  # found by the scene fuzzer: 1e300 squared overflows float64
     key.write_text(
@@ -416,7 +417,7 @@ instant: {theta: acos(1/3), theta': sqrt(2)}
 
 
 def test_a_key_past_its_budget_is_an_invalid_key(tmp_path):
-    from fbdcheck.check import KeyInvalid, load_key
+    from fbdcheck.derivation import KeyInvalid, load_key
 
     key = tmp_path / "key.yaml"  # the 20,000-file fuzz run: OutOfTime escaped load_key
     key.write_text(SLOW_KEY)

@@ -6,8 +6,9 @@ import json
 import pytest
 from click.testing import CliRunner
 
-from fbdcheck.check import KeyInvalid, check_file, load_key
+from fbdcheck.check import check_file
 from fbdcheck.cli import main
+from fbdcheck.derivation import KeyInvalid, load_key
 from tests.support import PROBLEMS, problem_text
 
 KEY = PROBLEMS / "rolling-disk-icr.yaml"

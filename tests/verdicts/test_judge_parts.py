@@ -34,7 +34,7 @@ def student(text: str, mech) -> Parsed:
 
 
 def summary(v) -> tuple:
-    return (v.verdict, v.target, v.involved, v.reason, v.kinematic, v.first_integral)
+    return (v.verdict, v.proportional_to, v.involved, v.reason, v.kinematic, v.first_integral)
 
 
 @pytest.mark.parametrize("name", SHIPPED)

@@ -190,7 +190,8 @@ def explain(verdict: EquationVerdict, judge: Judge) -> Feedback:
             "constraints", "correct kinematics: it follows from the constraints" + notes
         )
     if kind == "matches":
-        label = labels[verdict.target] if verdict.target is not None else None
+        index = verdict.proportional_to
+        label = labels[index] if index is not None else None
         return Feedback(label, f"matches {label}" + notes)
     if verdict.first_integral and kind == "combination":
         return Feedback(

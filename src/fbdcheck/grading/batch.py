@@ -17,7 +17,8 @@ from pathlib import Path
 from typing import SupportsFloat
 
 from .. import __version__
-from ..check import DEFAULT_BUDGET, Key, check_file, load_key
+from ..check import check_file
+from ..derivation import DEFAULT_BUDGET, Key, load_key
 from ..feedback.wording import describe
 from ..report.html import file_page
 from ..report.jsondoc import file_document

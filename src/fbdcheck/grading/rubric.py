@@ -18,10 +18,11 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from pathlib import Path
 
-from ..check import FileResult, Key
+from ..derivation import Key
 from ..feedback.kinds import is_extra
 from ..feedback.wording import REGISTRY
 from ..load import InputInvalid, Mapping, Scalar, SourceError, literal_error, read_problem_file
+from ..results import FileResult
 from ..scene import RUBRIC_KEYS
 
 DEFAULT_PARTIAL = {k.name: k.partial for k in REGISTRY.values() if k.equation and k.partial}

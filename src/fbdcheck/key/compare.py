@@ -14,7 +14,15 @@ from ..derivation import Key
 from ..feedback import Diagnosis, Feedback, explain, explain_answer, show
 from ..mechanics.model import Parsed
 from ..mechanics.symbols import TIME_SYMBOL, coordinate_symbol
-from ..results import UNDEFINED, AnswerResult, EquationResult, FileResult, KeyReport
+from ..results import (
+    UNDEFINED,
+    AnswerResult,
+    EquationResult,
+    FileResult,
+    KeyReport,
+    Problem,
+    ProblemKind,
+)
 from ..verdicts import Judge
 from ..verdicts.field import Resample
 from ..verdicts.judge import AnswerVerdict, EquationVerdict
@@ -32,7 +40,7 @@ class KeyJudgement:
     equations: list[EquationResult]
     answers: list[AnswerResult]
     undetermined: list[str] | None = None  # unknowns the equations leave free, by the key
-    problems: list[str] = field(default_factory=list)
+    problems: list[Problem] = field(default_factory=list)
 
 
 def translated(parsed: Parsed, renaming: dict, key: Judge) -> Parsed | str:
@@ -146,7 +154,7 @@ def _coverage(
             out.undetermined = [str(u) for u in key.undetermined(key_rows)]
     except Resample:  # the key's scene is undefined at every sample point
         out.report.covered = [False] * n
-        out.problems.append(f"against the key: {UNDEFINED}")
+        out.problems.append(Problem(f"against the key: {UNDEFINED}", ProblemKind.UNDEFINED))
 
 
 def _answers(

@@ -10,8 +10,8 @@ import re
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 
-from ..check import FileResult
 from ..load import Mapping, Node, Scalar, Sequence
+from ..results import FileResult, ProblemKind
 from ..scene import Scene
 
 LEVELS = ("error", "warning")
@@ -137,7 +137,7 @@ def units(ctx: Context) -> Iterator[tuple[int, int, str]]:
     reference equation or a constraint adds terms of different dimensions (docs/feedback.md,
     ``dimension``)."""
     for p in ctx.result.problems:
-        if p.startswith("units:"):
+        if p.kind is ProblemKind.UNITS:
             yield section_line(ctx, "given"), 1, p
 
 
@@ -147,7 +147,7 @@ def squares_away(ctx: Context) -> Iterator[tuple[int, int, str]]:
     unknown undetermined (a reaction on a body that can move freely along it, say), or lose
     rank at the stated instant."""
     for p in ctx.result.problems:
-        if "square away" in p or "lose rank" in p:
+        if p.kind is ProblemKind.SQUARES_AWAY:
             yield section_line(ctx, "unknowns"), 1, p
 
 
@@ -156,7 +156,7 @@ def physics(ctx: Context) -> Iterator[tuple[int, int, str]]:
     """The scene contradicts itself: forces drawn separately on two bodies that break
     Newton's third law, or a constraint that contradicts a declared contact."""
     for p in ctx.result.problems:
-        if not (p.startswith("units:") or "square away" in p or "lose rank" in p):
+        if p.kind not in (ProblemKind.UNITS, ProblemKind.SQUARES_AWAY):
             yield 1, 1, p
 
 

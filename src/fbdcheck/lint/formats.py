@@ -20,6 +20,7 @@ from .checks import FileFindings
 
 
 def parsable(files: list[FileFindings], out: TextIO) -> None:
+    """file:line:col: [level] message (id), one per line"""
     for ff in files:
         for f in ff.findings:
             out.write(f"{ff.path}:{f.line}:{f.column}: [{f.level}] {f.message} ({f.check})\n")
@@ -34,6 +35,7 @@ def _escape_property(text: str) -> str:
 
 
 def github(files: list[FileFindings], out: TextIO) -> None:
+    """GitHub Actions annotations (the default when GITHUB_ACTIONS is set)"""
     for ff in files:
         for f in ff.findings:
             command = "error" if f.level == "error" else "warning"
@@ -49,6 +51,7 @@ def github(files: list[FileFindings], out: TextIO) -> None:
 
 
 def junit(files: list[FileFindings], out: TextIO) -> None:
+    """JUnit XML: a testsuite per file, a testcase per check"""
     suites = ET.Element("testsuites", name="fbdcheck lint")
     total_tests = total_failures = 0
     for ff in files:
@@ -83,6 +86,7 @@ def junit(files: list[FileFindings], out: TextIO) -> None:
 
 
 def as_json(files: list[FileFindings], out: TextIO) -> None:
+    """one JSON document of every finding"""
     doc = {
         "files": [
             {
@@ -106,6 +110,7 @@ def as_json(files: list[FileFindings], out: TextIO) -> None:
 
 
 def text(files: list[FileFindings], out: TextIO) -> None:
+    """grouped by file, for people"""
     from rich.console import Console
     from rich.markup import escape
 
@@ -135,3 +140,8 @@ FORMATS: dict[str, Callable[[list[FileFindings], TextIO], None]] = {
     "junit": junit,
     "json": as_json,
 }
+
+
+def formats_help() -> str:
+    """Each format with its one line, for ``--format``'s help text."""
+    return "; ".join(f"{name}: {fn.__doc__}" for name, fn in FORMATS.items())

@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import TextIO
 
-from ..check import FileResult
+from ..results import FileResult
 from .html import render_html
 from .jsondoc import render_json
 from .markdown import render_markdown
@@ -19,6 +19,11 @@ REPORTERS: dict[str, Reporter] = {
     "markdown": render_markdown,
     "html": render_html,
 }
+
+
+def reporters_help() -> str:
+    """Each format with its one line (its renderer's docstring), for ``--format``'s help."""
+    return "; ".join(f"{name}: {fn.__doc__}" for name, fn in REPORTERS.items())
 
 
 def render(name: str, results: list[FileResult], stream: TextIO) -> None:

@@ -14,8 +14,8 @@ from xml.etree import ElementTree
 
 import sympy
 
-from ..check import FileResult
 from ..markup import clean, escape
+from ..results import FileResult
 from .jsondoc import file_document
 
 if TYPE_CHECKING:
@@ -221,6 +221,7 @@ def _answers_html(r: FileResult) -> list[str]:
 
 
 def render_html(results: list[FileResult], stream: TextIO) -> None:
+    """one self-contained page with the picture and typeset equations"""
     if len(results) == 1:
         stream.write(file_page(results[0]))
         return

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 from typing import Any, TextIO
 
-from ..check import FileResult, KeyReport
+from ..results import FileResult, KeyReport
 
 
 def file_document(r: FileResult) -> dict[str, Any]:
@@ -72,5 +72,6 @@ def key_document(k: KeyReport) -> dict:
 
 
 def render_json(results: list[FileResult], stream: TextIO) -> None:
+    """one JSON document (docs/design.md §5, a contract)"""
     json.dump({"files": [file_document(r) for r in results]}, stream, indent=2, ensure_ascii=False)
     stream.write("\n")

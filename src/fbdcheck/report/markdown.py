@@ -16,7 +16,7 @@ import html
 import re
 from typing import TextIO
 
-from ..check import FileResult
+from ..results import FileResult
 from .jsondoc import file_document
 
 MARK = {"matches": "✓", "combination": "✓", "correct": "✓", "vacuous": "·", "undecided": "?"}
@@ -133,4 +133,5 @@ def _answers_md(doc: dict) -> list[str]:
 
 
 def render_markdown(results: list[FileResult], stream: TextIO) -> None:
+    """Markdown, for an LMS comment or a pull request"""
     stream.write("\n".join(markdown_document(file_document(r)) for r in results))

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import TextIO
 
-from ..check import FileResult
+from ..results import FileResult
 
 STYLE = {
     "matches": "green",
@@ -24,6 +24,7 @@ STATUS = {
 
 
 def render_text(results: list[FileResult], stream: TextIO) -> None:
+    """for people: the DOF table, each equation's verdict and why (colour on a terminal)"""
     from rich.console import Console
 
     console = Console(file=stream, highlight=False)

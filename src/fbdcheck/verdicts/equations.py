@@ -36,7 +36,7 @@ class EquationVerdict:
     index: int  # 1-based, in file order
     parsed: Parsed
     verdict: str
-    target: int | None = None  # the reference equation it is proportional to
+    proportional_to: int | None = None  # the index of the reference equation it is a multiple of
     involved: list[int] = field(default_factory=list)  # reference rows of a combination
     reason: str = ""
     assumptions: list[str] = field(default_factory=list)
@@ -165,7 +165,7 @@ class EquationJudge:
 def correct(verdict: EquationVerdict, found: Membership, note: str = "") -> EquationVerdict:
     """Mark a verdict correct: ``matches`` one reference row, or a ``combination``."""
     verdict.verdict = "matches" if found.proportional_to is not None else "combination"
-    verdict.target = found.proportional_to
+    verdict.proportional_to = found.proportional_to
     verdict.involved = found.involved
     verdict.reason = note
     return verdict
