@@ -269,8 +269,11 @@ def test_a_deadline_passing_in_a_gc_callback_is_raised_after_it(monkeypatch):
     dropped = []
     monkeypatch.setattr(sys, "unraisablehook", dropped.append)
 
+    slowed = []
+
     def slow_callback(phase: str, info: dict) -> None:
-        if phase == "start":
+        if phase == "start" and not slowed:  # one slow collection, past the deadline
+            slowed.append(True)
             spin(0.3)
 
     gc.callbacks.append(slow_callback)

@@ -1,4 +1,4 @@
-"""Stage 8: the command line (docs/design.md §5, a contract). Thin: parse flags, call, render.
+"""The cli stage: the command line (docs/design.md §5, a contract). Thin: flags, call, render.
 
 Exit codes: 0 everything checked and correct; 1 mistakes found; 2 the input
 could not be checked; 3 an internal error (a bug; ``--debug`` shows it).

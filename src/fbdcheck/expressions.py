@@ -1,4 +1,4 @@
-"""Stage 3: a safe parser from student text to sympy, by a small grammar.
+"""The expressions stage: a safe parser from student text to sympy, by a small grammar.
 
 No ``eval``, ``sympify`` or ``parse_expr`` ever sees student text. A
 hand-written tokenizer and recursive-descent parser accept exactly the syntax

@@ -1,4 +1,4 @@
-"""Stage 1: read YAML into plain nodes that remember where they came from.
+"""The load stage: read YAML into plain nodes that remember where they came from.
 
 Nothing here builds objects from tags, and nothing turns text into numbers or
 booleans: every scalar keeps the exact text the student wrote (``0.1`` stays

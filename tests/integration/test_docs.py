@@ -92,3 +92,22 @@ def test_regenerate_check_finds_a_stale_file_and_writes_nothing(monkeypatch, cap
     assert (ROOT / "docs" / "checks.md").read_text() == before
     monkeypatch.setattr(regenerate, "GENERATED", {"docs/checks.md": regenerate.checks_md})
     assert regenerate.main(["--check"]) == 0  # the real generator: the file is current
+
+
+def test_every_design_section_the_code_cites_exists():
+    """The code and the docs cite docs/design.md §N; each N is a section there, and no
+    citation points at the brief outside the repository."""
+    import re
+
+    design = (ROOT / "docs" / "design.md").read_text()
+    sections = set(re.findall(r"^## (\d+)\. ", design, re.MULTILINE))
+    sources = [*(ROOT / "src").rglob("*.py"), ROOT / "README.md", *(ROOT / "docs").glob("*.md")]
+    cited = {}
+    for path in sources:
+        text = path.read_text()
+        assert "DESIGN.md" not in text and "DESIGN §" not in text, path
+        for n in re.findall(r"design\.md §(\d+)", text):
+            cited.setdefault(n, path)
+    assert cited, "nothing cites docs/design.md"
+    missing = {n: str(p) for n, p in cited.items() if n not in sections}
+    assert not missing

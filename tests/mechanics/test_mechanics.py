@@ -150,7 +150,7 @@ def test_hand_derived_equations_match_the_reference(name):
             assert v.verdict == "combination", (parsed.text, v.verdict)
             continue
         assert v.verdict == "matches", (parsed.text, v.verdict)
-        got = "constraints" if v.kinematic else labels[v.target]
+        got = "constraints" if v.kinematic else labels[v.proportional_to]
         assert got == expected
 
 

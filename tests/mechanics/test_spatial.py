@@ -112,7 +112,7 @@ def test_euler_equations_match_the_body_axis_components():
     result = judge_of("torque-free-axisymmetric")
     labels = result.labels
     verdicts = [result.equation(i, p) for i, p in enumerate(result.mech.model.equations, 1)]
-    assert [labels[v.target] for v in verdicts] == [
+    assert [labels[v.proportional_to] for v in verdicts] == [
         f"body: moments about C, along the body's {axis} axis" for axis in "xyz"
     ]
 

@@ -1,4 +1,4 @@
-"""Stage 6: words for verdicts — what each equation is, and for a wrong one, why.
+"""The feedback stage: words for verdicts — what each equation is, and for a wrong one, why.
 
 ``kinds`` is the registry of diagnosis kinds, ``wording`` registers and words
 each of them, ``explain`` picks the ones that explain an equation.

@@ -1,4 +1,4 @@
-"""Stage 6: words for verdicts — what each equation is, and for a wrong one, what it missed.
+"""The feedback stage: what each equation is, and for a wrong one, what it missed.
 
 A wrong equation is aimed at the reference equation sharing most of its
 accelerations and coefficients; the candidate mistakes of that equation (then

@@ -1,4 +1,4 @@
-"""Stage 4: kinematics, the Newton–Euler reference and DOF bookkeeping."""
+"""The mechanics stage: kinematics, the Newton–Euler reference and DOF bookkeeping."""
 
 from __future__ import annotations
 

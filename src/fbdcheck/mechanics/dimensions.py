@@ -1,7 +1,7 @@
 """Dimensions: units of the given symbols and coordinates, and term-by-term checks.
 
 A dimension is a vector of exponents of mass, length and time (radians count
-as 1). Units are read from ``given:`` and ``coordinates:`` (DESIGN.md §3) by a
+as 1). Units are read from ``given:`` and ``coordinates:`` (docs/design.md §3) by a
 small grammar — products and quotients of ``kg m s rad N J W Pa Hz`` and ``1``
 with integer powers — never by evaluating the text. Unknown force components
 take their dimension from the force vectors they appear in (newtons; N·m in

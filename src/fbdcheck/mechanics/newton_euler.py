@@ -1,4 +1,4 @@
-"""The reference Newton–Euler equations of a planar scene (DESIGN.md §2).
+"""The reference Newton–Euler equations of a planar scene (docs/design.md §2).
 
 Per body: ΣF = m·a_C (EQ 3), and for a rigid body the moment equation about
 its declared point Q by the one formula that is always right (EQ 9):
@@ -292,7 +292,7 @@ def accelerations(model: Model, *exprs: sympy.Expr) -> frozenset[sympy.Symbol]:
 def spatial_moments(
     model: Model, red: Reduction, name: str, kin: BodyKinematics, forces: list, translation
 ) -> list[ReferenceEquation]:
-    """ΣM_Q = I_C·α + ω × (I_C·ω) + m·r_QC × a_C, three components in N (DESIGN §2)."""
+    """ΣM_Q = I_C·α + ω × (I_C·ω) + m·r_QC × a_C, three components in N (docs/design.md §2)."""
     body = model.bodies[name]
     assert body.rotation is not None  # a 3D rigid body has its frame (and inertia tensor)
     point, q = moment_point(model, name, kin)

@@ -1,4 +1,4 @@
-"""Stage 7: reporters, looked up by name. Results know nothing about rendering."""
+"""The report stage: reporters, looked up by name. Results know nothing about rendering."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The ``--format json`` document (DESIGN.md §5, a contract)."""
+"""The ``--format json`` document (docs/design.md §5, a contract)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Stage 2: the validated scene — what the student drew, still as located text.
+"""The scene stage: the validated scene — what the student drew, still as located text.
 
 :func:`build_scene` checks the structure of a problem file (keys, kinds of
 values, references between bodies, points and forces) and reports *every*

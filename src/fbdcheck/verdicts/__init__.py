@@ -1,4 +1,4 @@
-"""Stage 5: the equivalence engine — verdicts by exact randomized rank tests."""
+"""The verdicts stage: the equivalence engine — verdicts by exact randomized rank tests."""
 
 from .engine import RankTester
 from .judge import CORRECT, VERDICTS, AnswerVerdict, EquationVerdict, Judge

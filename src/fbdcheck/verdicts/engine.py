@@ -1,4 +1,4 @@
-"""Row-space membership by exact rank tests at random points (DESIGN.md §4).
+"""Row-space membership by exact rank tests at random points (docs/design.md §4).
 
 Every reference equation is linear in the unknowns U (free accelerations and
 unknown forces) with coefficients that are functions of the state. A student

@@ -1,7 +1,7 @@
 """Sufficiency: which unknowns the student's correct equations still leave free.
 
 The correct equations' rows, with the constraints that stay implicit, must
-determine every unknown (rank = number of unknowns, DESIGN §4); the same test
+determine every unknown (rank = number of unknowns, docs/design.md §4); the same test
 of the reference itself says whether the problem does.
 """
 
