@@ -8,14 +8,8 @@ import pytest
 from fbdcheck.feedback import explain
 from fbdcheck.feedback.wording import KINDS
 from tests.support import PROBLEMS
-from tests.support.benchmarks import corpus, diagnoses
+from tests.support.benchmarks import CASES, diagnoses, load_judge, parsed, scene_sources
 
-CASES, load_judge, parsed, scene_sources = (
-    corpus.CASES,
-    corpus.load_judge,
-    corpus.parsed,
-    corpus.scene_sources,
-)
 cases = diagnoses.cases
 
 SHIPPED = sorted(PROBLEMS.glob("*.yaml"))

@@ -6,15 +6,9 @@ from collections import defaultdict
 import pytest
 
 from tests.support import sampled
-from tests.support.benchmarks import corpus
+from tests.support.benchmarks import CASES, load_judge, parsed, scene_sources
 from tests.support.benchmarks import pendulum as pendulum_module
 
-CASES, load_judge, parsed, scene_sources = (
-    corpus.CASES,
-    corpus.load_judge,
-    corpus.parsed,
-    corpus.scene_sources,
-)
 pendulum = pendulum_module.pendulum
 PROOF_SAMPLE = 8  # the quick run judges every 8th case in proof mode (the full run: all)
 

@@ -29,3 +29,11 @@ def benchmark(name: str) -> ModuleType:
 corpus = benchmark("corpus")
 diagnoses = benchmark("diagnoses")
 pendulum = benchmark("pendulum")
+
+# the corpus's cases and the helpers that judge them, as the tests use them
+CASES, load_judge, parsed, scene_sources = (
+    corpus.CASES,
+    corpus.load_judge,
+    corpus.parsed,
+    corpus.scene_sources,
+)
