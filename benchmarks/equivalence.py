@@ -29,7 +29,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 from corpus import CASES, load_judge, parsed, scene_sources  # noqa: E402
 
-from fbdcheck.verdicts import CheckTimeout, time_limit  # noqa: E402
+from fbdcheck.deadline import OutOfTime, limit  # noqa: E402
 
 MODES = ("fast", "exact", "proof")
 PEERS = ("simplify", "equals")
@@ -46,9 +46,9 @@ def peer_verdict(peer: str, expr: sympy.Expr) -> str:
 def solve_reference(judge, seconds: float) -> dict | None:
     """The peers' first step: the reference system solved symbolically (None if too slow)."""
     try:
-        with time_limit(seconds):
+        with limit(seconds):
             (solution,) = sympy.linsolve(judge.reference, judge.unknowns)
-    except CheckTimeout:
+    except OutOfTime:
         return None
     return dict(zip(judge.unknowns, solution, strict=True))
 
@@ -88,9 +88,9 @@ def run(cases: list[dict], seconds: float) -> dict[str, list[tuple[dict, str, fl
                 substituted = exact.prepare(p.lhs - p.rhs)[0].xreplace(solved)
                 started = time.perf_counter()
                 try:
-                    with time_limit(seconds):
+                    with limit(seconds):
                         label = peer_verdict(peer, substituted)
-                except CheckTimeout:
+                except OutOfTime:
                     label = "undecided"
                 results[peer].append((case, label, time.perf_counter() - started))
     return results
