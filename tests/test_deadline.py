@@ -316,3 +316,18 @@ def test_time_limits_nest_and_keep_the_outer_deadline():
             with limit(0.2):
                 while True:
                     pass
+
+
+@pytest.mark.skipif(not has_alarm(), reason="the repeating alarm is what could leak")
+def test_a_deadline_never_outlives_its_limit():
+    """The repeating alarm once arrived inside ``limit``'s ``finally``, before the deadline
+    was popped: the passed deadline stayed and fired every 50 ms ever after (found by a
+    contributor: a doctest failing at random, then pytest killed by "Alarm clock")."""
+    from fbdcheck import deadline
+
+    for _ in range(300):
+        with pytest.raises(OutOfTime):
+            with limit(0.02, "the example"):
+                while True:
+                    checkpoint()
+        assert deadline._local.stack == []

@@ -6,9 +6,10 @@ never later than the file's. When a deadline passes, :class:`OutOfTime` is
 raised in the running code — by a *repeating* ``SIGALRM`` where the platform
 has one, so an ``except`` that swallows one alarm gets the next 50 ms later, and
 the deadline cannot be eaten. An alarm is never raised where Python would only
-print and drop it (inside a garbage-collector pass or a ``__del__``): it waits for
-the next one. ``OutOfTime`` derives from
-``BaseException`` so that library code's ``except Exception`` lets it through.
+print and drop it (inside a garbage-collector pass or a ``__del__``), nor inside the
+deadlines' own bookkeeping (a ``limit`` being left): it waits for the next one.
+``OutOfTime`` derives from ``BaseException`` so that library code's ``except
+Exception`` lets it through.
 
 Where there is no ``SIGALRM`` (Windows) or off the main thread, deadlines are
 kept by :func:`checkpoint` calls in long loops of our own, and the hard
@@ -27,6 +28,7 @@ the example took longer than 0.05 s
 
 from __future__ import annotations
 
+import contextlib
 import gc
 import math
 import os
@@ -116,17 +118,26 @@ class _Collecting:
 gc.callbacks.append(_Collecting.callback)
 
 FRAMES_LOOKED_AT = 64
+BOOKKEEPING_FRAMES = 3
+"""Innermost frames looked at for the deadlines' own bookkeeping (a ``limit`` entering or
+leaving, through contextlib)."""
+_BOOKKEEPING_FILES = frozenset({__file__, contextlib.__file__})
 
 
-def _would_be_dropped(frame) -> bool:
-    """Whether an exception raised in ``frame`` would be dropped: inside a gc pass or in a
-    ``__del__`` (looked for in the innermost frames)."""
+def _must_wait(frame) -> bool:
+    """Whether an alarm must not raise in ``frame`` but wait for its repeat: where Python
+    would drop the exception (a gc pass, a ``__del__``), or where the deadlines' own
+    bookkeeping runs — an alarm inside ``limit``'s ``finally`` would skip popping its
+    deadline, which would then fire forever after."""
     if _Collecting.now:
         return True
-    for _ in range(FRAMES_LOOKED_AT):
+    for depth in range(FRAMES_LOOKED_AT):
         if frame is None:
             return False
-        if frame.f_code.co_name == "__del__":
+        code = frame.f_code
+        if code.co_name == "__del__":
+            return True
+        if depth < BOOKKEEPING_FRAMES and code.co_filename in _BOOKKEEPING_FILES:
             return True
         frame = frame.f_back
     return False
@@ -135,7 +146,7 @@ def _would_be_dropped(frame) -> bool:
 def _on_alarm(signum, frame) -> None:
     passed = _expired()
     if passed is not None:
-        if _would_be_dropped(frame):
+        if _must_wait(frame):
             return  # the repeating alarm raises it again 50 ms later, where it counts
         raise OutOfTime(passed)
     _arm()  # woken early (a deadline was popped meanwhile): wait for the next one

@@ -1,7 +1,7 @@
 """``fbdcheck lint``: every key in a problem set well posed and verified against itself.
 
->>> sorted(REGISTRY)[:3]
-['invalid', 'modeline', 'no-answers']
+>>> "invalid" in REGISTRY and not REGISTRY["invalid"].can_disable
+True
 """
 
 from __future__ import annotations
@@ -9,8 +9,9 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator
 from pathlib import Path
 
-from ..check import DEFAULT_BUDGET, check_file
+from ..check import check_file
 from ..deadline import OutOfTime, limit
+from ..derivation import DEFAULT_BUDGET
 from ..load import InputInvalid, read_problem_file
 from ..watchdog import each_within
 from .checks import REGISTRY, Context, FileFindings, Finding

@@ -6,8 +6,8 @@ its one-line doc. The reader below, the JSON schema (``fbdcheck.schema``) and th
 mechanics (``fbdcheck.mechanics.contacts``, one module per kind, named after it)
 all follow it.
 
->>> CONTACT_KINDS
-('rolling', 'pin', 'slider', 'string')
+>>> CONTACT_KINDS[:2]
+('rolling', 'pin')
 >>> ContactKind("slider") == "slider"
 True
 """

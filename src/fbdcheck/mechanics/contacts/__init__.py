@@ -10,11 +10,12 @@ against these: ``y = -r*theta`` for a yo-yo whose contact gives
 (no slip on the pulley) is an additional fact and is kept.
 
 Each kind of :class:`~fbdcheck.scene.ContactKind` has its module here, named after
-it (``rolling``, ``pin``, ``slider``, ``string``), whose ``constraints`` function
+it (``rolling.py`` for ``rolling``), whose ``constraints`` function
 :data:`CONSTRAINTS` registers under the kind.
 
->>> sorted(kind.value for kind in CONSTRAINTS)
-['pin', 'rolling', 'slider', 'string']
+>>> from fbdcheck.scene import ContactKind
+>>> set(CONSTRAINTS) == set(ContactKind)
+True
 """
 
 from __future__ import annotations
