@@ -24,10 +24,10 @@ repos:
         name: fbdcheck lint (the shipped problems)
         entry: fbdcheck lint --strict
         language: system
-        files: ^problems/.*\.ya?ml$
+        files: ^(problems|src/fbdcheck/templates)/.*\.ya?ml$
       - id: regenerated
         name: generated files are current
         entry: python tools/regenerate.py --check --skip benchmarks/corpus/cases.json
         language: system
         pass_filenames: false
-        files: ^(src/fbdcheck/(lint|feedback|scene)/|docs/(format|feedback|checks)\.md)
+        files: ^(src/fbdcheck/(lint|feedback|scene)/|src/fbdcheck/schema\.py|docs/(format|feedback|checks)\.md)

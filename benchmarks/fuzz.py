@@ -234,7 +234,7 @@ class Outcome:
 
 
 def frame_text(filename: str, line: int | None, name: str) -> str:
-    """``src/fbdcheck/scene.py:410 (literals)``; other files by their last two parts."""
+    """``src/fbdcheck/scene/nodes.py:180 (literals)``; other files by their last two parts."""
     path = Path(filename).resolve()
     if path.is_relative_to(PACKAGE):
         shown = f"src/fbdcheck/{path.relative_to(PACKAGE)}"

@@ -15,8 +15,7 @@ from pathlib import Path
 from .deadline import OutOfTime, limit, within
 from .derivation import DEFAULT_BUDGET, Key, derive_file, too_large
 from .feedback import Feedback, explain, explain_answer, show
-from .key import judge_against_key
-from .key.compare import OWN_WRONG
+from .key import OWN_WRONG, compare_diagrams, judge_against_key, key_report
 from .mechanics import Mechanics
 from .mechanics.interactions import third_law_mismatches
 from .results import (
@@ -120,7 +119,10 @@ def _check(result: FileResult, judge: Judge, key: Key | None) -> None:
         _equations_determine(result, judge, verdicts)
     answers = _judge_answers(result, judge)
     if key is not None and not result.errors:
-        found = judge_against_key(result, judge, verdicts, answers, key)
+        comparison = compare_diagrams(judge, key.judge)
+        # kept at once: if the budget runs out judging by the key, the diagram still counts
+        result.key = key_report(key, comparison)
+        found = judge_against_key(result, judge, verdicts, answers, key, comparison)
         result.key, result.equations, result.answers = found.report, found.equations, found.answers
         if found.undetermined is not None:
             result.undetermined = found.undetermined
@@ -135,7 +137,7 @@ def _judge_equations(result: FileResult, judge: Judge, key: Key | None) -> list[
         verdicts.append(v)
         # against a key, a wrong equation is explained by the key's physics; its own
         # diagnosis is made only if the key cannot judge it (key.compare)
-        fb = OWN_WRONG if key is not None and v.verdict == "wrong" else feedback_for(v, judge)
+        fb = OWN_WRONG if key is not None and v.verdict == "wrong" else _feedback_for(v, judge)
         sides = (v.parsed.lhs, v.parsed.rhs) if v.parsed.lhs is not None else None
         line, text = v.parsed.source.line, v.parsed.text
         result.equations.append(
@@ -152,8 +154,8 @@ def _scene_findings(judge: Judge) -> list[Problem]:
     """What is wrong with the scene itself: units, the third law, contradictions, and
     unknowns its Newton–Euler equations leave free."""
     mech, step = judge.mech, judge.time_limit
-    found = findings(step, "checking the units", ProblemKind.UNITS, unit_problems, mech)
-    found += findings(
+    found = _findings(step, "checking the units", ProblemKind.UNITS, _unit_problems, mech)
+    found += _findings(
         step, "checking Newton's third law", ProblemKind.PHYSICS, third_law_mismatches, mech.model
     )
     found += [Problem(c.message, ProblemKind.PHYSICS) for c in mech.contradictions]
@@ -228,7 +230,7 @@ def _judge_answers(result: FileResult, judge: Judge) -> list[AnswerVerdict]:
     return answers
 
 
-def findings(step: float, what: str, kind: ProblemKind, fn, *args) -> list[Problem]:
+def _findings(step: float, what: str, kind: ProblemKind, fn, *args) -> list[Problem]:
     """``fn(*args)``'s findings (of ``kind``) within ``step`` seconds; if it takes longer, a
     finding that says it was not done (never a silent pass)."""
     found = within(step, what, None, fn, *args)
@@ -237,7 +239,7 @@ def findings(step: float, what: str, kind: ProblemKind, fn, *args) -> list[Probl
     return [Problem(message, kind) for message in found]
 
 
-def feedback_for(verdict: EquationVerdict, judge: Judge) -> Feedback:
+def _feedback_for(verdict: EquationVerdict, judge: Judge) -> Feedback:
     """What to tell the student about one equation; the bare verdict if wording it takes
     longer than an equation's time limit (or the file's budget has run out)."""
     reason = f": {verdict.reason}" if verdict.reason else ""
@@ -250,7 +252,7 @@ def feedback_for(verdict: EquationVerdict, judge: Judge) -> Feedback:
     return found if found is not None else plain
 
 
-def unit_problems(mech: Mechanics) -> list[str]:
+def _unit_problems(mech: Mechanics) -> list[str]:
     """Reference equations (and constraints) whose terms disagree in dimension: the units in
     given: or coordinates: are inconsistent with the scene."""
     out = []

@@ -414,11 +414,10 @@ def lint(
     from .lint import NoFiles, exit_code, find_files, lint_files
     from .lint.formats import FORMATS
 
-    s = resolved(
-        mode=mode, time_limit=time_limit, seed=seed, budget=budget, format=fmt, strict=strict
-    )
+    s = resolved(mode=mode, time_limit=time_limit, seed=seed, budget=budget, strict=strict)
+    # the flag, else annotations inside GitHub Actions, else the configured format
     actions = os.environ.get("GITHUB_ACTIONS") == "true"
-    fmt = s.format or ("github" if actions else "text")
+    fmt = fmt or ("github" if actions else s.format or "text")
     try:
         files = find_files(list(paths), s.patterns)
     except NoFiles as exc:

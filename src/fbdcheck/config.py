@@ -106,6 +106,8 @@ def _problem(key: str, value: object) -> str | None:
         if not (isinstance(value, list) and all(isinstance(v, str) for v in value)):
             return f"{key} must be a list of strings"
         unknown = [v for v in value if v not in lint_checks()] if key == "disable" else []
+        if "invalid" in unknown:
+            return "disable: the invalid check cannot be disabled (an unreadable file never passes)"
         if unknown:
             return f"disable: no lint check is called {_shown(unknown[0])}; see docs/checks.md"
     elif key == "check":

@@ -34,7 +34,7 @@ STAGES = [
     ("fbdcheck.config", "fbdcheck.cli", "fbdcheck.cli_grade", "fbdcheck.__main__"),
 ]
 """The pipeline in order: load → scene → expressions → mechanics → verdicts → feedback →
-(results, the key) → check → report → cli."""
+results/derivation → key → check → drawing → report/lint → grading → cli."""
 
 INTERFACE = ("click", "rich")
 INTERFACE_STAGES = (

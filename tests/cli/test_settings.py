@@ -15,7 +15,7 @@ from tests.support import PROBLEMS
 BROKEN = "title: broken\nbodies:\n  b: {mass: m, centre: C}\n"
 
 
-def run(*args: object, cwd=None):
+def run(*args: object):
     return CliRunner().invoke(cli.main, [str(a) for a in args])
 
 
@@ -52,7 +52,7 @@ def test_an_invalid_key_report_is_written_where_o_says(tmp_path):
         ("time_limit: 0", ".fbdcheck.yaml:1:13: time_limit must be a number of seconds"),
         ("time_limit: -5", ".fbdcheck.yaml:1:13: time_limit must be a number of seconds"),
         ('strict: "no"', ".fbdcheck.yaml:1:9: strict must be true or false"),
-        ("disable: [invalid]", ".fbdcheck.yaml:1:10: disable: no lint check is called 'invalid'"),
+        ("disable: [invalid]", ".fbdcheck.yaml:1:10: disable: the invalid check cannot be"),
         ("disable: [unused-symbols]", "no lint check is called 'unused-symbols'"),
         ("check: slow", ".fbdcheck.yaml:1:8: check must be one of fast, exact, proof"),
     ],
@@ -66,12 +66,38 @@ def test_a_bad_setting_is_a_located_usage_error(tmp_path, monkeypatch, setting, 
         assert where in result.output
 
 
+def untitled(tmp_path) -> object:
+    """yo-yo without its title: the title check warns about it, nothing else does."""
+    lines = (PROBLEMS / "yo-yo.yaml").read_text().splitlines(keepends=True)
+    path = tmp_path / "untitled.yaml"
+    path.write_text("".join(line for line in lines if not line.startswith("title:")))
+    return path
+
+
 def test_a_good_configuration_is_used(tmp_path, monkeypatch):
-    (tmp_path / ".fbdcheck.yaml").write_text("format: json\nstrict: true\ndisable: [title]\n")
+    path = untitled(tmp_path)
     monkeypatch.chdir(tmp_path)
+    (tmp_path / ".fbdcheck.yaml").write_text("format: json\nstrict: true\n")
     assert find_config().values["strict"] is True
-    result = run("lint", PROBLEMS / "yo-yo.yaml")
-    assert json.loads(result.output)["files"][0]["path"].endswith("yo-yo.yaml")
+    strict = run("lint", path)
+    (f,) = json.loads(strict.output)["files"]  # format: json
+    assert [(x["check"], x["level"]) for x in f["findings"]] == [("title", "error")]
+    assert strict.exit_code == 1  # strict: the warning is an error
+    (tmp_path / ".fbdcheck.yaml").write_text("format: json\ndisable: [title]\n")
+    quiet = run("lint", path)
+    assert json.loads(quiet.output)["files"][0]["findings"] == [] and quiet.exit_code == 0
+
+
+def test_inside_github_actions_annotations_win_over_a_configured_format(tmp_path, monkeypatch):
+    """docs/ci.md: github is the default in Actions, whatever format: says; a flag wins."""
+    path = untitled(tmp_path)
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("GITHUB_ACTIONS", "true")
+    (tmp_path / ".fbdcheck.yaml").write_text("format: parsable\n")
+    assert run("lint", path).output.startswith("::warning file=")
+    assert "[warning]" in run("lint", path, "--format", "parsable").output
+    monkeypatch.setenv("GITHUB_ACTIONS", "false")
+    assert "[warning]" in run("lint", path).output  # outside Actions: the configured one
 
 
 def test_disabling_invalid_cannot_make_an_unreadable_file_pass(tmp_path):

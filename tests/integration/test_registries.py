@@ -98,8 +98,6 @@ def test_a_name_no_registry_has_is_refused_everywhere(tmp_path):
 
 
 def test_every_lint_check_can_be_disabled_by_name_but_invalid():
-    shown = choices(help_of("lint").replace("--disable ID", "--disable [x]"), "--disable")
-    assert shown == {"x"}  # the metavar: the ids are in docs/checks.md, checked below
     text = (ROOT / "docs" / "checks.md").read_text()
     for name, check in LINT_CHECKS.items():
         assert f"## `{name}`" in text

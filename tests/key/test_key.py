@@ -198,3 +198,39 @@ def test_renamed_bodies_in_a_system_match_by_mass_and_centre(tmp_path):
     result = check_file(path, key=load_key(key))
     assert result.key.diagram == [], result.key.diagram
     assert result.status == "pass"
+
+
+def passed_deadline(*args: object, **kwargs: object):
+    from fbdcheck.deadline import Deadline, OutOfTime
+
+    raise OutOfTime(Deadline(0.0, 1.0, "checking the file"))
+
+
+def test_the_budget_running_out_while_judging_by_the_key_keeps_the_diagram(monkeypatch):
+    """Found in review: the key's report used to be lost when the budget ran out after the
+    diagrams were compared, and grading then failed with an internal error."""
+    import fbdcheck.check
+    from fbdcheck.grading import Grader, Options
+    from fbdcheck.grading.rubric import score
+
+    key = load_key(KEY)
+    monkeypatch.setattr(fbdcheck.check, "judge_against_key", passed_deadline)
+    result = check_file(KEY, key=key)
+    assert result.key is not None and result.key.diagram == []  # compared: the same diagram
+    assert result.status == "fail" and any("not checked" in p for p in result.problems)
+    grader = Grader.load(KEY, Options())
+    assert score(result, key, grader.rubric).total > 0  # the diagram's points, no crash
+
+
+def test_the_budget_running_out_before_the_diagrams_are_compared_is_ungradable(
+    monkeypatch, tmp_path
+):
+    import fbdcheck.check
+    from fbdcheck.grading import Grader, Options, Submission
+
+    monkeypatch.setattr(fbdcheck.check, "compare_diagrams", passed_deadline)
+    grader = Grader.load(KEY, Options())
+    path = tmp_path / "alice.yaml"
+    path.write_text(problem_text("rolling-disk-icr"))
+    answer = grader.grade_one(Submission("alice", str(path)))
+    assert "not checked" in answer["ungradable"]

@@ -348,7 +348,7 @@ def wrong_point(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     )
 
 
-DIMENSION = declare(
+declare(
     "dimension",
     """Terms of different dimensions, term by term, from the units in `given:` and
     `coordinates:` (unknown forces are newtons, N·m in couples).
@@ -366,19 +366,19 @@ DIMENSION = declare(
     at its line and column. A symbol without a unit is never guessed: terms with
     it are not dimension-checked.""",
 )
-ROUNDING = declare(
+declare(
     "rounding",
     """A decimal that would be right as a simple fraction: "matches if you meant 1/3
     for 0.3333333333, to 1e-10 — rounding? Write the exact value.\"""",
     partial=Fraction(3, 4),
 )
-ENERGY = declare(
+declare(
     "energy",
     """An energy equation whose rate does not follow from the equations of motion,
     naming the forces that do work (friction, dampers): "… friction does work here,
     so T + V is not constant: include that work (notes EQ 16, W = ΔT + ΔV)".""",
 )
-REFERENCE = declare(
+declare(
     "reference",
     """Always last for a wrong equation: the reference equation it was aimed at, as it
     should read. `rolling-disk-icr`, `m*x'' = m*g*sin(beta) + F`:
@@ -387,7 +387,7 @@ REFERENCE = declare(
 
     (the text report prints it as `expected: …`).""",
 )
-declare(  # made by check.py, from the findings of key.diagram
+declare(  # made by key.compare, from the findings of key.diagram
     "diagram",
     """With `--key`, on an equation that is right for the student's own diagram but
     wrong for the problem: what differs between the diagrams ("friction on disk at

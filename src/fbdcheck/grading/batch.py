@@ -109,6 +109,9 @@ class Grader:
         if result.status == "invalid":
             errors = [f"line {e.line}, column {e.column}: {e.message}" for e in result.errors]
             return {"ungradable": "; ".join(errors), "format_errors": errors, "result": doc}
+        if result.key is None:  # the budget ran out before the diagrams were compared
+            reason = "; ".join(result.problems) or "the diagram was not compared with the key"
+            return {"ungradable": reason, "result": doc}
         s = score(result, self.key, self.rubric)
         html = {"html": file_page(result, heading=HEADING)}
         return {

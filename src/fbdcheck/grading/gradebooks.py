@@ -158,4 +158,7 @@ def gradebook(name: str) -> Gradebook:
 
 def formats_help() -> str:
     """Each format with its help, for ``--format``'s help text."""
-    return "; ".join(f"{b.name}: {b.help}" for b in GRADEBOOKS.values())
+    several = " (with several submissions, -o is a folder of STUDENT.json)"
+    return "; ".join(
+        f"{b.name}: {b.help}{several if b.per_submission else ''}" for b in GRADEBOOKS.values()
+    )

@@ -2,7 +2,7 @@
 the diagrams (:mod:`.diagram`), then every equation and answer judged by the key's
 physics (:mod:`.compare`). It returns what it found; it changes no result in place."""
 
-from .compare import KeyJudgement, judge_against_key, translated
-from .diagram import Comparison, compare_diagrams
+from .compare import OWN_WRONG, judge_against_key, key_report
+from .diagram import compare_diagrams
 
-__all__ = ["Comparison", "KeyJudgement", "compare_diagrams", "judge_against_key", "translated"]
+__all__ = ["OWN_WRONG", "compare_diagrams", "judge_against_key", "key_report"]

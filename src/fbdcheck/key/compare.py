@@ -11,7 +11,8 @@ from dataclasses import dataclass, field, replace
 
 from ..deadline import within
 from ..derivation import Key
-from ..feedback import Diagnosis, Feedback, explain, explain_answer, show
+from ..feedback import Feedback, explain, explain_answer, show
+from ..feedback.kinds import finding
 from ..mechanics.model import Parsed
 from ..mechanics.symbols import TIME_SYMBOL, coordinate_symbol
 from ..results import (
@@ -26,7 +27,7 @@ from ..results import (
 from ..verdicts import Judge
 from ..verdicts.field import Resample
 from ..verdicts.judge import AnswerVerdict, EquationVerdict
-from .diagram import Comparison, compare_diagrams
+from .diagram import Comparison
 
 OWN_WRONG = Feedback(None, "wrong: it does not follow from your own diagram")
 """The message of a wrong equation against a key before the key's physics explains it."""
@@ -59,20 +60,22 @@ def translated(parsed: Parsed, renaming: dict, key: Judge) -> Parsed | str:
     return Parsed(parsed.source, out[0], out[1] if len(out) > 1 else None, decimal=parsed.decimal)
 
 
+def key_report(key: Key, comparison: Comparison) -> KeyReport:
+    """The report of a diagram compared with the key's, before any equation is judged."""
+    renaming = {str(k): show(v) for k, v in comparison.renaming.items()}
+    return KeyReport(key.path, comparison.findings, renaming)
+
+
 def judge_against_key(
     result: FileResult,
     judge: Judge,
     verdicts: list[EquationVerdict],
     answers: list[AnswerVerdict],
     key: Key,
+    comparison: Comparison,
 ) -> KeyJudgement:
-    """Compare the diagram with the key's and judge every equation by the key's physics."""
-    comparison = compare_diagrams(judge, key.judge)
-    report = KeyReport(
-        key.path,
-        comparison.findings,
-        {str(k): show(v) for k, v in comparison.renaming.items()},
-    )
+    """Judge every equation and answer by the key's physics, the diagrams compared."""
+    report = key_report(key, comparison)
     equations, key_rows, judged = [], [], []
     for v, e in zip(verdicts, result.equations, strict=True):
         new, kv = _equation(v, e, judge, key.judge, comparison)
@@ -105,7 +108,7 @@ def _equation(
     fb = explain(kv, key)
     if kv.verdict == "undecided":
         message = f"{e.message} (against the key: {fb.message})"
-        return replace(e, verdict=v.verdict, message=message), kv
+        return replace(e, verdict=v.verdict, target=fb.target, message=message), kv
     e = replace(e, verdict=kv.verdict, target=fb.target)
     if kv.correct and not v.correct and v.verdict == "wrong":
         message = f"{fb.message} — but it does not follow from your own diagram"
@@ -115,10 +118,8 @@ def _equation(
             f"right for your diagram, but your diagram differs from the key's; for the "
             f"problem it is {fb.message}"
         )
-        summary = "; ".join(d.message for d in comparison.findings)
-        return replace(
-            e, message=message, diagnosis=[*fb.diagnosis, Diagnosis("diagram", summary)]
-        ), kv
+        summary = finding("diagram", "; ".join(d.message for d in comparison.findings))
+        return replace(e, message=message, diagnosis=[*fb.diagnosis, summary]), kv
     return replace(e, message=fb.message, diagnosis=fb.diagnosis), kv
 
 

@@ -21,27 +21,18 @@ from .engine import Backend, Membership, RankTester, Row
 from .equations import CORRECT, VERDICTS, EquationJudge, EquationVerdict
 from .memo import StageMemo
 from .modes import DEFAULT_MODE
-from .references import (
-    DEFAULT_TIME_LIMIT,
-    MODES,
-    PreparedReference,
-    at_state,
-    clear_denominators,
-)
+from .references import DEFAULT_TIME_LIMIT, PreparedReference
 from .search import Candidate, MistakeSearch
 from .sufficiency import Sufficiency
 from .work import working_forces
 
-__all__ = [  # the names below lived here before the parts; importing them from here still works
+__all__ = [  # the verdicts the façade returns, with the façade
     "CORRECT",
     "DEFAULT_TIME_LIMIT",
-    "MODES",
     "VERDICTS",
     "AnswerVerdict",
     "EquationVerdict",
     "Judge",
-    "at_state",
-    "clear_denominators",
 ]
 
 
