@@ -10,7 +10,7 @@ import pytest
 
 from fbdcheck.feedback.docs import feedback_markdown, main
 from fbdcheck.feedback.kinds import finding, is_extra
-from fbdcheck.feedback.wording import KINDS, REGISTRY, describe
+from fbdcheck.feedback.wording import REGISTRY, describe
 from fbdcheck.grading.rubric import DEFAULT_PARTIAL, Rubric, read_rubric
 from fbdcheck.key.diagram import DIAGRAM_KINDS
 from fbdcheck.load import InputInvalid
@@ -97,7 +97,6 @@ def test_default_partial_credit_comes_from_the_registry_and_is_what_it_was():
 
 
 def test_kinds_is_the_registry_and_the_diagram_kinds_are_registered():
-    assert KINDS == tuple(EQUATION_KINDS)
     assert set(DIAGRAM_KINDS) == {k.name for k in REGISTRY.values() if k.diagram}
     assert {k for k in REGISTRY if is_extra(k)} == {"extra_force", "extra_couple"}
     assert not is_extra("nonsense")

@@ -6,6 +6,7 @@ from __future__ import annotations
 import importlib
 import json
 import re
+from pathlib import Path
 
 import pytest
 
@@ -69,7 +70,10 @@ def test_every_contact_kind_is_in_the_schema_the_docs_and_the_mechanics(kind):
 
 def test_the_contact_kinds_are_the_table_and_their_keys_the_contacts_keys():
     assert CONTACT_KINDS == tuple(k.value for k in ContactKind)
-    assert set(CONSTRAINTS) == set(ContactKind)
+    # one module per kind in mechanics/contacts/, and no module without its kind
+    folder = Path(importlib.import_module("fbdcheck.mechanics.contacts").__file__).parent
+    modules = {p.stem for p in folder.glob("*.py")} - {"__init__", "relative"}
+    assert modules == set(CONTACT_KINDS) == {k.value for k in CONSTRAINTS}
     for spec in CONTACT_KINDS_TABLE.values():
         assert set(spec.required) <= set(spec.keys) <= set(CONTACT_KEYS)
         assert "kind" in spec.required
