@@ -11,7 +11,7 @@ from tests.support import problem_text
 
 # Property tests: a quick default for development, the full search in CI
 # (.ci/run sets HYPOTHESIS_PROFILE=ci). Deterministic either way: no example database.
-for name, examples in (("dev", 300), ("ci", 5000)):
+for name, examples in (("dev", 150), ("ci", 5000)):
     settings.register_profile(
         name,
         max_examples=examples,

@@ -186,7 +186,7 @@ def test_portable_grade_spawns_workers_and_grades(tmp_path):
         "-o",
         str(out),
         "--submission-time-limit",
-        "20",
+        "8",  # bob's check gets 6 s of it, then his report
         "-j",
         "2",
         "--store",

@@ -7,7 +7,7 @@ import pytest
 
 from fbdcheck.feedback import explain
 from fbdcheck.feedback.wording import KINDS
-from tests.support import PROBLEMS
+from tests.support import PROBLEMS, sampled, thorough
 from tests.support.benchmarks import CASES, diagnoses, load_judge, parsed, scene_sources
 
 cases = diagnoses.cases
@@ -17,11 +17,12 @@ SHIPPED = sorted(PROBLEMS.glob("*.yaml"))
 
 @pytest.fixture(scope="module")
 def generated():
-    """Every generated mistake of every shipped problem, checked (benchmarks/diagnoses.py)."""
-    return {path: list(cases(path)) for path in SHIPPED}
+    """Every generated mistake of every shipped problem (every other one in the quick run),
+    checked (benchmarks/diagnoses.py)."""
+    return {path: list(cases(path)) for path in sampled(SHIPPED, 2)}
 
 
-@pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", sampled(SHIPPED, 2), ids=lambda p: p.stem)
 def test_every_generated_mistake_is_diagnosed_with_its_kind(generated, path):
     """Each candidate mistake of each reference equation, written as a student would (scaled,
     rearranged), comes back with its kind among the diagnoses."""
@@ -35,6 +36,7 @@ def test_every_generated_mistake_is_diagnosed_with_its_kind(generated, path):
         assert {"sign", "missing_force"} <= kinds
 
 
+@pytest.mark.skipif(not thorough(), reason="needs every problem: the full run (ci profile)")
 def test_the_generated_table_covers_every_equation_kind(generated):
     made = {kind for group in generated.values() for _, kind, *_ in group}
     expected = set(KINDS) - {"dimension", "rounding", "energy", "diagram", "reference"}

@@ -10,7 +10,7 @@ from tests.support.benchmarks import CASES, load_judge, parsed, scene_sources
 from tests.support.benchmarks import pendulum as pendulum_module
 
 pendulum = pendulum_module.pendulum
-PROOF_SAMPLE = 8  # the quick run judges every 8th case in proof mode (the full run: all)
+PROOF_SAMPLE = 16  # the quick run judges every 16th case in proof mode (the full run: all)
 
 CORRECT = {"matches", "combination"}
 

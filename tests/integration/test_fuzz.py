@@ -138,7 +138,7 @@ GENERATED = st.recursive(
     max_leaves=20,
 ).map(lambda v: yaml_of(v if isinstance(v, dict) else {"title": "t", "bodies": v}))
 
-FUZZ = settings()  # the profile's (tests/conftest.py): 300 examples by default, 5000 in CI
+FUZZ = settings()  # the profile's (tests/conftest.py): 150 examples by default, 5000 in CI
 
 
 TOP = (PROBLEMS / "spinning-top.yaml").read_text()
