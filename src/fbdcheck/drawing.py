@@ -31,9 +31,10 @@ import mpmath
 import sympy
 
 from .deadline import OutOfTime, checkpoint, limit
-from .expressions import TIME, as_expr, coordinate_symbol
+from .expressions import as_expr, coordinate_symbol
 from .markup import clean, escape
 from .mechanics.model import CoupleModel, Model
+from .mechanics.symbols import TIME_SYMBOL
 
 WIDTH, HEIGHT, MARGIN = 640, 480, 70
 FONT = 13
@@ -129,7 +130,7 @@ def configuration(
     Every value is finite and of drawable size; a value that is not is a :class:`DrawError`
     naming it.
     """
-    values: dict[sympy.Symbol, Real] = {sympy.Symbol(TIME, real=True): _CTX.zero}
+    values: dict[sympy.Symbol, Real] = {TIME_SYMBOL: _CTX.zero}
     scene = model.scene
     for name, symbol in model.given.items():
         unit = scene.given[name].unit

@@ -105,9 +105,20 @@ class ExpressionError(Exception):
         self.offset = offset
 
 
+ASSUMPTIONS: dict[str, dict[str, bool]] = {
+    "given": {"positive": True},
+    "unknown": {"real": True},
+    "coordinate": {"real": True},
+    "time": {"real": True},
+}
+"""The one table of symbol conventions: a given quantity is positive, everything else
+real. The parser makes its symbols with it, and :mod:`fbdcheck.mechanics.symbols`
+builds on it, so a symbol made anywhere is the very symbol of the student's text."""
+
+
 def coordinate_symbol(name: str, order: int = 0) -> sympy.Symbol:
     """The symbol for a coordinate or its time derivative: ``theta``, ``theta'``, ``theta''``."""
-    return sympy.Symbol(name + "'" * order, real=True)
+    return sympy.Symbol(name + "'" * order, **ASSUMPTIONS["coordinate"])
 
 
 @dataclass
@@ -122,13 +133,13 @@ class Namespace:
 
     def symbol(self, name: str) -> sympy.Symbol | None:
         if name in self.given:
-            return sympy.Symbol(name, positive=True)
+            return sympy.Symbol(name, **ASSUMPTIONS["given"])
         if name in self.coordinates:
             return coordinate_symbol(name)
         if name in self.unknowns:
-            return sympy.Symbol(name, real=True)
+            return sympy.Symbol(name, **ASSUMPTIONS["unknown"])
         if self.time and name == TIME:
-            return sympy.Symbol(TIME, real=True)
+            return sympy.Symbol(TIME, **ASSUMPTIONS["time"])
         return None
 
     def all_names(self) -> list[str]:

@@ -234,3 +234,27 @@ def test_the_budget_running_out_before_the_diagrams_are_compared_is_ungradable(
     path.write_text(problem_text("rolling-disk-icr"))
     answer = grader.grade_one(Submission("alice", str(path)))
     assert "not checked" in answer["ungradable"]
+
+
+def test_an_undecided_verdict_by_the_key_keeps_the_verdict_of_the_own_diagram(monkeypatch):
+    """When the key cannot decide, the equation keeps its own verdict, says so, and names
+    the target the key's explanation gives (as before the key stage returned values)."""
+    import dataclasses
+
+    from fbdcheck.feedback import explain
+
+    key = load_key(KEY)
+    real = key.judge.equation
+
+    def undecided(index, parsed):
+        return dataclasses.replace(real(index, parsed), verdict="undecided", reason="too slow")
+
+    monkeypatch.setattr(key.judge, "equation", undecided)
+    result = check_file(KEY, key=key)
+    assert result.equations and all(
+        e.verdict in ("matches", "combination") for e in result.equations
+    )
+    for e in result.equations:
+        assert "(against the key: " in e.message
+        kv = undecided(e.index, key.judge.mech.model.equations[e.index - 1])
+        assert e.target == explain(kv, key.judge).target

@@ -20,6 +20,7 @@ from enum import Enum
 
 import sympy
 
+from ..expressions import ASSUMPTIONS as PARSED
 from ..expressions import TIME
 from ..expressions import coordinate_symbol as _parsed_coordinate
 
@@ -33,12 +34,8 @@ class Role(Enum):
     TIME = "time"
 
 
-ASSUMPTIONS: dict[Role, dict[str, bool]] = {
-    Role.GIVEN: {"positive": True},
-    Role.UNKNOWN: {"real": True},
-    Role.COORDINATE: {"real": True},
-    Role.TIME: {"real": True},
-}
+ASSUMPTIONS: dict[Role, dict[str, bool]] = {role: PARSED[role.value] for role in Role}
+"""The parser's conventions (:data:`fbdcheck.expressions.ASSUMPTIONS`), by role."""
 
 
 def symbol(name: str, role: Role, order: int = 0) -> sympy.Symbol:
