@@ -23,6 +23,13 @@ for name, examples in (("dev", 150), ("ci", 5000)):
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "dev"))
 
 
+@pytest.fixture(autouse=True)
+def private_cache(tmp_path_factory, monkeypatch):
+    """Every test's default result store (the user's cache folder) is a temporary one, so
+    no test is served another run's results or writes outside its temporary folders."""
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path_factory.mktemp("cache")))
+
+
 @pytest.fixture
 def check_yaml(tmp_path):
     """Check YAML text written to a temporary file; returns the FileResult."""

@@ -21,9 +21,8 @@ from .grading import (
     outputs,
 )
 from .grading.gradebooks import GRADEBOOKS, Gradebook, UnknownGradebook, gradebook, json_lines
+from .grading.store import default_store
 from .load import InputInvalid
-
-STORE_NAME = ".fbdcheck-store.sqlite"
 
 
 def run_grade(key: str, arguments: list[str], o: dict) -> int:
@@ -105,14 +104,13 @@ def grade_all(grader: Grader, submissions: list[Submission], o: dict) -> list[di
 
 
 def store_path(o: dict) -> str:
-    """The result store: ``--store``, else beside ``-o`` (in it, for a folder of results)."""
+    """The result store: ``--store``, else beside ``-o`` (in it, for a folder of results),
+    else in the user's cache folder — never the working directory."""
     if o["store"]:
         return o["store"]
-    if o["output"]:
-        out = Path(o["output"])
-        folder = out if (GRADEBOOKS[o["fmt"]].per_submission and out.is_dir()) else out.parent
-        return str(folder / STORE_NAME)
-    return STORE_NAME
+    output = o["output"]
+    folder = bool(output) and GRADEBOOKS[o["fmt"]].per_submission and Path(output).is_dir()
+    return str(default_store(output, folder))
 
 
 class progress_bar:

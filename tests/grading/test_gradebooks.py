@@ -13,7 +13,7 @@ from click.testing import CliRunner
 
 from fbdcheck import cli_grade
 from fbdcheck.cli import main
-from fbdcheck.cli_grade import STORE_NAME, run_grade
+from fbdcheck.cli_grade import run_grade
 from fbdcheck.grading import GRADEBOOKS, Grader, Options, find_submissions, grade, outputs
 from fbdcheck.grading.gradebooks import Gradebook, UnknownGradebook, formats_help, gradebook
 
@@ -153,7 +153,7 @@ def test_several_submissions_without_a_folder_exit_2_before_any_grading(tmp_path
     result = CliRunner().invoke(main, ["grade", str(KEY), str(subs), "--format", fmt])
     assert result.exit_code == 2, result.output
     assert f"--format {fmt} with several submissions needs -o FOLDER" in result.output
-    assert not (work / STORE_NAME).exists() and list(work.iterdir()) == []
+    assert list(work.iterdir()) == []  # no store, no output: nothing was graded
     assert time.monotonic() - start < 30
 
 

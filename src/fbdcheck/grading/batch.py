@@ -22,10 +22,11 @@ from ..derivation import DEFAULT_BUDGET, Key, load_key
 from ..feedback.wording import describe
 from ..report.html import file_page
 from ..report.jsondoc import file_document
+from ..results import ProblemKind
 from ..verdicts.judge import DEFAULT_TIME_LIMIT
 from .isolation import Limits, run_isolated
 from .rubric import Rubric, part_names, read_rubric, rubric_from, score
-from .store import ResultStore, digest
+from .store import ResultStore, code_fingerprint, digest, storable
 from .submissions import Submission, SubmissionRefused, read_submission
 
 Progress = Callable[[int, int], None]
@@ -90,9 +91,18 @@ class Grader:
     def columns(self) -> list[str]:
         return part_names(self.key)
 
-    def store_key(self, data: bytes) -> str:
+    def store_key(self, submission: Submission, data: bytes) -> str:
+        """The store's key of one submission: who and where it is, its bytes, and everything
+        its grade depends on (key, rubric, options, the code)."""
         return digest(
-            data, self.key_bytes, self.rubric.digest(), __version__, self.options.digest()
+            submission.path,
+            submission.student,
+            data,
+            self.key_bytes,
+            self.rubric.digest(),
+            __version__,
+            code_fingerprint(),
+            self.options.digest(),
         )
 
     def grade_one(self, submission: Submission, source: str | None = None) -> dict:
@@ -114,7 +124,12 @@ class Grader:
             return {"ungradable": reason, "result": doc}
         s = score(result, self.key, self.rubric)
         html = {"html": file_page(result, heading=HEADING)}
+        cut_short = any(p.kind is ProblemKind.INCOMPLETE for p in result.problems)
+        undecided = any(e.verdict == "undecided" for e in result.equations) or any(
+            a.verdict == "undecided" for a in result.answers
+        )
         return {
+            "complete": not (cut_short or undecided),  # only complete results are stored
             **(html if o.html else {}),
             "student": result.student,
             "score": rounded(s.total),
@@ -189,7 +204,7 @@ def grade(
     todo: list[tuple[int, Submission, str]] = []
     for i, data in contents.items():
         s = submissions[i]
-        key = grader.store_key(data)
+        key = grader.store_key(s, data)
         stored = store.get(key) if store is not None and not fresh else None
         if stored is not None:
             records[i] = grader.record(s, stored)
@@ -201,7 +216,7 @@ def grade(
     work = functools.partial(_grade_task, grader)  # picklable, for spawned workers
     for (i, s, key), answer in run_isolated(todo, work, grader.options.jobs, grader.options.limits):
         records[i] = grader.record(s, answer)
-        if store is not None and not answer.get("ungradable", "").startswith("the time limit"):
+        if store is not None and storable(answer):
             store.put(key, answer)
         done += 1
         if progress:

@@ -1,16 +1,25 @@
 """A result store in SQLite: re-grading skips what has not changed.
 
-A record is keyed by the SHA-256 of the submission's bytes, the key's bytes,
-the rubric, the tool version and the check options; a fix to one submission
-(or a new one) changes only its own key. ``--fresh`` ignores the store.
+A record is keyed by the submission (its path and student as well as its bytes, so
+two identical files never share a record), the key's bytes, the rubric, the check
+options and a fingerprint of the code itself (:func:`code_fingerprint`: any change
+to fbdcheck regrades). Only complete, deterministic answers are stored: never a
+crash, a time or memory limit, or a result with a step cut short. ``--fresh``
+ignores the store. The default store is beside ``-o``, else in the user's cache
+folder (:func:`default_store`), never the working directory.
 """
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
+import os
 import sqlite3
+import sys
 from pathlib import Path
+
+STORE_SUFFIX = ".fbdcheck.sqlite"
 
 
 def digest(*parts: bytes | str) -> str:
@@ -20,6 +29,44 @@ def digest(*parts: bytes | str) -> str:
         h.update(len(data).to_bytes(8, "big"))
         h.update(data)
     return h.hexdigest()
+
+
+@functools.cache
+def code_fingerprint() -> str:
+    """The SHA-256 of every file of the installed fbdcheck package (computed once per run):
+    results made by other code are never served."""
+    package = Path(__file__).resolve().parents[1]
+    files = sorted(p for p in package.rglob("*") if p.is_file() and p.suffix != ".pyc")
+    return digest(*(part for p in files for part in (str(p.relative_to(package)), p.read_bytes())))
+
+
+def cache_folder() -> Path:
+    """The user's cache folder for fbdcheck (``$XDG_CACHE_HOME/fbdcheck``, ``~/.cache``;
+    ``%LOCALAPPDATA%`` on Windows)."""
+    if sys.platform == "win32" and os.environ.get("LOCALAPPDATA"):
+        return Path(os.environ["LOCALAPPDATA"]) / "fbdcheck" / "cache"
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base) / "fbdcheck"
+
+
+def default_store(output: str | None, folder_output: bool) -> Path:
+    """Where results are stored without ``--store``: beside the gradebook
+    (``grades.csv`` → ``grades.fbdcheck.sqlite``), inside a folder of results, else in the
+    user's cache folder."""
+    if output is None:
+        return cache_folder() / f"store{STORE_SUFFIX}"
+    out = Path(output)
+    if folder_output:
+        return out / f"store{STORE_SUFFIX}"
+    return out.with_name(out.stem + STORE_SUFFIX)
+
+
+def storable(answer: dict) -> bool:
+    """Whether an answer is complete and deterministic: graded with every step done, or
+    ungradable for what the file says (its located errors); not a crash or a limit."""
+    if "ungradable" in answer:
+        return "format_errors" in answer
+    return bool(answer.get("complete"))
 
 
 class ResultStore:

@@ -1,0 +1,79 @@
+"""The result store is correct by construction (issue 14, item 2): records are keyed by
+who and where a submission is as well as its bytes and the code that graded it; only
+complete answers are kept; the store never lands in the working directory."""
+
+from __future__ import annotations
+
+import json
+
+from click.testing import CliRunner
+
+from fbdcheck.cli import main
+from fbdcheck.grading import store as store_module
+from fbdcheck.grading.store import ResultStore, default_store, storable
+from tests.support import PROBLEMS
+
+KEY = PROBLEMS / "rolling-disk-icr.yaml"
+
+
+def grade(*args: object):
+    return CliRunner().invoke(main, ["grade", *map(str, args)])
+
+
+def class_of_two_identical(tmp_path):
+    subs = tmp_path / "subs"
+    for student in ("alice", "bob"):
+        (subs / student).mkdir(parents=True)
+        (subs / student / "hw.yaml").write_text(KEY.read_text())
+    return subs
+
+
+def test_identical_submissions_keep_their_own_identities_after_a_stored_regrade(tmp_path):
+    subs = class_of_two_identical(tmp_path)
+    out = tmp_path / "grades.jsonl"
+    for _ in range(2):  # the second run is served from the store
+        result = grade(KEY, subs, "--format", "jsonl", "-o", out, "-j", "1")
+        assert result.exit_code == 0, result.output
+        records = [json.loads(line) for line in out.read_text().splitlines()]
+        assert {r["student"]: r["path"] for r in records} == {
+            "alice": str(subs / "alice" / "hw.yaml"),
+            "bob": str(subs / "bob" / "hw.yaml"),
+        }
+        assert "alice" not in json.dumps(records[1]) and "bob" not in json.dumps(records[0])
+    store = ResultStore(tmp_path / "grades.fbdcheck.sqlite")  # beside -o
+    assert store.db.execute("SELECT COUNT(*) FROM results").fetchone()[0] == 2  # one each
+    store.close()
+
+
+def test_a_change_to_the_code_regrades(tmp_path, monkeypatch):
+    subs = class_of_two_identical(tmp_path)
+    out = tmp_path / "grades.csv"
+    assert grade(KEY, subs, "-o", out, "-j", "1").exit_code == 0
+    db = tmp_path / "grades.fbdcheck.sqlite"
+    keys = {k for (k,) in ResultStore(db).db.execute("SELECT key FROM results")}
+    monkeypatch.setattr(store_module, "code_fingerprint", lambda: "other code")
+    monkeypatch.setattr("fbdcheck.grading.batch.code_fingerprint", lambda: "other code")
+    assert grade(KEY, subs, "-o", out, "-j", "1").exit_code == 0
+    after = {k for (k,) in ResultStore(db).db.execute("SELECT key FROM results")}
+    assert keys < after and len(after) == 4  # graded again under new keys
+
+
+def test_only_complete_answers_are_stored():
+    assert storable({"complete": True, "score": 1})
+    assert not storable({"complete": False, "score": 1})  # a step cut short by its limit
+    assert not storable({"ungradable": "the time limit of 60 s passed"})
+    assert not storable({"ungradable": "the check crashed (signal 11)"})
+    assert storable({"ungradable": "line 1, column 1: ...", "format_errors": ["..."]})
+
+
+def test_the_store_never_lands_in_the_working_directory(tmp_path, monkeypatch):
+    subs = class_of_two_identical(tmp_path)
+    work = tmp_path / "work"
+    work.mkdir()
+    monkeypatch.chdir(work)
+    result = grade(KEY, subs, "-j", "1")  # the gradebook to stdout
+    assert result.exit_code == 0, result.output
+    assert list(work.iterdir()) == []
+    assert default_store(None, False).is_file()  # in the (test's own) cache folder
+    assert default_store("out/grades.csv", False).name == "grades.fbdcheck.sqlite"
+    assert default_store("results", True) == tmp_path.__class__("results/store.fbdcheck.sqlite")
