@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import math
 import re
+import sys
 from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 
@@ -221,10 +222,10 @@ def find_config(start: Path | None = None) -> Config:
             return Config(str(own), _validate(values, str(own), where))
         project = here / "pyproject.toml"
         if project.is_file():
-            try:  # tomllib is 3.11+ (mypy checks as 3.10, so it cannot see it)
-                import tomllib  # type: ignore[import-not-found, unused-ignore]
-            except ImportError:  # Python 3.10: no tomllib, so pyproject settings are skipped
-                continue
+            if sys.version_info >= (3, 11):
+                import tomllib
+            else:  # Python 3.10 (Gradescope's Ubuntu 22.04): the same parser, as tomli
+                import tomli as tomllib
             text = project.read_text(encoding="utf-8")
             try:
                 table = tomllib.loads(text)

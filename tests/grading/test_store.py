@@ -77,3 +77,38 @@ def test_the_store_never_lands_in_the_working_directory(tmp_path, monkeypatch):
     assert default_store(None, False).is_file()  # in the (test's own) cache folder
     assert default_store("out/grades.csv", False).name == "grades.fbdcheck.sqlite"
     assert default_store("results", True) == tmp_path.__class__("results/store.fbdcheck.sqlite")
+
+
+def test_written_files_respect_the_umask(tmp_path):
+    """Issue 14, item 7: a TA or a web server can read what grade writes (mkstemp made
+    every file 0600)."""
+    import os
+    import stat
+
+    from fbdcheck.grading.outputs import write_atomic
+
+    old = os.umask(0o022)
+    try:
+        write_atomic(tmp_path / "grades.csv", "a,b\n")
+        assert stat.S_IMODE((tmp_path / "grades.csv").stat().st_mode) == 0o644
+        os.umask(0o077)
+        write_atomic(tmp_path / "private.csv", "a,b\n")
+        assert stat.S_IMODE((tmp_path / "private.csv").stat().st_mode) == 0o600
+    finally:
+        os.umask(old)
+
+
+def test_pyproject_settings_are_read_with_tomli_before_python_3_11(tmp_path, monkeypatch):
+    """Issue 14, item 9: on Python 3.10 [tool.fbdcheck] was silently ignored."""
+    import sys
+    import types
+
+    import tomllib
+
+    from fbdcheck import config
+
+    (tmp_path / "pyproject.toml").write_text('[tool.fbdcheck]\ncheck = "fast"\n')
+    monkeypatch.setattr(config.sys, "version_info", (3, 10, 12))
+    monkeypatch.setitem(sys.modules, "tomli", types.SimpleNamespace(**vars(tomllib)))
+    monkeypatch.setitem(sys.modules, "tomllib", None)  # as on 3.10: no tomllib to import
+    assert config.find_config(tmp_path).values == {"check": "fast"}
