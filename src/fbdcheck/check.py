@@ -53,7 +53,8 @@ def check_file(
     deadline = None
     try:
         with limit(budget, "checking the file") as deadline:
-            result, judge = derive_file(path, time_limit, seed, mode)
+            partial = key is not None  # one bad force costs that force (a grade's parts)
+            result, judge = derive_file(path, time_limit, seed, mode, partial)
             if judge is not None:
                 _check(result, judge, key)
     except OutOfTime as exc:
@@ -118,7 +119,7 @@ def _check(result: FileResult, judge: Judge, key: Key | None) -> None:
     if judge.mech.model.equations:
         _equations_determine(result, judge, verdicts)
     answers = _judge_answers(result, judge)
-    if key is not None and not result.errors:
+    if key is not None:  # the errors so far are parts' (an equation, a force): the rest counts
         comparison = compare_diagrams(judge, key.judge)
         # kept at once: if the budget runs out judging by the key, the diagram still counts
         result.key = key_report(key, comparison)

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .deadline import OutOfTime, limit
-from .load import InputInvalid, SourceError, read_problem_file
+from .load import InputInvalid, OutOfTimeError, SourceError, read_problem_file
 from .mechanics import build_model, derive
 from .results import FileResult
 from .scene import build_scene
@@ -25,16 +25,21 @@ DEFAULT_BUDGET = 60.0
 
 
 def derive_file(
-    path: str | Path, time_limit: float, seed: str, mode: str
+    path: str | Path, time_limit: float, seed: str, mode: str, partial: bool = False
 ) -> tuple[FileResult, Judge | None]:
-    """Read, build and derive one file: its result so far and its judge (None if invalid)."""
+    """Read, build and derive one file: its result so far and its judge (None if invalid).
+
+    With ``partial`` (grading against a key), a force or couple that has errors is left out
+    of the scene and its errors are the result's: the rest is judged as usual.
+    """
     result = FileResult(str(path))
     try:
-        scene = build_scene(read_problem_file(path))
+        scene = build_scene(read_problem_file(path), partial)
         result.title = scene.title
         result.student = scene.student.text if scene.student is not None else ""
         with limit(DERIVATION_TIME_FACTOR * time_limit, "deriving the reference"):
-            model = build_model(scene)
+            model = build_model(scene, partial)
+            result.errors = list(model.dropped)
             mech = derive(model)
             judge = Judge(mech, seed=seed, time_limit=time_limit, mode=mode)
     except InputInvalid as exc:
@@ -48,7 +53,7 @@ def derive_file(
 
 def too_large(reason: BaseException) -> list[SourceError]:
     """The error of a file whose reading or derivation ran out of time."""
-    return [SourceError(1, 1, f"{reason}; the scene is too large to check")]
+    return [OutOfTimeError(1, 1, f"{reason}; the scene is too large to check")]
 
 
 @dataclass

@@ -76,6 +76,12 @@ class MoreErrors(SourceError):
     count: int = 0
 
 
+@dataclass(frozen=True)
+class OutOfTimeError(SourceError):
+    """The error of a file whose reading or checking ran out of its time: a fact about the
+    machine's speed as much as the file (a grader does not store it)."""
+
+
 def bounded(errors: list[SourceError]) -> list[SourceError]:
     """Each distinct error once, in order: the first :data:`MAX_ERRORS`, then one line
     ``... and N more errors``.

@@ -70,12 +70,22 @@ def test_each_hostile_file_is_rejected_quickly_with_a_location(corpus):
     assert not marker.exists()
 
 
-def test_a_batch_of_hostile_files_is_all_ungradable_and_runs_nothing(corpus):
+def test_a_batch_of_hostile_files_is_refused_part_by_part_and_runs_nothing(corpus):
     folder, marker = corpus
     grader = Grader.load(PROBLEMS / "rolling-disk-icr.yaml", Options(jobs=2))
     started = time.monotonic()
-    records = grade(grader, find_submissions([str(folder)]))
+    records = {r["student"]: r for r in grade(grader, find_submissions([str(folder)]))}
     assert time.monotonic() - started < 20
     assert len(records) == len(list(folder.iterdir()))
-    assert all(r["status"] == "ungradable" and r["reason"] for r in records)
+    # a hostile equation in a readable scene is one part that earns nothing; the rest counts
+    in_an_equation = {
+        n for n, text in hostile(marker).items() if isinstance(text, str) and KEY[:200] in text
+    }
+    assert in_an_equation >= {"import", "huge-power", "long-expression", "deep-parentheses"}
+    for name, r in records.items():
+        assert r["reason"], name
+        if name in in_an_equation:
+            assert r["status"] == "graded" and 0 < r["score"] < r["max"], name
+        else:
+            assert r["status"] == "ungradable", name
     assert not marker.exists()

@@ -20,6 +20,7 @@ from .. import __version__
 from ..check import check_file
 from ..derivation import DEFAULT_BUDGET, Key, load_key
 from ..feedback.wording import describe
+from ..load import OutOfTimeError
 from ..report.html import file_page
 from ..report.jsondoc import file_document
 from ..results import ProblemKind
@@ -116,9 +117,12 @@ class Grader:
         result = check_file(path, o.time_limit, o.seed, o.mode, key=self.key, budget=o.budget)
         result.path = PATH
         doc = file_document(result)
-        if result.status == "invalid":
-            errors = [f"line {e.line}, column {e.column}: {e.message}" for e in result.errors]
-            return {"ungradable": "; ".join(errors), "format_errors": errors, "result": doc}
+        errors = [f"line {e.line}, column {e.column}: {e.message}" for e in result.errors]
+        if result.model is None:  # not readable as a scene: nothing to give credit for
+            answer = {"ungradable": "; ".join(errors), "result": doc}
+            if not any(isinstance(e, OutOfTimeError) for e in result.errors):
+                answer["format_errors"] = errors  # what the file says: stored (not a limit)
+            return answer
         if result.key is None:  # the budget ran out before the diagrams were compared
             reason = "; ".join(result.problems) or "the diagram was not compared with the key"
             return {"ungradable": reason, "result": doc}
@@ -132,6 +136,7 @@ class Grader:
             "complete": not (cut_short or undecided),  # only complete results are stored
             **(html if o.html else {}),
             "student": result.student,
+            "errors": errors,  # the parts that earned nothing because they could not be read
             "score": rounded(s.total),
             "max": rounded(s.max),
             "parts": {p.name: rounded(p.points) for p in s.parts},
@@ -145,7 +150,7 @@ class Grader:
             "student": answer.get("student") or submission.student,
             "path": submission.path,
             "status": "ungradable" if "ungradable" in answer else "graded",
-            "reason": answer.get("ungradable", ""),
+            "reason": answer.get("ungradable") or "; ".join(answer.get("errors", [])),
             "note": "",  # how the student was named, where the file's own claim was not taken
             "score": answer.get("score", 0.0),
             "max": answer.get("max", rounded(self.max_score())),

@@ -97,6 +97,8 @@ def _equation(
 ) -> tuple[EquationResult, EquationVerdict | None]:
     """One equation judged by the key (and the key's verdict, if it could judge it)."""
     e = replace(e, own_verdict=e.verdict, own_message=e.message)
+    if v.verdict == "unparsed":  # its message says where and why; nothing to judge
+        return e, None
     parsed = translated(v.parsed, comparison.renaming, key)
     kv = key.equation(v.index, parsed) if not isinstance(parsed, str) else None
     if e.message == OWN_WRONG.message and (kv is None or kv.verdict == "undecided"):

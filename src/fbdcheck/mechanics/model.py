@@ -22,7 +22,8 @@ from ..expressions import (
     parse_expression,
 )
 from ..load import InputInvalid, Scalar, SourceError
-from ..scene import CENTER, INERTIAL, FrictionSpec, Scene, VectorSpec
+from ..scene import CENTER, INERTIAL, FrictionSpec, Scene, VectorSpec, in_source_order
+from ..scene.nodes import each_part
 from .kinematics import time_derivative, vanishes
 from .symbols import coordinate_symbol, given_symbol, unknown_symbol
 from .vectors import Vector, negated, rotation, scaled, squared_length, sub
@@ -126,6 +127,7 @@ class Model:
     )  # frame -> (parent, [(axis, angle), ...])
     speeds: dict[sympy.Symbol, sympy.Expr] = field(default_factory=dict)  # w, w' -> in q, q', q''
     contact_normals: dict[str, Vector] = field(default_factory=dict)  # slider contacts
+    dropped: list[SourceError] = field(default_factory=list)  # forces/couples left out
     string_lengths: dict[tuple[str, int], sympy.Expr] = field(default_factory=dict)
 
 
@@ -140,6 +142,7 @@ class _SceneReader:
     def __init__(self, scene: Scene):
         self.scene = scene
         self.errors: list[SourceError] = []
+        self.dropped: list[SourceError] = list(scene.dropped)  # forces/couples left out
         self.ns = Namespace(
             given=set(scene.given),
             coordinates=set(scene.coordinates) | set(scene.speeds),
@@ -362,8 +365,9 @@ class _ModelBuilder(_SceneReader):
     points before bodies and forces) and raises all scene errors together.
     """
 
-    def __init__(self, scene: Scene):
+    def __init__(self, scene: Scene, partial: bool = False):
         super().__init__(scene)
+        self.partial = partial  # leave out a force or couple with errors (build_model)
         self.given_values: dict[sympy.Symbol, sympy.Expr] = {}
         self.bodies: dict[str, BodyModel] = {}
         self.forces: list[ForceModel] = []
@@ -456,7 +460,7 @@ class _ModelBuilder(_SceneReader):
     def _applied_forces(self) -> list[ForceModel]:
         """The declared forces; one ``between:`` bodies also acts, opposite, on the other."""
         out: list[ForceModel] = []
-        for f in self.scene.forces:
+        for f in each_part(self.scene.forces, out, self.errors, self.dropped):
             vec = self.vector(f.vector)
             body = self.scene.bodies.get(f.body.text)
             if vec is None or body is None:
@@ -507,7 +511,7 @@ class _ModelBuilder(_SceneReader):
 
     def _initialize_couples(self) -> None:
         """Couples: a scalar moment in a planar scene, a vector in 3D."""
-        for c in self.scene.couples:
+        for c in each_part(self.scene.couples, self.couples, self.errors, self.dropped):
             moment = (  # planar: a scalar; 3D: a vector
                 self.vector(c.moment) if isinstance(c.moment, VectorSpec) else self.expr(c.moment)
             )
@@ -577,9 +581,10 @@ class _ModelBuilder(_SceneReader):
                 self.contact_normals[c.name.text] = v
 
     def _raise_errors(self) -> None:
-        """All scene errors together, in source order."""
-        if self.errors:
-            raise InputInvalid(sorted(set(self.errors), key=lambda e: (e.line, e.column)))
+        """All scene errors together, in source order (those of the parts left out too,
+        unless the model is ``partial``: then it is built without them)."""
+        if self.errors or (self.dropped and not self.partial):
+            raise InputInvalid(in_source_order(self.errors + self.dropped))
 
     def _model(self) -> Model:
         """The model, with the student's equations and answers parsed one by one."""
@@ -608,9 +613,11 @@ class _ModelBuilder(_SceneReader):
             speeds=self.speeds,
             string_lengths=self.string_lengths,
             contact_normals=self.contact_normals,
+            dropped=in_source_order(self.dropped),
         )
 
 
-def build_model(scene: Scene) -> Model:
-    """Parse every expression of a scene; raise :class:`InputInvalid` on scene errors."""
-    return _ModelBuilder(scene).build()
+def build_model(scene: Scene, partial: bool = False) -> Model:
+    """Parse every expression of a scene; raise :class:`InputInvalid` on scene errors (with
+    ``partial``, a force or couple with errors is left out: ``model.dropped``)."""
+    return _ModelBuilder(scene, partial).build()

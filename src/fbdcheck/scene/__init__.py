@@ -19,7 +19,7 @@ True
 
 from __future__ import annotations
 
-from ..load import InputInvalid, Mapping
+from ..load import InputInvalid, Mapping, SourceError
 from .checks import duplicate_names, within_limits
 from .contacts import CONTACT_KEYS, CONTACT_KINDS, CONTACT_KINDS_TABLE, ContactKind, KindSpec
 from .nodes import MAX_HINT_NAME, did_you_mean, finite_number, listing, size
@@ -60,10 +60,13 @@ from .sections import (
 )
 
 
-def build_scene(root: Mapping) -> Scene:
+def build_scene(root: Mapping, partial: bool = False) -> Scene:
     """Validate a parsed problem file; raise :class:`InputInvalid` listing every problem.
 
     A section over its :data:`LIMITS` stops the build at once: nothing else is looked at.
+    With ``partial``, a force or couple with errors is left out of the scene instead, its
+    errors kept in ``scene.dropped`` (a grader charges that part, not the file); any other
+    error still raises, with those.
     """
     reader = SceneReader()
     within_limits(reader, root, SECTION_LIMITS)
@@ -71,9 +74,15 @@ def build_scene(root: Mapping) -> Scene:
         raise InputInvalid(reader.errors)
     scene = read_sections(reader, root)
     duplicate_names(reader, scene)
-    if reader.errors:
-        raise InputInvalid(sorted(reader.errors, key=lambda e: (e.line, e.column)))
+    if reader.errors or (reader.dropped and not partial):
+        raise InputInvalid(in_source_order(reader.errors + reader.dropped))
+    scene.dropped = in_source_order(reader.dropped)
     return scene
+
+
+def in_source_order(errors: list[SourceError]) -> list[SourceError]:
+    """Errors by line and column, each once."""
+    return sorted(set(errors), key=lambda e: (e.line, e.column))
 
 
 __all__ = [
@@ -116,6 +125,7 @@ __all__ = [
     "VectorSpec",
     "build_scene",
     "did_you_mean",
+    "in_source_order",
     "finite_number",
     "listing",
     "size",

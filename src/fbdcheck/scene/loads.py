@@ -16,7 +16,8 @@ if TYPE_CHECKING:
 def read_forces(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
     """``forces: {F: {body | between, at, vector | friction}}``."""
     node = root.get(section.name)
-    for key, spec in r.named_specs(node, section.name, section.item, section.keys):
+    specs = r.named_specs(node, section.name, section.item, section.keys)
+    for key, spec in r.parts(specs, scene.forces):
         bodies = r.acted_on(spec, key, scene, "force")
         at = r.scalar(spec.get("at"), "at")
         ok = bodies is not None
@@ -58,7 +59,8 @@ def kinetic_friction(
 def read_couples(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
     """``couples: {M: {body, moment}}``; planar, a scalar (ccw); 3D, a vector."""
     node = root.get(section.name)
-    for key, spec in r.named_specs(node, section.name, section.item, section.keys):
+    specs = r.named_specs(node, section.name, section.item, section.keys)
+    for key, spec in r.parts(specs, scene.couples):
         body = r.scalar(spec.get("body"), "body")
         if spec.get("moment") is None:
             r.error(key, f"couple {quote(key.text)} has no moment:")

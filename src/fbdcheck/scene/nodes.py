@@ -16,11 +16,13 @@ keys, that a name is plain — and :meth:`NodeReader.named_specs` walks a sectio
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
+from typing import TypeVar
 
 from ..load import BOOLEAN_WORDS, Mapping, Node, Scalar, Sequence, SourceError, cut, quote
 
 MAX_HINT_NAME = 100  # longer words get no "did you mean" (difflib is quadratic in length)
+T = TypeVar("T")
 
 
 def did_you_mean(word: str, choices: list[str] | tuple[str, ...]) -> str:
@@ -60,15 +62,47 @@ def finite_number(text: str) -> bool:
     return math.isfinite(value) and literal_error(text.strip()) is None
 
 
+def each_part(
+    items: Iterable[T], kept: list, errors: list[SourceError], dropped: list[SourceError]
+) -> Iterator[T]:
+    """Each of ``items`` read as one part of the diagram (a force, a couple): the errors
+    found reaching and reading it are its own. They move from ``errors`` to ``dropped``
+    and what it added to ``kept`` is taken out again, so that a grader can charge one bad
+    force that force rather than the file (``build_scene(..., partial=True)``).
+
+    >>> errors, dropped, kept = [], [], []
+    >>> for n in each_part([1, 2, 3], kept, errors, dropped):
+    ...     kept.append(n)
+    ...     if n == 2:
+    ...         errors.append(SourceError(2, 1, "bad"))
+    >>> kept, errors, [e.message for e in dropped]
+    ([1, 3], [], ['bad'])
+    """
+    mark, size = len(errors), len(kept)
+    for item in items:
+        yield item
+        if len(errors) > mark:
+            dropped += errors[mark:]
+            del errors[mark:], kept[size:]
+        mark, size = len(errors), len(kept)
+    dropped += errors[mark:]  # entries skipped after the last one
+    del errors[mark:]
+
+
 class NodeReader:
     """Checks the shape of nodes; every problem found is appended to :attr:`errors`."""
 
     def __init__(self) -> None:
         self.errors: list[SourceError] = []
+        self.dropped: list[SourceError] = []  # the errors of parts left out (see parts)
 
     def error(self, node: Node, message: str) -> None:
         """Record ``message`` at the line and column of ``node``."""
         self.errors.append(node.error(message))
+
+    def parts(self, items: Iterable[T], kept: list) -> Iterator[T]:
+        """Each of ``items`` read as one part of the diagram: :func:`each_part`."""
+        return each_part(items, kept, self.errors, self.dropped)
 
     def mapping(self, node: Node | None, what: str) -> Mapping | None:
         """``node`` as a mapping (an empty value is an empty mapping), or None."""

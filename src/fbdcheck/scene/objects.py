@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from ..load import Mapping, Node, Scalar
+from ..load import Mapping, Node, Scalar, SourceError
 
 INERTIAL = "N"  # the inertial frame, never declared
 CENTER = "C"  # a body's centre of mass, in moments:
@@ -156,3 +156,4 @@ class Scene:
     instant: list[tuple[Scalar, Scalar]] = field(default_factory=list)
     initial: list[tuple[Scalar, Scalar]] = field(default_factory=list)
     tolerance: Scalar | None = None
+    dropped: list[SourceError] = field(default_factory=list)  # forces/couples left out

@@ -4,9 +4,10 @@ and initial values, and the tolerance."""
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
-from ..load import Mapping, Scalar, cut, quote
+from ..load import Mapping, Node, Scalar, cut, quote
 from .objects import CENTER, ICR, Scene
 from .references import SceneReader
 
@@ -25,7 +26,10 @@ def read_unknowns(r: SceneReader, section: Section, root: Mapping, scene: Scene)
 def read_texts(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
     """``constraints:`` or ``equations:``, a list of texts (parsed in the next stage)."""
     target: list[Scalar] = getattr(scene, section.name)
-    for item in r.sequence(root.get(section.name), section.name):
+    items: Iterable[Node] = r.sequence(root.get(section.name), section.name)
+    if section.name == "equations":  # each equation is a part: one bad one costs that one
+        items = r.parts(items, target)
+    for item in items:
         s = r.scalar(item, section.item)
         if s is not None:
             target.append(s)
@@ -49,7 +53,10 @@ def read_moments(r: SceneReader, section: Section, root: Mapping, scene: Scene) 
 def read_values(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
     """``answers:``, ``instant:`` or ``initial:``, a mapping of expression -> value."""
     target: list[tuple[Scalar, Scalar]] = getattr(scene, section.name)
-    for k, v in r.entries(root.get(section.name), section.name):
+    entries: Iterable[tuple[Scalar, Node]] = r.entries(root.get(section.name), section.name)
+    if section.name == "answers":  # each answer is a part, as each equation is
+        entries = r.parts(entries, target)
+    for k, v in entries:
         s = r.scalar(v, f"{section.name}: {cut(k.text)}")
         if s is not None:
             target.append((k, s))
