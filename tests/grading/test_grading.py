@@ -272,6 +272,7 @@ def test_the_store_regrades_only_what_changed(tmp_path, monkeypatch):
     other = Grader.load(KEY, Options(jobs=2, seed="1"))  # other options: a different key
     grade(other, find_submissions([str(subs / "alice")]), store)
     assert log.read_text().split() == ["bob", "erin", "alice"]
+    store.close()
 
 
 def test_a_broken_key_or_no_submissions_exit_2(tmp_path):
@@ -326,8 +327,8 @@ def test_the_cli_keeps_its_store_beside_the_gradebook(tmp_path):
     subs = make_class(tmp_path / "subs", names={"alice": KEY_TEXT})
     out = tmp_path / "out" / "grades.csv"
     assert run("grade", KEY, subs, "-o", out).exit_code == 0
-    store = ResultStore(tmp_path / "out" / "grades.fbdcheck.sqlite")
-    assert store.db.execute("SELECT COUNT(*) FROM results").fetchone() == (1,)
+    with ResultStore(tmp_path / "out" / "grades.fbdcheck.sqlite") as store:
+        assert len(store.keys()) == 1
     first = out.read_bytes()
     assert run("grade", KEY, subs, "-o", out, "--fresh").exit_code == 0
     assert out.read_bytes() == first

@@ -40,9 +40,8 @@ def test_identical_submissions_keep_their_own_identities_after_a_stored_regrade(
             "bob": str(subs / "bob" / "hw.yaml"),
         }
         assert "alice" not in json.dumps(records[1]) and "bob" not in json.dumps(records[0])
-    store = ResultStore(tmp_path / "grades.fbdcheck.sqlite")  # beside -o
-    assert store.db.execute("SELECT COUNT(*) FROM results").fetchone()[0] == 2  # one each
-    store.close()
+    with ResultStore(tmp_path / "grades.fbdcheck.sqlite") as store:  # beside -o
+        assert len(store.keys()) == 2  # one each
 
 
 def test_a_change_to_the_code_regrades(tmp_path, monkeypatch):
@@ -50,11 +49,13 @@ def test_a_change_to_the_code_regrades(tmp_path, monkeypatch):
     out = tmp_path / "grades.csv"
     assert grade(KEY, subs, "-o", out, "-j", "1").exit_code == 0
     db = tmp_path / "grades.fbdcheck.sqlite"
-    keys = {k for (k,) in ResultStore(db).db.execute("SELECT key FROM results")}
+    with ResultStore(db) as store:
+        keys = store.keys()
     monkeypatch.setattr(store_module, "code_fingerprint", lambda: "other code")
     monkeypatch.setattr("fbdcheck.grading.batch.code_fingerprint", lambda: "other code")
     assert grade(KEY, subs, "-o", out, "-j", "1").exit_code == 0
-    after = {k for (k,) in ResultStore(db).db.execute("SELECT key FROM results")}
+    with ResultStore(db) as store:
+        after = store.keys()
     assert keys < after and len(after) == 4  # graded again under new keys
 
 
@@ -99,16 +100,19 @@ def test_written_files_respect_the_umask(tmp_path):
 
 
 def test_pyproject_settings_are_read_with_tomli_before_python_3_11(tmp_path, monkeypatch):
-    """Issue 14, item 9: on Python 3.10 [tool.fbdcheck] was silently ignored."""
+    """Issue 14, item 9: on Python 3.10 [tool.fbdcheck] was silently ignored. On 3.11 and
+    later, 3.10 is imitated (tomli is tomllib under another name); on 3.10 (.ci/pythons)
+    it is the real thing."""
     import sys
     import types
-
-    import tomllib
 
     from fbdcheck import config
 
     (tmp_path / "pyproject.toml").write_text('[tool.fbdcheck]\ncheck = "fast"\n')
-    monkeypatch.setattr(config.sys, "version_info", (3, 10, 12))
-    monkeypatch.setitem(sys.modules, "tomli", types.SimpleNamespace(**vars(tomllib)))
-    monkeypatch.setitem(sys.modules, "tomllib", None)  # as on 3.10: no tomllib to import
+    if sys.version_info >= (3, 11):
+        import tomllib
+
+        monkeypatch.setattr(config.sys, "version_info", (3, 10, 12))
+        monkeypatch.setitem(sys.modules, "tomli", types.SimpleNamespace(**vars(tomllib)))
+        monkeypatch.setitem(sys.modules, "tomllib", None)  # as on 3.10: nothing to import
     assert config.find_config(tmp_path).values == {"check": "fast"}

@@ -89,5 +89,15 @@ class ResultStore:
         )
         self.db.commit()
 
+    def keys(self) -> set[str]:
+        """The keys of every stored record."""
+        return {k for (k,) in self.db.execute("SELECT key FROM results")}
+
     def close(self) -> None:
         self.db.close()
+
+    def __enter__(self) -> ResultStore:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
