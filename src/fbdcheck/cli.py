@@ -292,6 +292,14 @@ def _gradebooks() -> dict:
 )
 @click.option("-j", "--jobs", type=click.IntRange(min=1), help="Parallel checks [all cores].")
 @click.option("--rubric", "rubric_path", type=click.Path(dir_okay=False), help="Rubric file.")
+@click.option(
+    "--file",
+    metavar="NAME",
+    help="The file to grade in each submission folder [the one named as the key, else the newest].",
+)
+@click.option(
+    "--assignment", metavar="NAME", help="The assignment column of --format canvas [key title]."
+)
 @click.option("--feedback", type=click.Path(file_okay=False), help="Write STUDENT.md here.")
 @click.option("--summary", type=click.Path(dir_okay=False), help="Class summary (.md or .json).")
 @click.option("--jsonl", type=click.Path(dir_okay=False), help="Also write JSON lines here.")

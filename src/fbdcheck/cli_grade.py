@@ -21,6 +21,7 @@ from .grading import (
     outputs,
 )
 from .grading.gradebooks import GRADEBOOKS, Gradebook, UnknownGradebook, gradebook, json_lines
+from .grading.layouts import FileChoice
 from .grading.store import default_store
 from .load import InputInvalid
 
@@ -42,8 +43,11 @@ def run_grade(key: str, arguments: list[str], o: dict) -> int:
     except OSError as exc:
         click.echo(f"fbdcheck: {exc.filename}: {exc.strerror}", err=True)
         return 2
+    choice = FileChoice(file=o.get("file") or "", key_name=Path(key).name)
     try:
-        submissions = find_submissions(arguments, exclude={Path(key).resolve()})
+        submissions = find_submissions(
+            arguments, {Path(key).resolve()}, choice, whole=book.per_submission
+        )
     except NoSubmissions as exc:
         click.echo(f"fbdcheck: {exc}", err=True)
         return 2
@@ -168,11 +172,18 @@ def write_gradebook(
         for name, text in book.documents(records, grader.columns, names):
             outputs.write_atomic(Path(output) / name, text)
         return
-    text = book.render(records, grader.columns)
+    text = book.text(records, grader.columns, assignment_name(grader, o))
     if output:
         outputs.write_atomic(output, text)
     else:
         sys.stdout.write(text)
+
+
+def assignment_name(grader: Grader, o: dict) -> str:
+    """The assignment a titled gradebook's column is named after: ``--assignment``, else
+    the key's title, else its file name."""
+    title = " ".join(grader.key.judge.mech.model.scene.title.split())
+    return o.get("assignment") or title or Path(grader.key.path).stem
 
 
 def write_html(records: list[dict], folder: Path, names: dict[str, str]) -> None:

@@ -77,7 +77,15 @@ def check_prairielearn(text, grader, record):
         assert doc["format_errors"] and "line 3, column 1" in doc["format_errors"][0]
 
 
+def check_canvas(text, grader, records):
+    rows = list(csv.reader(io.StringIO(text)))
+    assert rows[0] == ["Student", "ID", "SIS User ID", "SIS Login ID", "Section", "fbdcheck"]
+    assert rows[1] == ["Points Possible", "", "", "", "", "14"]
+    assert rows[2:] == [["alice", "", "", "", "", "14"], ["dave", "", "", "", "", ""]]
+
+
 SHAPES = {  # every registered format has its documented shape checked here
+    "canvas": check_canvas,
     "csv": check_csv,
     "jsonl": check_jsonl,
     "gradescope": check_gradescope,

@@ -11,7 +11,7 @@ from __future__ import annotations
 import functools
 from collections import Counter
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from html import escape
 from pathlib import Path
 from typing import SupportsFloat
@@ -236,8 +236,11 @@ def assign_identities(records: list[dict], submissions: list[Submission]) -> lis
     The layout (folder or file name) names each submission. A ``student:`` field in the
     file renames it, unless the layout gives that name to another submission or another
     file claims it too: then the row keeps its layout name and its ``note`` says so.
-    Submissions the layout names alike (a glob's ``hw3``) are told apart by their paths.
+    Submissions the layout names alike (a glob's ``hw3``) are told apart by their LMS ids
+    where those differ, else by their paths. Each record gets what the layout knows of its
+    submission (:func:`layout_fields`).
     """
+    records = [layout_fields(r, s) for r, s in zip(records, submissions, strict=True)]
     layout = Counter(s.student for s in submissions)
     claims = Counter(
         r["student"] for r, s in zip(records, submissions, strict=True) if r["student"] != s.student
@@ -258,19 +261,40 @@ def assign_identities(records: list[dict], submissions: list[Submission]) -> lis
             named.append({**r, "note": _joined(r, note)})
     # names the layout gives several submissions (a glob's hw3): each with its path
     count = Counter(r["student"] for r in named)
+    ids = Counter((r["student"], r.get("id", "")) for r in named)
     used = {name for name, n in count.items() if n == 1}
     for i in sorted(range(len(named)), key=lambda i: named[i]["path"]):
         r = named[i]
         if count[r["student"]] > 1:
-            name, k = f"{r['student']} ({r['path']})", 1
+            own = r.get("id") if ids[r["student"], r.get("id", "")] == 1 else None
+            label = own or r["path"]  # two Canvas users of one login: smithjohn (12345)
+            name, k = f"{r['student']} ({label})", 1
             while name in used:  # only a name made up to clash, or one path given twice
                 k += 1
-                name = f"{r['student']} ({r['path']}) #{k}"
+                name = f"{r['student']} ({label}) #{k}"
             used.add(name)
             named[i] = _renamed(
                 r, name, f"{count[r['student']]} submissions are named {r['student']!r}"
             )
     return sorted(named, key=lambda r: (r["student"], r["path"]))
+
+
+def layout_fields(record: dict, submission: Submission) -> dict:
+    """The record with what the layout knows of its submission: how its file or name was
+    chosen (its ``note``), the LMS's ``id`` of the student (``id_kind`` ``canvas``: the
+    Canvas user id; ``gradescope``: the SIDs, joined by ``, `` for a group) and the
+    ``submitters`` Gradescope's metadata names."""
+    extra: dict = {}
+    if submission.note:
+        extra["note"] = _joined(record, submission.note)
+    sids = [p.sid for p in submission.submitters if p.sid]
+    if submission.canvas_id:
+        extra.update(id=submission.canvas_id, id_kind="canvas")
+    elif sids:
+        extra.update(id=", ".join(sids), id_kind="gradescope")
+    if submission.submitters:
+        extra["submitters"] = [asdict(p) for p in submission.submitters]
+    return {**record, **extra} if extra else record
 
 
 def _renamed(record: dict, student: str, note: str) -> dict:

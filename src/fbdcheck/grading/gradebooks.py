@@ -19,8 +19,12 @@ from dataclasses import dataclass
 from ..report.markdown import escape_text
 from .outputs import cell, dump, feedback_markdown, number, part_max
 
-Render = Callable[[list[dict], list[str]], str]
-"""``(records, rubric columns) -> the text of one file``."""
+Render = Callable[..., str]
+"""``(records, rubric columns) -> the text of one file``; a ``titled`` gradebook's takes
+the assignment's name too."""
+CANVAS_COLUMNS = ["Student", "ID", "SIS User ID", "SIS Login ID", "Section"]
+"""The student columns Canvas's gradebook import reads, in its order."""
+POINTS_POSSIBLE = "Points Possible"
 
 
 class UnknownGradebook(ValueError):
@@ -36,6 +40,13 @@ class Gradebook:
     render: Render  # a per-submission gradebook is given one record at a time
     per_submission: bool = False  # one document per submission (an LMS results.json)
     extension: str = ".json"  # of each submission's document in the -o folder
+    titled: bool = False  # a column is named after the assignment (--assignment)
+
+    def text(self, records: list[dict], columns: list[str], assignment: str) -> str:
+        """The gradebook of ``records``; ``assignment`` names a titled one's column."""
+        if self.titled:
+            return self.render(records, columns, assignment)
+        return self.render(records, columns)
 
     def documents(
         self, records: list[dict], columns: list[str], names: dict[str, str]
@@ -55,6 +66,25 @@ def gradebook_csv(records: list[dict], columns: list[str]) -> str:
         parts = [number(r["parts"][c]) if c in r["parts"] else "" for c in columns]
         texts = [cell(r[k]) for k in ("status", "reason")] + [cell(r.get("note", ""))]
         w.writerow([cell(r["student"]), number(r["score"]), number(r["max"]), *parts, *texts])
+    return out.getvalue()
+
+
+def canvas_gradebook(records: list[dict], columns: list[str], assignment: str = "fbdcheck") -> str:
+    """Canvas's gradebook import: Student, ID (the Canvas user id), SIS User ID (a Gradescope
+    SID), SIS Login ID, Section, then one column named after the assignment; a Points
+    Possible row; a row per student (per member of a group) with the score, empty for an
+    ungradable submission (Canvas then leaves its grade as it is)."""
+    out = io.StringIO()
+    w = csv.writer(out, lineterminator="\n")
+    w.writerow([*CANVAS_COLUMNS, cell(assignment)])
+    most = max((r["max"] for r in records), default=0)
+    w.writerow([POINTS_POSSIBLE, "", "", "", "", number(most)])
+    for r in records:
+        score = number(r["score"]) if r["status"] == "graded" else ""
+        canvas_id = r.get("id", "") if r.get("id_kind") == "canvas" else ""
+        people = [(p["name"] or p["email"] or p["sid"], p["sid"]) for p in r.get("submitters", [])]
+        for name, sid in people or [(r["student"], "")]:
+            w.writerow([cell(name), cell(canvas_id), cell(sid), "", "", score])
     return out.getvalue()
 
 
@@ -131,6 +161,12 @@ GRADEBOOKS: dict[str, Gradebook] = {
     for book in (
         Gradebook("csv", "a CSV gradebook: one row per student", gradebook_csv),
         Gradebook("jsonl", "JSON lines: one record per student, with its report", json_lines),
+        Gradebook(
+            "canvas",
+            "a CSV for Canvas's gradebook import: one assignment column (--assignment)",
+            canvas_gradebook,
+            titled=True,
+        ),
         Gradebook(
             "gradescope",
             "Gradescope's autograder results.json",

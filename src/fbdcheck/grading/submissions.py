@@ -1,10 +1,18 @@
 """Find the submissions: files, folders and globs, in the layouts LMS exports use.
 
 - a file: the student is the file's name (``alice.yaml`` → ``alice``);
-- a folder of files: one submission per file (Canvas names files per student);
-- a folder of folders, each holding one problem file (Gradescope and Canvas
-  exports): the student is the folder's name;
-- a glob (``subs/*/hw3.yaml``): each match, as a file.
+- a folder of files: one submission per file (Canvas names files per student), except
+  that Canvas's export names (``smithjohn_12345_67890_hw3.yaml``) are one submission per
+  Canvas user, the student ``smithjohn`` with the id ``12345``;
+- a folder of folders (Gradescope and Canvas exports): one submission per folder, the
+  student the folder's name, or the submitters ``submission_metadata.yml`` names;
+- a glob (``subs/*/hw3.yaml``): each match, as a file;
+- with a per-submission format (``whole``), one folder given alone that holds a YAML
+  file itself (Gradescope's ``/autograder/submission``, PrairieLearn's
+  ``/grade/student``): that folder is one submission.
+
+A submission holding several YAML files is graded on one (``layouts.choose``), and its
+note says which was graded and which were ignored. Metadata files are never graded.
 
 A ``student:`` field in the file, if present, names the student instead (unless
 the layout gives that name to another submission: ``batch.assign_identities``).
@@ -23,12 +31,25 @@ import glob
 import os
 import stat
 from collections.abc import Set as AbstractSet
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from ..load import MAX_FILE_BYTES
+from .layouts import (
+    ANY_FILE,
+    MAX_METADATA_BYTES,
+    METADATA_NAMES,
+    SUFFIXES,
+    Candidate,
+    FileChoice,
+    MetadataUntrusted,
+    Submitter,
+    canvas_name,
+    choose,
+    gradescope_submitters,
+    group_name,
+)
 
-SUFFIXES = (".yaml", ".yml")
 SYSTEM_ROOTS = ("/proc", "/sys", "/dev")  # pseudo-file systems: never read as submissions
 OUTSIDE = "the file is a symbolic link leading outside the submission's folder; it is not followed"
 OUTSIDE_FOLDER = (
@@ -41,6 +62,9 @@ class Submission:
     student: str
     path: str
     refused: str = ""  # why the file is not read (a link leading outside, a FIFO, ...)
+    note: str = ""  # how its file or its name was chosen, for the record's note
+    canvas_id: str = ""  # the Canvas user id its Canvas file name gives
+    submitters: tuple[Submitter, ...] = ()  # who Gradescope's metadata says submitted it
 
 
 class NoSubmissions(ValueError):
@@ -150,7 +174,7 @@ def _walk(folder: Path, root: Path) -> list[tuple[Path, str]]:
                 # are; outside it, it may hold anything (another assignment's key)
                 if not Path(os.path.realpath(path)).is_relative_to(root):
                     found.append((path, OUTSIDE_FOLDER))
-            elif entry.name.endswith(SUFFIXES):
+            elif entry.name.endswith(SUFFIXES) and entry.name not in METADATA_NAMES:
                 found.append((path, refusal(path, root)))
     return found
 
@@ -167,38 +191,28 @@ def _glob_root(argument: str) -> Path:
 
 
 def find_submissions(
-    arguments: list[str], exclude: AbstractSet[Path] = frozenset()
+    arguments: list[str],
+    exclude: AbstractSet[Path] = frozenset(),
+    choice: FileChoice = ANY_FILE,
+    whole: bool = False,
 ) -> list[Submission]:
     """The submissions named by files, folders and globs, sorted by student.
 
     ``exclude`` leaves out files such as the key itself, if it sits among them (a link
     to the key is refused, not left out). A file given twice is one submission.
+    ``choice`` picks the file of a submission holding several. ``whole`` (a gradebook of
+    one document per submission): a single folder argument holding a YAML file itself
+    is one submission, as on Gradescope and PrairieLearn.
     """
     found: list[Submission] = []
     for argument in arguments:
         path = Path(argument)
         if path.is_dir():
-            root = path.resolve()
-            files = [
-                (p, r)
-                for p, r in _walk(path, root)
-                if r or p.is_symlink() or p.resolve() not in exclude
-            ]
-            per_folder: dict[str, list[tuple[Path, str]]] = {}
-            for f, refused in files:
-                parts = f.relative_to(path).parts
-                per_folder.setdefault(parts[0] if len(parts) > 1 else "", []).append((f, refused))
-            for folder, group in per_folder.items():
-                for f, refused in group:
-                    rel = f.relative_to(path)
-                    if folder and len(group) == 1:
-                        student = folder
-                    else:
-                        student = str(rel.with_suffix("") if rel.suffix in SUFFIXES else rel)
-                    found.append(Submission(student, str(f), _link_to_key(f, refused, exclude)))
+            one = whole and len(arguments) == 1 and _holds_yaml(path, exclude)
+            found += _folder(path, exclude, choice, one)
         elif os.path.lexists(path) and not glob.has_magic(argument):
             refused = refusal(path, Path(os.path.realpath(path.parent)))
-            found.append(Submission(path.stem, str(path), _link_to_key(path, refused, exclude)))
+            found.append(_file(path, _link_to_key(path, refused, exclude)))
         elif glob.has_magic(argument):
             root = Path(os.path.realpath(_glob_root(argument)))
             for m in sorted(Path(m) for m in glob.glob(argument, recursive=True)):
@@ -207,11 +221,146 @@ def find_submissions(
                 refused = refusal(m, root)
                 if not refused and not Path(os.path.realpath(m)).is_relative_to(root):
                     refused = "the file is behind a symbolic link leading outside the folder"
-                found.append(Submission(m.stem, str(m), _link_to_key(m, refused, exclude)))
+                found.append(_file(m, _link_to_key(m, refused, exclude)))
         else:
             raise NoSubmissions(f"{argument}: no such file or folder")
+    found = [s for s in found if Path(s.path).name not in METADATA_NAMES]  # never graded
     unique = {os.path.normpath(os.path.abspath(s.path)): s for s in reversed(found)}
     return sorted(unique.values(), key=lambda s: (s.student, s.path))
+
+
+def _holds_yaml(folder: Path, exclude: AbstractSet[Path]) -> bool:
+    """Whether a YAML file (not a metadata file, not an excluded one such as the key) sits
+    in ``folder`` itself."""
+    try:
+        entries = list(os.scandir(folder))
+    except OSError:
+        return False
+    return any(
+        e.name.endswith(SUFFIXES)
+        and e.name not in METADATA_NAMES
+        and (e.is_symlink() or Path(e.path).resolve() not in exclude)
+        for e in entries
+    )
+
+
+def _file(path: Path, refused: str) -> Submission:
+    """A file given on its own: the student is its name, or the Canvas user it names."""
+    canvas = canvas_name(path.name)
+    if canvas is not None:
+        return Submission(canvas.login, str(path), refused, canvas_id=canvas.user_id)
+    return Submission(path.stem, str(path), refused)
+
+
+def _folder(
+    path: Path, exclude: AbstractSet[Path], choice: FileChoice, one: bool
+) -> list[Submission]:
+    """The submissions of a folder argument: one per file in it (per Canvas user for
+    Canvas names), one per folder in it; or, ``one``, the folder itself."""
+    root = path.resolve()
+    files = [
+        (p, _link_to_key(p, r, exclude))
+        for p, r in _walk(path, root)
+        if r or p.is_symlink() or p.resolve() not in exclude
+    ]
+    if one:
+        name = Path(os.path.abspath(path)).name or str(path)
+        return [_grouped(name, path, files, choice)] if files else []
+    per_folder: dict[str, list[tuple[Path, str]]] = {}
+    for f, refused in files:
+        parts = f.relative_to(path).parts
+        per_folder.setdefault(parts[0] if len(parts) > 1 else "", []).append((f, refused))
+    metadata, untrusted = _metadata(path, root)
+    found = _flat(per_folder.pop("", []), metadata, choice)
+    for folder, group in per_folder.items():
+        sub = _grouped(folder, path / folder, group, choice)
+        found.append(_named(sub, folder, metadata, untrusted))
+    return found
+
+
+def _flat(
+    files: list[tuple[Path, str]], metadata: dict[str, tuple[Submitter, ...]], choice: FileChoice
+) -> list[Submission]:
+    """The submissions of the files directly in a folder argument: one each, except that
+    a Canvas user's files are one submission (the Canvas login, with its user id)."""
+    found: list[Submission] = []
+    canvas: dict[str, list[tuple[Path, str]]] = {}
+    for f, refused in files:
+        name = canvas_name(f.name)
+        if name is not None:
+            canvas.setdefault(name.user_id, []).append((f, refused))
+        else:
+            sub = Submission(f.stem if f.suffix in SUFFIXES else f.name, str(f), refused)
+            found.append(_named(sub, f.name, metadata, ""))
+    for group in canvas.values():
+        first = min(group)[0]
+        login = canvas_name(first.name)
+        assert login is not None
+        found.append(_grouped(login.login, first.parent, group, choice, home=first))
+    return found
+
+
+def _grouped(
+    student: str,
+    folder: Path,
+    files: list[tuple[Path, str]],
+    choice: FileChoice,
+    home: Path | None = None,
+) -> Submission:
+    """One submission of ``files``, the YAML files of one submission in ``folder``: the one
+    :func:`layouts.choose` picks, with the note naming the others. Where ``--file`` names
+    none of them, it is refused, its path ``home`` (the folder unless it holds others)."""
+    candidates = [Candidate(f, r, str(f.relative_to(folder)), _mtime(f)) for f, r in files]
+    chosen, note = choose(candidates, choice)
+    if chosen is None:
+        return Submission(student, str(home or folder), refused=note)
+    canvas = canvas_name(chosen.path.name)
+    canvas_id = canvas.user_id if canvas is not None else ""
+    return Submission(student, str(chosen.path), chosen.refused, note, canvas_id)
+
+
+def _mtime(path: Path) -> int:
+    """A file's modification time in ns, of the link itself for a link (0 if unknown)."""
+    try:
+        return os.lstat(path).st_mtime_ns
+    except OSError:
+        return 0
+
+
+def _metadata(folder: Path, root: Path) -> tuple[dict[str, tuple[Submitter, ...]], str]:
+    """The submitters Gradescope's ``submission_metadata.yml`` at the top of ``folder``
+    names per entry, and why it is not used ("" if it is, or if there is none)."""
+    for name in METADATA_NAMES:
+        path = folder / name
+        if not os.path.lexists(path):
+            continue
+        try:
+            if refused := refusal(path, root):
+                raise SubmissionRefused(refused)
+            return gradescope_submitters(read_submission(path, MAX_METADATA_BYTES)), ""
+        except (SubmissionRefused, MetadataUntrusted) as exc:
+            return {}, f"{name} is not used: {exc}"
+    return {}, ""
+
+
+def _named(
+    sub: Submission, entry: str, metadata: dict[str, tuple[Submitter, ...]], untrusted: str
+) -> Submission:
+    """``sub`` named by the submitters the metadata gives its entry (a folder or a file
+    at the top of the export), or noting why it keeps its layout name."""
+    submitters = metadata.get(entry) or metadata.get(Path(entry).stem if entry else "", ())
+    if submitters:
+        return replace(sub, student=group_name(submitters), submitters=submitters)
+    if untrusted:
+        return replace(sub, note=_and(sub.note, f"named by its folder: {untrusted}"))
+    if metadata:
+        why = f"named by its folder: {METADATA_NAMES[0]} names no submitter for {entry!r}"
+        return replace(sub, note=_and(sub.note, why))
+    return sub
+
+
+def _and(note: str, more: str) -> str:
+    return "; ".join(filter(None, [note, more]))
 
 
 def _link_to_key(path: Path, refused: str, exclude: AbstractSet[Path]) -> str:
