@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import os
 import sys
+from contextlib import nullcontext
 from pathlib import Path
 
 import click
 
-from .derivation import KeyInvalid
 from .grading import (
     Grader,
     Limits,
@@ -17,31 +17,25 @@ from .grading import (
     ResultStore,
     Submission,
     find_submissions,
-    grade,
     outputs,
 )
+from .grading.batch import Runner, graded, run_here
 from .grading.gradebooks import GRADEBOOKS, Gradebook, UnknownGradebook, gradebook, json_lines
 from .grading.layouts import FileChoice
+from .grading.spool import Records
 from .grading.store import default_store
 from .load import InputInvalid
+from .results import KeyInvalid
 
 
 def run_grade(key: str, arguments: list[str], o: dict) -> int:
     """``fbdcheck grade KEY ARGUMENTS...`` with the options ``o`` (by parameter name):
     grade every submission and write the outputs; the exit status."""
     book = chosen_gradebook(o)
-    try:
-        grader = Grader.load(key, grading_options(o), o["rubric_path"])
-    except KeyInvalid as exc:
-        for e in exc.result.errors:
-            click.echo(f"fbdcheck: the key: {e.format(key)}", err=True)
-        return 2
-    except InputInvalid as exc:  # the rubric file
-        for e in exc.errors:
-            click.echo(f"fbdcheck: the rubric: {e.format(o['rubric_path'])}", err=True)
-        return 2
-    except OSError as exc:
-        click.echo(f"fbdcheck: {exc.filename}: {exc.strerror}", err=True)
+    path = store_path(o)
+    with ResultStore(path) if Path(path).is_file() else nullcontext() as known:
+        grader = load_grader(key, o, known)  # not derived if the store knows the key
+    if grader is None:
         return 2
     choice = FileChoice(file=o.get("file") or "", key_name=Path(key).name)
     try:
@@ -55,11 +49,26 @@ def run_grade(key: str, arguments: list[str], o: dict) -> int:
         click.echo("fbdcheck: no submissions found (*.yaml, *.yml)", err=True)
         return 2
     require_output(book, o["output"], len(submissions))  # before any grading
-    records = grade_all(grader, submissions, o)
-    write_outputs(records, grader, o, len(submissions))
-    graded = sum(r["status"] == "graded" for r in records)
+    with ResultStore(path) as store, grade_all(grader, submissions, o, store) as records:
+        write_outputs(records, grader, o, len(submissions))
+        graded = sum(r["status"] == "graded" for r in records.identities)
     click.echo(f"fbdcheck: {graded} of {len(records)} submissions graded", err=True)
     return 0
+
+
+def load_grader(key: str, o: dict, store: ResultStore | None) -> Grader | None:
+    """The key and the rubric, ready to grade; None (each error said) if either is unusable."""
+    try:
+        return Grader.load(key, grading_options(o), o["rubric_path"], store)
+    except KeyInvalid as exc:
+        for e in exc.result.errors:
+            click.echo(f"fbdcheck: the key: {e.format(key)}", err=True)
+    except InputInvalid as exc:  # the rubric file
+        for e in exc.errors:
+            click.echo(f"fbdcheck: the rubric: {e.format(o['rubric_path'])}", err=True)
+    except OSError as exc:
+        click.echo(f"fbdcheck: {exc.filename}: {exc.strerror}", err=True)
+    return None
 
 
 def chosen_gradebook(o: dict) -> Gradebook:
@@ -90,21 +99,22 @@ def grading_options(o: dict) -> Options:
         limits=Limits(o["submission_time_limit"], o["memory_limit"]),
         jobs=o["jobs"] or os.cpu_count() or 1,
         html=bool(o["html"]),
+        images=o.get("fmt") == "prairielearn",  # its results.json shows the diagram
     )
 
 
-def grade_all(grader: Grader, submissions: list[Submission], o: dict) -> list[dict]:
-    """Every submission's record: on the cluster, or here with the store and a progress bar."""
+def grade_all(
+    grader: Grader, submissions: list[Submission], o: dict, store: ResultStore
+) -> Records:
+    """Every submission's record (on disk: close them), from the store where unchanged, the
+    rest graded on the cluster or here; with a progress bar."""
+    runner: Runner = run_here
     if o["scheduler"]:
-        from .grading.cluster import grade_on_cluster
+        from .grading.cluster import on_cluster
 
-        return grade_on_cluster(o["scheduler"], grader, submissions)
-    store = ResultStore(store_path(o))
-    try:
-        with progress_bar(len(submissions)) as advance:
-            return grade(grader, submissions, store, advance, fresh=o["fresh"])
-    finally:
-        store.close()
+        runner = on_cluster(o["scheduler"])
+    with progress_bar(len(submissions)) as advance:
+        return graded(grader, submissions, store, advance, o["fresh"], runner)
 
 
 def store_path(o: dict) -> str:
@@ -143,9 +153,10 @@ class progress_bar:
         self.progress.stop()
 
 
-def write_outputs(records: list[dict], grader: Grader, o: dict, count: int) -> None:
-    """Every output asked for: the gradebook, JSON lines, feedback, the summary, HTML."""
-    names = outputs.file_names([r["student"] for r in records])  # one file per student
+def write_outputs(records: Records, grader: Grader, o: dict, count: int) -> None:
+    """Every output asked for: the gradebook, JSON lines, feedback, the summary, HTML; each
+    written as its records are read, one at a time."""
+    names = outputs.file_names(records.students)  # one file per student
     write_gradebook(records, grader, o, names, count)
     if o["jsonl"]:
         outputs.write_atomic(o["jsonl"], json_lines(records))
@@ -162,7 +173,7 @@ def write_outputs(records: list[dict], grader: Grader, o: dict, count: int) -> N
 
 
 def write_gradebook(
-    records: list[dict], grader: Grader, o: dict, names: dict[str, str], count: int
+    records: Records, grader: Grader, o: dict, names: dict[str, str], count: int
 ) -> None:
     """The ``--format`` gradebook to ``-o`` (stdout without): one file, or with several
     submissions a folder of one document each for a per-submission gradebook."""
@@ -172,21 +183,20 @@ def write_gradebook(
         for name, text in book.documents(records, grader.columns, names):
             outputs.write_atomic(Path(output) / name, text)
         return
-    text = book.text(records, grader.columns, assignment_name(grader, o))
+    chunks = book.chunks(records, grader.columns, assignment_name(grader, o))
     if output:
-        outputs.write_atomic(output, text)
+        outputs.write_atomic(output, chunks)
     else:
-        sys.stdout.write(text)
+        sys.stdout.writelines(chunks)
 
 
 def assignment_name(grader: Grader, o: dict) -> str:
     """The assignment a titled gradebook's column is named after: ``--assignment``, else
     the key's title, else its file name."""
-    title = " ".join(grader.key.judge.mech.model.scene.title.split())
-    return o.get("assignment") or title or Path(grader.key.path).stem
+    return o.get("assignment") or " ".join(grader.title.split()) or Path(grader.key_path).stem
 
 
-def write_html(records: list[dict], folder: Path, names: dict[str, str]) -> None:
+def write_html(records: Records, folder: Path, names: dict[str, str]) -> None:
     """Each student's page (``STUDENT.html``) and the class page (``index.html``)."""
     from .report.html import class_page
 

@@ -39,6 +39,9 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
 
+DEFAULT_TIME_LIMIT = 5.0  # seconds per equation, answer or sufficiency test
+DEFAULT_BUDGET = 60.0
+"""Seconds for everything done with one file: reading, deriving, judging, feedback."""
 REPEAT = 0.05
 """Seconds between alarms once a deadline has passed (until the code gives up)."""
 

@@ -11,17 +11,15 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from .deadline import OutOfTime, limit
+from .deadline import DEFAULT_BUDGET, OutOfTime, limit
 from .load import InputInvalid, OutOfTimeError, SourceError, read_problem_file
 from .mechanics import build_model, derive
-from .results import FileResult
+from .results import FileResult, KeyInvalid
 from .scene import build_scene
 from .verdicts import Judge
 from .verdicts.judge import DEFAULT_TIME_LIMIT
 
 DERIVATION_TIME_FACTOR = 4  # the scene's derivation may take this many per-equation limits
-DEFAULT_BUDGET = 60.0
-"""Seconds for everything done with one file: reading, deriving, judging, feedback."""
 
 
 def derive_file(
@@ -62,14 +60,6 @@ class Key:
 
     path: str
     judge: Judge
-
-
-class KeyInvalid(Exception):
-    """The key itself cannot be checked; ``result`` says why (file, line, column)."""
-
-    def __init__(self, result: FileResult):
-        super().__init__(f"the key {result.path} is not valid")
-        self.result = result
 
 
 def load_key(

@@ -9,11 +9,14 @@ from __future__ import annotations
 
 import enum
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
-from .feedback import Diagnosis
+from .feedback.kinds import Diagnosis
 from .load import SourceError
-from .mechanics import DegreesOfFreedom
-from .mechanics.model import Model
+
+if TYPE_CHECKING:  # annotations only: reading a result needs no mechanics (nor sympy)
+    from .mechanics import DegreesOfFreedom
+    from .mechanics.model import Model
 
 
 class ProblemKind(enum.Enum):
@@ -124,3 +127,11 @@ def status_of(result: FileResult) -> str:
         or (result.key is not None and result.key.diagram)
     )
     return "fail" if mistakes else "pass"
+
+
+class KeyInvalid(Exception):
+    """The key itself cannot be checked; ``result`` says why (file, line, column)."""
+
+    def __init__(self, result: FileResult):
+        super().__init__(f"the key {result.path} is not valid")
+        self.result = result

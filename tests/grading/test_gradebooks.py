@@ -104,7 +104,7 @@ def test_every_registered_format_has_a_shape_test():
 @pytest.mark.parametrize("name", sorted(n for n, b in GRADEBOOKS.items() if not b.per_submission))
 def test_a_class_gradebook_renders_every_record(graded, name):
     grader, records = graded
-    text = GRADEBOOKS[name].render(
+    text = GRADEBOOKS[name].text(
         sorted(records.values(), key=lambda r: r["student"]), grader.columns
     )
     SHAPES[name](text, grader, records)
@@ -115,11 +115,11 @@ def test_a_class_gradebook_renders_every_record(graded, name):
 def test_a_per_submission_gradebook_renders_each_record(graded, name, student):
     grader, records = graded
     book = GRADEBOOKS[name]
-    SHAPES[name](book.render([records[student]], grader.columns), grader, records[student])
+    SHAPES[name](book.text([records[student]], grader.columns), grader, records[student])
     names = outputs.file_names(sorted(records))
     documents = dict(book.documents(list(records.values()), grader.columns, names))
     assert sorted(documents) == ["alice.json", "dave.json"]
-    assert documents[f"{student}.json"] == book.render([records[student]], grader.columns)
+    assert documents[f"{student}.json"] == book.text([records[student]], grader.columns)
 
 
 def test_the_lms_formats_write_one_document_per_submission():
@@ -156,7 +156,7 @@ def test_several_submissions_without_a_folder_exit_2_before_any_grading(tmp_path
     def no_grading(*args, **kwargs):
         raise AssertionError("graded before the usage error")
 
-    monkeypatch.setattr(cli_grade, "grade", no_grading)
+    monkeypatch.setattr(cli_grade, "graded", no_grading)
     start = time.monotonic()
     result = CliRunner().invoke(main, ["grade", str(KEY), str(subs), "--format", fmt])
     assert result.exit_code == 2, result.output

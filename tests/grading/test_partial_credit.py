@@ -4,6 +4,7 @@ usual. Only a file that cannot be read as a scene at all is ungradable."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import re
 
@@ -115,7 +116,7 @@ def test_what_a_file_says_is_stored_and_running_out_of_time_is_not(incline, tmp_
     assert all(isinstance(e, OutOfTimeError) for e in too_large(TimeoutError("slow")))
     assert storable(answer_for(incline, tmp_path, "title: x\nbodies: [\n"))
     assert storable(answer_for(incline, tmp_path, INCLINE.read_text().replace(*TYPO)))
-    slow = Grader(incline.key, incline.key_bytes, incline.rubric, Options(budget=1e-6))
+    slow = dataclasses.replace(incline, options=Options(budget=1e-6))
     late = answer_for(slow, tmp_path, INCLINE.read_text())
     assert "ungradable" in late and not storable(late)  # the machine was busy: grade again
 

@@ -11,13 +11,16 @@ from __future__ import annotations
 
 import functools
 from fractions import Fraction
-
-import sympy
+from typing import TYPE_CHECKING
 
 from ..deadline import OutOfTime, limit
-from ..mechanics.mistakes import Mistake
-from ..mechanics.newton_euler import ReferenceEquation
 from .kinds import REGISTRY, Diagnosis, declare, diagnosis
+
+if TYPE_CHECKING:  # the registry needs neither mechanics nor sympy: a rubric reads it
+    import sympy
+
+    from ..mechanics.mistakes import Mistake
+    from ..mechanics.newton_euler import ReferenceEquation
 
 HALF, QUARTER = Fraction(1, 2), Fraction(1, 4)
 
@@ -26,6 +29,8 @@ __all__ = ["KINDS", "REGISTRY", "Diagnosis", "describe", "show", "simple", "sum_
 
 def show(expr: sympy.Expr) -> str:
     """An expression in the input syntax: ``3*R^2*m*theta''/2``."""
+    import sympy
+
     return sympy.sstr(expr).replace("**", "^")
 
 
@@ -33,6 +38,8 @@ def show(expr: sympy.Expr) -> str:
 def simple(expr: sympy.Expr) -> sympy.Expr:
     """A term as short as a brief trigsimp makes it (a student reads it); remembered, since a
     key's mistakes are described again for every submission graded against it."""
+    import sympy
+
     try:
         with limit(0.5):
             return sympy.factor(sympy.trigsimp(sympy.expand(expr)))

@@ -5,13 +5,32 @@ After the report stage: it checks submissions (check), serializes the results
 :data:`GRADEBOOKS`). The CLI adds the progress bar.
 """
 
-from .batch import Grader, Options, grade
-from .gradebooks import GRADEBOOKS, Gradebook
-from .isolation import Limits
-from .rubric import Rubric
-from .store import ResultStore
-from .submissions import NoSubmissions, Submission, find_submissions
+from __future__ import annotations
 
+import importlib
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from .batch import Grader, Options, grade
+    from .gradebooks import GRADEBOOKS, Gradebook
+    from .isolation import Limits
+    from .rubric import Rubric
+    from .store import ResultStore
+    from .submissions import NoSubmissions, Submission, find_submissions
+
+_HOMES = {
+    "Grader": "batch",
+    "Options": "batch",
+    "grade": "batch",
+    "GRADEBOOKS": "gradebooks",
+    "Gradebook": "gradebooks",
+    "Limits": "isolation",
+    "Rubric": "rubric",
+    "ResultStore": "store",
+    "NoSubmissions": "submissions",
+    "Submission": "submissions",
+    "find_submissions": "submissions",
+}
 __all__ = [
     "GRADEBOOKS",
     "Gradebook",
@@ -25,3 +44,11 @@ __all__ = [
     "find_submissions",
     "grade",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    """Each name from its module, imported when first used: ``fbdcheck --help`` and a
+    regrade served from the store import only what they use."""
+    if name in _HOMES:
+        return getattr(importlib.import_module(f".{_HOMES[name]}", __name__), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

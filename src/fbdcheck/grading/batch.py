@@ -9,26 +9,31 @@ Unchanged submissions are taken from the result store.
 from __future__ import annotations
 
 import functools
+import time
 from collections import Counter
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import asdict, dataclass, field
 from html import escape
 from pathlib import Path
-from typing import SupportsFloat
+from typing import TYPE_CHECKING, SupportsFloat
 
 from .. import __version__
-from ..check import check_file
-from ..derivation import DEFAULT_BUDGET, Key, load_key
+from ..deadline import DEFAULT_BUDGET, DEFAULT_TIME_LIMIT
 from ..feedback.wording import describe
-from ..load import OutOfTimeError
+from ..load import InputInvalid, OutOfTimeError, read_problem_file
 from ..report.html import file_page
 from ..report.jsondoc import file_document
-from ..results import ProblemKind
-from ..verdicts.judge import DEFAULT_TIME_LIMIT
+from ..results import FileResult, KeyInvalid, ProblemKind
+from ..scene import Scene, build_scene
+from .images import Diagram, draw_diagram
 from .isolation import Limits, run_isolated
 from .rubric import Rubric, part_names, read_rubric, rubric_from, score
+from .spool import Records, RecordSpool
 from .store import ResultStore, code_fingerprint, digest, storable
 from .submissions import Submission, SubmissionRefused, read_submission
+
+if TYPE_CHECKING:  # the derivation is imported where a submission is graded, not before
+    from ..derivation import Key
 
 Progress = Callable[[int, int], None]
 # what a child writes for the student and the path; record() puts the submission's own
@@ -46,10 +51,16 @@ class Options:
     limits: Limits = field(default_factory=Limits)  # per submission
     jobs: int = 1
     html: bool = False  # make each student's HTML report too
+    images: bool = False  # draw each graded submission's diagram (an answer's "svg")
 
     def digest(self) -> str:
         return digest(
-            self.mode, self.seed, repr(self.time_limit), repr(self.budget), str(self.html)
+            self.mode,
+            self.seed,
+            repr(self.time_limit),
+            repr(self.budget),
+            str(self.html),
+            str(self.images),
         )
 
 
@@ -58,27 +69,75 @@ def rounded(x: SupportsFloat) -> float:
     return round(float(x), 6)
 
 
+@dataclass(frozen=True)
+class KeySummary:
+    """What the gradebooks need of a derived key: its columns and its points. Stored
+    (``ResultStore.put_summary``), so that a regrade served wholly from the store does not
+    derive the key at all."""
+
+    columns: list[str]
+    max: float
+
+
 @dataclass
 class Grader:
-    """A key with its rubric, ready to grade any number of submissions."""
+    """A key with its rubric, ready to grade any number of submissions. The key is derived
+    when a submission needs it (:attr:`key`): not at all for a regrade whose records are
+    all stored."""
 
-    key: Key
+    key_path: str
     key_bytes: bytes
     rubric: Rubric
     options: Options
     rubric_bytes: bytes | None = None  # a rubric file's bytes (None: from the key)
+    title: str = ""  # the key's title
+    summary: KeySummary | None = None
+    derived: Key | None = None
 
     @classmethod
-    def load(cls, key_path: str | Path, options: Options, rubric_path: str | Path | None = None):
-        key = load_key(key_path, options.time_limit, options.seed, options.mode, options.budget)
-        if rubric_path is not None:
-            rubric = read_rubric(rubric_path)
-        else:
-            rubric = rubric_from(key.judge.mech.model.scene.rubric)
+    def load(
+        cls,
+        key_path: str | Path,
+        options: Options,
+        rubric_path: str | Path | None = None,
+        store: ResultStore | None = None,
+    ) -> Grader:
+        """Read the key and the rubric (:class:`KeyInvalid`, ``InputInvalid``), and derive
+        the key unless ``store`` has its summary from an earlier run of this very code (a
+        regrade served wholly from the store then never derives it)."""
+        scene = _key_scene(key_path)
+        rubric = read_rubric(rubric_path) if rubric_path is not None else rubric_from(scene.rubric)
         rubric_bytes = Path(rubric_path).read_bytes() if rubric_path is not None else None
-        grader = cls(key, Path(key_path).read_bytes(), rubric, options, rubric_bytes)
-        grader.warm()
+        key_bytes = Path(key_path).read_bytes()
+        grader = cls(str(key_path), key_bytes, rubric, options, rubric_bytes, scene.title)
+        grader.summary = store.summary(grader.key_digest()) if store is not None else None
+        if grader.summary is None:
+            grader.summary = grader.summarize()  # graded() stores it
         return grader
+
+    @property
+    def key(self) -> Key:
+        """The derived key (derived on first use, its candidate mistakes made then too)."""
+        if self.derived is None:
+            from ..derivation import load_key
+
+            o = self.options
+            self.derived = load_key(self.key_path, o.time_limit, o.seed, o.mode, o.budget)
+            self.warm()
+        return self.derived
+
+    def key_digest(self) -> str:
+        """Everything the key's summary depends on: its bytes, the rubric, the code."""
+        return digest("key", self.key_bytes, self.rubric.digest(), code_fingerprint())
+
+    def summarize(self) -> KeySummary:
+        """The key's columns and points, from the derived key."""
+        r, model, reference = self.rubric, self.key.judge.mech.model, self.key.judge.mech.reference
+        forces = len(model.forces) + len(model.couples)
+        most = (
+            r.force * forces + r.dof + r.equation * len(reference) + r.answer * len(model.answers)
+        )
+        return KeySummary(part_names(self.key), rounded(most))
 
     def warm(self) -> None:
         """Make and word the key's candidate mistakes once, before forking, so that every
@@ -90,7 +149,10 @@ class Grader:
 
     @property
     def columns(self) -> list[str]:
-        return part_names(self.key)
+        return self.summary.columns if self.summary is not None else self.summarize().columns
+
+    def max_score(self) -> float:
+        return self.summary.max if self.summary is not None else self.summarize().max
 
     def store_key(self, submission: Submission, data: bytes) -> str:
         """The store's key of one submission: who and where it is, its bytes, and everything
@@ -112,7 +174,9 @@ class Grader:
         ``source`` is the file to read when it is a copy of ``submission.path`` (a
         cluster worker's); the record names the original either way.
         """
-        o = self.options
+        from ..check import check_file
+
+        o, started = self.options, time.monotonic()
         path = source or submission.path
         result = check_file(path, o.time_limit, o.seed, o.mode, key=self.key, budget=o.budget)
         result.path = PATH
@@ -127,14 +191,17 @@ class Grader:
             reason = "; ".join(result.problems) or "the diagram was not compared with the key"
             return {"ungradable": reason, "result": doc}
         s = score(result, self.key, self.rubric)
-        html = {"html": file_page(result, heading=HEADING)}
+        left = o.limits.seconds - (time.monotonic() - started)  # before the hard limit
+        picture = draw_diagram(result.model, left) if o.images else Diagram()
         cut_short = any(p.kind is ProblemKind.INCOMPLETE for p in result.problems)
         undecided = any(e.verdict == "undecided" for e in result.equations) or any(
             a.verdict == "undecided" for a in result.answers
         )
         return {
-            "complete": not (cut_short or undecided),  # only complete results are stored
-            **(html if o.html else {}),
+            # only complete results are stored (a picture left out for time is not)
+            "complete": not (cut_short or undecided or picture.late),
+            **({"html": file_page(result, picture.svg, HEADING)} if o.html else {}),
+            **picture.fields(),
             "student": result.student,
             "errors": errors,  # the parts that earned nothing because they could not be read
             "score": rounded(s.total),
@@ -153,7 +220,7 @@ class Grader:
             "reason": answer.get("ungradable") or "; ".join(answer.get("errors", [])),
             "note": "",  # how the student was named, where the file's own claim was not taken
             "score": answer.get("score", 0.0),
-            "max": answer.get("max", rounded(self.max_score())),
+            "max": answer.get("max", self.max_score()),
             "parts": answer.get("parts", {}),
             "part_max": answer.get("part_max", {}),
             "format_errors": answer.get("format_errors", []),
@@ -161,39 +228,91 @@ class Grader:
         }
         if record["result"] is not None:
             record["result"] = {**record["result"], "path": submission.path}
+        if "svg" in answer:  # the diagram (Options.images)
+            record["svg"] = answer["svg"]
         if "html" in answer:
             heading = f"<h1>{escape(record['student'])}</h1>"
             html = answer["html"].replace(f"<h1>{HEADING}</h1>", heading, 1)
             record["html"] = html.replace(PATH, escape(submission.path))
         return record
 
-    def max_score(self):
-        r, model = self.rubric, self.key.judge.mech.model
-        forces = len(model.forces) + len(model.couples)
-        return (
-            r.force * forces
-            + r.dof
-            + r.equation * len(self.key.judge.mech.reference)
-            + r.answer * len(model.answers)
-        )
+
+Task = tuple[int, Submission, str]
+"""A submission to grade: its index, itself, its key in the store."""
+Runner = Callable[["Grader", list[Task]], Iterable[tuple[Task, dict]]]
+"""Grades tasks, yielding ``(task, answer)`` as each is done: :func:`run_here`, or the
+cluster's (``cluster.on_cluster``)."""
 
 
-def screen(
-    grader: Grader, submissions: list[Submission]
-) -> tuple[dict[int, dict], dict[int, bytes]]:
-    """Read what may be read: the records of the submissions refused (a link leading
-    outside, a FIFO, a file over the size limit, one that cannot be read), by index, and
-    the bytes of the others. No file is read past the limit."""
-    refused: dict[int, dict] = {}
-    data: dict[int, bytes] = {}
+def run_here(grader: Grader, todo: list[Task]) -> Iterable[tuple[Task, dict]]:
+    """Each task in a forked worker of this machine (``-j`` of them), the key derived (and
+    its candidate mistakes made) before they fork."""
+    if not todo:
+        return []
+    grader.key  # noqa: B018 -- derived here, once, for every worker to inherit
+    work = functools.partial(_grade_task, grader)  # picklable, for spawned workers
+    return run_isolated(todo, work, grader.options.jobs, grader.options.limits)
+
+
+def graded(
+    grader: Grader,
+    submissions: list[Submission],
+    store: ResultStore | None = None,
+    progress: Progress | None = None,
+    fresh: bool = False,
+    runner: Runner = run_here,
+) -> Records:
+    """Every submission's record, sorted by student, kept on disk (:class:`Records`; close
+    it, or use it in ``with``); from the store where unchanged (``fresh``: everything
+    checked again, and the store updated).
+
+    A submission refused (a link leading outside, a FIFO, a file over the size limit, one
+    that cannot be read) is an ungradable record; no file is read past the limit.
+    """
+    spool = RecordSpool()
+    try:
+        return _graded(grader, submissions, spool, store, progress, fresh, runner)
+    except BaseException:
+        spool.close()
+        raise
+
+
+def _graded(
+    grader: Grader,
+    submissions: list[Submission],
+    spool: RecordSpool,
+    store: ResultStore | None,
+    progress: Progress | None,
+    fresh: bool,
+    runner: Runner,
+) -> Records:
+    """:func:`graded`, its records put in ``spool``."""
+    todo = []
     for i, s in enumerate(submissions):
         try:
             if s.refused:
                 raise SubmissionRefused(s.refused)
-            data[i] = read_submission(s.path)
+            key = grader.store_key(s, read_submission(s.path))
         except SubmissionRefused as exc:
-            refused[i] = grader.record(s, {"ungradable": str(exc)})
-    return refused, data
+            spool.put(i, grader.record(s, {"ungradable": str(exc)}))
+            continue
+        stored = store.get(key) if store is not None and not fresh else None
+        if stored is not None:
+            spool.put(i, grader.record(s, stored))
+        else:
+            todo.append((i, s, key))
+    if progress:
+        progress(len(spool), len(submissions))
+    for (i, s, key), answer in runner(grader, todo):
+        spool.put(i, grader.record(s, answer))
+        if store is not None and storable(answer):
+            store.put(key, answer)
+        if progress:
+            progress(len(spool), len(submissions))
+    if store is not None and grader.derived is not None and grader.summary is not None:
+        store.put_summary(grader.key_digest(), grader.summary)  # a regrade need not derive
+    identities = [spool.identity(i) for i in range(len(submissions))]
+    return spool.records(assign_identities(identities, submissions), _with_identity)
 
 
 def grade(
@@ -202,31 +321,11 @@ def grade(
     store: ResultStore | None = None,
     progress: Progress | None = None,
     fresh: bool = False,
+    runner: Runner = run_here,
 ) -> list[dict]:
-    """Every submission's record, sorted by student; from the store where unchanged
-    (``fresh``: everything checked again, and the store updated)."""
-    records, contents = screen(grader, submissions)
-    todo: list[tuple[int, Submission, str]] = []
-    for i, data in contents.items():
-        s = submissions[i]
-        key = grader.store_key(s, data)
-        stored = store.get(key) if store is not None and not fresh else None
-        if stored is not None:
-            records[i] = grader.record(s, stored)
-        else:
-            todo.append((i, s, key))
-    done = len(records)
-    if progress:
-        progress(done, len(submissions))
-    work = functools.partial(_grade_task, grader)  # picklable, for spawned workers
-    for (i, s, key), answer in run_isolated(todo, work, grader.options.jobs, grader.options.limits):
-        records[i] = grader.record(s, answer)
-        if store is not None and storable(answer):
-            store.put(key, answer)
-        done += 1
-        if progress:
-            progress(done, len(submissions))
-    return assign_identities([records[i] for i in range(len(submissions))], submissions)
+    """:func:`graded`, in memory: a list of every record."""
+    with graded(grader, submissions, store, progress, fresh, runner) as records:
+        return list(records)
 
 
 def assign_identities(records: list[dict], submissions: list[Submission]) -> list[dict]:
@@ -298,16 +397,30 @@ def layout_fields(record: dict, submission: Submission) -> dict:
 
 
 def _renamed(record: dict, student: str, note: str) -> dict:
-    """The record under another name, with the note why (its page's heading too)."""
-    renamed = {**record, "student": student, "note": _joined(record, note)}
-    if "html" in record:
-        old, new = escape(record["student"]), escape(student)
-        renamed["html"] = record["html"].replace(f"<h1>{old}</h1>", f"<h1>{new}</h1>", 1)
-    return renamed
+    """The record under another name, with the note why."""
+    return {**record, "student": student, "note": _joined(record, note)}
+
+
+def _with_identity(record: dict, identity: dict) -> dict:
+    """A spooled record with the identity :func:`assign_identities` gave it (its page's
+    heading too, if it was renamed)."""
+    named = record | identity
+    if "html" in record and identity["student"] != record["student"]:
+        old, new = escape(record["student"]), escape(identity["student"])
+        named["html"] = record["html"].replace(f"<h1>{old}</h1>", f"<h1>{new}</h1>", 1)
+    return named
 
 
 def _joined(record: dict, note: str) -> str:
     return "; ".join(filter(None, [record.get("note", ""), note]))
+
+
+def _key_scene(path: str | Path) -> Scene:
+    """The key's scene (its title and rubric), read without deriving anything."""
+    try:
+        return build_scene(read_problem_file(path))
+    except InputInvalid as exc:
+        raise KeyInvalid(FileResult(str(path), status="invalid", errors=exc.errors)) from None
 
 
 def _grade_task(grader: Grader, task: tuple) -> dict:

@@ -13,15 +13,18 @@ from __future__ import annotations
 import csv
 import io
 import json
-from collections.abc import Callable
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 
 from ..report.markdown import escape_text
+from .images import image_entry
 from .outputs import cell, dump, feedback_markdown, number, part_max
+from .plaintext import feedback_text, one_line, score_line, wrapped
 
-Render = Callable[..., str]
-"""``(records, rubric columns) -> the text of one file``; a ``titled`` gradebook's takes
-the assignment's name too."""
+Render = Callable[..., Iterable[str]]
+"""``(records, rubric columns) -> the text of one file, in pieces`` (a class's gradebook is
+written as it is made, one row at a time); a ``titled`` gradebook's takes the
+assignment's name too."""
 CANVAS_COLUMNS = ["Student", "ID", "SIS User ID", "SIS Login ID", "Section"]
 """The student columns Canvas's gradebook import reads, in its order."""
 POINTS_POSSIBLE = "Points Possible"
@@ -42,55 +45,72 @@ class Gradebook:
     extension: str = ".json"  # of each submission's document in the -o folder
     titled: bool = False  # a column is named after the assignment (--assignment)
 
-    def text(self, records: list[dict], columns: list[str], assignment: str) -> str:
-        """The gradebook of ``records``; ``assignment`` names a titled one's column."""
+    def chunks(self, records: Iterable[dict], columns: list[str], assignment: str) -> Iterable[str]:
+        """The gradebook of ``records``, in pieces; ``assignment`` names a titled one's
+        column."""
         if self.titled:
             return self.render(records, columns, assignment)
         return self.render(records, columns)
 
+    def text(
+        self, records: Iterable[dict], columns: list[str], assignment: str = "fbdcheck"
+    ) -> str:
+        """The whole gradebook of ``records``."""
+        return "".join(self.chunks(records, columns, assignment))
+
     def documents(
-        self, records: list[dict], columns: list[str], names: dict[str, str]
-    ) -> list[tuple[str, str]]:
+        self, records: Iterable[dict], columns: list[str], names: dict[str, str]
+    ) -> Iterator[tuple[str, str]]:
         """``(file name, text)`` of each submission's document, named by ``names``
-        (:func:`outputs.file_names`)."""
-        return [(names[r["student"]] + self.extension, self.render([r], columns)) for r in records]
+        (:func:`outputs.file_names`), one at a time."""
+        for r in records:
+            yield names[r["student"]] + self.extension, "".join(self.render([r], columns))
 
 
-def gradebook_csv(records: list[dict], columns: list[str]) -> str:
-    """One row per student: id, score, max, one column per rubric part, status, reason,
-    note (how the student was named when the file's own ``student:`` was not taken)."""
+def csv_line(cells: list[str]) -> str:
+    """One CSV row, as :mod:`csv` writes it."""
     out = io.StringIO()
-    w = csv.writer(out, lineterminator="\n")
-    w.writerow([cell(c) for c in ["student", "score", "max", *columns, "status", "reason", "note"]])
-    for r in records:
-        parts = [number(r["parts"][c]) if c in r["parts"] else "" for c in columns]
-        texts = [cell(r[k]) for k in ("status", "reason")] + [cell(r.get("note", ""))]
-        w.writerow([cell(r["student"]), number(r["score"]), number(r["max"]), *parts, *texts])
+    csv.writer(out, lineterminator="\n").writerow(cells)
     return out.getvalue()
 
 
-def canvas_gradebook(records: list[dict], columns: list[str], assignment: str = "fbdcheck") -> str:
+def gradebook_csv(records: Iterable[dict], columns: list[str]) -> Iterator[str]:
+    """One row per student: id, score, max, one column per rubric part, status, reason,
+    note (how the student was named when the file's own ``student:`` was not taken)."""
+    yield csv_line(
+        [cell(c) for c in ["student", "score", "max", *columns, "status", "reason", "note"]]
+    )
+    for r in records:
+        parts = [number(r["parts"][c]) if c in r["parts"] else "" for c in columns]
+        texts = [cell(r[k]) for k in ("status", "reason")] + [cell(r.get("note", ""))]
+        yield csv_line([cell(r["student"]), number(r["score"]), number(r["max"]), *parts, *texts])
+
+
+def canvas_gradebook(
+    records: Iterable[dict], columns: list[str], assignment: str = "fbdcheck"
+) -> Iterator[str]:
     """Canvas's gradebook import: Student, ID (the Canvas user id), SIS User ID (a Gradescope
     SID), SIS Login ID, Section, then one column named after the assignment; a Points
-    Possible row; a row per student (per member of a group) with the score, empty for an
-    ungradable submission (Canvas then leaves its grade as it is)."""
-    out = io.StringIO()
-    w = csv.writer(out, lineterminator="\n")
-    w.writerow([*CANVAS_COLUMNS, cell(assignment)])
-    most = max((r["max"] for r in records), default=0)
-    w.writerow([POINTS_POSSIBLE, "", "", "", "", number(most)])
+    Possible row (the key's points); a row per student (per member of a group) with the
+    score, empty for an ungradable submission (Canvas then leaves its grade as it is)."""
+    yield csv_line([*CANVAS_COLUMNS, cell(assignment)])
+    most = None
     for r in records:
+        if most is None:
+            most = r["max"]
+            yield csv_line([POINTS_POSSIBLE, "", "", "", "", number(most)])
         score = number(r["score"]) if r["status"] == "graded" else ""
         canvas_id = r.get("id", "") if r.get("id_kind") == "canvas" else ""
         people = [(p["name"] or p["email"] or p["sid"], p["sid"]) for p in r.get("submitters", [])]
         for name, sid in people or [(r["student"], "")]:
-            w.writerow([cell(name), cell(canvas_id), cell(sid), "", "", score])
-    return out.getvalue()
+            yield csv_line([cell(name), cell(canvas_id), cell(sid), "", "", score])
+    if most is None:
+        yield csv_line([POINTS_POSSIBLE, "", "", "", "", number(0)])
 
 
-def json_lines(records: list[dict], columns: list[str] | None = None) -> str:
+def json_lines(records: Iterable[dict], columns: list[str] | None = None) -> Iterator[str]:
     """One JSON record per line (``columns`` unused: every record has its parts)."""
-    return "".join(json.dumps(r, sort_keys=True, ensure_ascii=False) + "\n" for r in records)
+    return (json.dumps(r, sort_keys=True, ensure_ascii=False) + "\n" for r in records)
 
 
 def gradescope_results(record: dict) -> dict:
@@ -127,31 +147,44 @@ def gradescope_results(record: dict) -> dict:
     }
 
 
+PRAIRIELEARN_MAX_BYTES = 1_000_000
+"""PrairieLearn takes a ``results.json`` of at most 1 MB: past it, the document goes
+without its picture."""
+
+
 def prairielearn_results(record: dict) -> dict:
-    """PrairieLearn's external grader ``results.json``: score in [0, 1]; an unparsable file
-    is not gradable (it costs no attempt) and says why in ``format_errors``."""
+    """PrairieLearn's external grader ``results.json``: score in [0, 1]; ``message`` and
+    ``output`` in plain text (PrairieLearn shows each in a ``<pre>``, escaped); the diagram
+    in ``images`` (an SVG ``data:`` URL) when there is one. An unparsable file is not
+    gradable (it costs no attempt) and says why in ``format_errors``."""
+    message = "\n".join(wrapped(score_line(record))) + "\n"
     if record["status"] == "ungradable":
-        errors = record.get("format_errors") or [record["reason"]]
-        return {"gradable": False, "format_errors": errors, "message": record["reason"]}
+        errors = [one_line(e) for e in record.get("format_errors") or [record["reason"]]]
+        return {"gradable": False, "format_errors": errors, "message": message}
     total = record["max"] or 1.0
-    return {
+    doc = {
         "gradable": True,
         "score": round(max(0.0, min(1.0, record["score"] / total)), 6),
-        "message": f"{number(record['score'])} / {number(record['max'])}",
-        "output": feedback_markdown(record),
+        "message": message,
+        "output": feedback_text(record),
         "tests": [
             {"name": name, "points": points, "max_points": part_max(record, name)}
             for name, points in record["parts"].items()
         ],
     }
+    if record.get("svg"):
+        pictured = {**doc, "images": [image_entry(record["svg"])]}
+        if len(dump(pictured).encode("utf-8")) <= PRAIRIELEARN_MAX_BYTES:
+            return pictured
+    return doc
 
 
 def one_document(make: Callable[[dict], dict]) -> Render:
     """A renderer of the JSON document ``make`` builds for one submission's record."""
 
-    def render(records: list[dict], columns: list[str]) -> str:
+    def render(records: list[dict], columns: list[str]) -> list[str]:
         (record,) = records
-        return dump(make(record))
+        return [dump(make(record))]
 
     return render
 

@@ -20,6 +20,7 @@ import re
 import tempfile
 import unicodedata
 from collections import defaultdict
+from collections.abc import Iterable
 from pathlib import Path
 
 from ..report.markdown import code_span, escape_text, markdown_document
@@ -36,15 +37,16 @@ RESERVED = {"index", "con", "prn", "aux", "nul"} | {
 _HASHED = re.compile(rf"-[0-9a-f]{{{HASH_DIGITS},}}$")
 
 
-def write_atomic(path: str | Path, text: str) -> None:
-    """Write a file so that a reader sees the old one or the new one, never half of either."""
+def write_atomic(path: str | Path, text: str | Iterable[str]) -> None:
+    """Write a file so that a reader sees the old one or the new one, never half of either
+    (``text`` may come in pieces: a class's gradebook is written as it is made)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
         os.chmod(tmp, 0o666 & ~current_umask())  # as open() would: mkstemp's 0600 hides it
         with os.fdopen(fd, "w", encoding="utf-8", newline="") as f:
-            f.write(text)
+            f.writelines([text] if isinstance(text, str) else text)
             f.flush()
             os.fsync(f.fileno())
         os.replace(tmp, path)
@@ -131,29 +133,31 @@ def diagnosis_kinds(record: dict) -> set[str]:
     return kinds - {"reference"}
 
 
-def summary(records: list[dict]) -> dict:
-    """Score distribution and how often each diagnosis kind occurred, with where."""
-    graded = [r for r in records if r["status"] == "graded"]
+def summary(records: Iterable[dict]) -> dict:
+    """Score distribution and how often each diagnosis kind occurred, with where (one pass
+    over the records: one in memory at a time)."""
     bins = [0] * HISTOGRAM_BINS
-    for r in graded:
-        fraction = r["score"] / r["max"] if r["max"] else 0.0
-        bins[min(HISTOGRAM_BINS - 1, int(fraction * HISTOGRAM_BINS))] += 1
     where: dict[str, list[str]] = defaultdict(list)
+    scores, ungradable, count, most = [], [], 0, None
     for r in records:
+        count += 1
+        most = r["max"] if most is None else most
         for kind in sorted(diagnosis_kinds(r)):
             where[kind].append(r["student"])
-    scores = sorted(r["score"] for r in graded)
+        if r["status"] != "graded":
+            ungradable.append({"student": r["student"], "reason": r["reason"]})
+            continue
+        scores.append(r["score"])
+        fraction = r["score"] / r["max"] if r["max"] else 0.0
+        bins[min(HISTOGRAM_BINS - 1, int(fraction * HISTOGRAM_BINS))] += 1
+    scores.sort()
     return {
-        "submissions": len(records),
-        "graded": len(graded),
-        "ungradable": [
-            {"student": r["student"], "reason": r["reason"]}
-            for r in records
-            if r["status"] != "graded"
-        ],
+        "submissions": count,
+        "graded": len(scores),
+        "ungradable": ungradable,
         "mean": round(sum(scores) / len(scores), 6) if scores else None,
         "median": scores[len(scores) // 2] if scores else None,
-        "max": records[0]["max"] if records else None,
+        "max": most,
         "histogram": [
             {"from": i / HISTOGRAM_BINS, "to": (i + 1) / HISTOGRAM_BINS, "count": n}
             for i, n in enumerate(bins)

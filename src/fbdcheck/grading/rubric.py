@@ -17,13 +17,16 @@ import json
 from dataclasses import dataclass, field
 from fractions import Fraction
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from ..derivation import Key
 from ..feedback.kinds import is_extra
 from ..feedback.wording import REGISTRY
 from ..load import InputInvalid, Mapping, Scalar, SourceError, literal_error, read_problem_file
-from ..results import FileResult
 from ..scene import RUBRIC_KEYS
+
+if TYPE_CHECKING:
+    from ..derivation import Key
+    from ..results import FileResult
 
 DEFAULT_PARTIAL = {k.name: k.partial for k in REGISTRY.values() if k.equation and k.partial}
 """The registry's default partial credit, for the kinds that have some (the others: 0)."""

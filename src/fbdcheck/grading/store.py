@@ -18,6 +18,10 @@ import os
 import sqlite3
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from .batch import KeySummary
 
 STORE_SUFFIX = ".fbdcheck.sqlite"
 
@@ -77,6 +81,7 @@ class ResultStore:
             Path(path).parent.mkdir(parents=True, exist_ok=True)
         self.db = sqlite3.connect(str(path))
         self.db.execute("CREATE TABLE IF NOT EXISTS results (key TEXT PRIMARY KEY, record TEXT)")
+        self.db.execute("CREATE TABLE IF NOT EXISTS summaries (key TEXT PRIMARY KEY, summary TEXT)")
 
     def get(self, key: str) -> dict | None:
         row = self.db.execute("SELECT record FROM results WHERE key = ?", (key,)).fetchone()
@@ -86,6 +91,23 @@ class ResultStore:
         self.db.execute(
             "INSERT OR REPLACE INTO results (key, record) VALUES (?, ?)",
             (key, json.dumps(record, sort_keys=True)),
+        )
+        self.db.commit()
+
+    def summary(self, key: str) -> KeySummary | None:
+        """The summary of a derived key (``batch.KeySummary``), if stored under ``key``."""
+        from .batch import KeySummary
+
+        row = self.db.execute("SELECT summary FROM summaries WHERE key = ?", (key,)).fetchone()
+        if row is None:
+            return None
+        found = json.loads(row[0])
+        return KeySummary(found["columns"], found["max"])
+
+    def put_summary(self, key: str, summary: KeySummary) -> None:
+        self.db.execute(
+            "INSERT OR REPLACE INTO summaries (key, summary) VALUES (?, ?)",
+            (key, json.dumps({"columns": summary.columns, "max": summary.max})),
         )
         self.db.commit()
 

@@ -8,17 +8,18 @@ writes one per student and a class page (:func:`class_page`).
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 from html.entities import html5
 from typing import TYPE_CHECKING, TextIO
 from xml.etree import ElementTree
-
-import sympy
 
 from ..markup import clean, escape
 from ..results import FileResult
 from .jsondoc import file_document
 
 if TYPE_CHECKING:
+    import sympy
+
     from ..mechanics import Model
 
 STYLE = """
@@ -63,6 +64,7 @@ def well_formed(markup: str) -> bool:
 
 def mathml(expr: sympy.Expr) -> str:
     """Presentation MathML of an expression; x' and x'' as dotted letters."""
+    import sympy  # only where there is an equation to typeset
     from sympy.printing.mathml import mathml as to_mathml
 
     text = to_mathml(expr, printer="presentation")
@@ -251,7 +253,7 @@ def bar_chart(bars: list[tuple[str, int]], label: str) -> str:
     return "".join(parts)
 
 
-def class_page(summary: dict, records: list[dict], links: dict[str, str]) -> str:
+def class_page(summary: dict, records: Iterable[dict], links: dict[str, str]) -> str:
     """The class page: the score histogram, the diagnosis kinds, every student."""
     histogram = [(f"{b['from']:.1f}–{b['to']:.1f}", b["count"]) for b in summary["histogram"]]
     kinds = [(k, v["count"]) for k, v in summary["kinds"].items()]

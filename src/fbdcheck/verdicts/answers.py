@@ -12,10 +12,10 @@ from dataclasses import dataclass, field
 
 import sympy
 
-from ..deadline import OutOfTime, limit
+from ..deadline import DEFAULT_TIME_LIMIT, OutOfTime, limit
 from ..mechanics.mistakes import Mistake
 from ..mechanics.model import Parsed
-from .references import DEFAULT_TIME_LIMIT, PreparedReference
+from .references import PreparedReference
 from .search import MistakeSearch
 
 SIMPLIFY_SECONDS = 1.0  # for tidying an expected value

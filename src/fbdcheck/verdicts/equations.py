@@ -15,11 +15,11 @@ from fractions import Fraction
 
 import sympy
 
-from ..deadline import OutOfTime, limit
+from ..deadline import DEFAULT_TIME_LIMIT, OutOfTime, limit
 from ..mechanics.model import Parsed
 from .engine import Membership, Row
 from .proof import certify
-from .references import DEFAULT_TIME_LIMIT, PreparedReference
+from .references import PreparedReference
 
 VERDICTS = ("matches", "combination", "wrong", "vacuous", "undecided", "unparsed")
 CORRECT = ("matches", "combination")

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import sympy
 
+from ..deadline import DEFAULT_TIME_LIMIT
 from ..mechanics import Mechanics
 from ..mechanics.mistakes import Mistake
 from ..mechanics.model import Parsed
@@ -21,7 +22,7 @@ from .engine import Backend, Membership, RankTester, Row
 from .equations import CORRECT, VERDICTS, EquationJudge, EquationVerdict
 from .memo import StageMemo
 from .modes import DEFAULT_MODE
-from .references import DEFAULT_TIME_LIMIT, PreparedReference
+from .references import PreparedReference
 from .search import Candidate, MistakeSearch
 from .sufficiency import Sufficiency
 from .work import working_forces

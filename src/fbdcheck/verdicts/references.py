@@ -17,8 +17,6 @@ from ..mechanics.symbols import coordinate_symbol
 from .engine import Backend, FloatBackend, Membership, ModularBackend, RankTester
 from .modes import DEFAULT_MODE, MODES  # the registry of --check modes
 
-DEFAULT_TIME_LIMIT = 5.0  # seconds per equation, answer or sufficiency test
-
 
 def clear_denominators(
     expr: sympy.Expr, unknowns: list[sympy.Symbol]

@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import sympy
 
-from ..deadline import limit
+from ..deadline import DEFAULT_TIME_LIMIT, limit
 from .equations import EquationVerdict
-from .references import DEFAULT_TIME_LIMIT, PreparedReference
+from .references import PreparedReference
 
 
 class Sufficiency:
