@@ -95,6 +95,15 @@ def test_within_gives_the_default_only_for_its_own_limit():
             within(30, "a step", "default", busy)
 
 
+def test_within_interrupts_a_function_that_blocks_in_c_right_below_it():
+    """Found by issue 14's PrairieLearn pictures: the frame of within itself was taken for
+    the deadlines' bookkeeping, so an alarm over a C function called directly waited
+    forever (time.sleep returns early only if the alarm's handler raises)."""
+    started = time.monotonic()
+    assert within(0.2, "sleeping", "late", time.sleep, 5) == "late"
+    assert time.monotonic() - started < 2
+
+
 def test_checkpoint_keeps_deadlines_without_alarms(monkeypatch):
     monkeypatch.setattr("fbdcheck.deadline.has_alarm", lambda: False)
     with pytest.raises(OutOfTime):

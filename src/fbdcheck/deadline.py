@@ -125,6 +125,9 @@ BOOKKEEPING_FRAMES = 3
 """Innermost frames looked at for the deadlines' own bookkeeping (a ``limit`` entering or
 leaving, through contextlib)."""
 _BOOKKEEPING_FILES = frozenset({__file__, contextlib.__file__})
+# frames of this file that run the caller's code, not bookkeeping: an alarm raised there
+# is the caller's (within(5, "x", None, time.sleep, 60) blocks in C right below within)
+_CALLERS = frozenset({"within"})
 
 
 def _must_wait(frame) -> bool:
@@ -140,7 +143,8 @@ def _must_wait(frame) -> bool:
         code = frame.f_code
         if code.co_name == "__del__":
             return True
-        if depth < BOOKKEEPING_FRAMES and code.co_filename in _BOOKKEEPING_FILES:
+        bookkeeping = code.co_filename in _BOOKKEEPING_FILES and code.co_name not in _CALLERS
+        if depth < BOOKKEEPING_FRAMES and bookkeeping:
             return True
         frame = frame.f_back
     return False
