@@ -295,7 +295,8 @@ def _gradebooks() -> dict:
 @click.option(
     "--file",
     metavar="NAME",
-    help="The file to grade in each submission folder [the one named as the key, else the newest].",
+    help="The file to grade in each submission folder [the key's rubric file:, else the one "
+    "named as the key, else the newest].",
 )
 @click.option(
     "--assignment", metavar="NAME", help="The assignment column of --format canvas [key title]."

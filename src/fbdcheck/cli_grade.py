@@ -37,7 +37,9 @@ def run_grade(key: str, arguments: list[str], o: dict) -> int:
         grader = load_grader(key, o, known)  # not derived if the store knows the key
     if grader is None:
         return 2
-    choice = FileChoice(file=o.get("file") or "", key_name=Path(key).name)
+    named_by = "--file" if o.get("file") else "the rubric's file:"  # --file wins
+    chosen = o.get("file") or grader.rubric.file
+    choice = FileChoice(file=chosen, key_name=Path(key).name, named_by=named_by)
     try:
         submissions = find_submissions(
             arguments, {Path(key).resolve()}, choice, whole=book.per_submission
@@ -63,9 +65,9 @@ def load_grader(key: str, o: dict, store: ResultStore | None) -> Grader | None:
     except KeyInvalid as exc:
         for e in exc.result.errors:
             click.echo(f"fbdcheck: the key: {e.format(key)}", err=True)
-    except InputInvalid as exc:  # the rubric file
+    except InputInvalid as exc:  # the rubric: its file, or the key's rubric: section
         for e in exc.errors:
-            click.echo(f"fbdcheck: the rubric: {e.format(o['rubric_path'])}", err=True)
+            click.echo(f"fbdcheck: the rubric: {e.format(o['rubric_path'] or key)}", err=True)
     except OSError as exc:
         click.echo(f"fbdcheck: {exc.filename}: {exc.strerror}", err=True)
     return None

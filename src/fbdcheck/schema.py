@@ -284,8 +284,10 @@ def rubric_schema() -> dict:
     """A key's points per part, and partial credit per diagnosis kind."""
     points = {"type": "number", "minimum": 0}
     fraction = named({"type": "number", "minimum": 0, "maximum": 1})
-    properties = {k: documented(points, f"rubric/{k}") for k in RUBRIC_KEYS if k != "partial"}
+    numbers = [k for k in RUBRIC_KEYS if k not in ("partial", "file")]
+    properties = {k: documented(points, f"rubric/{k}") for k in numbers}
     properties["partial"] = documented(fraction, "rubric/partial")
+    properties["file"] = documented({"type": "string", "minLength": 1}, "rubric/file")
     return keyed(RUBRIC_KEYS, properties, doc="rubric")
 
 

@@ -152,6 +152,25 @@ def test_file_picks_the_file_and_a_missing_one_is_ungradable_saying_what_is_ther
     )
 
 
+def test_the_rubric_names_the_file_and_file_wins_over_it(tmp_path):
+    key = write(tmp_path / "key.yaml", KEY.read_text() + "rubric: {file: hw3.yaml}\n")
+    subs = tmp_path / "subs"
+    two_files(subs / "alice")  # hw3.yaml right, the newer hw3-draft.yaml wrong
+    table = {r["student"]: r for r in rows(run("grade", key, subs, "-j", "1").stdout)}
+    assert table["alice"]["score"] == str(FULL)
+    assert table["alice"]["note"] == "graded hw3.yaml (the rubric's file:); ignored hw3-draft.yaml"
+    result = run("grade", key, subs, "-j", "1", "--file", "hw3-draft.yaml")
+    assert {r["student"]: r["score"] for r in rows(result.stdout)} == {"alice": str(SIGN_ERROR)}
+
+
+@pytest.mark.parametrize("bad", ["/etc/passwd", "../other/hw3.yaml", "''", "[a]"])
+def test_a_rubric_file_outside_the_folder_is_refused_with_its_location(tmp_path, bad):
+    key = write(tmp_path / "key.yaml", KEY.read_text() + f"rubric: {{file: {bad}}}\n")
+    write(tmp_path / "subs" / "alice" / "hw3.yaml", RIGHT)
+    result = CliRunner().invoke(main, ["grade", str(key), str(tmp_path / "subs")])
+    assert result.exit_code == 2 and "key.yaml:" in result.output and "file:" in result.output
+
+
 def test_the_file_named_as_the_key_is_graded_before_a_newer_one(tmp_path):
     key = write(tmp_path / "key" / "hw3.yaml", RIGHT)
     subs = tmp_path / "subs"

@@ -4,7 +4,6 @@ usual. Only a file that cannot be read as a scene at all is ungradable."""
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import re
 
@@ -18,6 +17,7 @@ from fbdcheck.grading import Grader, Options
 from fbdcheck.grading.store import storable
 from fbdcheck.grading.submissions import Submission
 from fbdcheck.load import OutOfTimeError
+from fbdcheck.results import FileResult
 from tests.support import PROBLEMS, problem_text, sampled
 
 INCLINE = PROBLEMS / "block-rough-incline.yaml"
@@ -112,12 +112,18 @@ def answer_for(grader: Grader, tmp_path, text: str) -> dict:
     return grader.grade_one(Submission("bob", str(path)))
 
 
-def test_what_a_file_says_is_stored_and_running_out_of_time_is_not(incline, tmp_path):
-    assert all(isinstance(e, OutOfTimeError) for e in too_large(TimeoutError("slow")))
+def test_what_a_file_says_is_stored_and_running_out_of_time_is_not(
+    incline, tmp_path, monkeypatch
+):
     assert storable(answer_for(incline, tmp_path, "title: x\nbodies: [\n"))
     assert storable(answer_for(incline, tmp_path, INCLINE.read_text().replace(*TYPO)))
-    slow = dataclasses.replace(incline, options=Options(budget=1e-6))
-    late = answer_for(slow, tmp_path, INCLINE.read_text())
+
+    def out_of_time(path, *args, **kwargs):  # what check_file gives when reading runs out
+        return FileResult(str(path), status="invalid", errors=too_large(TimeoutError("slow")))
+
+    monkeypatch.setattr("fbdcheck.check.check_file", out_of_time)
+    late = answer_for(incline, tmp_path, INCLINE.read_text())
+    assert all(isinstance(e, OutOfTimeError) for e in too_large(TimeoutError("slow")))
     assert "ungradable" in late and not storable(late)  # the machine was busy: grade again
 
 

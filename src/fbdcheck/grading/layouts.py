@@ -78,6 +78,7 @@ class FileChoice:
 
     file: str = ""  # --file NAME: the file of that name (or path in the folder), or none
     key_name: str = ""  # the key's file name, preferred when there is no --file
+    named_by: str = "--file"  # who named ``file``, for the note (or "the rubric's file:")
 
 
 ANY_FILE = FileChoice()  # the newest (for a Canvas user's files, which have no --file)
@@ -108,7 +109,7 @@ def choose(candidates: list[Candidate], choice: FileChoice) -> tuple[Candidate |
         if not pool:
             holds = _list(listed)
             return None, f"no file named {choice.file!r} in the submission (it holds {holds})"
-        why = "--file"
+        why = choice.named_by
     else:
         stem = yaml_stem(choice.key_name)
         pool = [c for c in listed if stem and yaml_stem(uploaded_name(c.path.name)) == stem]

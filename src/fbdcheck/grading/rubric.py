@@ -21,7 +21,15 @@ from typing import TYPE_CHECKING
 
 from ..feedback.kinds import is_extra
 from ..feedback.wording import REGISTRY
-from ..load import InputInvalid, Mapping, Scalar, SourceError, literal_error, read_problem_file
+from ..load import (
+    InputInvalid,
+    Mapping,
+    Node,
+    Scalar,
+    SourceError,
+    literal_error,
+    read_problem_file,
+)
 from ..scene import RUBRIC_KEYS
 
 if TYPE_CHECKING:
@@ -41,6 +49,7 @@ class Rubric:
     equation: Fraction = Fraction(2)
     answer: Fraction = Fraction(2)
     partial: dict[str, Fraction] = field(default_factory=lambda: dict(DEFAULT_PARTIAL))
+    file: str = ""  # the file to grade in each submission folder (--file wins)
 
     def digest(self) -> str:
         """A stable hash, for the result store."""
@@ -75,6 +84,16 @@ def number(node: Scalar, what: str, errors: list[SourceError], at_most: Fraction
     return value
 
 
+def file_name(node: Node, errors: list[SourceError]) -> str:
+    """A rubric's ``file:``: a file's name or its path inside a submission folder."""
+    text = node.text.strip() if isinstance(node, Scalar) else ""
+    parts = text.replace("\\", "/").split("/")
+    if not text or text.startswith(("/", "\\")) or ".." in parts or ":" in text:
+        errors.append(node.error("file: the name of a file in each submission folder (hw3.yaml)"))
+        return ""
+    return text
+
+
 def accepts(kind: str) -> bool:
     """Whether a rubric's ``partial:`` may name this diagnosis kind (an equation's kind)."""
     entry = REGISTRY.get(kind)
@@ -101,6 +120,8 @@ def rubric_from(node: Mapping | None) -> Rubric:
                     f := number(fraction, f"partial {kind.text}", errors, Fraction(1))
                 ) is not None:
                     rubric.partial[kind.text] = f
+        elif key.text == "file":
+            rubric.file = file_name(value, errors)
         elif key.text in RUBRIC_KEYS and isinstance(value, Scalar):
             if (points := number(value, key.text, errors)) is not None:
                 setattr(rubric, key.text, points)

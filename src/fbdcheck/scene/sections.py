@@ -64,7 +64,9 @@ def _table(*sections: Section) -> dict[str, Section]:
 SECTIONS: dict[str, Section] = _table(
     Section("title", read_title, 0),
     Section("student", read_student, 21),
-    Section("rubric", read_rubric, 22, keys=("force", "dof", "equation", "answer", "partial")),
+    Section(
+        "rubric", read_rubric, 22, keys=("force", "dof", "equation", "answer", "partial", "file")
+    ),
     Section("draw", read_draw, 24, limit=100),
     Section("lint", read_lint, 23, keys=("disable",)),
     Section("dimension", read_dimension, 1),
