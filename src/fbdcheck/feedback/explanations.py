@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import sympy
 
 from ..deadline import OutOfTime, limit
+from ..mechanics.dimensions import Dimension, DimensionMismatch
 from ..mechanics.mistakes import Mistake
 from ..verdicts import EquationVerdict, Judge
 from ..verdicts.judge import AnswerVerdict
@@ -53,10 +54,11 @@ def jaccard(a: set, b: set) -> float:
 def ranked_targets(verdict: EquationVerdict, judge: Judge) -> list[int]:
     """The reference equations, the one a wrong equation most resembles first.
 
-    First by the accelerations it names in the diagram's own coordinates
-    (θ'' points at a moment equation, x'' at a force equation), then by the
-    number of coefficients that agree after scaling (a sign error or a missing
-    term leaves the others intact), then by shared symbols.
+    First by dimension (an equation in N·m is a moment equation, one in N a force
+    equation, whatever it names), then by the accelerations it names in the
+    diagram's own coordinates (θ'' points at a moment equation, x'' at a force
+    equation), then by the number of coefficients that agree after scaling (a sign
+    error or a missing term leaves the others intact), then by shared symbols.
     """
     if verdict.row is None or verdict.parsed.lhs is None or not judge.mech.reference:
         return []
@@ -64,18 +66,33 @@ def ranked_targets(verdict: EquationVerdict, judge: Judge) -> list[int]:
     written = (verdict.parsed.lhs - verdict.parsed.rhs).free_symbols
     agree = judge.tester.agreement(verdict.row)[: len(reference)]
     mine = verdict.row.expr.free_symbols
-
+    dimension = dimension_of(judge, verdict.parsed.lhs, verdict.parsed.rhs)
     named = written & set(judge.accelerations)
 
-    def score(i: int) -> tuple[float, int, float]:
+    def score(i: int) -> tuple[bool, float, int, float]:
         accelerations = set(reference[i].accelerations)
+        same = dimension is not None and dimension == dimensions[i]
         return (
+            same,
             jaccard(named, accelerations) if named else 0.0,
             agree[i],
             jaccard(mine, judge.reference[i].free_symbols),
         )
 
+    dimensions = [dimension_of(judge, r.lhs, r.rhs) for r in reference]
     return sorted(range(len(reference)), key=score, reverse=True)
+
+
+def dimension_of(judge: Judge, lhs: sympy.Expr, rhs: sympy.Expr) -> Dimension | None:
+    """The one dimension of an equation's terms (N, N·m …), or None: unknown, mixed, or a
+    scene written in numbers."""
+    dimensions = judge.mech.dimensions
+    if dimensions.in_numbers:
+        return None
+    try:
+        return dimensions.common([t for t in sympy.Add.make_args(lhs - rhs) if t != 0])
+    except DimensionMismatch:
+        return None
 
 
 def mistakes_in(verdict: EquationVerdict, judge: Judge, ranked: list[int]) -> list[Mistake]:

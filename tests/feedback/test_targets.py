@@ -1,0 +1,51 @@
+"""A wrong equation is aimed by its dimension first (issue 15, finding 1): every term in
+N·m is a moment equation, every term in N a force equation, whichever accelerations it
+names (a constraint turns θ'' into y''/r and back)."""
+
+from __future__ import annotations
+
+import pytest
+
+from fbdcheck.check import check_file
+from tests.support import problem_text
+
+YOYO = problem_text("yo-yo")
+FORCES, MOMENTS = "yoyo: forces along y", "yoyo: moments about C"
+
+
+def judged(tmp_path, old: str, new: str):
+    path = tmp_path / "yo-yo.yaml"
+    text = YOYO.replace(f"  - {old}\n", f"  - {new}\n")
+    assert text != YOYO
+    path.write_text(text)
+    return check_file(path)
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "target"),
+    [
+        # N·m, naming the centre's y'': a moment equation all the same
+        ("1/2*m*r^2*theta'' = T*r", "m*r*y'' = T*r", MOMENTS),
+        ("1/2*m*r^2*theta'' = T*r", "1/2*m*r*y'' = T*r + m*g*r", MOMENTS),
+        # N, naming the spin θ'': a force equation
+        ("m*y'' = m*g - T", "m*r*theta'' = m*g - 2*T", FORCES),
+        ("m*y'' = m*g - T", "m*r*theta'' = m*g + T", FORCES),
+    ],
+)
+def test_a_wrong_equation_is_aimed_at_the_reference_of_its_dimension(tmp_path, old, new, target):
+    result = judged(tmp_path, old, new)
+    (wrong,) = [e for e in result.equations if e.text == new]
+    assert wrong.verdict == "wrong"
+    assert wrong.target == target, wrong.message
+
+
+def test_an_equation_of_mixed_dimensions_is_told_so_not_aimed(tmp_path):
+    result = judged(tmp_path, "1/2*m*r^2*theta'' = T*r", "m*y'' = T*r")
+    (wrong,) = [e for e in result.equations if e.text == "m*y'' = T*r"]
+    assert wrong.verdict == "wrong" and "dimensions disagree" in wrong.message
+
+
+def test_right_equations_keep_their_targets(tmp_path):
+    result = judged(tmp_path, "1/2*m*r^2*theta'' = T*r", "1/2*m*r*y'' = T*r")  # via y' = rθ'
+    assert [e.target for e in result.equations] == [FORCES, MOMENTS]
+    assert all(e.verdict in ("matches", "combination") for e in result.equations)
