@@ -49,3 +49,20 @@ def test_right_equations_keep_their_targets(tmp_path):
     result = judged(tmp_path, "1/2*m*r^2*theta'' = T*r", "1/2*m*r*y'' = T*r")  # via y' = rθ'
     assert [e.target for e in result.equations] == [FORCES, MOMENTS]
     assert all(e.verdict in ("matches", "combination") for e in result.equations)
+
+
+def test_no_advice_about_a_term_the_student_did_not_write(tmp_path):
+    """Issue 15, finding 3: "flip the sign of its term (T*r)" for an equation without T
+    (the sign mistake matches it only combined with the force equation)."""
+    result = judged(tmp_path, "1/2*m*r^2*theta'' = T*r", "1/2*m*r^2*theta'' = m*g*r")
+    (wrong,) = [e for e in result.equations if e.line == 22]
+    assert wrong.verdict == "wrong" and wrong.target == MOMENTS
+    assert "T*r" not in wrong.message.split("which reads")[0]
+    assert not any("string" in d.message for d in wrong.diagnosis)
+
+
+def test_advice_about_a_term_the_student_wrote_stays(tmp_path):
+    result = judged(tmp_path, "1/2*m*r^2*theta'' = T*r", "1/2*m*r^2*theta'' = -T*r")
+    (wrong,) = [e for e in result.equations if e.line == 22]
+    assert [d.kind for d in wrong.diagnosis][:1] == ["sign"]
+    assert "flip the sign of its term (T*r)" in wrong.message

@@ -112,9 +112,7 @@ def answer_for(grader: Grader, tmp_path, text: str) -> dict:
     return grader.grade_one(Submission("bob", str(path)))
 
 
-def test_what_a_file_says_is_stored_and_running_out_of_time_is_not(
-    incline, tmp_path, monkeypatch
-):
+def test_what_a_file_says_is_stored_and_running_out_of_time_is_not(incline, tmp_path, monkeypatch):
     assert storable(answer_for(incline, tmp_path, "title: x\nbodies: [\n"))
     assert storable(answer_for(incline, tmp_path, INCLINE.read_text().replace(*TYPO)))
 

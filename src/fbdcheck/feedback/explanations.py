@@ -101,9 +101,23 @@ def mistakes_in(verdict: EquationVerdict, judge: Judge, ranked: list[int]) -> li
         return []
     try:
         with limit(judge.time_limit):
-            return judge.explanations(verdict.row, ranked)
+            found = judge.explanations(verdict.row, ranked)
     except OutOfTime:
         return []
+    return [m for m in found if edits_what_was_written(m, verdict, judge)]
+
+
+def edits_what_was_written(mistake: Mistake, verdict: EquationVerdict, judge: Judge) -> bool:
+    """Whether the student wrote the term a mistake says they got wrong: "flip the sign of
+    T*r" or "remove N" is no advice for an equation without T or N (a mistake can still
+    match it, combined with other reference equations). A term left out has nothing to
+    look for; a term with no unknown force in it is taken as written, and one with
+    several (a 3D reaction's components) as written if any of them is."""
+    if mistake.written is None or verdict.parsed.lhs is None:
+        return True
+    forces = mistake.written.free_symbols & set(judge.mech.model.unknowns)
+    named = (verdict.parsed.lhs - verdict.parsed.rhs).free_symbols
+    return not forces or bool(forces & named)
 
 
 def constraint_attempt(verdict: EquationVerdict, judge: Judge) -> str | None:
