@@ -258,3 +258,28 @@ def test_an_undecided_verdict_by_the_key_keeps_the_verdict_of_the_own_diagram(mo
         assert "(against the key: " in e.message
         kv = undecided(e.index, key.judge.mech.model.equations[e.index - 1])
         assert e.target == explain(kv, key.judge).target
+
+
+CART = PROBLEMS / "cart-pendulum.yaml"
+PIN = "  pin:   {between: [rod, cart], at: P, vector: [Px, Py]}"
+ON_ROD = "  pinrod:  {body: rod, at: P, vector: [Px, Py]}\n"
+
+
+@pytest.mark.parametrize("on_cart", ["[Px, Py]", "[-Px, Py]", "[Px, -Py]"])
+def test_a_pin_drawn_twice_with_one_sense_breaks_the_third_law_and_costs_that_force(
+    graded, on_cart
+):
+    """Found by trying grade as an instructor: each body's forces matched the key on their
+    own (senses are free), so a third-law violation scored full marks."""
+    drawn = ON_ROD + f"  pincart: {{body: cart, at: P, vector: {on_cart}}}"
+    result = graded([(PIN, drawn)], key=CART)
+    third = [d for d in result.key.diagram if d.kind == "third_law"]
+    assert len(third) == 1 and third[0].subject == "pin (on cart)"
+    assert result.key.unknowns == {"Px": "Px", "Py": "Py", "Nc": "Nc"}  # the rod's pin: the key's
+    assert all(e.verdict in ("matches", "combination") for e in result.equations)
+
+
+def test_a_pin_drawn_twice_equal_and_opposite_is_the_keys(graded):
+    drawn = ON_ROD + "  pincart: {body: cart, at: P, vector: [-Px, -Py]}"
+    result = graded([(PIN, drawn)], key=CART)
+    assert result.key.diagram == [] and result.status == "pass"

@@ -408,6 +408,13 @@ declare(
     diagram="weight on disk points the wrong way: the key has [g*m*sin(beta), -g*m*cos(beta)]",
 )
 declare(
+    "third_law",
+    equation=False,
+    diagram="pin (on cart) on cart: your diagram gives it Px, Py with the same sense as on "
+    "the other body, but the forces two bodies exert on each other are equal and opposite "
+    "(Newton's third law)",
+)
+declare(
     "wrong_point_of_application",
     equation=False,
     diagram="normal on disk acts at the wrong point: at P in the key, at C in your diagram",

@@ -55,6 +55,8 @@ class DiagramComparer:
         self.student, self.key = student, key
         self.s, self.k = student.mech.model, key.mech.model
         self.out = Comparison()
+        # the key's forces that fixed each student unknown, and on which body (rename)
+        self.named_by: dict[sympy.Symbol, tuple[str, list[ForceModel]]] = {}
 
     def same(self, a: sympy.Expr, b: sympy.Expr) -> bool:
         """Equal on the key's motion (its constraints), exactly."""
@@ -239,7 +241,7 @@ class DiagramComparer:
             moved = next((g for g in extra if self.solve([g], [f]) is not None), None)
             if moved is not None:
                 extra.remove(moved)
-                self.out.renaming.update(self.solve([moved], [f]) or {})
+                self.rename(self.solve([moved], [f]) or {}, body, [f])
                 self.report(
                     "wrong_point_of_application",
                     f"{moved.name} on {body} acts at the wrong point: at {f.at} in the key, "
@@ -262,23 +264,23 @@ class DiagramComparer:
         of the student's is put back into ``elsewhere``)."""
         renaming = self.solve(here, group)
         if renaming is not None:
-            self.out.renaming.update(renaming)
+            self.rename(renaming, body, group)
             return []
         pairs = self.pairwise(here, group)  # collinear forces at one point: match one by one
         if pairs is not None:
-            self.out.renaming.update(pairs)
+            self.rename(pairs, body, group)
             return []
         for f in group:  # one of the key's forces left out?
             rest = [g for g in group if g is not f]
             renaming = self.solve(here, rest) if rest else None
             if renaming is not None:
-                self.out.renaming.update(renaming)
+                self.rename(renaming, body, rest)
                 return [f]
         for f in here:  # or one too many drawn?
             rest = [g for g in here if g is not f]
             renaming = self.solve(rest, group) if rest else None
             if renaming is not None:
-                self.out.renaming.update(renaming)
+                self.rename(renaming, body, group)
                 elsewhere.append([f])
                 return []
         names = ", ".join(f.name for f in here)
@@ -290,6 +292,43 @@ class DiagramComparer:
             subject=", ".join(f.name for f in group),
         )
         return []
+
+    def rename(self, renaming: dict, body: str, group: list[ForceModel]) -> None:
+        """Keep the student's unknowns in the key's terms that matching ``group`` (forces of
+        the key on ``body``) gave. One unknown is one force: if another body's forces gave
+        it another value — ``[Px, Py]`` on the rod and ``[Px, Py]`` again on the cart, where
+        the key has ``[-Px, -Py]`` — the student broke Newton's third law. The key's own
+        force then gives the renaming the equations are judged by, and its reaction (the
+        ``(on cart)`` one) is the force drawn wrong."""
+        clash = [
+            u
+            for u, v in renaming.items()
+            if u in self.out.renaming and not self.same(self.out.renaming[u], v)
+        ]
+        if not clash or not group:
+            self.out.renaming.update({u: v for u, v in renaming.items() if u not in clash})
+            self.named_by.update({u: (body, group) for u in renaming if u not in clash})
+            return
+        wrong_body, wrong = body, group
+        earlier_body, earlier = self.named_by[clash[0]]
+        def reactions(forces: list[ForceModel]) -> list[ForceModel]:
+            return [f for f in forces if f.kind == "reaction"]
+
+        if reactions(earlier) and not reactions(group):
+            wrong_body, wrong = earlier_body, earlier  # this group is the key's own force
+            self.out.renaming.update(renaming)
+            self.named_by.update({u: (body, group) for u in renaming})
+        else:
+            self.out.renaming.update({u: v for u, v in renaming.items() if u not in clash})
+        names = ", ".join(sorted(str(u) for u in clash))
+        wrong = reactions(wrong) or wrong  # the pin's reaction, not the track beside it
+        self.report(
+            "third_law",
+            f"{', '.join(f.name for f in wrong)} on {wrong_body}: your diagram gives it {names} "
+            "with the same sense as on the other body, but the forces two bodies exert on "
+            "each other are equal and opposite (Newton's third law)",
+            subject=", ".join(f.name for f in wrong),
+        )
 
     def pairwise(self, here: list[ForceModel], group: list[ForceModel]) -> dict | None:
         """Each of the key's forces matched to one of the student's, if all pair up."""
@@ -334,7 +373,7 @@ class DiagramComparer:
             if unknowns_in(parts(c), self.k):
                 renaming = self.solve_sums([parts(d)], [parts(c)], len(parts(c)))
                 if renaming is not None:
-                    self.out.renaming.update(renaming)
+                    self.rename(renaming, "", [])
                     return d
         for d in candidates:
             if self.same_vector(parts(d), tuple(-x for x in parts(c))):
