@@ -50,13 +50,58 @@ def unknowns_in(expr: sympy.Expr | Vector, model: Model) -> set[sympy.Symbol]:
     return set().union(*(as_expr(p).free_symbols for p in parts)) & set(model.unknowns)
 
 
+@dataclass
+class Renamings:
+    """The student's unknowns in the key's terms (``renaming``), and the key's forces that
+    fixed each, on which body."""
+
+    renaming: dict[sympy.Symbol, sympy.Expr]
+    named_by: dict[sympy.Symbol, tuple[str, list[ForceModel]]] = field(default_factory=dict)
+
+    def add(self, renaming: dict, body: str, group: list[ForceModel], same) -> tuple | None:
+        """Keep what matching ``group`` (the key's forces on ``body``) gave. One unknown is
+        one force: if another body's forces gave it another value — ``[Px, Py]`` on the rod
+        and ``[Px, Py]`` again on the cart, where the key has ``[-Px, -Py]`` — the student
+        broke Newton's third law. The key's own force then gives the renaming the equations
+        are judged by, and its reaction (the ``(on cart)`` one) is the force drawn wrong:
+        returned as ``(message, subject)``."""
+        clash = [
+            u for u, v in renaming.items() if u in self.renaming and not same(self.renaming[u], v)
+        ]
+        wrong_body, wrong, clashing = body, group, sorted(str(u) for u in clash)
+        if clash and group:
+            earlier_body, earlier = self.named_by[clash[0]]
+            if _reactions(earlier) and not _reactions(group):  # this group is the key's own
+                wrong_body, wrong, clash = earlier_body, earlier, []
+        self.renaming.update({u: v for u, v in renaming.items() if u not in clash})
+        self.named_by.update({u: (body, group) for u in renaming if u not in clash})
+        if wrong is group and not clash or not group:
+            return None
+        wrong = _reactions(wrong) or wrong  # the pin's reaction, not the track beside it
+        return (
+            f"{', '.join(f.name for f in wrong)} on {wrong_body}: your diagram gives it "
+            f"{', '.join(clashing)} "
+            "with the same sense as on the other body, but the forces two bodies exert on "
+            "each other are equal and opposite (Newton's third law)",
+            ", ".join(f.name for f in wrong),
+        )
+
+
+def parts(m: CoupleModel) -> tuple:
+    """A couple's moment as a tuple (one component in a plane)."""
+    return m.moment if isinstance(m.moment, tuple) else (m.moment,)
+
+
+def _reactions(forces: list[ForceModel]) -> list[ForceModel]:
+    return [f for f in forces if f.kind == "reaction"]
+
+
 class DiagramComparer:
     def __init__(self, student: Judge, key: Judge):
         self.student, self.key = student, key
         self.s, self.k = student.mech.model, key.mech.model
         self.out = Comparison()
-        # the key's forces that fixed each student unknown, and on which body (rename)
-        self.named_by: dict[sympy.Symbol, tuple[str, list[ForceModel]]] = {}
+        self.names = Renamings(self.out.renaming)
 
     def same(self, a: sympy.Expr, b: sympy.Expr) -> bool:
         """Equal on the key's motion (its constraints), exactly."""
@@ -294,41 +339,10 @@ class DiagramComparer:
         return []
 
     def rename(self, renaming: dict, body: str, group: list[ForceModel]) -> None:
-        """Keep the student's unknowns in the key's terms that matching ``group`` (forces of
-        the key on ``body``) gave. One unknown is one force: if another body's forces gave
-        it another value — ``[Px, Py]`` on the rod and ``[Px, Py]`` again on the cart, where
-        the key has ``[-Px, -Py]`` — the student broke Newton's third law. The key's own
-        force then gives the renaming the equations are judged by, and its reaction (the
-        ``(on cart)`` one) is the force drawn wrong."""
-        clash = [
-            u
-            for u, v in renaming.items()
-            if u in self.out.renaming and not self.same(self.out.renaming[u], v)
-        ]
-        if not clash or not group:
-            self.out.renaming.update({u: v for u, v in renaming.items() if u not in clash})
-            self.named_by.update({u: (body, group) for u in renaming if u not in clash})
-            return
-        wrong_body, wrong = body, group
-        earlier_body, earlier = self.named_by[clash[0]]
-        def reactions(forces: list[ForceModel]) -> list[ForceModel]:
-            return [f for f in forces if f.kind == "reaction"]
-
-        if reactions(earlier) and not reactions(group):
-            wrong_body, wrong = earlier_body, earlier  # this group is the key's own force
-            self.out.renaming.update(renaming)
-            self.named_by.update({u: (body, group) for u in renaming})
-        else:
-            self.out.renaming.update({u: v for u, v in renaming.items() if u not in clash})
-        names = ", ".join(sorted(str(u) for u in clash))
-        wrong = reactions(wrong) or wrong  # the pin's reaction, not the track beside it
-        self.report(
-            "third_law",
-            f"{', '.join(f.name for f in wrong)} on {wrong_body}: your diagram gives it {names} "
-            "with the same sense as on the other body, but the forces two bodies exert on "
-            "each other are equal and opposite (Newton's third law)",
-            subject=", ".join(f.name for f in wrong),
-        )
+        """Keep what matching ``group`` (the key's on ``body``) gave: :meth:`Renamings.add`."""
+        broken = self.names.add(renaming, body, group, self.same)
+        if broken is not None:
+            self.report("third_law", *broken)
 
     def pairwise(self, here: list[ForceModel], group: list[ForceModel]) -> dict | None:
         """Each of the key's forces matched to one of the student's, if all pair up."""
@@ -364,9 +378,6 @@ class DiagramComparer:
             )
 
     def matching_couple(self, c: CoupleModel, candidates: list[CoupleModel]) -> CoupleModel | None:
-        def parts(m: CoupleModel) -> tuple:
-            return m.moment if isinstance(m.moment, tuple) else (m.moment,)
-
         for d in candidates:
             if not unknowns_in(parts(c), self.k) and self.same_vector(parts(d), parts(c)):
                 return d
