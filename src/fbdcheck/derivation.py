@@ -77,4 +77,8 @@ def load_key(
         result, judge = FileResult(str(path), status="invalid", errors=too_large(exc)), None
     if judge is None:
         raise KeyInvalid(result)
+    model = judge.mech.model  # a key's own equations and answers must read, every one
+    parsed = [*model.equations, *(p for pair in model.answers for p in pair)]
+    if errors := [p.error for p in parsed if p.error is not None]:
+        raise KeyInvalid(FileResult(str(path), status="invalid", errors=errors))
     return Key(str(path), judge)

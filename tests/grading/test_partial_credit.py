@@ -57,6 +57,15 @@ def test_a_typo_in_a_force_costs_that_force(incline, tmp_path):
     assert record["reason"].startswith("line 13, column ")
 
 
+def test_a_diagram_that_does_not_square_away_loses_the_dof_point(incline, tmp_path):
+    """Found by trying grade as an instructor: the counts said "squares away" while the
+    rank check said N is left free, and the DOF point was given."""
+    text = INCLINE.read_text().replace("  normal:   {body: block, vector: [0, N]}\n", "")
+    record = graded(incline, tmp_path, text)
+    assert record["parts"]["force normal"] == 0 and record["parts"]["dof"] == 0
+    assert graded(incline, tmp_path, INCLINE.read_text(), "bob")["parts"]["dof"] == 1
+
+
 def test_a_force_on_an_undeclared_body_costs_that_force(incline, tmp_path):
     text = INCLINE.read_text().replace("normal:   {body: block", "normal:   {body: blok")
     record = graded(incline, tmp_path, text)

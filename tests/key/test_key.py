@@ -162,6 +162,25 @@ def test_an_invalid_key_is_an_input_error(tmp_path):
     assert "key.yaml:" in result.output
 
 
+@pytest.mark.parametrize(
+    ("old", "new", "line"),
+    [
+        ("  - N = m*g*cos(beta)", "  - N = m g cos(beta)", 21),  # a key equation
+        ("  F: m*g*sin(beta)/3", "  F: m*g*sin(beta/3", 25),  # a key answer
+    ],
+)
+def test_a_key_whose_own_equation_or_answer_does_not_read_is_refused(tmp_path, old, new, line):
+    """Found by trying grade as an instructor: the key graded silently (exit 0), every
+    student losing that part."""
+    bad = tmp_path / "key.yaml"
+    bad.write_text(KEY.read_text().replace(old, new))
+    with pytest.raises(KeyInvalid) as caught:
+        load_key(bad)
+    assert [e.line for e in caught.value.result.errors] == [line]
+    result = CliRunner().invoke(main, ["grade", str(bad), str(KEY)])
+    assert result.exit_code == 2 and f"key.yaml:{line}:" in result.output
+
+
 def test_json_report_carries_the_comparison(tmp_path):
     text = KEY.read_text().replace("vector: [-F, 0]", "vector: [F, 0]")
     path = tmp_path / "s.yaml"

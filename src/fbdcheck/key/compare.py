@@ -88,7 +88,10 @@ def judge_against_key(
     out = KeyJudgement(report, equations, _answers(answers, result, comparison, key, report))
     _coverage(out, key.judge, key_rows, bool(verdicts))
     own, theirs = judge.mech.dof, key.judge.mech.dof
-    report.same_dof = own.dof == theirs.dof and own.squares_away
+    # squares away by rank too: an unknown the scene's equations leave free (a force left
+    # out) is no diagram that squares away, whatever the counts say
+    free = any(p.kind is ProblemKind.SQUARES_AWAY for p in result.problems)
+    report.same_dof = own.dof == theirs.dof and own.squares_away and not free
     return out
 
 
