@@ -42,7 +42,7 @@ def run_grade(key: str, arguments: list[str], o: dict) -> int:
     choice = FileChoice(file=chosen, key_name=Path(key).name, named_by=named_by)
     try:
         submissions = find_submissions(
-            arguments, {Path(key).resolve()}, choice, whole=book.per_submission
+            arguments, {Path(key).resolve()}, choice, book.per_submission, one_document(book, o)
         )
     except NoSubmissions as exc:
         click.echo(f"fbdcheck: {exc}", err=True)
@@ -81,11 +81,30 @@ def chosen_gradebook(o: dict) -> Gradebook:
         raise click.UsageError(str(exc)) from None
 
 
+def one_document(book: Gradebook, o: dict) -> bool:
+    """Whether ``-o`` names one LMS document (``results.json``): then a single folder given
+    is one submission, whatever it holds (docs/grading.md, Submissions)."""
+    output = o["output"]
+    return (
+        book.per_submission
+        and bool(output)
+        and Path(output).suffix.lower() == ".json"
+        and (not Path(output).is_dir())
+    )
+
+
 def require_output(book: Gradebook, output: str | None, count: int) -> None:
     """A usage error (exit 2) for a per-submission gradebook of several submissions
-    without ``-o FOLDER`` to hold their documents."""
-    if book.per_submission and count > 1 and not output:
+    without ``-o FOLDER`` to hold their documents (nor one naming a file)."""
+    if not book.per_submission or count <= 1:
+        return
+    if not output:
         raise click.UsageError(f"--format {book.name} with several submissions needs -o FOLDER")
+    if Path(output).suffix.lower() == ".json" or Path(output).is_file():
+        raise click.UsageError(
+            f"--format {book.name}: -o {output} names a file, but there are {count} "
+            "submissions: give a folder for their documents"
+        )
 
 
 def grading_options(o: dict) -> Options:

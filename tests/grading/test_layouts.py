@@ -381,3 +381,73 @@ def test_canvas_format_gives_a_group_a_row_per_member_and_escapes_formulas(tmp_p
         ["'=HYPERLINK(evil)", "", "3031112222", "", "", str(SIGN_ERROR)],
         ["submission_100017087", "", "", "", "", str(FULL)],
     ]
+
+
+# found by trying the autograder recipes as an instructor would
+
+
+@pytest.mark.parametrize("fmt", ["gradescope", "prairielearn"])
+def test_a_zip_of_folders_is_one_submission_for_one_results_json(tmp_path, fmt):
+    submission = tmp_path / "submission"
+    write(submission / "drafts" / "hw3.yaml", WRONG, mtime=1_700_000_000)
+    write(submission / "myhw" / "hw3.yaml", RIGHT, mtime=1_700_000_100)
+    out = tmp_path / "results" / "results.json"
+    assert run("grade", KEY, submission, "--format", fmt, "-o", out, "-j", "1").exit_code == 0
+    assert out.is_file()  # not a folder of drafts.json and myhw.json
+    doc = json.loads(out.read_text())
+    assert "graded myhw/hw3.yaml (the newest); ignored drafts/hw3.yaml" in doc["output"]
+
+
+@pytest.mark.parametrize("fmt", ["gradescope", "prairielearn"])
+def test_a_submission_without_a_yaml_file_still_gets_its_results(tmp_path, fmt):
+    submission = tmp_path / "submission"
+    write(submission / "hw3.txt", RIGHT)
+    out = tmp_path / "results" / "results.json"
+    assert run("grade", KEY, submission, "--format", fmt, "-o", out, "-j", "1").exit_code == 0
+    text = out.read_text()
+    assert "the submission holds no .yaml or .yml file (it holds hw3.txt)" in text
+
+
+def test_no_student_is_left_out_of_a_class_silently(tmp_path):
+    subs = tmp_path / "subs"
+    write(subs / "amy" / "hw3.yaml", RIGHT)
+    write(subs / "win" / "HW3.YAML", RIGHT)  # a problem file, whatever its case
+    write(subs / "txt" / "hw3.yaml.txt", RIGHT)
+    table = {r["student"]: r for r in rows(run("grade", KEY, subs, "-j", "1").stdout)}
+    assert sorted(table) == ["amy", "txt", "win"]
+    assert table["win"]["score"] == str(FULL)
+    assert table["txt"]["status"] == "ungradable"
+    assert table["txt"]["reason"] == (
+        "the submission holds no .yaml or .yml file (it holds hw3.yaml.txt)"
+    )
+
+
+def test_results_json_for_several_submissions_is_a_usage_error_before_grading(tmp_path):
+    subs = tmp_path / "subs"
+    write(subs / "amy" / "hw3.yaml", RIGHT)
+    write(subs / "bob" / "hw3.yaml", RIGHT)
+    out = tmp_path / "results.json"
+    result = CliRunner().invoke(
+        main,
+        [
+            "grade",
+            str(KEY),
+            str(subs / "amy"),
+            str(subs / "bob"),
+            "--format",
+            "gradescope",
+            "-o",
+            str(out),
+        ],
+    )
+    assert result.exit_code == 2 and "names a file" in result.output
+    assert not out.exists() and not list(tmp_path.glob("*.sqlite"))
+
+
+def test_file_prefers_the_file_at_that_path_over_a_copy_in_a_subfolder(tmp_path):
+    subs = tmp_path / "subs"
+    write(subs / "cat" / "hw3.yaml", WRONG, mtime=1_700_000_000)
+    write(subs / "cat" / "old" / "hw3.yaml", RIGHT, mtime=1_700_000_100)  # newer
+    table = {r["student"]: r for r in rows(run("grade", KEY, subs, "--file", "hw3.yaml").stdout)}
+    assert table["cat"]["score"] == str(SIGN_ERROR)
+    assert table["cat"]["note"] == "graded hw3.yaml (--file); ignored old/hw3.yaml"

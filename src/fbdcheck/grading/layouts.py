@@ -99,13 +99,16 @@ def choose(candidates: list[Candidate], choice: FileChoice) -> tuple[Candidate |
     graded and which ignored ("" for a single file); ``None`` and the reason when
     ``choice.file`` names none of them.
 
-    ``--file`` first, else the file named as the key (``hw3.yaml``, ``hw3.yml``), else all;
+    ``--file`` first (the file at that path in the folder if there is one: ``hw3.yaml``
+    beside an ``old/hw3.yaml``), else the file named as the key (``hw3.yaml``,
+    ``hw3.yml``), else all;
     of those, the newest (modification time; a tie goes to the name), a file that cannot
     be read only when none can.
     """
     listed = sorted(candidates, key=lambda c: c.name)
     if choice.file:
-        pool = [c for c in listed if choice.file in _names(c)]
+        exact = [c for c in listed if c.name == choice.file]  # its path in the folder
+        pool = exact or [c for c in listed if choice.file in _names(c)]
         if not pool:
             holds = _list(listed)
             return None, f"no file named {choice.file!r} in the submission (it holds {holds})"

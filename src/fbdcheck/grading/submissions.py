@@ -174,9 +174,25 @@ def _walk(folder: Path, root: Path) -> list[tuple[Path, str]]:
                 # are; outside it, it may hold anything (another assignment's key)
                 if not Path(os.path.realpath(path)).is_relative_to(root):
                     found.append((path, OUTSIDE_FOLDER))
-            elif entry.name.endswith(SUFFIXES) and entry.name not in METADATA_NAMES:
+            elif is_yaml(entry.name):
                 found.append((path, refusal(path, root)))
     return found
+
+
+def is_yaml(name: str) -> bool:
+    """Whether a file of this name is a problem file: ``.yaml`` or ``.yml`` in any case
+    (``HW3.YAML`` too), never a metadata file."""
+    return name.lower().endswith(SUFFIXES) and name not in METADATA_NAMES
+
+
+def no_yaml(folder: Path) -> str:
+    """Why a submission folder holding no problem file is not graded, naming what it holds."""
+    try:
+        names = sorted(e.name for e in os.scandir(folder))
+    except OSError:
+        names = []
+    held = ", ".join(names[:10]) + (f" and {len(names) - 10} more" if len(names) > 10 else "")
+    return "the submission holds no .yaml or .yml file" + (f" (it holds {held})" if names else "")
 
 
 def _glob_root(argument: str) -> Path:
@@ -195,6 +211,7 @@ def find_submissions(
     exclude: AbstractSet[Path] = frozenset(),
     choice: FileChoice = ANY_FILE,
     whole: bool = False,
+    single: bool = False,
 ) -> list[Submission]:
     """The submissions named by files, folders and globs, sorted by student.
 
@@ -202,13 +219,16 @@ def find_submissions(
     to the key is refused, not left out). A file given twice is one submission.
     ``choice`` picks the file of a submission holding several. ``whole`` (a gradebook of
     one document per submission): a single folder argument holding a YAML file itself
-    is one submission, as on Gradescope and PrairieLearn.
+    is one submission, as on Gradescope and PrairieLearn; ``single`` (``-o results.json``):
+    a single folder argument is one submission whatever it holds (a student's zip of
+    folders too). A folder with no problem file is a submission refused, saying what it
+    holds: no student is left out silently.
     """
     found: list[Submission] = []
     for argument in arguments:
         path = Path(argument)
         if path.is_dir():
-            one = whole and len(arguments) == 1 and _holds_yaml(path, exclude)
+            one = len(arguments) == 1 and (single or (whole and _holds_yaml(path, exclude)))
             found += _folder(path, exclude, choice, one)
         elif os.path.lexists(path) and not glob.has_magic(argument):
             refused = refusal(path, Path(os.path.realpath(path.parent)))
@@ -237,9 +257,7 @@ def _holds_yaml(folder: Path, exclude: AbstractSet[Path]) -> bool:
     except OSError:
         return False
     return any(
-        e.name.endswith(SUFFIXES)
-        and e.name not in METADATA_NAMES
-        and (e.is_symlink() or Path(e.path).resolve() not in exclude)
+        is_yaml(e.name) and (e.is_symlink() or Path(e.path).resolve() not in exclude)
         for e in entries
     )
 
@@ -265,7 +283,9 @@ def _folder(
     ]
     if one:
         name = Path(os.path.abspath(path)).name or str(path)
-        return [_grouped(name, path, files, choice)] if files else []
+        if not files:
+            return [Submission(name, str(path), no_yaml(path))]
+        return [_grouped(name, path, files, choice)]
     per_folder: dict[str, list[tuple[Path, str]]] = {}
     for f, refused in files:
         parts = f.relative_to(path).parts
@@ -275,7 +295,18 @@ def _folder(
     for folder, group in per_folder.items():
         sub = _grouped(folder, path / folder, group, choice)
         found.append(_named(sub, folder, metadata, untrusted))
+    for folder in _folders(path) - set(per_folder):  # a student who uploaded hw3.txt
+        sub = Submission(folder, str(path / folder), no_yaml(path / folder))
+        found.append(_named(sub, folder, metadata, untrusted))
     return found
+
+
+def _folders(path: Path) -> set[str]:
+    """The names of the real folders (not links) directly in ``path``."""
+    try:
+        return {e.name for e in os.scandir(path) if e.is_dir(follow_symlinks=False)}
+    except OSError:
+        return set()
 
 
 def _flat(
@@ -290,7 +321,7 @@ def _flat(
         if name is not None:
             canvas.setdefault(name.user_id, []).append((f, refused))
         else:
-            sub = Submission(f.stem if f.suffix in SUFFIXES else f.name, str(f), refused)
+            sub = Submission(f.stem if f.suffix.lower() in SUFFIXES else f.name, str(f), refused)
             found.append(_named(sub, f.name, metadata, ""))
     for group in canvas.values():
         first = min(group)[0]
