@@ -89,6 +89,13 @@ def test_an_unparsable_answer_costs_that_answer(incline, tmp_path):
     assert record["max"] - record["score"] == 2
 
 
+def test_a_misspelt_section_costs_what_leaving_it_out_costs(incline, tmp_path):
+    record = graded(incline, tmp_path, INCLINE.read_text().replace("answers:", "answer:"))
+    assert record["status"] == "graded" and record["parts"]["answer x''"] == 0
+    assert record["max"] - record["score"] == 2
+    assert "unknown key 'answer'" in record["reason"]
+
+
 @pytest.mark.parametrize(
     ("text", "message"),
     [

@@ -302,3 +302,37 @@ def test_a_pin_drawn_twice_equal_and_opposite_is_the_keys(graded):
     drawn = ON_ROD + "  pincart: {body: cart, at: P, vector: [-Px, -Py]}"
     result = graded([(PIN, drawn)], key=CART)
     assert result.key.diagram == [] and result.status == "pass"
+
+
+INCLINE = PROBLEMS / "block-rough-incline.yaml"
+
+
+def test_a_force_with_the_wrong_components_is_one_finding_not_missing_and_extra(graded):
+    """Found by trying grade as an instructor: sin and cos swapped in the weight cost the
+    weight and an extra force, more than leaving the weight out."""
+    result = graded(
+        [("[m*g*sin(beta), -m*g*cos(beta)]", "[m*g*cos(beta), -m*g*sin(beta)]")], key=INCLINE
+    )
+    assert kinds(result) == ["wrong_components"]
+    assert result.key.diagram[0].subject == "weight"
+
+
+def test_reactions_at_one_point_must_pair_with_one_sense_per_unknown(graded):
+    """[0, -N] and [-mu*N, 0] at one point are not the key's [0, N] and [-mu*N, 0] under
+    any renaming (N would be -N for one and N for the other); each pair on its own was."""
+    result = graded([("vector: [0, N]", "vector: [0, -N]")], key=INCLINE)
+    assert kinds(result) == ["different_forces"]
+    assert result.status == "fail"
+
+
+def test_a_finding_about_several_forces_costs_each_of_them(tmp_path):
+    from fbdcheck.grading import Grader, Options
+
+    path = tmp_path / "rev.yaml"
+    path.write_text(INCLINE.read_text().replace("vector: [0, N]", "vector: [0, -N]"))
+    grader = Grader.load(INCLINE, Options())
+    from fbdcheck.grading.submissions import Submission
+
+    answer = grader.grade_one(Submission("rev", str(path)))
+    assert answer["parts"]["force normal"] == answer["parts"]["force friction"] == 0
+    assert answer["parts"]["force weight"] == 1

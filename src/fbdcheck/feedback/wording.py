@@ -408,6 +408,12 @@ declare(
     diagram="weight on disk points the wrong way: the key has [g*m*sin(beta), -g*m*cos(beta)]",
 )
 declare(
+    "wrong_components",
+    equation=False,
+    diagram="weight of block on block has the wrong components: the key has "
+    "[g*m*sin(beta), -g*m*cos(beta)], your diagram [g*m*cos(beta), -g*m*sin(beta)]",
+)
+declare(
     "third_law",
     equation=False,
     diagram="pin (on cart) on cart: your diagram gives it Px, Py with the same sense as on "

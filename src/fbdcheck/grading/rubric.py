@@ -176,7 +176,12 @@ def score(result: FileResult, key: Key, rubric: Rubric) -> Score:
     """The points a graded submission earns, part by part."""
     assert result.key is not None
     model = key.judge.mech.model
-    lost = {d.subject for d in result.key.diagram if d.subject and not is_extra(d.kind)}
+    lost = {  # a finding's subject names one force, or several ("normal, friction")
+        name
+        for d in result.key.diagram
+        if d.subject and not is_extra(d.kind)
+        for name in d.subject.split(", ")
+    }
     parts = [
         Part(f"force {f.name}", rubric.force * (f.name not in lost), rubric.force)
         for f in model.forces

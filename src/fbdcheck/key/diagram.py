@@ -92,6 +92,48 @@ def parts(m: CoupleModel) -> tuple:
     return m.moment if isinstance(m.moment, tuple) else (m.moment,)
 
 
+def solve_sums(
+    mine: list, theirs: list, width: int, student: Model, key: Model, same
+) -> dict | None:
+    """The student's unknowns (of ``student``) in terms of the key's making the sums of
+    ``mine`` and ``theirs`` equal identically on the key's motion (``same``), if unique."""
+    zero = tuple(sympy.Integer(0) for _ in range(width))
+    total_mine = tuple(sum(c, sympy.Integer(0)) for c in zip(zero, *mine, strict=True))
+    total_theirs = tuple(sum(c, sympy.Integer(0)) for c in zip(zero, *theirs, strict=True))
+    # the key's unknowns become placeholders, so a shared name (F and F) cannot clash
+    placeholders = {u: sympy.Dummy(str(u)) for u in unknowns_in(total_theirs, key)}
+    total_theirs = tuple(as_expr(c).xreplace(placeholders) for c in total_theirs)
+    variables = sorted(unknowns_in(total_mine, student), key=str)
+    equations = [sympy.expand(a - b) for a, b in zip(total_mine, total_theirs, strict=True)]
+    if not variables:
+        return None
+    try:
+        solution = sympy.linsolve(equations, variables)
+    except Exception:
+        return None
+    if not isinstance(solution, sympy.FiniteSet) or len(solution) != 1:
+        return None
+    values = next(iter(solution))
+    if any(v.free_symbols & set(variables) for v in values):
+        return None  # under-determined: an extra unknown the key's forces do not fix
+    back = {d: u for u, d in placeholders.items()}
+    renaming = {
+        var: sympy.factor_terms(v).xreplace(back) for var, v in zip(variables, values, strict=True)
+    }
+    # check: the sums must agree identically on the motion, not just generically solve
+    for a, b in zip(total_mine, total_theirs, strict=True):
+        if not same(as_expr(a).xreplace(renaming), as_expr(b).xreplace(back)):
+            return None
+    return renaming
+
+
+def agrees(renaming: dict, more: dict | None, same) -> bool:
+    """Whether ``more`` solves a pair and agrees with ``renaming`` where both speak."""
+    if more is None:
+        return False
+    return all(same(renaming[u], v) for u, v in more.items() if u in renaming)
+
+
 def _reactions(forces: list[ForceModel]) -> list[ForceModel]:
     return [f for f in forces if f.kind == "reaction"]
 
@@ -209,10 +251,24 @@ class DiagramComparer:
                     f"{f.at} in the key, at {elsewhere.at} in your diagram",
                     subject=f.name,
                 )
+            elif (drawn := self.drawn_otherwise(f, left)) is not None:
+                left.remove(drawn)  # one force with the wrong components: not missing + extra
+                self.report(
+                    "wrong_components",
+                    f"{drawn.name} on {body} has the wrong components: the key has "
+                    f"{moment_text(f.vector)}, your diagram {moment_text(drawn.vector)}",
+                    subject=f.name,
+                )
             else:
                 self.missing(f, body)
         for g in left:
             self.extra(g, body)
+
+    def drawn_otherwise(self, f: ForceModel, left: list[ForceModel]) -> ForceModel | None:
+        """The student's force of ``f``'s kind (a weight for a weight) at its point, if any."""
+        at = self.position(self.k, f)
+        same_point = (g for g in left if self.same_vector(self.position(self.s, g), at))
+        return next((g for g in same_point if g.kind == f.kind), None)
 
     def groups(self, model: Model, forces: list[ForceModel]) -> list[list[ForceModel]]:
         """Forces grouped by the position of their point of application."""
@@ -233,35 +289,8 @@ class DiagramComparer:
         )
 
     def solve_sums(self, mine: list, theirs: list, width: int) -> dict | None:
-        zero = tuple(sympy.Integer(0) for _ in range(width))
-        total_mine = tuple(sum(c, sympy.Integer(0)) for c in zip(zero, *mine, strict=True))
-        total_theirs = tuple(sum(c, sympy.Integer(0)) for c in zip(zero, *theirs, strict=True))
-        # the key's unknowns become placeholders, so a shared name (F and F) cannot clash
-        placeholders = {u: sympy.Dummy(str(u)) for u in unknowns_in(total_theirs, self.k)}
-        total_theirs = tuple(as_expr(c).xreplace(placeholders) for c in total_theirs)
-        variables = sorted(unknowns_in(total_mine, self.s), key=str)
-        equations = [sympy.expand(a - b) for a, b in zip(total_mine, total_theirs, strict=True)]
-        if not variables:
-            return None
-        try:
-            solution = sympy.linsolve(equations, variables)
-        except Exception:
-            return None
-        if not isinstance(solution, sympy.FiniteSet) or len(solution) != 1:
-            return None
-        values = next(iter(solution))
-        if any(v.free_symbols & set(variables) for v in values):
-            return None  # under-determined: an extra unknown the key's forces do not fix
-        back = {d: u for u, d in placeholders.items()}
-        renaming = {
-            var: sympy.factor_terms(v).xreplace(back)
-            for var, v in zip(variables, values, strict=True)
-        }
-        # check: the sums must agree identically on the motion, not just generically solve
-        for a, b in zip(total_mine, total_theirs, strict=True):
-            if not self.same(as_expr(a).xreplace(renaming), as_expr(b).xreplace(back)):
-                return None
-        return renaming
+        """The student's unknowns in the key's terms making two sums of vectors equal."""
+        return solve_sums(mine, theirs, width, self.s, self.k, self.same)
 
     def reactions(self, mine: list[ForceModel], theirs: list[ForceModel], body: str) -> None:
         """Forces with unknowns, compared per point of application, as sums.
@@ -345,12 +374,15 @@ class DiagramComparer:
             self.report("third_law", *broken)
 
     def pairwise(self, here: list[ForceModel], group: list[ForceModel]) -> dict | None:
-        """Each of the key's forces matched to one of the student's, if all pair up."""
+        """Each of the key's forces matched to one of the student's, if all pair up with one
+        value per unknown (``[0, -N]`` and ``[-mu*N, 0]`` cannot pair with the key's
+        ``[0, N]`` and ``[-mu*N, 0]``: N would be -N for one and N for the other)."""
         if len(here) != len(group):
             return None
-        left, renaming = list(here), {}
+        left = list(here)
+        renaming: dict[sympy.Symbol, sympy.Expr] = {}
         for f in group:
-            g = next((g for g in left if self.solve([g], [f]) is not None), None)
+            g = next((g for g in left if agrees(renaming, self.solve([g], [f]), self.same)), None)
             if g is None:
                 return None
             left.remove(g)

@@ -143,9 +143,14 @@ and 5 points, the 50-link pendulum of benchmarks/pendulum.py is within them all.
 
 
 def read_sections(r: SceneReader, root: Mapping) -> Scene:
-    """The scene: the top-level keys checked, then each section read in table order."""
+    """The scene: the top-level keys checked (an unknown one is left out, its error among
+    ``r.dropped``: fatal unless the scene is built ``partial``), then each section read
+    in table order."""
     scene = Scene()
+    mark = len(r.errors)
     r.keys(root, TOP_LEVEL_KEYS, "the problem")
+    r.dropped += r.errors[mark:]  # a misspelt section (answer:) is a part left out
+    del r.errors[mark:]
     for section in SECTIONS.values():
         section.read(r, section, root, scene)
     return scene
