@@ -37,8 +37,8 @@ def derive_file(
         result.student = scene.student.text if scene.student is not None else ""
         with limit(DERIVATION_TIME_FACTOR * time_limit, "deriving the reference"):
             model = build_model(scene, partial)
+            mech = derive(model, partial)
             result.errors = list(model.dropped)
-            mech = derive(model)
             judge = Judge(mech, seed=seed, time_limit=time_limit, mode=mode)
     except InputInvalid as exc:
         result.status, result.errors = "invalid", exc.errors

@@ -32,11 +32,14 @@ class Mechanics:
         return self.reduction.free_accelerations + list(self.model.unknowns)
 
 
-def derive(model: Model) -> Mechanics:
-    """Reduce the constraints and derive the reference equations of a model."""
+def derive(model: Model, partial: bool = False) -> Mechanics:
+    """Reduce the constraints and derive the reference equations of a model. With
+    ``partial`` (``build_model``), a unit that cannot be read is left out (its symbol of
+    unknown dimension, its error among ``model.dropped``) instead of raising."""
     dimensions = Dimensions(model)
-    if dimensions.errors:
+    if dimensions.errors and not partial:
         raise InputInvalid(dimensions.errors)
+    model.dropped += dimensions.errors
     constraints, contradictions = checked_constraints(model)
     red = reduce_constraints(constraints, model.coordinates)
     reference = reference_equations(model, red)
