@@ -95,6 +95,16 @@ def test_a_unit_that_cannot_be_read_costs_nothing_but_its_dimension_check(inclin
     assert "line 4, column 19: unexpected '2' in the unit 'm/s2'" == record["reason"]
 
 
+def test_a_gravity_that_cannot_be_read_costs_the_weights(tmp_path):
+    grader = Grader.load(PROBLEMS / "rod-pinned.yaml", Options())
+    text = problem_text("rod-pinned")
+    assert "gravity: [0, -g]" in text
+    record = graded(grader, tmp_path, text.replace("gravity: [0, -g]", "gravity: [0, -gg]"))
+    omitted = graded(grader, tmp_path, text.replace("gravity: [0, -g]\n", ""), "omitted")
+    assert record["status"] == "graded" and record["parts"] == omitted["parts"]
+    assert "'gg'" in record["reason"]
+
+
 def test_a_misspelt_section_costs_what_leaving_it_out_costs(incline, tmp_path):
     record = graded(incline, tmp_path, INCLINE.read_text().replace("answers:", "answer:"))
     assert record["status"] == "graded" and record["parts"]["answer x''"] == 0

@@ -501,7 +501,9 @@ class _ModelBuilder(_SceneReader):
         """m·g at the centre of every body, if the scene has gravity."""
         if self.scene.gravity is None:
             return []
-        g = self.vector(self.scene.gravity)
+        g = None
+        for gravity in each_part([self.scene.gravity], [], self.errors, self.dropped):
+            g = self.vector(gravity)  # gravity: [0, -gg] leaves out the weights, not the file
         if g is None:
             return []
         return [
