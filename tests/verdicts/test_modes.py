@@ -100,7 +100,7 @@ def test_a_derivation_that_runs_too_long_is_stopped(monkeypatch, tmp_path):
     import fbdcheck.check as check
     import fbdcheck.derivation as derivation
 
-    def forever(model):
+    def forever(model, partial=False):
         while True:
             pass
 
