@@ -149,12 +149,15 @@ def store_path(o: dict) -> str:
 
 
 class progress_bar:
-    """A rich progress bar on stderr; ``advance(done, total)``."""
+    """A rich progress bar on stderr when it is a terminal; ``advance(done, total)``."""
 
     def __init__(self, total: int):
         self.total = total
 
     def __enter__(self):
+        if not sys.stderr.isatty():  # a log or a pipe gets no bar (rich left a blank line)
+            self.progress = None
+            return lambda done, total: None
         from rich.console import Console
         from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
 
@@ -171,7 +174,8 @@ class progress_bar:
         return lambda done, total: self.progress.update(self.task, completed=done)
 
     def __exit__(self, *exc) -> None:
-        self.progress.stop()
+        if self.progress is not None:
+            self.progress.stop()
 
 
 def write_outputs(records: Records, grader: Grader, o: dict, count: int) -> None:

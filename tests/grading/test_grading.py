@@ -332,3 +332,12 @@ def test_the_cli_keeps_its_store_beside_the_gradebook(tmp_path):
     first = out.read_bytes()
     assert run("grade", KEY, subs, "-o", out, "--fresh").exit_code == 0
     assert out.read_bytes() == first
+
+
+def test_piped_stderr_gets_the_summary_line_and_no_blank_line(tmp_path):
+    """Found by trying grade as an instructor: rich's transient bar left an empty first
+    line in a log; without a terminal there is no bar."""
+    subs = make_class(tmp_path / "subs", names={"alice": KEY_TEXT})
+    result = CliRunner().invoke(main, ["grade", str(KEY), str(subs), "-o", str(tmp_path / "g.csv")])
+    assert result.exit_code == 0
+    assert result.output.splitlines() == ["fbdcheck: 1 of 1 submissions graded"]  # -o: no stdout
