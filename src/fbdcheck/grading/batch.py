@@ -111,8 +111,7 @@ class Grader:
         key_bytes = Path(key_path).read_bytes()
         grader = cls(str(key_path), key_bytes, rubric, options, rubric_bytes, scene.title)
         grader.summary = store.summary(grader.key_digest()) if store is not None else None
-        if grader.summary is None:
-            grader.summary = grader.summarize()  # graded() stores it
+        grader.key_summary()  # derives the key unless the store knew it; graded() stores it
         return grader
 
     @property
@@ -147,12 +146,18 @@ class Grader:
             for mistake, _, _ in self.key.judge.candidates(i):
                 describe(mistake, reference[i])
 
+    def key_summary(self) -> KeySummary:
+        """The key's columns and points: stored, or made once from the derived key."""
+        if self.summary is None:
+            self.summary = self.summarize()
+        return self.summary
+
     @property
     def columns(self) -> list[str]:
-        return self.summary.columns if self.summary is not None else self.summarize().columns
+        return self.key_summary().columns
 
     def max_score(self) -> float:
-        return self.summary.max if self.summary is not None else self.summarize().max
+        return self.key_summary().max
 
     def store_key(self, submission: Submission, data: bytes) -> str:
         """The store's key of one submission: who and where it is, its bytes, and everything
