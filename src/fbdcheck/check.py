@@ -143,7 +143,15 @@ def _judge_equations(result: FileResult, judge: Judge, key: Key | None) -> list[
         line, text = v.parsed.source.line, v.parsed.text
         result.equations.append(
             EquationResult(
-                v.index, line, text, v.verdict, fb.target, fb.message, fb.diagnosis, sides=sides
+                v.index,
+                line,
+                text,
+                v.verdict,
+                fb.target,
+                fb.message,
+                fb.diagnosis,
+                fb.hint,
+                sides=sides,
             )
         )
         if v.parsed.error is not None:

@@ -68,6 +68,7 @@ class EquationResult:
     target: str | None
     message: str
     diagnosis: list[Diagnosis] = field(default_factory=list)
+    hint: str = ""  # the message without any term of the answer ("" when message is one)
     own_verdict: str | None = None  # with --key: the verdict against the student's own diagram
     own_message: str | None = None
     sides: tuple | None = field(default=None, repr=False)  # (lhs, rhs) as parsed, for typesetting

@@ -8,7 +8,7 @@ of the others) are tested exactly, and the ones that explain it are named
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import sympy
 
@@ -23,9 +23,13 @@ from .wording import describe, show
 
 @dataclass
 class Feedback:
+    """What to say about one equation: the full ``message``, and the ``hint`` that names
+    the kind of mistake without any term of the answer ("" where the message is one)."""
+
     target: str | None
     message: str
     diagnosis: list[Diagnosis] = field(default_factory=list)
+    hint: str = ""
 
 
 def tidy(expr: sympy.Expr, unknowns: list[sympy.Symbol]) -> sympy.Expr:
@@ -197,16 +201,15 @@ def wrong(verdict: EquationVerdict, judge: Judge, ranked: list[int]) -> Feedback
     diagnosis.append(finding("reference", expected))
     if verdict.rounding:
         hint = f"matches if you meant {verdict.rounding} — rounding? Write the exact value."
+        rounding = finding("rounding", hint)
         return Feedback(
-            ref.label, f"wrong as written, but it {hint}", [finding("rounding", hint), *diagnosis]
+            ref.label, f"wrong as written, but it {hint}", [rounding, *diagnosis], rounding.hint
         )
     if found or mismatch is not None:
-        return Feedback(ref.label, f"wrong: {diagnosis[0].message}", diagnosis)
-    message = (
-        f"wrong: it does not follow from the free-body diagram; it looks aimed at "
-        f"{ref.label}, which reads {expected}"
-    )
-    return Feedback(ref.label, message, diagnosis)
+        first = diagnosis[0]
+        return Feedback(ref.label, f"wrong: {first.message}", diagnosis, f"wrong: {first.hint}")
+    aimed = f"wrong: it does not follow from the free-body diagram; it looks aimed at {ref.label}"
+    return Feedback(ref.label, f"{aimed}, which reads {expected}", diagnosis, aimed)
 
 
 def explain(verdict: EquationVerdict, judge: Judge) -> Feedback:
@@ -258,5 +261,5 @@ def explain_answer(answer: AnswerVerdict, judge: Judge) -> list[Diagnosis]:
     out = []
     for m in answer.mistakes:
         d = describe(m, judge.mech.reference[m.row])
-        out.append(Diagnosis(d.kind, f"this is what you get if {d.message}"))
+        out.append(replace(d, message=f"this is what you get if {d.message}"))
     return out

@@ -24,9 +24,18 @@ Words = Callable[..., str]
 
 @dataclass
 class Diagnosis:
+    """One finding about an equation, an answer or a diagram.
+
+    ``message`` is the full explanation (``feedback: full``), ``hint`` the kind and its
+    concept without any term of the answer (``feedback: hint``), ``term`` the term to add,
+    remove or change, as text ("" where none applies).
+    """
+
     kind: str
     message: str
     subject: str = ""  # the force, couple or body concerned (for rubrics)
+    hint: str = ""
+    term: str = ""
 
 
 @dataclass(frozen=True)
@@ -40,10 +49,24 @@ class Kind:
     equation: bool = True  # in an equation's diagnosis (so a rubric's partial: may name it)
     diagram: str = ""  # as a finding of the diagram comparison (--key): an example message
     extra: bool = False  # an extra force or couple in the diagram (costs the rubric's points)
+    hint: str = ""  # the concept, no term: a template of {subject}, {where}, {body}, {point}
 
-    def finding(self, message: str, subject: str = "") -> Diagnosis:
-        """A diagnosis of this kind."""
-        return Diagnosis(self.name, message, subject)
+    def finding(self, message: str, subject: str = "", **hint: str) -> Diagnosis:
+        """A diagnosis of this kind, its hint filled in from ``subject`` and ``hint``."""
+        return Diagnosis(self.name, message, subject, self.hinted(subject=subject, **hint))
+
+    def hinted(self, **facts: str) -> str:
+        """The hint with the facts of one finding: ``the moment of inertia about P …``."""
+        return self.hint.format_map(_Facts(facts)) if self.hint else ""
+
+
+class _Facts(dict):
+    """Facts a hint names; one a finding lacks reads as a neutral word."""
+
+    def __missing__(self, name: str) -> str:
+        return {"where": "this equation", "body": "the body", "point": "that point"}.get(
+            name, "a force"
+        )
 
 
 REGISTRY: dict[str, Kind] = {}
@@ -66,9 +89,9 @@ def diagnosis(name: str, **facts: Any) -> Callable[[Words], Words]:
     return register
 
 
-def finding(kind: str, message: str, subject: str = "") -> Diagnosis:
+def finding(kind: str, message: str, subject: str = "", **hint: str) -> Diagnosis:
     """A diagnosis of a registered kind (``KeyError`` for a kind nobody registered)."""
-    return REGISTRY[kind].finding(message, subject)
+    return REGISTRY[kind].finding(message, subject, **hint)
 
 
 def is_extra(kind: str) -> bool:

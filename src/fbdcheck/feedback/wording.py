@@ -82,10 +82,17 @@ def describe(m: Mistake, eq: ReferenceEquation) -> Diagnosis:
     entry = REGISTRY.get(m.kind)
     if entry is None or entry.words is None:  # pragma: no cover - every made kind has words
         return Diagnosis(m.kind, f"{m.kind} in {where}")
-    return Diagnosis(m.kind, entry.words(m, eq, where))
+    point = m.point or about(eq) if eq.kind.is_moment else m.point
+    hint = entry.hinted(subject=m.subject, where=where, body=eq.body, point=point)
+    return Diagnosis(m.kind, entry.words(m, eq, where), m.subject, hint, right(m) or wrote(m))
 
 
-@diagnosis("sign", partial=HALF)
+@diagnosis(
+    "sign",
+    partial=HALF,
+    hint="{subject} has the wrong sign in {where}: which way does it act, relative to the "
+    "positive direction of your other terms?",
+)
 def sign(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """A force or couple with the wrong sign relative to the other terms.
     `rolling-disk-icr`, `m*x'' = m*g*sin(beta) + F`:
@@ -103,6 +110,8 @@ def sign(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     "missing_force",
     partial=QUARTER,
     diagram="friction on disk at P is missing from your diagram (the key has [-F, 0])",
+    hint="a force is missing from {where}: go through the free-body diagram of {body} "
+    "force by force",
 )
 def missing_force(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """A force left out of a sum. `rolling-disk-icr`, `m*x'' = m*g*sin(beta)`:
@@ -115,6 +124,7 @@ def missing_force(m: Mistake, eq: ReferenceEquation, where: str) -> str:
 @diagnosis(
     "missing_couple",
     diagram="the couple motor on wheel is missing from your diagram (the key has -tau)",
+    hint="a couple is missing from {where}: a couple adds the same moment about every point",
 )
 def missing_couple(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """A couple left out of a moment equation. `driven-wheel`, `1/2*m*R^2*theta'' = -F*R`:
@@ -133,6 +143,8 @@ def missing_couple(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     partial=QUARTER,
     diagram="drag on disk at C is not in the key's diagram",
     extra=True,
+    hint="{where} has a force that does not act on {body}: each body's equations take only "
+    "the forces on that body",
 )
 def extra_force(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """A force on another body put into this body's sum. `atwood-massive-pulley`,
@@ -147,7 +159,12 @@ def extra_force(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     )
 
 
-@diagnosis("parallel_axis", partial=HALF)
+@diagnosis(
+    "parallel_axis",
+    partial=HALF,
+    hint="the moment of inertia about {point} is not I_C — see the parallel-axis theorem "
+    "(I_P = I_C + m·d²)",
+)
 def parallel_axis(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """I_C used where the moment of inertia about the moment point belongs
     (I_Q = I_C + m·d²), or I about another point used about C.
@@ -168,7 +185,11 @@ def parallel_axis(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     )
 
 
-@diagnosis("missing_transport_term")
+@diagnosis(
+    "missing_transport_term",
+    hint="ΣM = I·α does not hold about {point}, which is neither the centre of mass nor the "
+    "instantaneous centre: what does the acceleration of the centre of mass add?",
+)
 def missing_transport_term(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """Moments about a point that is neither the centre of mass nor a valid
     instantaneous centre without m·r_QC × a_C (EQ 9). `double-pendulum-rods`,
@@ -195,7 +216,11 @@ def missing_transport_term(m: Mistake, eq: ReferenceEquation, where: str) -> str
     )
 
 
-@diagnosis("icr_misuse")
+@diagnosis(
+    "icr_misuse",
+    hint="ΣM_ICR = I_ICR·α holds only when the contact point's acceleration points at the centre "
+    "of mass: does it here?",
+)
 def icr_misuse(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """ΣM_ICR = I_ICR·α (EQ 8) used where it does not hold, with the reason and when
     it would. `unbalanced-wheel`, about the contact point without the
@@ -217,7 +242,12 @@ def icr_misuse(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     )
 
 
-@diagnosis("missing_centripetal", partial=HALF)
+@diagnosis(
+    "missing_centripetal",
+    partial=HALF,
+    hint="part of the acceleration is missing from {where}: a point moving on a circle "
+    "accelerates towards its centre (r·ω²)",
+)
 def missing_centripetal(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """The centripetal part of an acceleration left out (a rate squared, or Ω² of a
     prescribed rotation). `unbalanced-wheel`, `F = m*(R*theta'' + e*cos(theta)*theta'')`:
@@ -232,7 +262,12 @@ def missing_centripetal(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     )
 
 
-@diagnosis("missing_coriolis", partial=HALF)
+@diagnosis(
+    "missing_coriolis",
+    partial=HALF,
+    hint="part of the acceleration is missing from {where}: a point moving along rotating "
+    "axes has a Coriolis acceleration (2·ω × v_rel)",
+)
 def missing_coriolis(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """The Coriolis part left out (a product of two rates, or a rate and Ω). When the
     student resolves along a rotating axis, the slip is looked for in all of the
@@ -248,7 +283,11 @@ def missing_coriolis(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     )
 
 
-@diagnosis("missing_gyroscopic", partial=HALF)
+@diagnosis(
+    "missing_gyroscopic",
+    partial=HALF,
+    hint="{where} lacks a term of Euler's equations: the gyroscopic term ω × (I_C·ω)",
+)
 def missing_gyroscopic(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """ω × (I_C·ω) left out of a 3D moment equation. `torque-free-axisymmetric`, `A*w1' = 0`:
 
@@ -261,7 +300,10 @@ def missing_gyroscopic(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     )
 
 
-@diagnosis("missing_inertia")
+@diagnosis(
+    "missing_inertia",
+    hint="{body} has mass and accelerates: the inertia side of {where} is not 0",
+)
 def missing_inertia(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """The inertia side written as zero (statics for a body with mass).
     `atwood-massive-pulley`, `r*T1 - r*T2 = 0`:
@@ -275,7 +317,12 @@ def missing_inertia(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     )
 
 
-@diagnosis("moment_arm", partial=HALF)
+@diagnosis(
+    "moment_arm",
+    partial=HALF,
+    hint="check the lever arm of {subject}: its moment about {point} is r × F, with r from "
+    "{point} to where the force acts",
+)
 def moment_arm(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """A wrong lever arm: sin and cos swapped, one half of r × F only, or the force
     taken as if it acted at another point. `rod-pinned`,
@@ -301,7 +348,11 @@ def moment_arm(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     )
 
 
-@diagnosis("component", partial=HALF)
+@diagnosis(
+    "component",
+    partial=HALF,
+    hint="check the component of {subject}: which angle is it measured from?",
+)
 def component(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """Sin and cos swapped in a force's component. `rolling-disk-icr`,
     `m*x'' = m*g*cos(beta) - F`:
@@ -314,7 +365,12 @@ def component(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     )
 
 
-@diagnosis("mass_for_weight", partial=HALF)
+@diagnosis(
+    "mass_for_weight",
+    partial=HALF,
+    hint="check the term of {subject}: a weight is m·g, and along an axis only its "
+    "component counts",
+)
 def mass_for_weight(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """m where m·g belongs, or a force's magnitude used for its component.
     `rolling-disk-icr`, `N = m*cos(beta)`:
@@ -334,7 +390,11 @@ def mass_for_weight(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     return f"mass written where the weight belongs: {m.subject} gives {right(m)}, not {wrote(m)}"
 
 
-@diagnosis("wrong_point")
+@diagnosis(
+    "wrong_point",
+    hint="take every moment of {where}, the forces' and the inertia side, about one point "
+    "({point})",
+)
 def wrong_point(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """The forces' moments taken about one point and the inertia side about another
     (or about a point other than the declared one). A *correct* moment equation
@@ -372,18 +432,21 @@ declare(
     integer powers: `m/s^2`, `kg*m^2`, `N*s/m`. An unknown unit is an input error
     at its line and column. A symbol without a unit is never guessed: terms with
     it are not dimension-checked.""",
+    hint="the terms do not all have the same dimension: check the units term by term",
 )
 declare(
     "rounding",
     """A decimal that would be right as a simple fraction: "matches if you meant 1/3
     for 0.3333333333, to 1e-10 — rounding? Write the exact value.\"""",
     partial=Fraction(3, 4),
+    hint="a rounded decimal stands where an exact value belongs: write it exactly",
 )
 declare(
     "energy",
     """An energy equation whose rate does not follow from the equations of motion,
     naming the forces that do work (friction, dampers): "… friction does work here,
     so T + V is not constant: include that work (notes EQ 16, W = ΔT + ΔV)".""",
+    hint="as an energy equation it does not hold: which forces do work, and are T and V right?",
 )
 declare(
     "reference",
@@ -399,23 +462,28 @@ declare(  # made by key.compare, from the findings of key.diagram
     """With `--key`, on an equation that is right for the student's own diagram but
     wrong for the problem: what differs between the diagrams ("friction on disk at
     P is missing from your diagram (the key has [-F, 0])"). See below.""",
+    hint="right for your diagram, but your diagram differs from the problem's",
 )
 
 # Findings of the diagram comparison only (key.diagram words them).
 declare(
     "wrong_direction",
     equation=False,
+    hint="{subject} points the wrong way in your diagram",
     diagram="weight on disk points the wrong way: the key has [g*m*sin(beta), -g*m*cos(beta)]",
 )
 declare(
     "wrong_components",
     equation=False,
+    hint="{subject} has the wrong components in your diagram: check the angles",
     diagram="weight of block on block has the wrong components: the key has "
     "[g*m*sin(beta), -g*m*cos(beta)], your diagram [g*m*cos(beta), -g*m*sin(beta)]",
 )
 declare(
     "third_law",
     equation=False,
+    hint="the forces two bodies exert on each other are equal and opposite (Newton's third "
+    "law): check {subject}",
     diagram="pin (on cart) on cart: your diagram gives it Px, Py with the same sense as on "
     "the other body, but the forces two bodies exert on each other are equal and opposite "
     "(Newton's third law)",
@@ -423,22 +491,26 @@ declare(
 declare(
     "wrong_point_of_application",
     equation=False,
+    hint="{subject} acts at the wrong point in your diagram",
     diagram="normal on disk acts at the wrong point: at P in the key, at C in your diagram",
 )
 declare(
     "extra_couple",
     equation=False,
+    hint="your diagram has a couple the problem does not have",
     diagram="the couple brake on wheel is not in the key",
     extra=True,
 )
 declare(
     "missing_body",
     equation=False,
+    hint="your diagram lacks a body of the problem",
     diagram="the key has a body 'pulley' that your diagram lacks",
 )
 declare(
     "different_forces",
     equation=False,
+    hint="the forces at a contact in your diagram do not match the problem's",
     diagram="the forces on disk at P (contact) do not match the key's (normal, friction) …",
 )
 

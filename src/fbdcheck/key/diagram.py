@@ -157,7 +157,7 @@ class DiagramComparer:
 
     def report(self, kind: str, message: str, subject: str = "") -> None:
         """A finding; ``subject`` names the key's force or couple it concerns ("" for extras)."""
-        self.out.findings.append(finding(kind, message, subject))
+        self.out.findings.append(finding(kind, message, subject, where="your diagram"))
 
     def missing(self, f: ForceModel, body: str) -> None:
         """The key's force ``f`` is not in the student's diagram."""
