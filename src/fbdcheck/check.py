@@ -151,8 +151,9 @@ def _judge_equations(result: FileResult, judge: Judge, key: Key | None) -> list[
                 fb.message,
                 fb.diagnosis,
                 fb.hint,
+                fb.aim,
                 sides=sides,
-            )
+            )  # fmt: skip
         )
         if v.parsed.error is not None:
             result.errors.append(v.parsed.error)

@@ -11,7 +11,7 @@ import enum
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
-from .feedback.kinds import Diagnosis
+from .feedback.kinds import Aim, Diagnosis
 from .load import SourceError
 
 if TYPE_CHECKING:  # annotations only: reading a result needs no mechanics (nor sympy)
@@ -69,6 +69,7 @@ class EquationResult:
     message: str
     diagnosis: list[Diagnosis] = field(default_factory=list)
     hint: str = ""  # the message without any term of the answer ("" when message is one)
+    aim: Aim | None = None  # for a wrong equation: what it was aimed at
     own_verdict: str | None = None  # with --key: the verdict against the student's own diagram
     own_message: str | None = None
     sides: tuple | None = field(default=None, repr=False)  # (lhs, rhs) as parsed, for typesetting

@@ -17,7 +17,7 @@ from ..mechanics.dimensions import Dimension, DimensionMismatch
 from ..mechanics.mistakes import Mistake
 from ..verdicts import EquationVerdict, Judge
 from ..verdicts.judge import AnswerVerdict
-from .kinds import Diagnosis, finding
+from .kinds import Aim, Diagnosis, finding
 from .wording import describe, show
 
 
@@ -30,6 +30,7 @@ class Feedback:
     message: str
     diagnosis: list[Diagnosis] = field(default_factory=list)
     hint: str = ""
+    aim: Aim | None = None
 
 
 def tidy(expr: sympy.Expr, unknowns: list[sympy.Symbol]) -> sympy.Expr:

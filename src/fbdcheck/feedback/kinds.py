@@ -39,6 +39,22 @@ class Diagnosis:
 
 
 @dataclass(frozen=True)
+class Aim:
+    """What a wrong equation was aimed at, for the JSON ``diagnosis`` of docs/feedback.md.
+
+    ``quantity`` is ``force``, ``moment``, ``energy`` or ``constraint``; ``along`` the
+    direction of a force or moment equation (``x``, ``normal to the incline``) and
+    ``point`` a moment equation's point; ``expected`` the equation as it should read.
+    """
+
+    quantity: str
+    body: str = ""
+    along: str = ""
+    point: str = ""
+    expected: str = ""
+
+
+@dataclass(frozen=True)
 class Kind:
     """One diagnosis kind: its name, documentation, default credit and message function."""
 

@@ -106,7 +106,14 @@ def _equation(
     kv = key.equation(v.index, parsed) if not isinstance(parsed, str) else None
     if e.message == OWN_WRONG.message and (kv is None or kv.verdict == "undecided"):
         fb = explain(v, judge)  # the key cannot judge it: say what is wrong by its own
-        e = replace(e, target=fb.target, message=fb.message, diagnosis=fb.diagnosis, hint=fb.hint)
+        e = replace(
+            e,
+            target=fb.target,
+            message=fb.message,
+            diagnosis=fb.diagnosis,
+            hint=fb.hint,
+            aim=fb.aim,
+        )
         e.own_message = e.message
     if kv is None:
         return replace(e, message=f"{e.message} (not judged against the key: {parsed})"), None
@@ -125,7 +132,7 @@ def _equation(
         )
         summary = finding("diagram", "; ".join(d.message for d in comparison.findings))
         return replace(e, message=message, diagnosis=[*fb.diagnosis, summary]), kv
-    return replace(e, message=fb.message, diagnosis=fb.diagnosis, hint=fb.hint), kv
+    return replace(e, message=fb.message, diagnosis=fb.diagnosis, hint=fb.hint, aim=fb.aim), kv
 
 
 def _aimed(judged: list[EquationResult], key: Judge) -> list[list[str]]:
