@@ -15,6 +15,7 @@ from pathlib import Path
 from .deadline import OutOfTime, limit, within
 from .derivation import DEFAULT_BUDGET, Key, derive_file, too_large
 from .feedback import Feedback, explain, explain_answer, show
+from .feedback.written import decimals_of, written_as
 from .key import OWN_WRONG, compare_diagrams, judge_against_key, key_report
 from .mechanics import Mechanics
 from .mechanics.interactions import third_law_mismatches
@@ -111,7 +112,13 @@ def _out_of_time(result: FileResult, reason: OutOfTime) -> None:
 
 
 def _check(result: FileResult, judge: Judge, key: Key | None) -> None:
-    """Judge every equation and answer of a derived file, and word the feedback."""
+    """Judge every equation and answer of a derived file, and word the feedback (its
+    numbers as written: ``9.81``, not ``981/100``)."""
+    with written_as(decimals_of(judge.mech.model.scene)):
+        _check_scene(result, judge, key)
+
+
+def _check_scene(result: FileResult, judge: Judge, key: Key | None) -> None:
     result.model = judge.mech.model
     result.dof = judge.mech.dof
     verdicts = _judge_equations(result, judge, key)

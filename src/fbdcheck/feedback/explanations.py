@@ -8,6 +8,7 @@ of the others) are tested exactly, and the ones that explain it are named
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field, replace
 
 import sympy
@@ -17,8 +18,10 @@ from ..mechanics.dimensions import Dimension, DimensionMismatch
 from ..mechanics.mistakes import Mistake
 from ..verdicts import EquationVerdict, Judge
 from ..verdicts.judge import AnswerVerdict
+from ..verdicts.projection import Projection
 from .kinds import Aim, Diagnosis, finding
-from .wording import describe, show
+from .repair import Repair, repair
+from .wording import describe, show, sum_name
 
 
 @dataclass
@@ -189,28 +192,156 @@ def wrong(verdict: EquationVerdict, judge: Judge, ranked: list[int]) -> Feedback
         message = "wrong: this kinematic relation does not follow from the constraints"
         return Feedback("constraints", message)
     found = [] if verdict.rounding else mistakes_in(verdict, judge, ranked)
+    projection = None
+    if not found and not verdict.rounding:
+        found, projection = projected_mistakes(verdict, judge, ranked[0])
     row = found[0].row if found else ranked[0]
     ref = judge.mech.reference[row]
-    key = ("reference text", row)
-    if key not in judge.memo:  # tidying takes trigsimp: once per reference equation
-        judge.memo[key] = equation_text(ref.lhs, ref.rhs, judge.unknowns)
-    expected = judge.memo[key]
-    diagnosis = [describe(m, judge.mech.reference[m.row]) for m in found]
+    fixed = repair(verdict, judge, found[0], projection) if found else None
+    expected = repaired_text(fixed) if fixed is not None else reference_text(judge, row)
+    factors = fixed.multipliers if fixed is not None else None
+    if projection is not None:
+        factors = projection.multipliers
+    where = direction_name(judge, row, factors, verdict) if factors is not None else None
+    diagnosis = [
+        described(m, judge, fixed if i == 0 else None, projection, where)
+        for i, m in enumerate(found)
+    ]
     mismatch = judge.mech.dimensions.equation(verdict.parsed.lhs, verdict.parsed.rhs)
     if mismatch is not None:
-        diagnosis.append(finding("dimension", f"dimensions disagree: {mismatch}"))
+        diagnosis.append(finding("dimension", f"dimensions disagree: {mismatch.text(show)}"))
     diagnosis.append(finding("reference", expected))
+    aim = aim_of(judge, row, where, expected)
     if verdict.rounding:
         hint = f"matches if you meant {verdict.rounding} — rounding? Write the exact value."
         rounding = finding("rounding", hint)
         return Feedback(
-            ref.label, f"wrong as written, but it {hint}", [rounding, *diagnosis], rounding.hint
+            ref.label,
+            f"wrong as written, but it {hint}",
+            [rounding, *diagnosis],
+            rounding.hint,
+            aim,
         )
     if found or mismatch is not None:
         first = diagnosis[0]
-        return Feedback(ref.label, f"wrong: {first.message}", diagnosis, f"wrong: {first.hint}")
+        message = f"wrong: {first.message}"
+        return Feedback(ref.label, message, diagnosis, f"wrong: {first.hint}", aim)
     aimed = f"wrong: it does not follow from the free-body diagram; it looks aimed at {ref.label}"
-    return Feedback(ref.label, f"{aimed}, which reads {expected}", diagnosis, aimed)
+    return Feedback(ref.label, f"{aimed}, which reads {expected}", diagnosis, aimed, aim)
+
+
+def reference_text(judge: Judge, row: int) -> str:
+    """Reference equation ``row`` as a student reads it (tidied once per scene)."""
+    key = ("reference text", row)
+    if key not in judge.memo:  # tidying takes trigsimp: once per reference equation
+        ref = judge.mech.reference[row]
+        judge.memo[key] = equation_text(ref.lhs, ref.rhs, judge.unknowns)
+    return judge.memo[key]
+
+
+def repaired_text(fixed: Repair) -> str:
+    """The student's equation with the slip fixed: ``m*x'' = g*m*sin(beta) - F``."""
+    return f"{show(fixed.lhs)} = {show(fixed.rhs)}"
+
+
+def described(
+    m: Mistake,
+    judge: Judge,
+    fixed: Repair | None,
+    projection: Projection | None,
+    where: str | None,
+) -> Diagnosis:
+    """A mistake's diagnosis, its terms as they read in the student's equation if repaired,
+    in the sum they wrote (``where``, when it is along a direction of their own)."""
+    eq = projection.equation if projection is not None else judge.mech.reference[m.row]
+    if projection is not None and where is None:
+        where = sum_name(judge.mech.reference[m.row])
+    if fixed is None:
+        return describe(m, eq, where)
+    return describe(in_students_terms(m, fixed), eq, where)
+
+
+def projected_mistakes(
+    verdict: EquationVerdict, judge: Judge, row: int
+) -> tuple[list[Mistake], Projection | None]:
+    """The mistakes along a direction of the student's own (verdicts.projection), if the
+    reference's own rows explain nothing."""
+    if verdict.parsed.lhs is None or verdict.parsed.rhs is None:
+        return [], None
+    try:
+        found = judge.projected(verdict.parsed.lhs - verdict.parsed.rhs, row)
+    except OutOfTime:
+        return [], None
+    kept = [(m, p) for m, p in found if edits_what_was_written(m, verdict, judge)]
+    if not kept:
+        return [], None
+    return [m for m, _ in kept], kept[0][1]
+
+
+def in_students_terms(m: Mistake, fixed: Repair) -> Mistake:
+    """The mistake with its right and wrong terms scaled to the student's equation: the
+    factor that turns the reference's change into what the repair added to their side."""
+    base = (m.correct if m.correct is not None else 0) - (m.written if m.written is not None else 0)
+    if base == 0:
+        return m
+    try:
+        with limit(0.5):
+            scale = sympy.cancel(fixed.change / base)
+    except (OutOfTime, ArithmeticError):
+        return m
+    if sympy.count_ops(scale) > 8:  # not one factor: several rows' terms combined
+        return replace(m, correct=fixed.change, written=None) if m.written is None else m
+    return replace(
+        m,
+        correct=scale * m.correct if m.correct is not None else None,
+        written=scale * m.written if m.written is not None else None,
+    )
+
+
+def direction_name(
+    judge: Judge, row: int, factors: dict[int, sympy.Expr], verdict: EquationVerdict
+) -> str | None:
+    """The sum the student wrote, when it is along a direction of their own: ``ΣF along
+    [sin(beta), cos(beta)] on block`` (None when it is along the reference's own axis).
+
+    The direction is the factors of the body's rows of that kind, without a common factor,
+    and turned so that the student's forces side reads ΣF·n (inertia on the left: −c)."""
+    eq = judge.mech.reference[row]
+    same = [
+        i for i, r in enumerate(judge.mech.reference)
+        if r.body == eq.body and r.kind.is_force == eq.kind.is_force and r.point == eq.point
+    ]  # fmt: skip
+    if sum(1 for i in same if factors.get(i, 0) != 0) <= 1:
+        return None
+    cosines = [factors.get(i, sympy.Integer(0)) for i in same]
+    accelerations = set(judge.accelerations)
+    lhs, rhs = verdict.parsed.lhs, verdict.parsed.rhs
+    if lhs is not None and rhs is not None:
+        if lhs.free_symbols & accelerations and not rhs.free_symbols & accelerations:
+            cosines = [-c for c in cosines]
+    try:
+        with limit(0.5):
+            common = functools.reduce(sympy.gcd, cosines)
+            cosines = [sympy.factor(sympy.trigsimp(c / common)) for c in cosines]
+    except (OutOfTime, ArithmeticError, sympy.PolynomialError):
+        pass
+    text = ", ".join(show(c) for c in cosines)
+    what = "ΣF" if eq.kind.is_force else f"ΣM_{eq.point or 'C'}"
+    return f"{what} along [{text}] on {eq.body}"
+
+
+def aim_of(judge: Judge, row: int, where: str | None, expected: str) -> Aim:
+    """What the wrong equation was aimed at, for the JSON diagnosis: its quantity, body,
+    direction (an axis, or the student's own ``[sin(beta), cos(beta)]``) and point."""
+    eq = judge.mech.reference[row]
+    along = where.split(" along ", 1)[1].rsplit(" on ", 1)[0] if where else (eq.kind.axis or "")
+    return Aim(
+        "force" if eq.kind.is_force else "moment",
+        eq.body,
+        along,
+        "" if eq.kind.is_force else (eq.point or "C"),
+        expected,
+    )
 
 
 def explain(verdict: EquationVerdict, judge: Judge) -> Feedback:

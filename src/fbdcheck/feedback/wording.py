@@ -28,10 +28,32 @@ __all__ = ["KINDS", "REGISTRY", "Diagnosis", "describe", "show", "simple", "sum_
 
 
 def show(expr: sympy.Expr) -> str:
-    """An expression in the input syntax: ``3*R^2*m*theta''/2``."""
-    import sympy
+    """An expression in the input syntax: ``3*R^2*m*theta''/2``, with the numbers the
+    student wrote as decimals printed as written (feedback.written)."""
+    return _printer().doprint(expr).replace("**", "^")
 
-    return sympy.sstr(expr).replace("**", "^")
+
+@functools.cache
+def _printer():  # sympy is imported when something is shown, not with the registry
+    from sympy.printing.str import StrPrinter
+
+    from .written import show_number
+
+    class AsWritten(StrPrinter):
+        """sympy's input syntax, with decimals as the student wrote them."""
+
+        def _print_Rational(self, expr):
+            return show_number(expr) or super()._print_Rational(expr)
+
+        def _print_Mul(self, expr):
+            coefficient, rest = expr.as_coeff_Mul()
+            written = show_number(coefficient) if coefficient.is_Rational else None
+            if written is None or coefficient in (1, -1):
+                return super()._print_Mul(expr)
+            sign, digits = ("-", written[1:]) if written.startswith("-") else ("", written)
+            return f"{sign}{digits}*{self.parenthesize(rest, 50, strict=True)}"
+
+    return AsWritten({"order": None})
 
 
 @functools.lru_cache(maxsize=8192)
@@ -75,10 +97,12 @@ def about(eq: ReferenceEquation) -> str:
     return eq.point or "C"
 
 
-def describe(m: Mistake, eq: ReferenceEquation) -> Diagnosis:
+def describe(m: Mistake, eq: ReferenceEquation, where: str | None = None) -> Diagnosis:
     """The diagnosis of one mistake of reference equation ``eq``, e.g. ``friction is missing
-    from ΣF_x on disk: add its term -F``."""
-    where = sum_name(eq) if not m.also else f"the equations of {eq.body}"
+    from ΣF_x on disk: add its term -F``; ``where`` names the sum the student wrote when it
+    is not the reference's own (``ΣF along [cos(beta), -sin(beta)] on block``)."""
+    if where is None:
+        where = sum_name(eq) if not m.also else f"the equations of {eq.body}"
     entry = REGISTRY.get(m.kind)
     if entry is None or entry.words is None:  # pragma: no cover - every made kind has words
         return Diagnosis(m.kind, f"{m.kind} in {where}")

@@ -14,6 +14,7 @@ couples), so ``N`` and ``F`` need no units.
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import sympy
@@ -155,9 +156,10 @@ class Mismatch:
     def __str__(self) -> str:
         from sympy import sstr
 
-        def show(e: sympy.Expr) -> str:
-            return sstr(e).replace("**", "^")
+        return self.text(lambda e: sstr(e).replace("**", "^"))
 
+    def text(self, show: Callable[[sympy.Expr], str]) -> str:
+        """The sentence, each term printed by ``show``."""
         if self.second_dimension is None:
             return (
                 f"the argument {show(self.first)} of {show(self.second)} is "

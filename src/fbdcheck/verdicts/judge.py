@@ -22,6 +22,7 @@ from .engine import Backend, Membership, RankTester, Row
 from .equations import CORRECT, VERDICTS, EquationJudge, EquationVerdict
 from .memo import StageMemo
 from .modes import DEFAULT_MODE
+from .projection import Projection
 from .references import PreparedReference
 from .search import Candidate, MistakeSearch
 from .sufficiency import Sufficiency
@@ -150,6 +151,9 @@ class Judge:
 
     def explanations(self, row: Row, targets: list[int]) -> list[Mistake]:
         return self.search.explanations(row, targets)
+
+    def projected(self, residual: sympy.Expr, row: int) -> list[tuple[Mistake, Projection]]:
+        return self.search.projected(residual, row)
 
     def candidates(self, i: int) -> list[Candidate]:
         return self.search.candidates(i)

@@ -8,9 +8,17 @@ are prepared as rows once per scene and tested exactly with
 
 from __future__ import annotations
 
+from dataclasses import replace
+
+import sympy
+
+from ..deadline import limit
 from ..mechanics.mistakes import Mistake, candidate_mistakes
 from .engine import Row
+from .projection import Projection, directions, projected_candidates, projected_equation
 from .references import PreparedReference
+
+PROJECTION_SECONDS = 2.0  # for the directions of one wrong equation and their candidates
 
 Candidate = tuple[Mistake, Row, dict[int, Row]]  # the mistake, its edited row, rows it also edits
 
@@ -83,3 +91,39 @@ class MistakeSearch:
                 if key not in found and self.prepared.tester.explains(row, i, edited, also):
                     found[key] = mistake
         return list(found.values())
+
+    def projected(self, residual: sympy.Expr, row: int) -> list[tuple[Mistake, Projection]]:
+        """Mistakes along a direction of the student's own: ``residual`` (lhs − rhs as
+        written) is a candidate mistake of a combination of the rows of ``row``'s body and
+        kind (force or moment, about the same point) — e.g. the weight's magnitude where
+        its component normal to an incline belongs. Each mistake keeps ``row`` if the
+        direction uses it, else the first row it uses (for its label); the projection
+        says along what."""
+        prepared = self.prepared
+        mech = prepared.mech
+        reference = mech.reference
+        aim = reference[row]
+        rows = {
+            i: r.residual
+            for i, r in enumerate(reference)
+            if r.body == aim.body and r.kind.is_force == aim.kind.is_force and r.point == aim.point
+        }
+        if len(rows) < 2:
+            return []
+        found: list[tuple[Mistake, Projection]] = []
+        with limit(PROJECTION_SECONDS):
+            for factors in directions(residual, rows, prepared):
+                equation = projected_equation(reference, factors)
+                extended = [*reference, equation]
+                for m in projected_candidates(mech, extended, prepared.is_identity):
+                    if m.also or not prepared.is_identity(residual - m.residual):
+                        continue
+                    share = (
+                        row
+                        if factors.get(row, 0) != 0
+                        else next(i for i in factors if factors[i] != 0)
+                    )
+                    found.append((replace(m, row=share), Projection(factors, equation)))
+                if found:
+                    return found
+        return found

@@ -1,0 +1,124 @@
+"""A wrong equation repaired in the student's own terms: their axes, coordinates and signs.
+
+A mistake explains a wrong equation when the equation is a combination
+``Σ cᵢ·rᵢ`` of the reference rows with the mistaken row in place. The
+multipliers of the body's rows are found exactly (verdicts.projection); adding
+``c·(correct row − mistaken row)`` to the student's equation then gives the
+equation they meant, along the direction they projected on, in their
+coordinates and with their sign convention — and the term to add, as it reads
+in their equation. A repair is offered only if the repaired equation is checked
+correct; otherwise the reference equation is shown.
+
+For ``m*x'' = m*g*sin(beta) + F`` with the sign of friction wrong, the repair is
+``m*x'' = g*m*sin(beta) - F``, not the reference's ``-F + g*m*sin(beta) = R*m*theta''``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy
+
+from ..deadline import OutOfTime, limit
+from ..mechanics.mistakes import Mistake
+from ..verdicts import EquationVerdict, Judge
+from ..verdicts.projection import Projection, multipliers
+
+REPAIR_SECONDS = 1.0  # for the multipliers and the check of one repair
+
+
+@dataclass(frozen=True)
+class Repair:
+    """The student's equation with one slip fixed.
+
+    ``lhs``/``rhs`` are their sides with the fix on ``side``; ``change`` is what
+    was added to that side; ``multipliers`` the reference rows (by index) their
+    equation combines, each with its factor (a direction's cosines, their scale).
+    """
+
+    lhs: sympy.Expr
+    rhs: sympy.Expr
+    side: str  # "lhs" or "rhs"
+    change: sympy.Expr
+    multipliers: dict[int, sympy.Expr]
+
+
+def repair(
+    verdict: EquationVerdict, judge: Judge, mistake: Mistake, projection: Projection | None = None
+) -> Repair | None:
+    """The student's equation with ``mistake`` fixed (a mistake of the reference, or of the
+    ``projection`` of its rows the student wrote), checked correct; None if none is found
+    in time."""
+    lhs, rhs = verdict.parsed.lhs, verdict.parsed.rhs
+    if lhs is None or rhs is None:
+        return None
+    try:
+        with limit(REPAIR_SECONDS):
+            if projection is not None:
+                fix = projection.equation.residual - mistake.residual
+                return placed(lhs, rhs, sympy.expand(fix), projection.multipliers, judge)
+            reference = judge.mech.reference
+            edited = {mistake.row: mistake.residual, **mistake.also}
+            body = reference[mistake.row].body
+            rows = {i: edited.get(i, r.residual) for i, r in enumerate(reference) if r.body == body}
+            found = multipliers(lhs - rhs, rows, judge.prepared)
+            if found is None:
+                return None
+            fix = sum(
+                (found[i] * (reference[i].residual - e) for i, e in edited.items() if i in found),
+                sympy.Integer(0),
+            )
+            return placed(lhs, rhs, sympy.expand(fix), found, judge)
+    except (OutOfTime, ArithmeticError, ValueError, TypeError):
+        return None
+
+
+def placed(
+    lhs: sympy.Expr, rhs: sympy.Expr, fix: sympy.Expr, found: dict[int, sympy.Expr], judge: Judge
+) -> Repair | None:
+    """``lhs - rhs + fix`` written as the student's equation with the fix on one side: the
+    side that shares most symbols with it (a sign slip cancels where its term stands), else
+    the side of its kind — inertia with the accelerations, forces on the other."""
+    fix = sympy.expand(fix)
+    if fix == 0:
+        return None
+    accelerations = set(judge.accelerations)
+    symbols = tidy_sum(fix).free_symbols
+    moving = bool(symbols & accelerations or rates(fix))
+
+    def score(side: str) -> tuple[int, bool]:
+        expr, other = (lhs, rhs) if side == "lhs" else (rhs, lhs)
+        shared = len(symbols & (expr.free_symbols - other.free_symbols))
+        return shared, bool(expr.free_symbols & accelerations) == moving
+
+    side = max(("rhs", "lhs"), key=score)
+    if side == "lhs":
+        new_lhs, new_rhs, change = tidy_sum(lhs + fix), rhs, fix
+    else:
+        new_lhs, new_rhs, change = lhs, tidy_sum(rhs - fix), -fix
+    if judge.membership(new_lhs - new_rhs).status != "in_span":
+        return None
+    return Repair(new_lhs, new_rhs, side, change, found)
+
+
+def tidy_sum(expr: sympy.Expr) -> sympy.Expr:
+    """A side as a student reads it: expanded, its trigonometry briefly simplified
+    (``sin(θ)² + cos(θ)²`` is 1) where that brings in no new angle or root
+    (``cos(β) - sin(β)`` stays, not ``√2·cos(β + π/4)``)."""
+    expr = sympy.expand(expr)
+    try:
+        with limit(0.3):
+            simpler = sympy.expand(sympy.trigsimp(expr))
+    except (OutOfTime, Exception):
+        return expr
+    angles = {f.args[0] for f in expr.atoms(sympy.sin, sympy.cos, sympy.tan)}
+    new = {f.args[0] for f in simpler.atoms(sympy.sin, sympy.cos, sympy.tan)}
+    roots = simpler.atoms(sympy.Pow) - expr.atoms(sympy.Pow)
+    if not new <= angles or any(p.exp.is_Rational and not p.exp.is_integer for p in roots):
+        return expr
+    return simpler
+
+
+def rates(expr: sympy.Expr) -> set[sympy.Symbol]:
+    """The first-derivative rates in an expression (``theta'``)."""
+    return {s for s in expr.free_symbols if str(s).endswith("'") and not str(s).endswith("''")}

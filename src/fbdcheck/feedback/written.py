@@ -1,0 +1,82 @@
+"""Numbers as the student wrote them: ``9.81`` in feedback, not ``981/100``.
+
+Exact arithmetic reads ``9.81`` as 981/100; a message should give it back as
+written. :func:`decimals_of` collects the decimal literals of a scene's text,
+and within :func:`written_as` :func:`~fbdcheck.feedback.wording.show` prints
+those rationals (and their multiples' coefficients) as the decimals they were.
+
+>>> import sympy
+>>> with written_as({sympy.Rational(981, 100): "9.81"}):
+...     print(show_number(sympy.Rational(-981, 100)))
+-9.81
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Iterator
+from contextlib import contextmanager
+from contextvars import ContextVar
+
+import sympy
+
+from ..expressions import ExpressionError, parse_number, tokenize
+from ..load import Scalar
+
+Written = dict[sympy.Rational, str]
+
+WRITTEN: ContextVar[Written | None] = ContextVar("written decimals", default=None)
+
+
+@contextmanager
+def written_as(decimals: Written) -> Iterator[None]:
+    """Within: :func:`show_number` prints these rationals as the decimals written."""
+    token = WRITTEN.set(decimals)
+    try:
+        yield
+    finally:
+        WRITTEN.reset(token)
+
+
+def show_number(number: sympy.Rational) -> str | None:
+    """The decimal a rational was written as (``-9.81``), or None if it was not one."""
+    text = (WRITTEN.get() or {}).get(abs(number))
+    if text is None:
+        return None
+    return f"-{text}" if number < 0 else text
+
+
+def decimals_of(scene: object) -> Written:
+    """The decimal literals in every expression of a scene, by value: ``{981/100: "9.81"}``
+    (a value written two ways keeps the first; integers are not decimals)."""
+    out: Written = {}
+    for text in texts(scene):
+        if not any(c in text for c in ".eE"):
+            continue
+        try:
+            tokens = tokenize(text)
+        except ExpressionError:
+            continue
+        for t in tokens:
+            if t.kind == "number" and not t.text.isdigit():
+                value = parse_number(t.text)
+                if not value.is_integer:
+                    out.setdefault(value, t.text)
+    return out
+
+
+def texts(node: object, depth: int = 0) -> Iterator[str]:
+    """The text of every scalar in a scene (its dataclasses, mappings and sequences)."""
+    if depth > 12:
+        return
+    if isinstance(node, Scalar):
+        yield node.text
+    elif dataclasses.is_dataclass(node) and not isinstance(node, type):
+        for f in dataclasses.fields(node):
+            yield from texts(getattr(node, f.name), depth + 1)
+    elif isinstance(node, dict):
+        for value in node.values():
+            yield from texts(value, depth + 1)
+    elif isinstance(node, list | tuple):
+        for item in node:
+            yield from texts(item, depth + 1)

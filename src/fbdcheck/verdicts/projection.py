@@ -1,0 +1,181 @@
+"""The direction a student projected on: a body's reference rows combined ``Σ cᵢ·rᵢ``.
+
+A student who resolves forces normal to an incline, or along e_r and e_θ,
+writes a combination of the reference's x and y rows with direction cosines
+as factors. :func:`multipliers` finds those factors exactly from the
+coefficients of the unknowns and accelerations; :func:`projected_equation`
+builds the reference equation along that direction term by term (each force's
+component along it), so the candidate mistakes can be made along the
+student's own direction and a slip such as ``N = m*g`` (the weight's magnitude
+where its component along the normal belongs) is named.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+
+import sympy
+
+from ..deadline import OutOfTime, limit
+from ..mechanics import Mechanics
+from ..mechanics.mistakes import Editing, Mistake, candidate_mistakes
+from ..mechanics.newton_euler import ReferenceEquation, Term
+from .engine import ATTEMPTS
+from .field import Resample
+from .references import PreparedReference
+
+MAX_SUBSETS = 12  # square subsystems tried when the student's coefficients disagree
+
+
+@dataclass(frozen=True)
+class Projection:
+    """A combination of reference rows: their factors and the equation it makes."""
+
+    multipliers: dict[int, sympy.Expr]
+    equation: ReferenceEquation
+
+
+def linear_atoms(prepared: PreparedReference) -> list[sympy.Symbol]:
+    """What every equation of motion is linear in: unknown forces and accelerations."""
+    return [*prepared.unknowns, *prepared.accelerations]
+
+
+def coefficient_system(
+    target: sympy.Expr, rows: dict[int, sympy.Expr], prepared: PreparedReference
+) -> tuple[sympy.Matrix, sympy.Matrix, int]:
+    """``A·c = b``: one line per unknown or acceleration, then the rest (state only), with
+    the rows and the target reduced to the free coordinates. Also the number of atom lines."""
+    reduced = [prepared.prepare(rows[i], instant=False)[0] for i in rows]
+    goal = prepared.prepare(target, instant=False)[0]
+    atoms = [
+        a
+        for a in dict.fromkeys(linear_atoms(prepared))
+        if any(a in e.free_symbols for e in [*reduced, goal])
+    ]
+
+    def coefficients(e: sympy.Expr) -> list[sympy.Expr]:
+        e = sympy.expand(e)
+        return [e.coeff(a) for a in atoms] + [e.xreplace({a: 0 for a in atoms})]
+
+    columns = [coefficients(e) for e in reduced]
+    a = sympy.Matrix(len(atoms) + 1, len(rows), lambda r, c: columns[c][r])
+    return a, sympy.Matrix(coefficients(goal)), len(atoms)
+
+
+def sample_values(a: sympy.Matrix, prepared: PreparedReference) -> list[list] | None:
+    """The entries of ``a`` at a sample point of the scene (in its field)."""
+    tester = prepared.tester
+    for attempt in range(ATTEMPTS):
+        try:
+            point = tester.sample(0, attempt).point
+            return [[tester.backend.coefficient(point, e) for e in a.row(r)] for r in range(a.rows)]
+        except Resample:
+            continue
+    return None
+
+
+def square_subsystems(a: sympy.Matrix, lines: list[int], prepared: PreparedReference):
+    """Sets of ``a.cols`` independent lines among ``lines`` (at a sample point), at most
+    :data:`MAX_SUBSETS`; the first found first."""
+    values = sample_values(a, prepared)
+    if values is None:
+        return
+    backend, found = prepared.tester.backend, 0
+    for subset in itertools.combinations(lines, a.cols):
+        if backend.rank([values[i] for i in subset], a.cols) == a.cols:
+            yield list(subset)
+            found += 1
+            if found == MAX_SUBSETS:
+                return
+
+
+def solve(a: sympy.Matrix, b: sympy.Matrix, subset: list[int]) -> list[sympy.Expr]:
+    """The factors from a square subsystem, each cancelled and briefly trig-simplified."""
+    solution = a.extract(subset, list(range(a.cols))).LUsolve(b.extract(subset, [0]))
+    return [sympy.factor(sympy.trigsimp(sympy.cancel(c))) for c in solution]
+
+
+def multipliers(
+    target: sympy.Expr, rows: dict[int, sympy.Expr], prepared: PreparedReference
+) -> dict[int, sympy.Expr] | None:
+    """Factors with ``target = Σ cᵢ·rows[i]`` on the motion (checked mod p), or None."""
+    a, b, _ = coefficient_system(target, rows, prepared)
+    for subset in square_subsystems(a, list(range(a.rows)), prepared):
+        found = dict(zip(rows, solve(a, b, subset), strict=True))
+        rest = target - sum((c * rows[i] for i, c in found.items()), sympy.Integer(0))
+        if prepared.tester.is_zero(prepared.prepare(rest, instant=False)[0]):
+            return found
+        return None  # an exact combination is unique where the rows are independent
+    return None
+
+
+def directions(
+    target: sympy.Expr, rows: dict[int, sympy.Expr], prepared: PreparedReference
+) -> list[dict[int, sympy.Expr]]:
+    """The combinations of ``rows`` a wrong equation may project on: factors matching its
+    coefficients of the unknowns and accelerations in every way a square subsystem of them
+    allows (the slip may be in any one coefficient, or in the state-only rest)."""
+    a, b, atoms = coefficient_system(target, rows, prepared)
+    out: list[dict[int, sympy.Expr]] = []
+    for subset in square_subsystems(a, list(range(atoms)), prepared):
+        factors = dict(zip(rows, solve(a, b, subset), strict=True))
+        if sum(1 for c in factors.values() if c != 0) > 1 and factors not in out:
+            out.append(factors)
+    return out
+
+
+def projected_equation(
+    reference: list[ReferenceEquation], factors: dict[int, sympy.Expr]
+) -> ReferenceEquation:
+    """``Σ cᵢ·reference[i]`` term by term: each force's, couple's and inertia term's
+    contributions summed (a force's component along the direction)."""
+    sums: dict[tuple[str, str], sympy.Expr] = {}
+    forces = {}
+    for i, c in factors.items():
+        for t in reference[i].terms:
+            key = (t.role, t.name)
+            sums[key] = sums.get(key, sympy.Integer(0)) + c * t.expr
+            forces[key] = t.force
+    terms = [Term(role, name, brief(e), forces[role, name]) for (role, name), e in sums.items()]
+    first = reference[next(iter(factors))]
+    accelerations = frozenset().union(*(reference[i].accelerations for i in factors))
+    return ReferenceEquation(
+        first.body, first.kind, first.point, terms, accelerations, first.origin
+    )
+
+
+def brief(expr: sympy.Expr) -> sympy.Expr:
+    """A projected term as short as a brief trigsimp makes it (``N``, not
+    ``N*sin(beta)**2 + N*cos(beta)**2``)."""
+    expr = sympy.expand(expr)
+    try:
+        with limit(0.3):
+            return sympy.factor(sympy.trigsimp(expr))
+    except (OutOfTime, Exception):
+        return expr
+
+
+def projected_candidates(
+    mech: Mechanics, extended: list[ReferenceEquation], is_zero: Callable[[sympy.Expr], bool]
+) -> Iterator[Mistake]:
+    """The candidate mistakes of the projected equation (the last of ``extended``), and
+    one that only a projection has: a force along one reference axis whose magnitude is
+    written where its component along the student's direction belongs (``N = m*g``
+    normal to an incline)."""
+    row = len(extended) - 1
+    yield from candidate_mistakes(mech.model, mech.reduction, extended, row, is_zero)
+    editing = Editing(mech.model, mech.reduction, extended, row, is_zero)
+    for t in extended[row].terms:
+        if t.role != "force" or t.force is None or t.expr == 0:
+            continue
+        components = [mech.reduction.reduce(c) for c in t.force.vector]
+        nonzero = [c for c in components if c != 0]
+        if (
+            len(nonzero) == 1
+            and not is_zero(t.expr - nonzero[0])
+            and not is_zero(t.expr + nonzero[0])
+        ):
+            for size in (nonzero[0], -nonzero[0]):
+                yield editing.misread("mass_for_weight", t, size, detail="magnitude")

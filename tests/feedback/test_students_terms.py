@@ -1,0 +1,215 @@
+"""Feedback in the student's own terms (issue 15, findings 1–2): the expected equation and
+every term of a message along the direction the student projected on, in their coordinates,
+with their sign convention and their numbers as written — and each repaired equation is
+itself checked correct (a second derivation of what the message claims)."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+
+from fbdcheck.check import check_file
+from tests.support import problem_text
+
+INCLINE = """\
+title: Block on a rough incline, resolved in horizontal and vertical axes
+given: {m: kg, g: m/s^2, beta: rad}
+coordinates: {s: m}
+points:
+  B: [s*cos(beta), -s*sin(beta)]
+bodies:
+  block: {mass: m, center: B}
+forces:
+  normal: {body: block, vector: [N*sin(beta), N*cos(beta)]}
+  friction: {body: block, vector: [-F*cos(beta), F*sin(beta)]}
+gravity: [0, -g]
+unknowns: [N, F]
+equations:
+"""
+
+ELASTIC = """\
+title: Elastic pendulum, equations in polar axes
+given: {m: kg, k: N/m, l0: m, g: m/s^2}
+coordinates: {r: m, theta: rad}
+points:
+  O: [0, 0]
+  B: [r*sin(theta), -r*cos(theta)]
+bodies:
+  bob: {mass: m, center: B}
+springs:
+  cord: {body: bob, at: B, anchor: O, stiffness: k, natural_length: l0, length: r}
+gravity: [0, -g]
+equations:
+"""
+
+SPOOL = """\
+title: Spool pulled at an angle by a string from its hub, rolling without slipping
+given: {m: kg, I: kg*m^2, R: m, r: m, P: N, g: m/s^2, phi: rad}
+coordinates: {x: m, theta: rad}
+points:
+  C: [x, R]
+  Q: [x, 0]
+  A: [x, R - r]
+bodies:
+  spool: {mass: m, center: C, inertia: I, angle: -theta}
+forces:
+  pull: {body: spool, at: A, vector: [P*cos(phi), P*sin(phi)]}
+  normal: {body: spool, at: Q, vector: [0, N]}
+  friction: {body: spool, at: Q, vector: [-F, 0]}
+gravity: [0, -g]
+unknowns: [N, F]
+constraints:
+  - x = R*theta
+equations:
+"""
+
+
+def checked(tmp_path, scene: str, *equations: str, name: str = "p.yaml"):
+    path = tmp_path / name
+    path.write_text(scene + "".join(f"  - {e}\n" for e in equations))
+    return check_file(path)
+
+
+def only(result, text: str):
+    (found,) = [e for e in result.equations if e.text == text]
+    return found
+
+
+def expected_is_correct(tmp_path, scene: str, expected: str) -> bool:
+    """The expected equation, as printed, parses back and is right for the same scene."""
+    result = checked(tmp_path, scene, expected, name="again.yaml")
+    return result.equations[0].verdict in ("matches", "combination")
+
+
+def test_a_weight_magnitude_normal_to_an_incline_is_named_along_that_normal(tmp_path):
+    result = checked(tmp_path, INCLINE, "N = m*g", "m*s'' = m*g*sin(beta) - F")
+    wrong = only(result, "N = m*g")
+    assert wrong.verdict == "wrong"
+    assert [d.kind for d in wrong.diagnosis][0] == "mass_for_weight", wrong.message
+    assert wrong.aim is not None and wrong.aim.quantity == "force"
+    assert wrong.aim.along == "[sin(beta), cos(beta)]"
+    assert wrong.aim.expected == "N = g*m*cos(beta)"  # not the inertial y equation
+    assert "N*cos(beta)" not in wrong.message
+    assert expected_is_correct(tmp_path, INCLINE, wrong.aim.expected)
+    assert only(result, "m*s'' = m*g*sin(beta) - F").verdict in ("matches", "combination")
+
+
+@pytest.mark.parametrize(
+    ("equation", "kind", "term"),
+    [
+        ("m*s'' = m*g*sin(beta) + F", "sign", "-F"),
+        ("m*s'' = m*g*sin(beta)", "missing_force", "-F"),
+        ("-2*N = -2*m*g*sin(beta)", "component", "-2*g*m*cos(beta)"),  # their scale and sign
+    ],
+)
+def test_slips_along_the_incline_are_worded_in_the_students_equation(
+    tmp_path, equation, kind, term
+):
+    wrong = only(checked(tmp_path, INCLINE, equation), equation)
+    first = wrong.diagnosis[0]
+    assert (first.kind, first.term) == (kind, term), wrong.message
+    assert wrong.aim is not None and "beta" in wrong.aim.along  # a direction of their own
+    assert expected_is_correct(tmp_path, INCLINE, wrong.aim.expected)
+
+
+def test_a_missing_coriolis_term_is_given_along_e_theta_not_as_an_x_or_y_projection(tmp_path):
+    written = "m*r*theta'' = -m*g*sin(theta)"
+    wrong = only(checked(tmp_path, ELASTIC, written), written)
+    first = wrong.diagnosis[0]
+    assert first.kind == "missing_coriolis"
+    assert first.term == "2*m*r'*theta'"  # no sin(theta) to look for
+    assert "sin(theta)^2" not in wrong.aim.expected
+    assert "2*m*r'*theta'" in wrong.aim.expected and "theta''" in wrong.aim.expected
+    assert expected_is_correct(tmp_path, ELASTIC, wrong.aim.expected)
+
+
+def test_a_missing_centripetal_term_is_given_along_e_r(tmp_path):
+    written = "m*r'' = m*g*cos(theta) - k*(r - l0)"
+    wrong = only(checked(tmp_path, ELASTIC, written), written)
+    assert (wrong.diagnosis[0].kind, wrong.diagnosis[0].term) == (
+        "missing_centripetal",
+        "m*r*theta'^2",
+    )
+    assert wrong.aim.expected.startswith("m*r'' = ")  # their r'', on their left
+    assert expected_is_correct(tmp_path, ELASTIC, wrong.aim.expected)
+
+
+def test_right_polar_equations_get_no_diagnosis(tmp_path):
+    right = [
+        "m*(r'' - r*theta'^2) = m*g*cos(theta) - k*(r - l0)",
+        "m*(r*theta'' + 2*r'*theta') = -m*g*sin(theta)",
+    ]
+    result = checked(tmp_path, ELASTIC, *right)
+    assert [e.verdict for e in result.equations] == ["combination", "combination"]
+    assert all(not e.diagnosis and e.aim is None for e in result.equations)
+
+
+def test_expected_keeps_the_students_coordinate_and_sides(tmp_path):
+    """Not ``-F + g*m*sin(beta) = R*m*theta''`` for a student who wrote ``m*x''``."""
+    text = problem_text("rolling-disk-icr")
+    written = "m*x'' = m*g*sin(beta) + F"
+    scene = text.replace("  - m*x'' = m*g*sin(beta) - F\n", f"  - {written}\n")
+    path = tmp_path / "disk.yaml"
+    path.write_text(scene)
+    wrong = only(check_file(path), written)
+    assert wrong.aim.expected == "m*x'' = -F + g*m*sin(beta)"
+    assert wrong.diagnosis[-1].kind == "reference"
+    assert wrong.diagnosis[-1].message == wrong.aim.expected
+
+
+def test_numbers_are_shown_as_written(tmp_path):
+    text = problem_text("rolling-disk-icr").replace("m*g*", "m*9.81*")
+    text = text.replace("  - m*x'' = m*9.81*sin(beta) - F\n", "  - m*x'' = m*9.81*sin(beta) + F\n")
+    text = text.replace("  - N = m*9.81*cos(beta)\n", "  - N = m*9.81\n")
+    path = tmp_path / "disk.yaml"
+    path.write_text(text)
+    result = check_file(path)
+    said = " ".join(e.message + " ".join(d.message for d in e.diagnosis) for e in result.equations)
+    assert "9.81" in said
+    assert "981" not in said.replace("9.81", "")
+
+
+def test_a_moment_equation_of_a_spool_is_aimed_at_moments(tmp_path):
+    """Finding 1: a wrong moment equation (every term N·m) is not "aimed at forces along x"."""
+    right = ["m*x'' = P*cos(phi) - F", "N + P*sin(phi) = m*g", "I*theta'' = F*R - P*r*cos(phi)"]
+    wrong_one = "I*theta'' = F*R + P*r*cos(phi)"
+    result = checked(tmp_path, SPOOL, *right[:2], wrong_one)
+    assert [e.verdict for e in result.equations][:2] == ["matches", "matches"]
+    wrong = only(result, wrong_one)
+    assert wrong.verdict == "wrong"
+    assert wrong.aim.quantity == "moment" and wrong.target == "spool: moments about C"
+    assert wrong.diagnosis[0].kind == "sign" and wrong.diagnosis[0].subject == "pull"
+    assert expected_is_correct(tmp_path, SPOOL, wrong.aim.expected)
+    correct = checked(tmp_path, SPOOL, *right, name="right.yaml")
+    assert [e.verdict for e in correct.equations] == ["matches"] * 3
+
+
+def test_every_printed_expected_equation_of_a_shipped_problem_parses_back_correct(tmp_path):
+    """For each shipped problem's first equation made wrong by dropping a term, the expected
+    equation printed (a repair or the reference) is itself right for the problem."""
+    tried = 0
+    for name in (
+        "rolling-disk-icr", "yo-yo", "cart-pendulum", "unbalanced-wheel",
+        "spring-mass-incline-damped", "block-rough-incline", "driven-wheel",
+    ):  # fmt: skip
+        text = problem_text(name)
+        first = re.search(r"equations:\n  - (.*)\n", text)
+        assert first is not None
+        equation = first.group(1)
+        lhs, rhs = equation.split("=")
+        terms = re.split(r"(?<=[^*/^(])\s*(?=[-+])", rhs.strip())
+        if len(terms) < 2:
+            continue
+        dropped = f"{lhs.strip()} = {' '.join(terms[:-1]).strip()}"
+        scene = text.replace(f"  - {equation}\n", f"  - {dropped}\n")
+        path = tmp_path / f"{name}.yaml"
+        path.write_text(scene)
+        wrong = only(check_file(path), dropped)
+        if wrong.verdict != "wrong":
+            continue
+        body = re.sub(r"equations:\n(  - .*\n)+", "equations:\n", scene)
+        body = re.sub(r"answers:\n(  .*\n)+", "", body)
+        assert expected_is_correct(tmp_path, body, wrong.aim.expected), (name, wrong.aim)
+        tried += 1
+    assert tried >= 3
