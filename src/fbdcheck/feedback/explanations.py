@@ -203,10 +203,7 @@ def wrong(verdict: EquationVerdict, judge: Judge, ranked: list[int]) -> Feedback
     if projection is not None:
         factors = projection.multipliers
     where = direction_name(judge, row, factors, verdict) if factors is not None else None
-    diagnosis = [
-        described(m, judge, fixed if i == 0 else None, projection, where)
-        for i, m in enumerate(found)
-    ]
+    diagnosis = diagnoses(found, judge, fixed, projection, where)
     mismatch = judge.mech.dimensions.equation(verdict.parsed.lhs, verdict.parsed.rhs)
     if mismatch is not None:
         diagnosis.append(finding("dimension", f"dimensions disagree: {mismatch.text(show)}"))
@@ -223,9 +220,10 @@ def wrong(verdict: EquationVerdict, judge: Judge, ranked: list[int]) -> Feedback
             aim,
         )
     if found or mismatch is not None:
-        first = diagnosis[0]
-        message = f"wrong: {first.message}"
-        return Feedback(ref.label, message, diagnosis, f"wrong: {first.hint}", aim)
+        slips = diagnosis[: len(found[0].together) if found and found[0].together else 1]
+        message = "wrong: " + "; and ".join(d.message for d in slips)
+        hint = "wrong: " + "; and ".join(d.hint for d in slips)
+        return Feedback(ref.label, message, diagnosis, hint, aim)
     aimed = f"wrong: it does not follow from the free-body diagram; it looks aimed at {ref.label}"
     return Feedback(ref.label, f"{aimed}, which reads {expected}", diagnosis, aimed, aim)
 
@@ -261,6 +259,33 @@ def described(
     return describe(in_students_terms(m, fixed), eq, where)
 
 
+def diagnoses(
+    found: list[Mistake],
+    judge: Judge,
+    fixed: Repair | None,
+    projection: Projection | None,
+    where: str | None,
+) -> list[Diagnosis]:
+    """A diagnosis per slip: the first mistake's in the student's terms (both slips of a
+    pair, each with its own term), the other explanations as the reference has them."""
+    out = []
+    for i, m in enumerate(found):
+        if m.together and i == 0 and fixed is not None:
+            out += [
+                describe(
+                    in_students_terms(p, fixed, change),
+                    judge.mech.reference[p.row],
+                    where,
+                )
+                for p, (_, change) in zip(m.together, fixed.changes, strict=True)
+            ]
+        elif m.together:
+            out += [describe(p, judge.mech.reference[p.row], where) for p in m.together]
+        else:
+            out.append(described(m, judge, fixed if i == 0 else None, projection, where))
+    return out
+
+
 def projected_mistakes(
     verdict: EquationVerdict, judge: Judge, row: int
 ) -> tuple[list[Mistake], Projection | None]:
@@ -278,19 +303,21 @@ def projected_mistakes(
     return [m for m, _ in kept], kept[0][1]
 
 
-def in_students_terms(m: Mistake, fixed: Repair) -> Mistake:
+def in_students_terms(m: Mistake, fixed: Repair, change: sympy.Expr | None = None) -> Mistake:
     """The mistake with its right and wrong terms scaled to the student's equation: the
-    factor that turns the reference's change into what the repair added to their side."""
+    factor that turns the reference's change into what the repair adds to their side for
+    this slip (``change``; the whole repair's change by default)."""
+    change = fixed.change if change is None else change
     base = (m.correct if m.correct is not None else 0) - (m.written if m.written is not None else 0)
     if base == 0:
         return m
     try:
         with limit(0.5):
-            scale = sympy.cancel(fixed.change / base)
+            scale = sympy.cancel(change / base)
     except (OutOfTime, ArithmeticError):
         return m
     if sympy.count_ops(scale) > 8:  # not one factor: several rows' terms combined
-        return replace(m, correct=fixed.change, written=None) if m.written is None else m
+        return replace(m, correct=change, written=None) if m.written is None else m
     return replace(
         m,
         correct=scale * m.correct if m.correct is not None else None,

@@ -29,26 +29,31 @@ REPAIR_SECONDS = 1.0  # for the multipliers and the check of one repair
 
 @dataclass(frozen=True)
 class Repair:
-    """The student's equation with one slip fixed.
+    """The student's equation with its slips fixed.
 
-    ``lhs``/``rhs`` are their sides with the fix on ``side``; ``change`` is what
-    was added to that side; ``multipliers`` the reference rows (by index) their
-    equation combines, each with its factor (a direction's cosines, their scale).
+    ``lhs``/``rhs`` are their sides with each slip's fix on its side; ``changes`` holds,
+    per slip (a pair's two, in order), the side and what was added to it; ``multipliers``
+    the reference rows (by index) their equation combines, each with its factor (a
+    direction's cosines, their scale).
     """
 
     lhs: sympy.Expr
     rhs: sympy.Expr
-    side: str  # "lhs" or "rhs"
-    change: sympy.Expr
+    changes: tuple[tuple[str, sympy.Expr], ...]
     multipliers: dict[int, sympy.Expr]
+
+    @property
+    def change(self) -> sympy.Expr:
+        """What the first slip's fix added to its side."""
+        return self.changes[0][1]
 
 
 def repair(
     verdict: EquationVerdict, judge: Judge, mistake: Mistake, projection: Projection | None = None
 ) -> Repair | None:
-    """The student's equation with ``mistake`` fixed (a mistake of the reference, or of the
-    ``projection`` of its rows the student wrote), checked correct; None if none is found
-    in time."""
+    """The student's equation with ``mistake`` fixed (a mistake of the reference, a pair of
+    them, or one of the ``projection`` of its rows the student wrote), checked correct;
+    None if none is found in time."""
     lhs, rhs = verdict.parsed.lhs, verdict.parsed.rhs
     if lhs is None or rhs is None:
         return None
@@ -56,7 +61,7 @@ def repair(
         with limit(REPAIR_SECONDS):
             if projection is not None:
                 fix = projection.equation.residual - mistake.residual
-                return placed(lhs, rhs, sympy.expand(fix), projection.multipliers, judge)
+                return placed(lhs, rhs, [sympy.expand(fix)], projection.multipliers, judge)
             reference = judge.mech.reference
             edited = {mistake.row: mistake.residual, **mistake.also}
             body = reference[mistake.row].body
@@ -64,24 +69,50 @@ def repair(
             found = multipliers(lhs - rhs, rows, judge.prepared)
             if found is None:
                 return None
-            fix = sum(
-                (found[i] * (reference[i].residual - e) for i, e in edited.items() if i in found),
-                sympy.Integer(0),
-            )
-            return placed(lhs, rhs, sympy.expand(fix), found, judge)
+            fixes = [fix_of(part, found, judge) for part in mistake.together or (mistake,)]
+            return placed(lhs, rhs, fixes, found, judge)
     except (OutOfTime, ArithmeticError, ValueError, TypeError):
         return None
 
 
+def fix_of(part: Mistake, found: dict[int, sympy.Expr], judge: Judge) -> sympy.Expr:
+    """What fixing one slip adds to the student's lhs − rhs: ``Σ cⱼ·(rⱼ − edited rⱼ)``."""
+    reference = judge.mech.reference
+    edited = {part.row: part.residual, **part.also}
+    return sympy.expand(
+        sum(
+            (found[j] * (reference[j].residual - e) for j, e in edited.items() if j in found),
+            sympy.Integer(0),
+        )
+    )
+
+
 def placed(
-    lhs: sympy.Expr, rhs: sympy.Expr, fix: sympy.Expr, found: dict[int, sympy.Expr], judge: Judge
+    lhs: sympy.Expr,
+    rhs: sympy.Expr,
+    fixes: list[sympy.Expr],
+    found: dict[int, sympy.Expr],
+    judge: Judge,
 ) -> Repair | None:
-    """``lhs - rhs + fix`` written as the student's equation with the fix on one side: the
-    side that shares most symbols with it (a sign slip cancels where its term stands), else
-    the side of its kind — inertia with the accelerations, forces on the other."""
-    fix = sympy.expand(fix)
-    if fix == 0:
+    """``lhs - rhs + Σ fixes`` written as the student's equation, each fix on one side: the
+    side that alone shares most symbols with it (a sign slip cancels where its term
+    stands), else the side of its kind — inertia with the accelerations, forces on the
+    other."""
+    if sympy.expand(sum(fixes, sympy.Integer(0))) == 0:
         return None
+    changes = []
+    for fix in fixes:
+        side = side_for(fix, lhs, rhs, judge)
+        changes.append((side, fix if side == "lhs" else -fix))
+    new_lhs = tidy_sum(lhs + sum((c for side, c in changes if side == "lhs"), sympy.Integer(0)))
+    new_rhs = tidy_sum(rhs + sum((c for side, c in changes if side == "rhs"), sympy.Integer(0)))
+    if judge.membership(new_lhs - new_rhs).status != "in_span":
+        return None
+    return Repair(new_lhs, new_rhs, tuple(changes), found)
+
+
+def side_for(fix: sympy.Expr, lhs: sympy.Expr, rhs: sympy.Expr, judge: Judge) -> str:
+    """The side of the student's equation a fix belongs on (see :func:`placed`)."""
     accelerations = set(judge.accelerations)
     symbols = tidy_sum(fix).free_symbols
     moving = bool(symbols & accelerations or rates(fix))
@@ -91,14 +122,7 @@ def placed(
         shared = len(symbols & (expr.free_symbols - other.free_symbols))
         return shared, bool(expr.free_symbols & accelerations) == moving
 
-    side = max(("rhs", "lhs"), key=score)
-    if side == "lhs":
-        new_lhs, new_rhs, change = tidy_sum(lhs + fix), rhs, fix
-    else:
-        new_lhs, new_rhs, change = lhs, tidy_sum(rhs - fix), -fix
-    if judge.membership(new_lhs - new_rhs).status != "in_span":
-        return None
-    return Repair(new_lhs, new_rhs, side, change, found)
+    return max(("rhs", "lhs"), key=score)
 
 
 def tidy_sum(expr: sympy.Expr) -> sympy.Expr:

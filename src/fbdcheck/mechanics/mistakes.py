@@ -49,6 +49,7 @@ class Mistake:
     point: str = ""  # another point involved (lever arm, moment point)
     detail: str = ""  # which variant of the kind (for the message)
     also: dict[int, sympy.Expr] = field(default_factory=dict)  # other rows edited alike
+    together: tuple[Mistake, ...] = ()  # two slips: the single mistakes this one combines
 
 
 def residual_with(eq: ReferenceEquation, term: Term | None, new: sympy.Expr | None) -> sympy.Expr:

@@ -8,17 +8,34 @@ are prepared as rows once per scene and tested exactly with
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import replace
 
 import sympy
 
-from ..deadline import limit
+from ..deadline import OutOfTime, limit
 from ..mechanics.mistakes import Mistake, candidate_mistakes
 from .engine import Row
 from .projection import Projection, directions, projected_candidates, projected_equation
 from .references import PreparedReference
 
 PROJECTION_SECONDS = 2.0  # for the directions of one wrong equation and their candidates
+PAIR_SECONDS = 2.0  # for the pairs of slips of one wrong equation
+PAIR_TARGETS = 2  # reference equations whose pairs of slips are tried
+MAX_PAIRS = 3  # pairs reported (several can give the same equation)
+
+
+def combined(a: Row, b: Row, reference: Row) -> Row:
+    """The row of two edits of one reference row: both changes applied."""
+    return Row(
+        a.expr + b.expr - reference.expr,
+        [
+            x + y - z
+            for x, y, z in zip(a.coefficients, b.coefficients, reference.coefficients, strict=True)
+        ],
+        a.defined and b.defined,
+    )
+
 
 Candidate = tuple[Mistake, Row, dict[int, Row]]  # the mistake, its edited row, rows it also edits
 
@@ -54,6 +71,7 @@ class MistakeSearch:
         whose result *is* the student's equation (rescaled) win, from every target
         (one equation can be two mistakes: ``m*g*sin(beta) = m*R*theta''`` is the
         force equation without friction and the moment equation with I_C for I_P);
+        otherwise two edits of one target that together are the equation (:meth:`pairs`);
         otherwise the edits of the first target (the one most resembling the
         equation) under which the row lies in the edited reference's span — only
         that one: an edit elsewhere can change the solution so that it happens to
@@ -67,7 +85,35 @@ class MistakeSearch:
             exact += found[2].values()
             if found[1] and i == targets[0]:
                 spanned = list(found[1].values())
-        return exact or spanned
+        return exact or self.pairs(row, targets[:PAIR_TARGETS]) or spanned
+
+    def pairs(self, row: Row, targets: list[int]) -> list[Mistake]:
+        """Two slips in one reference equation (of the first ``targets``) whose edits
+        together *are* the wrong equation, rescaled — "the sign of friction and the
+        parallel-axis term". Only exact matches count (with two edits, a match in the span
+        would explain too much), searched within :data:`PAIR_SECONDS`; each found pair is
+        one mistake, of the first slip's kind, whose ``together`` holds both."""
+        found: list[Mistake] = []
+        tester = self.prepared.tester
+        try:
+            with limit(PAIR_SECONDS):
+                for i in targets:
+                    reference = tester.reference[i]
+                    single = [(m, r) for m, r, also in self.candidates(i) if not also]
+                    for (a, ra), (b, rb) in itertools.combinations(single, 2):
+                        if a.subject == b.subject and a.kind != b.kind:
+                            continue  # two readings of one term: one of them is the slip
+                        both = combined(ra, rb, reference)
+                        if tester.explains(row, i, both) == 2:
+                            residual = (
+                                a.residual + b.residual - self.prepared.mech.reference[i].residual
+                            )
+                            found.append(replace(a, residual=residual, together=(a, b)))
+                    if found:
+                        return found[:MAX_PAIRS]
+        except OutOfTime:
+            pass
+        return found[:MAX_PAIRS]
 
     def _explaining(self, row: Row, i: int) -> dict[int, dict[tuple[str, str, str], Mistake]]:
         """The candidates of row ``i`` that explain ``row``, by strength (2 exact, 1 in span)."""
