@@ -139,13 +139,14 @@ def _check_scene(result: FileResult, judge: Judge, key: Key | None) -> None:
 
 def _judge_equations(result: FileResult, judge: Judge, key: Key | None) -> list[EquationVerdict]:
     """Each equation's verdict, kept in ``result`` with its feedback."""
-    verdicts = []
-    for i, parsed in enumerate(judge.mech.model.equations, start=1):
-        v = judge.equation(i, parsed)
-        verdicts.append(v)
+    # every verdict first (quick, in the field), then the words: a wrong equation's
+    # diagnosis must agree with the student's correct equations, later ones included
+    verdicts = [judge.equation(i, p) for i, p in enumerate(judge.mech.model.equations, start=1)]
+    for v in verdicts:
         # against a key, a wrong equation is explained by the key's physics; its own
         # diagnosis is made only if the key cannot judge it (key.compare)
-        fb = OWN_WRONG if key is not None and v.verdict == "wrong" else _feedback_for(v, judge)
+        own = key is None or v.verdict != "wrong"
+        fb = _feedback_for(v, judge, verdicts) if own else OWN_WRONG
         sides = (v.parsed.lhs, v.parsed.rhs) if v.parsed.lhs is not None else None
         line, text = v.parsed.source.line, v.parsed.text
         result.equations.append(
@@ -256,14 +257,18 @@ def _findings(step: float, what: str, kind: ProblemKind, fn, *args) -> list[Prob
     return [Problem(message, kind) for message in found]
 
 
-def _feedback_for(verdict: EquationVerdict, judge: Judge) -> Feedback:
+def _feedback_for(
+    verdict: EquationVerdict, judge: Judge, others: list[EquationVerdict]
+) -> Feedback:
     """What to tell the student about one equation; the bare verdict if wording it takes
     longer than an equation's time limit (or the file's budget has run out)."""
     reason = f": {verdict.reason}" if verdict.reason else ""
     late = f"(explaining it took longer than {judge.time_limit:g} s)"
     plain = Feedback(None, f"{verdict.verdict}{reason} {late}")
     try:
-        found = within(judge.time_limit, "wording the feedback", None, explain, verdict, judge)
+        found = within(
+            judge.time_limit, "wording the feedback", None, explain, verdict, judge, others
+        )
     except OutOfTime:  # the file's budget: check_file reports it
         return plain
     return found if found is not None else plain

@@ -28,9 +28,9 @@ def test_every_generated_mistake_is_diagnosed_with_its_kind(generated, path):
     rearranged), comes back with its kind among the diagnoses."""
     made = generated[path]
     assert made, "no mistakes could be made for this problem"
-    missed = [(kind, text, kinds) for _, kind, text, kinds, _ in made if kind not in kinds]
+    missed = [(kind, text, kinds) for _, (kind,), text, kinds, *_ in made if kind not in kinds]
     assert not missed
-    kinds = {kind for _, kind, *_ in made}
+    kinds = {kind for _, (kind,), *_ in made}
     assert kinds <= set(KINDS)
     if path.stem != "torque-free-axisymmetric":  # no forces there: nothing to leave out
         assert {"sign", "missing_force"} <= kinds
@@ -38,7 +38,7 @@ def test_every_generated_mistake_is_diagnosed_with_its_kind(generated, path):
 
 @pytest.mark.skipif(not thorough(), reason="needs every problem: the full run (ci profile)")
 def test_the_generated_table_covers_every_equation_kind(generated):
-    made = {kind for group in generated.values() for _, kind, *_ in group}
+    made = {kind for group in generated.values() for _, (kind,), *_ in group}
     expected = set(KINDS) - {"dimension", "rounding", "energy", "diagram", "reference"}
     assert expected <= made, expected - made
 

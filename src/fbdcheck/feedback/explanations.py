@@ -9,6 +9,7 @@ of the others) are tested exactly, and the ones that explain it are named
 from __future__ import annotations
 
 import functools
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 
 import sympy
@@ -103,28 +104,59 @@ def dimension_of(judge: Judge, lhs: sympy.Expr, rhs: sympy.Expr) -> Dimension | 
         return None
 
 
-def mistakes_in(verdict: EquationVerdict, judge: Judge, ranked: list[int]) -> list[Mistake]:
-    """The mistakes that explain a wrong equation, searched within the time limit."""
+def mistakes_in(
+    verdict: EquationVerdict,
+    judge: Judge,
+    ranked: list[int],
+    others: Sequence[EquationVerdict] = (),
+) -> list[Mistake]:
+    """The mistakes that explain a wrong equation, consistent with the student's ``others``
+    that are correct, searched within the time limit."""
     if verdict.row is None:
         return []
+    correct = [v.row for v in others if v.correct and v.row is not None and not v.kinematic]
     try:
         with limit(judge.time_limit):
-            found = judge.explanations(verdict.row, ranked)
+            found = judge.explanations(
+                verdict.row, ranked, correct, same_dimension(verdict, judge, ranked)
+            )
     except OutOfTime:
         return []
     return [m for m in found if edits_what_was_written(m, verdict, judge)]
 
 
+def same_dimension(verdict: EquationVerdict, judge: Judge, ranked: list[int]) -> list[int]:
+    """The first two targets, those of the equation's own dimension where it has one (two
+    slips of a force equation do not explain an equation in N·m); the first alone where
+    its dimension is unknown."""
+    if verdict.parsed.lhs is None or verdict.parsed.rhs is None:
+        return ranked[:1]
+    mine = dimension_of(judge, verdict.parsed.lhs, verdict.parsed.rhs)
+    if mine is None:
+        return ranked[:1]
+    reference = judge.mech.reference
+    return [
+        i for i in ranked[:2] if dimension_of(judge, reference[i].lhs, reference[i].rhs) == mine
+    ]
+
+
 def edits_what_was_written(mistake: Mistake, verdict: EquationVerdict, judge: Judge) -> bool:
-    """Whether the student wrote the term a mistake says they got wrong: "flip the sign of
-    T*r" or "remove N" is no advice for an equation without T or N (a mistake can still
-    match it, combined with other reference equations). A term left out has nothing to
-    look for; a term with no unknown force in it is taken as written, and one with
-    several (a 3D reaction's components) as written if any of them is."""
-    if mistake.written is None or verdict.parsed.lhs is None:
+    """Whether the advice fits what the student wrote: "flip the sign of T*r" or "remove N"
+    is no advice for an equation without T or N, nor "add its term -N" for one with N (a
+    mistake can still match it, combined with other reference equations). Only unknown
+    forces count: a term without one is taken as written or not as the mistake says; one
+    with several (a 3D reaction's components) is written if any of them is, and left out
+    if none is. Each slip of a pair must fit."""
+    if mistake.together:
+        return all(edits_what_was_written(m, verdict, judge) for m in mistake.together)
+    if verdict.parsed.lhs is None or verdict.parsed.rhs is None:
         return True
-    forces = mistake.written.free_symbols & set(judge.mech.model.unknowns)
+    unknowns = set(judge.mech.model.unknowns)
     named = (verdict.parsed.lhs - verdict.parsed.rhs).free_symbols
+    if mistake.written is None:
+        left_out = mistake.correct.free_symbols & unknowns if mistake.correct is not None else set()
+        return not left_out or not left_out <= named
+    forces = mistake.written.free_symbols & unknowns
     return not forces or bool(forces & named)
 
 
@@ -177,7 +209,12 @@ def looks_like_energy(verdict: EquationVerdict) -> bool:
     )
 
 
-def wrong(verdict: EquationVerdict, judge: Judge, ranked: list[int]) -> Feedback:
+def wrong(
+    verdict: EquationVerdict,
+    judge: Judge,
+    ranked: list[int],
+    others: Sequence[EquationVerdict] = (),
+) -> Feedback:
     """A wrong equation: an energy slip, a kinematic one, rounding, or the named mistakes of
     the reference equation it was aimed at (else that equation, shown)."""
     if verdict.kinematic and looks_like_energy(verdict):
@@ -191,7 +228,7 @@ def wrong(verdict: EquationVerdict, judge: Judge, ranked: list[int]) -> Feedback
     if verdict.kinematic:
         message = "wrong: this kinematic relation does not follow from the constraints"
         return Feedback("constraints", message)
-    found = [] if verdict.rounding else mistakes_in(verdict, judge, ranked)
+    found = [] if verdict.rounding else mistakes_in(verdict, judge, ranked, others)
     projection = None
     if not found and not verdict.rounding:
         found, projection = projected_mistakes(verdict, judge, ranked[0])
@@ -371,8 +408,12 @@ def aim_of(judge: Judge, row: int, where: str | None, expected: str) -> Aim:
     )
 
 
-def explain(verdict: EquationVerdict, judge: Judge) -> Feedback:
-    """The target label, a one-line message and any diagnoses for one equation verdict."""
+def explain(
+    verdict: EquationVerdict, judge: Judge, others: Sequence[EquationVerdict] = ()
+) -> Feedback:
+    """The target label, a one-line message and any diagnoses for one equation verdict;
+    a wrong one's diagnoses are consistent with the ``others`` of the file that are
+    correct."""
     labels = judge.labels
     notes = "".join(f" (assumes {a})" for a in verdict.assumptions)
     if verdict.reason and verdict.verdict in ("matches", "combination"):
@@ -407,7 +448,7 @@ def explain(verdict: EquationVerdict, judge: Judge) -> Feedback:
         ranked = ranked_targets(verdict, judge)
         if not ranked:
             return Feedback(None, "wrong: it does not follow from the free-body diagram")
-        return wrong(verdict, judge, ranked)
+        return wrong(verdict, judge, ranked, others)
     if kind == "vacuous":
         return Feedback(None, f"vacuous: {verdict.reason}; it carries no information")
     if kind == "undecided":

@@ -11,6 +11,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import sympy
 
 from ..deadline import DEFAULT_TIME_LIMIT
@@ -149,8 +151,14 @@ class Judge:
     def expected(self, quantity: sympy.Expr) -> sympy.Expr | None:
         return self.answers.expected(quantity)
 
-    def explanations(self, row: Row, targets: list[int]) -> list[Mistake]:
-        return self.search.explanations(row, targets)
+    def explanations(
+        self,
+        row: Row,
+        targets: list[int],
+        correct: Sequence[Row] = (),
+        pair_targets: Sequence[int] | None = None,
+    ) -> list[Mistake]:
+        return self.search.explanations(row, targets, correct, pair_targets)
 
     def projected(self, residual: sympy.Expr, row: int) -> list[tuple[Mistake, Projection]]:
         return self.search.projected(residual, row)

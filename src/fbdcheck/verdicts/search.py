@@ -9,6 +9,7 @@ are prepared as rows once per scene and tested exactly with
 from __future__ import annotations
 
 import itertools
+from collections.abc import Sequence
 from dataclasses import replace
 
 import sympy
@@ -64,19 +65,28 @@ class MistakeSearch:
             ]
         return self._candidates[i]
 
-    def explanations(self, row: Row, targets: list[int]) -> list[Mistake]:
+    def explanations(
+        self,
+        row: Row,
+        targets: list[int],
+        correct: Sequence[Row] = (),
+        pair_targets: Sequence[int] | None = None,
+    ) -> list[Mistake]:
         """The mistakes that explain a wrong equation's row.
 
         Each candidate edits one reference equation (mechanics.mistakes). Edits
         whose result *is* the student's equation (rescaled) win, from every target
         (one equation can be two mistakes: ``m*g*sin(beta) = m*R*theta''`` is the
         force equation without friction and the moment equation with I_C for I_P);
-        otherwise two edits of one target that together are the equation (:meth:`pairs`);
+        otherwise two edits of one of the ``pair_targets`` (the first two targets by
+        default) that together are the equation (:meth:`pairs`);
         otherwise the edits of the first target (the one most resembling the
         equation) under which the row lies in the edited reference's span — only
         that one: an edit elsewhere can change the solution so that it happens to
-        satisfy the row, which explains nothing. The same kind about the same
-        force is reported once.
+        satisfy the row, which explains nothing — and only those consistent with the
+        student's ``correct`` equations (each still in the span of the reference so
+        edited: a slip the student did not make in their other equations). The same
+        kind about the same force is reported once.
         """
         exact: list[Mistake] = []
         spanned: list[Mistake] = []
@@ -84,8 +94,9 @@ class MistakeSearch:
             found = self._explaining(row, i)
             exact += found[2].values()
             if found[1] and i == targets[0]:
-                spanned = list(found[1].values())
-        return exact or self.pairs(row, targets[:PAIR_TARGETS]) or spanned
+                spanned = [m for m in found[1].values() if self.consistent(m, i, correct)]
+        pairs = targets[:PAIR_TARGETS] if pair_targets is None else list(pair_targets)
+        return exact or self.pairs(row, pairs) or spanned
 
     def pairs(self, row: Row, targets: list[int]) -> list[Mistake]:
         """Two slips in one reference equation (of the first ``targets``) whose edits
@@ -114,6 +125,14 @@ class MistakeSearch:
         except OutOfTime:
             pass
         return found[:MAX_PAIRS]
+
+    def consistent(self, mistake: Mistake, i: int, correct: Sequence[Row]) -> bool:
+        """Whether the student's correct equations all follow from the reference with this
+        mistake of row ``i`` in it (so the student may have made it)."""
+        for m, edited, also in self.candidates(i):
+            if m is mistake:
+                return all(self.prepared.tester.explains(c, i, edited, also) for c in correct)
+        return True
 
     def _explaining(self, row: Row, i: int) -> dict[int, dict[tuple[str, str, str], Mistake]]:
         """The candidates of row ``i`` that explain ``row``, by strength (2 exact, 1 in span)."""
