@@ -66,3 +66,23 @@ def test_advice_about_a_term_the_student_wrote_stays(tmp_path):
     (wrong,) = [e for e in result.equations if e.line == 22]
     assert [d.kind for d in wrong.diagnosis][:1] == ["sign"]
     assert "flip the sign of its term (T*r)" in wrong.message
+
+
+def test_the_quantity_of_every_wrong_equation_is_named(tmp_path):
+    """The JSON ``quantity`` (issue 15, part 1): force, moment, energy or constraint."""
+    cases = {
+        "m*y'' = m*g + T": "force",
+        "1/2*m*r^2*theta'' = -T*r": "moment",
+        "y'' = 2*r*theta''": "constraint",
+        "1/2*m*y'^2 = m*g*y": "energy",  # the spin's kinetic energy left out
+    }
+    path = tmp_path / "yo-yo.yaml"
+    text = YOYO.replace("  - m*y'' = m*g - T\n", "".join(f"  - {e}\n" for e in cases))
+    path.write_text(text)
+    result = check_file(path)
+    judged = {e.text: e for e in result.equations}
+    for equation, quantity in cases.items():
+        e = judged[equation]
+        assert e.verdict == "wrong" and e.aim is not None, e.message
+        assert e.aim.quantity == quantity, (equation, e.aim)
+    assert judged["1/2*m*r^2*theta'' = T*r"].aim is None  # right: nothing aimed at

@@ -224,10 +224,10 @@ def wrong(
             message = ENERGY_WRONG.format(f"{names} {'does' if len(working) == 1 else 'do'}")
         else:
             message = ENERGY_WRONG_CONSERVATIVE
-        return Feedback("energy", message, [finding("energy", message)])
+        return Feedback("energy", message, [finding("energy", message)], aim=Aim("energy"))
     if verdict.kinematic:
         message = "wrong: this kinematic relation does not follow from the constraints"
-        return Feedback("constraints", message)
+        return Feedback("constraints", message, aim=Aim("constraint"))
     found = [] if verdict.rounding else mistakes_in(verdict, judge, ranked, others)
     projection = None
     if not found and not verdict.rounding:
@@ -434,7 +434,7 @@ def explain(
             f"is a combination of the equations of motion{notes}",
         )
     if verdict.first_integral:
-        return Feedback("energy", f"wrong: {verdict.reason}")
+        return Feedback("energy", f"wrong: {verdict.reason}", aim=Aim("energy"))
     if kind == "combination":
         used = ", ".join(labels[i] for i in verdict.involved) or "the reference equations"
         return Feedback(None, f"correct: a combination of {used}" + notes)
@@ -443,7 +443,7 @@ def explain(
             f"wrong: it does not follow from the constraint {constraint} "
             "(differentiated to acceleration level)"
         )
-        return Feedback("constraints", message)
+        return Feedback("constraints", message, aim=Aim("constraint"))
     if kind == "wrong":
         ranked = ranked_targets(verdict, judge)
         if not ranked:
