@@ -134,7 +134,7 @@ def memory(key: Path, n: int, tmp: Path) -> list[tuple[int, float, float]]:
             tmp / f"s{count}.sqlite",
             "-j",
             "2",
-            "--feedback",
+            "--feedback-dir",
             tmp / f"feedback{count}",
         )
         out.append((count, seconds, rss["peak_kb"] / 1024))

@@ -15,7 +15,7 @@ from pathlib import Path
 from .deadline import OutOfTime, limit, within
 from .derivation import DEFAULT_BUDGET, Key, derive_file, too_large
 from .feedback import Feedback, explain, explain_answer, show
-from .feedback.written import decimals_of, written_as
+from .feedback.written import decimals_of, named_as, written_as
 from .key import OWN_WRONG, compare_diagrams, judge_against_key, key_report
 from .mechanics import Mechanics
 from .mechanics.interactions import third_law_mismatches
@@ -125,12 +125,13 @@ def _check_scene(result: FileResult, judge: Judge, key: Key | None) -> None:
     result.problems += _scene_findings(judge)
     if judge.mech.model.equations:
         _equations_determine(result, judge, verdicts)
-    answers = _judge_answers(result, judge)
+    answers = _judge_answers(result, judge, verdicts)
     if key is not None:  # the errors so far are parts' (an equation, a force): the rest counts
         comparison = compare_diagrams(judge, key.judge)
         # kept at once: if the budget runs out judging by the key, the diagram still counts
         result.key = key_report(key, comparison)
-        found = judge_against_key(result, judge, verdicts, answers, key, comparison)
+        with named_as(comparison.renaming):  # the key's feedback in the student's unknowns
+            found = judge_against_key(result, judge, verdicts, answers, key, comparison)
         result.key, result.equations, result.answers = found.report, found.equations, found.answers
         if found.undetermined is not None:
             result.undetermined = found.undetermined
@@ -222,11 +223,14 @@ def _equations_determine(result: FileResult, judge: Judge, verdicts: list[Equati
     result.undetermined = [str(u) for u in free or []]
 
 
-def _judge_answers(result: FileResult, judge: Judge) -> list[AnswerVerdict]:
-    """Each answer's verdict, kept in ``result`` with its expected value and diagnosis."""
+def _judge_answers(
+    result: FileResult, judge: Judge, verdicts: list[EquationVerdict]
+) -> list[AnswerVerdict]:
+    """Each answer's verdict, kept in ``result`` with its expected value and diagnosis (by
+    the student's equations: their first integrals, and their mistakes only)."""
     answers, step = [], judge.time_limit
     for quantity, value in judge.mech.model.answers:
-        a = judge.answer(quantity, value)
+        a = judge.answer(quantity, value, verdicts)
         answers.append(a)
         expected = None
         if a.expected is not None:

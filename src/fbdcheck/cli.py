@@ -208,6 +208,12 @@ def output(path: str | None) -> Iterator[TextIO]:
         yield stream
 
 
+def _feedback_levels() -> tuple[str, ...]:
+    from .feedback.levels import LEVELS
+
+    return LEVELS
+
+
 def _reporters() -> dict:
     from .report import REPORTERS
 
@@ -230,6 +236,16 @@ def _reporters() -> dict:
 )
 @check_options
 @click.option(
+    "--feedback",
+    "feedback",
+    type=Registered(_feedback_levels),
+    default="full",
+    show_default=True,
+    help="What the report reveals: verdict (right or wrong, and the line), hint (the kind of "
+    "each mistake and its concept, no term of the answer) or full (the expected equation and "
+    "answer too); docs/feedback.md.",
+)
+@click.option(
     "--key",
     "key_path",
     type=click.Path(dir_okay=False),
@@ -245,6 +261,7 @@ def check(
     time_limit: float,
     seed: str,
     budget: float,
+    feedback: str,
     key_path: str | None,
     output_path: str | None,
 ) -> None:
@@ -255,6 +272,7 @@ def check(
     from .check import check_files
     from .derivation import KeyInvalid, load_key
     from .report import render
+    from .report.levels import at_level
 
     s = resolved(mode=mode, time_limit=time_limit, seed=seed, budget=budget)
     options: CheckOptions = {"time_limit": s.time_limit, "seed": s.seed, "mode": s.mode}
@@ -267,7 +285,7 @@ def check(
         exc.result.title = f"(the key) {exc.result.title}".strip()
         results = [exc.result]
     with output(output_path) as stream:
-        render(fmt, results, stream)
+        render(fmt, [at_level(r, feedback) for r in results], stream)
     ctx.exit(max(r.exit_code for r in results))
 
 
@@ -301,7 +319,19 @@ def _gradebooks() -> dict:
 @click.option(
     "--assignment", metavar="NAME", help="The assignment column of --format canvas [key title]."
 )
-@click.option("--feedback", type=click.Path(file_okay=False), help="Write STUDENT.md here.")
+@click.option(
+    "--feedback",
+    metavar="[verdict|hint|full]",
+    help="What the students' feedback reveals (every output: Markdown, HTML, JSON, the LMS "
+    "results): verdict (right or wrong, and the line), hint (the kind of each mistake and its "
+    "concept, no term of the answer) or full.  [default: the key's feedback:, else hint]",
+)
+@click.option(
+    "--feedback-dir",
+    type=click.Path(file_okay=False),
+    help="Write each student's feedback here, STUDENT.md (or --feedback DIR, DIR a path, as "
+    "before levels).",
+)
 @click.option("--summary", type=click.Path(dir_okay=False), help="Class summary (.md or .json).")
 @click.option("--jsonl", type=click.Path(dir_okay=False), help="Also write JSON lines here.")
 @click.option(
@@ -330,15 +360,17 @@ def grade(ctx: click.Context, key: str, submissions: tuple[str, ...], **o) -> No
     """Grade SUBMISSIONS (files, folders, globs) against KEY.
 
     \b
-    fbdcheck grade key.yaml submissions/ -o grades.csv --feedback feedback/ --summary summary.md
+    fbdcheck grade key.yaml submissions/ -o grades.csv --feedback-dir feedback/ \\
+        --summary summary.md --feedback hint
     fbdcheck grade key.yaml /autograder/submission --format gradescope \\
         -o /autograder/results/results.json
 
     Exit status: 0 every submission has a row (graded or ungradable), 2 the key,
     rubric or arguments cannot be used, 3 internal error.
     """
-    from .cli_grade import run_grade
+    from .cli_grade import feedback_options, run_grade
 
+    feedback_options(o)
     s = resolved(mode=o["mode"], time_limit=o["time_limit"], seed=o["seed"], budget=o["budget"])
     o.update(mode=s.mode, time_limit=s.time_limit, seed=s.seed, budget=s.budget)
     ctx.exit(run_grade(key, list(submissions), o))

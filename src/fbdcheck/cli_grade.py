@@ -9,6 +9,7 @@ from pathlib import Path
 
 import click
 
+from .feedback.levels import LEVELS, Levels
 from .grading import (
     Grader,
     Limits,
@@ -56,6 +57,26 @@ def run_grade(key: str, arguments: list[str], o: dict) -> int:
         graded = sum(r["status"] == "graded" for r in records.identities)
     click.echo(f"fbdcheck: {graded} of {len(records)} submissions graded", err=True)
     return 0
+
+
+def feedback_options(o: dict) -> None:
+    """``--feedback``: a level, or — as it was before levels — the folder of the feedback
+    files when it names a path (``feedback/``, ``out/fb``, a folder that exists): then it
+    is ``--feedback-dir``. Any other word is a usage error naming the levels."""
+    from .scene import did_you_mean
+
+    given = o.get("feedback")
+    if given is None or given in LEVELS:
+        return
+    if o.get("feedback_dir") or not ("/" in given or os.sep in given or Path(given).is_dir()):
+        raise click.UsageError(
+            f"--feedback {given!r} is not one of {', '.join(LEVELS)}"
+            + (
+                did_you_mean(given.lower(), LEVELS)
+                or " (the folder of feedback files is --feedback-dir DIR)"
+            )
+        )
+    o["feedback_dir"], o["feedback"] = given, None
 
 
 def load_grader(key: str, o: dict, store: ResultStore | None) -> Grader | None:
@@ -121,6 +142,7 @@ def grading_options(o: dict) -> Options:
         jobs=o["jobs"] or os.cpu_count() or 1,
         html=bool(o["html"]),
         images=o.get("fmt") == "prairielearn",  # its results.json shows the diagram
+        feedback=Levels.every(o["feedback"]) if o.get("feedback") else None,
     )
 
 
@@ -185,9 +207,9 @@ def write_outputs(records: Records, grader: Grader, o: dict, count: int) -> None
     write_gradebook(records, grader, o, names, count)
     if o["jsonl"]:
         outputs.write_atomic(o["jsonl"], json_lines(records))
-    if o["feedback"]:
+    if o.get("feedback_dir"):
         for r in records:
-            path = Path(o["feedback"]) / (names[r["student"]] + ".md")
+            path = Path(o["feedback_dir"]) / (names[r["student"]] + ".md")
             outputs.write_atomic(path, outputs.feedback_markdown(r))
     if o["summary"]:
         s = outputs.summary(records)

@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 from .feedback.kinds import Aim, Diagnosis
+from .feedback.levels import FULL, Levels
 from .load import SourceError
 
 if TYPE_CHECKING:  # annotations only: reading a result needs no mechanics (nor sympy)
@@ -72,6 +73,7 @@ class EquationResult:
     aim: Aim | None = None  # for a wrong equation: what it was aimed at
     own_verdict: str | None = None  # with --key: the verdict against the student's own diagram
     own_message: str | None = None
+    own_hint: str = ""  # own_message without any term of the answer ("" when it is one)
     sides: tuple | None = field(default=None, repr=False)  # (lhs, rhs) as parsed, for typesetting
 
 
@@ -111,6 +113,7 @@ class FileResult:
     problems: list[Problem] = field(default_factory=list)  # scene-level findings
     key: KeyReport | None = None  # with --key: how the diagram and equations compare
     model: Model | None = field(default=None, repr=False)  # for the picture (not serialized)
+    feedback: Levels = FULL  # what it reveals, per part (report.levels.at_level)
 
     @property
     def exit_code(self) -> int:

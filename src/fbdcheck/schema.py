@@ -24,6 +24,7 @@ from .scene import (
     CONTACT_KEYS,
     CONTACT_KINDS,
     COUPLE_KEYS,
+    FEEDBACK_KEYS,
     FORCE_KEYS,
     FRAME_KEYS,
     FRICTION_KEYS,
@@ -34,6 +35,7 @@ from .scene import (
     TOP_LEVEL_KEYS,
     VECTOR_KEYS,
 )
+from .scene.meta import FEEDBACK_LEVELS
 
 SCHEMA_FILE = "fbd.schema.json"
 SCHEMA_ID = "https://fbdcheck.example.org/fbd.schema.json"
@@ -289,6 +291,14 @@ def rubric_schema() -> dict:
     properties["partial"] = documented(fraction, "rubric/partial")
     properties["file"] = documented({"type": "string", "minLength": 1}, "rubric/file")
     return keyed(RUBRIC_KEYS, properties, doc="rubric")
+
+
+@section("feedback")
+def feedback_schema() -> dict:
+    """A key's feedback level for ``grade``: one for every part, or one per part."""
+    level = {"enum": list(FEEDBACK_LEVELS)}
+    parts = keyed(FEEDBACK_KEYS, {k: documented(level, f"feedback/{k}") for k in FEEDBACK_KEYS})
+    return {"oneOf": [level, parts], "$doc": "feedback"}
 
 
 @section("draw")

@@ -40,6 +40,9 @@ def test_every_generated_mistake_is_diagnosed_with_its_kind(generated, path):
 def test_the_generated_table_covers_every_equation_kind(generated):
     made = {kind for group in generated.values() for _, (kind,), *_ in group}
     expected = set(KINDS) - {"dimension", "rounding", "energy", "diagram", "reference"}
+    # a motion stated against the slip: no shipped problem has one (tests/feedback/problems/
+    # billiard-topspin.yaml does, tests/feedback/test_new_kinds.py)
+    expected -= {"friction_direction"}
     assert expected <= made, expected - made
 
 
@@ -194,8 +197,12 @@ def test_shipped_problems_have_no_diagnoses_and_consistent_units():
         assert not any(p.startswith("units:") for p in result.problems), path
 
 
-def test_a_wrong_answer_is_diagnosed(variant):
-    result = variant("rolling-disk-icr", "F: m*g*sin(beta)/3", "F: -m*g*sin(beta)/3")
+def test_a_wrong_answer_is_diagnosed(check_yaml):
+    # the friction's sign flipped in the student's ΣF_x too: an answer is explained only by
+    # mistakes in the equations the student got wrong (tests/verdicts/test_answer_mistakes.py)
+    text = (PROBLEMS / "rolling-disk-icr.yaml").read_text()
+    text = text.replace("F: m*g*sin(beta)/3", "F: -m*g*sin(beta)/3")
+    result = check_yaml(text.replace("m*x'' = m*g*sin(beta) - F", "m*x'' = m*g*sin(beta) + F"))
     (answer,) = [a for a in result.answers if a.verdict == "wrong"]
     kinds = [d.kind for d in answer.diagnosis]
     assert "sign" in kinds

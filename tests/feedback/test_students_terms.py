@@ -10,6 +10,7 @@ import re
 import pytest
 
 from fbdcheck.check import check_file
+from tests.support import PROBLEMS as PROBLEMS_DIR
 from tests.support import problem_text
 
 INCLINE = """\
@@ -213,3 +214,25 @@ def test_every_printed_expected_equation_of_a_shipped_problem_parses_back_correc
         assert expected_is_correct(tmp_path, body, wrong.aim.expected), (name, wrong.aim)
         tried += 1
     assert tried >= 3
+
+
+def test_against_a_key_the_feedback_is_in_the_students_unknowns(tmp_path):
+    """Judged by the key's physics, a student who calls friction ``Ff`` (the key: ``F``)
+    reads ``Ff`` in the message, the expected equation and what is left undetermined;
+    only the renaming itself states the key's name."""
+    from fbdcheck.derivation import load_key
+
+    key = load_key(PROBLEMS_DIR / "rolling-disk-icr.yaml")
+    text = problem_text("rolling-disk-icr").replace("F", "Ff")
+    text = text.replace("  - m*x'' = m*g*sin(beta) - Ff\n", "  - m*x'' = m*g*sin(beta) + Ff\n")
+    text = text.replace("  - N = m*g*cos(beta)\n", "")
+    path = tmp_path / "student.yaml"
+    path.write_text(text)
+    result = check_file(path, key=key)
+    wrong = only(result, "m*x'' = m*g*sin(beta) + Ff")
+    assert wrong.verdict == "wrong" and wrong.diagnosis[0].kind == "sign"
+    said = [wrong.message, wrong.aim.expected, *result.undetermined]
+    assert all(re.search(r"\bFf\b", s) for s in said[:2]), said
+    assert not any(re.search(r"\bF\b", s) for s in said), said
+    assert wrong.aim.expected == "m*x'' = -Ff + g*m*sin(beta)"
+    assert result.key is not None and result.key.unknowns["Ff"] == "F"

@@ -12,6 +12,7 @@ from fbdcheck.scene import (
     BODY_KEYS,
     CONTACT_KEYS,
     COUPLE_KEYS,
+    FEEDBACK_KEYS,
     FORCE_KEYS,
     FRAME_KEYS,
     FRICTION_KEYS,
@@ -48,6 +49,7 @@ def test_format_reference_documents_every_key_with_an_example():
         *VECTOR_KEYS,
         *RUBRIC_KEYS,
         *LINT_KEYS,
+        *FEEDBACK_KEYS,
     ):
         assert re.search(rf"^#+ .*`{re.escape(key)}`", text, re.M), f"no section for {key}"
         assert re.search(rf"^\s*-?\s*{re.escape(key)}:", text, re.M), f"no example of {key}:"

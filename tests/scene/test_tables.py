@@ -52,8 +52,9 @@ def test_the_schema_has_no_section_the_table_lacks():
 @pytest.mark.parametrize("name", [n for n, s in SECTIONS.items() if s.keys])
 def test_a_sections_keys_are_the_schemas(name):
     node = SCHEMA["properties"][name]
-    spec = node if "properties" in node else node["additionalProperties"]  # rubric, lint
-    if "oneOf" in spec:  # given: a unit or {unit, value}; points: a list or {in, ...}
+    named = "properties" not in node and "oneOf" not in node  # not rubric, lint, feedback
+    spec = node["additionalProperties"] if named else node
+    if "oneOf" in spec:  # given: a unit or {unit, value}; feedback: a level or {equations, ...}
         spec = next(s for s in spec["oneOf"] if s.get("type") == "object")
     assert tuple(spec["properties"]) == SECTIONS[name].keys
 

@@ -3,9 +3,9 @@
 The hand-written text of docs/feedback.md stays as it is; what lies between a
 ``<!-- begin NAME -->`` and an ``<!-- end NAME -->`` line is made here (a test
 keeps the file in step): ``kinds``, a section per equation kind from its
-docstring, and ``diagram-kinds``, the table of the diagram comparison's
-findings. ``python -m fbdcheck.feedback.docs [docs/feedback.md]`` rewrites the
-file in place.
+docstring and what each feedback level shows of it (feedback.levels), and
+``diagram-kinds``, the table of the diagram comparison's findings at each level.
+``python -m fbdcheck.feedback.docs [docs/feedback.md]`` rewrites the file in place.
 """
 
 from __future__ import annotations
@@ -16,6 +16,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from .kinds import Kind
+from .levels import DIAGRAM_DIFFERS, VERDICT_WORDS
 from .wording import REGISTRY
 
 DOC = Path(__file__).resolve().parents[3] / "docs" / "feedback.md"
@@ -41,19 +42,64 @@ def credit(kind: Kind) -> str:
     return f"*Default partial credit: {kind.partial}.*"
 
 
+PLACES = {
+    "subject": "*the force*",
+    "where": "*the sum*",
+    "body": "*the body*",
+    "point": "*the point*",
+}
+"""How a hint's facts read in the docs: what a finding fills in, in italics."""
+
+
+class _Places(dict):
+    """:data:`PLACES`; a fact it does not name reads as its name, in italics."""
+
+    def __missing__(self, name: str) -> str:
+        return f"*the {name}*"
+
+
+def hint_text(kind: Kind, **places: str) -> str:
+    """A kind's hint with its facts as :data:`PLACES` name them ("" if it has none)."""
+    return kind.hint.format_map(_Places({**PLACES, **places})) if kind.hint else ""
+
+
+def levels(kind: Kind) -> str:
+    """What each feedback level shows of a kind's finding on an equation."""
+    if kind.name == "reference":
+        hint = "not shown: below `full` the expected equation is withheld"
+    elif kind.hint:
+        hint = f"> {hint_text(kind)}"
+    else:
+        hint = f"`{kind.name.replace('_', ' ')}` (the kind in words: it has no hint)"
+    verdict = f"`{VERDICT_WORDS['wrong']}` and the line; no diagnosis, no kind"
+    if kind.name == "diagram":
+        verdict += f' (at `diagram: verdict`, this finding is "{DIAGRAM_DIFFERS}")'
+    return (
+        "- **full**: the message above; in the JSON also its `hint` and `term`\n"
+        f"- **hint**:\n\n  {hint}\n\n"
+        f"- **verdict**: {verdict}\n"
+    )
+
+
 def kind_sections() -> str:
-    """A section per kind of an equation's diagnosis, in the registry's order."""
+    """A section per kind of an equation's diagnosis, in the registry's order: its
+    docstring, what each feedback level shows, its default partial credit."""
     return "".join(
-        f"\n### `{k.name}`\n\n{unwrapped(k.doc)}\n\n{credit(k)}\n"
+        f"\n### `{k.name}`\n\n{unwrapped(k.doc)}\n\n{levels(k)}\n{credit(k)}\n"
         for k in REGISTRY.values()
         if k.equation
     )
 
 
 def diagram_table() -> str:
-    """The kinds of the diagram comparison's findings, each with an example message."""
-    rows = "".join(f"| `{k.name}` | {k.diagram} |\n" for k in REGISTRY.values() if k.diagram)
-    return "| kind | example |\n|---|---|\n" + rows
+    """The kinds of the diagram comparison's findings, each with an example message (at
+    ``full``), its hint and what ``verdict`` shows."""
+    rows = "".join(
+        f"| `{k.name}` | {k.diagram} | {hint_text(k, where='your diagram')} | {DIAGRAM_DIFFERS} |\n"
+        for k in REGISTRY.values()
+        if k.diagram
+    )
+    return "| kind | full (an example) | hint | verdict |\n|---|---|---|---|\n" + rows
 
 
 REGIONS: dict[str, Callable[[], str]] = {"kinds": kind_sections, "diagram-kinds": diagram_table}

@@ -29,8 +29,11 @@ __all__ = ["KINDS", "REGISTRY", "Diagnosis", "describe", "show", "simple", "sum_
 
 def show(expr: sympy.Expr) -> str:
     """An expression in the input syntax: ``3*R^2*m*theta''/2``, with the numbers the
-    student wrote as decimals printed as written (feedback.written)."""
-    return _printer().doprint(expr).replace("**", "^")
+    student wrote as decimals printed as written, and against a key in their own unknowns
+    (feedback.written)."""
+    from .written import in_students_names
+
+    return _printer().doprint(in_students_names(expr)).replace("**", "^")
 
 
 @functools.cache

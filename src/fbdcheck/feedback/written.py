@@ -1,4 +1,5 @@
-"""Numbers as the student wrote them: ``9.81`` in feedback, not ``981/100``.
+"""Numbers and names as the student wrote them: ``9.81`` in feedback, not ``981/100``;
+``Ff`` where the key calls their friction ``F``.
 
 Exact arithmetic reads ``9.81`` as 981/100; a message should give it back as
 written. :func:`decimals_of` collects the decimal literals of a scene's text,
@@ -26,6 +27,7 @@ from ..load import Scalar
 Written = dict[sympy.Rational, str]
 
 WRITTEN: ContextVar[Written | None] = ContextVar("written decimals", default=None)
+NAMED: ContextVar[dict[sympy.Symbol, sympy.Expr] | None] = ContextVar("names", default=None)
 
 
 @contextmanager
@@ -80,3 +82,25 @@ def texts(node: object, depth: int = 0) -> Iterator[str]:
     elif isinstance(node, list | tuple):
         for item in node:
             yield from texts(item, depth + 1)
+
+
+@contextmanager
+def named_as(renaming: dict[sympy.Symbol, sympy.Expr]) -> Iterator[None]:
+    """Within: what is shown is in the student's unknowns, given their renaming into the
+    key's (``{Ff: F}`` or ``{Ff: -F}``); a key's unknown that is no ± one of theirs stays."""
+    back: dict[sympy.Symbol, sympy.Expr] = {}
+    for theirs, keys in renaming.items():
+        sign, symbol = (-1, -keys) if keys.could_extract_minus_sign() else (1, keys)
+        if isinstance(symbol, sympy.Symbol):
+            back[symbol] = sign * theirs
+    token = NAMED.set(back)
+    try:
+        yield
+    finally:
+        NAMED.reset(token)
+
+
+def in_students_names(expr: sympy.Expr) -> sympy.Expr:
+    """``expr`` with the key's unknowns written as the student's (see :func:`named_as`)."""
+    back = NAMED.get()
+    return expr.xreplace(back) if back and hasattr(expr, "xreplace") else expr

@@ -19,10 +19,12 @@ from typing import TYPE_CHECKING, SupportsFloat
 
 from .. import __version__
 from ..deadline import DEFAULT_BUDGET, DEFAULT_TIME_LIMIT
+from ..feedback.levels import HINT, Levels
 from ..feedback.wording import describe
 from ..load import InputInvalid, OutOfTimeError, read_problem_file
 from ..report.html import file_page
 from ..report.jsondoc import file_document
+from ..report.levels import at_level
 from ..results import FileResult, KeyInvalid, ProblemKind
 from ..scene import Scene, build_scene
 from .images import Diagram, draw_diagram
@@ -52,6 +54,7 @@ class Options:
     jobs: int = 1
     html: bool = False  # make each student's HTML report too
     images: bool = False  # draw each graded submission's diagram (an answer's "svg")
+    feedback: Levels | None = None  # --feedback: what students are shown (None: the key's)
 
     def digest(self) -> str:
         return digest(
@@ -61,6 +64,7 @@ class Options:
             repr(self.budget),
             str(self.html),
             str(self.images),
+            self.feedback.digest() if self.feedback is not None else "",
         )
 
 
@@ -93,6 +97,7 @@ class Grader:
     title: str = ""  # the key's title
     summary: KeySummary | None = None
     derived: Key | None = None
+    levels: Levels = HINT  # what students are shown: --feedback, else the key's, else hint
 
     @classmethod
     def load(
@@ -110,6 +115,7 @@ class Grader:
         rubric_bytes = Path(rubric_path).read_bytes() if rubric_path is not None else None
         key_bytes = Path(key_path).read_bytes()
         grader = cls(str(key_path), key_bytes, rubric, options, rubric_bytes, scene.title)
+        grader.levels = feedback_levels(options, scene)
         grader.summary = store.summary(grader.key_digest()) if store is not None else None
         grader.key_summary()  # derives the key unless the store knew it; graded() stores it
         return grader
@@ -171,6 +177,7 @@ class Grader:
             __version__,
             code_fingerprint(),
             self.options.digest(),
+            self.levels.digest(),  # the outputs show this level: another is another record
         )
 
     def grade_one(self, submission: Submission, source: str | None = None) -> dict:
@@ -185,7 +192,8 @@ class Grader:
         path = source or submission.path
         result = check_file(path, o.time_limit, o.seed, o.mode, key=self.key, budget=o.budget)
         result.path = PATH
-        doc = file_document(result)
+        shown = at_level(result, self.levels)  # what the student sees; scored on the whole
+        doc = file_document(shown)
         errors = [f"line {e.line}, column {e.column}: {e.message}" for e in result.errors]
         if result.model is None:  # not readable as a scene: nothing to give credit for
             answer = {"ungradable": "; ".join(errors), "result": doc}
@@ -205,7 +213,8 @@ class Grader:
         return {
             # only complete results are stored (a picture left out for time is not)
             "complete": not (cut_short or undecided or picture.late),
-            **({"html": file_page(result, picture.svg, HEADING)} if o.html else {}),
+            **({"html": file_page(shown, picture.svg, HEADING)} if o.html else {}),
+            "kinds": sorted(diagnosis_kinds(result)),  # for the class summary, at any level
             **picture.fields(),
             "student": result.student,
             "errors": errors,  # the parts that earned nothing because they could not be read
@@ -231,6 +240,8 @@ class Grader:
             "format_errors": answer.get("format_errors", []),
             "result": answer.get("result"),
         }
+        if "kinds" in answer:
+            record["kinds"] = answer["kinds"]
         if record["result"] is not None:
             record["result"] = {**record["result"], "path": submission.path}
         if "svg" in answer:  # the diagram (Options.images)
@@ -418,6 +429,25 @@ def _with_identity(record: dict, identity: dict) -> dict:
 
 def _joined(record: dict, note: str) -> str:
     return "; ".join(filter(None, [record.get("note", ""), note]))
+
+
+def feedback_levels(options: Options, key: Scene) -> Levels:
+    """What students are shown: ``--feedback`` (every part), else the key's ``feedback:``
+    (a part it does not name: hint), else hint."""
+    if options.feedback is not None:
+        return options.feedback
+    if key.feedback is not None:
+        return Levels.read(key.feedback, default=HINT.equations)
+    return HINT
+
+
+def diagnosis_kinds(result: FileResult) -> set[str]:
+    """The kinds of every diagnosis in a result (its equations, its answers, its diagram
+    against the key), but the expected equation."""
+    kinds = {d.kind for e in result.equations for d in e.diagnosis}
+    kinds |= {d.kind for a in result.answers for d in a.diagnosis}
+    kinds |= {d.kind for d in result.key.diagram} if result.key is not None else set()
+    return kinds - {"reference"}
 
 
 def _key_scene(path: str | Path) -> Scene:

@@ -125,7 +125,11 @@ def feedback_markdown(record: dict) -> str:
 
 
 def diagnosis_kinds(record: dict) -> set[str]:
-    """The diagnosis kinds in one record (equations, answers, the diagram against the key)."""
+    """The diagnosis kinds in one record (equations, answers, the diagram against the key):
+    its ``kinds``, found in the whole result whatever the feedback level shows; else those
+    its document shows."""
+    if "kinds" in record:
+        return set(record["kinds"]) - {"reference"}
     doc = record.get("result") or {}
     kinds = {d["kind"] for e in doc.get("equations", []) for d in e["diagnosis"]}
     kinds |= {d["kind"] for a in doc.get("answers", []) for d in a.get("diagnosis", [])}

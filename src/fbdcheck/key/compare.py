@@ -9,10 +9,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
+import sympy
+
 from ..deadline import within
 from ..derivation import Key
 from ..feedback import Feedback, explain, explain_answer, show
-from ..feedback.kinds import finding
+from ..feedback.kinds import Diagnosis, finding
 from ..mechanics.model import Parsed
 from ..mechanics.symbols import TIME_SYMBOL, coordinate_symbol
 from ..results import (
@@ -62,7 +64,8 @@ def translated(parsed: Parsed, renaming: dict, key: Judge) -> Parsed | str:
 
 def key_report(key: Key, comparison: Comparison) -> KeyReport:
     """The report of a diagram compared with the key's, before any equation is judged."""
-    renaming = {str(k): show(v) for k, v in comparison.renaming.items()}
+    # in the key's own terms, whatever names the feedback is shown in (feedback.written)
+    renaming = {str(k): sympy.sstr(v).replace("**", "^") for k, v in comparison.renaming.items()}
     return KeyReport(key.path, comparison.findings, renaming)
 
 
@@ -98,8 +101,9 @@ def judge_against_key(
 def _equation(
     v: EquationVerdict, e: EquationResult, judge: Judge, key: Judge, comparison: Comparison
 ) -> tuple[EquationResult, EquationVerdict | None]:
-    """One equation judged by the key (and the key's verdict, if it could judge it)."""
-    e = replace(e, own_verdict=e.verdict, own_message=e.message)
+    """One equation judged by the key (and the key's verdict, if it could judge it). Each
+    message made here has its hint too, made of the hints of the messages it embeds."""
+    e = replace(e, own_verdict=e.verdict, own_message=e.message, own_hint=e.hint)
     if v.verdict == "unparsed":  # its message says where and why; nothing to judge
         return e, None
     parsed = translated(v.parsed, comparison.renaming, key)
@@ -114,25 +118,49 @@ def _equation(
             hint=fb.hint,
             aim=fb.aim,
         )
-        e.own_message = e.message
+        e.own_message, e.own_hint = e.message, e.hint
     if kv is None:
-        return replace(e, message=f"{e.message} (not judged against the key: {parsed})"), None
+        note = f" (not judged against the key: {parsed})"
+        return replace(e, message=e.message + note, hint=_hint(e) + note), None
     fb = explain(kv, key)
     if kv.verdict == "undecided":
         message = f"{e.message} (against the key: {fb.message})"
-        return replace(e, verdict=v.verdict, target=fb.target, message=message), kv
+        hint = f"{_hint(e)} (against the key: {_hint(fb)})"
+        return replace(e, verdict=v.verdict, target=fb.target, message=message, hint=hint), kv
     e = replace(e, verdict=kv.verdict, target=fb.target)
     if kv.correct and not v.correct and v.verdict == "wrong":
-        message = f"{fb.message} — but it does not follow from your own diagram"
-        return replace(e, message=message, diagnosis=[]), kv
+        but = " — but it does not follow from your own diagram"
+        return replace(e, message=fb.message + but, hint=_hint(fb) + but, diagnosis=[]), kv
     if not kv.correct and v.correct and comparison.findings:
-        message = (
-            f"right for your diagram, but your diagram differs from the key's; for the "
-            f"problem it is {fb.message}"
+        differs = (
+            "right for your diagram, but your diagram differs from the key's; for the problem "
+            "it is "
         )
-        summary = finding("diagram", "; ".join(d.message for d in comparison.findings))
-        return replace(e, message=message, diagnosis=[*fb.diagnosis, summary]), kv
+        summary = _differences(comparison)
+        return replace(
+            e,
+            message=differs + fb.message,
+            hint=differs + _hint(fb),
+            diagnosis=[*fb.diagnosis, summary],
+            aim=fb.aim,
+        ), kv
     return replace(e, message=fb.message, diagnosis=fb.diagnosis, hint=fb.hint, aim=fb.aim), kv
+
+
+def _differences(comparison: Comparison) -> Diagnosis:
+    """The ``diagram`` finding of an equation right for the student's diagram only: what
+    differs, each finding's message (its hint, for ``feedback: hint``)."""
+    found = comparison.findings
+    summary = finding("diagram", "; ".join(d.message for d in found))
+    if all(d.hint for d in found):
+        summary.hint = "; ".join(dict.fromkeys(d.hint for d in found))
+    return summary
+
+
+def _hint(said: EquationResult | Feedback) -> str:
+    """What a message says at ``feedback: hint``: its hint, or the message itself when it
+    has none (it holds no term of the answer)."""
+    return said.hint or said.message
 
 
 def _aimed(judged: list[EquationResult], key: Judge) -> list[list[str]]:
@@ -164,7 +192,7 @@ def _coverage(
         )
         out.report.covered = covered[:n] if covered is not None else [False] * n
         if any_equations:
-            out.undetermined = [str(u) for u in key.undetermined(key_rows)]
+            out.undetermined = [show(u) for u in key.undetermined(key_rows)]
     except Resample:  # the key's scene is undefined at every sample point
         out.report.covered = [False] * n
         out.problems.append(Problem(f"against the key: {UNDEFINED}", ProblemKind.UNDEFINED))

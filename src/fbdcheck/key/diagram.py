@@ -155,9 +155,11 @@ class DiagramComparer:
     def position(self, model: Model, f: ForceModel) -> Vector:
         return model.points[f.at]
 
-    def report(self, kind: str, message: str, subject: str = "") -> None:
-        """A finding; ``subject`` names the key's force or couple it concerns ("" for extras)."""
-        self.out.findings.append(finding(kind, message, subject, where="your diagram"))
+    def report(self, kind: str, message: str, subject: str = "", body: str = "") -> None:
+        """A finding; ``subject`` names the key's force or couple it concerns ("" for extras),
+        ``body`` the body it is on (for the hint, where it is known)."""
+        facts = {"where": "your diagram", **({"body": body} if body else {})}
+        self.out.findings.append(finding(kind, message, subject, **facts))
 
     def missing(self, f: ForceModel, body: str) -> None:
         """The key's force ``f`` is not in the student's diagram."""
@@ -165,11 +167,13 @@ class DiagramComparer:
             f"{f.name} on {body} at {f.at} is missing from your diagram "
             f"(the key has {moment_text(f.vector)})"
         )
-        self.report("missing_force", message, subject=f.name)
+        self.report("missing_force", message, subject=f.name, body=body)
 
     def extra(self, f: ForceModel, body: str) -> None:
         """The student's force ``f`` is not in the key's diagram."""
-        self.report("extra_force", f"{f.name} on {body} at {f.at} is not in the key's diagram")
+        self.report(
+            "extra_force", f"{f.name} on {body} at {f.at} is not in the key's diagram", body=body
+        )
 
     def match_bodies(self) -> None:
         key_bodies, student_bodies = list(self.k.bodies), list(self.s.bodies)

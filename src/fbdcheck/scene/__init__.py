@@ -44,6 +44,7 @@ from .references import VECTOR_KEYS, SceneReader
 from .sections import (
     BODY_KEYS,
     COUPLE_KEYS,
+    FEEDBACK_KEYS,
     FORCE_KEYS,
     FRAME_KEYS,
     FRICTION_KEYS,
@@ -93,6 +94,7 @@ __all__ = [
     "CONTACT_KINDS",
     "CONTACT_KINDS_TABLE",
     "COUPLE_KEYS",
+    "FEEDBACK_KEYS",
     "FORCE_KEYS",
     "FRAME_KEYS",
     "FRICTION_KEYS",

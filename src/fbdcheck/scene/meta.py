@@ -1,17 +1,23 @@
 """Section readers for what is about the file rather than the physics: its title, the
-student, a key's rubric, the configuration drawn and the lint checks silenced."""
+student, a key's rubric and feedback levels, the configuration drawn and the lint checks
+silenced."""
 
 from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
 from ..load import Mapping, Scalar, cut, quote
-from .nodes import finite_number
+from .nodes import did_you_mean, finite_number
 from .objects import Scene
 from .references import SceneReader
 
 if TYPE_CHECKING:
     from .sections import Section
+
+FEEDBACK_LEVELS = ("verdict", "hint", "full")
+"""What a student is shown, least first (feedback.levels; docs/feedback.md)."""
+FEEDBACK_PARTS = ("equations", "answers", "diagram")
+"""The parts of a report a key's ``feedback:`` may set a level for."""
 
 
 def read_title(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
@@ -32,6 +38,43 @@ def read_rubric(r: SceneReader, section: Section, root: Mapping, scene: Scene) -
     if scene.rubric is not None:
         r.keys(scene.rubric, section.keys, section.name)
         r.literals(scene.rubric)
+
+
+def read_feedback(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
+    """``feedback:``, a key's feedback level for ``fbdcheck grade``: one level for every
+    part (``feedback: hint``), or one per part (``feedback: {answers: verdict}``)."""
+    node = root.get(section.name)
+    if node is None:
+        return
+    if isinstance(node, Scalar):
+        level = _level(r, node, section.name)
+        if level is not None:
+            scene.feedback = level
+        return
+    levels = r.mapping(node, f"{section.name} (a level, or a level per part)")
+    if levels is None:
+        return
+    r.keys(levels, section.keys, section.name)
+    chosen: dict[str, str] = {}
+    for key, value in levels.entries:
+        if key.text in section.keys:
+            scalar = r.scalar(value, f"{section.name} {key.text}")
+            level = _level(r, scalar, f"{section.name} {key.text}") if scalar else None
+            if level is not None:
+                chosen[key.text] = level
+    scene.feedback = chosen
+
+
+def _level(r: SceneReader, node: Scalar, what: str) -> str | None:
+    """The feedback level ``node`` names, or None (an error saying which there are)."""
+    if node.text in FEEDBACK_LEVELS and node.kind != "null":
+        return node.text
+    r.error(
+        node,
+        f"{what} must be one of {', '.join(FEEDBACK_LEVELS)}, not {quote(node.text)}"
+        + did_you_mean(node.text.lower(), FEEDBACK_LEVELS),
+    )
+    return None
 
 
 def read_draw(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:

@@ -134,6 +134,7 @@ class Scene:
     title: str = ""
     student: Scalar | None = None  # who submitted it (batch grading)
     rubric: Mapping | None = None  # a key's points per part (validated by grading)
+    feedback: str | dict[str, str] | None = None  # a key's feedback level(s) for grade
     lint_disable: list[Scalar] = field(default_factory=list)  # lint checks silenced here
     draw: dict[str, Scalar] = field(default_factory=dict)  # the configuration drawn: name -> value
     dimension: int = 2

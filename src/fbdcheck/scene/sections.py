@@ -29,7 +29,15 @@ from .declarations import (
     read_speeds,
 )
 from .loads import read_couples, read_forces, read_gravity, read_springs
-from .meta import read_draw, read_lint, read_rubric, read_student, read_title
+from .meta import (
+    FEEDBACK_PARTS,
+    read_draw,
+    read_feedback,
+    read_lint,
+    read_rubric,
+    read_student,
+    read_title,
+)
 from .objects import Scene
 from .references import VECTOR_KEYS, SceneReader
 from .statements import (
@@ -67,8 +75,9 @@ SECTIONS: dict[str, Section] = _table(
     Section(
         "rubric", read_rubric, 22, keys=("force", "dof", "equation", "answer", "partial", "file")
     ),
-    Section("draw", read_draw, 24, limit=100),
-    Section("lint", read_lint, 23, keys=("disable",)),
+    Section("feedback", read_feedback, 23, keys=FEEDBACK_PARTS),
+    Section("draw", read_draw, 25, limit=100),
+    Section("lint", read_lint, 24, keys=("disable",)),
     Section("dimension", read_dimension, 1),
     Section("given", read_given, 2, "given", ("unit", "value"), 100),
     Section("coordinates", read_coordinates, 3, "coordinate", limit=50),
@@ -125,6 +134,7 @@ SECTIONS: dict[str, Section] = _table(
 TOP_LEVEL_KEYS = tuple(s.name for s in sorted(SECTIONS.values(), key=lambda s: s.listed))
 RUBRIC_KEYS = SECTIONS["rubric"].keys
 LINT_KEYS = SECTIONS["lint"].keys
+FEEDBACK_KEYS = SECTIONS["feedback"].keys
 GIVEN_KEYS = SECTIONS["given"].keys
 FRAME_KEYS = SECTIONS["frames"].keys
 BODY_KEYS = SECTIONS["bodies"].keys

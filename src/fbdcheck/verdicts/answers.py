@@ -1,9 +1,11 @@
 """The verdict on one answer: the quantity compared with the solved reference system.
 
 An answer proven equal by the rank test is correct; otherwise the quantity is
-solved from the reference (``expected``), a decimal answer is accepted within
-the problem's tolerance, and a wrong one gets the single mistakes that would
-give it (:class:`.search.MistakeSearch`).
+solved from the reference (``expected``, :mod:`.expected`), a decimal answer is
+accepted within the problem's tolerance, one that holds on the trajectory from
+the ``initial:`` state is correct with that label (:mod:`.trajectory`), and a
+wrong one gets the single mistakes that would give it (:class:`.search.MistakeSearch`)
+— only those in reference equations the student's correct equations do not account for.
 """
 
 from __future__ import annotations
@@ -15,10 +17,15 @@ import sympy
 from ..deadline import DEFAULT_TIME_LIMIT, OutOfTime, limit
 from ..mechanics.mistakes import Mistake
 from ..mechanics.model import Parsed
+from .engine import Row
+from .equations import EquationVerdict
+from .expected import Expected, expected_value
 from .references import PreparedReference
 from .search import MistakeSearch
+from .trajectory import ON_TRAJECTORY, Integral, known_integrals, on_trajectory
+from .work import working_forces
 
-SIMPLIFY_SECONDS = 1.0  # for tidying an expected value
+MISTAKE_SECONDS = 2.0  # for the mistakes that explain a wrong answer
 
 
 @dataclass
@@ -29,6 +36,7 @@ class AnswerVerdict:
     expected: sympy.Expr | None = None
     reason: str = ""
     mistakes: list[Mistake] = field(default_factory=list)  # edits that give this answer
+    on_trajectory: bool = False  # correct on the motion from initial:, not for every state
 
 
 class AnswerJudge:
@@ -43,52 +51,150 @@ class AnswerJudge:
         self.prepared = prepared
         self.search = search
         self.time_limit = time_limit
+        self._scene_integrals: list[Integral] | None = None  # made on first use
 
-    def answer(self, quantity: Parsed, value: Parsed) -> AnswerVerdict:
-        """The verdict on ``quantity = value`` (``undecided`` when its time runs out)."""
+    def answer(
+        self, quantity: Parsed, value: Parsed, verdicts: list[EquationVerdict] | None = None
+    ) -> AnswerVerdict:
+        """The verdict on ``quantity = value`` (``undecided`` when its time runs out). The
+        student's equation ``verdicts``, if given, supply their first integrals and limit
+        the mistakes to the reference equations their correct ones do not account for."""
         if quantity.error or value.error:
             err = quantity.error or value.error
             return AnswerVerdict(quantity, value, "unparsed", reason=err.message)  # type: ignore[union-attr]
         try:
             with limit(self.time_limit):
-                return self._answer(quantity, value)
+                return self._answer(quantity, value, verdicts or [])
         except OutOfTime as exc:
             return AnswerVerdict(quantity, value, "undecided", reason=str(exc))
 
-    def _answer(self, quantity: Parsed, value: Parsed) -> AnswerVerdict:
-        prepared = self.prepared
-        found = prepared.membership(quantity.lhs - value.lhs)  # type: ignore[operator]
+    def _answer(
+        self, quantity: Parsed, value: Parsed, verdicts: list[EquationVerdict]
+    ) -> AnswerVerdict:
+        difference = quantity.lhs - value.lhs  # type: ignore[operator]
+        found = self.prepared.membership(difference)
         if found.status in ("in_span", "zero"):  # proven equal: the answer is the expected value
             return AnswerVerdict(quantity, value, "correct", expected=value.lhs)
-        expected = self.expected(quantity.lhs)
-        result = AnswerVerdict(quantity, value, "wrong", expected=expected)
-        if value.decimal and expected is not None and self._close(expected, value.lhs):
+        solved = self.solve(quantity.lhs)
+        result = AnswerVerdict(quantity, value, "wrong", expected=solved.value)
+        if value.decimal and solved.value is None:  # a tolerance needs the value
+            result.verdict = "undecided"
+            result.reason = f"its decimals cannot be compared: {solved.reason}"
+        elif value.decimal and self._close(solved.value, value.lhs):
             result.verdict, result.reason = "correct", "within the tolerance"
         elif found.status != "not_in_span" or found.approximate:
             result.verdict, result.reason = "undecided", f"the rank test gave {found.status}"
-        elif expected is None:  # nothing to compare with: not proven wrong
+        elif not solved.determined:  # nothing to compare with: not proven wrong
             result.verdict = "undecided"
             result.reason = f"the equations of the scene do not determine {quantity.text}"
         else:
-            difference = quantity.lhs - value.lhs  # type: ignore[operator]
-            row = prepared.tester.row(prepared.prepare(difference)[0])
-            result.mistakes = self.search.answer_mistakes(row)
+            self._wrong(result, difference, solved, verdicts)
         return result
 
-    def expected(self, quantity: sympy.Expr) -> sympy.Expr | None:
-        """The quantity solved from the reference system, or None if it is not determined."""
+    def _wrong(
+        self,
+        result: AnswerVerdict,
+        difference: sympy.Expr,
+        solved: Expected,
+        verdicts: list[EquationVerdict],
+    ) -> None:
+        """Not the reference for every state: on the trajectory from ``initial:``, perhaps;
+        else wrong, with the mistakes (in equations the student got wrong) that give it."""
+        if self.prepared.mech.model.initial:
+            self._trajectory(result, difference, verdicts)
+            if result.verdict != "wrong":
+                return
+        if solved.value is None:
+            result.reason = _joined(result.reason, f"no expected value: {solved.reason}")
         prepared = self.prepared
+        row = prepared.tester.row(prepared.prepare(difference)[0])
+        result.mistakes = self.theirs(self.mistakes(row, solved.support), verdicts)
+
+    def _trajectory(
+        self, result: AnswerVerdict, difference: sympy.Expr, verdicts: list[EquationVerdict]
+    ) -> None:
+        """Correct if it holds where the first integrals keep their initial values."""
+        integrals = self.integrals(verdicts)
+        if not integrals:
+            working = working_forces(self.prepared)
+            why = (
+                f"the energy is not conserved: {', '.join(working)} "
+                f"{'does' if len(working) == 1 else 'do'} work"
+                if working
+                else "no first integral is known"
+            )
+            result.reason = (
+                "it does not hold for every state, and the trajectory from the initial state "
+                f"is not followed ({why})"
+            )
+            return
+        found = on_trajectory(self.prepared, integrals, difference)
+        if found.status == "unused":
+            return
+        if found.status == "holds":
+            result.verdict, result.reason, result.on_trajectory = "correct", ON_TRAJECTORY, True
+            result.expected = result.value.lhs
+        elif found.status == "undecided":
+            result.verdict = "undecided"
+            result.reason = (
+                "it does not hold for every state; whether it holds on the trajectory from "
+                f"the initial state could not be decided ({found.reason})"
+            )
+        elif found.exact:
+            result.reason = (
+                "it holds neither for every state nor on the trajectory from the initial state"
+            )
+        else:
+            result.reason = (
+                "it does not hold for every state; on the trajectory from the initial state it "
+                "is not decided (the first integrals leave more than one dimension of states)"
+            )
+
+    def integrals(self, verdicts: list[EquationVerdict]) -> list[Integral]:
+        """The first integrals known here: the scene's energy (made once), the student's."""
+        if self._scene_integrals is None:
+            self._scene_integrals = known_integrals(self.prepared)
+        return self._scene_integrals + known_integrals(self.prepared, verdicts, scene=False)
+
+    def mistakes(self, row: Row, support: list[int] | None) -> list[Mistake]:
+        """The single mistakes whose edited system gives this answer. Only an edit of a row
+        that determines the quantity (``support``, :func:`.expected.support`) can change
+        it — the other rows' edits leave those rows, and so the quantity, as they are — so
+        only those rows' candidates are tried, within :data:`MISTAKE_SECONDS` (what is found
+        by then is the diagnosis)."""
+        rows = [i for i in range(self.prepared.newton_euler) if support is None or i in support]
+        found: dict[tuple[str, str, str, int], Mistake] = {}
         try:
-            solution = sympy.linsolve(prepared.reference, prepared.unknowns)
-        except Exception:
-            return None  # NotAlgebraic for sin(acos(1/3))) is no expected value, not a crash
-        if not isinstance(solution, sympy.FiniteSet) or len(solution) != 1:
-            return None
-        values = dict(zip(prepared.unknowns, next(iter(solution)), strict=True))
-        out = prepared.prepare(quantity)[0].xreplace(values)
-        if out.free_symbols & set(prepared.unknowns):
-            return None
-        return tidy(out)
+            with limit(MISTAKE_SECONDS, "searching the mistakes") as deadline:
+                for i in rows:
+                    for mistake, edited, also in self.search.candidates(i):
+                        key = (mistake.kind, mistake.subject, mistake.point, i)
+                        if key not in found and self.prepared.tester.explains(row, i, edited, also):
+                            found[key] = mistake
+        except OutOfTime as exc:
+            if exc.deadline is not deadline:
+                raise
+        return list(found.values())
+
+    def theirs(self, mistakes: list[Mistake], verdicts: list[EquationVerdict]) -> list[Mistake]:
+        """The mistakes in reference equations that the student's correct equations (with
+        the constraints) do not account for; all of them if the student wrote none."""
+        rows = [v.row for v in verdicts if v.correct and v.row is not None]
+        if not verdicts or not rows or not mistakes:
+            return mistakes
+        tester = self.prepared.tester
+        covered = tester.covered([*rows, *tester.reference[self.prepared.newton_euler :]])
+        return [m for m in mistakes if not any(covered[i] for i in (m.row, *m.also))]
+
+    def solve(self, quantity: sympy.Expr) -> Expected:
+        """The quantity solved from the reference, exactly (:func:`.expected.expected_value`)."""
+        prepared = self.prepared
+        tester = prepared.tester_for(mode="exact")
+        return expected_value(tester, tester.row(prepared.prepare(quantity)[0]))
+
+    def expected(self, quantity: sympy.Expr) -> sympy.Expr | None:
+        """The quantity solved from the reference, or None if it is not determined."""
+        return self.solve(quantity).value
 
     def _close(self, expected: sympy.Expr, given: sympy.Expr) -> bool:
         """Whether a decimal answer is within the problem's relative tolerance."""
@@ -101,17 +207,5 @@ class AnswerJudge:
         return bool(scale == 0 or abs(a - b) <= model.tolerance * scale)
 
 
-def tidy(out: sympy.Expr) -> sympy.Expr:
-    """``simplify``, else ``cancel``, each within a second; else the value as it is."""
-    try:
-        with limit(SIMPLIFY_SECONDS):
-            return sympy.simplify(out)
-    except OutOfTime:
-        pass
-    except Exception:
-        return out
-    try:
-        with limit(SIMPLIFY_SECONDS):
-            return sympy.cancel(out)
-    except (OutOfTime, Exception):
-        return out
+def _joined(first: str, second: str) -> str:
+    return f"{first}; {second}" if first else second

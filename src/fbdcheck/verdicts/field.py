@@ -125,11 +125,14 @@ def integer_square_root(n: int) -> int:
 class FieldPoint:
     """A random point: every symbol and every exponential base gets a seeded random value.
 
-    The same seed always gives the same values, so grading is reproducible.
+    The same seed always gives the same values, so grading is reproducible. ``assigned``
+    fixes the values of some symbols (a rate on a level set, :mod:`.trajectory`); every other
+    symbol keeps the value the seed gives it.
     """
 
-    def __init__(self, seed: int | str):
+    def __init__(self, seed: int | str, assigned: dict[sympy.Symbol, int] | None = None):
         self.seed = str(seed)
+        self.assigned = {k: v % PRIME for k, v in (assigned or {}).items()}
         self.values: dict[object, int] = {}
         self.cache: dict[sympy.Expr, tuple[int, bool]] = {}
         self.approximate = False
@@ -161,6 +164,8 @@ class FieldPoint:
         if e.is_Rational:
             return int(e.p) * inverse(int(e.q))
         if e.is_Symbol:
+            if e in self.assigned:
+                return self.assigned[e]
             root = self.random(("symbol", e.name))
             return root * root  # a square, so that √symbol is exact (see square_root)
         if e is sympy.pi:
@@ -215,6 +220,9 @@ class FieldPoint:
 
     def square_root(self, base: sympy.Expr) -> int:
         """√base with a consistent branch: √(a·b) = √a·√b, and √(s²) = s for symbols s."""
+        if base.is_Symbol and base in self.assigned:  # its square root has no known branch
+            self.approximate = True
+            return field_square_root(self.assigned[base])
         if base.is_Symbol:
             return self.random(("symbol", base.name))
         if base.is_Mul:

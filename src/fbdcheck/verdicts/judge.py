@@ -145,8 +145,10 @@ class Judge:
     def equation(self, index: int, parsed: Parsed) -> EquationVerdict:
         return self.equations.equation(index, parsed)
 
-    def answer(self, quantity: Parsed, value: Parsed) -> AnswerVerdict:
-        return self.answers.answer(quantity, value)
+    def answer(
+        self, quantity: Parsed, value: Parsed, verdicts: list[EquationVerdict] | None = None
+    ) -> AnswerVerdict:
+        return self.answers.answer(quantity, value, verdicts)
 
     def expected(self, quantity: sympy.Expr) -> sympy.Expr | None:
         return self.answers.expected(quantity)
