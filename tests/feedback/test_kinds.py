@@ -92,6 +92,9 @@ def test_default_partial_credit_comes_from_the_registry_and_is_what_it_was():
         "rounding": Fraction(3, 4),
         "missing_force": quarter,
         "extra_force": quarter,
+        # issue 15's misreadings of the motion
+        **dict.fromkeys(["friction_direction", "linearized"], half),
+        **dict.fromkeys(["moving_support", "rotating_frame"], quarter),
     }
     assert Rubric().partial == {k.name: k.partial for k in REGISTRY.values() if k.partial}
 

@@ -442,6 +442,113 @@ def wrong_point(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     )
 
 
+# Misreadings of the scene's motion (mechanics.misreadings): each edits every equation
+# the misreading touches at once, so the student's own direction is covered too.
+
+
+@diagnosis(
+    "friction_direction",
+    partial=HALF,
+    hint="which way does the contact point slip? Kinetic friction opposes the slip of the "
+    "contact point, not the motion of the centre",
+)
+def friction_direction(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """Kinetic friction drawn against the motion of the centre instead of against the slip of
+    the contact point: its sense reversed in every equation it is in. Made where the problem
+    states the motion (the rates of `initial:` or `instant:`) and the centre moves against
+    the stated `slip:` there; the same edit of one equation is a `sign` slip too, listed
+    after it. Without a stated motion, or with the centre moving along the slip, a reversed
+    friction is a plain `sign`. A billiard ball with topspin
+    (`tests/feedback/problems/billiard-topspin.yaml`), `m*x'' = -mu*N`:
+
+    > friction is drawn against the motion of the centre, but kinetic friction opposes the
+    > slip of the contact point, not the motion of the centre: here the contact point slips
+    > against the centre's motion, so reverse friction in the equations of ball: its term is
+    > N*mu, not -N*mu
+    """
+    term = f": its term is {right(m)}, not {wrote(m)}" if m.correct is not None else ""
+    return (
+        f"{m.subject} is drawn against the motion of the centre, but kinetic friction opposes "
+        "the slip of the contact point, not the motion of the centre: here the contact point "
+        f"slips against the centre's motion, so reverse {m.subject} in {where}{term}"
+    )
+
+
+@diagnosis(
+    "moving_support",
+    partial=QUARTER,
+    hint="what {body} touches at {point} is free to move: is the acceleration of {body} only "
+    "its motion relative to it?",
+)
+def moving_support(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """A support that moves treated as fixed: a body in a rolling, pin or slider contact
+    `between: [body, support]` whose equations leave out the acceleration of the support's
+    material point at the contact (the body's acceleration taken relative to the support).
+    A contact with a fixed surface (`body:`) never gives it. A block on a wedge free to slide
+    (`tests/feedback/problems/wedge.yaml`), its equations written as on a fixed incline,
+    `m*s'' = m*g*sin(beta)` and `N = m*g*cos(beta)`; the second:
+
+    > ΣF along [sin(beta), cos(beta)] on block treats wedge as fixed, but wedge moves: the
+    > contact at B fixes how block moves relative to wedge, so the acceleration of block is
+    > that of wedge's point at B, [X'', 0], plus the acceleration relative to it (notes §1.0)
+    """
+    term = f"; in this equation {right(m)} is missing" if m.correct is not None else ""
+    return (
+        f"{where} treats {m.subject} as fixed, but {m.subject} moves: the contact at {m.point} "
+        f"fixes how {eq.body} moves relative to {m.subject}, so the acceleration of {eq.body} "
+        f"is that of {m.subject}'s point at {m.point}, {m.detail}, plus the acceleration "
+        f"relative to it (notes §1.0){term}"
+    )
+
+
+@diagnosis(
+    "rotating_frame",
+    partial=QUARTER,
+    hint="a frame turns at a prescribed rate: are the inertia terms of {where} those of the "
+    "inertial frame, or those seen from the turning frame?",
+)
+def rotating_frame(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """A frame turned at a prescribed rate (an angle in time `t`, such as `Omega*t`) treated
+    as still: the inertia terms of the acceleration seen from that frame, without the
+    centrifugal (Ω²) and Coriolis (Ω·rate) parts of the turning, in all of the body's
+    equations. An equation that lacks only one of those parts, and no other velocity part
+    of its kind, is `missing_centripetal` or `missing_coriolis` too, listed first (they name
+    the term); one that lacks both is this kind alone. A governor arm on a spinning shaft
+    (`tests/feedback/problems/governor-arm.yaml`), `m*L^2/3*theta'' = -m*g*L/2*sin(theta)`:
+
+    > the inertia terms of the equations of arm are those seen from S, as if S stood still,
+    > but S turns at the prescribed rate Omega: in the inertial frame the acceleration has
+    > the centrifugal and Coriolis parts of that turning (the five-term acceleration, notes
+    > §1.0); in this equation L^2*Omega^2*m*sin(2*theta)/6 is missing
+    """
+    term = f"; in this equation {right(m)} is missing" if m.correct is not None else ""
+    return (
+        f"the inertia terms of {where} are those seen from {m.subject}, as if {m.subject} "
+        f"stood still, but {m.subject} turns at the prescribed rate {m.detail}: in the "
+        "inertial frame the acceleration has the centrifugal and Coriolis parts of that "
+        f"turning (the five-term acceleration, notes §1.0){term}"
+    )
+
+
+@diagnosis(
+    "linearized",
+    partial=HALF,
+    hint="this holds only for small angles: the problem asks for the full equation",
+)
+def linearized(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """A small-angle equation where the full one is asked: sin q ≈ q, cos q ≈ 1 and products
+    of small quantities dropped, for a coordinate q inside a sine or cosine (or for all of
+    them together). `rod-pinned`, `-m*g*L/2*theta = m*L^2/3*theta''`:
+
+    > right only near theta = 0 (sin theta ≈ theta): the problem asks for the full equation
+
+    A problem that asks for the linearized equation (`linearize:`, issue 17) will accept it;
+    until then a small-angle equation is always this kind.
+    """
+    q = m.subject.split(", ")[0]
+    return f"right only near {m.detail} = 0 (sin {q} ≈ {q}): the problem asks for the full equation"
+
+
 declare(
     "dimension",
     """Terms of different dimensions, term by term, from the units in `given:` and

@@ -10,7 +10,10 @@ into a student equation and checks that its kind comes back.
 
 The candidates come in families, tried in the order of :data:`GENERATORS`. A
 new kind is made here and registered, with its words, its documentation and
-its default partial credit, in feedback.wording (the registry of kinds).
+its default partial credit, in feedback.wording (the registry of kinds). The
+families that misread the scene's motion as a whole — a moving support, the sense
+of kinetic friction, a prescribed rotation, small angles — find their edits in
+mechanics.misreadings and edit every equation the misreading touches at once.
 """
 
 from __future__ import annotations
@@ -23,6 +26,7 @@ import sympy
 
 from ..expressions import coordinate_symbol
 from ..scene import ICR
+from . import misreadings
 from .kinematics import Reduction
 from .model import Model
 from .newton_euler import (
@@ -199,14 +203,70 @@ def whole_body(ed: Editing) -> Iterator[Mistake]:
     yield from body_wide(ed.model, ed.reference, ed.row, ed.rates)
 
 
+def misreading(ed: Editing, kind: str) -> Iterator[Mistake]:
+    """The misreadings of kind ``kind`` that concern this equation, each a mistake that edits
+    every equation the misreading changes (``also``: the others). An equation it leaves as it
+    is gets one too, when others change: a student's combination may be aimed at it."""
+    for m in misreadings.of_scene(ed.model, ed.red, ed.reference)[kind]:
+        also = {i: e for i, e in m.edits.items() if i != ed.row}
+        if ed.row not in m.rows or not (also or ed.row in m.edits):
+            continue
+        edited = m.edits.get(ed.row, ed.eq.residual)
+        change = sympy.expand(edited - ed.eq.residual)  # the inertia part dropped, or 2·−F
+        details: dict[str, Any] = {"correct": change if change != 0 else None}
+        if kind == "friction_direction" and change != 0:  # its term, and its sense as written
+            details = {"correct": -change / 2, "written": change / 2}
+        elif kind == "linearized":
+            details = {}
+        yield Mistake(
+            kind,
+            ed.row,
+            edited,
+            subject=m.subject,
+            point=m.point,
+            detail=m.detail,
+            also=also,
+            **details,
+        )
+
+
+def friction_sense(ed: Editing) -> Iterator[Mistake]:
+    """Kinetic friction against the motion of the centre, not the slip (before ``sign``: the
+    same edit of one equation, named by its cause)."""
+    yield from misreading(ed, "friction_direction")
+
+
+def moving_support(ed: Editing) -> Iterator[Mistake]:
+    """The body's equations as if the body it is in contact with were fixed."""
+    yield from misreading(ed, "moving_support")
+
+
+def rotating_frame(ed: Editing) -> Iterator[Mistake]:
+    """The equations as if a frame turned at a prescribed rate were still (after the missing
+    centripetal and Coriolis parts: where one of them is all that changes, it names it)."""
+    yield from misreading(ed, "rotating_frame")
+
+
+def small_angles(ed: Editing) -> Iterator[Mistake]:
+    """The equations linearized for small values of a coordinate."""
+    yield from misreading(ed, "linearized")
+
+
 GENERATORS: tuple[Callable[[Editing], Iterator[Mistake]], ...] = (
+    friction_sense,
     applied_terms,
     moment_points,
     inertia_side,
     other_bodies,
     whole_body,
+    moving_support,
+    rotating_frame,
+    small_angles,
 )
-"""The families of candidate mistakes, in the order they are tried (most common first)."""
+"""The families of candidate mistakes, in the order they are tried (most common first).
+Where two make the same edit, the order is the order of the diagnoses: a reversed kinetic
+friction before the plain sign slip (it names the cause); a missing centripetal or
+Coriolis part before the rotating frame (it names the one part that is missing)."""
 
 
 def candidate_mistakes(
@@ -257,10 +317,13 @@ def body_wide(
 
 def magnitude(components: list[sympy.Expr]) -> sympy.Expr | None:
     """|F| of a force with two or more non-zero components, if it simplifies (m*g, not a root
-    of squares)."""
+    of squares); an unknown magnitude N is |N| = N, as drawn (the exact test has no abs)."""
     if sum(c != 0 for c in components) < 2 or sum(sympy.count_ops(c) for c in components) > 40:
         return None
     size = sympy.sqrt(sympy.factor(sympy.trigsimp(sum(c**2 for c in components))))
+    size = size.xreplace({a: a.args[0] for a in size.atoms(sympy.Abs) if a.args[0].is_Symbol})
+    if size.atoms(sympy.Abs):
+        return None
     return None if isinstance(size, sympy.Pow) and size.exp == sympy.Rational(1, 2) else size
 
 
