@@ -40,6 +40,8 @@ HAND_DERIVED = {
         "rod: moments about O",
     ],
     "ladder-icr": ["ladder: forces along x", "ladder: forces along y", "ladder: moments about ICR"],
+    # along and across the chimney: each a combination of the x and y force equations
+    "falling-chimney": ["chimney: moments about O", "combination", "combination", "energy"],
     "yo-yo": ["yoyo: forces along y", "yoyo: moments about C"],
     "driven-wheel": ["wheel: forces along x", "wheel: forces along y", "wheel: moments about C"],
     "atwood-massive-pulley": [
@@ -115,6 +117,7 @@ DOF = {  # coordinates, constraints, dof, unknowns
     "block-rough-incline": (1, 0, 1, 2),
     "dumbbell": (3, 0, 3, 3),
     "rod-pinned": (1, 0, 1, 3),
+    "falling-chimney": (1, 0, 1, 3),
     # multi-body, hand-counted: coordinates, independent constraints, DOF, q'' + forces
     "atwood-massive-pulley": (3, 2, 1, 7),
     "double-pendulum-rods": (2, 0, 2, 6),
