@@ -159,7 +159,13 @@ def main() -> int:
             if agrees is not None:
                 agree.append(agrees)
             if args.json:
-                record = {"problem": problem, "kinds": list(made), "text": text, "diagnosis": kinds}
+                record = {
+                    "problem": problem,
+                    "kinds": list(made),
+                    "text": text,
+                    "diagnosis": kinds,
+                    "aimed_at_its_dimension": agrees,
+                }
                 print(json.dumps(record))
     if args.json:
         return 0

@@ -86,3 +86,34 @@ def test_the_quantity_of_every_wrong_equation_is_named(tmp_path):
         assert e.verdict == "wrong" and e.aim is not None, e.message
         assert e.aim.quantity == quantity, (equation, e.aim)
     assert judged["1/2*m*r^2*theta'' = T*r"].aim is None  # right: nothing aimed at
+
+
+def test_an_equation_in_newtons_is_explained_by_force_equations_only(tmp_path):
+    """A moment equation's edit divided by a length is no explanation of an equation in N
+    (the diagnoses benchmark's three mismatches before this was so)."""
+    from tests.support import problem_text
+
+    text = problem_text("rod-pinned")
+    old = "  - Ox = m*L/2*(cos(theta)*theta'' - sin(theta)*theta'^2)\n"
+    path = tmp_path / "rod.yaml"
+    path.write_text(text.replace(old, "  - L*m*theta''*cos(theta) = 0\n"))
+    (wrong,) = [e for e in check_file(path).equations if e.verdict == "wrong"]
+    assert wrong.aim is not None and wrong.aim.quantity == "force", wrong.message
+    assert {d.kind for d in wrong.diagnosis} <= {
+        "missing_force",
+        "missing_centripetal",
+        "reference",
+    }
+
+
+def test_a_missing_force_is_added_on_the_forces_side(tmp_path):
+    from tests.support import problem_text
+
+    text = problem_text("rod-pinned")
+    old = "  - -m*g*L/2*sin(theta) = m*L^2/3*theta''\n"
+    path = tmp_path / "rod.yaml"
+    path.write_text(text.replace(old, "  - m*L^2/3*theta'' = 0\n"))
+    (wrong,) = [e for e in check_file(path).equations if e.verdict == "wrong"]
+    assert wrong.diagnosis[0].kind == "missing_force"
+    assert wrong.aim.expected == "L^2*m*theta''/3 = -L*g*m*sin(theta)/2"
+    assert wrong.diagnosis[0].term == "-L*g*m*sin(theta)/2"  # as it reads on that side

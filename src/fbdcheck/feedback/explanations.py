@@ -115,29 +115,28 @@ def mistakes_in(
     if verdict.row is None:
         return []
     correct = [v.row for v in others if v.correct and v.row is not None and not v.kinematic]
+    targets = of_its_dimension(verdict, judge, ranked)
+    pairs = targets[:2] if targets is not None else ranked[:1]
     try:
         with limit(judge.time_limit):
-            found = judge.explanations(
-                verdict.row, ranked, correct, same_dimension(verdict, judge, ranked)
-            )
+            found = judge.explanations(verdict.row, targets or ranked, correct, pairs)
     except OutOfTime:
         return []
     return [m for m in found if edits_what_was_written(m, verdict, judge)]
 
 
-def same_dimension(verdict: EquationVerdict, judge: Judge, ranked: list[int]) -> list[int]:
-    """The first two targets, those of the equation's own dimension where it has one (two
-    slips of a force equation do not explain an equation in N·m); the first alone where
-    its dimension is unknown."""
+def of_its_dimension(verdict: EquationVerdict, judge: Judge, ranked: list[int]) -> list[int] | None:
+    """The targets of the equation's own dimension, in rank order: an equation in N is
+    explained by mistakes of force equations only (an edited moment equation divided by a
+    length is no explanation), and one in N·m by moment equations. None where its
+    dimension is unknown (every target is searched for one slip, the first for two)."""
     if verdict.parsed.lhs is None or verdict.parsed.rhs is None:
-        return ranked[:1]
+        return None
     mine = dimension_of(judge, verdict.parsed.lhs, verdict.parsed.rhs)
     if mine is None:
-        return ranked[:1]
+        return None
     reference = judge.mech.reference
-    return [
-        i for i in ranked[:2] if dimension_of(judge, reference[i].lhs, reference[i].rhs) == mine
-    ]
+    return [i for i in ranked if dimension_of(judge, reference[i].lhs, reference[i].rhs) == mine]
 
 
 def edits_what_was_written(mistake: Mistake, verdict: EquationVerdict, judge: Judge) -> bool:

@@ -66,13 +66,35 @@ def repair(
             edited = {mistake.row: mistake.residual, **mistake.also}
             body = reference[mistake.row].body
             rows = {i: edited.get(i, r.residual) for i, r in enumerate(reference) if r.body == body}
-            found = multipliers(lhs - rhs, rows, judge.prepared)
+            found = rescaled(lhs - rhs, mistake, rows, judge)
+            if found is None:
+                found = multipliers(lhs - rhs, rows, judge.prepared)
             if found is None:
                 return None
             fixes = [fix_of(part, found, judge) for part in mistake.together or (mistake,)]
             return placed(lhs, rhs, fixes, found, judge)
     except (OutOfTime, ArithmeticError, ValueError, TypeError):
         return None
+
+
+def rescaled(
+    student: sympy.Expr, mistake: Mistake, rows: dict[int, sympy.Expr], judge: Judge
+) -> dict[int, sympy.Expr] | None:
+    """The common case without solving: the student's equation *is* the mistaken equation
+    rescaled (one row, no others edited) — its factor is the ratio of one coefficient."""
+    if mistake.also:
+        return None
+    edited = mistake.residual
+    reduced = judge.prepare(edited, instant=False)[0]
+    mine = judge.prepare(student, instant=False)[0]
+    for atom in [*judge.unknowns, *judge.accelerations]:
+        theirs = sympy.expand(reduced).coeff(atom)
+        if theirs != 0:
+            factor = sympy.cancel(sympy.expand(mine).coeff(atom) / theirs)
+            if factor != 0 and judge.tester.is_zero(sympy.expand(mine - factor * reduced)):
+                return {i: (factor if i == mistake.row else sympy.Integer(0)) for i in rows}
+            return None
+    return None
 
 
 def fix_of(part: Mistake, found: dict[int, sympy.Expr], judge: Judge) -> sympy.Expr:
@@ -95,9 +117,9 @@ def placed(
     judge: Judge,
 ) -> Repair | None:
     """``lhs - rhs + Σ fixes`` written as the student's equation, each fix on one side: the
-    side that alone shares most symbols with it (a sign slip cancels where its term
-    stands), else the side of its kind — inertia with the accelerations, forces on the
-    other."""
+    side that alone shares most of its unknowns and coordinates (a sign slip cancels where
+    its term stands; the given constants m, g, L are everywhere), else the side of its
+    kind — inertia with the accelerations, forces on the other."""
     if sympy.expand(sum(fixes, sympy.Integer(0))) == 0:
         return None
     changes = []
@@ -114,7 +136,7 @@ def placed(
 def side_for(fix: sympy.Expr, lhs: sympy.Expr, rhs: sympy.Expr, judge: Judge) -> str:
     """The side of the student's equation a fix belongs on (see :func:`placed`)."""
     accelerations = set(judge.accelerations)
-    symbols = tidy_sum(fix).free_symbols
+    symbols = tidy_sum(fix).free_symbols - set(judge.mech.model.given.values())
     moving = bool(symbols & accelerations or rates(fix))
 
     def score(side: str) -> tuple[int, bool]:
