@@ -75,6 +75,11 @@ class AnswerJudge:
         found = self.prepared.membership(difference)
         if found.status in ("in_span", "zero"):  # proven equal: the answer is the expected value
             return AnswerVerdict(quantity, value, "correct", expected=value.lhs)
+        if self.prepared.mech.model.given_values:  # 9.81 for g, as the equations allow
+            again = self.prepared.membership(difference, values=True)
+            if again.status in ("in_span", "zero") and not again.approximate:
+                reason = "correct for the given values"
+                return AnswerVerdict(quantity, value, "correct", expected=value.lhs, reason=reason)
         solved = self.solve(quantity.lhs)
         result = AnswerVerdict(quantity, value, "wrong", expected=solved.value)
         if value.decimal and solved.value is None:  # a tolerance needs the value
@@ -197,14 +202,23 @@ class AnswerJudge:
         return self.solve(quantity).value
 
     def _close(self, expected: sympy.Expr, given: sympy.Expr) -> bool:
-        """Whether a decimal answer is within the problem's relative tolerance."""
+        """Whether a decimal answer is within the problem's relative tolerance at the given
+        values — for every value of the symbols that have none (tried at a few states)."""
         model = self.prepared.mech.model
         a, b = expected.xreplace(model.given_values), given.xreplace(model.given_values)
-        if a.free_symbols or b.free_symbols:
-            return False
-        a, b = sympy.N(a, 30), sympy.N(b, 30)
-        scale = max(abs(a), abs(b))
-        return bool(scale == 0 or abs(a - b) <= model.tolerance * scale)
+        free = sorted(a.free_symbols | b.free_symbols, key=str)
+        states = [
+            {s: sympy.Rational(3 + (7 * k + 3 * i) % 11, 7) for i, s in enumerate(free)}
+            for k in range(3 if free else 1)
+        ]
+        for state in states:
+            x, y = sympy.N(a.xreplace(state), 30), sympy.N(b.xreplace(state), 30)
+            if not (x.is_number and y.is_number) or x.has(sympy.nan, sympy.zoo):
+                return False
+            scale = max(abs(x), abs(y))
+            if not (scale == 0 or abs(x - y) <= model.tolerance * scale):
+                return False
+        return True
 
 
 def _joined(first: str, second: str) -> str:
