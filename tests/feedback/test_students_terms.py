@@ -236,3 +236,43 @@ def test_against_a_key_the_feedback_is_in_the_students_unknowns(tmp_path):
     assert not any(re.search(r"\bF\b", s) for s in said), said
     assert wrong.aim.expected == "m*x'' = -Ff + g*m*sin(beta)"
     assert result.key is not None and result.key.unknowns["Ff"] == "F"
+
+
+ROD_981 = """\
+title: Rod pinned at one end, with g written as its value
+given:
+  m: kg
+  L: m
+  g: {unit: m/s^2, value: 9.81}
+coordinates: {theta: rad}
+points:
+  O: [0, 0]
+  C: [L/2*sin(theta), -L/2*cos(theta)]
+bodies:
+  rod: {mass: m, center: C, inertia: m*L^2/12, angle: theta}
+gravity: [0, -g]
+forces:
+  pin: {body: rod, at: O, vector: [Ox, Oy]}
+unknowns: [Ox, Oy]
+moments: {rod: O}
+equations:
+"""
+
+
+def test_numbers_standing_for_given_values_are_no_dimension_slip(tmp_path):
+    """``9.81`` for g (given as 9.81) is not "kg·m where N·m belongs" (the held-out trial,
+    D2), and the equation is still aimed at the moment equation its other terms make it."""
+    right, wrong_one = (
+        "m*L^2/3*theta'' = -9.81*m*L/2*sin(theta)",
+        "m*L^2/3*theta'' = 9.81*m*L/2*sin(theta)",
+    )
+    result = checked(tmp_path, ROD_981, right, wrong_one)
+    assert only(result, right).verdict == "matches"
+    wrong = only(result, wrong_one)
+    assert wrong.verdict == "wrong"
+    assert "dimension" not in [d.kind for d in wrong.diagnosis]
+    assert wrong.aim is not None and wrong.aim.quantity == "moment", wrong.message
+    # without a value for g the number is a plain number, and the dimensions do disagree
+    plain = ROD_981.replace("g: {unit: m/s^2, value: 9.81}", "g: m/s^2")
+    unvalued = only(checked(tmp_path, plain, wrong_one, name="plain.yaml"), wrong_one)
+    assert "dimension" in [d.kind for d in unvalued.diagnosis]

@@ -23,6 +23,7 @@ from ..verdicts.projection import Projection
 from .kinds import Aim, Diagnosis, finding
 from .repair import Repair, repair
 from .wording import describe, show, sum_name
+from .written import decimals_written
 
 
 @dataclass
@@ -75,7 +76,7 @@ def ranked_targets(verdict: EquationVerdict, judge: Judge) -> list[int]:
     written = (verdict.parsed.lhs - verdict.parsed.rhs).free_symbols
     agree = judge.tester.agreement(verdict.row)[: len(reference)]
     mine = verdict.row.expr.free_symbols
-    dimension = dimension_of(judge, verdict.parsed.lhs, verdict.parsed.rhs)
+    dimension = students_dimension(verdict, judge)
     named = written & set(judge.accelerations)
 
     def score(i: int) -> tuple[bool, float, int, float]:
@@ -102,6 +103,42 @@ def dimension_of(judge: Judge, lhs: sympy.Expr, rhs: sympy.Expr) -> Dimension | 
         return dimensions.common([t for t in sympy.Add.make_args(lhs - rhs) if t != 0])
     except DimensionMismatch:
         return None
+
+
+def numbers_for_givens(verdict: EquationVerdict, judge: Judge) -> bool:
+    """Whether the equation's decimals may stand for given quantities (``9.81`` for g, which
+    has a value): then its numbers' dimensions are not known, and none is claimed."""
+    return verdict.parsed.decimal and bool(judge.mech.model.given_values)
+
+
+def students_dimension(verdict: EquationVerdict, judge: Judge) -> Dimension | None:
+    """The dimension of the student's equation, or None: unknown, mixed or in numbers. Where
+    its decimals may stand for given quantities, the terms without them decide."""
+    lhs, rhs = verdict.parsed.lhs, verdict.parsed.rhs
+    if lhs is None or rhs is None:
+        return None
+    if not numbers_for_givens(verdict, judge):
+        return dimension_of(judge, lhs, rhs)
+    terms = [t for t in sympy.Add.make_args(sympy.expand(lhs - rhs)) if not with_decimal(t)]
+    if not terms or judge.mech.dimensions.in_numbers:
+        return None
+    try:
+        return judge.mech.dimensions.common(terms)
+    except DimensionMismatch:
+        return None
+
+
+def with_decimal(term: sympy.Expr) -> bool:
+    """Whether a term's coefficient is one of the decimals written (``-981/200`` is 9.81/2),
+    or, where none are known, has a denominator a decimal gives (a multiple of 5)."""
+    coefficient = term.as_coeff_Mul()[0]
+    if not coefficient.is_Rational or coefficient.is_integer:
+        return False
+    written = decimals_written()
+    if not written:
+        return coefficient.q % 5 == 0
+    ratios = [coefficient / value for value in written]
+    return any(abs(r.p) <= 12 and r.q <= 12 for r in ratios)
 
 
 def mistakes_in(
@@ -132,7 +169,7 @@ def of_its_dimension(verdict: EquationVerdict, judge: Judge, ranked: list[int]) 
     dimension is unknown (every target is searched for one slip, the first for two)."""
     if verdict.parsed.lhs is None or verdict.parsed.rhs is None:
         return None
-    mine = dimension_of(judge, verdict.parsed.lhs, verdict.parsed.rhs)
+    mine = students_dimension(verdict, judge)
     if mine is None:
         return None
     reference = judge.mech.reference
@@ -240,7 +277,11 @@ def wrong(
         factors = projection.multipliers
     where = direction_name(judge, row, factors, verdict) if factors is not None else None
     diagnosis = diagnoses(found, judge, fixed, projection, where)
-    mismatch = judge.mech.dimensions.equation(verdict.parsed.lhs, verdict.parsed.rhs)
+    mismatch = (
+        None
+        if numbers_for_givens(verdict, judge)
+        else judge.mech.dimensions.equation(verdict.parsed.lhs, verdict.parsed.rhs)
+    )
     if mismatch is not None:
         diagnosis.append(finding("dimension", f"dimensions disagree: {mismatch.text(show)}"))
     diagnosis.append(finding("reference", expected))

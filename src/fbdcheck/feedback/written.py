@@ -40,6 +40,11 @@ def written_as(decimals: Written) -> Iterator[None]:
         WRITTEN.reset(token)
 
 
+def decimals_written() -> list[sympy.Rational]:
+    """The decimals written in the scene being worded (none outside :func:`written_as`)."""
+    return list(WRITTEN.get() or {})
+
+
 def show_number(number: sympy.Rational) -> str | None:
     """The decimal a rational was written as (``-9.81``), or None if it was not one."""
     text = (WRITTEN.get() or {}).get(abs(number))
