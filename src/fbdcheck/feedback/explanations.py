@@ -345,7 +345,9 @@ def diagnoses(
 ) -> list[Diagnosis]:
     """A diagnosis per slip: the first mistake's in the student's terms (both slips of a
     pair, each with its own term), the other explanations as the reference has them."""
-    out = []
+    out: list[Diagnosis] = []
+    if found and found[0].together:  # two slips: that pair (other pairs are alternatives)
+        found = found[:1]
     for i, m in enumerate(found):
         if m.together and i == 0 and fixed is not None:
             out += [

@@ -80,9 +80,8 @@ class _Facts(dict):
     """Facts a hint names; one a finding lacks reads as a neutral word."""
 
     def __missing__(self, name: str) -> str:
-        return {"where": "this equation", "body": "the body", "point": "that point"}.get(
-            name, "a force"
-        )
+        neutral = {"where": "this equation", "body": "the body", "point": "that point"}
+        return neutral.get(name, "the declared point" if name == "about" else "a force")
 
 
 REGISTRY: dict[str, Kind] = {}

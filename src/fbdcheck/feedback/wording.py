@@ -109,8 +109,14 @@ def describe(m: Mistake, eq: ReferenceEquation, where: str | None = None) -> Dia
     entry = REGISTRY.get(m.kind)
     if entry is None or entry.words is None:  # pragma: no cover - every made kind has words
         return Diagnosis(m.kind, f"{m.kind} in {where}")
-    point = m.point or about(eq) if eq.kind.is_moment else m.point
-    hint = entry.hinted(subject=m.subject, where=where, body=eq.body, point=point)
+    point = (m.point or about(eq)) if eq.kind.is_moment else m.point
+    facts = {"subject": m.subject, "where": where, "body": eq.body, "point": point}
+    hint = entry.hinted(**facts, about=about(eq) if eq.kind.is_moment else "")
+    if m.kind == "parallel_axis" and m.point and m.point != about(eq):  # I_P about C
+        hint = (
+            f"the moment of inertia about {m.point} is used where the one about the centre of "
+            "mass belongs — see the parallel-axis theorem (I_P = I_C + m·d²)"
+        )
     return Diagnosis(m.kind, entry.words(m, eq, where), m.subject, hint, right(m) or wrote(m))
 
 
@@ -420,7 +426,7 @@ def mass_for_weight(m: Mistake, eq: ReferenceEquation, where: str) -> str:
 @diagnosis(
     "wrong_point",
     hint="take every moment of {where}, the forces' and the inertia side, about one point "
-    "({point})",
+    "({about}, as declared)",
 )
 def wrong_point(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """The forces' moments taken about one point and the inertia side about another
