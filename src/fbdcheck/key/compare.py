@@ -79,16 +79,18 @@ def judge_against_key(
 ) -> KeyJudgement:
     """Judge every equation and answer by the key's physics, the diagrams compared."""
     report = key_report(key, comparison)
-    equations, key_rows, judged = [], [], []
+    equations, key_rows, judged, by_key = [], [], [], []
     for v, e in zip(verdicts, result.equations, strict=True):
         new, kv = _equation(v, e, judge, key.judge, comparison)
         equations.append(new)
         if kv is not None:
             judged.append(new)
+            by_key.append(kv)
             if kv.correct and kv.row is not None:
                 key_rows.append(kv)
     report.aimed = _aimed(judged, key.judge)
-    out = KeyJudgement(report, equations, _answers(answers, result, comparison, key, report))
+    found = _answers(answers, result, comparison, key, report, by_key)
+    out = KeyJudgement(report, equations, found)
     _coverage(out, key.judge, key_rows, bool(verdicts))
     own, theirs = judge.mech.dof, key.judge.mech.dof
     # squares away by rank too: an unknown the scene's equations leave free (a force left
@@ -204,9 +206,12 @@ def _answers(
     comparison: Comparison,
     key: Key,
     report: KeyReport,
+    by_key: list[EquationVerdict],
 ) -> list[AnswerResult]:
-    """Each answer judged by the key where it can be translated into the key's terms; the
-    report records the verdict of each of the key's quantities the answers give."""
+    """Each answer judged by the key where it can be translated into the key's terms (its
+    mistakes only where ``by_key``, the student's equations judged by the key, are not
+    right); the report records the verdict of each of the key's quantities the answers
+    give."""
     out = []
     for a, r in zip(answers, result.answers, strict=True):
         quantity = translated(a.quantity, comparison.renaming, key.judge)
@@ -214,7 +219,7 @@ def _answers(
         if isinstance(quantity, str) or isinstance(value, str):
             out.append(r)
             continue
-        ka = key.judge.answer(quantity, value)
+        ka = key.judge.answer(quantity, value, by_key)
         for key_quantity, _ in key.judge.mech.model.answers:
             q = key_quantity.lhs
             if q is not None and any(key.judge.is_identity(quantity.lhs - s * q) for s in (1, -1)):
