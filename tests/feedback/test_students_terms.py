@@ -276,3 +276,36 @@ def test_numbers_standing_for_given_values_are_no_dimension_slip(tmp_path):
     plain = ROD_981.replace("g: {unit: m/s^2, value: 9.81}", "g: m/s^2")
     unvalued = only(checked(tmp_path, plain, wrong_one, name="plain.yaml"), wrong_one)
     assert "dimension" in [d.kind for d in unvalued.diagnosis]
+
+
+KINETIC = """\
+title: Block sliding down a rough incline, kinetic friction mu*N, inertial axes
+given: {m: kg, g: m/s^2, beta: rad, mu: 1}
+coordinates: {s: m}
+points:
+  B: [s*cos(beta), -s*sin(beta)]
+bodies:
+  block: {mass: m, center: B}
+gravity: [0, -g]
+forces:
+  normal: {body: block, vector: [N*sin(beta), N*cos(beta)]}
+  rub: {body: block, vector: [-mu*N*cos(beta), mu*N*sin(beta)]}
+unknowns: [N]
+equations:
+"""
+
+
+@pytest.mark.parametrize(
+    ("equation", "kind"),
+    [("m*s'' = m*g*sin(beta) + mu*N", "sign"), ("m*s'' = m*g*sin(beta)", "missing_force")],
+)
+def test_a_slip_in_the_one_coefficient_that_fixes_the_direction_is_found(tmp_path, equation, kind):
+    """With friction mu*N the unknowns are N and s'' only: the direction along the incline is
+    fixed by s'' and the state-only rest when the slip is in N's coefficient (the held-out
+    trial, D4)."""
+    result = checked(tmp_path, KINETIC, "N = m*g*cos(beta)", equation)
+    wrong = only(result, equation)
+    assert [d.kind for d in wrong.diagnosis] == [kind, "reference"], wrong.message
+    assert wrong.aim.along == "[cos(beta), -sin(beta)]"
+    assert wrong.aim.expected == "m*s'' = -N*mu + g*m*sin(beta)"
+    assert expected_is_correct(tmp_path, KINETIC, wrong.aim.expected)

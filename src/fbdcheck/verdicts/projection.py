@@ -119,7 +119,7 @@ def directions(
     allows (the slip may be in any one coefficient, or in the state-only rest)."""
     a, b, atoms = coefficient_system(target, rows, prepared)
     out: list[dict[int, sympy.Expr]] = []
-    for subset in square_subsystems(a, list(range(atoms)), prepared):
+    for subset in square_subsystems(a, list(range(a.rows)), prepared):
         factors = dict(zip(rows, solve(a, b, subset), strict=True))
         if sum(1 for c in factors.values() if c != 0) > 1 and factors not in out:
             out.append(factors)
@@ -165,7 +165,11 @@ def projected_candidates(
     written where its component along the student's direction belongs (``N = m*g``
     normal to an incline)."""
     row = len(extended) - 1
-    yield from candidate_mistakes(mech.model, mech.reduction, extended, row, is_zero)
+    for m in candidate_mistakes(mech.model, mech.reduction, extended, row, is_zero):
+        if m.detail == "magnitude" and m.correct is not None and m.written is not None:
+            if is_zero(m.written - m.correct) or is_zero(m.written + m.correct):
+                continue  # along this direction the magnitude is the term: a sign slip at most
+        yield m
     editing = Editing(mech.model, mech.reduction, extended, row, is_zero)
     for t in extended[row].terms:
         if t.role != "force" or t.force is None or t.expr == 0:
