@@ -25,6 +25,7 @@ from ..verdicts import EquationVerdict, Judge
 from ..verdicts.projection import Projection, multipliers
 
 REPAIR_SECONDS = 1.0  # for the multipliers and the check of one repair
+MAX_EXTRA_OPS = 12  # a repair may triple the student's equation, plus this many operations
 
 
 @dataclass(frozen=True)
@@ -128,6 +129,8 @@ def placed(
         changes.append((side, fix if side == "lhs" else -fix))
     new_lhs = tidy_sum(lhs + sum((c for side, c in changes if side == "lhs"), sympy.Integer(0)))
     new_rhs = tidy_sum(rhs + sum((c for side, c in changes if side == "rhs"), sympy.Integer(0)))
+    if sympy.count_ops(new_lhs - new_rhs) > 3 * sympy.count_ops(lhs - rhs) + MAX_EXTRA_OPS:
+        return None  # no longer the student's equation: the reference reads better
     if judge.membership(new_lhs - new_rhs).status != "in_span":
         return None
     return Repair(new_lhs, new_rhs, tuple(changes), found)

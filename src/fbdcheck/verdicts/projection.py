@@ -22,6 +22,7 @@ from ..deadline import OutOfTime, limit
 from ..mechanics import Mechanics
 from ..mechanics.mistakes import Editing, Mistake, candidate_mistakes
 from ..mechanics.newton_euler import ReferenceEquation, Term
+from ..mechanics.symbols import coordinate_symbol
 from .engine import ATTEMPTS
 from .field import Resample
 from .references import PreparedReference
@@ -100,10 +101,14 @@ def solve(a: sympy.Matrix, b: sympy.Matrix, subset: list[int]) -> list[sympy.Exp
 def multipliers(
     target: sympy.Expr, rows: dict[int, sympy.Expr], prepared: PreparedReference
 ) -> dict[int, sympy.Expr] | None:
-    """Factors with ``target = Σ cᵢ·rows[i]`` on the motion (checked mod p), or None."""
+    """Factors with ``target = Σ cᵢ·rows[i]`` on the motion (checked mod p), or None — and
+    None where they are no direction (they hold rates, accelerations or unknowns)."""
     a, b, _ = coefficient_system(target, rows, prepared)
+    moving = set(linear_atoms(prepared)) | rates_of(prepared)
     for subset in square_subsystems(a, list(range(a.rows)), prepared):
         found = dict(zip(rows, solve(a, b, subset), strict=True))
+        if any(c.free_symbols & moving for c in found.values()):
+            return None
         rest = target - sum((c * rows[i] for i, c in found.items()), sympy.Integer(0))
         if prepared.tester.is_zero(prepared.prepare(rest, instant=False)[0]):
             return found
@@ -115,15 +120,25 @@ def directions(
     target: sympy.Expr, rows: dict[int, sympy.Expr], prepared: PreparedReference
 ) -> list[dict[int, sympy.Expr]]:
     """The combinations of ``rows`` a wrong equation may project on: factors matching its
-    coefficients of the unknowns and accelerations in every way a square subsystem of them
-    allows (the slip may be in any one coefficient, or in the state-only rest)."""
-    a, b, atoms = coefficient_system(target, rows, prepared)
+    coefficients of the unknowns and accelerations and its state-only rest in every way a
+    square subsystem of them allows (the slip may be in any one of them) — directions
+    only: factors free of rates, accelerations and unknowns."""
+    a, b, _ = coefficient_system(target, rows, prepared)
+    moving = set(linear_atoms(prepared)) | rates_of(prepared)
     out: list[dict[int, sympy.Expr]] = []
     for subset in square_subsystems(a, list(range(a.rows)), prepared):
         factors = dict(zip(rows, solve(a, b, subset), strict=True))
-        if sum(1 for c in factors.values() if c != 0) > 1 and factors not in out:
+        geometric = all(not c.free_symbols & moving for c in factors.values())
+        if geometric and sum(1 for c in factors.values() if c != 0) > 1 and factors not in out:
             out.append(factors)
     return out
+
+
+def rates_of(prepared: PreparedReference) -> set[sympy.Symbol]:
+    """The coordinates' rates: a direction depends on where the body is, never on how fast
+    it moves (nor on the unknowns)."""
+    model = prepared.mech.model
+    return {coordinate_symbol(q, 1) for q in model.coordinates} | set(model.speeds)
 
 
 def projected_equation(

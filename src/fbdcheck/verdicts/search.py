@@ -128,10 +128,14 @@ class MistakeSearch:
 
     def consistent(self, mistake: Mistake, i: int, correct: Sequence[Row]) -> bool:
         """Whether the student's correct equations all follow from the reference with this
-        mistake of row ``i`` in it (so the student may have made it)."""
-        for m, edited, also in self.candidates(i):
+        mistake of row ``i`` in it (so the student may have made it). A misreading of the
+        whole motion (a moving support, a small angle: a mistake that edits several rows)
+        may be made in one equation and not in another: it is always consistent."""
+        if mistake.also:
+            return True
+        for m, edited, _ in self.candidates(i):
             if m is mistake:
-                return all(self.prepared.tester.explains(c, i, edited, also) for c in correct)
+                return all(self.prepared.tester.explains(c, i, edited) for c in correct)
         return True
 
     def _explaining(self, row: Row, i: int) -> dict[int, dict[tuple[str, str, str], Mistake]]:
