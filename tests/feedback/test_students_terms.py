@@ -309,3 +309,19 @@ def test_a_slip_in_the_one_coefficient_that_fixes_the_direction_is_found(tmp_pat
     assert wrong.aim.along == "[cos(beta), -sin(beta)]"
     assert wrong.aim.expected == "m*s'' = -N*mu + g*m*sin(beta)"
     assert expected_is_correct(tmp_path, KINETIC, wrong.aim.expected)
+
+
+TILTED_SLIP = KINETIC.replace(
+    "  rub: {body: block, vector: [-mu*N*cos(beta), mu*N*sin(beta)]}",
+    "  rub: {body: block, friction: {mu: mu, normal: N, slip: [cos(beta), -sin(beta)]}}",
+)
+
+
+def test_a_tilted_slip_direction_of_length_one_is_decided(tmp_path):
+    """``slip: [cos(beta), -sin(beta)]`` has length 1, not √(cos² + sin²) — which the exact
+    test could not decide (the held-out trial, D3: every equation undecided)."""
+    assert TILTED_SLIP != KINETIC
+    result = checked(tmp_path, TILTED_SLIP, "m*s'' = m*g*sin(beta) - mu*N", "N = m*g")
+    assert only(result, "m*s'' = m*g*sin(beta) - mu*N").verdict in ("matches", "combination")
+    wrong = only(result, "N = m*g")
+    assert wrong.verdict == "wrong" and wrong.diagnosis[0].kind == "mass_for_weight"

@@ -26,7 +26,7 @@ from ..scene import CENTER, INERTIAL, FrictionSpec, Scene, VectorSpec, in_source
 from ..scene.nodes import each_part
 from .kinematics import time_derivative, vanishes
 from .symbols import coordinate_symbol, given_symbol, unknown_symbol
-from .vectors import Vector, negated, rotation, scaled, squared_length, sub
+from .vectors import Vector, length, negated, rotation, scaled, squared_length, sub
 
 if TYPE_CHECKING:  # annotations only: the scene's item classes
     from ..scene import Body, Frame, Spring
@@ -179,7 +179,7 @@ class _SceneReader:
                     )
                 )
                 return None
-            column = -mu * normal * column / sympy.sqrt(squared_length(parts))
+            column = -mu * normal * column / length(parts)
         if spec.frame is not None:
             if spec.frame.text not in self.frames:
                 return None

@@ -58,6 +58,20 @@ def spin(omega: sympy.Expr, r: Vector) -> Vector:
     return (-omega * r[1], omega * r[0])
 
 
+def length(v: Vector) -> sympy.Expr:
+    """|v|, its square briefly trig-simplified first: ``[cos(b), -sin(b)]`` has length 1,
+    not a root of a sum (which the exact test can evaluate at only half its points)."""
+    from ..deadline import OutOfTime, limit
+
+    square = squared_length(v)
+    try:
+        with limit(0.5):
+            square = sympy.trigsimp(square)
+    except (OutOfTime, Exception):
+        pass
+    return sympy.sqrt(square)
+
+
 def unit(axis: str | Vector) -> sympy.Matrix:
     """The unit vector of a coordinate axis (x, y, z) or of a direction."""
     if isinstance(axis, str):
