@@ -81,7 +81,7 @@ def test_a_block_on_a_wedge_free_to_slide_written_as_if_the_wedge_were_fixed(che
     assert [e.text for e in wrong] == [new for _, new in FIXED_WEDGE]
     for e in wrong:
         assert e.diagnosis[0].kind == "moving_support", [d.kind for d in e.diagnosis]
-        assert "treats wedge as fixed" in e.diagnosis[0].message
+        assert "wedge is taken as fixed" in e.diagnosis[0].message
         assert "[X'', 0]" in e.diagnosis[0].message
 
 
@@ -181,7 +181,8 @@ def test_a_small_angle_pendulum_equation_is_right_only_near_zero(variant):
     first = wrong[0].diagnosis[0]
     assert first.kind == "linearized"
     assert first.message == (
-        "right only near theta = 0 (sin theta ≈ theta): the problem asks for the full equation"
+        "the equation is right only near theta = 0 (sin theta ≈ theta): the problem asks for "
+        "the full equation"
     )
 
 

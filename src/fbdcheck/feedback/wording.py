@@ -494,13 +494,14 @@ def moving_support(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     (`tests/feedback/problems/wedge.yaml`), its equations written as on a fixed incline,
     `m*s'' = m*g*sin(beta)` and `N = m*g*cos(beta)`; the second:
 
-    > ΣF along [sin(beta), cos(beta)] on block treats wedge as fixed, but wedge moves: the
+    > wedge is taken as fixed in ΣF along [sin(beta), cos(beta)] on block, but wedge moves: the
     > contact at B fixes how block moves relative to wedge, so the acceleration of block is
     > that of wedge's point at B, [X'', 0], plus the acceleration relative to it (notes §1.0)
     """
     term = f"; in this equation {right(m)} is missing" if m.correct is not None else ""
     return (
-        f"{where} treats {m.subject} as fixed, but {m.subject} moves: the contact at {m.point} "
+        f"{m.subject} is taken as fixed in {where}, but {m.subject} moves: the contact at "
+        f"{m.point} "
         f"fixes how {eq.body} moves relative to {m.subject}, so the acceleration of {eq.body} "
         f"is that of {m.subject}'s point at {m.point}, {m.detail}, plus the acceleration "
         f"relative to it (notes §1.0){term}"
@@ -546,13 +547,17 @@ def linearized(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     of small quantities dropped, for a coordinate q inside a sine or cosine (or for all of
     them together). `rod-pinned`, `-m*g*L/2*theta = m*L^2/3*theta''`:
 
-    > right only near theta = 0 (sin theta ≈ theta): the problem asks for the full equation
+    > the equation is right only near theta = 0 (sin theta ≈ theta): the problem asks for the
+    > full equation
 
     A problem that asks for the linearized equation (`linearize:`, issue 17) will accept it;
     until then a small-angle equation is always this kind.
     """
     q = m.subject.split(", ")[0]
-    return f"right only near {m.detail} = 0 (sin {q} ≈ {q}): the problem asks for the full equation"
+    return (
+        f"the equation is right only near {m.detail} = 0 (sin {q} ≈ {q}): the problem asks "
+        "for the full equation"
+    )
 
 
 declare(
