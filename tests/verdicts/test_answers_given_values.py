@@ -36,7 +36,7 @@ answers:
         ("s'': 9.81*sin(beta)", "correct"),  # exactly the reference at g = 9.81
         ("N: 9.81*m*cos(beta)", "correct"),
         ("N: 981/100*m*cos(beta)", "correct"),
-        ("s'': 9.805*sin(beta)", "correct"),  # within the default 1e-3, for every beta
+        ("s'': 9.805*sin(beta)", "wrong"),  # beta has no value: the decimals are exact
         ("s'': 9.81*cos(beta)", "wrong"),
         ("s'': 9.5*sin(beta)", "wrong"),  # 3 % off
         ("N: 9.81*cos(beta)", "wrong"),  # m left out

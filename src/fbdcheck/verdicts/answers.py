@@ -203,22 +203,14 @@ class AnswerJudge:
 
     def _close(self, expected: sympy.Expr, given: sympy.Expr) -> bool:
         """Whether a decimal answer is within the problem's relative tolerance at the given
-        values — for every value of the symbols that have none (tried at a few states)."""
+        values (a number then: with a symbol left, decimals are exact as written)."""
         model = self.prepared.mech.model
         a, b = expected.xreplace(model.given_values), given.xreplace(model.given_values)
-        free = sorted(a.free_symbols | b.free_symbols, key=str)
-        states = [
-            {s: sympy.Rational(3 + (7 * k + 3 * i) % 11, 7) for i, s in enumerate(free)}
-            for k in range(3 if free else 1)
-        ]
-        for state in states:
-            x, y = sympy.N(a.xreplace(state), 30), sympy.N(b.xreplace(state), 30)
-            if not (x.is_number and y.is_number) or x.has(sympy.nan, sympy.zoo):
-                return False
-            scale = max(abs(x), abs(y))
-            if not (scale == 0 or abs(x - y) <= model.tolerance * scale):
-                return False
-        return True
+        if a.free_symbols or b.free_symbols:
+            return False
+        a, b = sympy.N(a, 30), sympy.N(b, 30)
+        scale = max(abs(a), abs(b))
+        return bool(scale == 0 or abs(a - b) <= model.tolerance * scale)
 
 
 def _joined(first: str, second: str) -> str:
