@@ -91,7 +91,8 @@ def test_a_decimal_answer_without_a_value_is_undecided(tmp_path, monkeypatch):
     text = (
         (PROBLEMS / "yo-yo.yaml").read_text().replace("g: m/s^2", "g: {unit: m/s^2, value: 9.81}")
     )
-    decimal = answer(check_file(written(tmp_path, text.replace("y'': 2/3*g", "y'': 6.54"))), "y''")
+    # 6.54 is exactly 2/3 of 9.81 (correct for the given values, no value needed); 6.5 is not
+    decimal = answer(check_file(written(tmp_path, text.replace("y'': 2/3*g", "y'': 6.5"))), "y''")
     assert decimal.verdict == "undecided" and "too long" in decimal.message
     exact = answer(check_file(written(tmp_path, text.replace("y'': 2/3*g", "y'': g"))), "y''")
     assert exact.verdict == "wrong" and exact.expected is None and "too long" in exact.message

@@ -23,6 +23,7 @@ from ..deadline import OutOfTime, limit
 from ..mechanics.mistakes import Mistake
 from ..verdicts import EquationVerdict, Judge
 from ..verdicts.projection import Projection, multipliers
+from .wording import has_trig_products
 
 REPAIR_SECONDS = 1.0  # for the multipliers and the check of one repair
 MAX_EXTRA_OPS = 12  # a repair may triple the student's equation, plus this many operations
@@ -155,6 +156,8 @@ def tidy_sum(expr: sympy.Expr) -> sympy.Expr:
     (``sin(θ)² + cos(θ)²`` is 1) where that brings in no new angle or root
     (``cos(β) - sin(β)`` stays, not ``√2·cos(β + π/4)``)."""
     expr = sympy.expand(expr)
+    if not has_trig_products(expr):  # nothing for trigsimp to do (and it is slow)
+        return expr
     try:
         with limit(0.3):
             simpler = sympy.expand(sympy.trigsimp(expr))

@@ -67,9 +67,28 @@ def simple(expr: sympy.Expr) -> sympy.Expr:
 
     try:
         with limit(0.5):
-            return sympy.factor(sympy.trigsimp(sympy.expand(expr)))
+            expanded = sympy.expand(expr)
+            if not has_trig_products(expanded):  # trigsimp would find nothing, slowly
+                return sympy.factor(expanded)
+            return sympy.factor(sympy.trigsimp(expanded))
     except (OutOfTime, Exception):
         return expr
+
+
+def has_trig_products(expr: sympy.Expr) -> bool:
+    """Whether a term holds a product or power of sines and cosines, or one in a
+    denominator — where ``sin² + cos² = 1`` may shorten it."""
+    import sympy
+
+    for term in sympy.Add.make_args(expr):
+        factors = [
+            (f.exp if isinstance(f, sympy.Pow) else 1, f.base if isinstance(f, sympy.Pow) else f)
+            for f in sympy.Mul.make_args(term)
+        ]
+        trig = [(e, b) for e, b in factors if b.has(sympy.sin, sympy.cos, sympy.tan)]
+        if len(trig) > 1 or any(e != 1 or isinstance(b, sympy.Add) for e, b in trig):
+            return True
+    return False
 
 
 def rates_in(expr: sympy.Expr) -> list[str]:
