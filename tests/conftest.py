@@ -10,8 +10,9 @@ from fbdcheck.results import FileResult
 from tests.support import problem_text
 
 # Property tests: a quick default for development, the full search in CI
-# (.ci/run sets HYPOTHESIS_PROFILE=ci). Deterministic either way: no example database.
-for name, examples in (("dev", 150), ("ci", 5000)):
+# (.ci/run sets HYPOTHESIS_PROFILE=ci; 2,500 examples keep the whole run under 20 minutes
+# as the suite grows). Deterministic either way: no example database.
+for name, examples in (("dev", 150), ("ci", 2500)):  # ci: about 3 minutes of fuzzing
     settings.register_profile(
         name,
         max_examples=examples,
