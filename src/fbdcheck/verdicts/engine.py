@@ -17,7 +17,7 @@ import sympy
 from flint import nmod_mat
 
 from ..expressions import as_expr
-from .field import PRIME, FieldPoint, Resample
+from .field import PRIME, FieldPoint, NotAffine, Resample, affine_values
 from .floating import FloatPoint, close, float_rank
 
 SLOTS = ("first", "second")
@@ -32,8 +32,65 @@ def rank(rows: list[list[int]], width: int) -> int:
     return nmod_mat(len(rows), width, [int(v) for row in rows for v in row], PRIME).rank()
 
 
-class ModularBackend:
-    """``exact``: values in F_p, ranks by nmod_mat; equal means equal."""
+class RankMembership:
+    """Membership, multiples and the rows needed, by ranks (``rank`` is the backend's)."""
+
+    def rank(self, rows: list[list[Any]], width: int) -> int:
+        raise NotImplementedError
+
+    def spans(self, sample: Sample, v: list[Any], width: int) -> bool:
+        return self.rank([*sample.reference, v], width) == self.rank(sample.reference, width)
+
+    def proportional(self, reference: list[Any], v: list[Any]) -> bool:
+        """Whether ``v`` is a multiple of a non-zero ``reference``."""
+        return any(reference) and self.rank([reference, v], len(v)) == 1
+
+    def edited_spans(self, sample: Sample, rows: list[list[Any]], v: list[Any], width: int) -> bool:
+        """Whether ``v`` is in the span of ``rows``, the reference at ``sample`` edited, where
+        the edit keeps every unknown determined and the system not homogeneous.
+
+        An edit that leaves an unknown undetermined (a reaction dropped from the only
+        equation it is in) spans every equation free of it; a homogeneous system's
+        solution is U = 0, which every equation without a constant term satisfies.
+        """
+        n = width - 1
+        r = self.rank
+        if r([x[:n] for x in rows], n) != r([x[:n] for x in sample.reference], n):
+            return False
+        if not any(x[n] for x in rows):
+            return False
+        return r([*rows, v], width) == r(rows, width)
+
+    def replaced_spans(
+        self, sample: Sample, index: int, edited: list[Any], v: list[Any], width: int
+    ) -> bool:
+        """:meth:`edited_spans` for the reference with row ``index`` replaced by ``edited``."""
+        rows = [*sample.reference[:index], edited, *sample.reference[index + 1 :]]
+        return self.edited_spans(sample, rows, v, width)
+
+    def undetermined(self, rows: list[list[Any]], n: int) -> list[int]:
+        """The columns j for which the unit row e_j is not a combination of ``rows``."""
+        base = self.rank(rows, n)
+        return [
+            j for j in range(n) if self.rank([*rows, [int(k == j) for k in range(n)]], n) != base
+        ]
+
+    def needed(self, sample: Sample, v: list[Any], width: int) -> list[int]:
+        """The reference rows without which ``v`` (in their span) is not in it."""
+        out = []
+        for i in range(len(sample.reference)):
+            rest = sample.reference[:i] + sample.reference[i + 1 :]
+            if self.rank([*rest, v], width) != self.rank(rest, width):
+                out.append(i)
+        return out
+
+
+class ModularBackend(RankMembership):
+    """``exact``: values in F_p, ranks by nmod_mat; equal means equal.
+
+    A row is evaluated in one pass over its expression (:func:`.field.affine_values`),
+    and each point's reference rows are row-reduced once (:class:`Echelon`).
+    """
 
     name = "exact"
 
@@ -43,8 +100,60 @@ class ModularBackend:
     def coefficient(self, point: FieldPoint, expr: sympy.Expr) -> int:
         return point.value(expr)
 
+    def row(self, point: FieldPoint, row: Row, index: dict[sympy.Symbol, int]) -> list[int]:
+        if row.by_expression and row.defined:  # (an undefined row's coefficients are zeros)
+            try:
+                return affine_values(point, row.expr, index)
+            except NotAffine:
+                pass
+        return [point.value(c) for c in row.coefficients]
+
     def rank(self, rows: list[list[int]], width: int) -> int:
         return rank(rows, width)
+
+    def spans(self, sample: Sample, v: list[int], width: int) -> bool:
+        return echelon(sample, width).spans(v)
+
+    def proportional(self, reference: list[int], v: list[int]) -> bool:
+        pivot = next((j for j, x in enumerate(reference) if x), None)
+        if pivot is None:
+            return False
+        k = v[pivot] * pow(reference[pivot], -1, PRIME) % PRIME
+        return all((k * x - y) % PRIME == 0 for x, y in zip(reference, v, strict=True))
+
+    def needed(self, sample: Sample, v: list[int], width: int) -> list[int]:
+        return echelon(sample, width).needed(v)
+
+    def replaced_spans(
+        self, sample: Sample, index: int, edited: list[int], v: list[int], width: int
+    ) -> bool:
+        """By reductions against the other rows, each reduced once per point and row: the
+        edit spans ``v`` when what is left of ``v`` is a multiple of what is left of it."""
+        n = width - 1
+        others, others_left, constant = without(sample, index, width)
+        if others_left.rank + any(others_left.residual(edited[:n])) != left_rank(sample, n):
+            return False
+        if not constant and not edited[n]:
+            return False
+        rest = others.residual(v)
+        if not any(rest):
+            return True
+        reach = others.residual(edited)
+        return any(reach) and self.proportional(reach, rest)
+
+    def undetermined(self, rows: list[list[int]], n: int) -> list[int]:
+        """From the reduced rows: e_j is a combination exactly when a reduced row is e_j."""
+        if not rows or not n:
+            return list(range(n))
+        reduced, r = nmod_mat(len(rows), n, [int(v) for row in rows for v in row], PRIME).rref()
+        flat = [int(x) for x in reduced.entries()]
+        unit = set()
+        for k in range(r):
+            line = flat[k * n : (k + 1) * n]
+            nonzero = [j for j, x in enumerate(line) if x]
+            if len(nonzero) == 1:
+                unit.add(nonzero[0])
+        return [j for j in range(n) if j not in unit]
 
     def equal(self, a: int, b: int, scale: float = 0.0) -> bool:
         return (a - b) % PRIME == 0
@@ -53,7 +162,31 @@ class ModularBackend:
         return a * pow(b, -1, PRIME) % PRIME
 
 
-class FloatBackend:
+def echelon(sample: Sample, width: int) -> Echelon:
+    if sample.echelon is None:
+        sample.echelon = Echelon(sample.reference, width)
+    return sample.echelon
+
+
+def without(sample: Sample, index: int, width: int) -> tuple[Echelon, Echelon, bool]:
+    """The reference rows but ``index`` reduced, their unknowns' columns reduced, and whether
+    any of them has a constant term."""
+    if index not in sample.without:
+        n = width - 1
+        rows = sample.reference[:index] + sample.reference[index + 1 :]
+        left = Echelon([r[:n] for r in rows], n)
+        sample.without[index] = (Echelon(rows, width), left, any(r[n] for r in rows))
+    return sample.without[index]
+
+
+def left_rank(sample: Sample, n: int) -> int:
+    """The rank of the reference rows' unknowns' columns."""
+    if sample.left_rank is None:
+        sample.left_rank = rank([r[:n] for r in sample.reference], n)
+    return sample.left_rank
+
+
+class FloatBackend(RankMembership):
     """``fast``: float64 values, a relative zero level and a relative pivot tolerance."""
 
     name = "fast"
@@ -66,6 +199,9 @@ class FloatBackend:
 
     def coefficient(self, point: FloatPoint, expr: sympy.Expr) -> complex:
         return point.coefficient(expr)
+
+    def row(self, point: FloatPoint, row: Row, index: dict[sympy.Symbol, int]) -> list[complex]:
+        return [point.coefficient(c) for c in row.coefficients]
 
     def rank(self, rows: list[list[complex]], width: int) -> int:
         return float_rank(rows, width)
@@ -90,6 +226,24 @@ class Backend(Protocol):
 
     def coefficient(self, point: Any, expr: sympy.Expr) -> Any: ...
 
+    def row(self, point: Any, row: Row, index: dict[sympy.Symbol, int]) -> list[Any]: ...
+
+    def spans(self, sample: Sample, v: list[Any], width: int) -> bool: ...
+
+    def proportional(self, reference: list[Any], v: list[Any]) -> bool: ...
+
+    def needed(self, sample: Sample, v: list[Any], width: int) -> list[int]: ...
+
+    def edited_spans(
+        self, sample: Sample, rows: list[list[Any]], v: list[Any], width: int
+    ) -> bool: ...
+
+    def replaced_spans(
+        self, sample: Sample, index: int, edited: list[Any], v: list[Any], width: int
+    ) -> bool: ...
+
+    def undetermined(self, rows: list[list[Any]], n: int) -> list[int]: ...
+
     def rank(self, rows: list[list[Any]], width: int) -> int: ...
 
     def equal(self, a: Any, b: Any, scale: float = 0.0) -> bool: ...
@@ -97,13 +251,138 @@ class Backend(Protocol):
     def ratio(self, a: Any, b: Any) -> Any: ...
 
 
-@dataclass
 class Row:
-    """An equation as coefficients: one expression per unknown, then the rest."""
+    """An equation as coefficients: one per unknown, then the rest (the value at U = 0).
 
-    expr: sympy.Expr
-    coefficients: list[sympy.Expr]
-    defined: bool = True  # False: sympy could not evaluate it at U = 0 or 1 (atan2(F, F))
+    The coefficients as expressions (by substitution: e at U = unit vectors, minus e
+    at U = 0) are made only when asked for; the rank tests evaluate the row at their
+    points directly (:meth:`RankTester.values`). That is the coefficient exactly when
+    ``expr`` is linear in U; whether it is, :meth:`RankTester.evaluate` checks at every
+    point.
+    """
+
+    def __init__(
+        self,
+        expr: sympy.Expr,
+        unknowns: list[sympy.Symbol],
+        coefficients: list[sympy.Expr] | None = None,
+        defined: bool | None = None,
+    ):
+        self.expr = expr
+        self.unknowns = unknowns
+        self._given = self._coefficients = coefficients
+        # False: sympy cannot evaluate it at U = 0 or 1; None: not found yet
+        self._defined = True if coefficients is not None and defined is None else defined
+
+    @property
+    def by_expression(self) -> bool:
+        """Whether the row is its expression's (not coefficients given, as for two edits)."""
+        return self._given is None
+
+    @property
+    def coefficients(self) -> list[sympy.Expr]:
+        if self._coefficients is None:
+            self._coefficients, self._defined = substituted(self.expr, self.unknowns)
+        return self._coefficients
+
+    @property
+    def defined(self) -> bool:
+        """Whether sympy can evaluate the row at U = 0 and the unit vectors (not atan2(F, F))."""
+        if self._defined is None:
+            if self._coefficients is None and polynomial_in(self.expr, set(self.unknowns)):
+                # nothing undefined comes of putting numbers into a polynomial without nan
+                self._defined = not as_expr(self.expr).has(*UNDEFINED)
+            else:
+                self._coefficients, self._defined = substituted(self.expr, self.unknowns)
+        return self._defined
+
+
+UNDEFINED = (sympy.nan, sympy.zoo, sympy.oo, -sympy.oo)
+
+
+def substituted(expr: sympy.Expr, unknowns: list[sympy.Symbol]) -> tuple[list[sympy.Expr], bool]:
+    """The coefficients by substitution, and whether they are all defined."""
+    zero = {u: 0 for u in unknowns}
+    undefined = [sympy.Integer(0)] * (len(unknowns) + 1)
+    try:
+        rest = expr.xreplace(zero)
+        coefficients = [expr.xreplace({**zero, u: 1}) - rest for u in unknowns]
+    except (TypeError, ValueError, ZeroDivisionError):  # sympy: atan2(0, 0) compared
+        return undefined, False
+    if any(as_expr(c).has(*UNDEFINED) for c in [*coefficients, rest]):
+        return undefined, False
+    return [*coefficients, rest], True
+
+
+def polynomial_in(expr: sympy.Expr, unknowns: set[sympy.Symbol]) -> bool:
+    """Whether the unknowns appear only in sums, products and non-negative integer powers."""
+    if expr.is_Add or expr.is_Mul:
+        return all(polynomial_in(a, unknowns) for a in expr.args)
+    if expr.is_Pow and expr.args[1].is_Integer and int(expr.args[1]) >= 0:
+        return polynomial_in(expr.args[0], unknowns)
+    return expr.is_Symbol or not any(s in unknowns for s in expr.free_symbols)
+
+
+class Echelon:
+    """The reference rows at one point, row-reduced once over F_p (with the reduction
+    recorded), so that each equation is tested by one reduction against it.
+
+    ``spans(v)`` says whether ``v`` is a combination of the rows, ``needed(v)`` which rows
+    every such combination uses: the rows outside all dependencies among the rows (those
+    whose coefficient is unique) with a non-zero coefficient.
+    """
+
+    def __init__(self, rows: list[list[int]], width: int):
+        m = len(rows)
+        self.size = m
+        self.pivots: list[int] = []  # the pivot column of each basis row
+        self.dependent: set[int] = set()  # rows with a non-zero coefficient in a dependency
+        self.basis: nmod_mat | None = None  # the reduced rows (r × width)
+        self.transform: nmod_mat | None = None  # each as a combination of the rows (r × m)
+        if not m:
+            return
+        augmented = [[*row, *(int(i == k) for k in range(m))] for i, row in enumerate(rows)]
+        reduced, rank = nmod_mat(m, width + m, [v for row in augmented for v in row], PRIME).rref()
+        flat = [int(x) for x in reduced.entries()]
+        lines = [flat[k * (width + m) : (k + 1) * (width + m)] for k in range(rank)]
+        for line in lines:  # rref: the rows with a pivot among the first columns come first
+            column = next(j for j, x in enumerate(line) if x)
+            if column >= width:
+                break
+            self.pivots.append(column)
+        r = len(self.pivots)
+        self.dependent = {i for line in lines[r:] for i, x in enumerate(line[width:]) if x}
+        if r:
+            self.basis = nmod_mat(r, width, [x for line in lines[:r] for x in line[:width]], PRIME)
+            self.transform = nmod_mat(r, m, [x for line in lines[:r] for x in line[width:]], PRIME)
+
+    def combination(self, v: list[int]) -> list[int] | None:
+        """Coefficients c with c·rows = v, or None if v is not a combination of the rows."""
+        if self.basis is None or self.transform is None:
+            return None if any(v) else [0] * self.size
+        d = nmod_mat(1, len(self.pivots), [v[p] for p in self.pivots], PRIME)
+        projected = (d * self.basis).entries()
+        if any((int(a) - b) % PRIME for a, b in zip(projected, v, strict=True)):
+            return None
+        return [int(x) for x in (d * self.transform).entries()]
+
+    def spans(self, v: list[int]) -> bool:
+        return self.combination(v) is not None
+
+    @property
+    def rank(self) -> int:
+        return len(self.pivots)
+
+    def residual(self, v: list[int]) -> list[int]:
+        """What is left of ``v`` after taking out its combination of the basis rows."""
+        if self.basis is None:
+            return list(v)
+        d = nmod_mat(1, len(self.pivots), [v[p] for p in self.pivots], PRIME)
+        return [(b - int(a)) % PRIME for a, b in zip((d * self.basis).entries(), v, strict=True)]
+
+    def needed(self, v: list[int]) -> list[int]:
+        c = self.combination(v) or []
+        return [i for i, x in enumerate(c) if x and i not in self.dependent]
 
 
 @dataclass
@@ -111,6 +390,9 @@ class Sample:
     point: FieldPoint | FloatPoint
     reference: list[list]
     approximate: bool
+    echelon: Echelon | None = None  # exact mode: the reference rows reduced, made when needed
+    without: dict[int, tuple[Echelon, Echelon, bool]] = field(default_factory=dict)  # per row
+    left_rank: int | None = None
 
 
 @dataclass
@@ -136,35 +418,35 @@ class RankTester:
         self.backend: Backend = backend or ModularBackend()
         self.unknowns = unknowns
         self.width = len(unknowns) + 1
+        self.index = {u: j for j, u in enumerate(unknowns)}
         self.reference = [self.row(e) for e in reference]
         self.undefined = not all(r.defined for r in self.reference)
         self.seed = seed
         self._samples: dict[tuple[int, int], Sample] = {}
+        self._values: dict[tuple[int, sympy.Expr], list[Any]] = {}
 
     def row(self, expr: sympy.Expr) -> Row:
-        """Coefficients by substitution (e at U = unit vectors, minus e at U = 0).
+        """The coefficient row of an equation (its coefficients are made when asked for)."""
+        return Row(expr, self.unknowns)
 
-        That is the coefficient exactly when ``expr`` is linear in U; whether it
-        is, :meth:`evaluate` checks at every point.
+    def values(self, point: Any, row: Row) -> list[Any]:
+        """The row's coefficients at a point (raises :class:`Resample` where undefined).
+
+        Kept per point and expression: membership, coverage and the undetermined
+        unknowns each ask for the same student rows.
         """
-        zero = {u: 0 for u in self.unknowns}
-        try:
-            rest = expr.xreplace(zero)
-            coefficients = [expr.xreplace({**zero, u: 1}) - rest for u in self.unknowns]
-        except (TypeError, ValueError, ZeroDivisionError):  # sympy: atan2(0, 0) compared
-            return Row(expr, [sympy.Integer(0)] * self.width, defined=False)
-        if any(
-            as_expr(c).has(sympy.nan, sympy.zoo, sympy.oo, -sympy.oo) for c in [*coefficients, rest]
-        ):
-            return Row(expr, [sympy.Integer(0)] * self.width, defined=False)
-        return Row(expr, [*coefficients, rest])
+        if not row.by_expression:
+            return self.backend.row(point, row, self.index)
+        key = (id(point), row.expr)  # the points live in self._samples as long as self
+        if key not in self._values:
+            self._values[key] = self.backend.row(point, row, self.index)
+        return self._values[key]
 
     def sample(self, slot: int, attempt: int) -> Sample:
         key = (slot, attempt)
         if key not in self._samples:
             point = self.backend.point(f"{self.seed}/{SLOTS[slot]}/{attempt}")
-            value = self.backend.coefficient
-            rows = [[value(point, c) for c in r.coefficients] for r in self.reference]
+            rows = [self.values(point, r) for r in self.reference]
             self._samples[key] = Sample(point, rows, point.approximate)
         return self._samples[key]
 
@@ -174,7 +456,7 @@ class RankTester:
             try:
                 s = self.sample(slot, attempt)
                 s.point.approximate = False
-                values = [self.backend.coefficient(s.point, c) for c in row.coefficients]
+                values = self.values(s.point, row)
                 total = s.point.value(row.expr)
                 terms = [v * s.point.value(u) for v, u in zip(values, self.unknowns, strict=False)]
                 terms.append(values[-1])
@@ -203,18 +485,15 @@ class RankTester:
             found.append((s, values))
         if all(not any(v) for _, v in found):
             return Membership("zero", approximate=approximate)
-        r = self.backend.rank
-        spans = [r(s.reference + [v], self.width) == r(s.reference, self.width) for s, v in found]
+        spans = [self.backend.spans(s, v, self.width) for s, v in found]
         if spans[0] != spans[1]:
             return Membership("disagree", approximate=approximate)
         if not spans[0]:
             return Membership("not_in_span", approximate=approximate)
         for i in range(len(self.reference)):
-            if all(
-                any(s.reference[i]) and r([s.reference[i], v], self.width) == 1 for s, v in found
-            ):
+            if all(self.backend.proportional(s.reference[i], v) for s, v in found):
                 return Membership("in_span", proportional_to=i, approximate=approximate)
-        involved = [i for i in range(len(self.reference)) if self._needed(i, found[0])]
+        involved = self.backend.needed(found[0][0], found[0][1], self.width)
         return Membership("in_span", involved=involved, approximate=approximate)
 
     def explains(self, row: Row, index: int, replacement: Row, also: dict | None = None) -> int:
@@ -225,40 +504,28 @@ class RankTester:
         A wrong equation that does is explained by the edit (a mistake of the
         reference equation it aimed at); tested at both points, like membership.
         """
-        r = self.backend.rank
-        n = self.width - 1
         strength = 2
         for slot in range(len(SLOTS)):
             try:
                 s, values, linear = self.evaluate(row, slot)
-                edited = [self.backend.coefficient(s.point, c) for c in replacement.coefficients]
+                edited = self.values(s.point, replacement)
             except Resample:
                 return 0
             if not linear or not any(edited):
                 return 0
-            if r([edited, values], self.width) == 1:  # the edited equation itself, rescaled
+            if self.backend.proportional(edited, values):  # the edited equation, rescaled
                 continue
             strength = 1
+            if not also:
+                if not self.backend.replaced_spans(s, index, edited, values, self.width):
+                    return 0
+                continue
             rows = [*s.reference[:index], edited, *s.reference[index + 1 :]]
-            for j, other in (also or {}).items():
-                rows[j] = [self.backend.coefficient(s.point, c) for c in other.coefficients]
-            if r([v[:n] for v in rows], n) != r([v[:n] for v in s.reference], n):
-                # the edit leaves an unknown undetermined (a reaction dropped from the only
-                # equation it is in): the span then holds every equation free of it
-                return 0
-            if not any(v[n] for v in rows):
-                # the edited system is homogeneous: its solution is U = 0, which every
-                # equation without a constant term satisfies
-                return 0
-            if r([*rows, values], self.width) != r(rows, self.width):
+            for j, other in also.items():
+                rows[j] = self.values(s.point, other)
+            if not self.backend.edited_spans(s, rows, values, self.width):
                 return 0
         return strength
-
-    def _needed(self, i: int, found: tuple[Sample, list[Any]]) -> bool:
-        s, v = found
-        rest = s.reference[:i] + s.reference[i + 1 :]
-        r = self.backend.rank
-        return r(rest + [v], self.width) != r(rest, self.width)
 
     def agreement(self, row: Row) -> list[int]:
         """Per reference row, how many non-zero coefficients of ``row`` equal it, best scaled.
@@ -306,8 +573,7 @@ class RankTester:
             for attempt in range(ATTEMPTS):
                 try:
                     s = self.sample(slot, attempt)
-                    value = self.backend.coefficient
-                    a = [[value(s.point, c) for c in r.coefficients] for r in rows]
+                    a = [self.values(s.point, r) for r in rows]
                     break
                 except Resample:
                     continue
@@ -329,14 +595,11 @@ class RankTester:
             for attempt in range(ATTEMPTS):
                 try:
                     point = self.sample(slot, attempt).point
-                    value = self.backend.coefficient
-                    a = [[value(point, c) for c in r.coefficients[:-1]] for r in rows]
+                    a = [self.values(point, r)[:-1] for r in rows]
                     break
                 except Resample:
                     continue
             else:
                 raise Resample(f"undefined at {ATTEMPTS} sample points")
-            r = self.backend.rank
-            base = r(a, n)
-            free.update(j for j in range(n) if r(a + [[int(k == j) for k in range(n)]], n) != base)
+            free.update(self.backend.undetermined(a, n))
         return sorted(free)

@@ -262,3 +262,80 @@ class FieldPoint:
             power = int(scale * coefficient) % (PRIME - 1)
             out = out * pow(base, power, PRIME) % PRIME
         return out
+
+
+class NotAffine(Exception):
+    """An unknown sits in a denominator, a root or a function: the fast row evaluation of
+    :func:`affine_values` does not apply, and the row is found by substitution instead."""
+
+
+Jet = tuple[int, dict[int, int]]  # the value at U = 0, and at U = e_j for the j it depends on
+
+
+def affine_values(point: FieldPoint, expr: sympy.Expr, unknowns: dict[sympy.Symbol, int]):
+    """The coefficient row of ``expr`` in the unknowns at ``point``, in one traversal.
+
+    The values are those of ``e|U=e_j − e|U=0`` (one per unknown, by index) and ``e|U=0``
+    — the row by substitution, evaluated — but each subexpression is evaluated once at
+    U = 0 and again only at the unit points of the unknowns it contains. Raises
+    :class:`NotAffine` where an unknown is not in a polynomial part of ``expr``.
+
+    >>> x, y, a = sympy.symbols("x y a")
+    >>> point = FieldPoint(seed=1)
+    >>> affine_values(point, 3*x - a*y + 5, {x: 0, y: 1}) == [3, (-point.value(a)) % PRIME, 5]
+    True
+    """
+    memo: dict[sympy.Expr, Jet] = {}
+    base, at = _jet(point, as_expr(expr), unknowns, memo)
+    row = [0] * (len(unknowns) + 1)
+    for j, v in at.items():
+        row[j] = (v - base) % PRIME
+    row[-1] = base
+    return row
+
+
+_CONSTANT: dict[int, int] = {}
+
+
+def _jet(point: FieldPoint, e: sympy.Expr, unknowns: dict, memo: dict) -> Jet:
+    hit = memo.get(e)
+    if hit is not None:
+        return hit
+    if e.is_Add or e.is_Mul:
+        parts = [_jet(point, a, unknowns, memo) for a in e.args]
+        out = _combine(parts, e.is_Add)
+    elif e.is_Symbol and e in unknowns:
+        out = (0, {unknowns[e]: 1})
+    elif e.is_Pow and e.args[1].is_Integer and int(e.args[1]) >= 0:
+        base, at = _jet(point, e.args[0], unknowns, memo)
+        n = int(e.args[1])
+        if at:
+            out = (pow(base, n, PRIME), {j: pow(v, n, PRIME) for j, v in at.items()})
+        else:
+            out = (point.value(e), _CONSTANT)
+    elif not any(s in unknowns for s in e.free_symbols):
+        out = (point.value(e), _CONSTANT)
+    else:
+        raise NotAffine(f"an unknown in {type(e).__name__}")
+    memo[e] = out
+    return out
+
+
+def _combine(parts: list[Jet], add: bool) -> Jet:
+    """The jet of a sum (``add``) or product of jets."""
+    keys = set().union(*(at for _, at in parts))
+    if add:
+        base = sum(b for b, _ in parts) % PRIME
+        return base, {
+            j: (base + sum(at[j] - b for b, at in parts if j in at)) % PRIME for j in keys
+        }
+    base = 1
+    for b, _ in parts:
+        base = base * b % PRIME
+    at = {}
+    for j in keys:
+        v = 1
+        for b, values in parts:
+            v = v * values.get(j, b) % PRIME
+        at[j] = v
+    return base, at

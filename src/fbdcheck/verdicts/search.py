@@ -30,6 +30,7 @@ def combined(a: Row, b: Row, reference: Row) -> Row:
     """The row of two edits of one reference row: both changes applied."""
     return Row(
         a.expr + b.expr - reference.expr,
+        a.unknowns,
         [
             x + y - z
             for x, y, z in zip(a.coefficients, b.coefficients, reference.coefficients, strict=True)
