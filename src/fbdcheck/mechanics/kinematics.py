@@ -36,14 +36,51 @@ def vanishes(expr: sympy.Expr) -> bool:
     return numerator == 0 or sympy.trigsimp(numerator) == 0
 
 
+def partial(expr: sympy.Expr, symbol: sympy.Symbol) -> sympy.Expr:
+    """∂expr/∂symbol: the sum, product, power and sine/cosine rules directly (sympy's
+    ``diff``, for everything else, costs a millisecond a call in its generic machinery).
+
+    >>> x, a = sympy.symbols("x a")
+    >>> partial(a * sympy.sin(x) ** 2 + x, x)
+    2*a*sin(x)*cos(x) + 1
+    """
+    if expr == symbol:
+        return sympy.Integer(1)
+    if symbol not in expr.free_symbols:
+        return sympy.Integer(0)
+    if expr.is_Add:
+        return sympy.Add(*(partial(a, symbol) for a in expr.args))
+    if expr.is_Mul:
+        args = expr.args
+        return sympy.Add(
+            *(
+                sympy.Mul(*args[:i], partial(a, symbol), *args[i + 1 :])
+                for i, a in enumerate(args)
+                if symbol in a.free_symbols
+            )
+        )
+    if expr.is_Pow and symbol not in expr.exp.free_symbols:
+        base, exponent = expr.args
+        return exponent * base ** (exponent - 1) * partial(base, symbol)
+    if isinstance(expr, sympy.sin):
+        return sympy.cos(expr.args[0]) * partial(expr.args[0], symbol)
+    if isinstance(expr, sympy.cos):
+        return -sympy.sin(expr.args[0]) * partial(expr.args[0], symbol)
+    return sympy.diff(expr, symbol)
+
+
 def time_derivative(expr: sympy.Expr, coordinates: list[str]) -> sympy.Expr:
     """d/dt of an expression in coordinates, their rates and time."""
-    total = sympy.diff(expr, T)
+    present = expr.free_symbols
+    total = partial(expr, T) if T in present else sympy.Integer(0)
     for q in coordinates:
         q0, q1, q2 = (coordinate_symbol(q, k) for k in range(3))
-        if q2 in expr.free_symbols:
+        if q2 in present:
             raise ValueError(f"cannot differentiate an expression containing {q}''")
-        total += sympy.diff(expr, q0) * q1 + sympy.diff(expr, q1) * q2
+        if q0 in present:
+            total += partial(expr, q0) * q1
+        if q1 in present:
+            total += partial(expr, q1) * q2
     return total
 
 
@@ -65,13 +102,21 @@ class Reduction:
     redundant: list[int] = field(default_factory=list)
     sources: list[Scalar] = field(default_factory=list)  # each index above: a student's
     # constraint, or the contact that gives it
+    rates: dict[sympy.Expr, sympy.Expr] = field(default_factory=dict, repr=False)  # per term
 
     def reduce(self, expr: sympy.Expr) -> sympy.Expr:
         return as_expr(expr).xreplace(self.substitutions) if self.substitutions else expr
 
     def derivative(self, expr: sympy.Expr) -> sympy.Expr:
-        """d/dt on the constraint manifold."""
-        return self.reduce(time_derivative(self.reduce(expr), self.coordinates))
+        """d/dt on the constraint manifold, term by term: a term shared by several
+        expressions (a joint of a chain in every link after it) is differentiated once."""
+        return sympy.Add(*(self._rate(t) for t in sympy.Add.make_args(self.reduce(expr))))
+
+    def _rate(self, term: sympy.Expr) -> sympy.Expr:
+        rate = self.rates.get(term)
+        if rate is None:
+            rate = self.rates[term] = self.reduce(time_derivative(term, self.coordinates))
+        return rate
 
     @property
     def free_accelerations(self) -> list[sympy.Symbol]:
@@ -91,6 +136,7 @@ class Reduction:
 
     def add(self, symbol: sympy.Symbol, value: sympy.Expr) -> None:
         rule = {symbol: value}
+        self.rates.clear()
         self.substitutions = {k: v.xreplace(rule) for k, v in self.substitutions.items()}
         self.substitutions[symbol] = value
 
