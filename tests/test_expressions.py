@@ -90,8 +90,9 @@ def test_equation_shape_errors():
 @pytest.mark.parametrize(
     ("text", "fragment"),
     [
-        ("(" * 100_000, "limit is 2000"),
-        ("x+" * 1500 + "x", "limit is 2000"),
+        ("(" * 100_001, "100001 characters; the limit is 100000"),
+        ("x+" * 5001 + "x", "5001 operations; the limit is 5000"),
+        ("sin(" * 5001 + "x" + ")" * 5001, "5001 operations; the limit is 5000"),
         ("(" * 60 + "x" + ")" * 60, "nested deeper"),
         ("2^64^64^64", "too large"),
     ],

@@ -114,7 +114,7 @@ def _out_of_time(result: FileResult, reason: OutOfTime) -> None:
 def _check(result: FileResult, judge: Judge, key: Key | None) -> None:
     """Judge every equation and answer of a derived file, and word the feedback (its
     numbers as written: ``9.81``, not ``981/100``)."""
-    with written_as(decimals_of(judge.mech.model.scene)):
+    with written_as(lambda: decimals_of(judge.mech.model.scene)):
         _check_scene(result, judge, key)
 
 

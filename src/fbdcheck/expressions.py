@@ -12,6 +12,7 @@ of docs/design.md §3 and build sympy objects directly; everything else is a loc
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 from dataclasses import dataclass, field
@@ -21,7 +22,8 @@ import sympy
 
 from .load import literal_error
 
-MAX_LENGTH = 2000
+MAX_LENGTH = 100_000  # characters: bounds the tokenizing; the cost is bounded by operations
+MAX_OPERATIONS = 5000  # operators and function calls in one expression or equation
 MAX_DEPTH = 40
 MAX_EXPONENT = 64
 MAX_EXPONENT_DENOMINATOR = 16
@@ -116,9 +118,16 @@ real. The parser makes its symbols with it, and :mod:`fbdcheck.mechanics.symbols
 builds on it, so a symbol made anywhere is the very symbol of the student's text."""
 
 
+@functools.cache
 def coordinate_symbol(name: str, order: int = 0) -> sympy.Symbol:
     """The symbol for a coordinate or its time derivative: ``theta``, ``theta'``, ``theta''``."""
     return sympy.Symbol(name + "'" * order, **ASSUMPTIONS["coordinate"])
+
+
+@functools.cache
+def symbol_of_kind(name: str, kind: str) -> sympy.Symbol:
+    """The symbol of a name of this kind (one of :data:`ASSUMPTIONS`), made once."""
+    return sympy.Symbol(name, **ASSUMPTIONS[kind])
 
 
 @dataclass
@@ -133,13 +142,13 @@ class Namespace:
 
     def symbol(self, name: str) -> sympy.Symbol | None:
         if name in self.given:
-            return sympy.Symbol(name, **ASSUMPTIONS["given"])
+            return symbol_of_kind(name, "given")
         if name in self.coordinates:
             return coordinate_symbol(name)
         if name in self.unknowns:
-            return sympy.Symbol(name, **ASSUMPTIONS["unknown"])
+            return symbol_of_kind(name, "unknown")
         if self.time and name == TIME:
-            return sympy.Symbol(TIME, **ASSUMPTIONS["time"])
+            return symbol_of_kind(TIME, "time")
         return None
 
     def all_names(self) -> list[str]:
@@ -186,6 +195,11 @@ def tokenize(text: str) -> list[_Token]:
             tokens.append(_Token(kind, value, pos))
         pos = m.end()
     tokens.append(_Token("end", "", len(text)))
+    operations = sum(t.kind == "op" and t.text not in "()," or t.text in FUNCTIONS for t in tokens)
+    if operations > MAX_OPERATIONS:
+        raise ExpressionError(
+            f"expression has {operations} operations; the limit is {MAX_OPERATIONS}"
+        )
     return tokens
 
 
@@ -470,6 +484,8 @@ def parse_equation(text: str, namespace: Namespace) -> tuple[sympy.Expr, sympy.E
 
 def has_decimal(text: str) -> bool:
     """True if the text contains a decimal or scientific literal (``9.81``, ``1e-3``)."""
+    if not re.search(r"\d[.eE]|\.\d", text):  # no literal can be one: no need to tokenize
+        return False
     return any(t.kind == "number" and not t.text.isdigit() for t in tokenize(text))
 
 

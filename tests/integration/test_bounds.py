@@ -210,6 +210,7 @@ def test_the_docs_limits_table_has_the_numbers_the_code_uses():
         "errors shown": load.MAX_ERRORS,
         "quoted value": load.MAX_QUOTE,
         "expression length": expressions.MAX_LENGTH,
+        "operations": expressions.MAX_OPERATIONS,
         "nesting": expressions.MAX_DEPTH,
         "exponent": expressions.MAX_EXPONENT,
         "number digits": load.MAX_NUMBER_DIGITS,

@@ -15,7 +15,8 @@ those rationals (and their multiples' coefficients) as the decimals they were.
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Iterator
+import re
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from contextvars import ContextVar
 
@@ -26,13 +27,19 @@ from ..load import Scalar
 
 Written = dict[sympy.Rational, str]
 
-WRITTEN: ContextVar[Written | None] = ContextVar("written decimals", default=None)
+WRITTEN: ContextVar[Written | Callable[[], Written] | None] = ContextVar(
+    "written decimals", default=None
+)
 NAMED: ContextVar[dict[sympy.Symbol, sympy.Expr] | None] = ContextVar("names", default=None)
 
 
 @contextmanager
-def written_as(decimals: Written) -> Iterator[None]:
-    """Within: :func:`show_number` prints these rationals as the decimals written."""
+def written_as(decimals: Written | Callable[[], Written]) -> Iterator[None]:
+    """Within: :func:`show_number` prints these rationals as the decimals written.
+
+    ``decimals`` may be a function that finds them: it is called once, when feedback
+    first shows a number (a correct file never needs them).
+    """
     token = WRITTEN.set(decimals)
     try:
         yield
@@ -40,17 +47,28 @@ def written_as(decimals: Written) -> Iterator[None]:
         WRITTEN.reset(token)
 
 
+def _written() -> Written:
+    decimals = WRITTEN.get()
+    if callable(decimals):
+        decimals = decimals()
+        WRITTEN.set(decimals)  # within the same context: found once
+    return decimals or {}
+
+
 def decimals_written() -> list[sympy.Rational]:
     """The decimals written in the scene being worded (none outside :func:`written_as`)."""
-    return list(WRITTEN.get() or {})
+    return list(_written())
 
 
 def show_number(number: sympy.Rational) -> str | None:
     """The decimal a rational was written as (``-9.81``), or None if it was not one."""
-    text = (WRITTEN.get() or {}).get(abs(number))
+    text = _written().get(abs(number))
     if text is None:
         return None
     return f"-{text}" if number < 0 else text
+
+
+_DECIMAL = re.compile(r"\d[.eE]|\.\d")  # where a literal may be a decimal
 
 
 def decimals_of(scene: object) -> Written:
@@ -58,7 +76,7 @@ def decimals_of(scene: object) -> Written:
     (a value written two ways keeps the first; integers are not decimals)."""
     out: Written = {}
     for text in texts(scene):
-        if not any(c in text for c in ".eE"):
+        if not _DECIMAL.search(text):
             continue
         try:
             tokens = tokenize(text)
