@@ -16,6 +16,7 @@ from .deadline import OutOfTime, limit, within
 from .derivation import DEFAULT_BUDGET, Key, derive_file, too_large
 from .feedback import Feedback, explain, explain_answer, show
 from .feedback.written import decimals_of, named_as, written_as
+from .field import Resample
 from .key import OWN_WRONG, compare_diagrams, judge_against_key, key_report
 from .mechanics import Mechanics
 from .mechanics.interactions import third_law_mismatches
@@ -29,7 +30,6 @@ from .results import (
     status_of,
 )
 from .verdicts import Judge
-from .verdicts.field import Resample
 from .verdicts.judge import DEFAULT_TIME_LIMIT, AnswerVerdict, EquationVerdict
 from .watchdog import each_within
 

@@ -21,7 +21,7 @@ STAGES = [
     ("fbdcheck", "fbdcheck.deadline", "fbdcheck.watchdog", "fbdcheck.markup"),
     ("fbdcheck.load",),
     ("fbdcheck.scene", "fbdcheck.schema"),
-    ("fbdcheck.expressions",),
+    ("fbdcheck.expressions", "fbdcheck.field"),
     ("fbdcheck.mechanics",),
     ("fbdcheck.verdicts",),
     ("fbdcheck.feedback",),

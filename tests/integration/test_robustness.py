@@ -8,7 +8,7 @@ import io
 
 import pytest
 
-from fbdcheck.verdicts.field import FieldPoint
+from fbdcheck.field import FieldPoint
 from fbdcheck.verdicts.judge import CORRECT
 
 
@@ -397,30 +397,38 @@ def test_sympy_failing_to_solve_is_no_expected_value(check_yaml):
     assert result.answers[0].verdict in ("wrong", "undecided")
 
 
-SLOW_KEY = """\
-title: Rod on a pivot moved at a prescribed acceleration, a huge factor in its centre
-given: {m: kg, L: m, g: m/s^2, v: m/s, b: m/s^2}
-coordinates: {theta: rad}
-points:
-  O: [v*t + b*t^2/2, 0]
-  C: [(v*t + b*t^2/2 + L/2*sin(theta))*exp(1000), -L/2*cos(theta)]
-bodies:
-  rod: {mass: m, center: C, inertia: m*L^2/12, angle: theta}
-forces:
-  pin: {body: rod, at: O, vector: [Ox, Oy]}
-gravity: [0, -g]
-unknowns: [Ox, Oy]
-contacts:
-  hinge: {body: rod, at: O, kind: pin}
-instant: {theta: acos(1/3), theta': sqrt(2)}
-"""
+def slow_key(links: int = 24) -> str:
+    """A long chain of pinned rods: a correct key whose derivation takes a good fraction of a
+    second (the fuzz run's slow key, a huge factor in a centre, is quick since the zero
+    tests are made in the field)."""
+    points = [
+        f"  J{i}: [{' + '.join(f'L*sin(q{k})' for k in range(1, i)) or '0'}, 0]"
+        for i in range(1, links + 1)
+    ]
+    lines = [
+        "title: a long chain",
+        "given: {m: kg, L: m, g: m/s^2}",
+        "coordinates: {" + ", ".join(f"q{i}: rad" for i in range(1, links + 1)) + "}",
+        "points:",
+        *points,
+        "bodies:",
+        *(
+            f"  b{i}: {{mass: m, center: J{i}, inertia: m*L^2, angle: q{i}}}"
+            for i in range(1, links + 1)
+        ),
+        "forces:",
+        *(f"  f{i}: {{body: b{i}, vector: [X{i}, Y{i}]}}" for i in range(1, links + 1)),
+        "gravity: [0, -g]",
+        "unknowns: [" + ", ".join(f"X{i}, Y{i}" for i in range(1, links + 1)) + "]",
+    ]
+    return "\n".join(lines) + "\n"
 
 
 def test_a_key_past_its_budget_is_an_invalid_key(tmp_path):
     from fbdcheck.derivation import KeyInvalid, load_key
 
     key = tmp_path / "key.yaml"  # the 20,000-file fuzz run: OutOfTime escaped load_key
-    key.write_text(SLOW_KEY)
+    key.write_text(slow_key())
     with pytest.raises(KeyInvalid) as caught:
-        load_key(key, time_limit=0.2, budget=0.5)
+        load_key(key, time_limit=0.01, budget=0.02)
     assert "took longer than" in caught.value.result.errors[0].message

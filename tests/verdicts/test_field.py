@@ -1,7 +1,7 @@
 import pytest
 import sympy
 
-from fbdcheck.verdicts.field import PRIME, FieldPoint, Resample, integer_square_root
+from fbdcheck.field import PRIME, FieldPoint, Resample, integer_square_root
 
 x, y = sympy.symbols("x y", real=True)
 g, L = sympy.symbols("g L", positive=True)

@@ -15,6 +15,7 @@ from ..deadline import within
 from ..derivation import Key
 from ..feedback import Feedback, explain, explain_answer, show
 from ..feedback.kinds import Diagnosis, finding
+from ..field import Resample
 from ..mechanics.model import Parsed
 from ..mechanics.symbols import TIME_SYMBOL, coordinate_symbol
 from ..results import (
@@ -27,7 +28,6 @@ from ..results import (
     ProblemKind,
 )
 from ..verdicts import Judge
-from ..verdicts.field import Resample
 from ..verdicts.judge import AnswerVerdict, EquationVerdict
 from .diagram import Comparison
 

@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 import sympy
 
 from ..expressions import as_expr
+from ..field import identically_zero
 from ..load import Scalar
 from .symbols import TIME_SYMBOL, coordinate_symbol
 
@@ -27,8 +28,13 @@ T = TIME_SYMBOL
 
 
 def vanishes(expr: sympy.Expr) -> bool:
-    """Whether an expression is zero, structurally or after expanding and trigsimp
-    (of the numerator over a common denominator: ``(R - r)*a/(R - r) - a`` vanishes)."""
+    """Whether an expression is identically zero: at random points of F_p where the field
+    represents it faithfully (:func:`~fbdcheck.field.identically_zero`), else structurally
+    or after expanding and trigsimp (of the numerator over a common denominator:
+    ``(R - r)*a/(R - r) - a`` vanishes)."""
+    decided = identically_zero(expr)
+    if decided is not None:
+        return decided
     expr = sympy.expand(expr)
     if expr == 0:
         return True

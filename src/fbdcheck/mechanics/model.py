@@ -21,6 +21,7 @@ from ..expressions import (
     parse_equation,
     parse_expression,
 )
+from ..field import identically_zero
 from ..load import InputInvalid, Scalar, SourceError
 from ..scene import CENTER, INERTIAL, FrictionSpec, Scene, VectorSpec, in_source_order
 from ..scene.nodes import each_part
@@ -312,7 +313,7 @@ class _SceneReader:
         if b.center.text not in self.points or b.about.text not in self.points:
             return None  # a point that did not parse: its error is reported already
         offset = sympy.Matrix(self.points[b.center.text]) - sympy.Matrix(self.points[b.about.text])
-        d = sympy.simplify(r.T * offset)  # the centre from the pivot, in the body frame
+        d = (r.T * offset).applyfunc(constant_form)  # the centre from the pivot, in the body
         return tensor - mass * ((d.T * d)[0] * sympy.eye(3) - d * d.T)  # parallel axis
 
     def tension(self, spring: Spring, length: sympy.Expr) -> sympy.Expr | None:
@@ -356,6 +357,22 @@ class _SceneReader:
             self.errors.append(node.error("a constraint must relate coordinates (x, x')"))
             return None
         return residual
+
+
+def constant_form(expr: sympy.Expr) -> sympy.Expr:
+    """``expr`` as the constant it is, where it is one: its value with the coordinates (the
+    symbols that are not given, positive quantities) at zero, if that equals ``expr``
+    identically (the field's test); else ``expr`` trig-simplified.
+
+    >>> theta, l = sympy.Symbol("theta", real=True), sympy.Symbol("l", positive=True)
+    >>> constant_form(l * sympy.sin(theta) ** 2 + l * sympy.cos(theta) ** 2)
+    l
+    """
+    symbols = [s for s in expr.free_symbols if not s.is_positive]  # coordinates: real only
+    candidate = expr.xreplace({s: 0 for s in symbols})
+    if not candidate.has(sympy.nan, sympy.zoo) and identically_zero(expr - candidate):
+        return candidate
+    return sympy.trigsimp(expr)
 
 
 class _ModelBuilder(_SceneReader):

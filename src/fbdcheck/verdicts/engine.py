@@ -17,7 +17,7 @@ import sympy
 from flint import nmod_mat
 
 from ..expressions import as_expr
-from .field import PRIME, FieldPoint, NotAffine, Resample, affine_values
+from ..field import PRIME, FieldPoint, NotAffine, Resample, affine_values
 from .floating import FloatPoint, close, float_rank
 
 SLOTS = ("first", "second")

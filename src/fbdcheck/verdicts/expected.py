@@ -19,8 +19,8 @@ from dataclasses import dataclass
 import sympy
 
 from ..deadline import OutOfTime, limit
+from ..field import PRIME, Resample, inverse
 from .engine import SLOTS, RankTester, Row, rank
-from .field import PRIME, Resample, inverse
 
 SOLVE_SECONDS = 1.0  # for solving the block and writing the value out
 TIDY_SECONDS = 1.0  # for writing the value in a normal form

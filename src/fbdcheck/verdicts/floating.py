@@ -18,7 +18,7 @@ from collections.abc import Callable
 import sympy
 
 from ..expressions import as_expr
-from .field import Resample
+from ..field import Resample
 
 ZERO_LEVEL = 1e-10
 PIVOT_TOLERANCE = 1e-8

@@ -19,12 +19,12 @@ from dataclasses import dataclass
 import sympy
 
 from ..deadline import OutOfTime, limit
+from ..field import Resample
 from ..mechanics import Mechanics
 from ..mechanics.mistakes import Editing, Mistake, candidate_mistakes
 from ..mechanics.newton_euler import ReferenceEquation, Term
 from ..mechanics.symbols import coordinate_symbol
 from .engine import ATTEMPTS
-from .field import Resample
 from .references import PreparedReference
 
 MAX_SUBSETS = 12  # square subsystems tried when the student's coefficients disagree

@@ -24,11 +24,11 @@ from dataclasses import dataclass
 
 import sympy
 
+from ..field import INV2, PRIME, FieldPoint, Resample, field_square_root, inverse
 from ..mechanics.energy import energy_integrals
 from ..mechanics.symbols import TIME_SYMBOL, coordinate_symbol
 from .engine import ATTEMPTS, SLOTS, RankTester, Row, rank
 from .equations import EquationVerdict
-from .field import INV2, PRIME, FieldPoint, Resample, field_square_root, inverse
 from .references import PreparedReference, at_state
 
 ON_TRAJECTORY = "on the trajectory from the initial state"

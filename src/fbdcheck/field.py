@@ -29,7 +29,7 @@ from functools import reduce
 
 import sympy
 
-from ..expressions import as_expr
+from .expressions import as_expr
 
 L = reduce(lambda a, b: a * b // math.gcd(a, b), range(1, 33))  # lcm(1..32)
 LAMBDA = L * 10**60  # denominators allowed in non-π arguments: decimals to 60 places
@@ -262,6 +262,41 @@ class FieldPoint:
             power = int(scale * coefficient) % (PRIME - 1)
             out = out * pow(base, power, PRIME) % PRIME
         return out
+
+
+IDENTITY_POINTS = 2  # independent points an identity must hold at
+IDENTITY_ATTEMPTS = 16  # points tried for each, where one is undefined (a division by zero)
+
+
+def identically_zero(expr: sympy.Expr) -> bool | None:
+    """Whether ``expr`` is zero for every value of its symbols, by its value at random points
+    of F_p (a non-zero expression vanishes at one with probability ≤ degree/p); None where
+    the field cannot represent it faithfully (abs, inverse trig, the root of a sum), or it
+    is undefined at every point tried.
+
+    >>> x, a = sympy.symbols("x a")
+    >>> identically_zero(sympy.sin(x + a) - sympy.sin(x)*sympy.cos(a) - sympy.cos(x)*sympy.sin(a))
+    True
+    >>> identically_zero(sympy.sin(x)**2 - sympy.sin(x))
+    False
+    >>> identically_zero(sympy.Abs(x) - x) is None
+    True
+    """
+    for k in range(IDENTITY_POINTS):
+        for attempt in range(IDENTITY_ATTEMPTS):
+            point = FieldPoint(f"identity/{k}/{attempt}")
+            try:
+                value = point.value(expr)
+            except Resample:
+                continue
+            if point.approximate:
+                return None
+            if value:
+                return False
+            break
+        else:
+            return None
+    return True
 
 
 class NotAffine(Exception):
