@@ -165,6 +165,8 @@ class _Token:
 
 def normalize_name(name: str) -> str:
     """Spell Greek letters out: ``θ1`` -> ``theta1``."""
+    if name.isascii():
+        return name
     return "".join(GREEK.get(ch, ch) for ch in name)
 
 
@@ -258,17 +260,17 @@ class _Parser:
     # expr := term (('+'|'-') term)*
     def expr(self) -> sympy.Expr:
         self.nested()
-        value = self.term()
+        terms = [self.term()]  # summed once: adding one by one re-sorts the sum each time
         while self.tok.kind == "op" and self.tok.text in "+-":
             op = self.advance().text
             rhs = self.term()
-            value = value + rhs if op == "+" else value - rhs
+            terms.append(rhs if op == "+" else -rhs)
         self.depth -= 1
-        return value
+        return sympy.Add(*terms) if len(terms) > 1 else terms[0]
 
     # term := unary (('*'|'/') unary)*
     def term(self) -> sympy.Expr:
-        value = self.unary()
+        factors = [self.unary()]  # multiplied once, like the terms of a sum
         while True:
             if self.tok.kind == "op" and self.tok.text in "*/":
                 op = self.advance()
@@ -277,7 +279,7 @@ class _Parser:
                 rhs = self.unary()
                 if op.text == "/" and rhs == 0:
                     raise ExpressionError("division by zero", op.offset)
-                value = value * rhs if op.text == "*" else value / rhs
+                factors.append(rhs if op.text == "*" else sympy.Pow(rhs, -1))
             elif self.tok.kind in ("name", "number") or self.tok.text == "(":
                 raise ExpressionError(
                     f"missing operator before {self.tok.text!r}; no implicit multiplication "
@@ -285,7 +287,7 @@ class _Parser:
                     self.tok.offset,
                 )
             else:
-                return value
+                return sympy.Mul(*factors) if len(factors) > 1 else factors[0]
 
     # unary := ('-'|'+') unary | power
     def unary(self) -> sympy.Expr:

@@ -23,6 +23,7 @@ import sympy
 from ..expressions import ASSUMPTIONS as PARSED
 from ..expressions import TIME
 from ..expressions import coordinate_symbol as _parsed_coordinate
+from ..expressions import symbol_of_kind as _parsed_symbol
 
 
 class Role(Enum):
@@ -44,7 +45,7 @@ def symbol(name: str, role: Role, order: int = 0) -> sympy.Symbol:
         return _parsed_coordinate(name, order)  # the parser's own: x, x', x''
     if order:
         raise ValueError(f"only a coordinate has rates, not the {role.value} {name!r}")
-    return sympy.Symbol(name, **ASSUMPTIONS[role])
+    return _parsed_symbol(name, role.value)  # the parser's own, made once
 
 
 def given_symbol(name: str) -> sympy.Symbol:
