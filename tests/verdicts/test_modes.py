@@ -4,23 +4,20 @@ import pytest
 
 from fbdcheck.check import check_file
 from fbdcheck.verdicts import proof
-from tests.support import PROBLEMS, sampled
+from tests.support import PROBLEMS
 
 from .test_verdicts import WRONG_VARIANTS
 
 MODES = ["fast", "exact", "proof"]
 SHIPPED = sorted(PROBLEMS.glob("*.yaml"))
-# proof mode costs ~15x exact: the quick run certifies every third problem, the full run all
-RUNS = [(p, m) for m in MODES for p in (sampled(SHIPPED, 3) if m == "proof" else SHIPPED)]
+RUNS = [(p, m) for m in MODES for p in SHIPPED]
 
 
 @pytest.mark.parametrize("path, mode", RUNS, ids=lambda x: getattr(x, "stem", x))
 def test_shipped_problems_pass_in_every_mode(path, mode):
-    result = check_file(path, mode=mode)
-    if mode == "proof":  # a certificate may run out of time: undecided, never wrong
-        assert all(e.verdict in ("matches", "combination", "undecided") for e in result.equations)
-        assert result.status == "pass" or any(e.verdict == "undecided" for e in result.equations)
-        return
+    """In proof mode too: every correct equation of every shipped file is certified (the
+    polynomial certificates of verdicts.laurent; a search of rewrites left two undecided)."""
+    result = check_file(path, mode=mode, time_limit=30)
     assert result.status == "pass", [(e.text, e.message) for e in result.equations]
 
 
@@ -33,6 +30,7 @@ def test_wrong_variants_are_rejected_in_every_mode(check_yaml, mode, problem, ol
 
 
 def test_proof_mode_says_undecided_when_sympy_cannot_prove(check_yaml, monkeypatch):
+    monkeypatch.setattr(proof, "minors_vanish", lambda minors: False)
     monkeypatch.setattr(proof, "simplifies_to_zero", lambda expr: False)
     result = check_yaml((PROBLEMS / "yo-yo.yaml").read_text(), mode="proof")
     assert {e.verdict for e in result.equations} == {"undecided"}

@@ -1,0 +1,261 @@
+"""A symbolic proof that an expression is zero, by polynomial arithmetic.
+
+Each sine and cosine is written through z = e^{i·b/L} for each monomial b of its
+argument (L clears the denominators of b's rational coefficients), so sin(θ/2 + φ) is
+(z_θ·z_φ² − 1/(z_θ·z_φ²))/(2i) with z_θ = e^{iθ/2}, z_φ = e^{iφ/2}; a real exponential
+likewise. The expression is then a Laurent polynomial in the symbols, the z's and i,
+with rational coefficients, computed in sympy's sparse polynomial ring: 1/s, 1/z and i
+are generators of their own, and at the end each term's exponents of s and 1/s (z and
+1/z) are netted and i² = −1 applied. What is left is the canonical form; it is zero
+exactly when the expression is identically zero as a function of independent
+symbols, so zero is a proof, and for the trigonometric polynomials of mechanics (sums
+of products of sines and cosines of sums of angles) it decides. Anything else (a root,
+the inverse of a sum, an inverse trigonometric function) is a generator of its own:
+the proof then holds whatever its value, and a relation it would need is not seen.
+
+>>> import sympy
+>>> x, y = sympy.symbols("x y", real=True)
+>>> is_zero(sympy.sin(x + y) - sympy.sin(x)*sympy.cos(y) - sympy.cos(x)*sympy.sin(y))
+True
+>>> is_zero(sympy.cos(x)**2 - 1)
+False
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from itertools import permutations
+
+import sympy
+from sympy.polys.domains import QQ
+from sympy.polys.rings import PolyElement, ring
+
+from ..expressions import as_expr
+
+Key = tuple  # a generator: ("s", symbol) or ("1/s", symbol), ("z", b) or ("1/z", b), ...
+PAIRS = {"s": "1/s", "z": "1/z", "e": "1/e"}  # a generator and its inverse, netted at the end
+MAX_LAPLACE = 5  # minors up to this size by cofactors; larger ones by sympy's det first
+
+
+class Converter:
+    """Expressions into one polynomial ring, its generators found as they are met."""
+
+    def __init__(self, exprs: Sequence[sympy.Expr]):
+        self.keys: dict[Key, int] = {}
+        for e in exprs:
+            self._collect(e)
+        names = [f"g{i}" for i in range(len(self.keys))] or ["g0"]
+        self.ring, *self.gens = ring(names, QQ)
+        self.memo: dict[sympy.Expr, PolyElement] = {}
+        self.scales = scales(exprs)
+
+    # the generators ------------------------------------------------------------------
+
+    def _key(self, key: Key) -> int:
+        if key not in self.keys:
+            self.keys[key] = len(self.keys)
+        return self.keys[key]
+
+    def _collect(self, e: sympy.Expr) -> None:
+        """Register every generator ``e`` needs (the same walk as :meth:`convert`)."""
+        for kind, key, _ in self._leaves(e):
+            self._key((kind, key))
+            if kind in PAIRS:
+                self._key((PAIRS[kind], key))
+
+    def _leaves(self, e: sympy.Expr):
+        if e.is_Rational:
+            return
+        if e.is_Add or e.is_Mul:
+            for a in e.args:
+                yield from self._leaves(a)
+        elif e.is_Pow and e.exp.is_Integer:
+            base = e.base
+            if base.is_Symbol or base is sympy.pi:
+                yield "s", base, None
+            else:
+                if e.exp < 0:
+                    yield "opaque", base, None  # 1/(a + b): a generator of its own
+                else:
+                    yield from self._leaves(base)
+        elif e is sympy.I:
+            yield "i", None, None
+        elif e.is_Symbol or e is sympy.pi:
+            yield "s", e, None
+        elif isinstance(e, (sympy.sin, sympy.cos, sympy.exp)) and self._angle(e) is not None:
+            kind = "e" if isinstance(e, sympy.exp) else "z"
+            for _, b in self._angle(e) or []:
+                if b is not sympy.pi:  # e^{iπc}, 2c an integer, is i^{2c}
+                    yield kind, b, None
+            if kind == "z":
+                yield "i", None, None
+        else:
+            yield "opaque", e, None
+
+    @staticmethod
+    def _angle(f: sympy.Expr) -> list[tuple[sympy.Rational, sympy.Expr]] | None:
+        """The argument as (rational coefficient, monomial) pairs; None if it is not a sum of
+        those, holds a function of its own (a function of a function is opaque), or a
+        multiple of π other than of π/2 (whose exponential is a power of i)."""
+        argument = f.args[0]
+        if argument.has(sympy.sin, sympy.cos, sympy.exp, sympy.tan):
+            return None
+        out = []
+        for term in sympy.Add.make_args(sympy.expand(argument)):
+            c, b = term.as_coeff_Mul()
+            if not c.is_Rational or (b.has(sympy.pi) and b is not sympy.pi):
+                return None
+            if b is sympy.pi and (isinstance(f, sympy.exp) or (2 * c).q != 1):
+                return None
+            out.append((c, b))
+        return out
+
+    # the conversion ------------------------------------------------------------------
+
+    def gen(self, kind: str, key: object) -> PolyElement:
+        return self.gens[self.keys[(kind, key)]]
+
+    def convert(self, e: sympy.Expr) -> PolyElement:
+        hit = self.memo.get(e)
+        if hit is None:
+            hit = self.memo[e] = self._convert(e)
+        return hit
+
+    def _convert(self, e: sympy.Expr) -> PolyElement:
+        r = self.ring
+        if e.is_Rational:
+            return r(QQ(int(e.p), int(e.q)))
+        if e.is_Add:
+            return r.add(*(self.convert(a) for a in e.args))
+        if e.is_Mul:
+            out = r.one
+            for a in e.args:
+                out *= self.convert(a)
+            return out
+        if e.is_Pow and e.exp.is_Integer:
+            n, base = int(e.exp), e.base
+            if base.is_Symbol or base is sympy.pi:
+                return self.gen("s" if n > 0 else "1/s", base) ** abs(n)
+            if n < 0:
+                return self.gen("opaque", base) ** -n
+            return self.convert(base) ** n
+        if e is sympy.I:
+            return self.gen("i", None)
+        if e.is_Symbol or e is sympy.pi:
+            return self.gen("s", e)
+        if isinstance(e, (sympy.sin, sympy.cos, sympy.exp)) and self._angle(e) is not None:
+            return self._function(e)
+        return self.gen("opaque", e)
+
+    def _power(self, kind: str, b: sympy.Expr, n: int) -> PolyElement:
+        return self.gen(kind if n >= 0 else PAIRS[kind], b) ** abs(n)
+
+    def _function(self, f: sympy.Expr) -> PolyElement:
+        terms = self._angle(f) or []
+        kind = "e" if isinstance(f, sympy.exp) else "z"
+        up, down = self.ring.one, self.ring.one
+        i = self.gens[self.keys["i", None]] if kind == "z" else None
+        for c, b in terms:  # z_b stands for e^{i·b/L_b}, L_b the same in every argument
+            if b is sympy.pi:  # e^{iπc} = i^{2c} (i^4 = 1: a non-negative power)
+                assert i is not None
+                up *= i ** int((2 * c) % 4)
+                down *= i ** int((-2 * c) % 4)
+                continue
+            n = int(c * self.scales[kind, b])
+            up *= self._power(kind, b, n)
+            down *= self._power(kind, b, -n)
+        if kind == "e":
+            return up
+        half = self.ring(QQ(1, 2))
+        assert i is not None
+        if isinstance(f, sympy.cos):
+            return (up + down) * half
+        return (up - down) * half * (-i)  # 1/(2i) = −i/2
+
+    # the canonical form ----------------------------------------------------------------
+
+    def vanishes(self, p: PolyElement) -> bool:
+        """Whether ``p`` is zero once s·(1/s) = 1, z·(1/z) = 1 and i² = −1."""
+        inverse = {
+            self.keys[PAIRS[k], key]: self.keys[k, key] for k, key in self.keys if k in PAIRS
+        }
+        i = self.keys.get(("i", None))
+        folded: dict[tuple, object] = {}
+        for monomial, coefficient in p.terms():
+            net = list(monomial)
+            for j, partner in inverse.items():
+                net[partner] -= net[j]
+                net[j] = 0
+            if i is not None:
+                power = net[i] % 4
+                net[i] = power % 2
+                if power >= 2:
+                    coefficient = -coefficient
+            key = tuple(net)
+            folded[key] = folded.get(key, QQ(0)) + coefficient
+        return not any(folded.values())
+
+
+def scales(exprs: Sequence[sympy.Expr]) -> dict[tuple[str, sympy.Expr], int]:
+    """L for each monomial b of the arguments: the lcm of the denominators of its
+    coefficients in all of them (``"z"``: of sines and cosines, ``"e"``: of exponentials)."""
+    table: dict[tuple[str, sympy.Expr], int] = {}
+    for e in exprs:
+        for f in e.atoms(sympy.sin, sympy.cos, sympy.exp):
+            kind = "e" if isinstance(f, sympy.exp) else "z"
+            for c, b in Converter._angle(f) or []:
+                if b is not sympy.pi:
+                    table[kind, b] = int(sympy.ilcm(table.get((kind, b), 1), c.q))
+    return table
+
+
+def is_zero(expr: sympy.Expr) -> bool:
+    """Whether ``expr`` is proved identically zero (see the module's docstring)."""
+    return minors_vanish([[[expr]]])
+
+
+def minors_vanish(matrices: Sequence[Sequence[Sequence[sympy.Expr]]]) -> bool:
+    """Whether the determinant of every matrix is proved identically zero."""
+    matrices = [[[as_expr(e) for e in row] for row in m] for m in matrices]  # ints too
+    entries = [e for m in matrices for row in m for e in row]
+    converter = Converter(entries)
+    for m in matrices:
+        if len(m) > MAX_LAPLACE:  # sympy's division-free determinant, then the ring
+            value = converter.convert(sympy.Matrix(m).det(method="berkowitz"))
+        else:
+            value = determinant([[converter.convert(e) for e in row] for row in m], converter.ring)
+        if not converter.vanishes(value):
+            return False
+    return True
+
+
+def determinant(rows: list[list[PolyElement]], r) -> PolyElement:
+    """The determinant of a small square matrix of ring elements, by permutations (no
+    division, so nothing but ring arithmetic)."""
+    n = len(rows)
+    if n == 1:
+        return rows[0][0]
+    total = r.zero
+    for perm in permutations(range(n)):
+        sign = _sign(perm)
+        term = r.one
+        for i, j in enumerate(perm):
+            term *= rows[i][j]
+            if not term:
+                break
+        else:
+            total += term if sign > 0 else -term
+    return total
+
+
+def _sign(perm: tuple[int, ...]) -> int:
+    sign, seen = 1, [False] * len(perm)
+    for start in range(len(perm)):
+        length, j = 0, start
+        while not seen[j]:
+            seen[j] = True
+            j = perm[j]
+            length += 1
+        if length and length % 2 == 0:
+            sign = -sign
+    return sign
