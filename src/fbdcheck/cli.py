@@ -13,8 +13,10 @@ from typing import TYPE_CHECKING, TextIO, TypedDict
 
 import click
 
-from . import __version__
+from . import __version__, deferred
 from .deadline import OutOfTime
+
+deferred.install()  # sympy's tensor algebra only if something asks for it (a tenth of start-up)
 
 if TYPE_CHECKING:
     from .config import Settings
