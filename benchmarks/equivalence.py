@@ -11,6 +11,11 @@ the same time limit, in this one process.
 
 "wrong" counts decisive verdicts that contradict the label (a correct equation
 rejected or a wrong one accepted); "undecided" counts honest non-answers.
+
+Then large pairs: a correct equation of ``rod-pinned`` padded with terms that vanish
+identically (m^a·L^b·θ'^c·(sin²θ + cos²θ − 1)), from 100 to 10,000 operations, and the
+same with one stray term: the ``exact`` check of each against one evaluation of it in
+the field at a fresh point (``× field``), in this process.
 """
 
 from __future__ import annotations
@@ -113,6 +118,55 @@ def summary(results: dict[str, list[tuple[dict, str, float]]]) -> dict[str, dict
     return table
 
 
+def padded(base: sympy.Expr, operations: int) -> sympy.Expr:
+    """``base`` plus distinct terms that vanish identically, to about ``operations`` ops."""
+    m, length = sympy.Symbol("m", positive=True), sympy.Symbol("L", positive=True)
+    theta, rate = sympy.Symbol("theta", real=True), sympy.Symbol("theta'", real=True)
+    zero = sympy.sin(theta) ** 2 + sympy.cos(theta) ** 2 - 1
+    terms, k = [base], 0
+    while sympy.count_ops(sympy.Add(*terms)) < operations:  # about 11 ops a term
+        batch = max(1, (operations - sympy.count_ops(sympy.Add(*terms))) // 11)
+        for _ in range(batch):
+            a, b, c = k % 9 + 1, k // 9 % 9 + 1, k // 81 + 1
+            terms.append(m**a * length**b * rate**c * zero)
+            k += 1
+    return sympy.Add(*terms)
+
+
+def large_pairs(sizes: tuple[int, ...] = (100, 1000, 10_000)) -> list[dict]:
+    """The exact check of long equations against one field evaluation of them."""
+    from fbdcheck.derivation import derive_file
+    from fbdcheck.field import FieldPoint
+
+    _, judge = derive_file(HERE.parent / "problems" / "rod-pinned.yaml", 60, "0", "exact")
+    assert judge is not None
+    equation = judge.mech.model.equations[0]
+    base = equation.lhs - equation.rhs
+    stray = sympy.Symbol("g", positive=True) * sympy.Symbol("m", positive=True) / 1000
+    rows = []
+    for size in sizes:
+        for truth, extra in (("correct", 0), ("wrong", stray)):
+            e = padded(base, size) + extra
+            started = time.perf_counter()
+            found = judge.prepared.membership(e)
+            exact = time.perf_counter() - started
+            started = time.perf_counter()
+            FieldPoint(f"large/{size}/{truth}").value(e)
+            field = time.perf_counter() - started
+            said = "correct" if found.status == "in_span" else "wrong"
+            rows.append(
+                {
+                    "operations": int(sympy.count_ops(e)),
+                    "truth": truth,
+                    "said": said,
+                    "exact_ms": round(1000 * exact, 2),
+                    "field_ms": round(1000 * field, 2),
+                    "ratio": round(exact / field, 2),
+                }
+            )
+    return rows
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true", help="print one JSON object")
@@ -122,8 +176,9 @@ def main() -> None:
     cases = json.loads(CASES.read_text())[:: args.every]
     results = run(cases, args.time_limit)
     table = summary(results)
+    large = large_pairs((100, 1000) if args.every > 1 else (100, 1000, 10_000))
     if args.json:
-        print(json.dumps(table, indent=2))
+        print(json.dumps({"modes": table, "large": large}, indent=2))
         return
     print(f"{len(cases)} cases ({sum(c['truth'] == 'correct' for c in cases)} correct equations)")
     print(
@@ -144,6 +199,12 @@ def main() -> None:
                     f"  #{case['id']} {case['scene']} [{case['kind']}] {case['equation']} "
                     f"(truth {case['truth']}, said {label})"
                 )
+    print(f"\n{'operations':>10} {'truth':>8} {'said':>8} {'exact ms':>9} {'field ms':>9} {'× field':>8}")
+    for r in large:
+        print(
+            f"{r['operations']:>10} {r['truth']:>8} {r['said']:>8} {r['exact_ms']:>9.2f}"
+            f" {r['field_ms']:>9.2f} {r['ratio']:>8.2f}"
+        )
 
 
 if __name__ == "__main__":

@@ -304,7 +304,8 @@ class NotAffine(Exception):
     :func:`affine_values` does not apply, and the row is found by substitution instead."""
 
 
-Jet = tuple[int, dict[int, int]]  # the value at U = 0, and at U = e_j for the j it depends on
+Jet = tuple[int, dict[int, int], int]  # the value at U = 0, at U = e_j for the j it holds,
+# and a bound on its degree in the unknowns (from its structure: x*y is 2, (x + 1) - x is 1)
 
 
 def affine_values(point: FieldPoint, expr: sympy.Expr, unknowns: dict[sympy.Symbol, int]):
@@ -320,36 +321,49 @@ def affine_values(point: FieldPoint, expr: sympy.Expr, unknowns: dict[sympy.Symb
     >>> affine_values(point, 3*x - a*y + 5, {x: 0, y: 1}) == [3, (-point.value(a)) % PRIME, 5]
     True
     """
+    return affine_row(point, expr, unknowns)[0]
+
+
+def affine_row(
+    point: FieldPoint, expr: sympy.Expr, unknowns: dict[sympy.Symbol, int]
+) -> tuple[list[int], int]:
+    """:func:`affine_values`, and a bound on the degree of ``expr`` in the unknowns: where it
+    is at most 1 (no two unknowns multiplied, no power of one), the row *is* the
+    expression, and no further evaluation need show that it is linear."""
     memo: dict[sympy.Expr, Jet] = {}
-    base, at = _jet(point, as_expr(expr), unknowns, memo)
+    base, at, degree = _jet(point, as_expr(expr), unknowns, memo)
     row = [0] * (len(unknowns) + 1)
     for j, v in at.items():
         row[j] = (v - base) % PRIME
     row[-1] = base
-    return row
+    return row, degree
 
 
 _CONSTANT: dict[int, int] = {}
+UNDEFINED = (sympy.nan, sympy.zoo, sympy.oo, -sympy.oo)
 
 
 def _jet(point: FieldPoint, e: sympy.Expr, unknowns: dict, memo: dict) -> Jet:
     hit = memo.get(e)
     if hit is not None:
         return hit
+    out: Jet
     if e.is_Add or e.is_Mul:
         parts = [_jet(point, a, unknowns, memo) for a in e.args]
         out = _combine(parts, e.is_Add)
     elif e.is_Symbol and e in unknowns:
-        out = (0, {unknowns[e]: 1})
+        out = (0, {unknowns[e]: 1}, 1)
     elif e.is_Pow and e.args[1].is_Integer and int(e.args[1]) >= 0:
-        base, at = _jet(point, e.args[0], unknowns, memo)
+        base, at, degree = _jet(point, e.args[0], unknowns, memo)
         n = int(e.args[1])
         if at:
-            out = (pow(base, n, PRIME), {j: pow(v, n, PRIME) for j, v in at.items()})
+            out = (pow(base, n, PRIME), {j: pow(v, n, PRIME) for j, v in at.items()}, n * degree)
         else:
-            out = (point.value(e), _CONSTANT)
+            out = (point.value(e), _CONSTANT, 0)
+    elif any(e is u for u in UNDEFINED):  # nan, ∞: substitution will say it is undefined
+        raise NotAffine(f"{e} in the expression")
     elif not any(s in unknowns for s in e.free_symbols):
-        out = (point.value(e), _CONSTANT)
+        out = (point.value(e), _CONSTANT, 0)
     else:
         raise NotAffine(f"an unknown in {type(e).__name__}")
     memo[e] = out
@@ -358,19 +372,25 @@ def _jet(point: FieldPoint, e: sympy.Expr, unknowns: dict, memo: dict) -> Jet:
 
 def _combine(parts: list[Jet], add: bool) -> Jet:
     """The jet of a sum (``add``) or product of jets."""
-    keys = set().union(*(at for _, at in parts))
+    if not any(at for _, at, _ in parts):  # free of the unknowns: one value
+        if add:
+            return sum(b for b, _, _ in parts) % PRIME, _CONSTANT, 0
+        value = 1
+        for b, _, _ in parts:
+            value = value * b % PRIME
+        return value, _CONSTANT, 0
+    keys = set().union(*(at for _, at, _ in parts))
     if add:
-        base = sum(b for b, _ in parts) % PRIME
-        return base, {
-            j: (base + sum(at[j] - b for b, at in parts if j in at)) % PRIME for j in keys
-        }
+        base = sum(b for b, _, _ in parts) % PRIME
+        at = {j: (base + sum(at[j] - b for b, at, _ in parts if j in at)) % PRIME for j in keys}
+        return base, at, max(d for _, _, d in parts)
     base = 1
-    for b, _ in parts:
+    for b, _, _ in parts:
         base = base * b % PRIME
     at = {}
     for j in keys:
         v = 1
-        for b, values in parts:
+        for b, values, _ in parts:
             v = v * values.get(j, b) % PRIME
         at[j] = v
-    return base, at
+    return base, at, sum(d for _, _, d in parts)

@@ -17,7 +17,7 @@ import sympy
 from flint import nmod_mat
 
 from ..expressions import as_expr
-from ..field import PRIME, FieldPoint, NotAffine, Resample, affine_values
+from ..field import PRIME, FieldPoint, NotAffine, Resample, affine_row
 from .floating import FloatPoint, close, float_rank
 
 SLOTS = ("first", "second")
@@ -100,13 +100,19 @@ class ModularBackend(RankMembership):
     def coefficient(self, point: FieldPoint, expr: sympy.Expr) -> int:
         return point.value(expr)
 
-    def row(self, point: FieldPoint, row: Row, index: dict[sympy.Symbol, int]) -> list[int]:
-        if row.by_expression and row.defined:  # (an undefined row's coefficients are zeros)
+    def row(
+        self, point: FieldPoint, row: Row, index: dict[sympy.Symbol, int]
+    ) -> tuple[list[int], bool]:
+        """The row's values, and whether it is linear by its structure (no product of
+        unknowns: no need to test it at a point)."""
+        if row.by_expression and not row.known_undefined:  # (undefined: zero coefficients)
             try:
-                return affine_values(point, row.expr, index)
+                values, degree = affine_row(point, row.expr, index)
+                row.evaluated()
+                return values, degree <= 1
             except NotAffine:
                 pass
-        return [point.value(c) for c in row.coefficients]
+        return [point.value(c) for c in row.coefficients], False
 
     def rank(self, rows: list[list[int]], width: int) -> int:
         return rank(rows, width)
@@ -200,8 +206,10 @@ class FloatBackend(RankMembership):
     def coefficient(self, point: FloatPoint, expr: sympy.Expr) -> complex:
         return point.coefficient(expr)
 
-    def row(self, point: FloatPoint, row: Row, index: dict[sympy.Symbol, int]) -> list[complex]:
-        return [point.coefficient(c) for c in row.coefficients]
+    def row(
+        self, point: FloatPoint, row: Row, index: dict[sympy.Symbol, int]
+    ) -> tuple[list[complex], bool]:
+        return [point.coefficient(c) for c in row.coefficients], False
 
     def rank(self, rows: list[list[complex]], width: int) -> int:
         return float_rank(rows, width)
@@ -226,7 +234,9 @@ class Backend(Protocol):
 
     def coefficient(self, point: Any, expr: sympy.Expr) -> Any: ...
 
-    def row(self, point: Any, row: Row, index: dict[sympy.Symbol, int]) -> list[Any]: ...
+    def row(
+        self, point: Any, row: Row, index: dict[sympy.Symbol, int]
+    ) -> tuple[list[Any], bool]: ...
 
     def spans(self, sample: Sample, v: list[Any], width: int) -> bool: ...
 
@@ -286,12 +296,20 @@ class Row:
         return self._coefficients
 
     @property
+    def known_undefined(self) -> bool:
+        return self._defined is False
+
+    def evaluated(self) -> None:
+        """The fast evaluation went through: a polynomial in the unknowns, nothing undefined."""
+        if self._defined is None:
+            self._defined = True
+
+    @property
     def defined(self) -> bool:
         """Whether sympy can evaluate the row at U = 0 and the unit vectors (not atan2(F, F))."""
         if self._defined is None:
-            if self._coefficients is None and polynomial_in(self.expr, set(self.unknowns)):
-                # nothing undefined comes of putting numbers into a polynomial without nan
-                self._defined = not as_expr(self.expr).has(*UNDEFINED)
+            if self._coefficients is None and polynomial_in(as_expr(self.expr), set(self.unknowns)):
+                self._defined = True  # nothing undefined comes of numbers in a polynomial
             else:
                 self._coefficients, self._defined = substituted(self.expr, self.unknowns)
         return self._defined
@@ -314,13 +332,20 @@ def substituted(expr: sympy.Expr, unknowns: list[sympy.Symbol]) -> tuple[list[sy
     return [*coefficients, rest], True
 
 
-def polynomial_in(expr: sympy.Expr, unknowns: set[sympy.Symbol]) -> bool:
-    """Whether the unknowns appear only in sums, products and non-negative integer powers."""
+def polynomial_in(expr: sympy.Expr, unknowns: set[sympy.Symbol], seen: set | None = None) -> bool:
+    """Whether the unknowns appear only in sums, products and non-negative integer powers,
+    and nothing undefined (nan, ∞) appears; a shared subexpression is looked at once."""
+    seen = set() if seen is None else seen
+    if expr in seen:
+        return True
+    seen.add(expr)
     if expr.is_Add or expr.is_Mul:
-        return all(polynomial_in(a, unknowns) for a in expr.args)
+        return all(polynomial_in(a, unknowns, seen) for a in expr.args)
     if expr.is_Pow and expr.args[1].is_Integer and int(expr.args[1]) >= 0:
-        return polynomial_in(expr.args[0], unknowns)
-    return expr.is_Symbol or not any(s in unknowns for s in expr.free_symbols)
+        return polynomial_in(expr.args[0], unknowns, seen)
+    if expr.is_Atom:
+        return expr not in UNDEFINED
+    return not any(s in unknowns for s in expr.free_symbols) and not expr.has(*UNDEFINED)
 
 
 class Echelon:
@@ -423,7 +448,7 @@ class RankTester:
         self.undefined = not all(r.defined for r in self.reference)
         self.seed = seed
         self._samples: dict[tuple[int, int], Sample] = {}
-        self._values: dict[tuple[int, sympy.Expr], list[Any]] = {}
+        self._values: dict[tuple[int, sympy.Expr], tuple[list[Any], bool, bool]] = {}
 
     def row(self, expr: sympy.Expr) -> Row:
         """The coefficient row of an equation (its coefficients are made when asked for)."""
@@ -435,12 +460,24 @@ class RankTester:
         Kept per point and expression: membership, coverage and the undetermined
         unknowns each ask for the same student rows.
         """
-        if not row.by_expression:
-            return self.backend.row(point, row, self.index)
+        return self._row(point, row)[0]
+
+    def _row(self, point: Any, row: Row) -> tuple[list[Any], bool]:
+        """The values and whether linear by structure; the point is marked approximate if
+        they rest on a value the field cannot represent (kept with them)."""
         key = (id(point), row.expr)  # the points live in self._samples as long as self
-        if key not in self._values:
-            self._values[key] = self.backend.row(point, row, self.index)
-        return self._values[key]
+        hit = self._values.get(key) if row.by_expression else None
+        if hit is None:
+            outer, point.approximate = point.approximate, False
+            try:
+                values, linear = self.backend.row(point, row, self.index)
+            finally:
+                inner, point.approximate = point.approximate, outer or point.approximate
+            hit = (values, linear, inner)
+            if row.by_expression:
+                self._values[key] = hit
+        point.approximate = point.approximate or hit[2]
+        return hit[0], hit[1]
 
     def sample(self, slot: int, attempt: int) -> Sample:
         key = (slot, attempt)
@@ -456,12 +493,15 @@ class RankTester:
             try:
                 s = self.sample(slot, attempt)
                 s.point.approximate = False
-                values = self.values(s.point, row)
-                total = s.point.value(row.expr)
-                terms = [v * s.point.value(u) for v, u in zip(values, self.unknowns, strict=False)]
-                terms.append(values[-1])
-                scale = max(abs(t) for t in terms) if isinstance(total, complex) else 0.0
-                linear = self.backend.equal(total, sum(terms), scale)
+                values, linear = self._row(s.point, row)
+                if not linear:  # not linear by its structure: is it at this point?
+                    total = s.point.value(row.expr)
+                    terms = [
+                        v * s.point.value(u) for v, u in zip(values, self.unknowns, strict=False)
+                    ]
+                    terms.append(values[-1])
+                    scale = max(abs(t) for t in terms) if isinstance(total, complex) else 0.0
+                    linear = self.backend.equal(total, sum(terms), scale)
                 return s, values, linear
             except Resample:
                 continue
@@ -472,13 +512,13 @@ class RankTester:
         approximate = False
         if self.undefined:  # a reference row the sample points cannot evaluate: no verdict
             return Membership("undefined")
-        if not row.defined:  # a linear expression is defined everywhere
-            return Membership("nonlinear")
         for slot in range(len(SLOTS)):
             try:
                 s, values, linear = self.evaluate(row, slot)
             except Resample:
-                return Membership("undefined")
+                return Membership("undefined" if row.defined else "nonlinear")
+            if not row.defined:  # a linear expression is defined everywhere (asked after the
+                return Membership("nonlinear")  # evaluation, which tells a polynomial's)
             if not linear:
                 return Membership("nonlinear")
             approximate = approximate or s.approximate or s.point.approximate

@@ -23,13 +23,24 @@ def clear_denominators(
 ) -> tuple[sympy.Expr, list[str]]:
     """``m*g*cos(beta)/N - 1`` -> ``m*g*cos(beta) - N``, noting the assumption ``N ≠ 0``."""
     u = set(unknowns)
-    if not any(p.exp.is_negative and p.base.free_symbols & u for p in expr.atoms(sympy.Pow)):
+    if not divides_by_unknowns(expr, u, set()):
         return expr, []
     numerator, denominator = sympy.fraction(sympy.together(expr))
     assumptions = [
         f"{sympy.sstr(d)} ≠ 0" for d in sympy.Mul.make_args(denominator) if d.free_symbols & u
     ]
     return sympy.expand(numerator) if numerator.is_Add else numerator, assumptions
+
+
+def divides_by_unknowns(expr: sympy.Expr, unknowns: set[sympy.Symbol], seen: set) -> bool:
+    """Whether an unknown is in a denominator (a negative power) somewhere in ``expr``; a
+    subexpression shared by many terms is looked at once (``seen``)."""
+    if expr.is_Atom or expr in seen:
+        return False
+    seen.add(expr)
+    if expr.is_Pow and expr.exp.is_negative and any(s in unknowns for s in expr.base.free_symbols):
+        return True
+    return any(divides_by_unknowns(a, unknowns, seen) for a in expr.args)
 
 
 def at_state(expr: sympy.Expr, state: dict[sympy.Symbol, sympy.Expr]) -> sympy.Expr:
