@@ -17,7 +17,6 @@ from .derivation import DEFAULT_BUDGET, Key, derive_file, too_large
 from .feedback import Feedback, explain, explain_answer, show
 from .feedback.written import decimals_of, named_as, written_as
 from .field import Resample
-from .key import OWN_WRONG, compare_diagrams, judge_against_key, key_report
 from .mechanics import Mechanics
 from .mechanics.interactions import third_law_mismatches
 from .results import (
@@ -127,6 +126,8 @@ def _check_scene(result: FileResult, judge: Judge, key: Key | None) -> None:
         _equations_determine(result, judge, verdicts)
     answers = _judge_answers(result, judge, verdicts)
     if key is not None:  # the errors so far are parts' (an equation, a force): the rest counts
+        from .key import compare_diagrams, judge_against_key, key_report  # with a key only
+
         comparison = compare_diagrams(judge, key.judge)
         # kept at once: if the budget runs out judging by the key, the diagram still counts
         result.key = key_report(key, comparison)
@@ -147,7 +148,7 @@ def _judge_equations(result: FileResult, judge: Judge, key: Key | None) -> list[
         # against a key, a wrong equation is explained by the key's physics; its own
         # diagnosis is made only if the key cannot judge it (key.compare)
         own = key is None or v.verdict != "wrong"
-        fb = _feedback_for(v, judge, verdicts) if own else OWN_WRONG
+        fb = _feedback_for(v, judge, verdicts) if own else _own_wrong()
         sides = (v.parsed.lhs, v.parsed.rhs) if v.parsed.lhs is not None else None
         line, text = v.parsed.source.line, v.parsed.text
         result.equations.append(
@@ -167,6 +168,12 @@ def _judge_equations(result: FileResult, judge: Judge, key: Key | None) -> list[
         if v.parsed.error is not None:
             result.errors.append(v.parsed.error)
     return verdicts
+
+
+def _own_wrong() -> Feedback:
+    from .key import OWN_WRONG  # with a key only
+
+    return OWN_WRONG
 
 
 def _scene_findings(judge: Judge) -> list[Problem]:

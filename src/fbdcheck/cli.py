@@ -7,7 +7,7 @@ could not be checked; 3 an internal error (a bug; ``--debug`` shows it).
 from __future__ import annotations
 
 import sys
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from contextlib import contextmanager
 from typing import TYPE_CHECKING, TextIO, TypedDict
 
@@ -216,7 +216,7 @@ def _feedback_levels() -> tuple[str, ...]:
     return LEVELS
 
 
-def _reporters() -> dict:
+def _reporters() -> Mapping:
     from .report import REPORTERS
 
     return REPORTERS

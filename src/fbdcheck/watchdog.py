@@ -15,16 +15,16 @@ reused from file to file while it behaves.
 
 from __future__ import annotations
 
-import multiprocessing
 from collections.abc import Callable, Iterable, Iterator
-from multiprocessing.connection import Connection
-from multiprocessing.process import BaseProcess
 from typing import TYPE_CHECKING, Any
 
 from .deadline import has_alarm, has_fork
 
-if TYPE_CHECKING:  # ForkContext does not exist on Windows
+if TYPE_CHECKING:  # ForkContext does not exist on Windows; multiprocessing is loaded only
+    # where a worker is needed (no alarm), not on every start-up
+    from multiprocessing.connection import Connection
     from multiprocessing.context import ForkContext, SpawnContext
+    from multiprocessing.process import BaseProcess
 
 GRACE = 2.0
 """Seconds a worker may run past the budget (to finish its report) before it is killed."""
@@ -58,6 +58,8 @@ class Watchdog:
     """Runs picklable calls in one worker process, killing it at a call's hard limit."""
 
     def __init__(self) -> None:
+        import multiprocessing
+
         get_context = multiprocessing.get_context
         self.context: ForkContext | SpawnContext = (
             get_context("fork") if has_fork() else get_context("spawn")

@@ -2,23 +2,38 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterator, Mapping
+from importlib import import_module
 from typing import TextIO
 
 from ..results import FileResult
-from .html import render_html
-from .jsondoc import render_json
-from .markdown import render_markdown
-from .text import render_text
 
 Reporter = Callable[[list[FileResult], TextIO], None]
 
-REPORTERS: dict[str, Reporter] = {
-    "text": render_text,
-    "json": render_json,
-    "markdown": render_markdown,
-    "html": render_html,
+_WHERE = {  # format -> (module of this package, its renderer)
+    "text": ("text", "render_text"),
+    "json": ("jsondoc", "render_json"),
+    "markdown": ("markdown", "render_markdown"),
+    "html": ("html", "render_html"),
 }
+
+
+class _Reporters(Mapping[str, Reporter]):
+    """The reporters by name, each module imported when its format is asked for (a text
+    report does not load the HTML one's XML and MathML machinery)."""
+
+    def __getitem__(self, name: str) -> Reporter:
+        module, function = _WHERE[name]
+        return getattr(import_module(f"{__name__}.{module}"), function)
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(_WHERE)
+
+    def __len__(self) -> int:
+        return len(_WHERE)
+
+
+REPORTERS: Mapping[str, Reporter] = _Reporters()
 
 
 def reporters_help() -> str:
