@@ -23,6 +23,7 @@ False
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Sequence
 from itertools import permutations
 
@@ -42,8 +43,9 @@ class Converter:
 
     def __init__(self, exprs: Sequence[sympy.Expr]):
         self.keys: dict[Key, int] = {}
+        seen: set = set()
         for e in exprs:
-            self._collect(e)
+            self._collect(e, seen)
         names = [f"g{i}" for i in range(len(self.keys))] or ["g0"]
         self.ring, *self.gens = ring(names, QQ)
         self.memo: dict[sympy.Expr, PolyElement] = {}
@@ -56,19 +58,20 @@ class Converter:
             self.keys[key] = len(self.keys)
         return self.keys[key]
 
-    def _collect(self, e: sympy.Expr) -> None:
+    def _collect(self, e: sympy.Expr, seen: set) -> None:
         """Register every generator ``e`` needs (the same walk as :meth:`convert`)."""
-        for kind, key, _ in self._leaves(e):
+        for kind, key, _ in self._leaves(e, seen):
             self._key((kind, key))
             if kind in PAIRS:
                 self._key((PAIRS[kind], key))
 
-    def _leaves(self, e: sympy.Expr):
-        if e.is_Rational:
+    def _leaves(self, e: sympy.Expr, seen: set):
+        if e.is_Rational or e in seen:  # a shared subexpression: its generators are known
             return
+        seen.add(e)
         if e.is_Add or e.is_Mul:
             for a in e.args:
-                yield from self._leaves(a)
+                yield from self._leaves(a, seen)
         elif e.is_Pow and e.exp.is_Integer:
             base = e.base
             if base.is_Symbol or base is sympy.pi:
@@ -77,7 +80,7 @@ class Converter:
                 if e.exp < 0:
                     yield "opaque", base, None  # 1/(a + b): a generator of its own
                 else:
-                    yield from self._leaves(base)
+                    yield from self._leaves(base, seen)
         elif e is sympy.I:
             yield "i", None, None
         elif e.is_Symbol or e is sympy.pi:
@@ -93,6 +96,7 @@ class Converter:
             yield "opaque", e, None
 
     @staticmethod
+    @functools.cache
     def _angle(f: sympy.Expr) -> list[tuple[sympy.Rational, sympy.Expr]] | None:
         """The argument as (rational coefficient, monomial) pairs; None if it is not a sum of
         those, holds a function of its own (a function of a function is opaque), or a
