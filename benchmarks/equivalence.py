@@ -12,6 +12,9 @@ the same time limit, in this one process.
 "wrong" counts decisive verdicts that contradict the label (a correct equation
 rejected or a wrong one accepted); "undecided" counts honest non-answers.
 
+Then every shipped problem's file checked whole in ``exact`` and in ``proof`` mode,
+side by side (``proof`` certifies each correct equation symbolically).
+
 Then large pairs: a correct equation of ``rod-pinned`` padded with terms that vanish
 identically (m^a·L^b·θ'^c·(sin²θ + cos²θ − 1)), from 100 to 10,000 operations, and the
 same with one stray term: the ``exact`` check of each against one evaluation of it in
@@ -167,6 +170,27 @@ def large_pairs(sizes: tuple[int, ...] = (100, 1000, 10_000)) -> list[dict]:
     return rows
 
 
+def shipped_proofs() -> list[dict]:
+    """Each shipped file in exact and in proof mode: seconds, undecided, the ratio."""
+    from sympy.core.cache import clear_cache
+
+    from fbdcheck.check import check_file
+
+    rows = []
+    for path in sorted((HERE.parent / "problems").glob("*.yaml")):
+        row: dict = {"problem": path.stem}
+        for mode in ("exact", "proof"):
+            clear_cache()
+            started = time.perf_counter()
+            result = check_file(path, mode=mode, time_limit=30)
+            row[f"{mode}_s"] = round(time.perf_counter() - started, 4)
+            row[f"{mode}_status"] = result.status
+            row[f"{mode}_undecided"] = sum(e.verdict == "undecided" for e in result.equations)
+        row["ratio"] = round(row["proof_s"] / row["exact_s"], 2)
+        rows.append(row)
+    return rows
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true", help="print one JSON object")
@@ -176,9 +200,10 @@ def main() -> None:
     cases = json.loads(CASES.read_text())[:: args.every]
     results = run(cases, args.time_limit)
     table = summary(results)
-    large = large_pairs((100, 1000) if args.every > 1 else (100, 1000, 10_000))
+    large = large_pairs((100, 1000) if args.every > 10 else (100, 1000, 10_000))
+    shipped = shipped_proofs()
     if args.json:
-        print(json.dumps({"modes": table, "large": large}, indent=2))
+        print(json.dumps({"modes": table, "shipped": shipped, "large": large}, indent=2))
         return
     print(f"{len(cases)} cases ({sum(c['truth'] == 'correct' for c in cases)} correct equations)")
     print(
@@ -199,7 +224,18 @@ def main() -> None:
                     f"  #{case['id']} {case['scene']} [{case['kind']}] {case['equation']} "
                     f"(truth {case['truth']}, said {label})"
                 )
-    print(f"\n{'operations':>10} {'truth':>8} {'said':>8} {'exact ms':>9} {'field ms':>9} {'× field':>8}")
+    print(f"\n{'problem':<32} {'exact s':>8} {'proof s':>8} {'undecided':>9} {'× exact':>8}")
+    for r in shipped:
+        print(
+            f"{r['problem']:<32} {r['exact_s']:>8.3f} {r['proof_s']:>8.3f}"
+            f" {r['proof_undecided']:>9} {r['ratio']:>8.2f}"
+        )
+    total = sum(r["proof_s"] for r in shipped) / sum(r["exact_s"] for r in shipped)
+    print(f"{'all':<32} {'':>8} {'':>8} {'':>9} {total:>8.2f}")
+    print(
+        f"\n{'operations':>10} {'truth':>8} {'said':>8} {'exact ms':>9} {'field ms':>9}"
+        f" {'× field':>8}"
+    )
     for r in large:
         print(
             f"{r['operations']:>10} {r['truth']:>8} {r['said']:>8} {r['exact_ms']:>9.2f}"

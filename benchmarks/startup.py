@@ -1,9 +1,10 @@
-"""Wall time of `fbdcheck FILE` on shipped problems, against `import sympy` in the same run.
+"""Wall time of `fbdcheck FILE` on every shipped problem, against `import sympy` in the same run.
 
-    python benchmarks/startup.py [--repeat N] [--json]
+    python benchmarks/startup.py [--repeat N] [--only NAME ...] [--json]
 
 Runs are interleaved (baseline, then each problem, repeated) so that a noisy
-machine slows them alike; the figures that matter are the ratios.
+machine slows them alike; the figures that matter are the ratios, each against its
+target: a planar problem within 1.3× `import sympy`, a 3D one within 1.5×.
 """
 
 from __future__ import annotations
@@ -17,7 +18,16 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-PROBLEMS = ["rolling-disk-icr", "ladder-icr", "unbalanced-wheel"]
+TARGETS = {2: 1.3, 3: 1.5}  # the ratio to `import sympy` a planar (2) or 3D (3) check keeps to
+
+
+def dimension(path: Path) -> int:
+    """2 for a planar problem, 3 for a spatial one (as fbdcheck reads it)."""
+    from fbdcheck.derivation import derive_file
+
+    _, judge = derive_file(path, 60, "0", "exact")
+    assert judge is not None, path
+    return judge.mech.model.dimension
 
 
 def wall(cmd: list[str]) -> float:
@@ -29,36 +39,40 @@ def wall(cmd: list[str]) -> float:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=7)
+    parser.add_argument("--only", nargs="*", metavar="NAME", help="these shipped problems")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
+    paths = sorted((ROOT / "problems").glob("*.yaml"))
+    if args.only:
+        paths = [p for p in paths if p.stem in args.only]
+    dimensions = {f"fbdcheck {p.stem}": dimension(p) for p in paths}
     commands = {"import sympy (baseline)": [sys.executable, "-c", "import sympy"]}
-    for name in PROBLEMS:
-        commands[f"fbdcheck {name}"] = [
-            sys.executable,
-            "-m",
-            "fbdcheck",
-            str(ROOT / "problems" / f"{name}.yaml"),
-        ]
+    for path in paths:
+        commands[f"fbdcheck {path.stem}"] = [sys.executable, "-m", "fbdcheck", str(path)]
     times: dict[str, list[float]] = {name: [] for name in commands}
     for _ in range(args.repeat):
         for name, cmd in commands.items():
             times[name].append(wall(cmd))
     medians = {name: statistics.median(t) for name, t in times.items()}
     base = medians["import sympy (baseline)"]
+    report = {
+        name: {
+            "median_s": round(m, 4),
+            "ratio": round(m / base, 2),
+            "dimension": dimensions.get(name),
+            "target": TARGETS.get(dimensions.get(name, 0)),
+        }
+        for name, m in medians.items()
+    }
     if args.json:
-        print(
-            json.dumps(
-                {
-                    n: {"median_s": round(m, 4), "ratio": round(m / base, 2)}
-                    for n, m in medians.items()
-                },
-                indent=2,
-            )
-        )
+        print(json.dumps(report, indent=2))
         return
-    print(f"{'command':<34} {'median s':>9} {'ratio':>7}")
-    for name, m in medians.items():
-        print(f"{name:<34} {m:>9.3f} {m / base:>7.2f}")
+    print(f"{'command':<40} {'':>3} {'median s':>9} {'ratio':>7} {'target':>7}")
+    for name, r in report.items():
+        kind = {2: "2D", 3: "3D"}.get(r["dimension"], "")
+        target = "" if r["target"] is None else f"{r['target']:.1f}"
+        over = " over" if r["target"] is not None and r["ratio"] > r["target"] else ""
+        print(f"{name:<40} {kind:>3} {r['median_s']:>9.3f} {r['ratio']:>7.2f} {target:>7}{over}")
 
 
 if __name__ == "__main__":
