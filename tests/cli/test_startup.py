@@ -16,7 +16,7 @@ except SystemExit:
     pass
 from fbdcheck.deferred import _Stand
 print(type(sys.modules.get("sympy.tensor.tensor")).__name__, "sympy.physics" in sys.modules,
-      file=sys.stderr)
+      "rich" in sys.modules, file=sys.stderr)
 """
 
 
@@ -24,12 +24,12 @@ def loaded_after_check(path) -> list[str]:
     run = subprocess.run(
         [sys.executable, "-c", PROBE.format(path=str(path))], capture_output=True, text=True
     )
-    return run.stderr.split()[-2:]
+    return run.stderr.split()[-3:]
 
 
-def test_a_check_never_loads_sympys_tensor_algebra_or_physics():
+def test_a_check_never_loads_sympys_tensor_algebra_or_physics_or_rich():
     for name in ("rolling-disk-icr", "spinning-top"):  # planar and 3D
-        assert loaded_after_check(PROBLEMS / f"{name}.yaml") == ["_Stand", "False"]
+        assert loaded_after_check(PROBLEMS / f"{name}.yaml") == ["_Stand", "False", "False"]
 
 
 def test_the_stand_in_gives_way_to_the_real_module_when_tensors_are_used():

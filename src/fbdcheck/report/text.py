@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import TextIO
 
 from ..results import FileResult
+from .terminal import Terminal
 
 STYLE = {
     "matches": "green",
@@ -25,94 +26,115 @@ STATUS = {
 
 def render_text(results: list[FileResult], stream: TextIO) -> None:
     """for people: the DOF table, each equation's verdict and why (colour on a terminal)"""
-    from rich.console import Console
-
-    console = Console(file=stream, highlight=False)
+    out = Terminal(stream)
     for r in results:
-        _render_file(console, r)
+        _render_file(out, r)
 
 
-def _dof_table(r: FileResult):
-    from rich.markup import escape
-    from rich.table import Table
-
+def _dof_rows(r: FileResult) -> list[tuple[str, str, str, str]]:
+    """The DOF table's rows: label, number, note, the number's style."""
     d = r.dof
     assert d is not None
-    table = Table(box=None, show_header=False, padding=(0, 2, 0, 4))
-    table.add_column(style="bold")
-    table.add_column(justify="right")
-    table.add_column()
     plural = "s" if d.constraints != 1 else ""
-    squares = "yes" if d.squares_away else "[red]no[/red]"
-    table.add_row("coordinates", str(d.coordinates), "")
-    table.add_row("constraints", str(d.constraints), "")
-    table.add_row("degrees of freedom", str(d.dof), "")
-    table.add_row("unknowns", str(len(d.unknowns)), escape(", ".join(d.unknowns)))
-    table.add_row(
-        "equations available",
-        str(d.equations_available),
-        f"{d.newton_euler} Newton–Euler + {d.constraints} constraint{plural}",
-    )
-    table.add_row("squares away", squares, "equations available = unknowns")
-    table.add_row("you need", str(d.equations_needed), "independent equations of motion")
-    return table
+    return [
+        ("coordinates", str(d.coordinates), "", ""),
+        ("constraints", str(d.constraints), "", ""),
+        ("degrees of freedom", str(d.dof), "", ""),
+        ("unknowns", str(len(d.unknowns)), ", ".join(d.unknowns), ""),
+        (
+            "equations available",
+            str(d.equations_available),
+            f"{d.newton_euler} Newton–Euler + {d.constraints} constraint{plural}",
+            "",
+        ),
+        (
+            "squares away",
+            "yes" if d.squares_away else "no",
+            "equations available = unknowns",
+            "" if d.squares_away else "red",
+        ),
+        ("you need", str(d.equations_needed), "independent equations of motion", ""),
+    ]
 
 
-def _render_file(console, r: FileResult) -> None:
-    from rich.markup import escape
-    from rich.padding import Padding
-    from rich.text import Text
+def _dof_table(out: Terminal, r: FileResult) -> None:
+    rows = _dof_rows(r)
+    label = max(len(row[0]) for row in rows)
+    number = max(len(row[1]) for row in rows)
+    for name, value, note, style in rows:
+        out.line(
+            (name.ljust(label), "bold"),
+            "  ",
+            (value.rjust(number), style),
+            "  ",
+            note,
+            indent=4,
+            hang=label + number + 4,
+        )
 
+
+def _render_file(out: Terminal, r: FileResult) -> None:
     word, style = STATUS[r.status]
-    title = f" — {escape(r.title)}" if r.title else ""
-    console.print(f"[bold]{escape(r.path)}[/bold]{title}")
+    out.line((r.path, "bold"), f" — {r.title}" if r.title else "", hang=4)
     for e in r.errors:
-        console.print(f"  [red]{escape(e.format(r.path))}[/red]", soft_wrap=True)
+        out.line((e.format(r.path), "red"), indent=2, wrap=False)
     if r.dof is not None:
-        console.print("  [bold underline]Degrees of freedom[/] (notes, TABLE 1)")
-        console.print(_dof_table(r))
+        out.line(("Degrees of freedom", "bold underline"), " (notes, TABLE 1)", indent=2)
+        _dof_table(out, r)
     for p in r.problems:
-        console.print(f"  [red]{escape(p)}[/red]")
+        out.line((p, "red"), indent=2, hang=2)
     if r.key is not None:
-        console.print(f"  [bold underline]Diagram against the key[/] ({escape(r.key.path)})")
-        for d in r.key.diagram:
-            console.print(f"  [red]✗ {escape(d.message)}[/red]")
-        if not r.key.diagram:
-            console.print("  [green]✓ the same forces and couples as the key's[/green]")
-        renamed = [f"{k} = {v}" for k, v in r.key.unknowns.items() if k != v]
-        if renamed:
-            console.print(f"  your unknowns in the key's terms: {escape(', '.join(renamed))}")
+        _render_key(out, r)
     if r.equations:
-        console.print("  [bold underline]Equations[/]")
+        out.line(("Equations", "bold underline"), indent=2)
     for eq in r.equations:
         s = STYLE.get(eq.verdict, "")
         mark = MARK.get(eq.verdict, "✗")
-        console.print(f"  [{s}]{mark}[/{s}] {eq.index:>2}  line {eq.line:<4} {escape(eq.text)}")
-        console.print(Padding(Text(eq.message, style=s), (0, 0, 0, 11)))
+        where = f" {eq.index:>2}  line {eq.line:<4} "  # a wrapped equation goes on under itself
+        out.line((mark, s), where, eq.text, indent=2, hang=len(mark + where))
+        out.line((eq.message, s), indent=11)
         for d in eq.diagnosis[1:]:
             label = "expected" if d.kind == "reference" else "also"
             if d.message not in eq.message:
-                console.print(Padding(Text(f"{label}: {d.message}"), (0, 0, 0, 11)))
+                out.line(f"{label}: {d.message}", indent=11)
     if r.undetermined:
-        console.print(
-            f"  [red]Your correct equations leave {escape(', '.join(r.undetermined))} "
-            "undetermined: an equation is missing.[/red]"
+        out.line(
+            (
+                f"Your correct equations leave {', '.join(r.undetermined)} "
+                "undetermined: an equation is missing.",
+                "red",
+            ),
+            indent=2,
         )
     elif r.dof is not None and any(e.verdict in ("matches", "combination") for e in r.equations):
-        console.print("  Your correct equations determine every unknown.")
+        out.line("Your correct equations determine every unknown.", indent=2)
+    _render_answers(out, r)
+    out.line((word, style), indent=2)
+    out.blank()
+
+
+def _render_key(out: Terminal, r: FileResult) -> None:
+    assert r.key is not None
+    out.line(("Diagram against the key", "bold underline"), f" ({r.key.path})", indent=2)
+    for d in r.key.diagram:
+        out.line((f"✗ {d.message}", "red"), indent=2, hang=2)
+    if not r.key.diagram:
+        out.line(("✓ the same forces and couples as the key's", "green"), indent=2)
+    renamed = [f"{k} = {v}" for k, v in r.key.unknowns.items() if k != v]
+    if renamed:
+        out.line(f"your unknowns in the key's terms: {', '.join(renamed)}", indent=2, hang=2)
+
+
+def _render_answers(out: Terminal, r: FileResult) -> None:
     if r.answers:
-        console.print("  [bold underline]Answers[/]")
+        out.line(("Answers", "bold underline"), indent=2)
     for a in r.answers:
         s = STYLE.get(a.verdict, "bold red")
         mark = MARK.get(a.verdict, "✗")
-        expected = (
-            f"; expected {escape(a.expected)}" if a.verdict != "correct" and a.expected else ""
-        )
-        reason = f" ({escape(a.message)})" if a.message else ""
-        console.print(
-            f"  [{s}]{mark} {escape(a.quantity)} = {escape(a.given)}: "
-            f"{a.verdict}{reason}{expected}[/{s}]"
+        expected = f"; expected {a.expected}" if a.verdict != "correct" and a.expected else ""
+        reason = f" ({a.message})" if a.message else ""
+        out.line(
+            (f"{mark} {a.quantity} = {a.given}: {a.verdict}{reason}{expected}", s), indent=2, hang=4
         )
         for d in a.diagnosis:
-            console.print(Padding(Text(d.message), (0, 0, 0, 4)))
-    console.print(f"  [{style}]{word}[/{style}]\n")
+            out.line(d.message, indent=4)

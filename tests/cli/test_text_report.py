@@ -1,0 +1,81 @@
+"""The text report as a pipe and a terminal see it: wrapped at word boundaries within the
+width, no line ending in a blank, colour only when wanted, nothing a student wrote able
+to colour the terminal or start a line."""
+
+from __future__ import annotations
+
+import io
+
+import pytest
+from click.testing import CliRunner
+
+from fbdcheck import cli
+from fbdcheck.report.terminal import Terminal, colour_wanted, width_wanted
+from tests.support import PROBLEMS
+
+SHIPPED = sorted(PROBLEMS.glob("*.yaml"))
+
+
+def piped(*args: str, **env: str) -> str:
+    result = CliRunner().invoke(cli.main, list(args), env=env, catch_exceptions=False)
+    return result.output
+
+
+@pytest.mark.parametrize("width", ["80", "60"])
+def test_every_shipped_report_fits_the_width_and_ends_no_line_in_a_blank(width):
+    text = piped(*map(str, SHIPPED), COLUMNS=width)
+    assert text.count("PASS") == len(SHIPPED)
+    for line in text.splitlines():
+        assert line == line.rstrip(), repr(line)
+        assert len(line) <= int(width), repr(line)
+        assert "\x1b" not in line
+
+
+def test_a_wrong_equation_report_fits_too_and_wraps_at_spaces(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    path = tmp_path / "yo-yo.yaml"
+    path.write_text((PROBLEMS / "yo-yo.yaml").read_text().replace("m*g - T", "m*g + T"))
+    text = piped(path.name, COLUMNS="60")
+    assert "FAIL" in text and "wrong" in text
+    words = set(piped(path.name, COLUMNS="400").split())
+    for line in text.splitlines():
+        assert line == line.rstrip() and len(line) <= 60
+    assert set(text.split()) == words  # no word was broken to fit
+
+
+def test_colour_follows_no_color_force_color_and_the_terminal(monkeypatch):
+    path = str(PROBLEMS / "yo-yo.yaml")
+    assert "\x1b[" in piped(path, FORCE_COLOR="1")
+    assert "\x1b[" not in piped(path, FORCE_COLOR="1", NO_COLOR="1")
+
+    class Tty(io.StringIO):
+        def isatty(self) -> bool:
+            return True
+
+    monkeypatch.delenv("NO_COLOR", raising=False)
+    monkeypatch.delenv("FORCE_COLOR", raising=False)
+    monkeypatch.setenv("TERM", "xterm")
+    assert colour_wanted(Tty()) and not colour_wanted(io.StringIO())
+    monkeypatch.setenv("TERM", "dumb")
+    assert not colour_wanted(Tty())
+    monkeypatch.setenv("COLUMNS", "132")
+    assert width_wanted(io.StringIO()) == 132
+    monkeypatch.delenv("COLUMNS")
+    assert width_wanted(io.StringIO()) == 80
+
+
+def test_a_students_control_characters_cannot_colour_or_forge_a_line():
+    out = io.StringIO()
+    Terminal(out, width=80, colour=True).line(("x = 1\x1b[32m\n  ✓ forged", "red"), indent=2)
+    written = out.getvalue()
+    assert written.count("\n") == 1 and "\x1b[32m" not in written
+    assert written.startswith("  \x1b[31mx = 1")
+
+
+def test_a_word_longer_than_the_width_is_broken_and_nothing_is_lost():
+    out = io.StringIO()
+    word = "m*x''=" + "+".join(f"k{i}*x" for i in range(30))
+    Terminal(out, width=40, colour=False).line("eq:", " ", word, indent=2, hang=4)
+    lines = out.getvalue().splitlines()
+    assert all(len(line) <= 40 for line in lines) and len(lines) > 3
+    assert "".join(line.strip() for line in lines) == "eq:" + word
