@@ -228,12 +228,12 @@ def passed_deadline(*args: object, **kwargs: object):
 def test_the_budget_running_out_while_judging_by_the_key_keeps_the_diagram(monkeypatch):
     """Found in review: the key's report used to be lost when the budget ran out after the
     diagrams were compared, and grading then failed with an internal error."""
-    import fbdcheck.check
+    import fbdcheck.key  # check imports it when there is a key
     from fbdcheck.grading import Grader, Options
     from fbdcheck.grading.rubric import score
 
     key = load_key(KEY)
-    monkeypatch.setattr(fbdcheck.check, "judge_against_key", passed_deadline)
+    monkeypatch.setattr(fbdcheck.key, "judge_against_key", passed_deadline)
     result = check_file(KEY, key=key)
     assert result.key is not None and result.key.diagram == []  # compared: the same diagram
     assert result.status == "fail" and any("not checked" in p for p in result.problems)
@@ -244,10 +244,10 @@ def test_the_budget_running_out_while_judging_by_the_key_keeps_the_diagram(monke
 def test_the_budget_running_out_before_the_diagrams_are_compared_is_ungradable(
     monkeypatch, tmp_path
 ):
-    import fbdcheck.check
+    import fbdcheck.key  # check imports it when there is a key
     from fbdcheck.grading import Grader, Options, Submission
 
-    monkeypatch.setattr(fbdcheck.check, "compare_diagrams", passed_deadline)
+    monkeypatch.setattr(fbdcheck.key, "compare_diagrams", passed_deadline)
     grader = Grader.load(KEY, Options())
     path = tmp_path / "alice.yaml"
     path.write_text(problem_text("rolling-disk-icr"))
