@@ -207,8 +207,8 @@ def generate() -> tuple[list[dict], list[dict]]:
     sources = scene_sources()
     for name, text in sources.items():
         judge = load_judge(text)
-        if judge.mech.reduction.implicit:
-            continue
+        if judge.mech.reduction.implicit or not judge.mech.reduction.free_positions:
+            continue  # (statics has no coordinate for the constructions below to use)
         given = sorted(judge.mech.model.given)[0]
         q = judge.mech.reduction.free_positions[0]
         equations = [tuple(part.strip() for part in e.split("=", 1)) for e in equations_of(text)]

@@ -196,7 +196,14 @@ def _scene_findings(judge: Judge) -> list[Problem]:
     except Resample:
         return [*found, UNDEFINED]
     names = ", ".join(map(str, not_fixed))
-    if singular:
+    if mech.model.scene.members:
+        mech.dof.zero_force = within(step, "finding zero-force members", [], _zero_force, judge)
+    if not_fixed and mech.dof.statics and not singular:  # statically indeterminate: no mistake
+        mech.dof.indeterminate = [str(u) for u in not_fixed]
+        mech.dof.equations_needed = within(
+            step, "solving the reference", mech.dof.equations_needed, judge.reference_rank
+        )
+    elif singular:
         found.append(
             Problem(
                 f"at the given instant the equations lose rank: {names} cannot be determined "
@@ -215,6 +222,16 @@ def _scene_findings(judge: Judge) -> list[Problem]:
     return found
 
 
+def _zero_force(judge: Judge) -> list[str]:
+    """The members whose force equilibrium makes zero (each force a declared unknown)."""
+    unknowns = {str(u): u for u in judge.mech.unknowns}
+    return [
+        m.name.text
+        for m in judge.mech.model.scene.members
+        if m.force.text in unknowns and judge.implied_zero(unknowns[m.force.text])
+    ]
+
+
 def _equations_determine(result: FileResult, judge: Judge, verdicts: list[EquationVerdict]) -> None:
     """Which unknowns the student's equations leave undetermined."""
     step = judge.time_limit
@@ -228,6 +245,30 @@ def _equations_determine(result: FileResult, judge: Judge, verdicts: list[Equati
         late = f"which unknowns your equations determine took over {step:g} s"
         result.problems.append(Problem(late, ProblemKind.INCOMPLETE))
     result.undetermined = [str(u) for u in free or []]
+    if result.dof is not None and result.dof.indeterminate:
+        _indeterminate(result, judge, verdicts)
+
+
+def _indeterminate(result: FileResult, judge: Judge, verdicts: list[EquationVerdict]) -> None:
+    """A statically indeterminate scene: what equilibrium leaves free is no mistake, but
+    every independent equilibrium equation must be among the student's."""
+    assert result.dof is not None
+    free = set(result.dof.indeterminate)
+    result.undetermined = [u for u in result.undetermined if u not in free]
+    left_out = within(judge.time_limit, "solving your equations", [], judge.left_out, verdicts)
+    if left_out and not result.undetermined:
+        labels = [judge.mech.reference[i].label for i in left_out]
+        result.problems.append(
+            Problem(
+                "an equilibrium equation is missing: your correct equations do not include "
+                f"what {_listing(labels)} says",
+                ProblemKind.MISSING,
+            )
+        )
+
+
+def _listing(labels: list[str]) -> str:
+    return labels[0] if len(labels) == 1 else ", ".join(labels[:-1]) + " or " + labels[-1]
 
 
 def _judge_answers(

@@ -28,6 +28,7 @@ class ProblemKind(enum.Enum):
     PHYSICS = "physics"  # the scene contradicts itself (third law, a contact)
     UNDEFINED = "undefined"  # no sample point where the scene is defined
     INCOMPLETE = "incomplete"  # a step ran out of time: not done
+    MISSING = "missing"  # statics, indeterminate: an independent equation left out
 
 
 class Problem(str):

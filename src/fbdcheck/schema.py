@@ -24,12 +24,14 @@ from .scene import (
     CONTACT_KEYS,
     CONTACT_KINDS,
     COUPLE_KEYS,
+    DISTRIBUTED_KEYS,
     FEEDBACK_KEYS,
     FORCE_KEYS,
     FRAME_KEYS,
     FRICTION_KEYS,
     GIVEN_KEYS,
     LINT_KEYS,
+    MEMBER_KEYS,
     RUBRIC_KEYS,
     SPRING_KEYS,
     TOP_LEVEL_KEYS,
@@ -191,9 +193,9 @@ def bodies_schema() -> dict:
             "angle": documented(EXPR, "bodies/angle"),
             "frame": documented(NAME, "bodies/frame"),
             "about": documented(NAME, "bodies/about"),
+            "particle": documented({"type": "boolean"}, "bodies/particle"),
         },
-        ["mass", "center"],
-    )
+    )  # mass and center are required with coordinates: (structure), not in statics
     return named(body, "bodies")
 
 
@@ -210,6 +212,16 @@ def forces_schema() -> dict:
         ["mu", "normal", "slip"],
         "forces/friction",
     )
+    distributed = keyed(
+        DISTRIBUTED_KEYS,
+        {
+            "from": documented(NAME, "forces/distributed/from"),
+            "to": documented(NAME, "forces/distributed/to"),
+            "per_length": documented(vector(), "forces/distributed/per_length"),
+        },
+        ["from", "to", "per_length"],
+        "forces/distributed",
+    )
     force = keyed(
         FORCE_KEYS,
         {
@@ -218,6 +230,7 @@ def forces_schema() -> dict:
             "at": documented(ENDS, "forces/at"),
             "vector": vector("forces/vector"),
             "friction": friction,
+            "distributed": distributed,
         },
     )
     return named(force, "forces")
@@ -248,6 +261,21 @@ def springs_schema() -> dict:
         },
     )
     return named(spring, "springs")
+
+
+@section("members")
+def members_schema() -> dict:
+    """Two-force members: the two bodies they pin together, the pins, the axial force."""
+    member = keyed(
+        MEMBER_KEYS,
+        {
+            "between": documented(NAMES, "members/between"),
+            "at": documented(NAMES, "members/at"),
+            "force": documented(EXPR, "members/force"),
+        },
+        ["between", "force"],
+    )
+    return named(member, "members")
 
 
 @section("contacts")
@@ -328,6 +356,10 @@ def structure() -> dict:
         "properties": {name: SECTION_SCHEMAS[name]() for name in TOP_LEVEL_KEYS},
         "required": ["bodies"],
         "additionalProperties": False,
+        "if": {"required": ["coordinates"]},  # dynamics: every body has a mass and a centre
+        "then": {
+            "properties": {"bodies": {"additionalProperties": {"required": ["mass", "center"]}}}
+        },
     }
 
 

@@ -110,6 +110,30 @@ HAND_DERIVED = {
         "wheel: forces along y",
         "wheel: moments about P",
     ],
+    # statics (issue 17), derived by hand in the problem files' comments
+    "beam-linear-load": ["beam: forces along x", "beam: forces along y", "beam: moments about A"],
+    "crate-tipping": ["crate: forces along x", "crate: forces along y", "crate: moments about K"],
+    "ladder-impending-slip": [
+        "ladder: forces along x",
+        "ladder: forces along y",
+        "ladder: moments about A",
+    ],
+    "a-frame": [
+        *(f"left: {part}" for part in ("forces along x", "forces along y", "moments about A")),
+        *(f"right: {part}" for part in ("forces along x", "forces along y", "moments about C")),
+    ],
+    "truss-joints": [f"{j}: forces along {a}" for j in "ABCD" for a in "xy"],
+    "truss-section": [
+        *["combination"] * 5,  # the whole truss, then the section: sums of joints
+        "A: forces along y",  # the section's moments about B: -4 × joint A's y equation
+        "A: forces along x",
+        "C: forces along y",
+    ],
+    "boom-3d": [
+        *(f"boom: forces along {a}" for a in "xyz"),
+        "boom: moments about O, along the body's y axis",
+        "boom: moments about O, along the body's z axis",
+    ],
 }
 
 DOF = {  # coordinates, constraints, dof, unknowns

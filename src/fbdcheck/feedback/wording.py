@@ -401,6 +401,28 @@ def moment_arm(m: Mistake, eq: ReferenceEquation, where: str) -> str:
 
 
 @diagnosis(
+    "resultant_point",
+    partial=HALF,
+    hint="where does the resultant of {subject} act? At the centroid of the load's "
+    "intensity, not halfway along it unless the load is uniform",
+)
+def resultant_point(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """A distributed load's resultant placed at the wrong point: at the middle of the
+    loaded length (right only for a uniform load) or at one of its ends. The resultant
+    of a load of intensity q(s) along a segment acts at its centroid,
+    s̄ = ∫ s·q ds / ∫ q ds: two thirds of the way towards the large end of a triangular
+    load. `beam-linear-load`, `By*L = w0*L/2*(L/2)`:
+
+    > the resultant of load acts at the centroid of the load, not at the middle of AB:
+    > its moment about A is L^2*w0/3, not L^2*w0/4
+    """
+    return (
+        f"the resultant of {m.subject} acts at the centroid of the load, not at "
+        f"{m.point}: its moment about {about(eq)} is {right(m)}, not {wrote(m)}"
+    )
+
+
+@diagnosis(
     "component",
     partial=HALF,
     hint="check the component of {subject}: which angle is it measured from?",

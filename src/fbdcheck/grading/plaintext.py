@@ -150,6 +150,8 @@ def _dof_text(dof: dict, out: Text) -> None:
         f"you need {dof['equations_needed']}",
         2,
     )
+    if dof.get("indeterminate"):
+        out.add(f"statically indeterminate: {one_line(', '.join(dof['indeterminate']))}", 2)
 
 
 def _equations_text(doc: dict, out: Text) -> None:

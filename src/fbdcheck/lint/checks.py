@@ -156,7 +156,7 @@ def physics(ctx: Context) -> Iterator[tuple[int, int, str]]:
     """The scene contradicts itself: forces drawn separately on two bodies that break
     Newton's third law, or a constraint that contradicts a declared contact."""
     for p in ctx.result.problems:
-        if p.kind not in (ProblemKind.UNITS, ProblemKind.SQUARES_AWAY):
+        if p.kind not in (ProblemKind.UNITS, ProblemKind.SQUARES_AWAY, ProblemKind.MISSING):
             yield 1, 1, p
 
 
@@ -193,6 +193,9 @@ def underdetermined(ctx: Context) -> Iterator[tuple[int, int, str]]:
     if ctx.result.undetermined and not ctx.result.errors:
         names = ", ".join(ctx.result.undetermined)
         yield section_line(ctx, "equations"), 1, f"the equations leave {names} undetermined"
+    for p in ctx.result.problems:
+        if p.kind is ProblemKind.MISSING:  # statically indeterminate: an equation left out
+            yield section_line(ctx, "equations"), 1, p
 
 
 @check("no-equations", "warning")

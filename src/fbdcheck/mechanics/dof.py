@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from .kinematics import Reduction
 from .model import Model
@@ -19,6 +19,9 @@ class DegreesOfFreedom:
     unknowns: list[str]
     newton_euler: int  # reference equations from ΣF and ΣM
     equations_needed: int  # unknowns the dynamics must fix once constraints are used
+    statics: bool = False  # no coordinates: every body in equilibrium
+    indeterminate: list[str] = field(default_factory=list)  # statics: what equilibrium leaves free
+    zero_force: list[str] = field(default_factory=list)  # members whose force equilibrium makes 0
 
     @property
     def equations_available(self) -> int:
@@ -28,6 +31,11 @@ class DegreesOfFreedom:
     def squares_away(self) -> bool:
         """The diagram has as many equations as unknowns (notes §5)."""
         return self.equations_available == len(self.unknowns)
+
+    @property
+    def kind(self) -> str:
+        """What the reference equations are called: of equilibrium or of motion."""
+        return "equilibrium" if self.statics else "Newton–Euler"
 
 
 def degrees_of_freedom(model: Model, red: Reduction, newton_euler: int) -> DegreesOfFreedom:
@@ -46,4 +54,5 @@ def degrees_of_freedom(model: Model, red: Reduction, newton_euler: int) -> Degre
         unknowns=unknowns,
         newton_euler=newton_euler,
         equations_needed=len(unknowns) - constraints,
+        statics=not model.coordinates,
     )

@@ -351,6 +351,27 @@ def lever_arms(
         written = red.reduce(cross(sub(model.points[p], eq.origin), f))
         if written != t.expr:
             yield misread("moment_arm", t, written, point=p, detail="point")
+    if t.force.spread is not None:  # a distributed load's resultant at the wrong point
+        yield from resultant_points(model, red, eq, t, misread)
+
+
+def resultant_points(
+    model: Model,
+    red: Reduction,
+    eq: ReferenceEquation,
+    t: Term,
+    misread: Callable[..., Mistake],
+) -> Iterator[Mistake]:
+    """A distributed load's resultant placed at the middle of the loaded length (right for
+    a uniform load only) or at either end of it."""
+    assert t.force is not None and t.force.spread is not None and eq.origin is not None
+    start, end = t.force.spread
+    a, b = model.points[start], model.points[end]
+    middle = tuple((p + q) / 2 for p, q in zip(a, b, strict=True))
+    for place, point in ((f"the middle of {start}{end}", middle), (start, a), (end, b)):
+        written = red.reduce(cross(sub(point, eq.origin), t.force.vector))
+        if written != t.expr:
+            yield misread("resultant_point", t, written, point=place)
 
 
 def moment_point_mistakes(

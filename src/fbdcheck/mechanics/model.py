@@ -23,8 +23,17 @@ from ..expressions import (
 )
 from ..field import identically_zero
 from ..load import InputInvalid, Scalar, SourceError
-from ..scene import CENTER, INERTIAL, FrictionSpec, Scene, VectorSpec, in_source_order
+from ..scene import (
+    CENTER,
+    INERTIAL,
+    DistributedSpec,
+    FrictionSpec,
+    Scene,
+    VectorSpec,
+    in_source_order,
+)
 from ..scene.nodes import each_part
+from .distributed import NotALoad, resultant
 from .kinematics import time_derivative, vanishes
 from .symbols import coordinate_symbol, given_symbol, unknown_symbol
 from .vectors import Vector, length, negated, rotation, scaled, squared_length, sub
@@ -41,6 +50,9 @@ __all__ = [
     "build_model",
     "locate",
 ]
+
+
+ALONG = "s"  # the distance along a distributed load, in its per_length:
 
 
 def locate(node: Scalar, offset: int, message: str) -> SourceError:
@@ -76,7 +88,8 @@ class ForceModel:
     at: str
     vector: Vector
     source: Scalar
-    kind: str = "applied"  # "applied", "reaction" (of a between:), "spring", "weight"
+    kind: str = "applied"  # "applied", "reaction" (of a between:), "spring", "member", "weight"
+    spread: tuple[str, str] | None = None  # a distributed load's resultant: the loaded segment
 
 
 @dataclass
@@ -316,6 +329,27 @@ class _SceneReader:
         d = (r.T * offset).applyfunc(constant_form)  # the centre from the pivot, in the body
         return tensor - mass * ((d.T * d)[0] * sympy.eye(3) - d * d.T)  # parallel axis
 
+    def distributed(self, name: str, spec: DistributedSpec) -> tuple[Vector | None, str | None]:
+        """A distributed load's resultant and the point it acts at (its centroid, a point
+        named ``resultant of NAME``: no declared name has a space)."""
+        taken = self.ns.given | self.ns.coordinates | self.ns.unknowns
+        if ALONG in taken:
+            message = f"{ALONG!r} is the distance along a distributed load: rename your {ALONG!r}"
+            self.errors.append(spec.node.error(message))
+            return None, None
+        q = self.vector(spec, dataclasses.replace(self.positions, given=self.ns.given | {ALONG}))
+        start, end = self.points.get(spec.start.text), self.points.get(spec.end.text)
+        if q is None or start is None or end is None:
+            return None, None
+        try:
+            total, centroid = resultant(q, given_symbol(ALONG), start, end)
+        except NotALoad as exc:
+            self.errors.append(spec.node.error(str(exc)))
+            return None, None
+        point = f"resultant of {name}"
+        self.points[point] = centroid
+        return total, point
+
     def tension(self, spring: Spring, length: sympy.Expr) -> sympy.Expr | None:
         """k·(ℓ − ℓ0) + c·ℓ' of a spring of length ℓ, or None if a part did not parse."""
         tension = sympy.Integer(0)
@@ -472,18 +506,25 @@ class _ModelBuilder(_SceneReader):
         """Applied forces (with their reactions), then springs and dampers, then weights."""
         self.forces += self._applied_forces()
         self.forces += self._spring_forces()
+        self.forces += self._member_forces()
         self.forces += self._weights()
 
     def _applied_forces(self) -> list[ForceModel]:
         """The declared forces; one ``between:`` bodies also acts, opposite, on the other."""
         out: list[ForceModel] = []
         for f in each_part(self.scene.forces, out, self.errors, self.dropped):
-            vec = self.vector(f.vector)
             body = self.scene.bodies.get(f.body.text)
-            if vec is None or body is None:
+            centre = body.center.text if body is not None else None
+            at = f.at.text if f.at is not None else centre
+            spread = None
+            if isinstance(f.vector, DistributedSpec):
+                vec, at = self.distributed(f.name.text, f.vector)
+                spread = (f.vector.start.text, f.vector.end.text)
+            else:
+                vec = self.vector(f.vector)
+            if vec is None or body is None or at is None:
                 continue
-            at = f.at.text if f.at is not None else body.center.text
-            out.append(ForceModel(f.name.text, f.body.text, at, vec, f.name))
+            out.append(ForceModel(f.name.text, f.body.text, at, vec, f.name, spread=spread))
             if f.reaction_on is not None:  # Newton's third law: equal and opposite
                 name = f"{f.name.text} (on {f.reaction_on.text})"
                 out.append(
@@ -514,6 +555,27 @@ class _ModelBuilder(_SceneReader):
                 out.append(ForceModel(other, bodies[1].text, at[1].text, far, source, "spring"))
         return out
 
+    def _member_forces(self) -> list[ForceModel]:
+        """Each two-force member pulls its two pins towards each other by its tension."""
+        out: list[ForceModel] = []
+        for member in self.scene.members:
+            bodies = [self.scene.bodies.get(b.text) for b in member.bodies]
+            if bodies[0] is None or bodies[1] is None:
+                continue
+            ends = member.at or [bodies[0].center, bodies[1].center]
+            p, q = (self.points.get(e.text) for e in ends)
+            tension = self.expr(member.force)
+            if p is None or q is None or tension is None:
+                continue
+            d = sub(q, p)
+            pull = tuple(tension * di / sympy.sqrt(squared_length(d)) for di in d)
+            name, source = f"member {member.name.text}", member.name
+            first, second = (b.text for b in member.bodies)
+            out.append(ForceModel(name, first, ends[0].text, pull, source, "member"))
+            far = f"{name} (at {second})"
+            out.append(ForceModel(far, second, ends[1].text, negated(pull), source, "member"))
+        return out
+
     def _weights(self) -> list[ForceModel]:
         """m·g at the centre of every body, if the scene has gravity."""
         if self.scene.gravity is None:
@@ -526,6 +588,7 @@ class _ModelBuilder(_SceneReader):
         return [
             ForceModel(f"weight of {name}", name, b.center, scaled(b.mass, g), b.source, "weight")
             for name, b in self.bodies.items()
+            if b.mass != 0  # a massless body (a link, a pulley, a beam in statics) has none
         ]
 
     def _initialize_couples(self) -> None:

@@ -172,6 +172,10 @@ def _dof_html(d: dict) -> list[str]:
         ("squares away", "yes" if d["squares_away"] else "no"),
         ("you need", d["equations_needed"]),
     ]
+    if d.get("indeterminate"):  # statics: what equilibrium cannot determine
+        rows.insert(-1, ("statically indeterminate", ", ".join(d["indeterminate"])))
+    if d.get("zero_force"):
+        rows.insert(-1, ("zero-force members", ", ".join(d["zero_force"])))
     body = ["<h2>Degrees of freedom (notes, TABLE 1)</h2><table>"]
     body += [f"<tr><th>{escape(k)}</th><td>{escape(v)}</td></tr>" for k, v in rows]
     body.append("</table>")

@@ -26,6 +26,9 @@ def file_document(r: FileResult) -> dict[str, Any]:
             "equations_needed": r.dof.equations_needed,
             "equations_available": r.dof.equations_available,
             "squares_away": r.dof.squares_away,
+            "statics": r.dof.statics,
+            "indeterminate": r.dof.indeterminate,
+            "zero_force": r.dof.zero_force,
         }
     return {
         "path": r.path,

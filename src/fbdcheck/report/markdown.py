@@ -93,6 +93,16 @@ def _dof_md(dof: dict) -> list[str]:
         f"| unknowns | {escape_text(', '.join(dof['unknowns']))} |",
         f"| equations available | {dof['equations_available']} |",
         f"| squares away | {'yes' if dof['squares_away'] else 'no'} |",
+        *(
+            [f"| statically indeterminate | {escape_text(', '.join(dof['indeterminate']))} |"]
+            if dof.get("indeterminate")
+            else []
+        ),
+        *(
+            [f"| zero-force members | {escape_text(', '.join(dof['zero_force']))} |"]
+            if dof.get("zero_force")
+            else []
+        ),
         f"| you need | {dof['equations_needed']} |",
         "",
     ]

@@ -36,25 +36,35 @@ def _dof_rows(r: FileResult) -> list[tuple[str, str, str, str]]:
     d = r.dof
     assert d is not None
     plural = "s" if d.constraints != 1 else ""
-    return [
-        ("coordinates", str(d.coordinates), "", ""),
-        ("constraints", str(d.constraints), "", ""),
-        ("degrees of freedom", str(d.dof), "", ""),
-        ("unknowns", str(len(d.unknowns)), ", ".join(d.unknowns), ""),
-        (
-            "equations available",
-            str(d.equations_available),
-            f"{d.newton_euler} Newton–Euler + {d.constraints} constraint{plural}",
-            "",
-        ),
-        (
-            "squares away",
-            "yes" if d.squares_away else "no",
-            "equations available = unknowns",
-            "" if d.squares_away else "red",
-        ),
-        ("you need", str(d.equations_needed), "independent equations of motion", ""),
-    ]
+    rows = (
+        []
+        if d.statics
+        else [
+            ("coordinates", str(d.coordinates), "", ""),
+            ("constraints", str(d.constraints), "", ""),
+            ("degrees of freedom", str(d.dof), "", ""),
+        ]
+    )
+    rows.append(("unknowns", str(len(d.unknowns)), ", ".join(d.unknowns), ""))
+    available = f"{d.newton_euler} {d.kind}"
+    if d.constraints or not d.statics:
+        available += f" + {d.constraints} constraint{plural}"
+    rows.append(("equations available", str(d.equations_available), available, ""))
+    if d.indeterminate:
+        free = ", ".join(d.indeterminate)
+        note = f"statically indeterminate: equilibrium cannot determine {free}"
+        rows.append(("determinate", "no", note, "yellow"))
+    elif d.statics:
+        rows.append(("determinate", "yes" if d.squares_away else "no", "equations = unknowns", ""))
+    else:
+        squares = "yes" if d.squares_away else "no"
+        note = "equations available = unknowns"
+        rows.append(("squares away", squares, note, "" if d.squares_away else "red"))
+    if d.zero_force:
+        rows.append(("zero-force members", str(len(d.zero_force)), ", ".join(d.zero_force), ""))
+    needed = "equilibrium equations" if d.statics else "equations of motion"
+    rows.append(("you need", str(d.equations_needed), f"independent {needed}", ""))
+    return rows
 
 
 def _dof_table(out: Terminal, r: FileResult) -> None:
@@ -79,7 +89,12 @@ def _render_file(out: Terminal, r: FileResult) -> None:
     for e in r.errors:
         out.line((e.format(r.path), "red"), indent=2, wrap=False)
     if r.dof is not None:
-        out.line(("Degrees of freedom", "bold underline"), " (notes, TABLE 1)", indent=2)
+        if r.dof.statics:
+            out.line(
+                ("Equilibrium", "bold underline"), " (no coordinates: every body at rest)", indent=2
+            )
+        else:
+            out.line(("Degrees of freedom", "bold underline"), " (notes, TABLE 1)", indent=2)
         _dof_table(out, r)
     for p in r.problems:
         out.line((p, "red"), indent=2, hang=2)
@@ -107,7 +122,8 @@ def _render_file(out: Terminal, r: FileResult) -> None:
             indent=2,
         )
     elif r.dof is not None and any(e.verdict in ("matches", "combination") for e in r.equations):
-        out.line("Your correct equations determine every unknown.", indent=2)
+        every = "every unknown equilibrium determines" if r.dof.indeterminate else "every unknown"
+        out.line(f"Your correct equations determine {every}.", indent=2)
     _render_answers(out, r)
     out.line((word, style), indent=2)
     out.blank()

@@ -8,7 +8,8 @@ The package: :mod:`.objects` (the scene's dataclasses), :mod:`.nodes` (YAML-shap
 primitives), :mod:`.references` (references to declared names, vectors),
 :mod:`.sections` (the table of sections and their readers, in :mod:`.meta`,
 :mod:`.declarations`, :mod:`.bodies`, :mod:`.loads`, :mod:`.contacts` and
-:mod:`.statements`) and :mod:`.checks` (checks across sections).
+:mod:`.statements`), :mod:`.equilibrium` (the bodies of a statics scene, completed) and
+:mod:`.checks` (checks across sections).
 
 >>> from fbdcheck.load import parse_yaml
 >>> scene = build_scene(parse_yaml("coordinates: {x: m}\\npoints: {C: [x, 0]}\\n"
@@ -22,6 +23,7 @@ from __future__ import annotations
 from ..load import InputInvalid, Mapping, SourceError
 from .checks import duplicate_names, within_limits
 from .contacts import CONTACT_KEYS, CONTACT_KINDS, CONTACT_KINDS_TABLE, ContactKind, KindSpec
+from .equilibrium import complete_bodies
 from .nodes import MAX_HINT_NAME, did_you_mean, finite_number, listing, size
 from .objects import (
     AXES,
@@ -32,6 +34,7 @@ from .objects import (
     Contact,
     Coordinate,
     Couple,
+    DistributedSpec,
     Force,
     Frame,
     FrictionSpec,
@@ -44,6 +47,7 @@ from .references import VECTOR_KEYS, SceneReader
 from .sections import (
     BODY_KEYS,
     COUPLE_KEYS,
+    DISTRIBUTED_KEYS,
     FEEDBACK_KEYS,
     FORCE_KEYS,
     FRAME_KEYS,
@@ -51,6 +55,7 @@ from .sections import (
     GIVEN_KEYS,
     LIMITS,
     LINT_KEYS,
+    MEMBER_KEYS,
     RUBRIC_KEYS,
     SECTION_LIMITS,
     SECTIONS,
@@ -74,6 +79,7 @@ def build_scene(root: Mapping, partial: bool = False) -> Scene:
     if reader.errors:
         raise InputInvalid(reader.errors)
     scene = read_sections(reader, root)
+    complete_bodies(reader, scene)
     duplicate_names(reader, scene)
     if reader.errors or (reader.dropped and not partial):
         raise InputInvalid(in_source_order(reader.errors + reader.dropped))
@@ -94,6 +100,7 @@ __all__ = [
     "CONTACT_KINDS",
     "CONTACT_KINDS_TABLE",
     "COUPLE_KEYS",
+    "DISTRIBUTED_KEYS",
     "FEEDBACK_KEYS",
     "FORCE_KEYS",
     "FRAME_KEYS",
@@ -103,6 +110,7 @@ __all__ = [
     "INERTIAL",
     "LIMITS",
     "LINT_KEYS",
+    "MEMBER_KEYS",
     "MAX_HINT_NAME",
     "RUBRIC_KEYS",
     "SECTIONS",
@@ -115,6 +123,7 @@ __all__ = [
     "ContactKind",
     "Coordinate",
     "Couple",
+    "DistributedSpec",
     "Force",
     "Frame",
     "FrictionSpec",

@@ -5,9 +5,9 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, cast
 
-from ..load import Mapping, Scalar, Sequence, quote
+from ..load import Mapping, Node, Scalar, Sequence, quote
 from .nodes import did_you_mean
-from .objects import Body, Scene
+from .objects import INERTIAL, Body, Scene
 from .references import SceneReader
 
 if TYPE_CHECKING:
@@ -20,21 +20,65 @@ def read_bodies(r: SceneReader, section: Section, root: Mapping, scene: Scene) -
     if node is None:
         r.error(root, "the problem has no bodies: (declare at least one body)")
         return
+    at_rest = not scene.coordinates  # statics: every body in equilibrium
     for key, spec in r.named_specs(node, section.name, section.item, section.keys, name_first=True):
+        implied: frozenset[str] = frozenset()
+        if at_rest:
+            spec, implied = equilibrium_spec(r, key, spec, scene)
+        elif (particle := spec.get("particle")) is not None and spec.get("inertia") is not None:
+            r.error(particle, f"{quote(key.text)} has inertia: so it is not a particle")
         mass = r.scalar(spec.get("mass"), "mass")
         center = r.scalar(spec.get("center"), "center")
         if mass is None and spec.get("mass") is None:
             r.error(key, f"body {quote(key.text)} has no mass:")
         if center is None and spec.get("center") is None:
             r.error(key, f"body {quote(key.text)} has no center: (the point at its centre of mass)")
-        if center is not None and not r.point_ref(center, scene, "center"):
+        unplaced = at_rest and center is not None and not center.text  # complete_bodies
+        if center is not None and not unplaced and not r.point_ref(center, scene, "center"):
             center = None
         if scene.dimension == 3:
             body = spatial_body(r, key, spec, mass, center, scene)
         else:
             body = planar_body(r, key, spec, mass, center)
         if body is not None:
+            body.implied = implied
             scene.bodies[key.text] = body
+
+
+def equilibrium_spec(
+    r: SceneReader, key: Scalar, spec: Mapping, scene: Scene
+) -> tuple[Mapping, frozenset[str]]:
+    """A body of a scene without coordinates, completed: no ``mass`` is massless, no
+    ``center`` is left for :func:`fbdcheck.scene.equilibrium.complete_bodies` to place
+    (a massless body's centre is only where its unplaced forces act), and a body is rigid —
+    zero inertia, angle 0, in 3D the inertial frame — unless ``particle: true``.
+
+    The given keys win; what is added is located at the body's name, and named in the
+    second value returned."""
+    particle = spec.get("particle")
+    if particle is not None and not (isinstance(particle, Scalar) and particle.kind == "bool"):
+        r.error(particle, "particle: is true or false")
+    is_particle = isinstance(particle, Scalar) and particle.text.lower() in ("true", "yes", "on")
+    added = {"mass": "0", "center": ""}
+    rigid = not is_particle or spec.get("inertia") is not None
+    if rigid:  # planar: its angle (0, a body at rest); 3D: its frame (the inertial one)
+        added |= (
+            {"inertia": "0", "angle": "0"}
+            if scene.dimension == 2
+            else {"inertia": "", "frame": INERTIAL}
+        )
+    entries: list[tuple[Scalar, Node]] = [(k, v) for k, v in spec.entries if k.text != "particle"]
+    implied = {name for name in added if spec.get(name) is None}
+    if scene.dimension == 3 and "inertia" in implied:
+        zero = _at(key, "0")
+        entries.append((_at(key, "inertia"), Sequence(key.line, key.column, items=[zero] * 3)))
+        del added["inertia"]
+    entries += [(_at(key, name), _at(key, text)) for name, text in added.items() if name in implied]
+    return Mapping(spec.line, spec.column, entries=entries), frozenset(implied)
+
+
+def _at(key: Scalar, text: str) -> Scalar:
+    return Scalar(key.line, key.column, text=text)
 
 
 def planar_body(
@@ -82,7 +126,7 @@ def spatial_body(
         if frame is None:
             r.error(key, f"rigid body {quote(key.text)} needs frame: (its body-fixed frame)")
             return None
-    if frame is not None and frame.text not in scene.frames:
+    if frame is not None and frame.text not in scene.frames and frame.text != INERTIAL:
         r.error(
             frame,
             f"{quote(frame.text)} is not a declared frame"

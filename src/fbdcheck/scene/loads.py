@@ -1,12 +1,21 @@
 """Section readers for what acts on the bodies: forces (given by components or as
-kinetic friction), couples, springs and dampers, and gravity."""
+kinetic friction), couples, springs and dampers, two-force members, and gravity."""
 
 from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
 from ..load import Mapping, Node, Scalar, Sequence, cut, quote
-from .objects import Couple, Force, FrictionSpec, Scene, Spring, VectorSpec
+from .objects import (
+    Couple,
+    DistributedSpec,
+    Force,
+    FrictionSpec,
+    Member,
+    Scene,
+    Spring,
+    VectorSpec,
+)
 from .references import SceneReader
 
 if TYPE_CHECKING:
@@ -26,12 +35,19 @@ def read_forces(r: SceneReader, section: Section, root: Mapping, scene: Scene) -
         if bodies is not None and len(bodies) == 2 and at is None:
             r.error(key, f"interaction {quote(key.text)} needs at: (the point where it acts)")
             ok = False
-        friction = spec.get("friction")
-        if friction is not None and spec.get("vector") is not None:
-            r.error(key, f"force {quote(key.text)} has vector: and friction: — give one")
+        given = [k for k in ("vector", "friction", "distributed") if spec.get(k) is not None]
+        if len(given) > 1:
+            r.error(key, f"force {quote(key.text)} has {' and '.join(given)}: give one")
             continue
+        friction, spread = spec.get("friction"), spec.get("distributed")
+        vec: VectorSpec | None
         if friction is not None:
             vec = kinetic_friction(r, friction, key, scene, section.parts["friction"])
+        elif spread is not None:
+            if at is not None:
+                r.error(at, f"distributed load {quote(key.text)} acts from: to:, not at: a point")
+                continue
+            vec = distributed_load(r, spread, key, scene, section.parts["distributed"])
         else:
             vec = r.vector(spec.get("vector"), f"vector of force {cut(key.text)}", key, scene)
         if ok and vec is not None and bodies:
@@ -54,6 +70,32 @@ def kinetic_friction(
             r.error(node, "friction needs mu:, normal: (the normal force) and slip:")
         return None
     return FrictionSpec(slip.components, slip.node, slip.frame, None, mu=mu, normal=normal)
+
+
+def distributed_load(
+    r: SceneReader, node: Node, key: Scalar, scene: Scene, allowed: tuple[str, ...]
+) -> DistributedSpec | None:
+    """``distributed: {from: A, to: B, per_length: [qx, qy]}``: a load along AB, its force per
+    unit length a polynomial in ``s`` (the distance from A): ``[0, -w]`` is uniform."""
+    spec = r.mapping(node, f"distributed load {cut(key.text)}")
+    if spec is None:
+        return None
+    r.keys(spec, allowed, f"distributed load {quote(key.text)}")
+    if None in (spec.get("from"), spec.get("to"), spec.get("per_length")):
+        r.error(node, "a distributed load needs from:, to: (two points) and per_length:")
+        return None
+    start, end = r.scalar(spec.get("from"), "from"), r.scalar(spec.get("to"), "to")
+    per_length = r.vector(spec.get("per_length"), "per_length", node, scene)
+    if start is None or end is None or per_length is None:
+        return None
+    if not (r.point_ref(start, scene, "from") and r.point_ref(end, scene, "to")):
+        return None
+    if start.text == end.text:
+        r.error(end, "a distributed load runs from one point to another: from: and to: differ")
+        return None
+    return DistributedSpec(
+        per_length.components, per_length.node, per_length.frame, None, start=start, end=end
+    )
 
 
 def read_couples(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
@@ -111,6 +153,32 @@ def read_springs(r: SceneReader, section: Section, root: Mapping, scene: Scene) 
         length = r.scalar(spec.get("length"), "length")
         spring = Spring(key, bodies, points, anchor, stiffness, natural_length, damping, length)
         scene.springs.append(spring)
+
+
+def read_members(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
+    """``members: {AB: {between: [A, B], at: [P, Q], force: F_AB}}``: a two-force member
+    pinned to two bodies (``at`` optional: each body's centre), tension positive."""
+    node = root.get(section.name)
+    for key, spec in r.named_specs(node, section.name, section.item, section.keys):
+        if spec.get("body") is not None:
+            r.error(key, f"member {quote(key.text)} joins two bodies: between: [A, B]")
+            continue
+        bodies = r.acted_on(spec, key, scene, "member")
+        force = r.scalar(spec.get("force"), "force")
+        if force is None and spec.get("force") is None:
+            r.error(key, f"member {quote(key.text)} needs force: (its tension, an unknown)")
+        at_node = spec.get("at")
+        at = None
+        if at_node is not None:
+            named = [r.scalar(n, "a point") for n in r.sequence(at_node, "at")]
+            at = [p for p in named if p is not None]
+            if len(named) != 2 or len(at) != 2:
+                r.error(at_node, f"member {quote(key.text)} needs at: [P, Q], one pin per body")
+                continue
+            if not all(r.point_ref(p, scene, "at") for p in at):
+                continue
+        if bodies is not None and force is not None:
+            scene.members.append(Member(key, bodies, at, force))
 
 
 def read_gravity(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:

@@ -48,6 +48,15 @@ class FrictionSpec(VectorSpec):
 
 
 @dataclass
+class DistributedSpec(VectorSpec):
+    """A load spread along a body from ``start`` to ``end``: its force per unit length
+    (components, polynomials in ``s``, the distance from ``start``)."""
+
+    start: Scalar = field(kw_only=True)
+    end: Scalar = field(kw_only=True)
+
+
+@dataclass
 class Frame:
     """A frame rotating relative to its parent: successive body-fixed rotations."""
 
@@ -68,6 +77,7 @@ class Body:
     angle: Scalar | None
     frame: Scalar | None = None  # 3D: the body-fixed frame
     about: Scalar | None = None  # the point the inertia is given about (default: the centre)
+    implied: frozenset[str] = frozenset()  # statics: the keys the scene filled in (massless ...)
 
     @property
     def is_particle(self) -> bool:
@@ -98,6 +108,18 @@ class Spring:
     natural_length: Scalar | None
     damping: Scalar | None
     length: Scalar | None
+
+
+@dataclass
+class Member:
+    """A two-force member (a truss bar, a link): massless, pinned at its two ends ``at`` on
+    ``bodies`` (default each body's centre), it pulls them towards each other with its
+    axial force ``force`` — tension positive."""
+
+    name: Scalar
+    bodies: list[Scalar]
+    at: list[Scalar] | None
+    force: Scalar
 
 
 @dataclass
@@ -147,6 +169,7 @@ class Scene:
     forces: list[Force] = field(default_factory=list)
     couples: list[Couple] = field(default_factory=list)
     springs: list[Spring] = field(default_factory=list)
+    members: list[Member] = field(default_factory=list)
     contacts: list[Contact] = field(default_factory=list)
     gravity: VectorSpec | None = None
     unknowns: list[Scalar] = field(default_factory=list)

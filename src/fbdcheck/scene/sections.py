@@ -28,7 +28,7 @@ from .declarations import (
     read_points,
     read_speeds,
 )
-from .loads import read_couples, read_forces, read_gravity, read_springs
+from .loads import read_couples, read_forces, read_gravity, read_members, read_springs
 from .meta import (
     FEEDBACK_PARTS,
     read_draw,
@@ -71,13 +71,13 @@ def _table(*sections: Section) -> dict[str, Section]:
 
 SECTIONS: dict[str, Section] = _table(
     Section("title", read_title, 0),
-    Section("student", read_student, 21),
+    Section("student", read_student, 22),
     Section(
-        "rubric", read_rubric, 22, keys=("force", "dof", "equation", "answer", "partial", "file")
+        "rubric", read_rubric, 23, keys=("force", "dof", "equation", "answer", "partial", "file")
     ),
-    Section("feedback", read_feedback, 23, keys=FEEDBACK_PARTS),
-    Section("draw", read_draw, 25, limit=100),
-    Section("lint", read_lint, 24, keys=("disable",)),
+    Section("feedback", read_feedback, 24, keys=FEEDBACK_PARTS),
+    Section("draw", read_draw, 26, limit=100),
+    Section("lint", read_lint, 25, keys=("disable",)),
     Section("dimension", read_dimension, 1),
     Section("given", read_given, 2, "given", ("unit", "value"), 100),
     Section("coordinates", read_coordinates, 3, "coordinate", limit=50),
@@ -97,7 +97,7 @@ SECTIONS: dict[str, Section] = _table(
         read_bodies,
         5,
         "body",
-        ("mass", "center", "inertia", "angle", "frame", "about"),
+        ("mass", "center", "inertia", "angle", "frame", "about", "particle"),
         50,
     ),
     Section(
@@ -105,9 +105,9 @@ SECTIONS: dict[str, Section] = _table(
         read_forces,
         6,
         "force",
-        ("body", "between", "at", "vector", "friction"),
+        ("body", "between", "at", "vector", "friction", "distributed"),
         200,
-        parts={"friction": ("mu", "normal", "slip")},
+        parts={"friction": ("mu", "normal", "slip"), "distributed": ("from", "to", "per_length")},
     ),
     Section("couples", read_couples, 7, "couple", ("body", "moment"), 50),
     Section(
@@ -118,16 +118,17 @@ SECTIONS: dict[str, Section] = _table(
         ("body", "between", "at", "anchor", "stiffness", "natural_length", "damping", "length"),
         100,
     ),
+    Section("members", read_members, 12, "member", ("between", "at", "force"), 200),
     Section("contacts", read_contacts, 9, "contact", CONTACT_KEYS, 100),
-    Section("gravity", read_gravity, 12),
-    Section("unknowns", read_unknowns, 13, "unknown", limit=200),
-    Section("constraints", read_texts, 14, "a constraint", limit=50),
-    Section("equations", read_texts, 16, "an equation", limit=200),
-    Section("moments", read_moments, 15, limit=50),
-    Section("answers", read_values, 17, limit=100),
-    Section("instant", read_values, 18, limit=100),
-    Section("initial", read_values, 19, limit=100),
-    Section("tolerance", read_tolerance, 20),
+    Section("gravity", read_gravity, 13),
+    Section("unknowns", read_unknowns, 14, "unknown", limit=200),
+    Section("constraints", read_texts, 15, "a constraint", limit=50),
+    Section("equations", read_texts, 17, "an equation", limit=200),
+    Section("moments", read_moments, 16, limit=50),
+    Section("answers", read_values, 18, limit=100),
+    Section("instant", read_values, 19, limit=100),
+    Section("initial", read_values, 20, limit=100),
+    Section("tolerance", read_tolerance, 21),
 )
 """Every section, in reading order."""
 
@@ -140,6 +141,8 @@ FRAME_KEYS = SECTIONS["frames"].keys
 BODY_KEYS = SECTIONS["bodies"].keys
 FORCE_KEYS = SECTIONS["forces"].keys
 FRICTION_KEYS = SECTIONS["forces"].parts["friction"]
+DISTRIBUTED_KEYS = SECTIONS["forces"].parts["distributed"]
+MEMBER_KEYS = SECTIONS["members"].keys
 COUPLE_KEYS = SECTIONS["couples"].keys
 SPRING_KEYS = SECTIONS["springs"].keys
 SECTION_LIMITS = {s.name: s.limit for s in SECTIONS.values() if s.limit is not None}

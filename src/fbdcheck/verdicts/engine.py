@@ -625,6 +625,19 @@ class RankTester:
                 covered[i] = covered[i] and r([*a, ref], self.width) == base
         return covered
 
+    def reference_rank(self) -> int:
+        """The number of independent reference equations (the larger rank of the two slots)."""
+        ranks = [0]
+        for slot in range(len(SLOTS)):
+            for attempt in range(ATTEMPTS):
+                try:
+                    s = self.sample(slot, attempt)
+                    ranks.append(self.backend.rank(s.reference, self.width))
+                    break
+                except Resample:
+                    continue
+        return max(ranks)
+
     def undetermined(self, rows: list[Row]) -> list[int]:
         """Indices of the unknowns that ``rows`` leave undetermined."""
         if self.undefined:

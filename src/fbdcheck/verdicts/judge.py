@@ -15,7 +15,7 @@ from collections.abc import Sequence
 
 import sympy
 
-from ..deadline import DEFAULT_TIME_LIMIT
+from ..deadline import DEFAULT_TIME_LIMIT, limit
 from ..mechanics import Mechanics
 from ..mechanics.mistakes import Mistake
 from ..mechanics.model import Parsed
@@ -176,6 +176,18 @@ class Judge:
 
     def reference_undetermined(self, instant: bool = True) -> list[sympy.Symbol]:
         return self.sufficiency.reference_undetermined(instant)
+
+    def reference_rank(self) -> int:
+        return self.sufficiency.reference_rank()
+
+    def implied_zero(self, unknown: sympy.Symbol) -> bool:
+        """Whether the reference makes ``unknown`` zero (a zero-force member's force)."""
+        tester = self.prepared.tester
+        with limit(self.time_limit):
+            return tester.membership(tester.row(unknown)).status == "in_span"
+
+    def left_out(self, verdicts: list[EquationVerdict]) -> list[int]:
+        return self.sufficiency.left_out(verdicts)
 
     def working_forces(self) -> list[str]:
         return working_forces(self.prepared)

@@ -168,7 +168,10 @@ class PreparedReference:
         return [coordinate_symbol(q, 2) for q in self.mech.model.coordinates] + speeds
 
     def is_kinematic(self, expr: sympy.Expr) -> bool:
-        """No unknown force and no acceleration: a relation among coordinates and rates."""
+        """No unknown force and no acceleration: a relation among coordinates and rates (in
+        statics, with no coordinates, there is none: such an equation relates givens only)."""
+        if not self.mech.model.coordinates:
+            return False
         unknowns = set(self.accelerations) | set(self.mech.model.unknowns)
         return not expr.free_symbols & unknowns
 

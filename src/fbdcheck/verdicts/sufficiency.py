@@ -34,3 +34,18 @@ class Sufficiency:
         tester = self.prepared.tester_for(instant=instant)
         with limit(self.time_limit):
             return [self.prepared.unknowns[j] for j in tester.undetermined(tester.reference)]
+
+    def left_out(self, verdicts: list[EquationVerdict]) -> list[int]:
+        """The Newton–Euler reference rows the correct equations (with the constraints) do not
+        account for: what is missing when the reference itself leaves unknowns free."""
+        tester = self.prepared.tester
+        rows = [v.row for v in verdicts if v.correct and v.row is not None]
+        rows += tester.reference[self.prepared.newton_euler :]
+        with limit(self.time_limit):
+            covered = tester.covered(rows)
+        return [i for i, ok in enumerate(covered[: self.prepared.newton_euler]) if not ok]
+
+    def reference_rank(self) -> int:
+        """How many independent equations the reference has (with the constraints)."""
+        with limit(self.time_limit):
+            return self.prepared.tester.reference_rank()

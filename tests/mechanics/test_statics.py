@@ -1,0 +1,345 @@
+"""Statics: scenes without coordinates, checked against independent routes — virtual work
+for beams and a frame, a direct linear solve of the joint equations for trusses, the
+moments summed here for a 3D boom — and their wrong variants rejected and diagnosed."""
+
+from __future__ import annotations
+
+import pytest
+import sympy
+
+from fbdcheck.check import check_file
+from tests.support import PROBLEMS
+
+w0, w1, L, P, W = sympy.symbols("w0 w1 L P W", positive=True)
+x = sympy.Symbol("x", real=True)
+
+
+def checked(tmp_path, text: str, name: str = "problem.yaml"):
+    path = tmp_path / name
+    path.write_text(text)
+    return check_file(path)
+
+
+def shipped(name: str) -> str:
+    return (PROBLEMS / f"{name}.yaml").read_text()
+
+
+def verdicts(result) -> list[str]:
+    return [e.verdict for e in result.equations]
+
+
+def answer_verdicts(result) -> dict[str, str]:
+    return {a.quantity: a.verdict for a in result.answers}
+
+
+def kinds(result, index: int) -> list[str]:
+    return [d.kind for d in result.equations[index].diagnosis]
+
+
+# -- beams: the reactions by virtual work ------------------------------------------------
+
+BEAM = """
+given: {{w0: N/m, w1: N/m, L: m}}
+points: {{A: [0, 0], B: [L, 0]}}
+bodies: {{beam: {{}}}}
+forces:
+  load: {{body: beam, distributed: {{from: A, to: B, per_length: [0, {q}]}}}}
+  pin: {{body: beam, at: A, vector: [Ax, Ay]}}
+  roller: {{body: beam, at: B, vector: [0, By]}}
+unknowns: [Ax, Ay, By]
+moments: {{beam: A}}
+equations:
+  - Ax = 0
+  - Ay + By + ({total}) = 0
+  - By*L + ({moment}) = 0
+answers:
+  By: {by}
+  Ay: {ay}
+"""
+
+LOADS = ["-w0", "-w0*s/L", "-(w0 + (w1 - w0)*s/L)", "-w0*(s/L)^2", "-w0*s*(L - s)/L^2"]
+
+
+def by_virtual_work(q: sympy.Expr) -> tuple[sympy.Expr, sympy.Expr]:
+    """By and Ay of a simply supported beam: a virtual rotation about A (B rises L·δθ,
+    the load at x rises x·δθ) gives By·L + ∫ q·x dx = 0; one about B gives Ay."""
+    by = -sympy.integrate(q * x, (x, 0, L)) / L
+    ay = -sympy.integrate(q * (L - x), (x, 0, L)) / L
+    return sympy.simplify(by), sympy.simplify(ay)
+
+
+@pytest.mark.parametrize("load", LOADS)
+def test_a_beams_reactions_are_those_virtual_work_gives(tmp_path, load):
+    q = sympy.sympify(load.replace("^", "**").replace("s", "x"), locals={"x": x, "L": L})
+    by, ay = by_virtual_work(q)
+    total = sympy.integrate(q, (x, 0, L))
+    moment = sympy.integrate(q * x, (x, 0, L))
+
+    def text(by_answer: sympy.Expr, moment_written: sympy.Expr) -> str:
+        return BEAM.format(
+            q=load, total=sympy.sstr(total), moment=sympy.sstr(moment_written),
+            by=sympy.sstr(by_answer), ay=sympy.sstr(ay),
+        )  # fmt: skip
+
+    right = checked(tmp_path, text(by, moment))
+    assert right.status == "pass", [e.message for e in right.equations]
+    assert answer_verdicts(right) == {"By": "correct", "Ay": "correct"}
+    wrong = checked(tmp_path, text(by * sympy.Rational(11, 10), moment))
+    assert answer_verdicts(wrong)["By"] == "wrong"
+
+
+def test_a_resultant_taken_at_the_middle_of_a_triangular_load_is_diagnosed(tmp_path):
+    text = shipped("beam-linear-load").replace("w0*L/2*(2*L/3)", "w0*L/2*(L/2)")
+    result = checked(tmp_path, text)
+    assert verdicts(result) == ["matches", "matches", "wrong"]
+    assert kinds(result, 2)[0] == "resultant_point"
+    assert (
+        "centroid" in result.equations[2].message and "middle of AB" in result.equations[2].message
+    )
+
+
+def test_a_lever_arm_from_the_wrong_support_is_diagnosed(tmp_path):
+    # moments about A, but the roller's arm measured from B (zero) and the load's from B
+    text = shipped("beam-linear-load").replace("By*L = w0*L/2*(2*L/3)", "0 = w0*L/2*(L/3)")
+    result = checked(tmp_path, text)
+    assert result.equations[2].verdict == "wrong"
+    assert {"moment_point", "moment_arm", "missing_force"} & set(kinds(result, 2))
+
+
+def test_a_distributed_load_and_its_resultant_drawn_as_a_force_give_the_same_equations(
+    tmp_path,
+):
+    spread = checked(tmp_path, shipped("beam-linear-load"), "spread.yaml")
+    lumped_text = (
+        shipped("beam-linear-load")
+        .replace("  B: [L, 0]\n", "  B: [L, 0]\n  R: [2*L/3, 0]\n")
+        .replace(
+            "load: {body: beam, distributed: {from: A, to: B, per_length: [0, -w0*s/L]}}",
+            "load: {body: beam, at: R, vector: [0, -w0*L/2]}",
+        )
+    )
+    lumped = checked(tmp_path, lumped_text, "lumped.yaml")
+    assert spread.status == lumped.status == "pass"
+    assert [e.target for e in spread.equations] == [e.target for e in lumped.equations]
+
+
+# -- a frame: virtual work ---------------------------------------------------------------
+
+
+def test_the_a_frames_crossbar_tension_is_what_virtual_work_gives():
+    """Cut the crossbar: the legs spread (one degree of freedom, the left leg's angle φ,
+    B on the floor). The load does −P·δy_C, the bar's tension −T·δℓ_DE (it pulls its ends
+    together); nothing else works. So T = −P·(dy_C/dφ)/(dℓ/dφ) at the drawn state."""
+    phi = sympy.Symbol("phi")
+    a = sympy.Matrix([0, 0])
+    leg = sympy.sqrt(20)  # |AC| = |BC| = √(2² + 4²)
+    c = a + leg * sympy.Matrix([sympy.cos(phi), sympy.sin(phi)])
+    b = sympy.Matrix([2 * c[0], 0])  # the right leg mirrors the left (|BC| = |AC|)
+    d, e = (a + c) / 2, (b + c) / 2
+    length = sympy.sqrt(((e - d).T * (e - d))[0])
+    drawn = {phi: sympy.atan2(4, 2)}
+    t = -P * sympy.diff(c[1], phi) / sympy.diff(length, phi)
+    t = sympy.nsimplify(sympy.simplify(t.subs(drawn)))
+    by = P * 2 / 4  # a rigid rotation about A: By·x_B = P·x_C
+    result = check_file(PROBLEMS / "a-frame.yaml")
+    assert result.status == "pass"
+    stated = {a.quantity: sympy.sympify(a.given, locals={"P": P}) for a in result.answers}
+    assert sympy.simplify(stated["T"] - t) == 0 and sympy.simplify(stated["By"] - by) == 0
+
+
+# -- trusses: a direct linear solve of the joints ----------------------------------------
+
+TRUSS_POINTS = {"A": (0, 0), "B": (4, 0), "C": (8, 0), "D": (4, 3)}
+TRUSS_MEMBERS = {"AB": "AB", "BC": "BC", "AD": "AD", "CD": "CD", "BD": "BD"}
+
+
+def joint_solution(loads: dict[str, tuple]) -> dict[str, sympy.Expr]:
+    """Each joint: Σ F_m·(unit vector from the joint along m) + loads + supports = 0."""
+    force = {m: sympy.Symbol(f"F_{m}") for m in TRUSS_MEMBERS}
+    ax, ay, cy = sympy.symbols("Ax Ay Cy")
+    support = {"A": (ax, ay), "C": (0, cy)}
+    equations = []
+    for joint, (px, py) in TRUSS_POINTS.items():
+        sx, sy = support.get(joint, (0, 0))
+        lx, ly = loads.get(joint, (0, 0))
+        fx, fy = sx + lx, sy + ly
+        for m, ends in TRUSS_MEMBERS.items():
+            if joint in ends:
+                other = TRUSS_POINTS[ends.replace(joint, "")]
+                dx, dy = other[0] - px, other[1] - py
+                size = sympy.sqrt(dx**2 + dy**2)
+                fx, fy = fx + force[m] * dx / size, fy + force[m] * dy / size
+        equations += [fx, fy]
+    unknowns = [ax, ay, cy, *force.values()]
+    (solution,) = sympy.linsolve(equations, unknowns)
+    return {str(u): v for u, v in zip(unknowns, solution, strict=True)}
+
+
+@pytest.mark.parametrize("loaded", ["B", "D"])
+def test_every_member_force_is_the_joints_solution_and_zero_force_members_are_found(
+    tmp_path, loaded
+):
+    loads = {loaded: (0, -P)}
+    solution = joint_solution(loads)
+    text = shipped("truss-joints").replace("load: {body: B,", f"load: {{body: {loaded},")
+    text = text.split("equations:")[0]
+    answers = "".join(f"  {k}: {sympy.sstr(v)}\n" for k, v in solution.items())
+    result = checked(tmp_path, text + "answers:\n" + answers)
+    assert set(answer_verdicts(result).values()) == {"correct"}, result.answers
+    zero = sorted(m for m in TRUSS_MEMBERS if solution[f"F_{m}"] == 0)
+    assert result.dof is not None and sorted(result.dof.zero_force) == zero
+    assert (loaded == "D") == (zero == ["BD"])
+    off = {k: v + P for k, v in solution.items() if v == 0}
+    spoiled = "".join(f"  {k}: {sympy.sstr(v)}\n" for k, v in off.items())
+    assert set(answer_verdicts(checked(tmp_path, text + "answers:\n" + spoiled)).values()) == {
+        "wrong"
+    }
+
+
+def test_the_method_of_sections_gives_combinations_of_the_joints_and_slips_are_caught(tmp_path):
+    result = check_file(PROBLEMS / "truss-section.yaml")
+    assert result.status == "pass"
+    assert {e.verdict for e in result.equations[3:6]} <= {"combination", "matches"}
+    text = shipped("truss-section").replace("- -4*Ay - 12/5*F_AD = 0", "- -4*Ay + 12/5*F_AD = 0")
+    assert checked(tmp_path, text).equations[5].verdict == "wrong"
+
+
+def test_a_member_force_with_the_wrong_sense_at_one_joint_is_diagnosed(tmp_path):
+    text = shipped("truss-joints").replace("- F_BC - F_AB = 0", "- F_BC + F_AB = 0")
+    result = checked(tmp_path, text)
+    assert result.equations[2].verdict == "wrong"
+    assert result.equations[2].diagnosis[0].kind == "sign"
+    assert "member AB" in result.equations[2].message
+
+
+def test_joints_are_particles_and_the_truss_is_determinate():
+    result = check_file(PROBLEMS / "truss-joints.yaml")
+    assert result.dof is not None and result.dof.statics
+    assert result.dof.newton_euler == 8 and result.dof.indeterminate == []
+
+
+# -- statically indeterminate -------------------------------------------------------------
+
+TWO_PINS = """
+given: {P: N, L: m, a: m}
+points: {A: [0, 0], B: [L, 0], D: [a, 0]}
+bodies: {beam: {}}
+forces:
+  load: {body: beam, at: D, vector: [0, -P]}
+  pinA: {body: beam, at: A, vector: [Ax, Ay]}
+  pinB: {body: beam, at: B, vector: [Bx, By]}
+unknowns: [Ax, Ay, Bx, By]
+moments: {beam: A}
+equations:
+  - Ax + Bx = 0
+  - Ay + By = P
+  - By*L = P*a
+"""
+
+
+def test_an_indeterminate_beam_is_reported_as_such_not_as_a_mistake(tmp_path):
+    result = checked(tmp_path, TWO_PINS)
+    assert result.status == "pass" and result.problems == []
+    assert result.dof is not None and result.dof.indeterminate == ["Ax", "Bx"]
+    assert result.dof.equations_needed == 3 and not result.dof.squares_away
+    missing = checked(tmp_path, TWO_PINS.replace("  - Ax + Bx = 0\n", ""))
+    assert missing.status == "fail" and result.undetermined == []
+    assert [p.kind.value for p in missing.problems] == ["missing"]
+    assert "beam: forces along x" in missing.problems[0]
+
+
+def test_an_indeterminate_truss_is_reported_as_such(tmp_path):
+    """A second roller at B makes the five-member truss indeterminate to the first degree."""
+    text = shipped("truss-joints").replace(
+        "  roller: {body: C, vector: [0, Cy]}\n",
+        "  roller: {body: C, vector: [0, Cy]}\n  prop: {body: B, vector: [0, By]}\n",
+    )
+    text = text.replace("unknowns: [Ax,", "unknowns: [By, Ax,").replace(
+        "  - F_BD = P\n", "  - F_BD + By = P\n"
+    )
+    text = text.split("answers:")[0]
+    result = checked(tmp_path, text)
+    assert result.dof is not None and result.dof.indeterminate
+    assert result.status == "pass", (result.problems, result.undetermined)
+
+
+# -- 3D: the boom -----------------------------------------------------------------------
+
+
+def test_the_booms_cable_tensions_are_those_its_moments_give():
+    tb, tc, ox, oy, oz = sympy.symbols("TB TC Ox Oy Oz")
+    tip = sympy.Matrix([6, 0, 0])
+    pull = [sympy.Matrix(v) / 7 for v in ([-6, 3, 2], [-6, -3, 2])]
+    force = tb * pull[0] + tc * pull[1] + sympy.Matrix([0, 0, -W])
+    equations = [*(force + sympy.Matrix([ox, oy, oz])), *tip.cross(force)]
+    (solution,) = sympy.linsolve(equations, [tb, tc, ox, oy, oz])
+    result = check_file(PROBLEMS / "boom-3d.yaml")
+    assert result.status == "pass" and result.dof is not None and result.dof.newton_euler == 5
+    stated = {a.quantity: sympy.sympify(a.given, locals={"W": W}) for a in result.answers}
+    assert stated["TB"] == solution[0] and stated["Oz"] == solution[4]
+
+
+# -- the scene: bodies in equilibrium ---------------------------------------------------
+
+RING = """
+given: {W: N}
+points: {O: [0, 0]}
+bodies: {ring: {}}
+forces:
+  left: {body: ring, at: O, vector: [-3/5*T1, 4/5*T1]}
+  right: {body: ring, at: O, vector: [4/5*T2, 3/5*T2]}
+  weight: {body: ring, at: O, vector: [0, -W]}
+unknowns: [T1, T2]
+equations:
+  - 4/5*T2 = 3/5*T1
+  - 4/5*T1 + 3/5*T2 = W
+answers:
+  T1: 4/5*W
+"""
+
+
+def test_a_body_whose_forces_meet_at_one_point_is_a_particle(tmp_path):
+    result = checked(tmp_path, RING)
+    assert result.status == "pass" and result.dof is not None and result.dof.newton_euler == 2
+    explicit = checked(tmp_path, RING.replace("ring: {}", "ring: {particle: true}"))
+    assert explicit.status == "pass"
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (("ring: {}", "ring: {mass: m}"), "has a mass but no center:"),
+        (("ring: {}", "ring: {particle: maybe}"), "particle: is true or false"),
+        (
+            ("weight: {body: ring, at: O, vector: [0, -W]}", "weight: {body: ring, "
+             "distributed: {from: O, to: O, per_length: [0, -W]}}"),
+            "from: and to: differ",
+        ),
+    ],
+)  # fmt: skip
+def test_a_statics_body_or_load_that_cannot_be_read_is_located(tmp_path, change, message):
+    result = checked(tmp_path, RING.replace(*change))
+    assert result.status == "invalid"
+    assert any(message in e.message for e in result.errors), result.errors
+
+
+@pytest.mark.parametrize(
+    ("per_length", "message"),
+    [
+        ("[0, -w0*sin(s)]", "polynomials in s"),
+        ("[-w0*s/L, -w0]", "one direction"),
+        ("[0, -w0*(1 - 2*s/L)]", "resultant is zero"),
+    ],
+)
+def test_a_distributed_load_fbdcheck_cannot_integrate_says_why(tmp_path, per_length, message):
+    text = shipped("beam-linear-load").replace("[0, -w0*s/L]", per_length)
+    result = checked(tmp_path, text)
+    assert result.status == "invalid"
+    assert any(message in e.message for e in result.errors), result.errors
+
+
+def test_a_particle_flag_with_an_inertia_in_dynamics_is_an_error(tmp_path):
+    text = shipped("rod-pinned").replace("inertia:", "particle: true, inertia:", 1)
+    result = checked(tmp_path, text)
+    assert result.status == "invalid"
+    assert any("so it is not a particle" in e.message for e in result.errors)
