@@ -1,4 +1,4 @@
-# yaml-language-server: $schema=https://fbdcheck.example.org/fbd.schema.json
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: An A-frame with a crossbar, loaded at its apex (statics, a frame)
 given:
   P: N

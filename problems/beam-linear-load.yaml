@@ -1,4 +1,4 @@
-# yaml-language-server: $schema=https://fbdcheck.example.org/fbd.schema.json
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Simply supported beam under a linearly varying load (statics)
 given:
   w0: N/m          # the load's intensity at B

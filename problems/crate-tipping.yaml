@@ -1,4 +1,4 @@
-# yaml-language-server: $schema=https://fbdcheck.example.org/fbd.schema.json
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: A crate pushed until it tips (statics; it tips before it slips when b/(2*H) < mu_s)
 given:
   m: kg

@@ -1,4 +1,4 @@
-# yaml-language-server: $schema=https://fbdcheck.example.org/fbd.schema.json
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: How far up a ladder can a person climb before it slips? (statics, impending slip)
 given:
   m: kg            # the ladder

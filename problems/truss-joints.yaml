@@ -1,4 +1,4 @@
-# yaml-language-server: $schema=https://fbdcheck.example.org/fbd.schema.json
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: A five-member truss by the method of joints (statics)
 given:
   P: N             # the load hung at B

@@ -1,4 +1,4 @@
-# yaml-language-server: $schema=https://fbdcheck.example.org/fbd.schema.json
+# yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: The same truss by the method of sections (statics)
 given:
   P: N

@@ -28,6 +28,7 @@ from .results import (
     ProblemKind,
     status_of,
 )
+from .scene import FrictionSpec
 from .verdicts import Judge
 from .verdicts.judge import DEFAULT_TIME_LIMIT, AnswerVerdict, EquationVerdict
 from .watchdog import each_within
@@ -185,6 +186,9 @@ def _scene_findings(judge: Judge) -> list[Problem]:
         step, "checking Newton's third law", ProblemKind.PHYSICS, third_law_mismatches, mech.model
     )
     found += [Problem(c.message, ProblemKind.PHYSICS) for c in mech.contradictions]
+    if within(step, "checking the scene's equations", False, lambda: judge.contradictory):
+        found.append(Problem(_contradiction(mech), ProblemKind.SQUARES_AWAY))
+        return found
     try:
         not_fixed = within(step, "solving the reference", [], judge.reference_undetermined)
         singular = False
@@ -222,6 +226,20 @@ def _scene_findings(judge: Judge) -> list[Problem]:
     return found
 
 
+def _contradiction(mech: Mechanics) -> str:
+    """Why a scene's equations contradict each other, in the words of its kind."""
+    what = "cannot be in equilibrium" if mech.dof.statics else "contradicts itself"
+    frictions = [f.name.text for f in mech.model.scene.forces if isinstance(f.vector, FrictionSpec)]
+    hint = (
+        f"; is {_listing(frictions)} really at its maximum (slip impending)?" if frictions else ""
+    )
+    return (
+        f"the diagram {what}: its {mech.dof.newton_euler} {mech.dof.kind} equations contradict "
+        "each other for every value of the unknowns (a support or a reaction missing, a "
+        f"given force nothing balances){hint}"
+    )
+
+
 def _zero_force(judge: Judge) -> list[str]:
     """The members whose force equilibrium makes zero (each force a declared unknown)."""
     unknowns = {str(u): u for u in judge.mech.unknowns}
@@ -245,7 +263,11 @@ def _equations_determine(result: FileResult, judge: Judge, verdicts: list[Equati
         late = f"which unknowns your equations determine took over {step:g} s"
         result.problems.append(Problem(late, ProblemKind.INCOMPLETE))
     result.undetermined = [str(u) for u in free or []]
-    if result.dof is not None and result.dof.indeterminate:
+    asked = judge.mech.model.scene.find
+    if asked is not None:  # find: only these must be determined (a method of sections)
+        wanted = {u.text for u in asked}
+        result.undetermined = [u for u in result.undetermined if u in wanted]
+    elif result.dof is not None and result.dof.indeterminate:
         _indeterminate(result, judge, verdicts)
 
 

@@ -30,6 +30,7 @@ from .scene import (
     FRAME_KEYS,
     FRICTION_KEYS,
     GIVEN_KEYS,
+    LINEARIZE_KEYS,
     LINT_KEYS,
     MEMBER_KEYS,
     RUBRIC_KEYS,
@@ -126,6 +127,7 @@ for _name, _node in (
     ("student", {"type": ["string", "number"]}),
     ("dimension", {"enum": [2, 3]}),
     ("unknowns", NAMES),
+    ("find", NAMES),
     ("constraints", EXPRS),
     ("equations", TEXTS),
     ("answers", VALUES),
@@ -301,6 +303,13 @@ def contacts_schema() -> dict:
 def gravity_schema() -> dict:
     """Gravity, a vector."""
     return vector("gravity")
+
+
+@section("linearize")
+def linearize_schema() -> dict:
+    """The equilibrium to linearize about: each coordinate's value."""
+    about = documented(VALUES, "linearize/about")
+    return keyed(LINEARIZE_KEYS, {"about": about}, doc="linearize")
 
 
 @section("moments")

@@ -94,7 +94,7 @@ def test_default_partial_credit_comes_from_the_registry_and_is_what_it_was():
         "missing_force": quarter,
         "extra_force": quarter,
         # issue 15's misreadings of the motion
-        **dict.fromkeys(["friction_direction", "linearized"], half),
+        **dict.fromkeys(["friction_direction", "linearized", "wrong_equilibrium"], half),
         **dict.fromkeys(["moving_support", "rotating_frame"], quarter),
     }
     assert Rubric().partial == {k.name: k.partial for k in REGISTRY.values() if k.partial}

@@ -321,7 +321,7 @@ def test_each_new_kind_is_registered_with_words_hint_credit_and_docs(kind):
     assert entry.words is not None and entry.doc and entry.partial > 0
     for term in ("Omega", "N*mu", "X''", "sin(", "theta"):
         assert term not in entry.hint, (kind, entry.hint)
-    assert set(FINDERS) == set(NEW_KINDS)
+    assert set(FINDERS) == {*NEW_KINDS, "wrong_equilibrium"}  # and issue 17's linearize:
 
 
 def test_first_order_is_sin_q_to_q_cos_q_to_1_and_small_products_dropped():

@@ -129,6 +129,14 @@ HAND_DERIVED = {
         "A: forces along x",
         "C: forces along y",
     ],
+    # linearize: (issue 17), each equation to first order about the equilibrium
+    "compound-pendulum-linearized": [
+        "rod: moments about O",
+        "rod: forces along x",
+        "rod: forces along y",
+    ],
+    "spring-mass-damper": ["block: forces along x", "block: forces along y"],
+    "two-dof-oscillator": ["block1: forces along x", "block2: forces along x"],
     "boom-3d": [
         *(f"boom: forces along {a}" for a in "xyz"),
         "boom: moments about O, along the body's y axis",

@@ -98,6 +98,13 @@ def test_a_resultant_taken_at_the_middle_of_a_triangular_load_is_diagnosed(tmp_p
     )
 
 
+def test_a_triangles_centroid_measured_from_the_wrong_end_is_diagnosed(tmp_path):
+    text = shipped("beam-linear-load").replace("w0*L/2*(2*L/3)", "w0*L/2*(L/3)")
+    result = checked(tmp_path, text)
+    assert kinds(result, 2)[0] == "resultant_point"
+    assert "measured from B instead of A" in result.equations[2].message
+
+
 def test_a_lever_arm_from_the_wrong_support_is_diagnosed(tmp_path):
     # moments about A, but the roller's arm measured from B (zero) and the load's from B
     text = shipped("beam-linear-load").replace("By*L = w0*L/2*(2*L/3)", "0 = w0*L/2*(L/3)")
@@ -343,3 +350,70 @@ def test_a_particle_flag_with_an_inertia_in_dynamics_is_an_error(tmp_path):
     result = checked(tmp_path, text)
     assert result.status == "invalid"
     assert any("so it is not a particle" in e.message for e in result.errors)
+
+
+# -- a diagram that cannot be in equilibrium ---------------------------------------------
+
+ROLLERS = """
+given: {P: N, Q: N, L: m}
+points: {A: [0, 0], B: [L, 0], D: [L/2, 0]}
+bodies: {beam: {}}
+forces:
+  load: {body: beam, at: D, vector: [Q, -P]}
+  left: {body: beam, at: A, vector: [0, Ay]}
+  right: {body: beam, at: B, vector: [0, By]}
+unknowns: [Ay, By]
+moments: {beam: A}
+equations:
+  - Q = 0
+  - Ay + By = P
+  - By*L = P*L/2
+answers:
+  By: P/2
+"""
+
+
+def test_a_diagram_whose_equations_contradict_each_other_judges_nothing(tmp_path):
+    """Found by a new user: a beam on two rollers under a sideways load (or a cantilever
+    drawn without its wall couple) has more independent equations than unknowns, so 0 = 1
+    is in their span and every equation used to be 'correct' — PASS."""
+    result = checked(tmp_path, ROLLERS.replace("  - Q = 0\n", "  - Q = 0\n  - Ay = 17*P\n"))
+    assert result.status == "fail"
+    # the diagram's own equations still match; Ay = 17*P would be a "combination" of them
+    assert [e.verdict for e in result.equations] == ["matches", "undecided", "matches", "matches"]
+    assert {a.verdict for a in result.answers} == {"undecided"}
+    assert any("cannot be in equilibrium" in p for p in result.problems)
+    balanced = checked(tmp_path, ROLLERS.replace("[Q, -P]", "[0, -P]").replace("  - Q = 0\n", ""))
+    assert balanced.status == "pass"
+
+
+def test_friction_at_its_maximum_where_slip_is_not_impending_is_named(tmp_path):
+    block = """
+given: {m: kg, g: m/s^2, mu: 1, beta: rad}
+points: {C: [0, 0]}
+bodies: {block: {mass: m, center: C}}
+gravity: [g*sin(beta), -g*cos(beta)]
+forces:
+  normal: {body: block, vector: [0, N]}
+  rub: {body: block, friction: {mu: mu, normal: N, slip: [1, 0]}}
+unknowns: [N]
+equations:
+  - N = m*g*cos(beta)
+"""
+    result = checked(tmp_path, block.replace("  - N = m*g*cos(beta)", "  - N = 5*m*g"))
+    assert result.status == "fail" and result.equations[0].verdict == "undecided"
+    assert any("is rub really at its maximum" in p for p in result.problems)
+
+
+def test_find_asks_for_some_unknowns_only(tmp_path):
+    text = shipped("truss-section").split("  # joints A and C")[0]
+    text = text.split("answers:")[0] + "answers:\n  F_BC: 2/3*P\n"
+    assert checked(tmp_path, text).undetermined  # F_AB, F_CD are not determined
+    asked = text.replace("equations:", "find: [Ax, Ay, Cy, F_BC, F_AD, F_BD]\nequations:", 1)
+    result = checked(tmp_path, asked)
+    assert result.status == "pass" and result.undetermined == []
+    short = asked.replace("  - -4*Ay - 12/5*F_AD = 0             # moments about B\n", "")
+    short = short.replace("  - Ay + 3/5*F_AD + F_BD = P\n", "")
+    assert sorted(checked(tmp_path, short).undetermined) == ["F_AD", "F_BC", "F_BD"]
+    bad = checked(tmp_path, asked.replace("find: [Ax,", "find: [Bx,"))
+    assert bad.status == "invalid" and "is not a declared unknown" in bad.errors[0].message

@@ -591,13 +591,33 @@ def linearized(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     > the equation is right only near theta = 0 (sin theta ≈ theta): the problem asks for the
     > full equation
 
-    A problem that asks for the linearized equation (`linearize:`, issue 17) will accept it;
-    until then a small-angle equation is always this kind.
+    A problem that asks for the linearized equation (`linearize:`) accepts it.
     """
     q = m.subject.split(", ")[0]
     return (
         f"the equation is right only near {m.detail} = 0 (sin {q} ≈ {q}): the problem asks "
         "for the full equation"
+    )
+
+
+@diagnosis(
+    "wrong_equilibrium",
+    partial=HALF,
+    hint="which equilibrium is the motion about? Near it, what do sin and cos of the angle become?",
+)
+def wrong_equilibrium(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """In a `linearize:` problem, the equations linearized about the other equilibrium of
+    an angle (q0 + π: the inverted position for the hanging one), the deviation still
+    called q. `compound-pendulum-linearized`, `m*L^2/3*theta'' = m*g*L/2*theta`:
+
+    > this is the equation linearized about theta = pi, not about theta = 0, the
+    > equilibrium the problem asks for: expand sin(theta) and cos(theta) about theta = 0
+    """
+    q, asked = m.subject, m.point
+    return (
+        f"this is the equation linearized about {q} = {m.detail}, not about {q} = {asked}, "
+        f"the equilibrium the problem asks for: expand sin({q}) and cos({q}) about "
+        f"{q} = {asked}"
     )
 
 

@@ -11,6 +11,7 @@ from .contacts import Contradiction, checked_constraints
 from .dimensions import Dimensions
 from .dof import DegreesOfFreedom, degrees_of_freedom
 from .kinematics import Reduction, reduce_constraints, time_derivative
+from .linearization import linearized_equation, linearized_reference
 from .model import Model, build_model
 from .newton_euler import EquationKind, ReferenceEquation, reference_equations
 
@@ -43,6 +44,9 @@ def derive(model: Model, partial: bool = False) -> Mechanics:
     constraints, contradictions = checked_constraints(model)
     red = reduce_constraints(constraints, model.coordinates)
     reference = reference_equations(model, red)
+    if model.linearize is not None:  # linearize: the reference, and the student's equations
+        reference = linearized_reference(reference, model.linearize)
+        model.equations = [linearized_equation(p, model.linearize) for p in model.equations]
     dof = degrees_of_freedom(model, red, len(reference))
     return Mechanics(model, red, reference, dof, dimensions, contradictions)
 

@@ -31,6 +31,7 @@ from ..expressions import ExpressionError, parse_expression
 from ..load import InputInvalid
 from ..scene import CENTER, ContactKind, FrictionSpec
 from .kinematics import Reduction
+from .linearization import about, first_order
 from .model import Model
 from .newton_euler import ReferenceEquation, body_kinematics, reference_equations
 from .symbols import TIME_SYMBOL, coordinate_symbol
@@ -292,55 +293,6 @@ def trig_coordinates(model: Model, red: Reduction, reference: list[ReferenceEqua
     return [q for q in red.free_positions if coordinate_symbol(q) in inside]
 
 
-Dual = tuple[sympy.Expr, sympy.Expr]  # a value at zero and its first-order part
-
-
-def first_order(expr: sympy.Expr, coordinates: list[str]) -> sympy.Expr | None:
-    """``expr`` to first order in the coordinates, their rates and accelerations (all small):
-    sin q → q, cos q → 1, products of small quantities dropped. Carried through the
-    expression as value and first-order part (dual numbers), never expanded; None where it
-    has no first order at zero (a small quantity in a denominator)."""
-    small = {coordinate_symbol(q, k) for q in coordinates for k in range(3)}
-    try:
-        value, part = _dual(expr, small)
-    except ZeroDivisionError:
-        return None
-    return value + part
-
-
-def _dual(e: sympy.Expr, small: set[sympy.Symbol]) -> Dual:
-    """(e at zero, its first-order part) for ``e`` in the ``small`` symbols."""
-    zero = sympy.Integer(0)
-    if not e.free_symbols & small:
-        return e, zero
-    if e in small:
-        return zero, e
-    if isinstance(e, sympy.Add):
-        parts = [_dual(a, small) for a in e.args]
-        return sympy.Add(*(v for v, _ in parts)), sympy.Add(*(d for _, d in parts))
-    if isinstance(e, sympy.Mul):
-        value, part = sympy.Integer(1), zero
-        for a in e.args:
-            v, d = _dual(a, small)
-            value, part = value * v, value * d + part * v
-        return value, part
-    if isinstance(e, sympy.Pow) and not e.exp.free_symbols & small:
-        v, d = _dual(e.base, small)
-        if v == 0 and not (e.exp.is_Integer and e.exp > 0):
-            raise ZeroDivisionError  # a negative or fractional power of a small quantity
-        return v**e.exp, e.exp * v ** (e.exp - 1) * d
-    if isinstance(e, (sympy.sin, sympy.cos)):
-        v, d = _dual(e.args[0], small)
-        if isinstance(e, sympy.sin):
-            return sympy.sin(v), sympy.cos(v) * d
-        return sympy.cos(v), -sympy.sin(v) * d
-    if isinstance(e, sympy.Function) and len(e.args) == 1:
-        v, d = _dual(e.args[0], small)
-        x = sympy.Dummy("x")
-        return e.func(v), sympy.diff(e.func(x), x).xreplace({x: v}) * d
-    raise ZeroDivisionError  # pragma: no cover - nothing else is written in a scene
-
-
 def linearized(
     model: Model, red: Reduction, reference: list[ReferenceEquation]
 ) -> Iterator[Misreading]:
@@ -366,11 +318,41 @@ def linearized(
             yield Misreading(", ".join(group), edits, everything, detail=" = ".join(group))
 
 
+def other_equilibrium(
+    model: Model, red: Reduction, reference: list[ReferenceEquation]
+) -> Iterator[Misreading]:
+    """In a ``linearize:`` problem, the equations linearized about the other equilibrium of
+    an angle (q0 + π: the inverted pendulum for the hanging one), the deviation still
+    called q — what a student gets from sin q ≈ −q where sin q ≈ q was meant."""
+    if model.linearize is None:
+        return
+    full = reference_equations(model, red)
+    rows = {(eq.body, eq.kind, eq.point): i for i, eq in enumerate(reference)}
+    for q in trig_coordinates(model, red, full):
+        flipped = {**model.linearize, q: model.linearize[q] + sympy.pi}
+        shift = {coordinate_symbol(q): coordinate_symbol(q) + flipped[q]}
+        keep = {p: v for p, v in model.linearize.items() if p != q}
+        edits: Edits = {}
+        for eq in full:
+            i = rows.get((eq.body, eq.kind, eq.point))
+            small = (
+                about(keep, eq.residual.xreplace(shift)) if keep else eq.residual.xreplace(shift)
+            )
+            small = first_order(small, [q]) if small is not None else None
+            if i is not None and small is not None and small != reference[i].residual:
+                edits[i] = small
+        if edits:
+            value = text(flipped[q])
+            asked = text(model.linearize[q])
+            yield Misreading(q, edits, frozenset(range(len(reference))), asked, detail=value)
+
+
 FINDERS: dict[str, Callable[[Model, Reduction, list[ReferenceEquation]], Iterator[Misreading]]] = {
     "friction_direction": friction_reversed,
     "moving_support": support_fixed,
     "rotating_frame": frame_still,
     "linearized": linearized,
+    "wrong_equilibrium": other_equilibrium,
 }
 """Each whole-scene kind of mistake (docs/feedback.md) and the misreading that makes it."""
 

@@ -247,12 +247,18 @@ def rotating_frame(ed: Editing) -> Iterator[Mistake]:
     yield from misreading(ed, "rotating_frame")
 
 
+def wrong_equilibrium(ed: Editing) -> Iterator[Mistake]:
+    """A ``linearize:`` problem's equations linearized about the other equilibrium."""
+    yield from misreading(ed, "wrong_equilibrium")
+
+
 def small_angles(ed: Editing) -> Iterator[Mistake]:
     """The equations linearized for small values of a coordinate."""
     yield from misreading(ed, "linearized")
 
 
 GENERATORS: tuple[Callable[[Editing], Iterator[Mistake]], ...] = (
+    wrong_equilibrium,
     friction_sense,
     applied_terms,
     moment_points,
@@ -264,7 +270,8 @@ GENERATORS: tuple[Callable[[Editing], Iterator[Mistake]], ...] = (
     small_angles,
 )
 """The families of candidate mistakes, in the order they are tried (most common first).
-Where two make the same edit, the order is the order of the diagnoses: a reversed kinetic
+Where two make the same edit, the order is the order of the diagnoses: the other
+equilibrium of a linearization before the sign of the weight it flips; a reversed kinetic
 friction before the plain sign slip (it names the cause); a missing centripetal or
 Coriolis part before the rotating frame (it names the one part that is missing)."""
 
@@ -363,12 +370,19 @@ def resultant_points(
     misread: Callable[..., Mistake],
 ) -> Iterator[Mistake]:
     """A distributed load's resultant placed at the middle of the loaded length (right for
-    a uniform load only) or at either end of it."""
+    a uniform load only), at its centroid measured from the wrong end (a third of the way
+    from the large end of a triangle), or at either end of it."""
     assert t.force is not None and t.force.spread is not None and eq.origin is not None
     start, end = t.force.spread
     a, b = model.points[start], model.points[end]
     middle = tuple((p + q) / 2 for p, q in zip(a, b, strict=True))
-    for place, point in ((f"the middle of {start}{end}", middle), (start, a), (end, b)):
+    mirrored = tuple(p + q - c for p, q, c in zip(a, b, model.points[t.force.at], strict=True))
+    for place, point in (
+        (f"the middle of {start}{end}", middle),
+        (f"its centroid measured from {end} instead of {start}", mirrored),
+        (start, a),
+        (end, b),
+    ):
         written = red.reduce(cross(sub(point, eq.origin), t.force.vector))
         if written != t.expr:
             yield misread("resultant_point", t, written, point=place)

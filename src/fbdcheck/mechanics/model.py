@@ -35,6 +35,7 @@ from ..scene import (
 from ..scene.nodes import each_part
 from .distributed import NotALoad, resultant
 from .kinematics import time_derivative, vanishes
+from .oscillation import is_oscillation_quantity, oscillation_symbol
 from .symbols import coordinate_symbol, given_symbol, unknown_symbol
 from .vectors import Vector, length, negated, rotation, scaled, squared_length, sub
 
@@ -143,6 +144,7 @@ class Model:
     contact_normals: dict[str, Vector] = field(default_factory=dict)  # slider contacts
     dropped: list[SourceError] = field(default_factory=list)  # forces/couples left out
     string_lengths: dict[tuple[str, int], sympy.Expr] = field(default_factory=dict)
+    linearize: dict[str, sympy.Expr] | None = None  # linearize: coordinate -> equilibrium
 
 
 class _SceneReader:
@@ -350,6 +352,25 @@ class _SceneReader:
         self.points[point] = centroid
         return total, point
 
+    def equilibrium(self) -> dict[str, sympy.Expr] | None:
+        """``linearize:``: each coordinate's equilibrium value (0 where not stated)."""
+        stated = self.scene.linearize
+        if stated is None:
+            return None
+        values = {q: sympy.Integer(0) for q in self.scene.coordinates}
+        for q, node in stated.items():
+            value = self.expr(node, dataclasses.replace(self.positions, coordinates=set()))
+            if value is not None:
+                values[q] = value
+        return values
+
+    def answer_quantity(self, node: Scalar) -> Parsed:
+        """An answer's quantity: an expression, or in a ``linearize:`` problem one of the
+        oscillation's quantities (``omega_n``, ``period``, ``zeta``, ``omega_1`` ...)."""
+        if self.scene.linearize is not None and is_oscillation_quantity(node.text, self.ns):
+            return Parsed(node, oscillation_symbol(node.text))
+        return self.expression_item(node)
+
     def tension(self, spring: Spring, length: sympy.Expr) -> sympy.Expr | None:
         """k·(ℓ − ℓ0) + c·ℓ' of a spring of length ℓ, or None if a part did not parse."""
         tension = sympy.Integer(0)
@@ -426,6 +447,7 @@ class _ModelBuilder(_SceneReader):
         self.constraints: list[tuple[Scalar, sympy.Expr]] = []
         self.instant: dict[sympy.Symbol, sympy.Expr] = {}
         self.initial: dict[sympy.Symbol, sympy.Expr] = {}
+        self.linearize: dict[str, sympy.Expr] | None = None
         self.tolerance: sympy.Rational = sympy.Rational(1, 1000)
         self.speeds: dict[sympy.Symbol, sympy.Expr] = {}
         self.string_lengths: dict[tuple[str, int], sympy.Expr] = {}
@@ -608,8 +630,10 @@ class _ModelBuilder(_SceneReader):
                 self.constraints.append((node, residual))
 
     def _initialize_states(self) -> None:
-        """The ``instant:`` to evaluate at and the ``initial:`` state of first integrals."""
+        """The ``instant:`` to evaluate at, the ``initial:`` state of first integrals and
+        the equilibrium to linearize about."""
         self.instant, self.initial = self.state("instant"), self.state("initial")
+        self.linearize = self.equilibrium()
 
     def _initialize_tolerance(self) -> None:
         """The relative tolerance of decimal answers (default 1e-3)."""
@@ -685,7 +709,7 @@ class _ModelBuilder(_SceneReader):
             constraints=self.constraints,
             moment_points=dict(scene.moments),
             equations=[self.equation(e) for e in scene.equations],
-            answers=[(self.expression_item(q), self.expression_item(v)) for q, v in scene.answers],
+            answers=[(self.answer_quantity(q), self.expression_item(v)) for q, v in scene.answers],
             instant=self.instant,
             initial=self.initial,
             tolerance=self.tolerance,
@@ -696,6 +720,7 @@ class _ModelBuilder(_SceneReader):
             string_lengths=self.string_lengths,
             contact_normals=self.contact_normals,
             dropped=in_source_order(self.dropped),
+            linearize=self.linearize,
         )
 
 

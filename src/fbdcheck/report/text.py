@@ -54,8 +54,11 @@ def _dof_rows(r: FileResult) -> list[tuple[str, str, str, str]]:
         free = ", ".join(d.indeterminate)
         note = f"statically indeterminate: equilibrium cannot determine {free}"
         rows.append(("determinate", "no", note, "yellow"))
+    elif d.statics and d.squares_away:
+        rows.append(("determinate", "yes", "equations = unknowns", ""))
     elif d.statics:
-        rows.append(("determinate", "yes" if d.squares_away else "no", "equations = unknowns", ""))
+        more = "more" if d.equations_available > len(d.unknowns) else "fewer"
+        rows.append(("determinate", "no", f"{more} equations than unknowns", "red"))
     else:
         squares = "yes" if d.squares_away else "no"
         note = "equations available = unknowns"
@@ -122,7 +125,14 @@ def _render_file(out: Terminal, r: FileResult) -> None:
             indent=2,
         )
     elif r.dof is not None and any(e.verdict in ("matches", "combination") for e in r.equations):
-        every = "every unknown equilibrium determines" if r.dof.indeterminate else "every unknown"
+        asked = r.model is not None and r.model.scene.find is not None
+        every = (
+            "every unknown asked for (find:)"
+            if asked
+            else "every unknown equilibrium determines"
+            if r.dof.indeterminate
+            else "every unknown"
+        )
         out.line(f"Your correct equations determine {every}.", indent=2)
     _render_answers(out, r)
     out.line((word, style), indent=2)

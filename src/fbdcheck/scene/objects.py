@@ -180,4 +180,6 @@ class Scene:
     instant: list[tuple[Scalar, Scalar]] = field(default_factory=list)
     initial: list[tuple[Scalar, Scalar]] = field(default_factory=list)
     tolerance: Scalar | None = None
+    linearize: dict[str, Scalar] | None = None  # coordinate -> equilibrium value (else 0)
+    find: list[Scalar] | None = None  # the unknowns the equations must determine (None: all)
     dropped: list[SourceError] = field(default_factory=list)  # forces/couples left out

@@ -41,6 +41,8 @@ from .meta import (
 from .objects import Scene
 from .references import VECTOR_KEYS, SceneReader
 from .statements import (
+    read_find,
+    read_linearize,
     read_moments,
     read_texts,
     read_tolerance,
@@ -71,13 +73,13 @@ def _table(*sections: Section) -> dict[str, Section]:
 
 SECTIONS: dict[str, Section] = _table(
     Section("title", read_title, 0),
-    Section("student", read_student, 22),
+    Section("student", read_student, 24),
     Section(
-        "rubric", read_rubric, 23, keys=("force", "dof", "equation", "answer", "partial", "file")
+        "rubric", read_rubric, 25, keys=("force", "dof", "equation", "answer", "partial", "file")
     ),
-    Section("feedback", read_feedback, 24, keys=FEEDBACK_PARTS),
-    Section("draw", read_draw, 26, limit=100),
-    Section("lint", read_lint, 25, keys=("disable",)),
+    Section("feedback", read_feedback, 26, keys=FEEDBACK_PARTS),
+    Section("draw", read_draw, 28, limit=100),
+    Section("lint", read_lint, 27, keys=("disable",)),
     Section("dimension", read_dimension, 1),
     Section("given", read_given, 2, "given", ("unit", "value"), 100),
     Section("coordinates", read_coordinates, 3, "coordinate", limit=50),
@@ -122,13 +124,15 @@ SECTIONS: dict[str, Section] = _table(
     Section("contacts", read_contacts, 9, "contact", CONTACT_KEYS, 100),
     Section("gravity", read_gravity, 13),
     Section("unknowns", read_unknowns, 14, "unknown", limit=200),
-    Section("constraints", read_texts, 15, "a constraint", limit=50),
-    Section("equations", read_texts, 17, "an equation", limit=200),
-    Section("moments", read_moments, 16, limit=50),
-    Section("answers", read_values, 18, limit=100),
-    Section("instant", read_values, 19, limit=100),
-    Section("initial", read_values, 20, limit=100),
-    Section("tolerance", read_tolerance, 21),
+    Section("find", read_find, 15, "unknown", limit=200),
+    Section("constraints", read_texts, 16, "a constraint", limit=50),
+    Section("equations", read_texts, 18, "an equation", limit=200),
+    Section("moments", read_moments, 17, limit=50),
+    Section("answers", read_values, 19, limit=100),
+    Section("instant", read_values, 20, limit=100),
+    Section("initial", read_values, 21, limit=100),
+    Section("tolerance", read_tolerance, 22),
+    Section("linearize", read_linearize, 23, keys=("about",)),
 )
 """Every section, in reading order."""
 
@@ -143,6 +147,7 @@ FORCE_KEYS = SECTIONS["forces"].keys
 FRICTION_KEYS = SECTIONS["forces"].parts["friction"]
 DISTRIBUTED_KEYS = SECTIONS["forces"].parts["distributed"]
 MEMBER_KEYS = SECTIONS["members"].keys
+LINEARIZE_KEYS = SECTIONS["linearize"].keys
 COUPLE_KEYS = SECTIONS["couples"].keys
 SPRING_KEYS = SECTIONS["springs"].keys
 SECTION_LIMITS = {s.name: s.limit for s in SECTIONS.values() if s.limit is not None}

@@ -1,6 +1,6 @@
 """Section readers for what the student states: the unknowns, the constraints and
 equations, the point each body's moments are taken about, the answers, the instant
-and initial values, and the tolerance."""
+and initial values, the tolerance, and the equilibrium to linearize about."""
 
 from __future__ import annotations
 
@@ -21,6 +21,23 @@ def read_unknowns(r: SceneReader, section: Section, root: Mapping, scene: Scene)
         s = r.scalar(item, "an unknown")
         if s is not None and r.name(s, section.item):
             scene.unknowns.append(s)
+
+
+def read_find(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
+    """``find: [name, ...]``: the unknowns the equations must determine (default: all)."""
+    node = root.get(section.name)
+    if node is None:
+        return
+    declared = {u.text for u in scene.unknowns}
+    scene.find = []
+    for item in r.sequence(node, section.name):
+        s = r.scalar(item, "an unknown to find")
+        if s is None:
+            continue
+        if s.text not in declared:
+            r.error(s, f"{quote(s.text)} is not a declared unknown (find: names unknowns)")
+        else:
+            scene.find.append(s)
 
 
 def read_texts(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
@@ -65,3 +82,26 @@ def read_values(r: SceneReader, section: Section, root: Mapping, scene: Scene) -
 def read_tolerance(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
     """``tolerance:``, a single value (checked as a number in the next stage)."""
     scene.tolerance = r.scalar(root.get(section.name), section.name)
+
+
+def read_linearize(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
+    """``linearize: {about: {theta: 0}}``: the equations are linearized about this
+    equilibrium (each coordinate not named: about 0)."""
+    node = root.get(section.name)
+    if node is None:
+        return
+    spec = r.mapping(node, section.name)
+    if spec is None:
+        return
+    r.keys(spec, section.keys, section.name)
+    if not scene.coordinates:
+        r.error(node, "linearize: needs coordinates: (a motion about an equilibrium)")
+        return
+    about = {}
+    for key, value in r.entries(spec.get("about"), "about") if spec.get("about") else []:
+        v = r.scalar(value, f"the equilibrium value of {cut(key.text)}")
+        if key.text not in scene.coordinates:
+            r.error(key, f"{quote(key.text)} is not a coordinate (linearize about coordinates)")
+        elif v is not None:
+            about[key.text] = v
+    scene.linearize = about

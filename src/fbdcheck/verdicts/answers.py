@@ -17,9 +17,11 @@ import sympy
 from ..deadline import DEFAULT_TIME_LIMIT, OutOfTime, limit
 from ..mechanics.mistakes import Mistake
 from ..mechanics.model import Parsed
+from ..mechanics.oscillation import oscillation_symbol
 from .engine import Row
 from .equations import EquationVerdict
 from .expected import Expected, expected_value
+from .oscillation import expected_oscillation, precondition, relation, stiffness_and_damping
 from .references import PreparedReference
 from .search import MistakeSearch
 from .trajectory import ON_TRAJECTORY, Integral, known_integrals, on_trajectory
@@ -71,6 +73,11 @@ class AnswerJudge:
     def _answer(
         self, quantity: Parsed, value: Parsed, verdicts: list[EquationVerdict]
     ) -> AnswerVerdict:
+        model = self.prepared.mech.model
+        if self.prepared.contradictory:
+            return AnswerVerdict(quantity, value, "undecided", reason=self.prepared.CONTRADICTORY)
+        if model.linearize is not None and quantity.lhs == oscillation_symbol(quantity.text):
+            return self._oscillation(quantity, value)
         difference = quantity.lhs - value.lhs  # type: ignore[operator]
         found = self.prepared.membership(difference)
         if found.status in ("in_span", "zero"):  # proven equal: the answer is the expected value
@@ -190,6 +197,25 @@ class AnswerJudge:
         tester = self.prepared.tester
         covered = tester.covered([*rows, *tester.reference[self.prepared.newton_euler :]])
         return [m for m in mistakes if not any(covered[i] for i in (m.row, *m.also))]
+
+    def _oscillation(self, quantity: Parsed, value: Parsed) -> AnswerVerdict:
+        """ω_n, the period, ζ or a natural frequency, by its relation to the linearized
+        equations solved for the accelerations (verdicts.oscillation)."""
+        mech, name = self.prepared.mech, quantity.text
+        assert mech.model.linearize is not None and value.lhs is not None
+        found = stiffness_and_damping(
+            self.expected, mech.reduction.free_positions, mech.model.linearize
+        )
+        if isinstance(found, str):
+            return AnswerVerdict(quantity, value, "undecided", reason=found)
+        reason = precondition(name, *found)
+        if reason:
+            return AnswerVerdict(quantity, value, "undecided", reason=reason)
+        if value.lhs.is_nonpositive:
+            return AnswerVerdict(quantity, value, "wrong", reason=f"{name} is positive")
+        if self.prepared.tester.is_zero(relation(name, value.lhs, *found)):
+            return AnswerVerdict(quantity, value, "correct", expected=value.lhs)
+        return AnswerVerdict(quantity, value, "wrong", expected=expected_oscillation(name, *found))
 
     def solve(self, quantity: sympy.Expr) -> Expected:
         """The quantity solved from the reference, exactly (:func:`.expected.expected_value`)."""

@@ -625,6 +625,24 @@ class RankTester:
                 covered[i] = covered[i] and r([*a, ref], self.width) == base
         return covered
 
+    def contradictory(self) -> bool:
+        """Whether the reference equations contradict each other: 0 = c ≠ 0 lies in their
+        span (more independent equations than unknowns — a support missing, friction at its
+        maximum where slip is not impending). Then every equation would be a combination,
+        so none can be judged. At both slots (a special point may lose rank)."""
+        found = []
+        for slot in range(len(SLOTS)):
+            for attempt in range(ATTEMPTS):
+                try:
+                    s = self.sample(slot, attempt)
+                    coefficients = [row[:-1] for row in s.reference]
+                    rank = self.backend.rank
+                    found.append(rank(s.reference, self.width) > rank(coefficients, self.width - 1))
+                    break
+                except Resample:
+                    continue
+        return len(found) == len(SLOTS) and all(found)
+
     def reference_rank(self) -> int:
         """The number of independent reference equations (the larger rank of the two slots)."""
         ranks = [0]

@@ -77,6 +77,11 @@ class EquationJudge:
         verdict = EquationVerdict(
             index, parsed, "wrong", assumptions=assumptions, kinematic=kinematic, row=row
         )
+        if prepared.contradictory and found.proportional_to is None and found.status != "zero":
+            # every equation is in the span of a contradiction: only one of the diagram's
+            # own equations, rescaled, still says something
+            verdict.verdict, verdict.reason = "undecided", prepared.CONTRADICTORY
+            return verdict
         if found.status in ("zero", "in_span") and not self._proved(row, found):
             verdict.verdict = "undecided"
             verdict.reason = (

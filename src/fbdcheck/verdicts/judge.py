@@ -180,6 +180,11 @@ class Judge:
     def reference_rank(self) -> int:
         return self.sufficiency.reference_rank()
 
+    @property
+    def contradictory(self) -> bool:
+        """The scene's own equations contradict each other: nothing can be judged."""
+        return self.prepared.contradictory
+
     def implied_zero(self, unknown: sympy.Symbol) -> bool:
         """Whether the reference makes ``unknown`` zero (a zero-force member's force)."""
         tester = self.prepared.tester

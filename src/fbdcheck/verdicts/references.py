@@ -9,6 +9,8 @@ unknowns. The prepared reference rows, and one :class:`RankTester` per
 
 from __future__ import annotations
 
+import functools
+
 import sympy
 
 from ..load import InputInvalid
@@ -103,6 +105,18 @@ class PreparedReference:
         self._testers: dict[tuple[bool, bool, str], RankTester] = {}
         self.tester = self.tester_for()
         self.reference = [row.expr for row in self.tester.reference]
+
+    CONTRADICTORY = (
+        "the diagram's own equations contradict each other (more independent equations "
+        "than unknowns), so an equation that is not one of them cannot be judged"
+    )
+
+    @functools.cached_property
+    def contradictory(self) -> bool:
+        """The scene's own equations contradict each other (:meth:`RankTester.contradictory`):
+        no equation can be judged against them."""
+        # in general, not at an instant: a singular configuration there is reported as such
+        return self.tester_for(instant=False).contradictory()
 
     @property
     def newton_euler(self) -> int:

@@ -1,0 +1,118 @@
+"""Linearization about an equilibrium: the reference equations to first order in the
+coordinates' deviations, their rates and accelerations (``linearize:``, docs/format.md).
+
+The first-order part is carried through an expression as a value and a first-order part
+(dual numbers), never expanded: sin q → q, cos q → 1 about q = 0, products of small
+quantities dropped. About q = q0 the deviation is q − q0: ``sin(theta)`` about π is
+``-(theta - pi)``.
+
+>>> import sympy
+>>> from fbdcheck.mechanics.symbols import coordinate_symbol
+>>> th, g, L = coordinate_symbol("theta"), *sympy.symbols("g L", positive=True)
+>>> about({"theta": sympy.pi}, -g / L * sympy.sin(th))
+g*(theta - pi)/L
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import sympy
+
+from .model import Parsed
+from .newton_euler import ReferenceEquation, Term
+from .symbols import coordinate_symbol
+
+Dual = tuple[sympy.Expr, sympy.Expr]  # a value at zero and its first-order part
+
+
+def first_order(expr: sympy.Expr, coordinates: list[str]) -> sympy.Expr | None:
+    """``expr`` to first order in the coordinates, their rates and accelerations (all small):
+    sin q → q, cos q → 1, products of small quantities dropped. Carried through the
+    expression as value and first-order part (dual numbers), never expanded; None where it
+    has no first order at zero (a small quantity in a denominator)."""
+    small = {coordinate_symbol(q, k) for q in coordinates for k in range(3)}
+    try:
+        value, part = _dual(expr, small)
+    except ZeroDivisionError:
+        return None
+    return value + part
+
+
+def about(equilibrium: dict[str, sympy.Expr], expr: sympy.Expr) -> sympy.Expr | None:
+    """``expr`` to first order about ``equilibrium`` (coordinate -> value), in the
+    coordinates themselves (the deviation of q is q − q0); None where it has no first order."""
+    coordinates = list(equilibrium)
+    shift = {coordinate_symbol(q): coordinate_symbol(q) + v for q, v in equilibrium.items()}
+    back = {coordinate_symbol(q): coordinate_symbol(q) - v for q, v in equilibrium.items()}
+    small = first_order(expr.xreplace(shift), coordinates)
+    return None if small is None else small.xreplace(back)
+
+
+def linearized_reference(
+    reference: list[ReferenceEquation], equilibrium: dict[str, sympy.Expr]
+) -> list[ReferenceEquation]:
+    """Each reference equation with every term to first order about ``equilibrium`` (a term
+    without a first order there is kept whole: its equation cannot be linearized, and a
+    student's linear one is judged against the full term). Terms that vanish are dropped
+    and so are equations that do (0 = 0)."""
+    out = []
+    for eq in reference:
+        terms = []
+        for t in eq.terms:
+            small = about(equilibrium, t.expr)
+            expr = t.expr if small is None else small
+            if expr != 0:
+                terms.append(Term(t.role, t.name, expr, t.force))
+        linear = replace(eq, terms=terms)
+        if linear.residual != 0:
+            out.append(linear)
+    return out
+
+
+def linearized_equation(parsed: Parsed, equilibrium: dict[str, sympy.Expr]) -> Parsed:
+    """A student's equation to first order about ``equilibrium`` (as it is where it has no
+    first order there): in a ``linearize:`` problem the full equation and its small-motion
+    form are equally right."""
+    if parsed.lhs is None or parsed.rhs is None:
+        return parsed
+    lhs, rhs = about(equilibrium, parsed.lhs), about(equilibrium, parsed.rhs)
+    if lhs is None or rhs is None:
+        return parsed
+    return replace(parsed, lhs=lhs, rhs=rhs)
+
+
+def _dual(e: sympy.Expr, small: set[sympy.Symbol]) -> Dual:
+    """(e at zero, its first-order part) for ``e`` in the ``small`` symbols."""
+    zero = sympy.Integer(0)
+    if not e.free_symbols & small:
+        return e, zero
+    if e in small:
+        return zero, e
+    if isinstance(e, sympy.Add):
+        parts = [_dual(a, small) for a in e.args]
+        return sympy.Add(*(v for v, _ in parts)), sympy.Add(*(d for _, d in parts))
+    if isinstance(e, sympy.Mul):
+        value, part = sympy.Integer(1), zero
+        for a in e.args:
+            v, d = _dual(a, small)
+            value, part = value * v, value * d + part * v
+        return value, part
+    if isinstance(e, sympy.Pow) and not e.exp.free_symbols & small:
+        v, d = _dual(e.base, small)
+        if v == 0 and not (e.exp.is_Integer and e.exp > 0):
+            raise ZeroDivisionError  # a negative or fractional power of a small quantity
+        return v**e.exp, e.exp * v ** (e.exp - 1) * d
+    if isinstance(e, (sympy.sin, sympy.cos)):
+        v, d = _dual(e.args[0], small)
+        if isinstance(e, sympy.sin):
+            return sympy.sin(v), sympy.cos(v) * d
+        return sympy.cos(v), -sympy.sin(v) * d
+    if isinstance(e, sympy.Function) and len(e.args) == 1:
+        v, d = _dual(e.args[0], small)
+        x = sympy.Dummy("x")
+        return e.func(v), sympy.diff(e.func(x), x).xreplace({x: v}) * d
+    raise ZeroDivisionError  # pragma: no cover - nothing else is written in a scene
+
+
+__all__ = ["about", "first_order", "linearized_equation", "linearized_reference"]

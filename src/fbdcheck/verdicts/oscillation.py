@@ -1,0 +1,100 @@
+"""Answers about a small oscillation: the natural frequency, the period, the damping
+ratio, the natural frequencies of several degrees of freedom (``linearize:`` problems).
+
+The linearized reference is solved for each free acceleration, q̈ = −A·q − B·q̇ (+ a
+constant when the state is no equilibrium). One degree of freedom: ω_n² = A and
+2·ζ·ω_n = B. Several: each ω_i² is a root of det(A − ω²·I) = 0. A student's answer is
+compared exactly through these relations (squares, so ``sqrt`` needs no sign choice),
+and must be positive.
+
+>>> import sympy
+>>> g, L = sympy.symbols("g L", positive=True)
+>>> relation("omega_n", sympy.sqrt(3 * g / (2 * L)), [[3 * g / (2 * L)]], [[0]])
+0
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import sympy
+
+from ..mechanics.oscillation import SINGLE
+from ..mechanics.symbols import coordinate_symbol
+
+
+def stiffness_and_damping(
+    solve: Callable[[sympy.Expr], sympy.Expr | None],
+    coordinates: list[str],
+    equilibrium: dict[str, sympy.Expr],
+) -> tuple[list[list[sympy.Expr]], list[list[sympy.Expr]]] | str:
+    """A and B of q̈ = −A·(q − q0) − B·q̇, from each acceleration solved from the reference;
+    or why they cannot be had (an acceleration not determined, not an equilibrium)."""
+    a, b = [], []
+    positions = [coordinate_symbol(q) for q in coordinates]
+    rates = [coordinate_symbol(q, 1) for q in coordinates]
+    at_rest = {
+        p: equilibrium.get(q, sympy.Integer(0)) for q, p in zip(coordinates, positions, strict=True)
+    }
+    at_rest |= dict.fromkeys(rates, sympy.Integer(0))
+    for q in coordinates:
+        value = solve(coordinate_symbol(q, 2))
+        if value is None:
+            return f"the linearized equations do not determine {q}''"
+        if sympy.expand(value.xreplace(at_rest)) != 0:
+            return f"the state linearized about is not an equilibrium: {q}'' = {value} there"
+        a.append([sympy.expand(-sympy.diff(value, p)) for p in positions])
+        b.append([sympy.expand(-sympy.diff(value, r)) for r in rates])
+    return a, b
+
+
+def relation(
+    name: str, value: sympy.Expr, a: list[list[sympy.Expr]], b: list[list[sympy.Expr]]
+) -> sympy.Expr:
+    """What must vanish for ``name = value`` to be right (see the module's relations)."""
+    if name in SINGLE:
+        stiffness, damping = a[0][0], b[0][0]
+        if name == "omega_n":
+            return value**2 - stiffness
+        if name == "period":
+            return (2 * sympy.pi / value) ** 2 - stiffness
+        return 4 * value**2 * stiffness - damping**2  # zeta
+    square = value**2
+    matrix = sympy.Matrix(a) - square * sympy.eye(len(a))
+    return matrix.det(method="berkowitz")
+
+
+def expected_oscillation(
+    name: str, a: list[list[sympy.Expr]], b: list[list[sympy.Expr]]
+) -> sympy.Expr | None:
+    """The expected value, for the message: the natural frequencies of two degrees of
+    freedom in order, by the quadratic formula (none beyond two)."""
+    if name not in SINGLE:
+        if len(a) != 2:
+            return None
+        w2 = sympy.Symbol("w2", positive=True)
+        roots = list(sympy.roots(sympy.Poly(relation(name, sympy.sqrt(w2), a, b), w2)))
+        ones = {s: 1 for r in roots for s in r.free_symbols}  # the order, at unit values
+        ordered = sorted(roots, key=lambda r: complex(r.xreplace(ones)).real)
+        index = int(name.split("_")[1]) - 1
+        return sympy.sqrt(ordered[index]) if index < len(ordered) else None
+    omega = sympy.sqrt(a[0][0])
+    if name == "omega_n":
+        return omega
+    if name == "period":
+        return 2 * sympy.pi / omega
+    return b[0][0] / (2 * omega)
+
+
+def precondition(name: str, a: list[list[sympy.Expr]], b: list[list[sympy.Expr]]) -> str:
+    """Why ``name`` cannot be asked of this oscillation (empty: it can)."""
+    if name in SINGLE and len(a) != 1:
+        return f"{name} is for one degree of freedom; with {len(a)} ask omega_1, omega_2 ..."
+    if name not in SINGLE and int(name.split("_")[1]) > len(a):
+        return f"{name}: the oscillation has {len(a)} natural frequencies"
+    if name in SINGLE and a[0][0].is_nonpositive:
+        return f"the equilibrium is not stable (ω² = {a[0][0]}): there is no oscillation"
+    return ""
+
+
+__all__ = ["expected_oscillation", "precondition", "relation", "stiffness_and_damping"]
