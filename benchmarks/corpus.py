@@ -209,6 +209,8 @@ def generate() -> tuple[list[dict], list[dict]]:
         judge = load_judge(text)
         if judge.mech.reduction.implicit or not judge.mech.reduction.free_positions:
             continue  # (statics has no coordinate for the constructions below to use)
+        if judge.mech.model.linearize is not None:
+            continue  # equal to first order is right there: a construction's label is not
         given = sorted(judge.mech.model.given)[0]
         q = judge.mech.reduction.free_positions[0]
         equations = [tuple(part.strip() for part in e.split("=", 1)) for e in equations_of(text)]

@@ -25,3 +25,6 @@ equations:
 answers:
   omega_1: sqrt(k/m)
   omega_2: sqrt(3*k/m)
+  M_11: m
+  K_11: 2*k
+  K_12: -k

@@ -476,7 +476,7 @@ def lint(
     ctx.exit(exit_code(results))
 
 
-TEMPLATES = ("particle", "rolling-body", "pendulum", "two-bodies", "beam", "truss")
+TEMPLATES = ("particle", "rolling-body", "pendulum", "two-bodies", "beam", "truss", "impact")
 
 
 @main.command()

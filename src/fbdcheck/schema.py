@@ -30,6 +30,7 @@ from .scene import (
     FRAME_KEYS,
     FRICTION_KEYS,
     GIVEN_KEYS,
+    IMPACT_KEYS,
     LINEARIZE_KEYS,
     LINT_KEYS,
     MEMBER_KEYS,
@@ -38,6 +39,7 @@ from .scene import (
     TOP_LEVEL_KEYS,
     VECTOR_KEYS,
 )
+from .scene.impact import MOTION_KEYS, RESTITUTION_KEYS
 from .scene.meta import FEEDBACK_LEVELS
 
 SCHEMA_FILE = "fbd.schema.json"
@@ -303,6 +305,41 @@ def contacts_schema() -> dict:
 def gravity_schema() -> dict:
     """Gravity, a vector."""
     return vector("gravity")
+
+
+@section("impact")
+def impact_schema() -> dict:
+    """An impact: the bodies' velocities before and after, the restitutions."""
+    motion = keyed(
+        MOTION_KEYS,
+        {
+            "velocity": documented(vector(), "impact/after/velocity"),
+            "omega": documented(EXPR, "impact/after/omega"),
+        },
+    )
+    restitution = keyed(
+        RESTITUTION_KEYS,
+        {
+            "body": NAME,
+            "between": NAMES,
+            "at": NAME,
+            "normal": EXPRS,
+            "e": documented(EXPR, "impact/restitution/e"),
+        },
+        ["at", "normal", "e"],
+    )
+    return keyed(
+        IMPACT_KEYS,
+        {
+            "before": documented(named(motion), "impact/before"),
+            "after": documented(named(motion), "impact/after"),
+            "restitution": documented(
+                {"type": "array", "items": restitution}, "impact/restitution"
+            ),
+        },
+        ["after"],
+        "impact",
+    )
 
 
 @section("linearize")

@@ -137,6 +137,29 @@ HAND_DERIVED = {
     ],
     "spring-mass-damper": ["block: forces along x", "block: forces along y"],
     "two-dof-oscillator": ["block1: forces along x", "block2: forces along x"],
+    # impact: (issue 17), impulse and momentum
+    "rod-struck-at-end": [
+        "rod: impulse and momentum along x",
+        "rod: impulse and momentum along y",
+        "rod: angular impulse and momentum about C",
+    ],
+    "ball-hits-step": [
+        "ball: angular impulse and momentum about K",
+        "ball: impulse and momentum along x",
+        "ball: impulse and momentum along y",
+    ],
+    "ballistic-pendulum": [
+        "combination",  # the system's angular momentum about O
+        "bullet: impulse and momentum along x",
+        "bullet: impulse and momentum along y",
+        "rod: impulse and momentum along x",
+        "rod: impulse and momentum along y",
+    ],
+    "two-disks-colliding": [
+        "combination",  # the system's momentum
+        "restitution at P",
+        "disk2: impulse and momentum along x",
+    ],
     "boom-3d": [
         *(f"boom: forces along {a}" for a in "xyz"),
         "boom: moments about O, along the body's y axis",

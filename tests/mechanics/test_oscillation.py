@@ -69,6 +69,14 @@ def test_the_two_dof_frequencies_are_the_energies():
     assert result.status == "pass" and set(answers(result).values()) == {"correct"}
     swapped = shipped("two-dof-oscillator").replace("omega_2: sqrt(3*k/m)", "omega_2: sqrt(2*k/m)")
     assert answers(check_text(swapped))["omega_2"] == "wrong"
+    stiff = (
+        shipped("two-dof-oscillator").replace("K_12: -k", "K_12: k").replace("M_11: m", "M_11: 2*m")
+    )
+    assert {q: v for q, v in answers(check_text(stiff)).items() if q[0] in "MK"} == {
+        "M_11": "wrong",
+        "K_11": "correct",
+        "K_12": "wrong",
+    }
     assert answers(check_text(swapped.replace("omega_1:", "omega_3:")))["omega_3"] == "undecided"
 
 

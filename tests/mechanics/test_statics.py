@@ -379,8 +379,10 @@ def test_a_diagram_whose_equations_contradict_each_other_judges_nothing(tmp_path
     is in their span and every equation used to be 'correct' — PASS."""
     result = checked(tmp_path, ROLLERS.replace("  - Q = 0\n", "  - Q = 0\n  - Ay = 17*P\n"))
     assert result.status == "fail"
-    # the diagram's own equations still match; Ay = 17*P would be a "combination" of them
-    assert [e.verdict for e in result.equations] == ["matches", "undecided", "matches", "matches"]
+    # the diagram's own equations with an unknown still match; Q = 0 (no unknown: any two
+    # such are proportional) and Ay = 17*P would be "combinations" of a contradiction
+    verdicts = [e.verdict for e in result.equations]
+    assert verdicts == ["undecided", "undecided", "matches", "matches"]
     assert {a.verdict for a in result.answers} == {"undecided"}
     assert any("cannot be in equilibrium" in p for p in result.problems)
     balanced = checked(tmp_path, ROLLERS.replace("[Q, -P]", "[0, -P]").replace("  - Q = 0\n", ""))

@@ -187,13 +187,27 @@ def edits_what_was_written(mistake: Mistake, verdict: EquationVerdict, judge: Ju
         return all(edits_what_was_written(m, verdict, judge) for m in mistake.together)
     if verdict.parsed.lhs is None or verdict.parsed.rhs is None:
         return True
-    unknowns = set(judge.mech.model.unknowns)
+    unknowns = set(judge.mech.model.unknowns) - motion_unknowns(judge)
     named = (verdict.parsed.lhs - verdict.parsed.rhs).free_symbols
     if mistake.written is None:
         left_out = mistake.correct.free_symbols & unknowns if mistake.correct is not None else set()
         return not left_out or not left_out <= named
     forces = mistake.written.free_symbols & unknowns
     return not forces or bool(forces & named)
+
+
+def motion_unknowns(judge: Judge) -> set[sympy.Symbol]:
+    """Over an impact, the unknowns of the velocities after (not forces: they are in the
+    momentum terms, which a slip of a force does not touch)."""
+    impact = judge.mech.model.impact
+    if impact is None:
+        return set()
+    return {
+        s
+        for m in impact.values()
+        for c in (*m.velocity_after, m.omega_after)
+        for s in sympy.sympify(c).free_symbols
+    }
 
 
 def constraint_attempt(verdict: EquationVerdict, judge: Judge) -> str | None:

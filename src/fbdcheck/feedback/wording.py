@@ -601,6 +601,26 @@ def linearized(m: Mistake, eq: ReferenceEquation, where: str) -> str:
 
 
 @diagnosis(
+    "non_impulsive",
+    partial=HALF,
+    hint="over the instant of an impact, which forces give an impulse?",
+)
+def non_impulsive(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """Over an impact, a finite force — a body's weight — kept in an impulse–momentum
+    equation: in an instant it gives no impulse, so only the impulsive forces of the
+    contact (and the pins) appear. `rod-struck-at-end` with gravity,
+    `m*vy = -m*g`:
+
+    > weight of rod gives no impulse over the instant of the impact: leave -g*m out of
+    > the impulse and momentum along y of rod (only the impulses count)
+    """
+    return (
+        f"{m.subject} gives no impulse over the instant of the impact: leave {wrote(m)} out "
+        f"of the {eq.label.split(': ', 1)[1]} of {eq.body} (only the impulses count)"
+    )
+
+
+@diagnosis(
     "wrong_equilibrium",
     partial=HALF,
     hint="which equilibrium is the motion about? Near it, what do sin and cos of the angle become?",

@@ -77,6 +77,8 @@ DIMENSIONLESS = Dimension()
 TIME = Dimension(0, 0, 1)
 FORCE = Dimension(1, 1, -2)
 MOMENT = Dimension(1, 2, -2)
+VELOCITY = Dimension(0, 1, -1)
+RATE = Dimension(0, 0, -1)
 
 
 def _power(e: int) -> str:
@@ -244,11 +246,17 @@ class Dimensions:
         return True
 
     def _infer_unknowns(self, model: Model) -> None:
-        """An unknown in a force component is N over its coefficient (N·m in a couple)."""
-        sources = [(c, FORCE) for f in model.forces for c in f.vector]
+        """An unknown in a force component is N over its coefficient (N·m in a couple); over
+        an impact the forces are impulses (N·s, N·m·s) and an unknown of a velocity after is
+        m/s (1/s in an angular velocity) over its coefficient."""
+        blow = TIME if model.impact is not None else DIMENSIONLESS  # impulses: × s
+        sources = [(c, FORCE * blow) for f in model.forces for c in f.vector]
         for couple in model.couples:
             moments = couple.moment if isinstance(couple.moment, tuple) else (couple.moment,)
-            sources += [(c, MOMENT) for c in moments]
+            sources += [(c, MOMENT * blow) for c in moments]
+        for motion in (model.impact or {}).values():
+            sources += [(c, VELOCITY) for c in motion.velocity_after]
+            sources.append((motion.omega_after, RATE))
         for u in model.unknowns:
             for expr, dimension in sources:
                 if u not in as_expr(expr).free_symbols:

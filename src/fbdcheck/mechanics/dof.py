@@ -19,7 +19,8 @@ class DegreesOfFreedom:
     unknowns: list[str]
     newton_euler: int  # reference equations from ΣF and ΣM
     equations_needed: int  # unknowns the dynamics must fix once constraints are used
-    statics: bool = False  # no coordinates: every body in equilibrium
+    statics: bool = False  # no coordinates: every body in equilibrium (or, with impact, an instant)
+    impact: bool = False  # impulse and momentum over an impact
     indeterminate: list[str] = field(default_factory=list)  # statics: what equilibrium leaves free
     zero_force: list[str] = field(default_factory=list)  # members whose force equilibrium makes 0
 
@@ -35,6 +36,8 @@ class DegreesOfFreedom:
     @property
     def kind(self) -> str:
         """What the reference equations are called: of equilibrium or of motion."""
+        if self.impact:
+            return "impulse–momentum"
         return "equilibrium" if self.statics else "Newton–Euler"
 
 
@@ -54,5 +57,6 @@ def degrees_of_freedom(model: Model, red: Reduction, newton_euler: int) -> Degre
         unknowns=unknowns,
         newton_euler=newton_euler,
         equations_needed=len(unknowns) - constraints,
-        statics=not model.coordinates,
+        statics=not model.coordinates and model.impact is None,
+        impact=model.impact is not None,
     )

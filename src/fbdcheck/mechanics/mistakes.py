@@ -178,7 +178,7 @@ def inertia_side(ed: Editing) -> Iterator[Mistake]:
         statics = residual_with(eq, t, None)
         if t.role == "inertia" and t.expr != 0 and statics.free_symbols & dynamic:
             yield ed.edit("missing_inertia", t, None, subject=eq.body, correct=t.expr)
-        if t.role in ("inertia", "transport"):
+        if t.role in ("inertia", "transport") and model.impact is None:  # no rates: jumps
             for kind, part in velocity_parts(t.expr, rates).items():
                 if part != 0:
                     yield ed.edit(kind, t, t.expr - part, subject=eq.body, correct=part)
@@ -199,8 +199,10 @@ def other_bodies(ed: Editing) -> Iterator[Mistake]:
 
 
 def whole_body(ed: Editing) -> Iterator[Mistake]:
-    """A velocity term left out of all the body's equations (see :func:`body_wide`)."""
-    yield from body_wide(ed.model, ed.reference, ed.row, ed.rates)
+    """A velocity term left out of all the body's equations (see :func:`body_wide`); over
+    an impact there are no rates, only jumps in velocity."""
+    if ed.model.impact is None:
+        yield from body_wide(ed.model, ed.reference, ed.row, ed.rates)
 
 
 def misreading(ed: Editing, kind: str) -> Iterator[Mistake]:
@@ -247,6 +249,25 @@ def rotating_frame(ed: Editing) -> Iterator[Mistake]:
     yield from misreading(ed, "rotating_frame")
 
 
+def non_impulsive(ed: Editing) -> Iterator[Mistake]:
+    """Over an impact, a body's weight kept in its impulse–momentum equations (a finite
+    force gives no impulse in an instant)."""
+    model, eq = ed.model, ed.eq
+    if model.impact is None or model.gravity is None or eq.body not in model.bodies:
+        return
+    body = model.bodies[eq.body]
+    weight = tuple(body.mass * c for c in model.gravity)
+    if ed.axis is not None:
+        kept = weight[ed.axis]
+    elif ed.moment and eq.origin is not None:
+        kept = cross(sub(model.points[body.center], eq.origin), weight)
+    else:
+        return
+    if kept != 0:
+        name = f"weight of {eq.body}"
+        yield ed.edit("non_impulsive", None, kept, subject=name, written=kept)
+
+
 def wrong_equilibrium(ed: Editing) -> Iterator[Mistake]:
     """A ``linearize:`` problem's equations linearized about the other equilibrium."""
     yield from misreading(ed, "wrong_equilibrium")
@@ -258,6 +279,7 @@ def small_angles(ed: Editing) -> Iterator[Mistake]:
 
 
 GENERATORS: tuple[Callable[[Editing], Iterator[Mistake]], ...] = (
+    non_impulsive,
     wrong_equilibrium,
     friction_sense,
     applied_terms,
@@ -426,7 +448,7 @@ def transport_slips(
     eq8 = is_zero(transport.expr - steiner)  # ΣM_Q = I_Q·α holds here
     kind = "parallel_axis" if eq8 else "missing_transport_term"
     yield edit(kind, transport, None, subject=eq.body, correct=transport.expr, point=eq.point)
-    if eq8:
+    if eq8 or model.impact is not None:  # EQ 8 is about accelerations, not an impact's jumps
         return
     icr = instantaneous_center(kin)
     at_icr = eq.point == ICR or (

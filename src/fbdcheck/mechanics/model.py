@@ -34,6 +34,7 @@ from ..scene import (
 )
 from ..scene.nodes import each_part
 from .distributed import NotALoad, resultant
+from .impulse import Motion, RestitutionModel
 from .kinematics import time_derivative, vanishes
 from .oscillation import is_oscillation_quantity, oscillation_symbol
 from .symbols import coordinate_symbol, given_symbol, unknown_symbol
@@ -145,6 +146,9 @@ class Model:
     dropped: list[SourceError] = field(default_factory=list)  # forces/couples left out
     string_lengths: dict[tuple[str, int], sympy.Expr] = field(default_factory=dict)
     linearize: dict[str, sympy.Expr] | None = None  # linearize: coordinate -> equilibrium
+    impact: dict[str, Motion] | None = None  # impact: each body's velocities before, after
+    restitution: list[RestitutionModel] = field(default_factory=list)
+    gravity: Vector | None = None  # the gravity vector (each weight is mass × it)
 
 
 class _SceneReader:
@@ -364,11 +368,46 @@ class _SceneReader:
                 values[q] = value
         return values
 
+    def impact_motions(self) -> dict[str, Motion] | None:
+        """``impact:``: each body's velocities before (default at rest) and after."""
+        impact = self.scene.impact
+        if impact is None:
+            return None
+        zero = (sympy.Integer(0), sympy.Integer(0))
+        motions = {}
+        for m in impact.motions:
+            parts = [
+                self.vector(m.velocity_before) if m.velocity_before else zero,
+                self.expr(m.omega_before) if m.omega_before else sympy.Integer(0),
+                self.vector(m.velocity_after) if m.velocity_after else zero,
+                self.expr(m.omega_after) if m.omega_after else sympy.Integer(0),
+            ]
+            if all(p is not None for p in parts):
+                motions[m.body.text] = Motion(*parts)  # type: ignore[arg-type]
+        return motions
+
+    def restitutions(self) -> list[RestitutionModel]:
+        """Each coefficient of restitution of the impact, with its contact normal."""
+        out: list[RestitutionModel] = []
+        for r in self.scene.impact.restitutions if self.scene.impact is not None else []:
+            normal, e = self.vector(r.normal), self.expr(r.e)
+            if normal is None or e is None:
+                continue
+            first = r.bodies[1].text if len(r.bodies) == 2 else None
+            name = f"restitution at {r.at.text}"
+            out.append(RestitutionModel(first, r.bodies[0].text, r.at.text, normal, e, name))
+        return out
+
     def answer_quantity(self, node: Scalar) -> Parsed:
-        """An answer's quantity: an expression, or in a ``linearize:`` problem one of the
-        oscillation's quantities (``omega_n``, ``period``, ``zeta``, ``omega_1`` ...)."""
+        """An answer's quantity: an expression, in a ``linearize:`` problem one of the
+        oscillation's quantities (``omega_n``, ``period``, ``zeta``, ``omega_1`` ...), or
+        one of Lagrange's (``T``, ``V``, ``Q_theta``) where the scene does not declare it."""
         if self.scene.linearize is not None and is_oscillation_quantity(node.text, self.ns):
             return Parsed(node, oscillation_symbol(node.text))
+        from .lagrange import is_lagrange_quantity, lagrange_symbol  # it builds on the model
+
+        if self.scene.coordinates and is_lagrange_quantity(node.text, self.ns):
+            return Parsed(node, lagrange_symbol(node.text))
         return self.expression_item(node)
 
     def tension(self, spring: Spring, length: sympy.Expr) -> sympy.Expr | None:
@@ -448,6 +487,9 @@ class _ModelBuilder(_SceneReader):
         self.instant: dict[sympy.Symbol, sympy.Expr] = {}
         self.initial: dict[sympy.Symbol, sympy.Expr] = {}
         self.linearize: dict[str, sympy.Expr] | None = None
+        self.impact: dict[str, Motion] | None = None
+        self.restitution: list[RestitutionModel] = []
+        self.gravity: Vector | None = None
         self.tolerance: sympy.Rational = sympy.Rational(1, 1000)
         self.speeds: dict[sympy.Symbol, sympy.Expr] = {}
         self.string_lengths: dict[tuple[str, int], sympy.Expr] = {}
@@ -599,13 +641,14 @@ class _ModelBuilder(_SceneReader):
         return out
 
     def _weights(self) -> list[ForceModel]:
-        """m·g at the centre of every body, if the scene has gravity."""
+        """m·g at the centre of every body, if the scene has gravity (over an impact none:
+        a weight gives no impulse in an instant)."""
         if self.scene.gravity is None:
             return []
-        g = None
         for gravity in each_part([self.scene.gravity], [], self.errors, self.dropped):
-            g = self.vector(gravity)  # gravity: [0, -gg] leaves out the weights, not the file
-        if g is None:
+            self.gravity = self.vector(gravity)  # gravity: [0, -gg] leaves out the weights
+        g = self.gravity
+        if g is None or self.scene.impact is not None:
             return []
         return [
             ForceModel(f"weight of {name}", name, b.center, scaled(b.mass, g), b.source, "weight")
@@ -634,6 +677,7 @@ class _ModelBuilder(_SceneReader):
         the equilibrium to linearize about."""
         self.instant, self.initial = self.state("instant"), self.state("initial")
         self.linearize = self.equilibrium()
+        self.impact, self.restitution = self.impact_motions(), self.restitutions()
 
     def _initialize_tolerance(self) -> None:
         """The relative tolerance of decimal answers (default 1e-3)."""
@@ -721,6 +765,9 @@ class _ModelBuilder(_SceneReader):
             contact_normals=self.contact_normals,
             dropped=in_source_order(self.dropped),
             linearize=self.linearize,
+            impact=self.impact,
+            restitution=self.restitution,
+            gravity=self.gravity,
         )
 
 

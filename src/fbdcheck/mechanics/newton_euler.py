@@ -20,6 +20,7 @@ import sympy
 from ..expressions import as_expr
 from ..load import InputInvalid
 from ..scene import CENTER, ICR
+from .impulse import restitution_residual
 from .kinematics import Reduction
 from .model import ForceModel, Model
 from .symbols import coordinate_symbol
@@ -53,6 +54,7 @@ class EquationKind(str, Enum):
     MOMENT_X = "moment x"
     MOMENT_Y = "moment y"
     MOMENT_Z = "moment z"
+    RESTITUTION = "restitution"  # an impact's normal velocities at a contact
 
     __hash__ = str.__hash__  # equal to its string, so it hashes like it
 
@@ -80,7 +82,7 @@ class EquationKind(str, Enum):
     @property
     def is_moment(self) -> bool:
         """ΣM about the equation's point."""
-        return not self.is_force
+        return not self.is_force and self is not EquationKind.RESTITUTION
 
     @property
     def axis(self) -> str | None:
@@ -102,6 +104,7 @@ _AXES: dict[EquationKind, str | None] = {
     EquationKind.MOMENT_X: "x",
     EquationKind.MOMENT_Y: "y",
     EquationKind.MOMENT_Z: "z",
+    EquationKind.RESTITUTION: None,
 }
 
 APPLIED = ("force", "couple")  # roles on the left-hand side; the rest are inertia terms
@@ -132,6 +135,7 @@ class ReferenceEquation:
     terms: list[Term]
     accelerations: frozenset[sympy.Symbol] = frozenset()  # in the diagram's own coordinates
     origin: Vector | None = None  # the moment point's position (planar moment equations)
+    impulsive: bool = False  # over an impact: impulses and momenta, not forces and rates
     lhs: sympy.Expr = field(init=False)
     rhs: sympy.Expr = field(init=False)
 
@@ -155,6 +159,12 @@ class ReferenceEquation:
 
     @property
     def label(self) -> str:
+        if self.kind is EquationKind.RESTITUTION:
+            return f"restitution at {self.point}"
+        if self.impulsive and self.kind.is_force:
+            return f"{self.body}: impulse and momentum along {self.kind.axis}"
+        if self.impulsive:
+            return f"{self.body}: angular impulse and momentum about {self.point}"
         if self.kind.is_force:
             return f"{self.body}: forces along {self.kind.axis}"
         about = f"{self.body}: moments about {self.point}"
@@ -177,6 +187,9 @@ def body_kinematics(model: Model, red: Reduction, body: str) -> BodyKinematics:
     """Centre position, velocity, acceleration; ω and α (scalars planar, vectors in 3D)."""
     b = model.bodies[body]
     r = tuple(red.reduce(c) for c in model.points[b.center])
+    if model.impact is not None:  # over an impact: the jumps in velocity stand for the rates
+        m = model.impact[body]
+        return BodyKinematics(r, m.velocity_after, m.velocity_jump, m.omega_after, m.omega_jump)
     v = tuple(red.derivative(c) for c in r)
     a = tuple(red.derivative(c) for c in v)
     if model.dimension == 2:
@@ -280,7 +293,23 @@ def reference_equations(model: Model, red: Reduction) -> list[ReferenceEquation]
         if point != CENTER:
             rotation |= translation
         equations.append(ReferenceEquation(name, EquationKind.moment(), point, terms, rotation, q))
+    if model.impact is not None:
+        for eq in equations:
+            eq.impulsive = True
+        equations += restitution_equations(model)
     return equations
+
+
+def restitution_equations(model: Model) -> list[ReferenceEquation]:
+    """(v_B⁺ − v_A⁺)·n = −e·(v_B⁻ − v_A⁻)·n at each stated contact (mechanics.impulse)."""
+    assert model.impact is not None
+    centres = {name: model.points[b.center] for name, b in model.bodies.items()}
+    out = []
+    for r in model.restitution:
+        residual = restitution_residual(r, model.impact, centres, model.points[r.at])
+        term = Term("velocity", r.name, residual)
+        out.append(ReferenceEquation(r.second, EquationKind.RESTITUTION, r.at, [term]))
+    return out
 
 
 def accelerations(model: Model, *exprs: sympy.Expr) -> frozenset[sympy.Symbol]:

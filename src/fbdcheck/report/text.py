@@ -36,9 +36,10 @@ def _dof_rows(r: FileResult) -> list[tuple[str, str, str, str]]:
     d = r.dof
     assert d is not None
     plural = "s" if d.constraints != 1 else ""
+    one_state = d.statics or d.impact  # no coordinates: no degrees of freedom to count
     rows = (
         []
-        if d.statics
+        if one_state
         else [
             ("coordinates", str(d.coordinates), "", ""),
             ("constraints", str(d.constraints), "", ""),
@@ -47,7 +48,7 @@ def _dof_rows(r: FileResult) -> list[tuple[str, str, str, str]]:
     )
     rows.append(("unknowns", str(len(d.unknowns)), ", ".join(d.unknowns), ""))
     available = f"{d.newton_euler} {d.kind}"
-    if d.constraints or not d.statics:
+    if d.constraints or not one_state:
         available += f" + {d.constraints} constraint{plural}"
     rows.append(("equations available", str(d.equations_available), available, ""))
     if d.indeterminate:
@@ -65,7 +66,10 @@ def _dof_rows(r: FileResult) -> list[tuple[str, str, str, str]]:
         rows.append(("squares away", squares, note, "" if d.squares_away else "red"))
     if d.zero_force:
         rows.append(("zero-force members", str(len(d.zero_force)), ", ".join(d.zero_force), ""))
-    needed = "equilibrium equations" if d.statics else "equations of motion"
+    needed = {
+        "impulse–momentum": "impulse–momentum equations",
+        "equilibrium": "equilibrium equations",
+    }.get(d.kind, "equations of motion")
     rows.append(("you need", str(d.equations_needed), f"independent {needed}", ""))
     return rows
 
@@ -92,10 +96,12 @@ def _render_file(out: Terminal, r: FileResult) -> None:
     for e in r.errors:
         out.line((e.format(r.path), "red"), indent=2, wrap=False)
     if r.dof is not None:
-        if r.dof.statics:
-            out.line(
-                ("Equilibrium", "bold underline"), " (no coordinates: every body at rest)", indent=2
-            )
+        if r.dof.impact:
+            heading = " (impulses over an instant: velocities before and after)"
+            out.line(("Impact", "bold underline"), heading, indent=2)
+        elif r.dof.statics:
+            heading = " (no coordinates: every body at rest)"
+            out.line(("Equilibrium", "bold underline"), heading, indent=2)
         else:
             out.line(("Degrees of freedom", "bold underline"), " (notes, TABLE 1)", indent=2)
         _dof_table(out, r)

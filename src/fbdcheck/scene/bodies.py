@@ -20,11 +20,15 @@ def read_bodies(r: SceneReader, section: Section, root: Mapping, scene: Scene) -
     if node is None:
         r.error(root, "the problem has no bodies: (declare at least one body)")
         return
-    at_rest = not scene.coordinates  # statics: every body in equilibrium
+    instant = not scene.coordinates and root.get("impact") is not None  # an impact
+    at_rest = not scene.coordinates and not instant  # statics: every body in equilibrium
     for key, spec in r.named_specs(node, section.name, section.item, section.keys, name_first=True):
         implied: frozenset[str] = frozenset()
         if at_rest:
             spec, implied = equilibrium_spec(r, key, spec, scene)
+        elif instant and spec.get("inertia") is not None and spec.get("angle") is None:
+            entries = [*spec.entries, (_at(key, "angle"), _at(key, "0"))]  # one instant
+            spec = Mapping(spec.line, spec.column, entries=entries)
         elif (particle := spec.get("particle")) is not None and spec.get("inertia") is not None:
             r.error(particle, f"{quote(key.text)} has inertia: so it is not a particle")
         mass = r.scalar(spec.get("mass"), "mass")

@@ -34,7 +34,7 @@ from .objects import DistributedSpec, Scene
 
 def complete_bodies(r: NodeReader, scene: Scene) -> None:
     """Each body of a statics scene placed, and a particle if its loads meet at one point."""
-    if scene.coordinates:
+    if scene.coordinates or scene.impact is not None:
         return
     for name, body in scene.bodies.items():
         points = load_points(scene, name)

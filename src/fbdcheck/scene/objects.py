@@ -141,6 +141,37 @@ class Contact:
 
 
 @dataclass
+class BodyMotion:
+    """A body's velocity (of its centre) and angular velocity before and after an impact
+    (before: None is at rest)."""
+
+    body: Scalar
+    velocity_before: VectorSpec | None
+    omega_before: Scalar | None
+    velocity_after: VectorSpec | None
+    omega_after: Scalar | None
+
+
+@dataclass
+class Restitution:
+    """The normal velocities at a contact point: after = −e × before (relative, when the
+    contact is ``between`` two bodies; against the fixed surface for one)."""
+
+    bodies: list[Scalar]
+    at: Scalar
+    normal: VectorSpec
+    e: Scalar
+
+
+@dataclass
+class Impact:
+    """An impact over an instant: each body's motion before and after, the restitutions."""
+
+    motions: list[BodyMotion]
+    restitutions: list[Restitution]
+
+
+@dataclass
 class Couple:
     """A pure moment on a body."""
 
@@ -182,4 +213,5 @@ class Scene:
     tolerance: Scalar | None = None
     linearize: dict[str, Scalar] | None = None  # coordinate -> equilibrium value (else 0)
     find: list[Scalar] | None = None  # the unknowns the equations must determine (None: all)
+    impact: Impact | None = None  # a collision or blow: velocities before and after
     dropped: list[SourceError] = field(default_factory=list)  # forces/couples left out

@@ -28,6 +28,7 @@ from .declarations import (
     read_points,
     read_speeds,
 )
+from .impact import read_impact
 from .loads import read_couples, read_forces, read_gravity, read_members, read_springs
 from .meta import (
     FEEDBACK_PARTS,
@@ -73,13 +74,13 @@ def _table(*sections: Section) -> dict[str, Section]:
 
 SECTIONS: dict[str, Section] = _table(
     Section("title", read_title, 0),
-    Section("student", read_student, 24),
+    Section("student", read_student, 25),
     Section(
-        "rubric", read_rubric, 25, keys=("force", "dof", "equation", "answer", "partial", "file")
+        "rubric", read_rubric, 26, keys=("force", "dof", "equation", "answer", "partial", "file")
     ),
-    Section("feedback", read_feedback, 26, keys=FEEDBACK_PARTS),
-    Section("draw", read_draw, 28, limit=100),
-    Section("lint", read_lint, 27, keys=("disable",)),
+    Section("feedback", read_feedback, 27, keys=FEEDBACK_PARTS),
+    Section("draw", read_draw, 29, limit=100),
+    Section("lint", read_lint, 28, keys=("disable",)),
     Section("dimension", read_dimension, 1),
     Section("given", read_given, 2, "given", ("unit", "value"), 100),
     Section("coordinates", read_coordinates, 3, "coordinate", limit=50),
@@ -123,16 +124,17 @@ SECTIONS: dict[str, Section] = _table(
     Section("members", read_members, 12, "member", ("between", "at", "force"), 200),
     Section("contacts", read_contacts, 9, "contact", CONTACT_KEYS, 100),
     Section("gravity", read_gravity, 13),
-    Section("unknowns", read_unknowns, 14, "unknown", limit=200),
-    Section("find", read_find, 15, "unknown", limit=200),
-    Section("constraints", read_texts, 16, "a constraint", limit=50),
-    Section("equations", read_texts, 18, "an equation", limit=200),
-    Section("moments", read_moments, 17, limit=50),
-    Section("answers", read_values, 19, limit=100),
-    Section("instant", read_values, 20, limit=100),
-    Section("initial", read_values, 21, limit=100),
-    Section("tolerance", read_tolerance, 22),
-    Section("linearize", read_linearize, 23, keys=("about",)),
+    Section("impact", read_impact, 14, keys=("before", "after", "restitution")),
+    Section("unknowns", read_unknowns, 15, "unknown", limit=200),
+    Section("find", read_find, 16, "unknown", limit=200),
+    Section("constraints", read_texts, 17, "a constraint", limit=50),
+    Section("equations", read_texts, 19, "an equation", limit=200),
+    Section("moments", read_moments, 18, limit=50),
+    Section("answers", read_values, 20, limit=100),
+    Section("instant", read_values, 21, limit=100),
+    Section("initial", read_values, 22, limit=100),
+    Section("tolerance", read_tolerance, 23),
+    Section("linearize", read_linearize, 24, keys=("about",)),
 )
 """Every section, in reading order."""
 
@@ -148,6 +150,7 @@ FRICTION_KEYS = SECTIONS["forces"].parts["friction"]
 DISTRIBUTED_KEYS = SECTIONS["forces"].parts["distributed"]
 MEMBER_KEYS = SECTIONS["members"].keys
 LINEARIZE_KEYS = SECTIONS["linearize"].keys
+IMPACT_KEYS = SECTIONS["impact"].keys
 COUPLE_KEYS = SECTIONS["couples"].keys
 SPRING_KEYS = SECTIONS["springs"].keys
 SECTION_LIMITS = {s.name: s.limit for s in SECTIONS.values() if s.limit is not None}

@@ -15,13 +15,21 @@ from dataclasses import dataclass, field
 import sympy
 
 from ..deadline import DEFAULT_TIME_LIMIT, OutOfTime, limit
+from ..mechanics.lagrange import lagrange_symbol, lagrange_values
 from ..mechanics.mistakes import Mistake
 from ..mechanics.model import Parsed
-from ..mechanics.oscillation import oscillation_symbol
+from ..mechanics.oscillation import MATRIX, oscillation_symbol
+from ..mechanics.symbols import coordinate_symbol
 from .engine import Row
 from .equations import EquationVerdict
-from .expected import Expected, expected_value
-from .oscillation import expected_oscillation, precondition, relation, stiffness_and_damping
+from .expected import Expected, expected_value, tidy
+from .oscillation import (
+    expected_oscillation,
+    matrix_entry,
+    precondition,
+    relation,
+    stiffness_and_damping,
+)
 from .references import PreparedReference
 from .search import MistakeSearch
 from .trajectory import ON_TRAJECTORY, Integral, known_integrals, on_trajectory
@@ -78,6 +86,8 @@ class AnswerJudge:
             return AnswerVerdict(quantity, value, "undecided", reason=self.prepared.CONTRADICTORY)
         if model.linearize is not None and quantity.lhs == oscillation_symbol(quantity.text):
             return self._oscillation(quantity, value)
+        if quantity.lhs == lagrange_symbol(quantity.text):
+            return self._lagrange(quantity, value)
         difference = quantity.lhs - value.lhs  # type: ignore[operator]
         found = self.prepared.membership(difference)
         if found.status in ("in_span", "zero"):  # proven equal: the answer is the expected value
@@ -203,6 +213,14 @@ class AnswerJudge:
         equations solved for the accelerations (verdicts.oscillation)."""
         mech, name = self.prepared.mech, quantity.text
         assert mech.model.linearize is not None and value.lhs is not None
+        if MATRIX.fullmatch(name):
+            entry = matrix_entry(mech.model, mech.reduction, name)
+            if isinstance(entry, str):
+                return AnswerVerdict(quantity, value, "undecided", reason=entry)
+            difference = self.prepared.prepare(value.lhs - entry, instant=False)[0]
+            if self.prepared.tester_for(instant=False).is_zero(difference):
+                return AnswerVerdict(quantity, value, "correct", expected=value.lhs)
+            return AnswerVerdict(quantity, value, "wrong", expected=entry)
         found = stiffness_and_damping(
             self.expected, mech.reduction.free_positions, mech.model.linearize
         )
@@ -216,6 +234,28 @@ class AnswerJudge:
         if self.prepared.tester.is_zero(relation(name, value.lhs, *found)):
             return AnswerVerdict(quantity, value, "correct", expected=value.lhs)
         return AnswerVerdict(quantity, value, "wrong", expected=expected_oscillation(name, *found))
+
+    def _lagrange(self, quantity: Parsed, value: Parsed) -> AnswerVerdict:
+        """T, V (up to a constant: its gradient in the free coordinates) or a generalized
+        force, against the model's (mechanics.lagrange)."""
+        mech, name, prepared = self.prepared.mech, quantity.text, self.prepared
+        free = mech.reduction.free_positions
+        if name.startswith("Q_") and name[2:] not in free:
+            reason = f"{name[2:]} is not a free coordinate (the constraints fix it)"
+            return AnswerVerdict(quantity, value, "undecided", reason=reason)
+        rights = lagrange_values(mech.model, mech.reduction, name)
+        if not rights:
+            return AnswerVerdict(quantity, value, "undecided", reason="V cannot be written here")
+        given = prepared.prepare(value.lhs, instant=False)[0]
+        for right in rights:
+            difference = prepared.prepare(value.lhs - right, instant=False)[0]
+            parts = [difference]
+            if name == "V":  # up to a constant
+                parts = [sympy.diff(difference, coordinate_symbol(q)) for q in free]
+                parts += [sympy.diff(given, coordinate_symbol(q, 1)) for q in free]
+            if all(prepared.tester_for(instant=False).is_zero(p) for p in parts):
+                return AnswerVerdict(quantity, value, "correct", expected=value.lhs)
+        return AnswerVerdict(quantity, value, "wrong", expected=tidy(rights[0]))
 
     def solve(self, quantity: sympy.Expr) -> Expected:
         """The quantity solved from the reference, exactly (:func:`.expected.expected_value`)."""

@@ -77,7 +77,7 @@ class EquationJudge:
         verdict = EquationVerdict(
             index, parsed, "wrong", assumptions=assumptions, kinematic=kinematic, row=row
         )
-        if prepared.contradictory and found.proportional_to is None and found.status != "zero":
+        if prepared.contradictory and found.status != "zero" and not self._own(found):
             # every equation is in the span of a contradiction: only one of the diagram's
             # own equations, rescaled, still says something
             verdict.verdict, verdict.reason = "undecided", prepared.CONTRADICTORY
@@ -107,6 +107,14 @@ class EquationJudge:
         unknowns = ", ".join(map(str, prepared.unknowns))
         verdict.reason = UNDECIDABLE[found.status].format(unknowns=unknowns)
         return verdict
+
+    def _own(self, found: Membership) -> bool:
+        """Whether the equation is one of the reference's, rescaled, and one that holds an
+        unknown (two equations of constants alone are always proportional)."""
+        i = found.proportional_to
+        if i is None:
+            return False
+        return bool(self.prepared.reference[i].free_symbols & set(self.prepared.unknowns))
 
     def _proved(self, row: Row, found: Membership) -> bool:
         """In ``proof`` mode, whether sympy certifies the rank test's finding."""

@@ -19,7 +19,9 @@ from collections.abc import Callable
 
 import sympy
 
-from ..mechanics.oscillation import SINGLE
+from ..mechanics import Model, Reduction
+from ..mechanics.energy import kinetic_energy, potential_energy
+from ..mechanics.oscillation import MATRIX, SINGLE
 from ..mechanics.symbols import coordinate_symbol
 
 
@@ -86,6 +88,28 @@ def expected_oscillation(
     return b[0][0] / (2 * omega)
 
 
+def matrix_entry(model: Model, red: Reduction, name: str) -> sympy.Expr | str:
+    """``M_ij`` = ∂²T/∂q̇_i∂q̇_j or ``K_ij`` = ∂²V/∂q_i∂q_j at the equilibrium, the
+    coordinates in the order of ``coordinates:`` (free ones only); or why not."""
+    found = MATRIX.fullmatch(name)
+    assert found is not None and model.linearize is not None
+    which, i, j = found.group(1), int(found.group(2)) - 1, int(found.group(3)) - 1
+    free = red.free_positions
+    if max(i, j) >= len(free):
+        return f"{name}: the oscillation has {len(free)} degree(s) of freedom"
+    at = {coordinate_symbol(q): model.linearize.get(q, sympy.Integer(0)) for q in free}
+    at |= {coordinate_symbol(q, 1): sympy.Integer(0) for q in free}
+    if which == "M":
+        rates = [coordinate_symbol(q, 1) for q in (free[i], free[j])]
+        return sympy.diff(kinetic_energy(model, red), *rates).xreplace(at)
+    potential = potential_energy(model, red)
+    if potential is None:
+        return "the potential energy cannot be written here"
+    return sympy.diff(potential, coordinate_symbol(free[i]), coordinate_symbol(free[j])).xreplace(
+        at
+    )
+
+
 def precondition(name: str, a: list[list[sympy.Expr]], b: list[list[sympy.Expr]]) -> str:
     """Why ``name`` cannot be asked of this oscillation (empty: it can)."""
     if name in SINGLE and len(a) != 1:
@@ -97,4 +121,10 @@ def precondition(name: str, a: list[list[sympy.Expr]], b: list[list[sympy.Expr]]
     return ""
 
 
-__all__ = ["expected_oscillation", "precondition", "relation", "stiffness_and_damping"]
+__all__ = [
+    "expected_oscillation",
+    "matrix_entry",
+    "precondition",
+    "relation",
+    "stiffness_and_damping",
+]

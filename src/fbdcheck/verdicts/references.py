@@ -184,10 +184,13 @@ class PreparedReference:
     def is_kinematic(self, expr: sympy.Expr) -> bool:
         """No unknown force and no acceleration: a relation among coordinates and rates (in
         statics, with no coordinates, there is none: such an equation relates givens only)."""
-        if not self.mech.model.coordinates:
+        model = self.mech.model
+        if not model.coordinates:
             return False
-        unknowns = set(self.accelerations) | set(self.mech.model.unknowns)
-        return not expr.free_symbols & unknowns
+        unknowns = set(self.accelerations) | set(model.unknowns)
+        states = {coordinate_symbol(q, k) for q in model.coordinates for k in (0, 1)}
+        states |= set(model.speeds)  # an equation of the given quantities alone is none
+        return not expr.free_symbols & unknowns and bool(expr.free_symbols & states)
 
     def is_identity(self, expr: sympy.Expr) -> bool:
         """Whether an expression in the scene's coordinates vanishes on the motion."""

@@ -1,0 +1,77 @@
+"""Impulse and momentum over an impact (``impact:``, docs/format.md).
+
+Over the instant of an impact the positions do not change and finite forces (weights,
+springs) give no impulse; each impulse Ĵ at a point changes the momenta:
+
+    Σ Ĵ = m·(v⁺ − v⁻)                         (linear impulse and momentum)
+    Σ r_QP × Ĵ = I_C·(ω⁺ − ω⁻) + m·r_QC × (v⁺ − v⁻)    (angular, about any point Q)
+
+— the Newton–Euler equations with the accelerations replaced by the jumps in velocity,
+which is how :mod:`.newton_euler` builds them. A coefficient of restitution e at a
+contact adds (v_B⁺ − v_A⁺)·n = −e·(v_B⁻ − v_A⁻)·n for the two contact points' velocities.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy
+
+from .vectors import Vector, dot, spin, sub
+
+
+@dataclass
+class Motion:
+    """A body's velocity (of its centre) and angular velocity, before and after."""
+
+    velocity_before: Vector
+    omega_before: sympy.Expr
+    velocity_after: Vector
+    omega_after: sympy.Expr
+
+    @property
+    def velocity_jump(self) -> Vector:
+        return sub(self.velocity_after, self.velocity_before)
+
+    @property
+    def omega_jump(self) -> sympy.Expr:
+        return self.omega_after - self.omega_before
+
+
+@dataclass
+class RestitutionModel:
+    """(v_second⁺ − v_first⁺)·n + e·(v_second⁻ − v_first⁻)·n = 0 at ``at`` (``first`` None:
+    the fixed surface)."""
+
+    first: str | None
+    second: str
+    at: str
+    normal: Vector
+    e: sympy.Expr
+    name: str
+
+
+def point_velocity(motion: Motion, centre: Vector, point: Vector, after: bool) -> Vector:
+    """The velocity of the body's material point at ``point``: v_C + ω × (P − C)."""
+    v = motion.velocity_after if after else motion.velocity_before
+    w = motion.omega_after if after else motion.omega_before
+    turn = spin(w, sub(point, centre))
+    return (v[0] + turn[0], v[1] + turn[1])
+
+
+def restitution_residual(
+    r: RestitutionModel, motions: dict[str, Motion], centres: dict[str, Vector], at: Vector
+) -> sympy.Expr:
+    """The restitution relation's residual (zero when it holds)."""
+
+    def normal_speed(after: bool) -> sympy.Expr:
+        second = point_velocity(motions[r.second], centres[r.second], at, after)
+        if r.first is None:
+            return dot(second, r.normal)
+        first = point_velocity(motions[r.first], centres[r.first], at, after)
+        return dot(sub(second, first), r.normal)
+
+    return normal_speed(True) + r.e * normal_speed(False)
+
+
+__all__ = ["Motion", "RestitutionModel", "point_velocity", "restitution_residual"]
