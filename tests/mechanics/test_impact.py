@@ -8,24 +8,11 @@ import pytest
 import sympy
 
 from fbdcheck.check import check_file
-from tests.support import PROBLEMS
+from tests.support import PROBLEMS, answer_verdicts, check_text
+from tests.support import problem_text as shipped
 
 m1, m2, v1, v2, e = sympy.symbols("m1 m2 v1 v2 e", positive=True)
 mb, big_m, length, d, v0 = sympy.symbols("mb M L d v0", positive=True)
-
-
-def checked(tmp_path, text: str, name: str = "problem.yaml"):
-    path = tmp_path / name
-    path.write_text(text)
-    return check_file(path)
-
-
-def shipped(name: str) -> str:
-    return (PROBLEMS / f"{name}.yaml").read_text()
-
-
-def answers(result) -> dict[str, str]:
-    return {a.quantity: a.verdict for a in result.answers}
 
 
 def with_answers(text: str, values: dict[str, sympy.Expr]) -> str:
@@ -40,15 +27,17 @@ def test_two_disks_keep_their_momentum_and_the_restitution_law(tmp_path):
         [u1, u2, j],
     )
     values = dict(zip(["u1", "u2", "J"], solution, strict=True))
-    result = checked(tmp_path, with_answers(shipped("two-disks-colliding"), values))
-    assert result.status == "pass" and set(answers(result).values()) == {"correct"}
+    result = check_text(tmp_path, with_answers(shipped("two-disks-colliding"), values))
+    assert result.status == "pass" and set(answer_verdicts(result).values()) == {"correct"}
     elastic = {k: v.subs(e, 1) for k, v in values.items()}  # e = 1: kinetic energy kept
     before = m1 * v1**2 + m2 * v2**2
     after = m1 * elastic["u1"] ** 2 + m2 * elastic["u2"] ** 2
     assert sympy.simplify(before - after) == 0
     spoiled = {**values, "u1": values["u1"] + v1 / 10}
     assert (
-        answers(checked(tmp_path, with_answers(shipped("two-disks-colliding"), spoiled)))["u1"]
+        answer_verdicts(
+            check_text(tmp_path, with_answers(shipped("two-disks-colliding"), spoiled))
+        )["u1"]
         == "wrong"
     )
 
@@ -57,7 +46,7 @@ def test_a_restitution_with_the_wrong_sense_is_wrong(tmp_path):
     text = shipped("two-disks-colliding").replace(
         "- u2 - u1 = e*(v1 - v2)", "- u2 - u1 = e*(v2 - v1)"
     )
-    result = checked(tmp_path, text)
+    result = check_text(tmp_path, text)
     assert result.equations[1].verdict == "wrong"
 
 
@@ -65,7 +54,7 @@ def test_the_ballistic_pendulum_keeps_its_angular_momentum_about_the_pin(tmp_pat
     w = sympy.Symbol("w")
     inertia_about_pin = big_m * length**2 / 12 + big_m * (length / 2) ** 2
     (value,) = sympy.solve(mb * v0 * d - (inertia_about_pin + mb * d**2) * w, w)
-    result = checked(tmp_path, with_answers(shipped("ballistic-pendulum"), {"w": value}))
+    result = check_text(tmp_path, with_answers(shipped("ballistic-pendulum"), {"w": value}))
     assert result.status == "pass"
     # linear momentum is not kept: the pin's impulse is Ox = M*w*L/2 + Px ≠ 0 in general,
     # and zero when the bullet strikes the centre of percussion, d = 2*L/3
@@ -76,9 +65,9 @@ def test_the_ballistic_pendulum_keeps_its_angular_momentum_about_the_pin(tmp_pat
     text = (
         text.replace("[0, -d]", "[0, -2*L/3]").replace("*d", "*2*L/3").replace("d^2", "(2*L/3)^2")
     )
-    assert answers(checked(tmp_path, with_answers(text, {"Ox": 0})))["Ox"] == "correct"
+    assert answer_verdicts(check_text(tmp_path, with_answers(text, {"Ox": 0})))["Ox"] == "correct"
     lumped = shipped("ballistic-pendulum").replace("(M*L^2/3 + mb*d^2)*w", "(M*L^2/12 + mb*d^2)*w")
-    assert checked(tmp_path, lumped).equations[0].verdict == "wrong"
+    assert check_text(tmp_path, lumped).equations[0].verdict == "wrong"
 
 
 def test_the_ball_on_the_step_keeps_its_angular_momentum_about_the_edge():
@@ -107,8 +96,8 @@ def test_a_weight_kept_in_an_impulse_equation_is_diagnosed(tmp_path):
     text = shipped("rod-struck-at-end").replace(
         "given: {m: kg, L: m, J: N*s}", "given: {m: kg, L: m, J: N*s, g: m/s^2}\ngravity: [0, -g]"
     )
-    assert checked(tmp_path, text).status == "pass"  # the weight is left out of the reference
-    kept = checked(tmp_path, text.replace("- m*vy = 0", "- m*vy = -m*g"))
+    assert check_text(tmp_path, text).status == "pass"  # the weight is left out of the reference
+    kept = check_text(tmp_path, text.replace("- m*vy = 0", "- m*vy = -m*g"))
     assert kept.equations[1].verdict == "wrong"
     assert kept.equations[1].diagnosis[0].kind == "non_impulsive"
 
@@ -119,10 +108,10 @@ def test_the_rods_blow_gives_the_textbook_velocities(tmp_path):
     labels = [e.target for e in result.equations]
     assert labels[0] == "rod: impulse and momentum along x"
     assert labels[2] == "rod: angular impulse and momentum about C"
-    wrong = checked(
+    wrong = check_text(
         tmp_path, shipped("rod-struck-at-end").replace("w: -6*J/(m*L)", "w: -12*J/(m*L)")
     )
-    assert answers(wrong)["w"] == "wrong"
+    assert answer_verdicts(wrong)["w"] == "wrong"
 
 
 @pytest.mark.parametrize(
@@ -134,7 +123,7 @@ def test_the_rods_blow_gives_the_textbook_velocities(tmp_path):
     ],
 )
 def test_an_impact_that_cannot_be_read_is_located(tmp_path, change, message):
-    result = checked(tmp_path, shipped("rod-struck-at-end").replace(*change, 1))
+    result = check_text(tmp_path, shipped("rod-struck-at-end").replace(*change, 1))
     assert result.status == "invalid"
     assert any(message in err.message for err in result.errors), result.errors
 
@@ -143,5 +132,5 @@ def test_a_particle_has_no_angular_velocity(tmp_path):
     text = shipped("two-disks-colliding").replace(
         "disk1: {velocity: [u1, 0]}", "disk1: {velocity: [u1, 0], omega: 0}"
     )
-    result = checked(tmp_path, text)
+    result = check_text(tmp_path, text)
     assert result.status == "invalid" and "has no omega" in result.errors[0].message

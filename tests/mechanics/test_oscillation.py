@@ -8,33 +8,10 @@ import pytest
 import sympy
 
 from fbdcheck.check import check_file
-from tests.support import PROBLEMS
+from tests.support import PROBLEMS, answer_verdicts, check_text
+from tests.support import problem_text as shipped
 
 m, g, L, k, c, l0 = sympy.symbols("m g L k c l0", positive=True)
-
-
-def check_text(text: str):
-    import tempfile
-    from pathlib import Path
-
-    with tempfile.TemporaryDirectory() as folder:
-        path = Path(folder) / "problem.yaml"
-        path.write_text(text)
-        return check_file(path)
-
-
-def checked(tmp_path, text: str):
-    path = tmp_path / "problem.yaml"
-    path.write_text(text)
-    return check_file(path)
-
-
-def shipped(name: str) -> str:
-    return (PROBLEMS / f"{name}.yaml").read_text()
-
-
-def answers(result) -> dict[str, str]:
-    return {a.quantity: a.verdict for a in result.answers}
 
 
 def frequencies_from_energies(t, v, q, qdot, equilibrium) -> list[sympy.Expr]:
@@ -59,25 +36,30 @@ def test_the_compound_pendulums_frequency_is_the_energies():
     assert sympy.simplify(sympy.sympify(given, locals={"g": g, "L": L}) ** 2 - w2) == 0
 
 
-def test_the_two_dof_frequencies_are_the_energies():
+def test_the_two_dof_frequencies_are_the_energies(tmp_path):
     x1, x2, v1, v2, ll = sympy.symbols("x1 x2 v1 v2 l", positive=True)
     t = m * (v1**2 + v2**2) / 2
     v = k / 2 * ((x1 - ll) ** 2 + (x2 - x1 - ll) ** 2 + (3 * ll - x2 - ll) ** 2)
     found = frequencies_from_energies(t, v, [x1, x2], [v1, v2], [ll, 2 * ll])
     assert found == [k / m, 3 * k / m]
     result = check_file(PROBLEMS / "two-dof-oscillator.yaml")
-    assert result.status == "pass" and set(answers(result).values()) == {"correct"}
+    assert result.status == "pass" and set(answer_verdicts(result).values()) == {"correct"}
     swapped = shipped("two-dof-oscillator").replace("omega_2: sqrt(3*k/m)", "omega_2: sqrt(2*k/m)")
-    assert answers(check_text(swapped))["omega_2"] == "wrong"
+    assert answer_verdicts(check_text(tmp_path, swapped))["omega_2"] == "wrong"
     stiff = (
         shipped("two-dof-oscillator").replace("K_12: -k", "K_12: k").replace("M_11: m", "M_11: 2*m")
     )
-    assert {q: v for q, v in answers(check_text(stiff)).items() if q[0] in "MK"} == {
+    assert {
+        q: v for q, v in answer_verdicts(check_text(tmp_path, stiff)).items() if q[0] in "MK"
+    } == {
         "M_11": "wrong",
         "K_11": "correct",
         "K_12": "wrong",
     }
-    assert answers(check_text(swapped.replace("omega_1:", "omega_3:")))["omega_3"] == "undecided"
+    assert (
+        answer_verdicts(check_text(tmp_path, swapped.replace("omega_1:", "omega_3:")))["omega_3"]
+        == "undecided"
+    )
 
 
 @pytest.mark.parametrize(
@@ -93,7 +75,7 @@ def test_the_two_dof_frequencies_are_the_energies():
 def test_a_frequency_or_period_is_checked_exactly(tmp_path, old, new, verdict):
     text = shipped("compound-pendulum-linearized").replace(old, new)
     quantity = new.split(":")[0]
-    assert answers(checked(tmp_path, text))[quantity] == verdict
+    assert answer_verdicts(check_text(tmp_path, text))[quantity] == verdict
 
 
 def test_the_damping_ratio_and_its_wrong_forms(tmp_path):
@@ -101,7 +83,7 @@ def test_the_damping_ratio_and_its_wrong_forms(tmp_path):
     assert result.status == "pass"
     for wrong in ("c/(2*m)", "c/sqrt(k*m)", "2*c/sqrt(k*m)"):
         text = shipped("spring-mass-damper").replace("zeta: c/(2*sqrt(k*m))", f"zeta: {wrong}")
-        assert answers(checked(tmp_path, text))["zeta"] == "wrong", wrong
+        assert answer_verdicts(check_text(tmp_path, text))["zeta"] == "wrong", wrong
 
 
 def test_full_and_linearized_equations_are_right_and_the_other_equilibrium_is_diagnosed(
@@ -109,8 +91,8 @@ def test_full_and_linearized_equations_are_right_and_the_other_equilibrium_is_di
 ):
     text = shipped("compound-pendulum-linearized")
     full = text.replace("= -m*g*L/2*theta ", "= -m*g*L/2*sin(theta) ")
-    assert checked(tmp_path, full).status == "pass"
-    flipped = checked(tmp_path, text.replace("= -m*g*L/2*theta ", "= m*g*L/2*theta "))
+    assert check_text(tmp_path, full).status == "pass"
+    flipped = check_text(tmp_path, text.replace("= -m*g*L/2*theta ", "= m*g*L/2*theta "))
     first = flipped.equations[0]
     assert first.verdict == "wrong" and first.diagnosis[0].kind == "wrong_equilibrium"
     assert "linearized about theta = pi" in first.message
@@ -119,17 +101,17 @@ def test_full_and_linearized_equations_are_right_and_the_other_equilibrium_is_di
 def test_a_small_angle_equation_outside_a_linearize_problem_is_still_diagnosed(tmp_path):
     text = shipped("compound-pendulum-linearized").replace("linearize: {about: {theta: 0}}\n", "")
     text = text.split("answers:")[0]
-    first = checked(tmp_path, text).equations[0]
+    first = check_text(tmp_path, text).equations[0]
     assert first.verdict == "wrong" and first.diagnosis[0].kind == "linearized"
 
 
 def test_an_unstable_equilibrium_has_no_frequency_and_a_non_equilibrium_is_named(tmp_path):
     text = shipped("compound-pendulum-linearized")
     inverted = text.replace("about: {theta: 0}", "about: {theta: pi}").split("equations:")[0]
-    result = checked(tmp_path, inverted + "answers:\n  omega_n: sqrt(3*g/(2*L))\n")
+    result = check_text(tmp_path, inverted + "answers:\n  omega_n: sqrt(3*g/(2*L))\n")
     assert result.answers[0].verdict == "undecided" and "not stable" in result.answers[0].message
     tilted = text.replace("about: {theta: 0}", "about: {theta: pi/4}").split("equations:")[0]
-    result = checked(tmp_path, tilted + "answers:\n  omega_n: sqrt(3*g/(2*L))\n")
+    result = check_text(tmp_path, tilted + "answers:\n  omega_n: sqrt(3*g/(2*L))\n")
     assert result.answers[0].verdict == "undecided"
     assert "not an equilibrium" in result.answers[0].message
 
@@ -142,13 +124,13 @@ def test_an_unstable_equilibrium_has_no_frequency_and_a_non_equilibrium_is_named
     ],
 )
 def test_a_linearize_that_cannot_be_read_is_located(tmp_path, change, message):
-    result = checked(tmp_path, shipped("compound-pendulum-linearized").replace(*change))
+    result = check_text(tmp_path, shipped("compound-pendulum-linearized").replace(*change))
     assert result.status == "invalid"
     assert any(message in e.message for e in result.errors)
 
 
 def test_several_frequencies_are_not_one_omega_n(tmp_path):
     text = shipped("two-dof-oscillator").replace("omega_1: sqrt(k/m)", "omega_n: sqrt(k/m)")
-    result = checked(tmp_path, text)
-    assert answers(result)["omega_n"] == "undecided"
+    result = check_text(tmp_path, text)
+    assert answer_verdicts(result)["omega_n"] == "undecided"
     assert "one degree of freedom" in result.answers[0].message

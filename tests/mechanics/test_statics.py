@@ -8,28 +8,15 @@ import pytest
 import sympy
 
 from fbdcheck.check import check_file
-from tests.support import PROBLEMS
+from tests.support import PROBLEMS, answer_verdicts, check_text
+from tests.support import problem_text as shipped
 
 w0, w1, L, P, W = sympy.symbols("w0 w1 L P W", positive=True)
 x = sympy.Symbol("x", real=True)
 
 
-def checked(tmp_path, text: str, name: str = "problem.yaml"):
-    path = tmp_path / name
-    path.write_text(text)
-    return check_file(path)
-
-
-def shipped(name: str) -> str:
-    return (PROBLEMS / f"{name}.yaml").read_text()
-
-
 def verdicts(result) -> list[str]:
     return [e.verdict for e in result.equations]
-
-
-def answer_verdicts(result) -> dict[str, str]:
-    return {a.quantity: a.verdict for a in result.answers}
 
 
 def kinds(result, index: int) -> list[str]:
@@ -81,16 +68,16 @@ def test_a_beams_reactions_are_those_virtual_work_gives(tmp_path, load):
             by=sympy.sstr(by_answer), ay=sympy.sstr(ay),
         )  # fmt: skip
 
-    right = checked(tmp_path, text(by, moment))
+    right = check_text(tmp_path, text(by, moment))
     assert right.status == "pass", [e.message for e in right.equations]
     assert answer_verdicts(right) == {"By": "correct", "Ay": "correct"}
-    wrong = checked(tmp_path, text(by * sympy.Rational(11, 10), moment))
+    wrong = check_text(tmp_path, text(by * sympy.Rational(11, 10), moment))
     assert answer_verdicts(wrong)["By"] == "wrong"
 
 
 def test_a_resultant_taken_at_the_middle_of_a_triangular_load_is_diagnosed(tmp_path):
     text = shipped("beam-linear-load").replace("w0*L/2*(2*L/3)", "w0*L/2*(L/2)")
-    result = checked(tmp_path, text)
+    result = check_text(tmp_path, text)
     assert verdicts(result) == ["matches", "matches", "wrong"]
     assert kinds(result, 2)[0] == "resultant_point"
     assert (
@@ -100,7 +87,7 @@ def test_a_resultant_taken_at_the_middle_of_a_triangular_load_is_diagnosed(tmp_p
 
 def test_a_triangles_centroid_measured_from_the_wrong_end_is_diagnosed(tmp_path):
     text = shipped("beam-linear-load").replace("w0*L/2*(2*L/3)", "w0*L/2*(L/3)")
-    result = checked(tmp_path, text)
+    result = check_text(tmp_path, text)
     assert kinds(result, 2)[0] == "resultant_point"
     assert "measured from B instead of A" in result.equations[2].message
 
@@ -108,7 +95,7 @@ def test_a_triangles_centroid_measured_from_the_wrong_end_is_diagnosed(tmp_path)
 def test_a_lever_arm_from_the_wrong_support_is_diagnosed(tmp_path):
     # moments about A, but the roller's arm measured from B (zero) and the load's from B
     text = shipped("beam-linear-load").replace("By*L = w0*L/2*(2*L/3)", "0 = w0*L/2*(L/3)")
-    result = checked(tmp_path, text)
+    result = check_text(tmp_path, text)
     assert result.equations[2].verdict == "wrong"
     assert {"moment_point", "moment_arm", "missing_force"} & set(kinds(result, 2))
 
@@ -116,7 +103,7 @@ def test_a_lever_arm_from_the_wrong_support_is_diagnosed(tmp_path):
 def test_a_distributed_load_and_its_resultant_drawn_as_a_force_give_the_same_equations(
     tmp_path,
 ):
-    spread = checked(tmp_path, shipped("beam-linear-load"), "spread.yaml")
+    spread = check_text(tmp_path, shipped("beam-linear-load"), "spread.yaml")
     lumped_text = (
         shipped("beam-linear-load")
         .replace("  B: [L, 0]\n", "  B: [L, 0]\n  R: [2*L/3, 0]\n")
@@ -125,7 +112,7 @@ def test_a_distributed_load_and_its_resultant_drawn_as_a_force_give_the_same_equ
             "load: {body: beam, at: R, vector: [0, -w0*L/2]}",
         )
     )
-    lumped = checked(tmp_path, lumped_text, "lumped.yaml")
+    lumped = check_text(tmp_path, lumped_text, "lumped.yaml")
     assert spread.status == lumped.status == "pass"
     assert [e.target for e in spread.equations] == [e.target for e in lumped.equations]
 
@@ -191,14 +178,14 @@ def test_every_member_force_is_the_joints_solution_and_zero_force_members_are_fo
     text = shipped("truss-joints").replace("load: {body: B,", f"load: {{body: {loaded},")
     text = text.split("equations:")[0]
     answers = "".join(f"  {k}: {sympy.sstr(v)}\n" for k, v in solution.items())
-    result = checked(tmp_path, text + "answers:\n" + answers)
+    result = check_text(tmp_path, text + "answers:\n" + answers)
     assert set(answer_verdicts(result).values()) == {"correct"}, result.answers
     zero = sorted(m for m in TRUSS_MEMBERS if solution[f"F_{m}"] == 0)
     assert result.dof is not None and sorted(result.dof.zero_force) == zero
     assert (loaded == "D") == (zero == ["BD"])
     off = {k: v + P for k, v in solution.items() if v == 0}
     spoiled = "".join(f"  {k}: {sympy.sstr(v)}\n" for k, v in off.items())
-    assert set(answer_verdicts(checked(tmp_path, text + "answers:\n" + spoiled)).values()) == {
+    assert set(answer_verdicts(check_text(tmp_path, text + "answers:\n" + spoiled)).values()) == {
         "wrong"
     }
 
@@ -208,12 +195,12 @@ def test_the_method_of_sections_gives_combinations_of_the_joints_and_slips_are_c
     assert result.status == "pass"
     assert {e.verdict for e in result.equations[3:6]} <= {"combination", "matches"}
     text = shipped("truss-section").replace("- -4*Ay - 12/5*F_AD = 0", "- -4*Ay + 12/5*F_AD = 0")
-    assert checked(tmp_path, text).equations[5].verdict == "wrong"
+    assert check_text(tmp_path, text).equations[5].verdict == "wrong"
 
 
 def test_a_member_force_with_the_wrong_sense_at_one_joint_is_diagnosed(tmp_path):
     text = shipped("truss-joints").replace("- F_BC - F_AB = 0", "- F_BC + F_AB = 0")
-    result = checked(tmp_path, text)
+    result = check_text(tmp_path, text)
     assert result.equations[2].verdict == "wrong"
     assert result.equations[2].diagnosis[0].kind == "sign"
     assert "member AB" in result.equations[2].message
@@ -245,11 +232,11 @@ equations:
 
 
 def test_an_indeterminate_beam_is_reported_as_such_not_as_a_mistake(tmp_path):
-    result = checked(tmp_path, TWO_PINS)
+    result = check_text(tmp_path, TWO_PINS)
     assert result.status == "pass" and result.problems == []
     assert result.dof is not None and result.dof.indeterminate == ["Ax", "Bx"]
     assert result.dof.equations_needed == 3 and not result.dof.squares_away
-    missing = checked(tmp_path, TWO_PINS.replace("  - Ax + Bx = 0\n", ""))
+    missing = check_text(tmp_path, TWO_PINS.replace("  - Ax + Bx = 0\n", ""))
     assert missing.status == "fail" and result.undetermined == []
     assert [p.kind.value for p in missing.problems] == ["missing"]
     assert "beam: forces along x" in missing.problems[0]
@@ -265,7 +252,7 @@ def test_an_indeterminate_truss_is_reported_as_such(tmp_path):
         "  - F_BD = P\n", "  - F_BD + By = P\n"
     )
     text = text.split("answers:")[0]
-    result = checked(tmp_path, text)
+    result = check_text(tmp_path, text)
     assert result.dof is not None and result.dof.indeterminate
     assert result.status == "pass", (result.problems, result.undetermined)
 
@@ -306,9 +293,9 @@ answers:
 
 
 def test_a_body_whose_forces_meet_at_one_point_is_a_particle(tmp_path):
-    result = checked(tmp_path, RING)
+    result = check_text(tmp_path, RING)
     assert result.status == "pass" and result.dof is not None and result.dof.newton_euler == 2
-    explicit = checked(tmp_path, RING.replace("ring: {}", "ring: {particle: true}"))
+    explicit = check_text(tmp_path, RING.replace("ring: {}", "ring: {particle: true}"))
     assert explicit.status == "pass"
 
 
@@ -325,7 +312,7 @@ def test_a_body_whose_forces_meet_at_one_point_is_a_particle(tmp_path):
     ],
 )  # fmt: skip
 def test_a_statics_body_or_load_that_cannot_be_read_is_located(tmp_path, change, message):
-    result = checked(tmp_path, RING.replace(*change))
+    result = check_text(tmp_path, RING.replace(*change))
     assert result.status == "invalid"
     assert any(message in e.message for e in result.errors), result.errors
 
@@ -340,14 +327,14 @@ def test_a_statics_body_or_load_that_cannot_be_read_is_located(tmp_path, change,
 )
 def test_a_distributed_load_fbdcheck_cannot_integrate_says_why(tmp_path, per_length, message):
     text = shipped("beam-linear-load").replace("[0, -w0*s/L]", per_length)
-    result = checked(tmp_path, text)
+    result = check_text(tmp_path, text)
     assert result.status == "invalid"
     assert any(message in e.message for e in result.errors), result.errors
 
 
 def test_a_particle_flag_with_an_inertia_in_dynamics_is_an_error(tmp_path):
     text = shipped("rod-pinned").replace("inertia:", "particle: true, inertia:", 1)
-    result = checked(tmp_path, text)
+    result = check_text(tmp_path, text)
     assert result.status == "invalid"
     assert any("so it is not a particle" in e.message for e in result.errors)
 
@@ -377,7 +364,7 @@ def test_a_diagram_whose_equations_contradict_each_other_judges_nothing(tmp_path
     """Found by a new user: a beam on two rollers under a sideways load (or a cantilever
     drawn without its wall couple) has more independent equations than unknowns, so 0 = 1
     is in their span and every equation used to be 'correct' — PASS."""
-    result = checked(tmp_path, ROLLERS.replace("  - Q = 0\n", "  - Q = 0\n  - Ay = 17*P\n"))
+    result = check_text(tmp_path, ROLLERS.replace("  - Q = 0\n", "  - Q = 0\n  - Ay = 17*P\n"))
     assert result.status == "fail"
     # the diagram's own equations with an unknown still match; Q = 0 (no unknown: any two
     # such are proportional) and Ay = 17*P would be "combinations" of a contradiction
@@ -385,7 +372,9 @@ def test_a_diagram_whose_equations_contradict_each_other_judges_nothing(tmp_path
     assert verdicts == ["undecided", "undecided", "matches", "matches"]
     assert {a.verdict for a in result.answers} == {"undecided"}
     assert any("cannot be in equilibrium" in p for p in result.problems)
-    balanced = checked(tmp_path, ROLLERS.replace("[Q, -P]", "[0, -P]").replace("  - Q = 0\n", ""))
+    balanced = check_text(
+        tmp_path, ROLLERS.replace("[Q, -P]", "[0, -P]").replace("  - Q = 0\n", "")
+    )
     assert balanced.status == "pass"
 
 
@@ -402,7 +391,7 @@ unknowns: [N]
 equations:
   - N = m*g*cos(beta)
 """
-    result = checked(tmp_path, block.replace("  - N = m*g*cos(beta)", "  - N = 5*m*g"))
+    result = check_text(tmp_path, block.replace("  - N = m*g*cos(beta)", "  - N = 5*m*g"))
     assert result.status == "fail" and result.equations[0].verdict == "undecided"
     assert any("is rub really at its maximum" in p for p in result.problems)
 
@@ -410,12 +399,12 @@ equations:
 def test_find_asks_for_some_unknowns_only(tmp_path):
     text = shipped("truss-section").split("  # joints A and C")[0]
     text = text.split("answers:")[0] + "answers:\n  F_BC: 2/3*P\n"
-    assert checked(tmp_path, text).undetermined  # F_AB, F_CD are not determined
+    assert check_text(tmp_path, text).undetermined  # F_AB, F_CD are not determined
     asked = text.replace("equations:", "find: [Ax, Ay, Cy, F_BC, F_AD, F_BD]\nequations:", 1)
-    result = checked(tmp_path, asked)
+    result = check_text(tmp_path, asked)
     assert result.status == "pass" and result.undetermined == []
     short = asked.replace("  - -4*Ay - 12/5*F_AD = 0             # moments about B\n", "")
     short = short.replace("  - Ay + 3/5*F_AD + F_BD = P\n", "")
-    assert sorted(checked(tmp_path, short).undetermined) == ["F_AD", "F_BC", "F_BD"]
-    bad = checked(tmp_path, asked.replace("find: [Ax,", "find: [Bx,"))
+    assert sorted(check_text(tmp_path, short).undetermined) == ["F_AD", "F_BC", "F_BD"]
+    bad = check_text(tmp_path, asked.replace("find: [Ax,", "find: [Bx,"))
     assert bad.status == "invalid" and "is not a declared unknown" in bad.errors[0].message

@@ -20,6 +20,20 @@ def problem_text(name: str) -> str:
     return (PROBLEMS / f"{name}.yaml").read_text()
 
 
+def check_text(folder: Path, text: str, name: str = "problem.yaml"):
+    """``text`` written to ``folder/name`` and checked (a FileResult)."""
+    from fbdcheck.check import check_file
+
+    path = folder / name
+    path.write_text(text)
+    return check_file(path)
+
+
+def answer_verdicts(result) -> dict[str, str]:
+    """Each answer's verdict, by its quantity."""
+    return {a.quantity: a.verdict for a in result.answers}
+
+
 def thorough() -> bool:
     """Whether this run is the full one (``HYPOTHESIS_PROFILE=ci``)."""
     return PROFILE == "ci"

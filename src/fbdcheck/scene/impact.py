@@ -34,22 +34,18 @@ RESTITUTION_KEYS = ("body", "between", "at", "normal", "e")
 
 def read_impact(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
     """``impact: {before: {b: {velocity, omega}}, after: {...}, restitution: [...]}``."""
-    node = root.get(section.name)
-    if node is None:
-        return
-    spec = r.mapping(node, section.name)
+    spec = r.keyed(root.get(section.name), section.keys, section.name)
     if spec is None:
         return
-    r.keys(spec, section.keys, section.name)
     if scene.coordinates or scene.dimension == 3:
-        r.error(node, "impact: is planar and has no coordinates: (the instant is one state)")
+        r.error(spec, "impact: is planar and has no coordinates: (the instant is one state)")
         return
     before = _motions(r, spec.get("before"), "before", scene)
     after = _motions(r, spec.get("after"), "after", scene)
     motions = []
     for name in scene.bodies:
         if name not in after:
-            r.error(spec.get("after") or node, f"after: needs {quote(name)}'s velocity after")
+            r.error(spec.get("after") or spec, f"after: needs {quote(name)}'s velocity after")
             continue
         key, velocity, omega = after[name]
         _, was, spun = before.get(name, (key, None, None))

@@ -94,10 +94,9 @@ def read_draw(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> 
 
 def read_lint(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
     """``lint: {disable: [ids]}``, the lint checks silenced in this file."""
-    lint = r.mapping(root.get(section.name), section.name)
+    lint = r.keyed(root.get(section.name), section.keys, section.name)
     if lint is None:
         return
-    r.keys(lint, section.keys, section.name)
     for item in r.sequence(lint.get("disable"), "lint disable"):
         if (s := r.scalar(item, "a check id")) is not None:
             scene.lint_disable.append(s)

@@ -115,6 +115,13 @@ class NodeReader:
         self.error(node, f"{what} must be a mapping (name: value)")
         return None
 
+    def keyed(self, node: Node | None, allowed: tuple[str, ...], what: str) -> Mapping | None:
+        """``node`` as a mapping of ``allowed`` keys (an unknown one reported), or None."""
+        spec = self.mapping(node, what)
+        if spec is not None:
+            self.keys(spec, allowed, what)
+        return spec
+
     def sequence(self, node: Node | None, what: str) -> list[Node]:
         """The items of ``node`` as a list (an empty value has none)."""
         if node is None:

@@ -87,15 +87,11 @@ def read_tolerance(r: SceneReader, section: Section, root: Mapping, scene: Scene
 def read_linearize(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
     """``linearize: {about: {theta: 0}}``: the equations are linearized about this
     equilibrium (each coordinate not named: about 0)."""
-    node = root.get(section.name)
-    if node is None:
-        return
-    spec = r.mapping(node, section.name)
+    spec = r.keyed(root.get(section.name), section.keys, section.name)
     if spec is None:
         return
-    r.keys(spec, section.keys, section.name)
     if not scene.coordinates:
-        r.error(node, "linearize: needs coordinates: (a motion about an equilibrium)")
+        r.error(spec, "linearize: needs coordinates: (a motion about an equilibrium)")
         return
     about = {}
     for key, value in r.entries(spec.get("about"), "about") if spec.get("about") else []:
