@@ -113,6 +113,11 @@ HAND_DERIVED = {
     # statics (issue 17), derived by hand in the problem files' comments
     "beam-linear-load": ["beam: forces along x", "beam: forces along y", "beam: moments about A"],
     "crate-tipping": ["crate: forces along x", "crate: forces along y", "crate: moments about K"],
+    "crate-tip-or-slip": [  # the floor's point of application unknown (verdicts.locations)
+        "crate: forces along x",
+        "crate: forces along y",
+        "crate: moments about C",
+    ],
     "ladder-impending-slip": [
         "ladder: forces along x",
         "ladder: forces along y",

@@ -408,3 +408,48 @@ def test_find_asks_for_some_unknowns_only(tmp_path):
     assert sorted(check_text(tmp_path, short).undetermined) == ["F_AD", "F_BC", "F_BD"]
     bad = check_text(tmp_path, asked.replace("find: [Ax,", "find: [Bx,"))
     assert bad.status == "invalid" and "is not a declared unknown" in bad.errors[0].message
+
+
+# -- tipping or slipping: the floor's point of application unknown ------------------------
+
+
+def test_the_floors_point_of_application_is_solved_and_tipping_follows(tmp_path):
+    """Derived here: ΣF_x: F = P, ΣF_y: N = m·g, ΣM_G: N·xN = (h/2)·F + (H − h/2)·P, so
+    xN = H·P/(m·g) — and the crate tips when xN = b/2, at the push of crate-tipping."""
+    m, g, b, h, tall, push, xn = sympy.symbols("m g b h H P xN", positive=True)
+    (solution,) = sympy.solve(
+        [xn * m * g - (h / 2 * push + (tall - h / 2) * push)], [xn], dict=True
+    )
+    result = check_file(PROBLEMS / "crate-tip-or-slip.yaml")
+    assert result.status == "pass"
+    stated = sympy.sympify(result.answers[0].given, locals={"H": tall, "P": push, "m": m, "g": g})
+    assert sympy.simplify(stated - solution[xn]) == 0
+    tipping = sympy.solve(solution[xn] - b / 2, push)[0]
+    shipped_tip = check_file(PROBLEMS / "crate-tipping.yaml").answers[0].given
+    names = {"H": tall, "b": b, "m": m, "g": g}
+    assert sympy.simplify(tipping - sympy.sympify(shipped_tip, locals=names)) == 0
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "index"),
+    [
+        ("  - N*xN = h/2*F + (H - h/2)*P", "  - N*xN = (H - h/2)*P", 2),  # friction's moment
+        ("  - N*xN = h/2*F + (H - h/2)*P", "  - N*xN = h/2*F + H*P", 2),  # the push's arm
+        ("  xN: H*P/(m*g)", "  xN: H*P/(2*m*g)", None),
+    ],
+)
+def test_a_slip_with_an_unknown_point_of_application_is_wrong(tmp_path, old, new, index):
+    result = check_text(tmp_path, shipped("crate-tip-or-slip").replace(old, new))
+    if index is None:
+        assert result.answers[0].verdict == "wrong" and result.answers[0].expected == "H*P/(g*m)"
+    else:
+        assert result.equations[index].verdict == "wrong" and result.equations[index].diagnosis
+
+
+def test_an_unknown_position_that_multiplies_two_unknowns_is_not_forced(tmp_path):
+    """xN times N and times F (a tilted floor reaction): no single product to stand for."""
+    text = shipped("crate-tip-or-slip").replace("vector: [-F, 0]}", "vector: [-F, F]}")
+    text = text.split("equations:")[0] + "equations:\n  - F = P\n"
+    result = check_text(tmp_path, text)
+    assert result.status != "pass"
+    assert all(e.verdict != "wrong" or e.diagnosis for e in result.equations)

@@ -258,8 +258,14 @@ class AnswerJudge:
         return AnswerVerdict(quantity, value, "wrong", expected=tidy(rights[0]))
 
     def solve(self, quantity: sympy.Expr) -> Expected:
-        """The quantity solved from the reference, exactly (:func:`.expected.expected_value`)."""
+        """The quantity solved from the reference, exactly (:func:`.expected.expected_value`);
+        an unknown point of application as P/N (verdicts.locations)."""
         prepared = self.prepared
+        if quantity in prepared.locations:
+            p, n = (self.solve(s) for s in prepared.locations[quantity])
+            if p.value is None or n.value is None or n.value == 0:
+                return Expected(None, p.reason or n.reason, p.determined and n.determined)
+            return Expected(sympy.cancel(p.value / n.value), determined=True)
         tester = prepared.tester_for(mode="exact")
         return expected_value(tester, tester.row(prepared.prepare(quantity)[0]))
 

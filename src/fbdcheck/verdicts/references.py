@@ -13,11 +13,24 @@ import functools
 
 import sympy
 
+from ..expressions import as_expr
 from ..load import InputInvalid
 from ..mechanics import Mechanics
 from ..mechanics.symbols import coordinate_symbol
 from .engine import Backend, FloatBackend, Membership, ModularBackend, RankTester
+from .locations import Location, locations, substitution
 from .modes import DEFAULT_MODE, MODES  # the registry of --check modes
+
+
+def unknown_points(mech: Mechanics) -> dict[sympy.Symbol, Location]:
+    """The unknowns in the positions of points that the reference holds only as N·x."""
+    placed = {
+        s for point in mech.model.points.values() for c in point for s in as_expr(c).free_symbols
+    }
+    candidates = placed & set(mech.model.unknowns)
+    if not candidates:
+        return {}
+    return locations([r.residual for r in mech.reference], mech.unknowns, candidates)
 
 
 def clear_denominators(
@@ -100,7 +113,9 @@ class PreparedReference:
         self.mech = mech
         self.mode = checked_mode(mode)
         self.seed = seed
-        self.unknowns = mech.unknowns
+        self.locations = unknown_points(mech)  # x -> (P = N·x, N): linear in P
+        self._moved = substitution(self.locations)
+        self.unknowns = [self.locations[u][0] if u in self.locations else u for u in mech.unknowns]
         self.instant = checked_instant(mech)
         self._testers: dict[tuple[bool, bool, str], RankTester] = {}
         self.tester = self.tester_for()
@@ -140,6 +155,8 @@ class PreparedReference:
         """Reduce to free coordinates, apply the instant (and given values), clear denominators."""
         if self.mech.model.speeds:  # generalized speeds -> coordinate rates
             expr = expr.xreplace(self.mech.model.speeds)
+        if self._moved:  # an unknown point of application x -> P/N (verdicts.locations)
+            expr = expr.xreplace(self._moved)
         e = self.mech.reduction.reduce(expr)
         if instant and self.instant:
             e = at_state(e, self.instant)

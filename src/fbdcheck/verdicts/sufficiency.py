@@ -27,13 +27,18 @@ class Sufficiency:
         rows = [v.row for v in verdicts if v.correct and v.row is not None]
         rows += tester.reference[self.prepared.newton_euler :]
         with limit(self.time_limit):
-            return [self.prepared.unknowns[j] for j in tester.undetermined(rows)]
+            return [self._named(j) for j in tester.undetermined(rows)]
 
     def reference_undetermined(self, instant: bool = True) -> list[sympy.Symbol]:
         """Unknowns the reference itself leaves free (at the instant, or in general)."""
         tester = self.prepared.tester_for(instant=instant)
         with limit(self.time_limit):
-            return [self.prepared.unknowns[j] for j in tester.undetermined(tester.reference)]
+            return [self._named(j) for j in tester.undetermined(tester.reference)]
+
+    def _named(self, j: int) -> sympy.Symbol:
+        """The unknown of column j as the student named it (x for P = N·x)."""
+        u = self.prepared.unknowns[j]
+        return next((x for x, (p, _) in self.prepared.locations.items() if p == u), u)
 
     def left_out(self, verdicts: list[EquationVerdict]) -> list[int]:
         """The Newton–Euler reference rows the correct equations (with the constraints) do not
