@@ -186,6 +186,14 @@ def _scene_findings(judge: Judge) -> list[Problem]:
         step, "checking Newton's third law", ProblemKind.PHYSICS, third_law_mismatches, mech.model
     )
     found += [Problem(c.message, ProblemKind.PHYSICS) for c in mech.contradictions]
+    found += [
+        Problem(
+            f"{f.name} is a force, not an impulse: over the instant of the impact it gives "
+            "none, so it is left out (draw only the impulses)",
+            ProblemKind.PHYSICS,
+        )
+        for f in mech.model.finite_forces
+    ]
     if within(step, "checking the scene's equations", False, lambda: judge.contradictory):
         found.append(Problem(_contradiction(mech), ProblemKind.SQUARES_AWAY))
         return found

@@ -134,3 +134,39 @@ def test_a_particle_has_no_angular_velocity(tmp_path):
     )
     result = check_text(tmp_path, text)
     assert result.status == "invalid" and "has no omega" in result.errors[0].message
+
+
+def test_a_weight_drawn_as_a_force_is_left_out_and_said_so(tmp_path):
+    """Found by a new user: a weight under forces: was taken for an impulse, so
+    `Oy - m*g = 0` matched and the right `Oy = 0` was wrong."""
+    text = shipped("rod-struck-at-end").replace(
+        "given: {m: kg, L: m, J: N*s}", "given: {m: kg, L: m, J: N*s, g: m/s^2}"
+    )
+    drawn = text.replace(
+        "  blow: {body: rod, at: A, vector: [J, 0]}\n",
+        "  blow: {body: rod, at: A, vector: [J, 0]}\n  weight: {body: rod, vector: [0, -m*g]}\n",
+    )
+    result = check_text(tmp_path, drawn)
+    assert [e.verdict for e in result.equations] == ["matches"] * 3
+    assert any("weight is a force, not an impulse" in p for p in result.problems)
+    kept = check_text(tmp_path, drawn.replace("- m*vy = 0", "- m*vy = -m*g"))
+    assert kept.equations[1].verdict == "wrong"
+    assert kept.equations[1].diagnosis[0].kind == "non_impulsive"
+    unitless = drawn.replace(
+        "given: {m: kg, L: m, J: N*s, g: m/s^2}", "given: {m: 1, L: 1, J: 1, g: 1}"
+    )
+    assert "not an impulse" in " ".join(check_text(tmp_path, unitless).problems)
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (("normal: [1, 0], e: e", "normal: [0, 0], e: e"), "is not zero"),
+        (("normal: [1, 0], e: e", "normal: [1, 0], e: 2"), "between 0 and 1"),
+        (("at: P, normal: [1, 0], e: e", "at: P, normal: [1, 0]"), "needs e:"),
+    ],
+)
+def test_a_restitution_that_cannot_be_right_is_located(tmp_path, change, message):
+    result = check_text(tmp_path, shipped("two-disks-colliding").replace(*change))
+    assert result.status == "invalid"
+    assert any(message in err.message for err in result.errors), result.errors

@@ -56,10 +56,12 @@ def test_the_two_dof_frequencies_are_the_energies(tmp_path):
         "K_11": "correct",
         "K_12": "wrong",
     }
-    assert (
-        answer_verdicts(check_text(tmp_path, swapped.replace("omega_1:", "omega_3:")))["omega_3"]
-        == "undecided"
-    )
+    beyond = check_text(tmp_path, swapped.replace("omega_1:", "omega_3:"))
+    assert answer_verdicts(beyond)["omega_3"] == "undecided"
+    twice = shipped("two-dof-oscillator").replace("omega_2: sqrt(3*k/m)", "omega_2: sqrt(k/m)")
+    found = answer_verdicts(check_text(tmp_path, twice))
+    # a natural frequency, but the lower one: they are numbered from the lowest
+    assert (found["omega_1"], found["omega_2"]) == ("correct", "wrong")
 
 
 @pytest.mark.parametrize(

@@ -8,11 +8,11 @@ import sympy
 
 from ..load import InputInvalid
 from .contacts import Contradiction, checked_constraints
-from .dimensions import Dimensions
+from .dimensions import FORCE, TIME, DimensionMismatch, Dimensions
 from .dof import DegreesOfFreedom, degrees_of_freedom
 from .kinematics import Reduction, reduce_constraints, time_derivative
 from .linearization import linearized_equation, linearized_reference
-from .model import Model, build_model
+from .model import ForceModel, Model, build_model
 from .newton_euler import EquationKind, ReferenceEquation, reference_equations
 
 
@@ -33,6 +33,27 @@ class Mechanics:
         return self.reduction.free_accelerations + list(self.model.unknowns)
 
 
+def finite_forces(model: Model, dimensions: Dimensions) -> list[ForceModel]:
+    """The forces of an impact scene that are forces, not impulses: of the dimension of a
+    force (N, from the units), or, unless the units make it an impulse, holding a gravity
+    symbol and no unknown (a weight drawn as a force)."""
+    gravity = {s for name, s in model.given.items() if name == "g"}
+    out = []
+    for f in model.forces:
+        if f.kind not in ("applied", "reaction"):
+            continue
+        parts = [c for c in f.vector if c != 0]
+        try:
+            found = {dimensions.of(c) for c in parts}
+        except DimensionMismatch:
+            continue
+        symbols = {s for c in parts for s in c.free_symbols}
+        weight_like = bool(symbols & gravity) and not symbols & set(model.unknowns)
+        if found == {FORCE} or (weight_like and found != {FORCE * TIME}):
+            out.append(f)
+    return out
+
+
 def derive(model: Model, partial: bool = False) -> Mechanics:
     """Reduce the constraints and derive the reference equations of a model. With
     ``partial`` (``build_model``), a unit that cannot be read is left out (its symbol of
@@ -41,6 +62,9 @@ def derive(model: Model, partial: bool = False) -> Mechanics:
     if dimensions.errors and not partial:
         raise InputInvalid(dimensions.errors)
     model.dropped += dimensions.errors
+    if model.impact is not None:  # over an instant a finite force gives no impulse
+        model.finite_forces = finite_forces(model, dimensions)
+        model.forces = [f for f in model.forces if f not in model.finite_forces]
     constraints, contradictions = checked_constraints(model)
     red = reduce_constraints(constraints, model.coordinates)
     reference = reference_equations(model, red)

@@ -56,20 +56,46 @@ def generalized_force(model: Model, red: Reduction, q: str) -> sympy.Expr:
     return red.reduce(total)
 
 
+MAX_CHOICES = 3  # constant applied forces a student may keep out of V (2³ choices)
+
+
 def lagrange_values(model: Model, red: Reduction, name: str) -> list[sympy.Expr]:
-    """The right values of ``name``: T; V (up to a constant, so compared by its gradient);
-    Q_q of the forces outside V and of all of them."""
+    """The right values of ``name``: T; V (up to a constant, so compared by its gradient),
+    with or without the potential of each constant applied force (a student may count
+    one in Q instead); Q_q of the forces outside such a V, or of all of them."""
     if name == "T":
         return [kinetic_energy(model, red)]
     potential = potential_energy(model, red)
-    if name == "V":
-        return [] if potential is None else [potential]
-    q = name[2:]
-    every = generalized_force(model, red, q)
     if potential is None:
-        return [every]
-    outside = every + sympy.diff(potential, coordinate_symbol(q))  # −∂V/∂q is the rest
-    return [outside, every]
+        return [] if name == "V" else [generalized_force(model, red, name[2:])]
+    choices = [potential]
+    for subset in _subsets(_applied_potentials(model, red)):
+        choices.append(potential - sum(subset, sympy.Integer(0)))
+    if name == "V":
+        return choices
+    q = coordinate_symbol(name[2:])
+    every = generalized_force(model, red, name[2:])
+    return [every + sympy.diff(v, q) for v in choices] + [every]  # −∂V/∂q is V's part
+
+
+def _applied_potentials(model: Model, red: Reduction) -> list[sympy.Expr]:
+    """−F·r of each constant applied force (not a weight: its place is V)."""
+    varying = {str(u) for u in model.unknowns} | set(model.coordinates)
+    out = []
+    for f in model.forces:
+        names = {str(s).rstrip("'") for c in f.vector for s in c.free_symbols}
+        if f.kind == "applied" and not names & varying:
+            position = tuple(red.reduce(c) for c in model.points[f.at])
+            out.append(-dot(f.vector, position))
+    return out[:MAX_CHOICES]
+
+
+def _subsets(items: list[sympy.Expr]) -> list[list[sympy.Expr]]:
+    """Every non-empty subset, smallest first."""
+    out: list[list[sympy.Expr]] = [[]]
+    for item in items:
+        out += [[*s, item] for s in out]
+    return [s for s in out if s]
 
 
 __all__ = [

@@ -253,19 +253,22 @@ def non_impulsive(ed: Editing) -> Iterator[Mistake]:
     """Over an impact, a body's weight kept in its impulse–momentum equations (a finite
     force gives no impulse in an instant)."""
     model, eq = ed.model, ed.eq
-    if model.impact is None or model.gravity is None or eq.body not in model.bodies:
+    if model.impact is None or eq.body not in model.bodies:
         return
     body = model.bodies[eq.body]
-    weight = tuple(body.mass * c for c in model.gravity)
-    if ed.axis is not None:
-        kept = weight[ed.axis]
-    elif ed.moment and eq.origin is not None:
-        kept = cross(sub(model.points[body.center], eq.origin), weight)
-    else:
-        return
-    if kept != 0:
-        name = f"weight of {eq.body}"
-        yield ed.edit("non_impulsive", None, kept, subject=name, written=kept)
+    finite = [(f.name, f.vector, f.at) for f in model.finite_forces if f.body == eq.body]
+    if model.gravity is not None:
+        weight = tuple(body.mass * c for c in model.gravity)
+        finite.append((f"weight of {eq.body}", weight, body.center))
+    for name, vector, at in finite:
+        if ed.axis is not None:
+            kept = vector[ed.axis]
+        elif ed.moment and eq.origin is not None:
+            kept = cross(sub(model.points[at], eq.origin), vector)
+        else:
+            continue
+        if kept != 0:
+            yield ed.edit("non_impulsive", None, kept, subject=name, written=kept)
 
 
 def wrong_equilibrium(ed: Editing) -> Iterator[Mistake]:

@@ -149,6 +149,7 @@ class Model:
     impact: dict[str, Motion] | None = None  # impact: each body's velocities before, after
     restitution: list[RestitutionModel] = field(default_factory=list)
     gravity: Vector | None = None  # the gravity vector (each weight is mass × it)
+    finite_forces: list[ForceModel] = field(default_factory=list)  # impact: not impulses
 
 
 class _SceneReader:

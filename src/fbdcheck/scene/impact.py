@@ -22,6 +22,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from ..load import Mapping, Node, Scalar, quote
+from .nodes import finite_number
 from .objects import BodyMotion, Impact, Restitution, Scene, VectorSpec
 from .references import SceneReader
 
@@ -89,9 +90,16 @@ def _restitution(r: SceneReader, node: Node, scene: Scene) -> Restitution | None
     at, e = r.scalar(spec.get("at"), "at"), r.scalar(spec.get("e"), "e")
     normal = r.vector(spec.get("normal"), "normal of the restitution", spec, scene)
     if at is None or e is None:
-        r.error(spec, "restitution needs at: (the contact point), normal: and e:")
+        missing = [k for k in ("at", "normal", "e") if spec.get(k) is None]
+        r.error(spec, f"restitution needs {', '.join(f'{k}:' for k in missing)}")
         return None
     if bodies is None or normal is None or not r.point_ref(at, scene, "at"):
+        return None
+    if all(c.text.strip() in ("0", "0.0") for c in normal.components):
+        r.error(normal.node, "the normal of a restitution is not zero: give its direction")
+        return None
+    if finite_number(e.text) and not 0 <= float(e.text) <= 1:
+        r.error(e, f"a coefficient of restitution is between 0 and 1, not {e.text}")
         return None
     return Restitution(bodies, at, normal, e)
 

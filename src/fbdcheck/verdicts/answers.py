@@ -231,9 +231,13 @@ class AnswerJudge:
             return AnswerVerdict(quantity, value, "undecided", reason=reason)
         if value.lhs.is_nonpositive:
             return AnswerVerdict(quantity, value, "wrong", reason=f"{name} is positive")
-        if self.prepared.tester.is_zero(relation(name, value.lhs, *found)):
-            return AnswerVerdict(quantity, value, "correct", expected=value.lhs)
-        return AnswerVerdict(quantity, value, "wrong", expected=expected_oscillation(name, *found))
+        expected = expected_oscillation(name, *found)
+        if not self.prepared.tester.is_zero(relation(name, value.lhs, *found)):
+            return AnswerVerdict(quantity, value, "wrong", expected=expected)
+        if expected is not None and not self.prepared.tester.is_zero(value.lhs**2 - expected**2):
+            reason = "a natural frequency, but not this one: they are numbered from the lowest"
+            return AnswerVerdict(quantity, value, "wrong", expected=expected, reason=reason)
+        return AnswerVerdict(quantity, value, "correct", expected=value.lhs)
 
     def _lagrange(self, quantity: Parsed, value: Parsed) -> AnswerVerdict:
         """T, V (up to a constant: its gradient in the free coordinates) or a generalized

@@ -76,8 +76,9 @@ def expected_oscillation(
             return None
         w2 = sympy.Symbol("w2", positive=True)
         roots = list(sympy.roots(sympy.Poly(relation(name, sympy.sqrt(w2), a, b), w2)))
-        ones = {s: 1 for r in roots for s in r.free_symbols}  # the order, at unit values
-        ordered = sorted(roots, key=lambda r: complex(r.xreplace(ones)).real)
+        symbols = sorted({s for r in roots for s in r.free_symbols}, key=str)
+        sample = {s: sympy.prime(i + 3) for i, s in enumerate(symbols)}  # positive, generic
+        ordered = sorted(roots, key=lambda r: complex(r.xreplace(sample)).real)
         index = int(name.split("_")[1]) - 1
         return sympy.sqrt(ordered[index]) if index < len(ordered) else None
     omega = sympy.sqrt(a[0][0])
