@@ -136,3 +136,45 @@ def test_several_frequencies_are_not_one_omega_n(tmp_path):
     result = check_text(tmp_path, text)
     assert answer_verdicts(result)["omega_n"] == "undecided"
     assert "one degree of freedom" in result.answers[0].message
+
+
+THREE = """
+title: Three masses, four springs
+given: {m: kg, k: N/m, l: m}
+coordinates: {x1: m, x2: m, x3: m}
+points:
+  O: [0, 0]
+  W: [4*l, 0]
+  B1: [x1, 0]
+  B2: [x2, 0]
+  B3: [x3, 0]
+bodies:
+  b1: {mass: m, center: B1}
+  b2: {mass: m, center: B2}
+  b3: {mass: m, center: B3}
+springs:
+  s1: {body: b1, at: B1, anchor: O, stiffness: k, natural_length: l, length: x1}
+  s2: {between: [b1, b2], at: [B1, B2], stiffness: k, natural_length: l, length: x2 - x1}
+  s3: {between: [b2, b3], at: [B2, B3], stiffness: k, natural_length: l, length: x3 - x2}
+  s4: {body: b3, at: B3, anchor: W, stiffness: k, natural_length: l, length: 4*l - x3}
+unknowns: []
+linearize: {about: {x1: l, x2: 2*l, x3: 3*l}}
+equations:
+  - m*x1'' = -k*(x1 - l) + k*(x2 - x1 - l)
+  - m*x2'' = -k*(x2 - x1 - l) + k*(x3 - x2 - l)
+  - m*x3'' = -k*(x3 - x2 - l) + k*(4*l - x3 - l)
+answers:
+  omega_1: sqrt((2 - sqrt(2))*k/m)
+  omega_2: sqrt(2*k/m)
+  omega_3: sqrt((2 + sqrt(2))*k/m)
+"""
+
+
+def test_three_frequencies_are_roots_and_numbered_from_the_lowest(tmp_path):
+    """(2 ∓ √2)·k/m and 2·k/m: checked exactly as roots, their order at a generic sample."""
+    assert set(answer_verdicts(check_text(tmp_path, THREE)).values()) == {"correct"}
+    first = "  omega_1: sqrt((2 - sqrt(2))*k/m)"
+    found = answer_verdicts(check_text(tmp_path, THREE.replace(first, "  omega_1: sqrt(2*k/m)")))
+    assert found == {"omega_1": "wrong", "omega_2": "correct", "omega_3": "correct"}
+    off = answer_verdicts(check_text(tmp_path, THREE.replace(first, "  omega_1: sqrt(k/m)")))
+    assert off["omega_1"] == "wrong"

@@ -18,14 +18,15 @@ from ..deadline import DEFAULT_TIME_LIMIT, OutOfTime, limit
 from ..mechanics.lagrange import lagrange_symbol, lagrange_values
 from ..mechanics.mistakes import Mistake
 from ..mechanics.model import Parsed
-from ..mechanics.oscillation import MATRIX, oscillation_symbol
+from ..mechanics.oscillation import MATRIX, SINGLE, oscillation_symbol
 from ..mechanics.symbols import coordinate_symbol
-from .engine import Row
+from .engine import Membership, Row
 from .equations import EquationVerdict
 from .expected import Expected, expected_value, tidy
 from .oscillation import (
     expected_oscillation,
     matrix_entry,
+    numbered_as,
     precondition,
     relation,
     stiffness_and_damping,
@@ -105,7 +106,7 @@ class AnswerJudge:
         elif value.decimal and self._close(solved.value, value.lhs):
             result.verdict, result.reason = "correct", "within the tolerance"
         elif found.status != "not_in_span" or found.approximate:
-            result.verdict, result.reason = "undecided", f"the rank test gave {found.status}"
+            result.verdict, result.reason = "undecided", undecidable_answer(found)
         elif not solved.determined:  # nothing to compare with: not proven wrong
             result.verdict = "undecided"
             result.reason = f"the equations of the scene do not determine {quantity.text}"
@@ -234,7 +235,12 @@ class AnswerJudge:
         expected = expected_oscillation(name, *found)
         if not self.prepared.tester.is_zero(relation(name, value.lhs, *found)):
             return AnswerVerdict(quantity, value, "wrong", expected=expected)
-        if expected is not None and not self.prepared.tester.is_zero(value.lhs**2 - expected**2):
+        misplaced = (
+            not self.prepared.tester.is_zero(value.lhs**2 - expected**2)
+            if expected is not None
+            else name not in SINGLE and not numbered_as(name, value.lhs, found[0])
+        )
+        if misplaced:
             reason = "a natural frequency, but not this one: they are numbered from the lowest"
             return AnswerVerdict(quantity, value, "wrong", expected=expected, reason=reason)
         return AnswerVerdict(quantity, value, "correct", expected=value.lhs)
@@ -291,3 +297,17 @@ class AnswerJudge:
 
 def _joined(first: str, second: str) -> str:
     return f"{first}; {second}" if first else second
+
+
+def undecidable_answer(found: Membership) -> str:
+    """Why the exact test could not tell an answer right or wrong, in words."""
+    if found.approximate:
+        return (
+            "it involves abs(), inverse trigonometric functions or roots that the exact "
+            "test cannot decide"
+        )
+    return {
+        "nonlinear": "it is not linear in the unknowns, as the test needs",
+        "undefined": "it cannot be evaluated at any sample point",
+        "disagree": "the two sample points disagree (a special state?)",
+    }.get(found.status, f"the exact test could not decide it ({found.status})")

@@ -111,6 +111,23 @@ def matrix_entry(model: Model, red: Reduction, name: str) -> sympy.Expr | str:
     )
 
 
+def numbered_as(name: str, value: sympy.Expr, a: list[list[sympy.Expr]]) -> bool:
+    """Whether ``value`` (already a natural frequency) is the one ``name`` numbers, counting
+    from the lowest — at a generic sample of the given quantities, in floating point (the
+    frequency itself was checked exactly; only its place in the order is compared)."""
+    matrix = sympy.Matrix(a)
+    symbols = sorted(matrix.free_symbols | value.free_symbols, key=str)
+    sample = {s: sympy.prime(i + 3) for i, s in enumerate(symbols)}
+    w2 = sympy.Symbol("w2")
+    squares = sorted(
+        complex(r).real
+        for r in sympy.Poly((matrix.xreplace(sample) - w2 * sympy.eye(len(a))).det(), w2).nroots()
+    )
+    k = int(name.split("_")[1]) - 1
+    mine = float((value**2).xreplace(sample))
+    return k < len(squares) and abs(mine - squares[k]) <= 1e-9 * max(1.0, abs(squares[k]))
+
+
 def precondition(name: str, a: list[list[sympy.Expr]], b: list[list[sympy.Expr]]) -> str:
     """Why ``name`` cannot be asked of this oscillation (empty: it can)."""
     if name in SINGLE and len(a) != 1:
@@ -125,6 +142,7 @@ def precondition(name: str, a: list[list[sympy.Expr]], b: list[list[sympy.Expr]]
 __all__ = [
     "expected_oscillation",
     "matrix_entry",
+    "numbered_as",
     "precondition",
     "relation",
     "stiffness_and_damping",
