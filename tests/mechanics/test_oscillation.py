@@ -178,3 +178,37 @@ def test_three_frequencies_are_roots_and_numbered_from_the_lowest(tmp_path):
     assert found == {"omega_1": "wrong", "omega_2": "correct", "omega_3": "correct"}
     off = answer_verdicts(check_text(tmp_path, THREE.replace(first, "  omega_1: sqrt(k/m)")))
     assert off["omega_1"] == "wrong"
+
+
+HANGING = """
+title: A block hanging from a spring
+given: {m: kg, k: N/m, l0: m, g: m/s^2}
+coordinates: {y: m}
+points:
+  O: [0, 0]
+  B: [0, -y]
+bodies:
+  block: {mass: m, center: B}
+springs:
+  s: {body: block, at: B, anchor: O, stiffness: k, natural_length: l0, length: y}
+gravity: [0, -g]
+unknowns: []
+linearize: {}
+equations:
+  - m*y'' = m*g - k*(y - l0)
+answers:
+  omega_n: sqrt(k/m)
+"""
+
+
+def test_an_equilibrium_not_stated_is_found_and_named(tmp_path):
+    """y = 0 is no equilibrium of a block on a spring: the one found is l0 + m*g/k."""
+    result = check_text(tmp_path, HANGING)
+    assert result.status == "pass" and result.dof is not None
+    assert "found from the equations" in result.dof.linearized_about
+    names = {"m": m, "g": g, "k": k, "l0": l0}
+    value = result.dof.linearized_about.split(" (an equilibrium")[0].split("= ", 1)[1]
+    stated = sympy.sympify(value, locals=names)
+    assert sympy.simplify(stated - (l0 + m * g / k)) == 0
+    wrong = check_text(tmp_path, HANGING.replace("omega_n: sqrt(k/m)", "omega_n: sqrt(g/l0)"))
+    assert wrong.answers[0].verdict == "wrong"

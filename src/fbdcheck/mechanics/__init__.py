@@ -11,7 +11,13 @@ from .contacts import Contradiction, checked_constraints
 from .dimensions import FORCE, TIME, DimensionMismatch, Dimensions
 from .dof import DegreesOfFreedom, degrees_of_freedom
 from .kinematics import Reduction, reduce_constraints, time_derivative
-from .linearization import linearized_equation, linearized_reference
+from .linearization import (
+    at_rest,
+    found_equilibrium,
+    is_equilibrium,
+    linearized_equation,
+    linearized_reference,
+)
 from .model import ForceModel, Model, build_model
 from .newton_euler import EquationKind, ReferenceEquation, reference_equations
 
@@ -54,6 +60,22 @@ def finite_forces(model: Model, dimensions: Dimensions) -> list[ForceModel]:
     return out
 
 
+def _equilibrium(model: Model, red: Reduction, reference: list[ReferenceEquation]) -> bool:
+    """Whether the state to linearize about had to be found: the one stated (0 where not)
+    is no equilibrium, and sympy finds one for the coordinates not stated."""
+    assert model.linearize is not None
+    free = red.free_positions
+    state = {q: v for q, v in model.linearize.items() if q in free}
+    if is_equilibrium(at_rest(reference, free, state), list(model.unknowns)):
+        return False
+    stated = {q: v for q, v in state.items() if q in (model.scene.linearize or {})}
+    better = found_equilibrium(reference, free, stated, list(model.unknowns))
+    if better is None:
+        return False
+    model.linearize = {**model.linearize, **better}
+    return True
+
+
 def derive(model: Model, partial: bool = False) -> Mechanics:
     """Reduce the constraints and derive the reference equations of a model. With
     ``partial`` (``build_model``), a unit that cannot be read is left out (its symbol of
@@ -68,10 +90,17 @@ def derive(model: Model, partial: bool = False) -> Mechanics:
     constraints, contradictions = checked_constraints(model)
     red = reduce_constraints(constraints, model.coordinates)
     reference = reference_equations(model, red)
+    found = False
     if model.linearize is not None:  # linearize: the reference, and the student's equations
+        found = _equilibrium(model, red, reference)
         reference = linearized_reference(reference, model.linearize)
         model.equations = [linearized_equation(p, model.linearize) for p in model.equations]
     dof = degrees_of_freedom(model, red, len(reference))
+    if model.linearize is not None:
+        where = ", ".join(f"{q} = {v}" for q, v in model.linearize.items())
+        dof.linearized_about = where + (
+            " (an equilibrium found from the equations)" if found else ""
+        )
     return Mechanics(model, red, reference, dof, dimensions, contradictions)
 
 

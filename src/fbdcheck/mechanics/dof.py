@@ -23,6 +23,7 @@ class DegreesOfFreedom:
     impact: bool = False  # impulse and momentum over an impact
     indeterminate: list[str] = field(default_factory=list)  # statics: what equilibrium leaves free
     zero_force: list[str] = field(default_factory=list)  # members whose force equilibrium makes 0
+    linearized_about: str = ""  # linearize: the equilibrium, and whether it was found
 
     @property
     def equations_available(self) -> int:

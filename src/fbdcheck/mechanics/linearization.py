@@ -19,6 +19,7 @@ from dataclasses import replace
 
 import sympy
 
+from ..deadline import OutOfTime, limit
 from .model import Parsed
 from .newton_euler import ReferenceEquation, Term
 from .symbols import coordinate_symbol
@@ -70,6 +71,51 @@ def linearized_reference(
     return out
 
 
+EQUILIBRIUM_SECONDS = 1.0  # for sympy to find a state of rest the scene did not state
+
+
+def at_rest(
+    reference: list[ReferenceEquation], coordinates: list[str], state: dict[str, sympy.Expr]
+) -> list[sympy.Expr]:
+    """The reference equations with every rate and acceleration zero, at ``state``."""
+    still = {coordinate_symbol(q, k): sympy.Integer(0) for q in coordinates for k in (1, 2)}
+    here = {coordinate_symbol(q): v for q, v in state.items()}
+    return [sympy.expand(eq.residual.xreplace(still).xreplace(here)) for eq in reference]
+
+
+def is_equilibrium(rows: list[sympy.Expr], unknowns: list[sympy.Symbol]) -> bool:
+    """Whether some values of the unknown forces satisfy ``rows`` (linear in them)."""
+    rows = [r for r in rows if r != 0]
+    if not rows or not unknowns:
+        return not rows
+    return sympy.linsolve(rows, unknowns) != sympy.EmptySet
+
+
+def found_equilibrium(
+    reference: list[ReferenceEquation],
+    coordinates: list[str],
+    stated: dict[str, sympy.Expr],
+    unknowns: list[sympy.Symbol],
+) -> dict[str, sympy.Expr] | None:
+    """A state of rest for the coordinates not stated, found by sympy (briefly), the one
+    nearest 0 first; None if none is found in time (the stated or zero state is kept)."""
+    free = [q for q in coordinates if q not in stated]
+    if not free:
+        return None
+    rows = [r for r in at_rest(reference, coordinates, stated) if r != 0]
+    symbols = [coordinate_symbol(q) for q in free]
+    try:
+        with limit(EQUILIBRIUM_SECONDS, "finding an equilibrium"):
+            solutions = sympy.solve(rows, [*symbols, *unknowns], dict=True) if rows else []
+    except (OutOfTime, NotImplementedError, ValueError, TypeError):
+        return None
+    for solution in solutions:
+        values = [solution.get(s) for s in symbols]
+        if all(v is not None and not v.free_symbols & set(unknowns) for v in values):
+            return {**stated, **dict(zip(free, values, strict=True))}
+    return None
+
+
 def linearized_equation(parsed: Parsed, equilibrium: dict[str, sympy.Expr]) -> Parsed:
     """A student's equation to first order about ``equilibrium`` (as it is where it has no
     first order there): in a ``linearize:`` problem the full equation and its small-motion
@@ -115,4 +161,12 @@ def _dual(e: sympy.Expr, small: set[sympy.Symbol]) -> Dual:
     raise ZeroDivisionError  # pragma: no cover - nothing else is written in a scene
 
 
-__all__ = ["about", "first_order", "linearized_equation", "linearized_reference"]
+__all__ = [
+    "about",
+    "at_rest",
+    "first_order",
+    "found_equilibrium",
+    "is_equilibrium",
+    "linearized_equation",
+    "linearized_reference",
+]

@@ -29,6 +29,7 @@ def file_document(r: FileResult) -> dict[str, Any]:
             "statics": r.dof.statics,
             "indeterminate": r.dof.indeterminate,
             "zero_force": r.dof.zero_force,
+            "linearized_about": r.dof.linearized_about,
         }
     return {
         "path": r.path,

@@ -64,6 +64,8 @@ def _dof_rows(r: FileResult) -> list[tuple[str, str, str, str]]:
         squares = "yes" if d.squares_away else "no"
         note = "equations available = unknowns"
         rows.append(("squares away", squares, note, "" if d.squares_away else "red"))
+    if d.linearized_about:
+        rows.append(("linearized about", "", d.linearized_about, ""))
     if d.zero_force:
         rows.append(("zero-force members", str(len(d.zero_force)), ", ".join(d.zero_force), ""))
     needed = {
