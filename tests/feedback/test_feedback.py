@@ -40,6 +40,7 @@ def test_every_generated_mistake_is_diagnosed_with_its_kind(generated, path):
 def test_the_generated_table_covers_every_equation_kind(generated):
     made = {kind for group in generated.values() for _, (kind,), *_ in group}
     expected = set(KINDS) - {"dimension", "rounding", "energy", "diagram", "reference"}
+    expected -= {"friction_not_impending"}  # no edit of a reference equation: an extra one
     # a motion stated against the slip: no shipped problem has one (tests/feedback/problems/
     # billiard-topspin.yaml does, tests/feedback/test_new_kinds.py)
     expected -= {"friction_direction"}

@@ -90,6 +90,7 @@ def test_default_partial_credit_comes_from_the_registry_and_is_what_it_was():
         ),
         "resultant_point": half,  # issue 17: a distributed load's resultant misplaced
         "non_impulsive": half,  # issue 17: a weight kept in an impulse equation
+        "friction_not_impending": half,  # issue 17: F = mu*N where slip is not impending
         **dict.fromkeys(["missing_centripetal", "missing_coriolis", "missing_gyroscopic"], half),
         "rounding": Fraction(3, 4),
         "missing_force": quarter,

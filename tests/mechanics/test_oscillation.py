@@ -212,3 +212,18 @@ def test_an_equilibrium_not_stated_is_found_and_named(tmp_path):
     assert sympy.simplify(stated - (l0 + m * g / k)) == 0
     wrong = check_text(tmp_path, HANGING.replace("omega_n: sqrt(k/m)", "omega_n: sqrt(g/l0)"))
     assert wrong.answers[0].verdict == "wrong"
+
+
+@pytest.mark.parametrize(
+    ("given", "why"),
+    [
+        ("sqrt(6*g/L)", "about the centre of mass was used"),  # I_C = m*L^2/12 for I_O
+        ("sqrt(2*g/L)", "own moments of inertia I_C were left out"),  # a point mass at L/2
+        ("sqrt(g/(2*L))", ""),  # no slip of the inertia gives this
+    ],
+)
+def test_a_frequency_with_the_wrong_inertia_is_diagnosed(tmp_path, given, why):
+    text = shipped("compound-pendulum-linearized").replace("sqrt(3*g/(2*L))", given, 1)
+    answer = next(a for a in check_text(tmp_path, text).answers if a.quantity == "omega_n")
+    assert answer.verdict == "wrong"
+    assert (why in answer.message) if why else "this is what you get" not in answer.message

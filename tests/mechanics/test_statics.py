@@ -453,3 +453,37 @@ def test_an_unknown_position_that_multiplies_two_unknowns_is_not_forced(tmp_path
     result = check_text(tmp_path, text)
     assert result.status != "pass"
     assert all(e.verdict != "wrong" or e.diagnosis for e in result.equations)
+
+
+RESTING = """
+title: Block resting on an incline (tan(beta) < mu, slip NOT impending); find friction
+given: {m: kg, g: m/s^2, beta: rad, mu: 1}
+points:
+  C: [0, 0]
+bodies:
+  block: {mass: m, center: C}
+gravity: [0, -g]
+forces:
+  normal: {body: block, at: C, vector: [-N*sin(beta), N*cos(beta)]}
+  rub:    {body: block, at: C, vector: [F*cos(beta), F*sin(beta)]}
+unknowns: [F, N]
+equations:
+  - F - m*g*sin(beta) = 0
+  - N - m*g*cos(beta) = 0
+answers:
+  F: m*g*sin(beta)
+  N: m*g*cos(beta)
+"""
+
+
+def test_friction_written_at_its_maximum_where_slip_is_not_impending_is_diagnosed(tmp_path):
+    """Found by a new user: `F = mu*N` for a block resting below its slip angle was only
+    'weight missing from ΣF along ...'."""
+    assert check_text(tmp_path, RESTING).status == "pass"
+    at_maximum = RESTING.replace("  - F - m*g*sin(beta) = 0", "  - F = mu*N")
+    result = check_text(tmp_path, at_maximum)
+    assert result.equations[0].verdict == "wrong"
+    assert result.equations[0].diagnosis[0].kind == "friction_not_impending"
+    assert "F is at most N*mu" in result.equations[0].message
+    other = check_text(tmp_path, RESTING.replace("  - F - m*g*sin(beta) = 0", "  - F = 2*N"))
+    assert other.equations[0].diagnosis[0].kind != "friction_not_impending"

@@ -20,7 +20,7 @@ from ..mechanics.mistakes import Mistake
 from ..verdicts import EquationVerdict, Judge
 from ..verdicts.judge import AnswerVerdict
 from ..verdicts.projection import Projection
-from .kinds import Aim, Diagnosis, finding
+from .kinds import REGISTRY, Aim, Diagnosis, finding
 from .repair import Repair, repair
 from .wording import describe, show, sum_name
 from .written import decimals_written
@@ -196,6 +196,27 @@ def edits_what_was_written(mistake: Mistake, verdict: EquationVerdict, judge: Ju
     return not forces or bool(forces & named)
 
 
+def friction_at_maximum(verdict: EquationVerdict, judge: Judge) -> str | None:
+    """In statics, ``F = mu*N`` for two unknowns and a given μ: the friction F is then a
+    force of the diagram below its maximum (``F is at most mu*N``), not at it."""
+    model = judge.mech.model
+    if model.coordinates or verdict.parsed.lhs is None or verdict.parsed.rhs is None:
+        return None
+    residual = verdict.parsed.lhs - verdict.parsed.rhs
+    unknowns = [u for u in model.unknowns if u in residual.free_symbols]
+    mus = [s for name, s in model.given.items() if name.lower().startswith("mu")]
+    for mu in mus:
+        for f in unknowns:
+            for n in unknowns:
+                for sign in (1, -1):
+                    if f == n:
+                        continue
+                    ratio = sympy.cancel(residual / (f - sign * mu * n))
+                    if ratio != 0 and not ratio.free_symbols & set(model.unknowns):
+                        return f"{f} is at most {show(mu * n)}"
+    return None
+
+
 def motion_unknowns(judge: Judge) -> set[sympy.Symbol]:
     """Over an impact, the unknowns of the velocities after (not forces: they are in the
     momentum terms, which a slip of a force does not touch)."""
@@ -279,6 +300,16 @@ def wrong(
         message = "wrong: this kinematic relation does not follow from the constraints"
         return Feedback("constraints", message, aim=Aim("constraint"))
     found = [] if verdict.rounding else mistakes_in(verdict, judge, ranked, others)
+    limit_written = friction_at_maximum(verdict, judge) if not found else None
+    if limit_written is not None:
+        message = (
+            f"slip is not impending here: {limit_written} (static friction |F| ≤ μ_s·N), "
+            "not equal to it; find it from equilibrium and compare"
+        )
+        diagnosis = [finding("friction_not_impending", message)]
+        diagnosis.append(finding("reference", reference_text(judge, ranked[0])))
+        hint = REGISTRY["friction_not_impending"].hint
+        return Feedback(judge.mech.reference[ranked[0]].label, f"wrong: {message}", diagnosis, hint)
     projection = None
     if not found and not verdict.rounding:
         found, projection = projected_mistakes(verdict, judge, ranked[0])

@@ -661,6 +661,17 @@ declare(
     hint="the terms do not all have the same dimension: check the units term by term",
 )
 declare(
+    "friction_not_impending",
+    """In statics, `F = mu*N` written for a friction force that the diagram leaves below
+    its maximum (an unknown of its own, not `friction:` at impending slip): static
+    friction is at most μ_s·N. `block-on-incline`-like, `F = mu*N`:
+
+    > slip is not impending here: F is at most mu*N (static friction |F| ≤ μ_s·N), not
+    > equal to it; find F from equilibrium and compare it with mu*N""",
+    partial=HALF,
+    hint="is slip impending here? Static friction is at most μ_s·N",
+)
+declare(
     "rounding",
     """A decimal that would be right as a simple fraction: "matches if you meant 1/3
     for 0.3333333333, to 1e-10 — rounding? Write the exact value.\"""",

@@ -25,6 +25,7 @@ from .equations import EquationVerdict
 from .expected import Expected, expected_value, tidy
 from .oscillation import (
     expected_oscillation,
+    inertia_slip,
     matrix_entry,
     numbered_as,
     precondition,
@@ -234,7 +235,10 @@ class AnswerJudge:
             return AnswerVerdict(quantity, value, "wrong", reason=f"{name} is positive")
         expected = expected_oscillation(name, *found)
         if not self.prepared.tester.is_zero(relation(name, value.lhs, *found)):
-            return AnswerVerdict(quantity, value, "wrong", expected=expected)
+            why = ""
+            if name in ("omega_n", "period"):
+                why = inertia_slip(mech.model, mech.reduction, value.lhs, found[0][0][0], name)
+            return AnswerVerdict(quantity, value, "wrong", expected=expected, reason=why)
         misplaced = (
             not self.prepared.tester.is_zero(value.lhs**2 - expected**2)
             if expected is not None

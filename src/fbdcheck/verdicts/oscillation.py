@@ -128,6 +128,44 @@ def numbered_as(name: str, value: sympy.Expr, a: list[list[sympy.Expr]]) -> bool
     return k < len(squares) and abs(mine - squares[k]) <= 1e-9 * max(1.0, abs(squares[k]))
 
 
+def inertia_slip(
+    model: Model, red: Reduction, value: sympy.Expr, stiffness: sympy.Expr, name: str
+) -> str:
+    """Why a wrong ω_n (or period) of one degree of freedom is what it is, if it is the
+    right stiffness over a mass with a part of the kinetic energy left out: the bodies'
+    own rotation (I_C forgotten: point masses) or their centres' motion (I_C used where
+    I about the pivot was meant: the parallel-axis term forgotten)."""
+    q = red.free_positions[0]
+    rate = coordinate_symbol(q, 1)
+    at = {coordinate_symbol(q): (model.linearize or {}).get(q, sympy.Integer(0))}
+    whole = sympy.diff(kinetic_energy(model, red), rate, 2).xreplace(at)
+    parts = _kinetic_parts(model, red)
+    square = (2 * sympy.pi / value) ** 2 if name == "period" else value**2
+    slips = {
+        "rotation": "the moment of inertia about the centre of mass was used where the one "
+        "about the pivot belongs (I_O = I_C + m·d²)",
+        "translation": "the bodies' own moments of inertia I_C were left out",
+    }
+    for kept, why in slips.items():  # the mass of one part of T only
+        mass = sympy.diff(parts[kept], rate, 2).xreplace(at)
+        if mass != 0 and sympy.simplify(square - stiffness * whole / mass) == 0:
+            return f"this is what you get if {why}"
+    return ""
+
+
+def _kinetic_parts(model: Model, red: Reduction) -> dict[str, sympy.Expr]:
+    """The kinetic energy of the centres' motion and of the rotations, apart."""
+    from ..mechanics.newton_euler import body_kinematics
+
+    rotation, translation = sympy.Integer(0), sympy.Integer(0)
+    for name, b in model.bodies.items():
+        kin = body_kinematics(model, red, name)
+        translation += b.mass * sum(c**2 for c in kin.velocity) / 2
+        if b.inertia is not None and not isinstance(kin.omega, tuple):
+            rotation += b.inertia * kin.omega**2 / 2
+    return {"translation": red.reduce(translation), "rotation": red.reduce(rotation)}
+
+
 def precondition(name: str, a: list[list[sympy.Expr]], b: list[list[sympy.Expr]]) -> str:
     """Why ``name`` cannot be asked of this oscillation (empty: it can)."""
     if name in SINGLE and len(a) != 1:
@@ -141,6 +179,7 @@ def precondition(name: str, a: list[list[sympy.Expr]], b: list[list[sympy.Expr]]
 
 __all__ = [
     "expected_oscillation",
+    "inertia_slip",
     "matrix_entry",
     "numbered_as",
     "precondition",
