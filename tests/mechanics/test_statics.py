@@ -487,3 +487,23 @@ def test_friction_written_at_its_maximum_where_slip_is_not_impending_is_diagnose
     assert "F is at most N*mu" in result.equations[0].message
     other = check_text(tmp_path, RESTING.replace("  - F - m*g*sin(beta) = 0", "  - F = 2*N"))
     assert other.equations[0].diagnosis[0].kind != "friction_not_impending"
+
+
+def test_a_drawn_resultant_at_the_centroid_matches_the_keys_distributed_load(tmp_path):
+    from fbdcheck.derivation import load_key
+
+    lumped = (
+        shipped("beam-linear-load")
+        .replace("  B: [L, 0]\n", "  B: [L, 0]\n  R: [2*L/3, 0]\n")
+        .replace(
+            "load: {body: beam, distributed: {from: A, to: B, per_length: [0, -w0*s/L]}}",
+            "load: {body: beam, at: R, vector: [0, -w0*L/2]}",
+        )
+    )
+    path = tmp_path / "lumped.yaml"
+    path.write_text(lumped)
+    result = check_file(path, key=load_key(PROBLEMS / "beam-linear-load.yaml"))
+    assert result.key is not None and result.key.diagram == [] and result.status == "pass"
+    path.write_text(lumped.replace("R: [2*L/3, 0]", "R: [L/2, 0]"))
+    moved = check_file(path, key=load_key(PROBLEMS / "beam-linear-load.yaml"))
+    assert moved.key is not None and moved.key.diagram  # at the middle: not the key's load

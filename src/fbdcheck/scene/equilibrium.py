@@ -48,7 +48,7 @@ def complete_bodies(r: NodeReader, scene: Scene) -> None:
             if place is None:
                 continue
             body.center = Scalar(body.name.line, body.name.column, text=place)
-        if "center" not in body.implied or "mass" not in body.implied:
+        if "mass" not in body.implied:
             points.setdefault(body.center.text, None)  # its weight acts there
         if {"inertia"} <= body.implied and len(points) <= 1 and not _has_couple(scene, name):
             body.inertia, body.angle, body.frame = None, None, None

@@ -237,7 +237,8 @@ class AnswerJudge:
         if not self.prepared.tester.is_zero(relation(name, value.lhs, *found)):
             why = ""
             if name in ("omega_n", "period"):
-                why = inertia_slip(mech.model, mech.reduction, value.lhs, found[0][0][0], name)
+                stiffness, is_zero = found[0][0][0], self.prepared.tester.is_zero
+                why = inertia_slip(mech.model, mech.reduction, value.lhs, stiffness, name, is_zero)
             return AnswerVerdict(quantity, value, "wrong", expected=expected, reason=why)
         misplaced = (
             not self.prepared.tester.is_zero(value.lhs**2 - expected**2)

@@ -21,6 +21,7 @@ import sympy
 
 from ..mechanics import Model, Reduction
 from ..mechanics.energy import kinetic_energy, potential_energy
+from ..mechanics.newton_euler import body_kinematics
 from ..mechanics.oscillation import MATRIX, SINGLE
 from ..mechanics.symbols import coordinate_symbol
 
@@ -129,7 +130,12 @@ def numbered_as(name: str, value: sympy.Expr, a: list[list[sympy.Expr]]) -> bool
 
 
 def inertia_slip(
-    model: Model, red: Reduction, value: sympy.Expr, stiffness: sympy.Expr, name: str
+    model: Model,
+    red: Reduction,
+    value: sympy.Expr,
+    stiffness: sympy.Expr,
+    name: str,
+    is_zero: Callable[[sympy.Expr], bool],
 ) -> str:
     """Why a wrong ω_n (or period) of one degree of freedom is what it is, if it is the
     right stiffness over a mass with a part of the kinetic energy left out: the bodies'
@@ -148,15 +154,13 @@ def inertia_slip(
     }
     for kept, why in slips.items():  # the mass of one part of T only
         mass = sympy.diff(parts[kept], rate, 2).xreplace(at)
-        if mass != 0 and sympy.simplify(square - stiffness * whole / mass) == 0:
+        if mass != 0 and is_zero(square - stiffness * whole / mass):
             return f"this is what you get if {why}"
     return ""
 
 
 def _kinetic_parts(model: Model, red: Reduction) -> dict[str, sympy.Expr]:
     """The kinetic energy of the centres' motion and of the rotations, apart."""
-    from ..mechanics.newton_euler import body_kinematics
-
     rotation, translation = sympy.Integer(0), sympy.Integer(0)
     for name, b in model.bodies.items():
         kin = body_kinematics(model, red, name)
