@@ -196,6 +196,21 @@ def edits_what_was_written(mistake: Mistake, verdict: EquationVerdict, judge: Ju
     return not forces or bool(forces & named)
 
 
+def not_impending(verdict: EquationVerdict, judge: Judge, row: int) -> Feedback | None:
+    """The feedback for ``F = mu*N`` where slip is not impending (:func:`friction_at_maximum`)."""
+    limit_written = friction_at_maximum(verdict, judge)
+    if limit_written is None:
+        return None
+    message = (
+        f"slip is not impending here: {limit_written} (static friction |F| ≤ μ_s·N), "
+        "not equal to it; find it from equilibrium and compare"
+    )
+    diagnosis = [finding("friction_not_impending", message)]
+    diagnosis.append(finding("reference", reference_text(judge, row)))
+    hint = REGISTRY["friction_not_impending"].hint
+    return Feedback(judge.mech.reference[row].label, f"wrong: {message}", diagnosis, hint)
+
+
 def friction_at_maximum(verdict: EquationVerdict, judge: Judge) -> str | None:
     """In statics, ``F = mu*N`` for two unknowns and a given μ: the friction F is then a
     force of the diagram below its maximum (``F is at most mu*N``), not at it."""
@@ -300,16 +315,8 @@ def wrong(
         message = "wrong: this kinematic relation does not follow from the constraints"
         return Feedback("constraints", message, aim=Aim("constraint"))
     found = [] if verdict.rounding else mistakes_in(verdict, judge, ranked, others)
-    limit_written = friction_at_maximum(verdict, judge) if not found else None
-    if limit_written is not None:
-        message = (
-            f"slip is not impending here: {limit_written} (static friction |F| ≤ μ_s·N), "
-            "not equal to it; find it from equilibrium and compare"
-        )
-        diagnosis = [finding("friction_not_impending", message)]
-        diagnosis.append(finding("reference", reference_text(judge, ranked[0])))
-        hint = REGISTRY["friction_not_impending"].hint
-        return Feedback(judge.mech.reference[ranked[0]].label, f"wrong: {message}", diagnosis, hint)
+    if not found and (impending := not_impending(verdict, judge, ranked[0])) is not None:
+        return impending
     projection = None
     if not found and not verdict.rounding:
         found, projection = projected_mistakes(verdict, judge, ranked[0])
