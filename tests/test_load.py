@@ -62,3 +62,15 @@ def test_oversized_input_is_rejected():
 def test_mapping_keys_are_kept_in_order():
     tree = parse_yaml("z: 1\na: 2\n")
     assert isinstance(tree, Mapping) and tree.keys() == ["z", "a"]
+
+
+def test_a_tab_in_the_indentation_is_named_with_its_column():
+    """Issue 19: a tab gave only `found character that cannot start any token`."""
+    with pytest.raises(InputInvalid) as caught:
+        parse_yaml("title: x\nbodies:\n  \tb: {mass: m}\n")
+    (error,) = caught.value.errors
+    assert (error.line, error.column) == (3, 3)
+    assert "tab" in error.message and "YAML indents with spaces" in error.message
+    with pytest.raises(InputInvalid) as other:
+        parse_yaml("title: [x\n")
+    assert "tab" not in other.value.errors[0].message

@@ -226,8 +226,9 @@ def _scene_findings(judge: Judge) -> list[Problem]:
     elif not_fixed:
         found.append(
             Problem(
-                f"the diagram does not square away: the Newton–Euler equations of this scene "
-                f"({mech.dof.newton_euler}) and its constraints leave {names} undetermined",
+                "the diagram does not have enough independent equations: its Newton–Euler "
+                f"equations ({mech.dof.newton_euler}) and its constraints leave {names} "
+                "undetermined",
                 ProblemKind.SQUARES_AWAY,
             )
         )

@@ -223,7 +223,7 @@ def _reporters() -> Mapping:
 
 
 @main.command()
-@click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
+@click.argument("files", nargs=-1, required=True, type=click.Path())
 @click.option(
     "--format",
     "fmt",
@@ -254,11 +254,17 @@ def _reporters() -> Mapping:
     help="An instructor's key: compare each diagram with it and judge the equations by its "
     "physics as well.",
 )
+@click.option(
+    "--width",
+    type=click.IntRange(min=20),
+    help="Line length of the text report [the terminal's; 80 in a pipe].",
+)
 @click.pass_context
 def check(
     ctx: click.Context,
     files: tuple[str, ...],
     fmt: str,
+    width: int | None,
     mode: str,
     time_limit: float,
     seed: str,
@@ -267,7 +273,8 @@ def check(
     key_path: str | None,
     output_path: str | None,
 ) -> None:
-    """Check each FILE: DOF count, every equation, every answer.
+    """Check each FILE: DOF count, every equation, every answer. A folder is searched for
+    *.yaml and *.yml (or the configured patterns), as lint does.
 
     Exit status: 0 all correct, 1 mistakes found, 2 input not checkable, 3 internal error.
     """
@@ -277,6 +284,7 @@ def check(
     from .report.levels import at_level
 
     s = resolved(mode=mode, time_limit=time_limit, seed=seed, budget=budget)
+    files = problem_files(files, s.patterns)
     options: CheckOptions = {"time_limit": s.time_limit, "seed": s.seed, "mode": s.mode}
     try:
         key = None
@@ -287,8 +295,27 @@ def check(
         exc.result.title = f"(the key) {exc.result.title}".strip()
         results = [exc.result]
     with output(output_path) as stream:
-        render(fmt, [at_level(r, feedback) for r in results], stream)
+        render(fmt, [at_level(r, feedback) for r in results], stream, width)
     ctx.exit(max(r.exit_code for r in results))
+
+
+def problem_files(paths: tuple[str, ...], patterns: tuple[str, ...]) -> tuple[str, ...]:
+    """Each path, a folder replaced by the problem files below it (a file that cannot be
+    read stays: the check reports it, located)."""
+    from pathlib import Path
+
+    from .load import find_files
+
+    out: list[str] = []
+    for path in paths:
+        if not Path(path).is_dir():
+            out.append(path)
+            continue
+        found = [str(f) for f in find_files([path], patterns)]
+        if not found:
+            raise click.UsageError(f"{path}: no problem files ({', '.join(patterns)}) in it")
+        out += found
+    return tuple(out)
 
 
 def _gradebooks() -> dict:

@@ -149,6 +149,26 @@ class Mapping(Node):
         return [k.text for k, _ in self.entries]
 
 
+DEFAULT_PATTERNS = ("*.yaml", "*.yml")  # the problem files looked for in a folder
+
+
+class NoFiles(ValueError):
+    """A path that is neither a file nor a folder."""
+
+
+def find_files(paths: list[str], patterns: tuple[str, ...] = DEFAULT_PATTERNS) -> list[Path]:
+    """The files named, and the files matching ``patterns`` below the folders named."""
+    out: list[Path] = []
+    for p in map(Path, paths):
+        if p.is_dir():
+            out += sorted({f for pattern in patterns for f in p.rglob(pattern) if f.is_file()})
+        elif p.is_file():
+            out.append(p)
+        else:
+            raise NoFiles(f"{p}: no such file or folder")
+    return out
+
+
 def read_problem_file(path: str | Path) -> Mapping:
     """Read and parse a problem file; raise :class:`InputInvalid` with located errors."""
     p = Path(path)
@@ -168,6 +188,21 @@ def read_problem_file(path: str | Path) -> Mapping:
     return parse_yaml(text, str(path))
 
 
+def yaml_error(text: str, line: int, col: int, problem: str) -> SourceError:
+    """PyYAML's complaint at ``line:col``, said so a student knows what to write: a tab
+    (which YAML does not take for indentation) named as such, at its own column."""
+    lines = text.splitlines()
+    here = lines[line - 1] if 0 < line <= len(lines) else ""
+    if "\t" in here[: max(col, 1)] or (here.lstrip(" ").startswith("\t")):
+        at = here.index("\t") + 1
+        message = (
+            f"a tab character at column {at}: YAML indents with spaces, not tabs "
+            "(replace the tab with spaces)"
+        )
+        return SourceError(line, at, message)
+    return SourceError(line, col, f"invalid YAML: {problem}")
+
+
 def parse_yaml(text: str, name: str = "<string>") -> Mapping:
     """Parse YAML text into a :class:`Mapping` of located nodes."""
     if len(text.encode("utf-8")) > MAX_FILE_BYTES:
@@ -179,7 +214,7 @@ def parse_yaml(text: str, name: str = "<string>") -> Mapping:
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line, col = (mark.line + 1, mark.column + 1) if mark else (1, 1)
-        raise InputInvalid([SourceError(line, col, f"invalid YAML: {exc.problem}")]) from None
+        raise InputInvalid([yaml_error(text, line, col, str(exc.problem))]) from None
     except yaml.YAMLError as exc:
         raise InputInvalid([SourceError(1, 1, f"invalid YAML: {exc}")]) from None
     if root is None:

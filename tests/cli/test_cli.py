@@ -32,7 +32,7 @@ def test_text_report_shows_dof_table_and_names_the_wrong_equation(tmp_path):
     path.write_text(text)
     result = run(str(path))
     assert result.exit_code == 1
-    assert "degrees of freedom" in result.output and "squares away" in result.output
+    assert "degrees of freedom" in result.output and "enough equations" in result.output
     assert "m*y'' = m*g + T" in result.output and "wrong" in result.output
     assert "string has the wrong sign in ΣF_y on yoyo" in " ".join(result.output.split())
 
@@ -115,3 +115,19 @@ def test_console_script_runs_as_a_module():
         check=False,
     )
     assert proc.returncode == 0 and "PASS" in proc.stdout and "\x1b[" not in proc.stdout
+
+
+def test_check_a_folder_checks_every_problem_file_below_it_like_lint(tmp_path):
+    """Issue 19: `check DIR` was refused while `lint DIR` worked."""
+    (tmp_path / "week1").mkdir()
+    (tmp_path / "week1" / "a.yaml").write_text((PROBLEMS / "yo-yo.yaml").read_text())
+    (tmp_path / "b.yml").write_text((PROBLEMS / "rod-pinned.yaml").read_text())
+    (tmp_path / "notes.txt").write_text("not a problem")
+    result = run(str(tmp_path))
+    assert result.exit_code == 0 and result.output.count("PASS") == 2
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    refused = CliRunner().invoke(cli.main, ["check", str(empty)])
+    assert refused.exit_code == 2 and "no problem files" in refused.output
+    missing = CliRunner().invoke(cli.main, ["check", str(tmp_path / "none.yaml")])
+    assert missing.exit_code == 2  # a file that cannot be read is still reported, located

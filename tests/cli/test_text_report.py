@@ -79,3 +79,14 @@ def test_a_word_longer_than_the_width_is_broken_and_nothing_is_lost():
     lines = out.getvalue().splitlines()
     assert all(len(line) <= 40 for line in lines) and len(lines) > 3
     assert "".join(line.strip() for line in lines) == "eq:" + word
+
+
+def test_width_sets_the_line_length_of_the_text_report():
+    path = str(PROBLEMS / "spinning-top.yaml")
+    narrow = piped("check", "--width", "50", path)
+    assert max(len(line) for line in narrow.splitlines()) <= 50
+    wide = piped("check", "--width", "200", path, COLUMNS="60")
+    assert max(len(line) for line in wide.splitlines()) > 60  # the option beats COLUMNS
+    assert "".join(narrow.split()) == "".join(wide.split())  # the same text, wrapped apart
+    refused = CliRunner().invoke(cli.main, ["check", "--width", "5", path])
+    assert refused.exit_code == 2

@@ -201,7 +201,7 @@ def test_square_roots_of_sums_do_not_depend_on_the_seed(tmp_path, seed):
     # the right equation is accepted at every seed; the one missing a spring is never accepted
     # (undecided: a wrong verdict on a square root's branch is not trusted)
     assert judged(result) == ["ok", "undecided"]
-    assert not any("square away" in p for p in result.problems)
+    assert not any("enough independent equations" in p for p in result.problems)
 
 
 def test_numbers_past_pythons_digit_limit_are_reported(check_yaml):

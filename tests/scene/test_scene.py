@@ -93,3 +93,23 @@ def test_dimension_is_two_or_three_and_vectors_follow_it():
     spatial = GOOD.replace("C: [x, y]", "C: [x, y, 0]").replace("P: [x, 0]", "P: [x, 0, 0]")
     spatial = spatial.replace("[0, -m*g]", "[0, -m*g, 0]")
     assert build_scene(parse_yaml(spatial)).dimension == 3  # inferred from the points
+
+
+def test_a_value_in_given_says_how_to_write_it():
+    """Issue 19: `g: 9.81` gave `unknown unit '9.81'`."""
+    with pytest.raises(InputInvalid) as caught:
+        build_scene(
+            parse_yaml(
+                "given: {g: 9.81, m: kg}\npoints: {C: [0, 0]}\n"
+                "bodies: {b: {mass: m, center: C}}\ncoordinates: {x: m}\n"
+            )
+        )
+    (error,) = caught.value.errors
+    assert (error.line, error.column) == (1, 12)
+    assert "g: {unit: m/s^2, value: 9.81}" in error.message
+    build_scene(
+        parse_yaml(
+            "given: {k: 1, m: kg}\npoints: {C: [0, 0]}\n"
+            "bodies: {b: {mass: m, center: C}}\ncoordinates: {x: m}\n"
+        )
+    )

@@ -236,7 +236,7 @@ def test_undetermined_scene_is_reported(check_yaml):
         .replace("vector: [0, N]}", "vector: [0, N]}\n  extra: {body: block, vector: [0, Q]}")
     )
     result = check_yaml(text)
-    assert result.problems and "does not square away" in result.problems[0]
+    assert result.problems and "does not have enough independent equations" in result.problems[0]
 
 
 def test_results_are_deterministic():

@@ -135,8 +135,8 @@ def document_text(doc: dict, out: Text, titled: bool = True) -> None:
 
 
 def _dof_text(dof: dict, out: Text) -> None:
-    """The DOF count (notes, TABLE 1), in three lines."""
-    out.section("Degrees of freedom (notes, TABLE 1)")
+    """The DOF count (unknowns against equations), in three lines."""
+    out.section("Degrees of freedom (unknowns against equations)")
     out.add(
         f"coordinates {dof['coordinates']}, constraints {dof['constraints']}, "
         f"degrees of freedom {dof['dof']}",
@@ -146,7 +146,7 @@ def _dof_text(dof: dict, out: Text) -> None:
     out.add(f"unknowns ({len(dof['unknowns'])}): {unknowns}", 2)
     squares = "yes" if dof["squares_away"] else "no"
     out.add(
-        f"equations available {dof['equations_available']} (squares away: {squares}); "
+        f"equations available {dof['equations_available']} (enough equations: {squares}); "
         f"you need {dof['equations_needed']}",
         2,
     )

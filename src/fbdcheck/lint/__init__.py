@@ -12,29 +12,11 @@ from pathlib import Path
 from ..check import check_file
 from ..deadline import OutOfTime, limit
 from ..derivation import DEFAULT_BUDGET
-from ..load import InputInvalid, read_problem_file
+from ..load import InputInvalid, NoFiles, find_files, read_problem_file
 from ..watchdog import each_within
 from .checks import REGISTRY, Context, FileFindings, Finding
 
-DEFAULT_PATTERNS = ("*.yaml", "*.yml")
 CHECK_SHARE = 0.8  # of a file's budget, for check_file; the lint checks have the rest
-
-
-class NoFiles(ValueError):
-    pass
-
-
-def find_files(paths: list[str], patterns: tuple[str, ...] = DEFAULT_PATTERNS) -> list[Path]:
-    """The files named, and the files matching ``patterns`` below the folders named."""
-    out: list[Path] = []
-    for p in map(Path, paths):
-        if p.is_dir():
-            out += sorted({f for pattern in patterns for f in p.rglob(pattern) if f.is_file()})
-        elif p.is_file():
-            out.append(p)
-        else:
-            raise NoFiles(f"{p}: no such file or folder")
-    return out
 
 
 def lint_file(

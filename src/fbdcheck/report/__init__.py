@@ -41,8 +41,14 @@ def reporters_help() -> str:
     return "; ".join(f"{name}: {fn.__doc__}" for name, fn in REPORTERS.items())
 
 
-def render(name: str, results: list[FileResult], stream: TextIO) -> None:
-    """Write results in the named format (a key of :data:`REPORTERS`)."""
+def render(name: str, results: list[FileResult], stream: TextIO, width: int | None = None) -> None:
+    """Write results in the named format (a key of :data:`REPORTERS`); ``width`` is the text
+    report's line length (default: the terminal's, 80 in a pipe)."""
+    if name == "text":
+        from .text import render_text
+
+        render_text(results, stream, width)
+        return
     REPORTERS[name](results, stream)
 
 

@@ -162,21 +162,21 @@ def _picture_html(picture: str | None, no_picture: str) -> list[str]:
 
 
 def _dof_html(d: dict) -> list[str]:
-    """The DOF table (notes, TABLE 1) of the document's ``dof``."""
+    """The DOF table (unknowns against equations) of the document's ``dof``."""
     rows = [
         ("coordinates", d["coordinates"]),
         ("constraints", d["constraints"]),
         ("degrees of freedom", d["dof"]),
         ("unknowns", ", ".join(d["unknowns"])),
         ("equations available", d["equations_available"]),
-        ("squares away", "yes" if d["squares_away"] else "no"),
+        ("enough equations", "yes" if d["squares_away"] else "no"),
         ("you need", d["equations_needed"]),
     ]
     if d.get("indeterminate"):  # statics: what equilibrium cannot determine
         rows.insert(-1, ("statically indeterminate", ", ".join(d["indeterminate"])))
     if d.get("zero_force"):
         rows.insert(-1, ("zero-force members", ", ".join(d["zero_force"])))
-    body = ["<h2>Degrees of freedom (notes, TABLE 1)</h2><table>"]
+    body = ["<h2>Degrees of freedom (unknowns against equations)</h2><table>"]
     body += [f"<tr><th>{escape(k)}</th><td>{escape(v)}</td></tr>" for k, v in rows]
     body.append("</table>")
     return body

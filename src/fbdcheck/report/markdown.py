@@ -81,9 +81,9 @@ def _heading_md(doc: dict) -> list[str]:
 
 
 def _dof_md(dof: dict) -> list[str]:
-    """The DOF table (notes, TABLE 1)."""
+    """The DOF table: unknowns against equations."""
     return [
-        "## Degrees of freedom (notes, TABLE 1)",
+        "## Degrees of freedom (unknowns against equations)",
         "",
         "| | |",
         "|---|---|",
@@ -92,7 +92,7 @@ def _dof_md(dof: dict) -> list[str]:
         f"| degrees of freedom | {dof['dof']} |",
         f"| unknowns | {escape_text(', '.join(dof['unknowns']))} |",
         f"| equations available | {dof['equations_available']} |",
-        f"| squares away | {'yes' if dof['squares_away'] else 'no'} |",
+        f"| enough equations | {'yes' if dof['squares_away'] else 'no'} |",
         *(
             [f"| statically indeterminate | {escape_text(', '.join(dof['indeterminate']))} |"]
             if dof.get("indeterminate")

@@ -1,4 +1,4 @@
-"""The human report: a DOF table like TABLE 1 of the notes, then each equation and why."""
+"""The human report: the count of unknowns and equations, then each equation and why."""
 
 from __future__ import annotations
 
@@ -24,9 +24,9 @@ STATUS = {
 }
 
 
-def render_text(results: list[FileResult], stream: TextIO) -> None:
+def render_text(results: list[FileResult], stream: TextIO, width: int | None = None) -> None:
     """for people: the DOF table, each equation's verdict and why (colour on a terminal)"""
-    out = Terminal(stream)
+    out = Terminal(stream, width=width)
     for r in results:
         _render_file(out, r)
 
@@ -63,7 +63,7 @@ def _dof_rows(r: FileResult) -> list[tuple[str, str, str, str]]:
     else:
         squares = "yes" if d.squares_away else "no"
         note = "equations available = unknowns"
-        rows.append(("squares away", squares, note, "" if d.squares_away else "red"))
+        rows.append(("enough equations", squares, note, "" if d.squares_away else "red"))
     if d.linearized_about:
         rows.append(("linearized about", "", d.linearized_about, ""))
     if d.zero_force:
@@ -105,7 +105,9 @@ def _render_file(out: Terminal, r: FileResult) -> None:
             heading = " (no coordinates: every body at rest)"
             out.line(("Equilibrium", "bold underline"), heading, indent=2)
         else:
-            out.line(("Degrees of freedom", "bold underline"), " (notes, TABLE 1)", indent=2)
+            out.line(
+                ("Degrees of freedom", "bold underline"), " (unknowns against equations)", indent=2
+            )
         _dof_table(out, r)
     for p in r.problems:
         out.line((p, "red"), indent=2, hang=2)

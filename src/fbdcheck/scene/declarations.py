@@ -6,7 +6,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from ..load import Mapping, Scalar, Sequence, cut, quote
-from .nodes import did_you_mean, size
+from .nodes import did_you_mean, finite_number, size
 from .objects import AXES, ICR, INERTIAL, Coordinate, Frame, Given, Scene
 from .references import SceneReader
 
@@ -44,6 +44,13 @@ def read_given(r: SceneReader, section: Section, root: Mapping, scene: Scene) ->
                 key,
                 r.scalar(unit, "unit") if unit else None,
                 r.scalar(val, "value") if val else None,
+            )
+        elif isinstance(value, Scalar) and value.text != "1" and finite_number(value.text):
+            meant = "m/s^2" if key.text == "g" else "its unit"  # a value where a unit belongs
+            r.error(
+                value,
+                f"{value.text} is a value, not a unit: write {key.text}: "
+                f"{{unit: {meant}, value: {value.text}}} ({key.text}: 1 if it has no unit)",
             )
         else:
             scene.given[key.text] = Given(key, r.scalar(value, f"unit of {cut(key.text)}"), None)
