@@ -114,3 +114,24 @@ def test_internal_conversion_refuses_text():
     assert as_expr(3) == sympy.Integer(3) and as_expr(m) is m
     with pytest.raises(TypeError):
         as_expr("__import__('os')")
+
+
+@pytest.mark.parametrize(
+    ("text", "said"),
+    [
+        ("m*xdd", "did you mean x''?"),
+        ("m*x_ddot", "did you mean x''?"),
+        ("m*theta_dot", "did you mean theta'?"),
+        ("m*\u1e8d", "did you mean x''?"),  # ẍ, one character
+        ("m*\u03b8\u0308", "write theta''"),  # θ and a combining diaeresis
+        ("mg", "did you mean m*g?"),
+        ("mgR", "did you mean m*g*R?"),
+        ("q", "declare it under given:"),  # nothing to suggest
+    ],
+)
+def test_a_common_slip_in_a_name_says_what_to_write(text, said):
+    """Issue 19: xdd, theta_ddot, ẍ, θ̈ never suggested x''; mg suggested 'm'."""
+    ns = Namespace(given={"m", "g", "R"}, coordinates={"x", "theta"})
+    with pytest.raises(ExpressionError) as caught:
+        parse_expression(text, ns)
+    assert said in str(caught.value)

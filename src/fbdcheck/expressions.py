@@ -186,6 +186,11 @@ def tokenize(text: str) -> list[_Token]:
                 hint = " (subscripts are not allowed; write x_1 or x1)"
             elif ch == ".":
                 hint = " (attributes are not allowed)"
+            elif ch in _COMBINING and tokens and tokens[-1].kind == "name":
+                primes = "'" * _COMBINING[ch]  # θ̈: a dotted letter, as written by hand
+                hint = (
+                    f"; write {tokens[-1].text}{primes} (a time derivative is written with primes)"
+                )
             raise ExpressionError(f"unexpected character {ch!r}{hint}", pos)
         kind = m.lastgroup or ""
         if kind != "space":
@@ -443,9 +448,51 @@ def _bounded_numbers(value: sympy.Expr) -> sympy.Expr:
     return value
 
 
+_DOTS = (("_ddot", 2), ("ddot", 2), ("_dd", 2), ("dd", 2), ("_dot", 1), ("dot", 1), ("d", 1))
+_COMBINING = {"\u0307": 1, "\u0308": 2}  # a dot and two dots above (ẋ, ẍ)
+
+
+def derivative_meant(name: str, ns: Namespace) -> str | None:
+    """``x''`` for ``xdd``, ``x_ddot``, ``ẍ`` (``θ̈``) when ``x`` is a coordinate: a time
+    derivative is written with primes."""
+    import unicodedata
+
+    decomposed = unicodedata.normalize("NFD", name)
+    if decomposed and decomposed[-1] in _COMBINING:
+        base = normalize_name(unicodedata.normalize("NFC", decomposed[:-1]))
+        if base in ns.coordinates:
+            return base + "'" * _COMBINING[decomposed[-1]]
+    for ending, order in _DOTS:
+        base = name[: -len(ending)]
+        if name.endswith(ending) and base in ns.coordinates:
+            return base + "'" * order
+    return None
+
+
+def juxtaposed(name: str, ns: Namespace) -> str | None:
+    """``m*g`` for ``mg`` when the name splits into declared names (no implicit product)."""
+    known = set(ns.all_names())
+    for i in range(1, len(name)):
+        head, tail = name[:i], name[i:]
+        if head in known:
+            rest = tail if tail in known else juxtaposed(tail, ns)
+            if rest is not None:
+                return f"{head}*{rest}"
+    return None
+
+
 def undeclared_message(name: str, ns: Namespace) -> str:
     from difflib import get_close_matches
 
+    meant = derivative_meant(name, ns)
+    if meant is not None:
+        return (
+            f"undeclared name {name!r}; did you mean {meant}? (a time derivative is written "
+            "with primes: x' and x'')"
+        )
+    product = juxtaposed(name, ns) if len(name) <= 12 else None
+    if product is not None and len(set(product.split("*"))) > 1:  # mm: a typo for m, likelier
+        return f"undeclared name {name!r}; did you mean {product}? (no implicit multiplication)"
     close = get_close_matches(name, ns.all_names(), n=1, cutoff=0.6)
     hint = f"; did you mean {close[0]!r}?" if close else ""
     return f"undeclared name {name!r}{hint} (declare it under given:, coordinates: or unknowns:)"
