@@ -113,3 +113,18 @@ def test_a_value_in_given_says_how_to_write_it():
             "bodies: {b: {mass: m, center: C}}\ncoordinates: {x: m}\n"
         )
     )
+
+
+def test_a_body_with_an_error_is_reported_once_not_at_every_force_that_names_it():
+    """Issue 19: a body missing mass: was then 'not a declared body' at each force."""
+    text = (
+        "coordinates: {x: m}\ngiven: {m: kg}\npoints: {C: [x, 0]}\nbodies:\n  b: {center: C}\n"
+        "forces:\n  f: {body: b, vector: [1, 0]}\n  g: {body: b, vector: [0, 1]}\n"
+        "moments: {b: C}\n"
+    )
+    with pytest.raises(InputInvalid) as caught:
+        build_scene(parse_yaml(text))
+    assert [(e.line, e.message) for e in caught.value.errors] == [(5, "body 'b' has no mass:")]
+    with pytest.raises(InputInvalid) as other:
+        build_scene(parse_yaml(text.replace("{body: b,", "{body: c,", 1)))
+    assert any("'c' is not a declared body" in e.message for e in other.value.errors)

@@ -47,6 +47,8 @@ def read_bodies(r: SceneReader, section: Section, root: Mapping, scene: Scene) -
         if body is not None:
             body.implied = implied
             scene.bodies[key.text] = body
+        elif key.text not in scene.bodies:  # its errors are said: its name still resolves,
+            scene.bodies[key.text] = stand_in(key, scene)  # not "not a declared body" again
 
 
 def equilibrium_spec(
@@ -79,6 +81,16 @@ def equilibrium_spec(
         del added["inertia"]
     entries += [(_at(key, name), _at(key, text)) for name, text in added.items() if name in implied]
     return Mapping(spec.line, spec.column, entries=entries), frozenset(implied)
+
+
+def stand_in(key: Scalar, scene: Scene) -> Body:
+    """A body whose errors are reported already, kept under its name so that the forces,
+    contacts and moments naming it are not reported as naming no body (the scene is
+    rejected with those errors; the stand-in is never modelled)."""
+    zero = _at(key, "0")
+    if scene.dimension == 3:
+        return Body(key, zero, _at(key, ""), [zero, zero, zero], None, _at(key, INERTIAL))
+    return Body(key, zero, _at(key, ""), zero, zero)
 
 
 def _at(key: Scalar, text: str) -> Scalar:

@@ -37,6 +37,8 @@ def complete_bodies(r: NodeReader, scene: Scene) -> None:
     if scene.coordinates or scene.impact is not None:
         return
     for name, body in scene.bodies.items():
+        if not body.center.text and "center" not in body.implied:
+            continue  # a stand-in for a body whose errors are reported (scene.bodies)
         points = load_points(scene, name)
         if not body.center.text:
             own = name if name in scene.points else None
