@@ -15,6 +15,7 @@ from dataclasses import dataclass, field, replace
 import sympy
 
 from ..deadline import OutOfTime, limit
+from ..expressions import as_expr
 from ..mechanics.dimensions import Dimension, DimensionMismatch
 from ..mechanics.mistakes import Mistake
 from ..verdicts import EquationVerdict, Judge
@@ -242,7 +243,7 @@ def motion_unknowns(judge: Judge) -> set[sympy.Symbol]:
         s
         for m in impact.values()
         for c in (*m.velocity_after, m.omega_after)
-        for s in sympy.sympify(c).free_symbols
+        for s in as_expr(c).free_symbols
     }
 
 

@@ -43,7 +43,9 @@ def finite_forces(model: Model, dimensions: Dimensions) -> list[ForceModel]:
     """The forces of an impact scene that are forces, not impulses: of the dimension of a
     force (N, from the units), or, unless the units make it an impulse, holding a gravity
     symbol and no unknown (a weight drawn as a force)."""
-    gravity = {s for name, s in model.given.items() if name == "g"}
+    from .mistakes import gravity_symbols  # (it builds on this package)
+
+    gravity = gravity_symbols(model)
     out = []
     for f in model.forces:
         if f.kind not in ("applied", "reaction"):

@@ -87,12 +87,18 @@ def energy_integrals(model: Model, red: Reduction) -> list[tuple[str, sympy.Expr
     return out
 
 
-def kinetic_energy(model: Model, red: Reduction) -> sympy.Expr:
-    """T = Σ ½·m·v_C² + ½·ω·I_C·ω (EQ 12–14), reduced to the free coordinates."""
+def kinetic_energy(
+    model: Model, red: Reduction, translation: bool = True, rotation: bool = True
+) -> sympy.Expr:
+    """T = Σ ½·m·v_C² + ½·ω·I_C·ω (EQ 12–14), reduced to the free coordinates; or only the
+    centres' part (``rotation=False``) or only the rotations' (``translation=False``)."""
     total = sympy.Integer(0)
     for name, b in model.bodies.items():
         kin = body_kinematics(model, red, name)
-        total += b.mass * dot(kin.velocity, kin.velocity) / 2
+        if translation:
+            total += b.mass * dot(kin.velocity, kin.velocity) / 2
+        if not rotation:
+            continue
         if model.dimension == 2 and b.inertia is not None:
             assert not isinstance(kin.omega, tuple)
             total += red.reduce(b.inertia) * kin.omega**2 / 2

@@ -21,7 +21,6 @@ import sympy
 
 from ..mechanics import Model, Reduction
 from ..mechanics.energy import kinetic_energy, potential_energy
-from ..mechanics.newton_euler import body_kinematics
 from ..mechanics.oscillation import MATRIX, SINGLE
 from ..mechanics.symbols import coordinate_symbol
 
@@ -77,8 +76,7 @@ def expected_oscillation(
             return None
         w2 = sympy.Symbol("w2", positive=True)
         roots = list(sympy.roots(sympy.Poly(relation(name, sympy.sqrt(w2), a, b), w2)))
-        symbols = sorted({s for r in roots for s in r.free_symbols}, key=str)
-        sample = {s: sympy.prime(i + 3) for i, s in enumerate(symbols)}  # positive, generic
+        sample = generic_sample({s for r in roots for s in r.free_symbols})
         ordered = sorted(roots, key=lambda r: complex(r.xreplace(sample)).real)
         index = int(name.split("_")[1]) - 1
         return sympy.sqrt(ordered[index]) if index < len(ordered) else None
@@ -112,13 +110,18 @@ def matrix_entry(model: Model, red: Reduction, name: str) -> sympy.Expr | str:
     )
 
 
+def generic_sample(symbols: set) -> dict:
+    """Distinct primes (5, 7, 11 ...) for ``symbols``: positive, and generic enough to order
+    the natural frequencies by."""
+    return {s: sympy.prime(i + 3) for i, s in enumerate(sorted(symbols, key=str))}
+
+
 def numbered_as(name: str, value: sympy.Expr, a: list[list[sympy.Expr]]) -> bool:
     """Whether ``value`` (already a natural frequency) is the one ``name`` numbers, counting
     from the lowest — at a generic sample of the given quantities, in floating point (the
     frequency itself was checked exactly; only its place in the order is compared)."""
     matrix = sympy.Matrix(a)
-    symbols = sorted(matrix.free_symbols | value.free_symbols, key=str)
-    sample = {s: sympy.prime(i + 3) for i, s in enumerate(symbols)}
+    sample = generic_sample(matrix.free_symbols | value.free_symbols)
     w2 = sympy.Symbol("w2")
     squares = sorted(
         complex(r).real
@@ -145,7 +148,10 @@ def inertia_slip(
     rate = coordinate_symbol(q, 1)
     at = {coordinate_symbol(q): (model.linearize or {}).get(q, sympy.Integer(0))}
     whole = sympy.diff(kinetic_energy(model, red), rate, 2).xreplace(at)
-    parts = _kinetic_parts(model, red)
+    parts = {
+        "translation": kinetic_energy(model, red, rotation=False),
+        "rotation": kinetic_energy(model, red, translation=False),
+    }
     square = (2 * sympy.pi / value) ** 2 if name == "period" else value**2
     slips = {
         "rotation": "the moment of inertia about the centre of mass was used where the one "
@@ -157,17 +163,6 @@ def inertia_slip(
         if mass != 0 and is_zero(square - stiffness * whole / mass):
             return f"this is what you get if {why}"
     return ""
-
-
-def _kinetic_parts(model: Model, red: Reduction) -> dict[str, sympy.Expr]:
-    """The kinetic energy of the centres' motion and of the rotations, apart."""
-    rotation, translation = sympy.Integer(0), sympy.Integer(0)
-    for name, b in model.bodies.items():
-        kin = body_kinematics(model, red, name)
-        translation += b.mass * sum(c**2 for c in kin.velocity) / 2
-        if b.inertia is not None and not isinstance(kin.omega, tuple):
-            rotation += b.inertia * kin.omega**2 / 2
-    return {"translation": red.reduce(translation), "rotation": red.reduce(rotation)}
 
 
 def precondition(name: str, a: list[list[sympy.Expr]], b: list[list[sympy.Expr]]) -> str:

@@ -167,7 +167,9 @@ class PreparedReference:
     def tester_for(
         self, values: bool = False, instant: bool = True, mode: str | None = None
     ) -> RankTester:
-        """The rank test of the reference, with or without given values and the instant."""
+        """The rank test of the reference, with or without given values and the instant
+        (one test for both when the scene states no instant)."""
+        instant = instant and bool(self.instant)
         key = (values, instant, mode or self.mode)
         if key not in self._testers:
             exprs = [r.residual for r in self.mech.reference]
