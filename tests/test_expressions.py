@@ -80,8 +80,9 @@ def test_rejects_with_located_message(text, offset, fragment):
 def test_equation_shape_errors():
     for text, fragment in [
         ("m*g", "needs '='"),
-        ("a = b = c", "exactly one"),
+        ("a = b = c", "has 2 .*: write them as 2 items, - m = g, - g = R"),
         ("m == g", "single"),
+        ("a = b = c = a", "has 3 .*: write them as 3 items, - m = g, - g = R, - R = m"),
     ]:
         with pytest.raises(ExpressionError, match=fragment):
             parse_equation(text.replace("a", "m").replace("b", "g").replace("c", "R"), NS)

@@ -125,6 +125,15 @@ def _check_scene(result: FileResult, judge: Judge, key: Key | None) -> None:
     result.problems += _scene_findings(judge)
     if judge.mech.model.equations:
         _equations_determine(result, judge, verdicts)
+    elif not judge.mech.model.answers:  # a skeleton: nothing of the student's to judge yet
+        d = judge.mech.dof
+        result.problems.append(
+            Problem(
+                f"no equations yet: write your {d.equations_needed} independent {d.wanted} "
+                "under equations:, one per line",
+                ProblemKind.NO_EQUATIONS,
+            )
+        )
     answers = _judge_answers(result, judge, verdicts)
     if key is not None:  # the errors so far are parts' (an equation, a force): the rest counts
         from .key import compare_diagrams, judge_against_key, key_report  # with a key only

@@ -15,6 +15,7 @@ import click
 
 from . import __version__, deferred
 from .deadline import OutOfTime
+from .starters import KINDS
 
 deferred.install()  # sympy's tensor algebra only if something asks for it (a tenth of start-up)
 
@@ -503,36 +504,37 @@ def lint(
     ctx.exit(exit_code(results))
 
 
-TEMPLATES = ("particle", "rolling-body", "pendulum", "two-bodies", "beam", "truss", "impact")
-
-
 @main.command()
-@click.argument("kind", type=click.Choice(TEMPLATES))
+@click.argument("kind", type=click.Choice(KINDS))
 @click.argument("file", type=click.Path(dir_okay=False))
+@click.option(
+    "--solved", is_flag=True, help="Write the instructor's key: the equations and answers too."
+)
 @click.option("--force", is_flag=True, help="Overwrite FILE if it exists.")
-def new(kind: str, file: str, force: bool) -> None:
-    """Write a starter problem of KIND to FILE: a complete, checked example to edit.
+def new(kind: str, file: str, solved: bool, force: bool) -> None:
+    """Write a starter problem of KIND to FILE: the scene (bodies, points, forces) with
+    comments saying what to write under equations:, or with --solved a complete,
+    checked key to edit.
 
     Its first line points the editor's YAML language server at fbd.schema.json, written
     beside FILE (when not there yet), so mistakes are underlined as you type.
     """
-    from importlib import resources
     from pathlib import Path
 
     from .schema import SCHEMA_FILE, packaged_schema
+    from .starters import starter
 
     target = Path(file)
     if target.exists() and not force:
         raise click.UsageError(f"{file} exists; use --force to overwrite it")
-    package = resources.files("fbdcheck")
-    text = package.joinpath("templates").joinpath(f"{kind}.yaml").read_text(encoding="utf-8")
-    target.write_text(text.replace("{schema}", SCHEMA_FILE), encoding="utf-8")
+    target.write_text(starter(kind, solved), encoding="utf-8")
     schema = target.parent / SCHEMA_FILE  # the modeline is relative: it works on any machine
     also = ""
     if not schema.exists():
         schema.write_text(packaged_schema(), encoding="utf-8")
         also = f" and {schema}"
-    click.echo(f"wrote {file}{also}: fbdcheck {file} checks it", err=True)
+    then = "checks it" if solved else "says how many equations to write, then checks them"
+    click.echo(f"wrote {file}{also}: fbdcheck {file} {then}", err=True)
 
 
 @main.command()

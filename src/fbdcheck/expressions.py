@@ -21,6 +21,7 @@ from fractions import Fraction
 import sympy
 
 from .load import literal_error
+from .names import normalize_name
 
 MAX_LENGTH = 100_000  # characters: bounds the tokenizing; the cost is bounded by operations
 MAX_OPERATIONS = 5000  # operators and function calls in one expression or equation
@@ -33,43 +34,6 @@ MAX_VALUE_DIGITS = 10_000  # any number of a parsed expression (products of lite
 
 TIME = "t"
 
-GREEK = {
-    "α": "alpha",
-    "β": "beta",
-    "γ": "gamma",
-    "δ": "delta",
-    "ε": "epsilon",
-    "ζ": "zeta",
-    "η": "eta",
-    "θ": "theta",
-    "ϑ": "theta",
-    "ι": "iota",
-    "κ": "kappa",
-    "λ": "lambda",
-    "μ": "mu",
-    "ν": "nu",
-    "ξ": "xi",
-    "π": "pi",
-    "ρ": "rho",
-    "σ": "sigma",
-    "τ": "tau",
-    "υ": "upsilon",
-    "φ": "phi",
-    "ϕ": "phi",
-    "χ": "chi",
-    "ψ": "psi",
-    "ω": "omega",
-    "Γ": "Gamma",
-    "Δ": "Delta",
-    "Θ": "Theta",
-    "Λ": "Lambda",
-    "Ξ": "Xi",
-    "Π": "Pi",
-    "Σ": "Sigma",
-    "Φ": "Phi",
-    "Ψ": "Psi",
-    "Ω": "Omega",
-}
 
 FUNCTIONS: dict[str, tuple[int, object]] = {
     "sin": (1, sympy.sin),
@@ -159,15 +123,9 @@ class Namespace:
 @dataclass
 class _Token:
     kind: str  # number, name, op, end
-    text: str
+    text: str  # a name with its Greek letters spelt out
     offset: int
-
-
-def normalize_name(name: str) -> str:
-    """Spell Greek letters out: ``θ1`` -> ``theta1``."""
-    if name.isascii():
-        return name
-    return "".join(GREEK.get(ch, ch) for ch in name)
+    written: str = ""  # a name as written (``sinβ``), for messages
 
 
 def tokenize(text: str) -> list[_Token]:
@@ -194,12 +152,12 @@ def tokenize(text: str) -> list[_Token]:
             raise ExpressionError(f"unexpected character {ch!r}{hint}", pos)
         kind = m.lastgroup or ""
         if kind != "space":
-            value = m.group()
+            value = written = m.group()
             if kind == "name":
                 value = normalize_name(value)
                 if "__" in value:
                     raise ExpressionError(f"name {value!r} is not allowed", pos)
-            tokens.append(_Token(kind, value, pos))
+            tokens.append(_Token(kind, value, pos, written))
         pos = m.end()
     tokens.append(_Token("end", "", len(text)))
     operations = sum(t.kind == "op" and t.text not in "()," or t.text in FUNCTIONS for t in tokens)
@@ -360,7 +318,7 @@ class _Parser:
                 )
             symbol = self.ns.symbol(t.text)
             if symbol is None:
-                raise ExpressionError(undeclared_message(t.text, self.ns), t.offset)
+                raise ExpressionError(undeclared_message(t.written, self.ns), t.offset)
             return symbol
         if t.kind == "op" and t.text == "(":
             self.advance()
@@ -481,21 +439,47 @@ def juxtaposed(name: str, ns: Namespace) -> str | None:
     return None
 
 
-def undeclared_message(name: str, ns: Namespace) -> str:
+def glued_call(written: str, ns: Namespace) -> str | None:
+    """``sin(β)`` for ``sinβ`` (or ``sinbeta``, ``cos2theta``): a function name glued to
+    its argument, which is a declared name or a number times one."""
+    name = normalize_name(written)
+    for function in sorted(FUNCTIONS, key=len, reverse=True):
+        rest = name[len(function) :]
+        if not name.startswith(function) or not rest:
+            continue
+        digits = len(rest) - len(rest.lstrip("0123456789"))
+        if ns.symbol(rest[digits:]) is not None:
+            argument = written[len(function) :]  # as written: sinβ -> sin(β)
+            if digits and digits < len(argument):
+                argument = f"{argument[:digits]}*{argument[digits:]}"
+            return f"{function}({argument})"
+    return None
+
+
+def undeclared_message(written: str, ns: Namespace) -> str:
+    """Why a name is not known, and what was probably meant: ``x''`` for ``xdd``,
+    ``m*g`` for ``mg``, ``sin(β)`` for ``sinβ``, or the closest declared name."""
     from difflib import get_close_matches
 
+    name = normalize_name(written)
+    call = glued_call(written, ns)
+    if call is not None:
+        return (
+            f"undeclared name {written!r}; did you mean {call}? (a function's argument "
+            "goes in parentheses)"
+        )
     meant = derivative_meant(name, ns)
     if meant is not None:
         return (
-            f"undeclared name {name!r}; did you mean {meant}? (a time derivative is written "
+            f"undeclared name {written!r}; did you mean {meant}? (a time derivative is written "
             "with primes: x' and x'')"
         )
     product = juxtaposed(name, ns) if len(name) <= 12 else None
     if product is not None and len(set(product.split("*"))) > 1:  # mm: a typo for m, likelier
-        return f"undeclared name {name!r}; did you mean {product}? (no implicit multiplication)"
+        return f"undeclared name {written!r}; did you mean {product}? (no implicit multiplication)"
     close = get_close_matches(name, ns.all_names(), n=1, cutoff=0.6)
     hint = f"; did you mean {close[0]!r}?" if close else ""
-    return f"undeclared name {name!r}{hint} (declare it under given:, coordinates: or unknowns:)"
+    return f"undeclared name {written!r}{hint} (declare it under given:, coordinates: or unknowns:)"
 
 
 def parse_expression(text: str, namespace: Namespace) -> sympy.Expr:
@@ -526,9 +510,21 @@ def parse_equation(text: str, namespace: Namespace) -> tuple[sympy.Expr, sympy.E
     rhs = parser.expr()
     if parser.tok.kind != "end":
         t = parser.tok
-        msg = "an equation has exactly one '='" if t.text == "=" else f"unexpected {t.text!r}"
+        msg = _chained(text, parser.tokens) if t.text == "=" else f"unexpected {t.text!r}"
         raise ExpressionError(msg, t.offset)
     return _bounded_numbers(lhs), _bounded_numbers(rhs)
+
+
+def _chained(text: str, tokens: list[_Token]) -> str:
+    """What to write for a chain ``a = b = c``: one equation per item."""
+    cuts = [t.offset for t in tokens if t.kind == "op" and t.text == "="]
+    bounds = zip([-1, *cuts], [*cuts, len(text)], strict=True)
+    parts = [text[a + 1 : b].strip() for a, b in bounds]
+    items = ", ".join(f"- {a} = {b}" for a, b in zip(parts, parts[1:], strict=False))
+    return (
+        f"an equation has one '=' and this has {len(cuts)} (a chain a = b = c is "
+        f"{len(cuts)} equations): write them as {len(cuts)} items, {items}"
+    )
 
 
 def has_decimal(text: str) -> bool:

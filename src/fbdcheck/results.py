@@ -29,6 +29,7 @@ class ProblemKind(enum.Enum):
     UNDEFINED = "undefined"  # no sample point where the scene is defined
     INCOMPLETE = "incomplete"  # a step ran out of time: not done
     MISSING = "missing"  # statics, indeterminate: an independent equation left out
+    NO_EQUATIONS = "no-equations"  # neither equations nor answers written yet
 
 
 class Problem(str):

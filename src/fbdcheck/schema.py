@@ -131,7 +131,7 @@ for _name, _node in (
     ("unknowns", NAMES),
     ("find", NAMES),
     ("constraints", EXPRS),
-    ("equations", TEXTS),
+    ("equations", {**TEXTS, "type": ["array", "null"]}),  # none yet: a student's skeleton
     ("answers", VALUES),
     ("instant", VALUES),
     ("initial", VALUES),

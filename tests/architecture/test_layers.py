@@ -18,9 +18,9 @@ PACKAGE = ROOT / "src" / "fbdcheck"
 
 STAGES = [
     # infrastructure any stage may use
-    ("fbdcheck", "fbdcheck.deadline", "fbdcheck.watchdog", "fbdcheck.markup"),
+    ("fbdcheck", "fbdcheck.deadline", "fbdcheck.watchdog", "fbdcheck.markup", "fbdcheck.names"),
     ("fbdcheck.load",),
-    ("fbdcheck.scene", "fbdcheck.schema"),
+    ("fbdcheck.scene", "fbdcheck.schema", "fbdcheck.starters"),
     ("fbdcheck.expressions", "fbdcheck.field"),
     ("fbdcheck.mechanics",),
     ("fbdcheck.verdicts",),

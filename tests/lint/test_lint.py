@@ -9,10 +9,11 @@ import pytest
 import yaml
 from click.testing import CliRunner
 
-from fbdcheck.cli import TEMPLATES, main
+from fbdcheck.cli import main
 from fbdcheck.lint import REGISTRY, lint_file
 from fbdcheck.lint.docs import checks_markdown
 from fbdcheck.schema import build_schema, packaged_schema
+from fbdcheck.starters import KINDS
 from tests.support import PROBLEMS, ROOT, problem_text
 
 SCHEMA = json.loads(packaged_schema())
@@ -233,10 +234,10 @@ def test_check_reads_its_defaults_from_the_configuration(tmp_path, monkeypatch):
     assert run("check", path, "--check", "exact").exit_code == 1
 
 
-@pytest.mark.parametrize("kind", TEMPLATES)
-def test_new_writes_a_starter_that_checks_and_lints_clean(tmp_path, kind):
+@pytest.mark.parametrize("kind", KINDS)
+def test_new_solved_writes_a_key_that_checks_and_lints_clean(tmp_path, kind):
     path = tmp_path / f"{kind}.yaml"
-    assert run("new", kind, path).exit_code == 0
+    assert run("new", kind, path, "--solved").exit_code == 0
     text = path.read_text()
     # relative, so the file works on another machine: the schema is written beside it
     assert text.startswith("# yaml-language-server: $schema=fbd.schema.json\n")
@@ -246,6 +247,29 @@ def test_new_writes_a_starter_that_checks_and_lints_clean(tmp_path, kind):
     assert not list(VALIDATOR.iter_errors(yaml.safe_load(text)))
     again = CliRunner().invoke(main, ["new", kind, str(path)])
     assert again.exit_code == 2 and "exists" in again.output
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_new_writes_a_skeleton_with_the_equations_left_to_the_student(tmp_path, kind):
+    key, path = tmp_path / "key.yaml", tmp_path / f"{kind}.yaml"
+    assert run("new", kind, key, "--solved").exit_code == 0
+    assert run("new", kind, path).exit_code == 0
+    text, solved = path.read_text(), key.read_text()
+    data, answer = yaml.safe_load(text), yaml.safe_load(solved)
+    assert data["equations"] is None and "answers" not in data  # nothing solved for them
+    assert {k: v for k, v in data.items() if k not in ("equations",)} == {
+        k: v for k, v in answer.items() if k not in ("equations", "answers")
+    }  # the same scene as the key
+    assert "# Your " in text and "one per line" in text
+    assert not list(VALIDATOR.iter_errors(data))
+    checked = run("check", path)
+    needed = len(answer["equations"])
+    assert checked.exit_code == 1  # not a pass: nothing is written yet
+    assert f"no equations yet: write your {needed} independent" in checked.output
+    assert {f.check for f in lint_file(path).findings} == {"no-equations", "no-answers"}
+    # the student writes the key's equations under the comments: the file passes
+    path.write_text(text + "".join(f"  - {e}\n" for e in answer["equations"]))
+    assert run("check", path).exit_code == 0
 
 
 def test_pre_commit_hooks_name_the_two_commands():

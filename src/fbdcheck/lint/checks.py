@@ -143,9 +143,9 @@ def units(ctx: Context) -> Iterator[tuple[int, int, str]]:
 
 @check("squares-away", "error")
 def squares_away(ctx: Context) -> Iterator[tuple[int, int, str]]:
-    """The scene does not square away: its Newton–Euler equations and constraints leave an
-    unknown undetermined (a reaction on a body that can move freely along it, say), or lose
-    rank at the stated instant."""
+    """The scene has not enough independent equations: its Newton–Euler equations and
+    constraints leave an unknown undetermined (a reaction on a body that can move freely
+    along it, say), or lose rank at the stated instant."""
     for p in ctx.result.problems:
         if p.kind is ProblemKind.SQUARES_AWAY:
             yield section_line(ctx, "unknowns"), 1, p
@@ -156,7 +156,12 @@ def physics(ctx: Context) -> Iterator[tuple[int, int, str]]:
     """The scene contradicts itself: forces drawn separately on two bodies that break
     Newton's third law, or a constraint that contradicts a declared contact."""
     for p in ctx.result.problems:
-        if p.kind not in (ProblemKind.UNITS, ProblemKind.SQUARES_AWAY, ProblemKind.MISSING):
+        if p.kind not in (
+            ProblemKind.UNITS,
+            ProblemKind.SQUARES_AWAY,
+            ProblemKind.MISSING,
+            ProblemKind.NO_EQUATIONS,  # the no-equations check
+        ):
             yield 1, 1, p
 
 

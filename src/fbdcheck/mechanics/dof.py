@@ -41,6 +41,13 @@ class DegreesOfFreedom:
             return "impulse–momentum"
         return "equilibrium" if self.statics else "Newton–Euler"
 
+    @property
+    def wanted(self) -> str:
+        """What the student writes: ``equations of motion``, of equilibrium or of impulse."""
+        if self.impact:
+            return "impulse–momentum equations"
+        return "equilibrium equations" if self.statics else "equations of motion"
+
 
 def degrees_of_freedom(model: Model, red: Reduction, newton_euler: int) -> DegreesOfFreedom:
     """Count coordinates, constraints and unknowns of a scene.

@@ -68,11 +68,7 @@ def _dof_rows(r: FileResult) -> list[tuple[str, str, str, str]]:
         rows.append(("linearized about", "", d.linearized_about, ""))
     if d.zero_force:
         rows.append(("zero-force members", str(len(d.zero_force)), ", ".join(d.zero_force), ""))
-    needed = {
-        "impulse–momentum": "impulse–momentum equations",
-        "equilibrium": "equilibrium equations",
-    }.get(d.kind, "equations of motion")
-    rows.append(("you need", str(d.equations_needed), f"independent {needed}", ""))
+    rows.append(("you need", str(d.equations_needed), f"independent {d.wanted}", ""))
     return rows
 
 

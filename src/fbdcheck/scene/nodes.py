@@ -20,6 +20,7 @@ from collections.abc import Iterable, Iterator
 from typing import TypeVar
 
 from ..load import BOOLEAN_WORDS, Mapping, Node, Scalar, Sequence, SourceError, cut, quote
+from ..names import normalize_name
 
 MAX_HINT_NAME = 100  # longer words get no "did you mean" (difflib is quadratic in length)
 T = TypeVar("T")
@@ -159,7 +160,8 @@ class NodeReader:
                 self.error(key, f"unknown key {quote(key.text)} in {what}{hint}")
 
     def name(self, key: Scalar, what: str) -> bool:
-        """Whether ``key`` is a plain name (letters, digits, _; not starting with a digit)."""
+        """Whether ``key`` is a plain name (letters, digits, _; not starting with a digit).
+        A Greek letter is spelt out in place (``β`` is ``beta``), as in expressions."""
         text = key.text
         if (
             not text
@@ -168,6 +170,7 @@ class NodeReader:
         ):
             self.error(key, f"{what} name {quote(text)} must be a plain name (letters, digits, _)")
             return False
+        key.text = normalize_name(text)
         return True
 
     def entries(self, node: Node | None, what: str) -> list[tuple[Scalar, Node]]:

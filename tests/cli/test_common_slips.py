@@ -1,0 +1,139 @@
+"""Issue 19: each slip a newcomer makes, written into a real file and checked from the
+command line, is reported at its line and column with what to write instead (the
+table in docs/format.md, "Common slips"). Each slip is one edit of a correct file; the
+unedited file passes, so the message is the slip's."""
+
+from __future__ import annotations
+
+import pytest
+from click.testing import CliRunner
+
+from fbdcheck.cli import main
+from tests.support import problem_text
+
+CORRECT = problem_text("block-rough-incline")
+
+SLIPS = [
+    # (what, the text replaced, its replacement, where the error is: that text, then the
+    #  part of it the column points at, and what the message says)
+    (
+        "a tab to indent",
+        "  block: {mass: m",
+        "\tblock: {mass: m",
+        "\tblock",
+        "\t",
+        "a tab character at column 1: YAML indents with spaces, not tabs",
+    ),
+    (
+        "a value in given:",
+        "g: m/s^2,",
+        "g: 9.81,",
+        "9.81",
+        "9.81",
+        "write g: {unit: m/s^2, value: 9.81}",
+    ),
+    (
+        "dots for a derivative",
+        "m*x'' = m*g",
+        "m*xdd = m*g",
+        "xdd",
+        "xdd",
+        "did you mean x''?",
+    ),
+    ("_ddot", "m*x'' = m*g", "m*x_ddot = m*g", "x_ddot", "x_ddot", "did you mean x''?"),
+    ("a Unicode dot", "m*x'' = m*g", "m*\u1e8d = m*g", "\u1e8d", "\u1e8d", "did you mean x''?"),
+    ("names run together", "N = m*g*cos", "N = mg*cos", "mg*cos", "mg", "did you mean m*g?"),
+    (
+        "Greek glued to a function",
+        "N = m*g*cos(beta)",
+        "N = m*g*cos\u03b2",
+        "cos\u03b2",
+        "cos\u03b2",
+        "undeclared name 'cos\u03b2'; did you mean cos(\u03b2)?",
+    ),
+    (
+        "a name glued to a function",
+        "N = m*g*cos(beta)",
+        "N = m*g*cosbeta",
+        "cosbeta",
+        "cosbeta",
+        "did you mean cos(beta)? (a function's argument goes in parentheses)",
+    ),
+    (
+        "a misspelt top-level key",
+        "forces:",
+        "forcess:",
+        "forcess:",
+        "forcess",
+        "unknown key 'forcess' in the problem; did you mean 'forces'?",
+    ),
+    (
+        "a force on a body that does not exist",
+        "normal:   {body: block",
+        "normal:   {body: blok",
+        "blok",
+        "blok",
+        "body 'blok' is not a declared body; did you mean 'block'?",
+    ),
+    (
+        "two '=' in an equation",
+        "N = m*g*cos(beta)",
+        "N = m*g*cos(beta) = m*g*cos(beta)",
+        ") = m",
+        "=",
+        "write them as 2 items, - N = m*g*cos(beta), - m*g*cos(beta) = m*g*cos(beta)",
+    ),
+    (
+        "a body without mass:",
+        "block: {mass: m, center: C}",
+        "block: {center: C}",
+        "block: {center",
+        "block",
+        "body 'block' has no mass:",
+    ),
+]
+
+
+def check(tmp_path, text: str):
+    path = tmp_path / "hw.yaml"
+    path.write_text(text, encoding="utf-8")
+    return CliRunner().invoke(main, ["check", str(path), "--width", "200"])
+
+
+def test_the_unedited_file_passes(tmp_path):
+    assert check(tmp_path, CORRECT).exit_code == 0
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "around", "at", "said"), [s[1:] for s in SLIPS], ids=[s[0] for s in SLIPS]
+)
+def test_a_slip_is_located_and_says_what_to_write(tmp_path, old, new, around, at, said):
+    assert CORRECT.count(old) >= 1
+    text = CORRECT.replace(old, new, 1)
+    result = check(tmp_path, text)
+    assert result.exit_code != 0
+    start = text.index(new) + new.index(around) + around.index(at)
+    line = text.count("\n", 0, start) + 1
+    column = start - (text.rfind("\n", 0, start) + 1) + 1
+    located = [ln for ln in result.output.splitlines() if f"hw.yaml:{line}:{column}: " in ln]
+    assert located, result.output
+    assert said in located[0]
+    # once, not again at everything that names it (an equation's row may repeat it)
+    assert sum(said in ln for ln in result.output.splitlines() if "hw.yaml:" in ln) == 1
+
+
+def test_a_greek_letter_declares_the_same_name_as_its_spelling(tmp_path):
+    """`given: {β: rad}` and `sin(β)`, or `sin(beta)`: one name, and the file passes."""
+    text = CORRECT.replace("beta: rad", "\u03b2: rad").replace("sin(beta)", "sin(\u03b2)", 1)
+    assert check(tmp_path, text).exit_code == 0
+    assert check(tmp_path, CORRECT.replace("beta: rad", "\u03b2: rad")).exit_code == 0
+
+
+def test_a_file_with_no_equations_is_not_a_pass(tmp_path):
+    text = CORRECT.split("equations:")[0] + "equations:\n"
+    result = check(tmp_path, text)
+    assert result.exit_code == 1
+    assert "no equations yet: write your 2 independent equations of motion" in result.output
+    # answers alone are work to check: no complaint about equations
+    alone = CORRECT.split("equations:")[0] + "answers:\n  x'': g*(sin(beta) - mu*cos(beta))\n"
+    assert "no equations yet" not in check(tmp_path, alone).output
