@@ -134,7 +134,8 @@ def test_icr_misuse_says_why_and_when(variant):
     message = next(
         d.message for e in result.equations for d in e.diagnosis if d.kind == "icr_misuse"
     )
-    assert "EQ 8" in message and "not along the line to the centre of mass" in message
+    assert "ΣM_ICR = I_ICR·α holds only when that term vanishes" in message
+    assert "not along the line to the centre of mass" in message
     assert "theta'" in message and "sin(theta)" in message  # the missing m*R*e*sin(theta)*theta'^2
 
 
@@ -147,8 +148,10 @@ def test_messages_use_the_students_symbols_and_name_the_concept(variant):
     )
     (wrong,) = [e for e in result.equations if e.verdict == "wrong"]
     text = " ".join(d.message for d in wrong.diagnosis)
-    assert "neither the centre of mass nor the instantaneous centre" in text
-    assert "§2.3.3" in text and "theta1''" in text
+    assert "holds only about the centre of mass or a valid instantaneous centre" in text
+    # the concept, named and written out (not a section of one course's notes)
+    assert "ΣM_Q = I_C·α + m·r_QC × a_C, which holds about every point Q" in text
+    assert "moments about any point" in text and "theta1''" in text
 
 
 def test_a_wrong_equation_that_is_no_single_mistake_gets_no_invented_one(variant):

@@ -273,13 +273,13 @@ def constraint_attempt(verdict: EquationVerdict, judge: Judge) -> str | None:
 
 ENERGY_WRONG = (
     "wrong: as an energy equation its time derivative does not follow from the equations of "
-    "motion — {} work here, so T + V is not constant: include that work (notes EQ 16, "
-    "W = ΔT + ΔV)"
+    "motion — {} work here, so T + V is not constant: include that work (work and energy, "
+    "W_nc = ΔT + ΔV)"
 )
 ENERGY_WRONG_CONSERVATIVE = (
     "wrong: as an energy equation its time derivative does not follow from the equations of "
-    "motion; the forces here do no net non-conservative work, so check T (EQ 12–14, or "
-    "½·I_ICR·ω² where valid, EQ 15) and V (EQ 11)"
+    "motion; the forces here do no net non-conservative work, so check T (½·m·v_C² + "
+    "½·I_C·ω² per body) and V (m·g·h of the weights, ½·k·δ² of the springs)"
 )
 
 

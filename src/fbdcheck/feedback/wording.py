@@ -1,7 +1,7 @@
 """What to tell a student about a mistake the verdict engine found (docs/feedback.md).
 
 Every message says what to change, in the student's own symbols, and names the
-concept with its place in the course notes. Each kind is registered here
+concept with the formula behind it (docs/physics.md). Each kind is registered here
 (feedback.kinds), in the order of docs/feedback.md: a message function for a
 kind of :class:`Mistake`, a declaration for a kind worded elsewhere. The
 docstrings are the kinds' sections of docs/feedback.md.
@@ -181,12 +181,12 @@ def missing_force(m: Mistake, eq: ReferenceEquation, where: str) -> str:
 def missing_couple(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """A couple left out of a moment equation. `driven-wheel`, `1/2*m*R^2*theta'' = -F*R`:
 
-    > the couple motor is missing from ΣM_C on wheel: add its term -tau (a couple adds the same
-    > moment about every point, notes §2.1)
+    > the couple motor is missing from ΣM_C on wheel: add its term -tau (a couple's moment is
+    > the same about every point)
     """
     return (
         f"the couple {m.subject} is missing from {where}: add its term {right(m)}"
-        " (a couple adds the same moment about every point, notes §2.1)"
+        " (a couple's moment is the same about every point)"
     )
 
 
@@ -229,7 +229,8 @@ def parallel_axis(m: Mistake, eq: ReferenceEquation, where: str) -> str:
         return (
             f"the moment of inertia about {m.point} is used where the one about the centre of "
             f"mass belongs: remove {show(simple(m.written - m.correct))} "  # type: ignore[operator]
-            "(parallel-axis theorem, I_P = I_C + m·d²; notes EQ 7)"
+            "(parallel-axis theorem, I_P = I_C + m·d²: the m·d² part is already in the "
+            "m·r_PC × a_C term of ΣM_P = I_C·α + m·r_PC × a_C)"
         )
     return (
         f"the moment of inertia about {about(eq)} is I_C + m·d² (parallel-axis theorem): the "
@@ -244,27 +245,27 @@ def parallel_axis(m: Mistake, eq: ReferenceEquation, where: str) -> str:
 )
 def missing_transport_term(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """Moments about a point that is neither the centre of mass nor a valid
-    instantaneous centre without m·r_QC × a_C (EQ 9). `double-pendulum-rods`,
+    instantaneous centre without m·r_QC × a_C. `double-pendulum-rods`,
     rod 2 about the moving joint J, `-m*g*L/2*sin(theta2) = m*L^2/3*theta2''`:
 
     > ΣM = I·α about J holds only about the centre of mass or a valid instantaneous centre;
     > about J the term L^2*m*(-theta1'^2*sin(theta1 - theta2) + theta1''*cos(theta1 -
-    > theta2))/2 is missing — use ΣM_Q = I_C·α + m·r_QC × a_C (notes EQ 9, §2.3.3: moments
-    > about a point that is neither the centre of mass nor the instantaneous centre)
+    > theta2))/2 is missing — use ΣM_Q = I_C·α + m·r_QC × a_C, which holds about every point
+    > Q (docs/physics.md, moments about any point)
     """
     q = about(eq)
     if m.detail == "eq8":
         return (
             f"ΣM = I·α about {q} holds only about the centre of mass or a valid "
             f"instantaneous centre; about {q} the term {right(m)} is missing — use "
-            "ΣM_Q = I_C·α + m·r_QC × a_C (notes EQ 9, §2.3.3: moments about a point that is "
-            "neither the centre of mass nor the instantaneous centre)"
+            "ΣM_Q = I_C·α + m·r_QC × a_C, which holds about every point Q (docs/physics.md, "
+            "moments about any point)"
         )
     return (
         f"{q} is neither the centre of mass nor the instantaneous centre, so the "
-        f"moment equation needs the term m·r_{q}C × a_C = {right(m)} (notes EQ 9, §2.3.3: "
-        "moments about a point that is neither the centre of mass nor the instantaneous "
-        "centre)"
+        f"moment equation needs the term m·r_{q}C × a_C = {right(m)} (ΣM_Q = I_C·α + m·r_QC × "
+        "a_C holds about every point Q; the last term vanishes only about the centre of mass "
+        "or a valid instantaneous centre)"
     )
 
 
@@ -274,23 +275,24 @@ def missing_transport_term(m: Mistake, eq: ReferenceEquation, where: str) -> str
     "of mass: does it here?",
 )
 def icr_misuse(m: Mistake, eq: ReferenceEquation, where: str) -> str:
-    """ΣM_ICR = I_ICR·α (EQ 8) used where it does not hold, with the reason and when
+    """ΣM_ICR = I_ICR·α used where it does not hold, with the reason and when
     it would. `unbalanced-wheel`, about the contact point without the
     `m*R*e*sin(theta)*theta'^2` term:
 
-    > ΣM_ICR = I_ICR·α (notes EQ 8) does not hold here: the contact point's acceleration is
-    > not along the line to the centre of mass, so m·r_ICR,C × a_ICR =
-    > R*e*m*theta'^2*sin(theta) is missing. EQ 8 holds only when that term vanishes — e.g.
-    > the centre of mass at the geometric centre (here it does when theta' = 0); otherwise
-    > use EQ 9 or moments about C
+    > ΣM_ICR = I_ICR·α does not hold here: the contact point's acceleration is not along the
+    > line to the centre of mass, so m·r_ICR,C × a_ICR = R*e*m*theta'^2*sin(theta) is
+    > missing. ΣM_ICR = I_ICR·α holds only when that term vanishes — e.g. the centre of mass
+    > at the geometric centre (here it does when theta' = 0); otherwise use ΣM_Q = I_C·α +
+    > m·r_QC × a_C or moments about C (docs/physics.md, moments about the contact point)
     """
     rates = rates_in(m.correct) if m.correct is not None else []
     when = f" (here it does when {' = '.join(rates)} = 0)" if rates else ""
     return (
-        "ΣM_ICR = I_ICR·α (notes EQ 8) does not hold here: the contact point's acceleration "
-        f"is not along the line to the centre of mass, so m·r_ICR,C × a_ICR = {right(m)} is "
-        "missing. EQ 8 holds only when that term vanishes — e.g. the centre of mass at the "
-        f"geometric centre{when}; otherwise use EQ 9 or moments about C"
+        "ΣM_ICR = I_ICR·α does not hold here: the contact point's acceleration is not along "
+        f"the line to the centre of mass, so m·r_ICR,C × a_ICR = {right(m)} is missing. "
+        "ΣM_ICR = I_ICR·α holds only when that term vanishes — e.g. the centre of mass at the "
+        f"geometric centre{when}; otherwise use ΣM_Q = I_C·α + m·r_QC × a_C or moments about "
+        "C (docs/physics.md, moments about the contact point)"
     )
 
 
@@ -326,12 +328,12 @@ def missing_coriolis(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     body's equations at once. `bead-rotating-hoop`, `N2 = 0`:
 
     > the Coriolis part of the acceleration is missing from the equations of bead:
-    > -2*Omega*R*m*theta'*sin(Omega*t)*cos(theta) (2·ω × v_rel in the five-term acceleration,
-    > notes §1.0)
+    > -2*Omega*R*m*theta'*sin(Omega*t)*cos(theta) (the 2·ω × v_rel of a = a_O + α × r +
+    > ω × (ω × r) + 2·ω × v_rel + a_rel)
     """
     return (
         f"the Coriolis part of the acceleration is missing from {where}: {right(m)} "
-        "(2·ω × v_rel in the five-term acceleration, notes §1.0)"
+        "(the 2·ω × v_rel of a = a_O + α × r + ω × (ω × r) + 2·ω × v_rel + a_rel)"
     )
 
 
@@ -344,11 +346,11 @@ def missing_gyroscopic(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """ω × (I_C·ω) left out of a 3D moment equation. `torque-free-axisymmetric`, `A*w1' = 0`:
 
     > the gyroscopic term ω × (I_C·ω) is missing from ΣM_C on body along its x axis: along
-    > this axis it is -(A - C3)*(…)/4 (Euler's equations; notes EQ 4)
+    > this axis it is -(A - C3)*(…)/4 (Euler's equations, ΣM_C = I_C·α + ω × (I_C·ω))
     """
     return (
         f"the gyroscopic term ω × (I_C·ω) is missing from {where}: along this axis it is "
-        f"{right(m)} (Euler's equations; notes EQ 4)"
+        f"{right(m)} (Euler's equations, ΣM_C = I_C·α + ω × (I_C·ω))"
     )
 
 
@@ -537,7 +539,8 @@ def moving_support(m: Mistake, eq: ReferenceEquation, where: str) -> str:
 
     > wedge is taken as fixed in ΣF along [sin(beta), cos(beta)] on block, but wedge moves: the
     > contact at B fixes how block moves relative to wedge, so the acceleration of block is
-    > that of wedge's point at B, [X'', 0], plus the acceleration relative to it (notes §1.0)
+    > that of wedge's point at B, [X'', 0], plus the acceleration relative to it (and, if wedge
+    > turns, α × r + ω × (ω × r) + 2·ω × v_rel)
     """
     term = f"; in this equation {right(m)} is missing" if m.correct is not None else ""
     return (
@@ -545,7 +548,7 @@ def moving_support(m: Mistake, eq: ReferenceEquation, where: str) -> str:
         f"{m.point} "
         f"fixes how {eq.body} moves relative to {m.subject}, so the acceleration of {eq.body} "
         f"is that of {m.subject}'s point at {m.point}, {m.detail}, plus the acceleration "
-        f"relative to it (notes §1.0){term}"
+        f"relative to it (and, if {m.subject} turns, α × r + ω × (ω × r) + 2·ω × v_rel){term}"
     )
 
 
@@ -566,15 +569,15 @@ def rotating_frame(m: Mistake, eq: ReferenceEquation, where: str) -> str:
 
     > the inertia terms of the equations of arm are those seen from S, as if S stood still,
     > but S turns at the prescribed rate Omega: in the inertial frame the acceleration has
-    > the centrifugal and Coriolis parts of that turning (the five-term acceleration, notes
-    > §1.0); in this equation L^2*Omega^2*m*sin(2*theta)/6 is missing
+    > the centrifugal and Coriolis parts of that turning, ω × (ω × r) and 2·ω × v_rel; in
+    > this equation L^2*Omega^2*m*sin(2*theta)/6 is missing
     """
     term = f"; in this equation {right(m)} is missing" if m.correct is not None else ""
     return (
         f"the inertia terms of {where} are those seen from {m.subject}, as if {m.subject} "
         f"stood still, but {m.subject} turns at the prescribed rate {m.detail}: in the "
         "inertial frame the acceleration has the centrifugal and Coriolis parts of that "
-        f"turning (the five-term acceleration, notes §1.0){term}"
+        f"turning, ω × (ω × r) and 2·ω × v_rel{term}"
     )
 
 
@@ -682,7 +685,7 @@ declare(
     "energy",
     """An energy equation whose rate does not follow from the equations of motion,
     naming the forces that do work (friction, dampers): "… friction does work here,
-    so T + V is not constant: include that work (notes EQ 16, W = ΔT + ΔV)".""",
+    so T + V is not constant: include that work (work and energy, W_nc = ΔT + ΔV)".""",
     hint="as an energy equation it does not hold: which forces do work, and are T and V right?",
 )
 declare(
