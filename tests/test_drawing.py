@@ -14,7 +14,7 @@ from PIL import Image
 
 from fbdcheck.cli import main
 from fbdcheck.derivation import derive_file
-from fbdcheck.drawing import FONT, HEIGHT, WIDTH, crosses, draw_svg
+from fbdcheck.drawing import FONT, HEIGHT, crosses, draw_svg
 from tests.support import PROBLEMS, problem_text
 
 NS = {"s": "http://www.w3.org/2000/svg"}
@@ -50,8 +50,14 @@ def segment(line) -> tuple[float, float, float, float]:
 
 
 def label_box(text) -> tuple[float, float, float, float]:
+    """The box a label takes: subscripts (its tspans) count 0.8 of a character."""
     x, y = float(text.get("x")), float(text.get("y"))
-    return (x - 1, y - FONT, x + 0.6 * FONT * len(text.text) + 1, y + 3)
+    width = len(text.text or "") + sum(0.8 * len(s.text or "") + len(s.tail or "") for s in text)
+    return (x - 1, y - FONT, x + 0.6 * FONT * width + 1, y + 3)
+
+
+def overlaps(a, b) -> bool:
+    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
 
 
 def test_one_arrow_and_one_label_per_force_at_the_right_places():
@@ -102,32 +108,43 @@ def test_bodies_couples_and_the_moment_point():
     wheel = svg_of("driven-wheel")
     (couple,) = wheel.iterfind(".//s:path[@class='couple']", NS)
     assert couple.get("data-couple") == "motor" and "motor" in labels(wheel)
-    assert wheel.find(".//s:circle[@class='body']", NS).get("data-body") == "wheel"
+    disk = wheel.find(".//*[@class='body']", NS)
+    assert disk.get("data-body") == "wheel" and disk.get("data-shape") == "disk"
     rod = svg_of("rod-pinned")
-    assert rod.find(".//s:line[@class='body']", NS).get("data-body") == "rod"
+    bar = rod.find(".//s:line[@class='body']", NS)
+    assert bar.get("data-body") == "rod" and bar.get("data-shape") == "rod"
     (mark,) = rod.iterfind(".//s:g[@class='moment-point']", NS)
     assert mark.get("data-point") == "O"
     block = svg_of("block-rough-incline")
-    dot = block.find(".//s:circle[@class='body']", NS)
-    assert dot.get("r") == "6"
+    assert block.find(".//*[@class='body']", NS).get("data-shape") == "block"
     assert block.find(".//s:g[@class='axes']", NS) is not None
 
 
 @pytest.mark.parametrize("path", sorted(PROBLEMS.glob("*.yaml")), ids=lambda p: p.stem)
 def test_every_shipped_problem_draws_inside_the_frame_with_labels_clear_of_arrows(path):
     root = ET.fromstring(draw_svg(model_of(path)))
-    arrows = list(forces(root).items())
-    names = labels(root)
-    assert all(name in names for name, _ in arrows)
-    assert arrows or not model_of(path).forces
-    for _, line in arrows:
-        x1, y1, x2, y2 = segment(line)
-        assert all(0 <= v <= WIDTH for v in (x1, x2)) and all(0 <= v <= HEIGHT for v in (y1, y2))
-    for of, text in names.items():
-        box = label_box(text)
-        for name, line in arrows:
-            if name != of:
-                assert not crosses(box, segment(line)), (of, name)
+    assert root.findall(".//s:line[@class='force']", NS) or not model_of(path).forces
+    for panel in root.iterfind("s:g[@class='panel']", NS):
+        width = float(root.get("width")) / max(1, min(3, len(root.findall("s:g", NS))))
+        arrows = list(forces(panel).items())
+        names = labels(panel)
+        assert all(name in names for name, _ in arrows)
+        for _, line in arrows:
+            x1, y1, x2, y2 = segment(line)
+            assert all(0 <= v <= width for v in (x1, x2)), (x1, x2)
+            assert all(0 <= v <= HEIGHT for v in (y1, y2))
+        boxes = {of: label_box(text) for of, text in names.items()}
+        for of, box in boxes.items():
+            for name, line in arrows:
+                if name != of:
+                    assert not crosses(box, segment(line)), (of, name)
+                # nor over any arrow's head (its own included): the last 16 px of the line
+                x1, y1, x2, y2 = segment(line)
+                k = min(1.0, 16 / (math.hypot(x2 - x1, y2 - y1) or 1.0))
+                head = (x2 - k * (x2 - x1), y2 - k * (y2 - y1), x2, y2)
+                assert not crosses(box, head), (of, name)
+            for other, other_box in boxes.items():
+                assert other == of or not overlaps(box, other_box), (of, other)
 
 
 def test_units_do_not_matter_to_the_layout(tmp_path):
@@ -268,7 +285,15 @@ def test_grade_writes_a_page_per_student_and_a_class_page(tmp_path):
     assert "<svg" in ben and "<math" in ben and "friction has the wrong sign" in ben
 
 
-@pytest.mark.parametrize("name", ["rolling-disk-icr", "driven-wheel", "cart-pendulum"])
-def test_the_pictures_in_the_docs_are_current(name):
+def pictures_in_the_docs():
+    from tests.integration.test_docs import load_regenerate
+
+    return load_regenerate().PICTURES
+
+
+@pytest.mark.parametrize(("name", "how"), sorted(pictures_in_the_docs().items()))
+def test_the_pictures_in_the_docs_are_current(name, how):
+    problem, system = how
     shown = (PROBLEMS.parent / "docs" / "img" / f"{name}.svg").read_text()
-    assert shown == draw_svg(model_of(PROBLEMS / f"{name}.yaml"))
+    assert shown == draw_svg(model_of(PROBLEMS / f"{problem}.yaml"), system=system)
+    assert f"img/{name}.svg" in (PROBLEMS.parent / "docs" / "pictures.md").read_text()

@@ -145,7 +145,8 @@ def test_hostile_names_and_labels_give_well_formed_svg(tmp_path):
     forces = {e.get("data-force") for e in root.iterfind(".//s:line[@class='force']", NS)}
     assert forces and all(f.endswith(clean(HOSTILE)) for f in forces)
     labels = [e.text for e in root.iterfind(".//s:text[@class='label']", NS)]
-    assert sum(text.endswith(clean(HOSTILE)) for text in labels) >= len(forces) + 2
+    # the points keep their names; the arrows are labelled by symbol (tau, N, m·g)
+    assert sum(text.endswith(clean(HOSTILE)) for text in labels) >= len(model.points) + 1
     assert root.find(".//s:path[@class='couple']", NS).get("data-couple").startswith("motor<")
     assert root.find(".//s:script", NS) is None
 
@@ -194,7 +195,8 @@ def test_extreme_lengths_in_draw_give_the_same_picture(tmp_path, length):
     model = shipped("rolling-disk-icr", tmp_path, old, old + f"\ndraw: {{R: {length}}}")
     root = parsed(draw_svg(model))
     assert points(root) == pytest.approx(base, abs=0.02)
-    assert root.find(".//s:circle[@class='body']", NS).get("r") == "125.93"  # still a disk
+    disk = root.find(".//s:g[@data-shape='disk']/s:circle", NS)
+    assert disk.get("r") == "125.93"  # still a disk, of the same size
 
 
 def test_huge_given_values_are_normalised_not_infinite(tmp_path):

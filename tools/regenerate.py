@@ -11,7 +11,8 @@ The generated files and what makes each:
 - ``src/fbdcheck/fbd.schema.json``: the JSON Schema, from the scene's section table and
   the key descriptions in ``docs/format.md`` (``fbdcheck.schema``);
 - ``benchmarks/corpus/cases.json``: the labelled equivalence corpus
-  (``benchmarks/corpus.py``; slow: a minute or so).
+  (``benchmarks/corpus.py``; slow: a minute or so);
+- ``docs/img/*.svg``: the pictures docs/pictures.md shows (``fbdcheck.drawing``).
 """
 
 from __future__ import annotations
@@ -51,11 +52,34 @@ def corpus_json() -> str:
     return json.dumps(cases, indent=1) + "\n"
 
 
+PICTURES = {  # docs/img/NAME.svg: the problem drawn, and how
+    "rolling-disk-icr": ("rolling-disk-icr", False),
+    "driven-wheel": ("driven-wheel", False),
+    "cart-pendulum": ("cart-pendulum", False),
+    "cart-pendulum-system": ("cart-pendulum", True),
+    "atwood-massive-pulley": ("atwood-massive-pulley", False),
+    "coin-rolling-3d": ("coin-rolling-3d", False),
+}
+
+
+def picture(problem: str, system: bool) -> Callable[[], str]:
+    def make() -> str:
+        from fbdcheck.derivation import derive_file
+        from fbdcheck.drawing import draw_svg
+
+        _, judge = derive_file(ROOT / "problems" / f"{problem}.yaml", 5.0, "0", "exact")
+        assert judge is not None
+        return draw_svg(judge.mech.model, system=system, seconds=None)
+
+    return make
+
+
 GENERATED: dict[str, Callable[[], str]] = {
     "docs/checks.md": checks_md,
     "docs/feedback.md": feedback_md,
     "src/fbdcheck/fbd.schema.json": schema_json,
     "benchmarks/corpus/cases.json": corpus_json,
+    **{f"docs/img/{name}.svg": picture(*how) for name, how in PICTURES.items()},
 }
 
 
@@ -70,7 +94,7 @@ def main(argv: list[str] | None = None) -> int:
             continue
         path = ROOT / name
         text = make()
-        if path.read_text(encoding="utf-8") == text:
+        if path.exists() and path.read_text(encoding="utf-8") == text:
             continue
         stale.append(name)
         if not args.check:

@@ -544,21 +544,38 @@ def new(kind: str, file: str, solved: bool, force: bool) -> None:
 )
 @click.option("--at", "at", multiple=True, help="A coordinate's value: --at theta=0.3 (repeat).")
 @click.option(
+    "--system", is_flag=True, help="The whole system in one picture (internal forces hidden)."
+)
+@click.option(
     "--budget", type=Seconds(), default=None, help="Seconds for reading and drawing.  [default: 60]"
 )
 @click.pass_context
 def draw(
-    ctx: click.Context, file: str, output: str, at: tuple[str, ...], budget: float | None
+    ctx: click.Context,
+    file: str,
+    output: str,
+    at: tuple[str, ...],
+    system: bool,
+    budget: float | None,
 ) -> None:
-    """Draw FILE's free-body diagram: bodies, points, forces at their points of application
-    (unknown reactions dashed, in their assumed sense), couples, the moment point, the axes.
+    """Draw FILE's free-body diagrams: one per body, side by side, each with every force on
+    it (an unknown reaction dashed, in its assumed sense), labelled with its symbol; couples,
+    the moment point and the axes. The state drawn satisfies the constraints.
 
-    PNG needs the draw extra (pip install 'fbdcheck[draw]'); SVG needs nothing.
+    The format is OUTPUT's extension: .svg (needs nothing) or .png (needs the draw extra:
+    pip install 'fbdcheck[draw]').
     """
     from pathlib import Path
 
-    from .drawing import DrawError, parse_value
+    from .drawing import FORMATS, DrawError, parse_value
     from .watchdog import each_within
+
+    suffix = Path(output).suffix.lower()
+    if suffix not in FORMATS:
+        shown = f"'{suffix}'" if suffix else "no extension"
+        raise click.UsageError(
+            f"-o {output}: {shown} is not a picture format fbdcheck writes; use .svg or .png"
+        )
 
     values: dict[str, str] = {}
     for item in at:
@@ -570,16 +587,20 @@ def draw(
         except DrawError as exc:
             raise click.UsageError(str(exc)) from None
         values[name.strip()] = number.strip()  # read exactly by the drawing (1e400 is finite)
-    png = output.lower().endswith(".png")
+    png = suffix == ".png"
     s = resolved(budget=budget)
-    (done,) = each_within(picture, [file], s.budget, _not_drawn, values=values, png=png)
+    (done,) = each_within(
+        picture, [file], s.budget, _not_drawn, values=values, png=png, system=system
+    )
     if isinstance(done, str):
         click.echo(f"fbdcheck: {done}", err=True)
         ctx.exit(2)
     Path(output).write_bytes(done)
 
 
-def picture(file: str, values: dict[str, str], png: bool, budget: float) -> bytes | str:
+def picture(
+    file: str, values: dict[str, str], png: bool, budget: float, system: bool = False
+) -> bytes | str:
     """FILE's diagram as SVG (or PNG) bytes within ``budget`` seconds, or why it cannot be."""
     from .deadline import limit
     from .derivation import derive_file
@@ -590,7 +611,7 @@ def picture(file: str, values: dict[str, str], png: bool, budget: float) -> byte
             result, judge = derive_file(file, 5.0, "0", "exact")
             if judge is None:
                 return "\n".join(e.format(file) for e in result.errors)
-            svg = draw_svg(judge.mech.model, values)
+            svg = draw_svg(judge.mech.model, values, system=system)
             return draw_png(svg) if png else svg.encode("utf-8")
     except (DrawError, OutOfTime) as exc:
         return str(exc)
