@@ -12,7 +12,8 @@ The generated files and what makes each:
   the key descriptions in ``docs/format.md`` (``fbdcheck.schema``);
 - ``benchmarks/corpus/cases.json``: the labelled equivalence corpus
   (``benchmarks/corpus.py``; slow: a minute or so);
-- ``docs/img/*.svg``: the pictures docs/pictures.md shows (``fbdcheck.drawing``).
+- ``docs/img/*.svg``: the pictures docs/pictures.md shows (``fbdcheck.drawing``), and
+  the picture of what a student's diagram lacks against the key (``difference.svg``).
 """
 
 from __future__ import annotations
@@ -74,12 +75,39 @@ def picture(problem: str, system: bool) -> Callable[[], str]:
     return make
 
 
+DIFFERENCE = (  # docs/img/difference.svg: a student's rolling disk against the key
+    ("  friction: {body: disk, at: P, vector: [-F, 0]}\n", ""),
+    ("[0, N]", "[0, -N]"),
+    ("weight:   {body: disk, at: C", "weight:   {body: disk, at: P"),
+)
+
+
+def difference_picture() -> str:
+    import tempfile
+
+    from fbdcheck.check import check_file
+    from fbdcheck.derivation import load_key
+    from fbdcheck.drawing import draw_svg
+
+    key = ROOT / "problems" / "rolling-disk-icr.yaml"
+    text = key.read_text(encoding="utf-8")
+    for old, new in DIFFERENCE:
+        text = text.replace(old, new)
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "student.yaml"
+        path.write_text(text, encoding="utf-8")
+        result = check_file(path, key=load_key(key))
+    assert result.model is not None and result.key is not None
+    return draw_svg(result.model, differences=result.key.marks, seconds=None)
+
+
 GENERATED: dict[str, Callable[[], str]] = {
     "docs/checks.md": checks_md,
     "docs/feedback.md": feedback_md,
     "src/fbdcheck/fbd.schema.json": schema_json,
     "benchmarks/corpus/cases.json": corpus_json,
     **{f"docs/img/{name}.svg": picture(*how) for name, how in PICTURES.items()},
+    "docs/img/difference.svg": difference_picture,
 }
 
 

@@ -80,6 +80,22 @@ class EquationResult:
 
 
 @dataclass
+class DiagramMark:
+    """Where the student's diagram differs from the key's, for the picture of it: a force
+    of the student's that is ``extra``, ``reversed``, ``misplaced`` (``at``: where the key
+    applies it) or has the ``wrong`` components; or one of the key's ``missing`` from it
+    (``vector`` and ``at``: the key's force and point, in the key's symbols)."""
+
+    kind: str
+    body: str  # the student's body
+    force: str = ""  # the student's force ("" for a missing one)
+    name: str = ""  # the key's force
+    vector: tuple = ()
+    at: tuple = ()
+    point: str = ""  # the key's point of application, by name
+
+
+@dataclass
 class KeyReport:
     path: str
     diagram: list[Diagnosis] = field(default_factory=list)  # how the diagram differs
@@ -87,7 +103,8 @@ class KeyReport:
     covered: list[bool] = field(default_factory=list)  # per key reference equation
     aimed: list[list[str]] = field(default_factory=list)  # kinds of wrong equations aimed at it
     answers: dict[str, str] = field(default_factory=dict)  # key's quantity -> verdict
-    same_dof: bool = False  # the student's diagram has the key's DOF and squares away
+    same_dof: bool = False  # the student's diagram has the key's DOF and enough equations
+    marks: list[DiagramMark] = field(default_factory=list)  # the differences, to draw
 
 
 @dataclass

@@ -192,3 +192,11 @@ def test_images_are_in_the_store_key_and_only_prairielearn_draws(tmp_path):
     subs = make_class(tmp_path / "subs", names={"alice": KEY_TEXT})
     run("grade", KEY, subs, "--format", "jsonl", "-o", out, "--store", tmp_path / "s")
     assert "svg" not in json.loads(out.read_text())
+
+
+def test_the_graded_image_marks_what_differs_from_the_key(grader, tmp_path):
+    """Issue 18: the image sent with the feedback is the picture of the differences."""
+    flipped = KEY_TEXT.replace("[m*g*sin(beta), -m*g*cos(beta)]", "[-m*g*sin(beta), m*g*cos(beta)]")
+    got = answer(grader, tmp_path, flipped)
+    assert 'data-difference="reversed"' in got["svg"]
+    assert "data-difference" not in answer(grader, tmp_path, KEY_TEXT)["svg"]

@@ -28,20 +28,21 @@ positions of any scale are normalised, and drawing runs under a time limit of it
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
-import sympy
-
 from ..deadline import OutOfTime, checkpoint, limit
-from ..expressions import as_expr, coordinate_symbol
+from ..expressions import coordinate_symbol
 from ..markup import escape
-from ..mechanics.model import CoupleModel, ForceModel, Model
+from ..mechanics.model import CoupleModel, Model
+from ..results import DiagramMark
+from .arrows import Arrow, arrows
 from .configuration import configuration
-from .geometry import Canvas, Scene, positions, project
-from .labels import Text, magnitude_text, plain, symbol_of
+from .differences import TAGS, mark_arrows
+from .geometry import Canvas, Scene, positions
+from .labels import Text, plain, symbol_of
 from .shapes import ROUND, body_shape, kind_of
-from .values import _CTX, DrawError, NotDrawable, Real, _checked, number, parse_value
+from .values import _CTX, DrawError, NotDrawable, number, parse_value
 
 __all__ = ["DrawError", "NotDrawable", "draw_png", "draw_svg", "parse_value", "FORMATS"]
 
@@ -53,21 +54,9 @@ HEAD = 16  # px: an arrow head's length (the marker, at the arrows' stroke width
 CLEAR = 4  # px: how far a label keeps from an arrow head
 PICTURE_SECONDS = 5.0
 """Wall-clock bound on drawing one picture; past it the picture is "too expensive"."""
+INK = {"difference": ' fill="#a04000"', "missing": ' fill="#c0392b"'}  # labels of a difference
 FORMATS = (".svg", ".png")
 """What ``fbdcheck draw -o`` writes, by the file's extension."""
-
-
-@dataclass
-class Arrow:
-    kind: str  # "force" or "unknown"
-    name: str  # the force's name, with the unknown for one of several components
-    at: str
-    start: tuple[float, float]  # scene coordinates (normalised, see :class:`Scene`)
-    direction: tuple[float, float]  # unit
-    weight: Real  # relative magnitude, 0..1 once normalised
-    body: str = ""
-    label: Text = field(default_factory=lambda: plain(""))
-    source: object = None  # the force's declaration: a between: pair shares it
 
 
 @dataclass
@@ -103,69 +92,6 @@ class Panel:
     title: str  # the body's name; "" for a single body or the whole system
     bodies: list[str]
     arrows: list[Arrow]
-
-
-def order_of(model: Model) -> list[str]:
-    """The names in the order a teacher writes a product: given:, then the unknowns."""
-    return [*model.given, *(str(u) for u in model.unknowns)]
-
-
-def force_label(model: Model, f: ForceModel, unknown: sympy.Symbol | None) -> Text:
-    """An arrow's symbol: the unknown's part of the force (``N``, ``μ·N``, ``P_x``), or a
-    known force's magnitude (``m·g``), else the force's name."""
-    vector = f.vector
-    if unknown is not None:
-        vector = tuple(sympy.expand(as_expr(c)).coeff(unknown) * unknown for c in f.vector)
-    try:
-        found = magnitude_text(vector, order_of(model))
-    except (TypeError, ValueError, sympy.PolynomialError):
-        found = None
-    if found is None and unknown is not None:
-        return symbol_of(str(unknown))
-    return found or plain(f.name)
-
-
-def arrows(model: Model, values: dict, scene: Scene, notes: list[str]) -> list[Arrow]:
-    """One arrow per force; a force with unknowns: one dashed arrow per unknown component.
-
-    A force whose vector cannot be evaluated at the configuration is left out, with a
-    note saying why.
-    """
-    out = []
-    for f in model.forces:
-        checkpoint()
-        unknowns = [
-            u for u in model.unknowns if any(u in as_expr(c).free_symbols for c in f.vector)
-        ]
-        try:
-            at = [number(c, values) for c in f.vector]
-            parts = [("force", f.name, project(tuple(at)), None)]
-            if unknowns:
-                parts = []
-                for u in unknowns:
-                    one = [number(c, {**values, u: _CTX.one}) for c in f.vector]
-                    d = project(tuple(_checked(a - b) for a, b in zip(one, at, strict=True)))
-                    noise = 1e-12 * max(abs(x) for x in [*one, *at])
-                    if _CTX.hypot(*d) <= noise:  # this unknown has no component here
-                        continue
-                    name = f"{f.name} ({u})" if len(unknowns) > 1 else f.name
-                    parts.append(("unknown", name, d, u))
-        except NotDrawable as exc:
-            notes.append(f"{f.name} not drawn: {exc}")
-            continue
-        for kind, name, (x, y), u in parts:
-            size = _CTX.hypot(x, y)
-            if not size:
-                continue
-            direction = (float(x / size), float(y / size))
-            label = force_label(model, f, u)
-            start = scene.pos[f.at]
-            out.append(Arrow(kind, name, f.at, start, direction, size, f.body, label, f.source))
-    biggest = max((a.weight for a in out if a.kind == "force"), default=_CTX.one)
-    out = [a for a in out if a.kind != "force" or a.weight >= 1e-12 * biggest]
-    for a in out:
-        a.weight = float(a.weight / biggest) if a.kind == "force" else 1.0
-    return out
 
 
 def panels(model: Model, forces: list[Arrow], system: bool) -> list[Panel]:
@@ -246,9 +172,11 @@ def draw_svg(
     at: Mapping[str, float | str] | None = None,
     seconds: float | None = PICTURE_SECONDS,
     system: bool = False,
+    differences: Sequence[DiagramMark] = (),
 ) -> str:
     """The scene's free-body diagram as a self-contained SVG document: a panel per body,
-    or with ``system`` the whole system in one.
+    or with ``system`` the whole system in one; with ``differences`` (a comparison with
+    a key) the picture of what differs (:mod:`.differences`).
 
     ``at`` maps coordinates and given symbols to numbers (or their text, read exactly).
     Drawing takes at most ``seconds``: past that the picture is "too expensive", a
@@ -258,7 +186,7 @@ def draw_svg(
     mine = None
     try:
         with limit(seconds, "the picture") as mine:
-            return _draw(model, at, system)
+            return _draw(model, at, system, differences)
     except OutOfTime as exc:
         if mine is None or exc.deadline is not mine:
             raise
@@ -267,12 +195,18 @@ def draw_svg(
         raise DrawError("the scene is nested too deeply to draw") from None
 
 
-def _draw(model: Model, at: Mapping[str, float | str] | None, system: bool) -> str:
+def _draw(
+    model: Model,
+    at: Mapping[str, float | str] | None,
+    system: bool,
+    differences: Sequence[DiagramMark],
+) -> str:
     """The SVG at the configuration ``at``: every panel placed, then written out."""
     notes: list[str] = []
     values = configuration(model, at, notes)
     scene = positions(model, values)
     forces = arrows(model, values, scene, notes)
+    forces = mark_arrows(forces, differences, values, scene, notes, model.unknowns)
     shown = panels(model, forces, system)
     single = len(shown) == 1
     size = (WIDTH, HEIGHT, MARGIN) if single else (PANEL_WIDTH, PANEL_HEIGHT, PANEL_MARGIN)
@@ -347,11 +281,22 @@ def _panel(
     lines = [_force_line(a, segment) for a, segment in drawn]
     for a, segment in drawn:
         place(picture, a.label, (segment[2], segment[3]), a.name, segment)
+        if a.difference == "missing":
+            picture.labels[-1].kind = "missing"
+    lines += [mark for a, segment in drawn for mark in _difference(a, segment, canvas, picture)]
     for name in sorted(own):
         place(picture, plain(name), canvas(pos[name]), f"point {name}")
+    return _layers(picture, points, axes, lines + couples, marks)
+
+
+def _layers(
+    picture: Picture, points: list[str], axes: str, arrows: list[str], marks: list[str]
+) -> str:
+    """A panel's SVG, layer by layer: bodies, points, axes, forces and couples, moment
+    points, labels."""
     texts = [
         f'<text class="{lb.kind}" data-of="{escape(lb.of)}" data-label="{escape(lb.text.plain)}" '
-        f'x="{lb.x}" y="{lb.y}">{lb.text.svg()}</text>'
+        f'x="{lb.x}" y="{lb.y}"{INK.get(lb.kind, "")}>{lb.text.svg()}</text>'
         for lb in picture.labels
     ]
     return "\n".join(
@@ -364,8 +309,7 @@ def _panel(
             "</g>",
             axes,
             '<g stroke="#b03a2e" stroke-width="2.2" fill="none">',
-            *lines,
-            *couples,
+            *arrows,
             "</g>",
             '<g stroke="#1f618d" stroke-width="1.5" fill="none">',
             *marks,
@@ -481,10 +425,44 @@ def _moment_marks(model: Model, panel: Panel, canvas: Canvas, scene: Scene) -> l
     return marks
 
 
+def _difference(
+    a: Arrow, segment: tuple[float, float, float, float], canvas: Canvas, picture: Picture
+) -> list[str]:
+    """What marks an arrow that differs from the key: an extra one struck through, a
+    misplaced one with a dotted arrow to the key's point, a tag saying how it differs."""
+    if not a.difference or a.difference == "missing":
+        return []
+    x1, y1, x2, y2 = segment
+    mx, my = (x1 + x2) / 2, (y1 + y2) / 2
+    out = []
+    if a.difference == "extra":  # struck through: a cross on its middle
+        out.append(
+            f'<path class="struck" data-force="{escape(a.name)}" stroke="#7b241c" '
+            f'd="M{mx - 7:.2f},{my - 7:.2f} L{mx + 7:.2f},{my + 7:.2f} '
+            f'M{mx - 7:.2f},{my + 7:.2f} L{mx + 7:.2f},{my - 7:.2f}"/>'
+        )
+    if a.difference == "misplaced" and a.moved_to is not None:
+        tx, ty = canvas(a.moved_to)
+        picture.segments.append((x1, y1, tx, ty))
+        out.append(
+            f'<line class="moved" data-force="{escape(a.name)}" x1="{x1}" y1="{y1}" x2="{tx}" '
+            f'y2="{ty}" stroke="#7b241c" stroke-dasharray="2 3" marker-end="url(#head)"/>'
+        )
+    tag = TAGS.get(a.difference) or (f"belongs at {a.belongs}" if a.belongs else "misplaced")
+    place(picture, plain(tag), (mx, my), f"difference {a.name}", segment)
+    picture.labels[-1].kind = "difference"
+    return out
+
+
 def _force_line(a: Arrow, segment: tuple[float, float, float, float]) -> str:
-    """One force's arrow: dashed for an unknown reaction; its tail and head in pixels."""
+    """One force's arrow: dashed for an unknown reaction, a pale ghost for one missing
+    (``--key``); its tail and head in pixels."""
     x1, y1, x2, y2 = segment
     dash = ' stroke-dasharray="6 4"' if a.kind == "unknown" else ""
+    if a.difference:
+        dash += f' data-difference="{a.difference}"'
+    if a.difference == "missing":
+        dash += ' stroke="#e74c3c" stroke-opacity="0.45" stroke-dasharray="3 3"'
     return (
         f'<line class="force" data-force="{escape(a.name)}" data-body="{escape(a.body)}" '
         f'data-at="{escape(a.at)}" data-label="{escape(a.label.plain)}" '

@@ -33,6 +33,15 @@ class Scene:
     pos: dict[str, tuple[float, float]]
     exponent: int  # pos = (raw - shift) * 2**exponent
     raw: dict[str, tuple[float, ...]]  # the points' scene coordinates (data-x, data-y, data-z)
+    shift: tuple[Real, Real] = (0, 0)
+
+    def placed(self, raw: tuple[Real, Real]) -> tuple[float, float]:
+        """A projected position (in the scene's units) as a position in ``pos``."""
+        if not self.exponent and not any(self.shift):
+            return float(raw[0]), float(raw[1])
+        return tuple(  # type: ignore[return-value]
+            float(_CTX.ldexp(r - s, self.exponent)) for r, s in zip(raw, self.shift, strict=True)
+        )
 
     @property
     def extent(self) -> float:
@@ -78,7 +87,7 @@ def positions(model: Model, values: dict) -> Scene:
         name: (float(_CTX.ldexp(x - sx, k)), float(_CTX.ldexp(y - sy, k)))
         for name, (x, y) in raw.items()
     }
-    return Scene(scaled, k, spatial)
+    return Scene(scaled, k, spatial, (sx, sy))
 
 
 def _readable(x: Real) -> float:

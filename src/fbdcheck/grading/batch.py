@@ -205,7 +205,8 @@ class Grader:
             return {"ungradable": reason, "result": doc}
         s = score(result, self.key, self.rubric)
         left = o.limits.seconds - (time.monotonic() - started)  # before the hard limit
-        picture = draw_diagram(result.model, left) if o.images else Diagram()
+        marks = shown.key.marks if shown.key is not None else []  # at the student's level
+        picture = draw_diagram(result.model, left, marks) if o.images else Diagram()
         cut_short = any(p.kind is ProblemKind.INCOMPLETE for p in result.problems)
         undecided = any(e.verdict == "undecided" for e in result.equations) or any(
             a.verdict == "undecided" for a in result.answers

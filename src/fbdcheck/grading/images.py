@@ -19,7 +19,10 @@ from typing import TYPE_CHECKING
 from ..deadline import OutOfTime, limit
 
 if TYPE_CHECKING:
+    from collections.abc import Sequence
+
     from ..mechanics.model import Model
+    from ..results import DiagramMark
 
 DIAGRAM_SECONDS = 5.0
 """At most this long for one picture (``fbdcheck draw``'s own bound, ``PICTURE_SECONDS``)."""
@@ -43,18 +46,26 @@ class Diagram:
         return {"svg": self.svg} if self.svg is not None else {}
 
 
-def draw_svg(model: Model, at: None = None, seconds: float | None = None) -> str:
+def draw_svg(
+    model: Model,
+    at: None = None,
+    seconds: float | None = None,
+    differences: Sequence[DiagramMark] = (),
+) -> str:
     """:func:`fbdcheck.drawing.draw_svg`, imported when a picture is drawn: a regrade served
     from the store imports no sympy."""
     from ..drawing import draw_svg as draw
 
-    return draw(model, at, seconds)
+    return draw(model, at, seconds, differences=differences)
 
 
-def draw_diagram(model: Model | None, seconds_left: float) -> Diagram:
+def draw_diagram(
+    model: Model | None, seconds_left: float, differences: Sequence[DiagramMark] = ()
+) -> Diagram:
     """The picture of ``model`` within ``seconds_left`` (less :data:`MARGIN`, at most
     :data:`DIAGRAM_SECONDS`), or none; never an exception (an outer deadline passing is
-    its owner's)."""
+    its owner's). ``differences`` (the comparison with the key, at the student's feedback
+    level) are marked on it."""
     if model is None:
         return Diagram()
     seconds = min(DIAGRAM_SECONDS, seconds_left - MARGIN)
@@ -63,7 +74,7 @@ def draw_diagram(model: Model | None, seconds_left: float) -> Diagram:
     mine = None
     try:  # limit(), not within(): its alarm reaches a drawing blocked right below it too
         with limit(seconds, "the diagram") as mine:
-            svg = draw_svg(model, None, None)
+            svg = draw_svg(model, None, None, differences)
     except OutOfTime as exc:
         if mine is None or exc.deadline is not mine:
             raise  # the file's own deadline: its owner's

@@ -66,7 +66,7 @@ def key_report(key: Key, comparison: Comparison) -> KeyReport:
     """The report of a diagram compared with the key's, before any equation is judged."""
     # in the key's own terms, whatever names the feedback is shown in (feedback.written)
     renaming = {str(k): sympy.sstr(v).replace("**", "^") for k, v in comparison.renaming.items()}
-    return KeyReport(key.path, comparison.findings, renaming)
+    return KeyReport(key.path, comparison.findings, renaming, marks=comparison.marks)
 
 
 def judge_against_key(

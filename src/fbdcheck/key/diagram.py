@@ -23,6 +23,7 @@ from ..feedback import Diagnosis, show
 from ..feedback.kinds import REGISTRY, finding
 from ..mechanics.model import CoupleModel, ForceModel, Model
 from ..mechanics.vectors import Vector
+from ..results import DiagramMark
 from ..verdicts import Judge
 
 DIAGRAM_KINDS = tuple(k.name for k in REGISTRY.values() if k.diagram)
@@ -36,6 +37,7 @@ class Comparison:
     findings: list[Diagnosis] = field(default_factory=list)
     renaming: dict[sympy.Symbol, sympy.Expr] = field(default_factory=dict)
     bodies: dict[str, str] = field(default_factory=dict)  # student body -> key body
+    marks: list[DiagramMark] = field(default_factory=list)  # the findings about forces, to draw
 
 
 def moment_text(moment: sympy.Expr | Vector) -> str:
@@ -138,12 +140,47 @@ def _reactions(forces: list[ForceModel]) -> list[ForceModel]:
     return [f for f in forces if f.kind == "reaction"]
 
 
+def grouped(forces: list[ForceModel], position, same) -> list[list[ForceModel]]:
+    """``forces`` grouped by ``position`` (equal by ``same``), in order."""
+    out: list[list[ForceModel]] = []
+    for f in forces:
+        for group in out:
+            if same(position(group[0]), position(f)):
+                group.append(f)
+                break
+        else:
+            out.append([f])
+    return out
+
+
+def mark_of(
+    kind: str, body: str, mine: ForceModel | None, key: ForceModel | None, where: tuple
+) -> DiagramMark:
+    """A :class:`DiagramMark` of the student's force ``mine`` on ``body`` (or, for one
+    missing, the key's force ``key`` and where it acts)."""
+    return DiagramMark(
+        kind,
+        body,
+        mine.name if mine is not None else "",
+        key.name if key is not None else "",
+        tuple(key.vector) if key is not None and mine is None else (),
+        where,
+        key.at if key is not None else "",
+    )
+
+
 class DiagramComparer:
     def __init__(self, student: Judge, key: Judge):
         self.student, self.key = student, key
         self.s, self.k = student.mech.model, key.mech.model
         self.out = Comparison()
         self.names = Renamings(self.out.renaming)
+        self.body = ""  # the student's body being compared
+
+    def mark(self, kind: str, mine: ForceModel | None, key: ForceModel | None = None) -> None:
+        """A difference to draw: the student's force ``mine``, the key's ``key``."""
+        where = tuple(self.position(self.k, key)) if key is not None else ()
+        self.out.marks.append(mark_of(kind, self.body, mine, key, where))
 
     def same(self, a: sympy.Expr, b: sympy.Expr) -> bool:
         """Equal on the key's motion (its constraints), exactly."""
@@ -168,12 +205,14 @@ class DiagramComparer:
             f"(the key has {moment_text(f.vector)})"
         )
         self.report("missing_force", message, subject=f.name, body=body)
+        self.mark("missing", None, f)
 
     def extra(self, f: ForceModel, body: str) -> None:
         """The student's force ``f`` is not in the key's diagram."""
         self.report(
             "extra_force", f"{f.name} on {body} at {f.at} is not in the key's diagram", body=body
         )
+        self.mark("extra", f)
 
     def match_bodies(self) -> None:
         key_bodies, student_bodies = list(self.k.bodies), list(self.s.bodies)
@@ -206,6 +245,7 @@ class DiagramComparer:
     def compare(self) -> Comparison:
         self.match_bodies()
         for student_body, key_body in self.out.bodies.items():
+            self.body = student_body
             self.forces(student_body, key_body)
             self.couples(student_body, key_body)
         return self.out
@@ -237,6 +277,7 @@ class DiagramComparer:
             )
             if reversed_ is not None:
                 left.remove(reversed_)
+                self.mark("reversed", reversed_, f)
                 self.report(
                     "wrong_direction",
                     f"{reversed_.name} on {body} points the wrong way: the key has "
@@ -249,6 +290,7 @@ class DiagramComparer:
             elsewhere = next((g for g in left if self.same_vector(g.vector, f.vector)), None)
             if elsewhere is not None:
                 left.remove(elsewhere)
+                self.mark("misplaced", elsewhere, f)
                 self.report(
                     "wrong_point_of_application",
                     f"{elsewhere.name} on {body} acts at the wrong point: it is applied at "
@@ -257,6 +299,7 @@ class DiagramComparer:
                 )
             elif (drawn := self.drawn_otherwise(f, left)) is not None:
                 left.remove(drawn)  # one force with the wrong components: not missing + extra
+                self.mark("wrong", drawn, f)
                 self.report(
                     "wrong_components",
                     f"{drawn.name} on {body} has the wrong components: the key has "
@@ -276,15 +319,7 @@ class DiagramComparer:
 
     def groups(self, model: Model, forces: list[ForceModel]) -> list[list[ForceModel]]:
         """Forces grouped by the position of their point of application."""
-        out: list[list[ForceModel]] = []
-        for f in forces:
-            for group in out:
-                if self.same_vector(self.position(model, group[0]), self.position(model, f)):
-                    group.append(f)
-                    break
-            else:
-                out.append([f])
-        return out
+        return grouped(forces, lambda f: model.points[f.at], self.same_vector)
 
     def solve(self, mine: list[ForceModel], theirs: list[ForceModel]) -> dict | None:
         """The student's unknowns in terms of the key's making the two sums equal, if unique."""
@@ -320,6 +355,7 @@ class DiagramComparer:
             if moved is not None:
                 extra.remove(moved)
                 self.rename(self.solve([moved], [f]) or {}, body, [f])
+                self.mark("misplaced", moved, f)
                 self.report(
                     "wrong_point_of_application",
                     f"{moved.name} on {body} acts at the wrong point: at {f.at} in the key, "
@@ -363,6 +399,8 @@ class DiagramComparer:
                 return []
         names = ", ".join(f.name for f in here)
         expected = ", ".join(f.name for f in group)
+        for f in here:
+            self.mark("wrong", f, group[0])
         self.report(
             "different_forces",
             f"the forces on {body} at {here[0].at} ({names}) do not match the key's ({expected}):"

@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, TextIO
 from xml.etree import ElementTree
 
 from ..markup import clean, escape
-from ..results import FileResult
+from ..results import DiagramMark, FileResult
 from .jsondoc import file_document
 
 if TYPE_CHECKING:
@@ -110,7 +110,7 @@ def file_page(r: FileResult, picture: str | None = None, heading: str = "") -> s
     doc = file_document(r)
     no_picture = ""
     if picture is None and r.model is not None:
-        picture, no_picture = _drawn(r.model)
+        picture, no_picture = _drawn(r.model, r.key.marks if r.key is not None else [])
     body = _heading_html(r, heading) + _picture_html(picture, no_picture)
     if r.dof is not None:
         body += _dof_html(doc["dof"])
@@ -125,12 +125,13 @@ def file_page(r: FileResult, picture: str | None = None, heading: str = "") -> s
     return page(r.title or r.path, body)
 
 
-def _drawn(model: Model) -> tuple[str | None, str]:
-    """The file's picture drawn, or None and why it cannot be."""
+def _drawn(model: Model, marks: list[DiagramMark]) -> tuple[str | None, str]:
+    """The file's picture drawn (with ``marks``, what differs from the key), or None and why
+    it cannot be."""
     from ..drawing import DrawError, draw_svg
 
     try:
-        return draw_svg(model), ""
+        return draw_svg(model, differences=marks), ""
     except DrawError as exc:
         return None, str(exc)
 
