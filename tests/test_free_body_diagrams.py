@@ -291,3 +291,66 @@ def test_draw_writes_the_system_picture_on_request(tmp_path):
     assert len(panels(ET.parse(out).getroot())) == 1
     assert CliRunner().invoke(main, ["draw", path, "-o", str(out)]).exit_code == 0
     assert set(panels(ET.parse(out).getroot())) == {"cart", "rod"}
+
+
+def supports_of(root):
+    return [
+        (g.get("data-kind"), tuple(float(v) for v in g.get("data-normal").split(",")))
+        for g in root.iterfind(".//s:g[@class='support']", NS)
+    ]
+
+
+@pytest.mark.parametrize(
+    ("name", "expected"),
+    [
+        ("rolling-disk-icr", [("surface", (0, 1))]),  # the incline under P (x along it)
+        ("rod-pinned", [("pin", None)]),  # the pin at O: the reaction in components
+        ("ladder-icr", [("surface", (1, 0)), ("surface", (0, 1))]),  # the wall and the floor
+        ("block-rough-incline", [("surface", (0, 1))]),
+    ],
+)
+def test_supports_are_drawn_under_the_reactions_from_outside(name, expected):
+    _, root = drawn(PROBLEMS / f"{name}.yaml")
+    found = supports_of(root)
+    assert sorted(k for k, _ in found) == sorted(k for k, _ in expected)
+    for kind, normal in expected:
+        if normal is not None:
+            assert any(k == kind and n == pytest.approx(normal, abs=1e-6) for k, n in found), found
+
+
+def test_a_string_s_pull_is_no_support():
+    _, root = drawn(PROBLEMS / "atwood-massive-pulley.yaml")
+    shown = panels(root)
+    assert supports_of(shown["block1"]) == [] and supports_of(shown["block2"]) == []
+    assert [k for k, _ in supports_of(shown["pulley"])] == ["pin"]  # the axle
+
+
+def test_a_pin_between_two_bodies_is_no_support():
+    _, root = drawn(PROBLEMS / "cart-pendulum.yaml")
+    shown = panels(root)
+    assert supports_of(shown["rod"]) == []  # the pin at P is the cart's, drawn on both
+    assert [k for k, _ in supports_of(shown["cart"])] == ["surface"]  # the track
+
+
+def test_the_coordinates_positive_senses_are_shown():
+    _, root = drawn(PROBLEMS / "rolling-disk-icr.yaml")
+    marks = {
+        m.get("data-coordinate"): m
+        for m in root.iterfind(".//*[@class='coordinate']", NS)
+        if m.get("data-coordinate")
+    }
+    assert set(marks) == {"x", "theta"}
+    assert marks["x"].get("data-direction") == "1,0"  # C moves along +x as x grows
+    assert marks["theta"].get("data-sense") == "clockwise"  # angle: -theta
+    _, rod = drawn(PROBLEMS / "rod-pinned.yaml")
+    (theta,) = rod.iterfind(".//*[@data-coordinate]", NS)
+    assert theta.get("data-sense") == "counter-clockwise"
+
+
+def test_the_incline_angle_is_marked_between_the_weight_and_the_normal():
+    _, root = drawn(PROBLEMS / "block-rough-incline.yaml")
+    (angle,) = root.iterfind(".//s:g[@class='angle']", NS)
+    assert angle.get("data-angle") == "beta"
+    assert "β" in {t.get("data-label") for t in root.iterfind(".//s:text", NS)}
+    _, level = drawn(PROBLEMS / "rod-pinned.yaml")  # the weight along the vertical
+    assert level.find(".//s:g[@class='angle']", NS) is None

@@ -38,10 +38,11 @@ from ..mechanics.model import CoupleModel, Model
 from ..results import DiagramMark
 from .arrows import Arrow, arrows
 from .configuration import configuration
+from .context import angle_svg, coordinate_legend, incline_angle, support_svg, supports
 from .differences import TAGS, mark_arrows
 from .geometry import Canvas, Scene, positions
 from .labels import Text, plain, symbol_of
-from .shapes import ROUND, body_shape, kind_of
+from .shapes import BLOCK, ROUND, body_shape, kind_of, particle_shape
 from .values import _CTX, DrawError, NotDrawable, number, parse_value
 
 __all__ = ["DrawError", "NotDrawable", "draw_png", "draw_svg", "parse_value", "FORMATS"]
@@ -220,8 +221,18 @@ def _draw(
     scale = min(c.scale for c in canvases)  # one scale: the panels' arrows compare
     for c in canvases:
         c.scale = scale
+    owners: dict[int, set[str]] = {}
+    for a in forces:
+        owners.setdefault(id(a.source), set()).add(a.body)
+    internal = {k for k, bodies in owners.items() if len(bodies) > 1}
     groups = [
-        _panel(model, p, View(values, scene, canvas, reach, own), senses, notes if k == 0 else [])
+        _panel(
+            model,
+            p,
+            View(values, scene, canvas, reach, own, internal),
+            senses,
+            notes if k == 0 else [],
+        )
         for k, (p, canvas, own) in enumerate(zip(shown, canvases, owns, strict=True))
     ]
     columns = min(len(groups), COLUMNS)
@@ -248,6 +259,7 @@ class View:
     canvas: Canvas
     reach: float
     own: list[str]  # the points it shows
+    internal: set[int]  # the declarations of the forces between two of the system's bodies
 
 
 def _panel(
@@ -270,6 +282,7 @@ def _panel(
         picture.labels.append(title)
     note_labels(picture, notes, 1 if panel.title else 0)
     drawn = _arrow_segments(panel.arrows, canvas, reach, picture)
+    picture.shapes += _context(model, panel, view, drawn, picture)
     points = [_point_svg(name, canvas(pos[name]), scene.raw[name]) for name in sorted(own)]
     axes = axes_svg(picture, model.dimension)
     couples = [
@@ -319,6 +332,48 @@ def _layers(
             "</g>",
         ]
     )
+
+
+def _context(
+    model: Model,
+    panel: Panel,
+    view: View,
+    drawn: list[tuple[Arrow, tuple[float, float, float, float]]],
+    picture: Picture,
+) -> list[str]:
+    """The supports, the coordinates' senses and an incline's angle (:mod:`.context`),
+    their lines kept clear by the labels placed after them."""
+    canvas, pos = view.canvas, view.scene.pos
+
+    def centre_of(body: str) -> tuple[float, float]:
+        return canvas(pos[model.bodies[body].center])
+
+    out: list[str] = []
+    normals: dict[str, tuple[float, float]] = {}
+
+    def under(body: str) -> float:  # a block's surface is under the block, not at its centre
+        block = model.bodies[body].is_particle and particle_shape(model, body) == "block"
+        return BLOCK / 2 if block else 0.0
+
+    found = supports([a for a, _ in drawn], [s for _, s in drawn], view.internal, centre_of, under)
+    for kind, body, at, normal in found:
+        out.append(support_svg(kind, at, normal))
+        tx, ty = -normal[1], normal[0]
+        picture.segments.append(
+            (at[0] - 35 * tx, at[1] - 35 * ty, at[0] + 35 * tx, at[1] + 35 * ty)
+        )
+        if kind == "surface":
+            normals.setdefault(body, normal)
+    legend, names = coordinate_legend(model, panel.bodies, view.values, picture.width)
+    out += legend
+    for q, x, y in names:
+        picture.labels.append(Label(symbol_of(q), x, y, f"coordinate {q}", "coordinate"))
+    for a, normal, name in incline_angle(model, [a for a, _ in drawn], normals):
+        marked = angle_svg(centre_of(a.body), (a.direction[0], -a.direction[1]), normal, name)
+        if marked is not None:
+            out.append(marked[0])
+            place(picture, symbol_of(name), marked[1], f"angle {name}")
+    return out
 
 
 def _points_of(model: Model, panel: Panel) -> list[str]:

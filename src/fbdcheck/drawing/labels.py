@@ -67,13 +67,13 @@ def plain(text: str) -> Text:
 
 def symbol_of(name: str) -> Text:
     """A name as a teacher writes it: ``theta`` θ, ``T1`` T₁, ``Ox`` O with subscript x,
-    ``F_AB`` F with subscript AB."""
+    ``NA`` N with subscript A, ``F_AB`` F with subscript AB."""
     base, sub = name, ""
     if "_" in name.strip("_"):
         base, sub = name.split("_", 1)
     elif m := re.fullmatch(r"([A-Za-z]+?)(\d+)", name):
         base, sub = m[1], m[2]
-    elif re.fullmatch(r"[A-Z][a-z]", name):
+    elif re.fullmatch(r"[A-Z][a-zA-Z]", name):  # Ox, NA: a force named by its point
         base, sub = name[0], name[1]
     base = LETTERS.get(base, base)
     sub = LETTERS.get(sub, sub)

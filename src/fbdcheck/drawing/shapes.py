@@ -49,6 +49,11 @@ def kind_of(inertia: sympy.Expr, mass: sympy.Expr) -> tuple[str, sympy.Expr] | N
     return (kind, base) if kind else None
 
 
+def particle_shape(model: Model, name: str) -> str:
+    """How a particle is drawn: a ``dot`` (a bead, a ball, a truss's joint) or a ``block``."""
+    return "dot" if SMALL.search(name) or name in model.points else "block"
+
+
 def body_shape(
     model: Model, name: str, values: dict, canvas: Canvas, scene: Scene, own: list[str]
 ) -> str:
@@ -58,7 +63,7 @@ def body_shape(
     tag = f'class="body" data-body="{escape(name)}"'
     if body.is_particle:
         x, y = canvas(center)
-        if SMALL.search(name) or name in model.points:  # a bead, or a truss's joint
+        if particle_shape(model, name) == "dot":
             return f'<circle {tag} data-shape="dot" cx="{x}" cy="{y}" r="6"/>'
         h = BLOCK / 2
         return (
