@@ -23,6 +23,6 @@ equations:
   - -L*(cos(theta1)*X + sin(theta1)*Y) - m*g*L/2*sin(theta1) = m*L^2/3*theta1''
   - X = m*(L*(cos(theta1)*theta1'' - sin(theta1)*theta1'^2) + L/2*(cos(theta2)*theta2'' - sin(theta2)*theta2'^2))
   - Y - m*g = m*(L*(sin(theta1)*theta1'' + cos(theta1)*theta1'^2) + L/2*(sin(theta2)*theta2'' + cos(theta2)*theta2'^2))
-  # rod 2 about the joint J (which accelerates): EQ 9
+  # rod 2 about the joint J (which accelerates): sum M_J = I_C*alpha + m*r_JC x a_C
   - -m*g*L/2*sin(theta2) = m*L^2/3*theta2'' + m*L^2/2*(cos(theta2 - theta1)*theta1'' + sin(theta2 - theta1)*theta1'^2)
 lint: {disable: [no-answers]}   # its accelerations have no short closed form to ask for

@@ -19,7 +19,7 @@ equations:
   - m*L^2/3*theta'' = m*g*L/2*sin(theta)
   - Nr - m*g*cos(theta) = -m*L/2*theta'^2
   - Nt + m*g*sin(theta) = m*L/2*theta''
-  # T + V = const from rest upright (EQ 14, EQ 11)
+  # T + V = const from rest upright (T = ½m v_C² + ½I_C ω², V = m g h)
   - m*L^2/6*theta'^2 + m*g*L/2*cos(theta) = m*g*L/2
 answers:
   theta'': 3*g/(2*L)*sin(theta)

@@ -18,6 +18,6 @@ moments: {ladder: ICR}       # where the normals at A and B meet: (L*cos(theta),
 equations:
   - NB = m*L/2*(-sin(theta)*theta'' - cos(theta)*theta'^2)
   - NA - m*g = m*L/2*(cos(theta)*theta'' - sin(theta)*theta'^2)
-  - m*g*L/2*cos(theta) = -m*L^2/3*theta''     # EQ 8 holds: |r_ICR,C| = L/2 stays constant
+  - m*g*L/2*cos(theta) = -m*L^2/3*theta''     # sum M_ICR = I_ICR*alpha holds: |r_ICR,C| = L/2 stays constant
 answers:
   theta'': -3*g*cos(theta)/(2*L)

@@ -17,7 +17,7 @@ constraints:
   - x = R*theta
 initial: {theta: 0, "theta'": 0}
 equations:
-  # T + V = const (EQ 14, EQ 11): friction at a rolling contact does no work
+  # T + V = const (T = ½m v_C² + ½I_C ω², V = m g h): friction at a rolling contact does no work
   - 1/2*m*x'^2 + 1/2*(m*R^2/2)*theta'^2 - m*g*sin(beta)*x = 0
   - N = m*g*cos(beta)
   - m*x'' = m*g*sin(beta) - F

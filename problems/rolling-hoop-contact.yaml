@@ -18,7 +18,7 @@ moments: {hoop: P}
 equations:
   - m*x'' = m*g*sin(beta) - F
   - N = m*g*cos(beta)
-  - 2*m*R^2*theta'' = m*g*R*sin(beta)      # I_P = I_C + m*R^2 (EQ 8 holds here)
+  - 2*m*R^2*theta'' = m*g*R*sin(beta)      # I_P = I_C + m*R^2 (sum M_P = I_P*alpha holds here)
 answers:
   x'': g*sin(beta)/2
   F: m*g*sin(beta)/2

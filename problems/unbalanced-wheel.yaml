@@ -1,7 +1,7 @@
 # yaml-language-server: $schema=../src/fbdcheck/fbd.schema.json
 title: Unbalanced wheel rolling without slipping (moments about the contact point)
 # Geometric centre O at (R*theta, R); the mass centre C sits a distance e from O.
-# EQ 8 (sum of moments about the contact point = I_P*alpha) fails here: it misses m*R*e*sin(theta)*theta'^2.
+# sum of moments about the contact point = I_P*alpha fails here: it misses m*R*e*sin(theta)*theta'^2.
 given: {m: kg, R: m, e: m, J: kg*m^2, g: m/s^2}
 coordinates: {theta: rad}
 points:
@@ -19,6 +19,6 @@ moments: {wheel: P}
 equations:
   - F = m*(R*theta'' + e*cos(theta)*theta'' - e*sin(theta)*theta'^2)
   - N - m*g = -m*e*(sin(theta)*theta'' + cos(theta)*theta'^2)
-  # about P by EQ 9: the weight's moment = I_C*alpha + m*r_PC x a_C
+  # about P by sum M_P = I_C*alpha + m*r_PC x a_C, which holds about any point
   - m*g*e*sin(theta) = (J + m*(R^2 + e^2 + 2*R*e*cos(theta)))*theta'' - m*R*e*sin(theta)*theta'^2
 lint: {disable: [no-answers]}   # its accelerations have no short closed form to ask for

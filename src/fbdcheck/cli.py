@@ -505,7 +505,7 @@ def lint(
 
 
 @main.command()
-@click.argument("kind", type=click.Choice(KINDS))
+@click.argument("kind", type=click.Choice(KINDS), metavar="KIND")
 @click.argument("file", type=click.Path(dir_okay=False))
 @click.option(
     "--solved", is_flag=True, help="Write the instructor's key: the equations and answers too."
@@ -515,6 +515,8 @@ def new(kind: str, file: str, solved: bool, force: bool) -> None:
     """Write a starter problem of KIND to FILE: the scene (bodies, points, forces) with
     comments saying what to write under equations:, or with --solved a complete,
     checked key to edit.
+
+    KIND is one of: particle, rolling-body, pendulum, two-bodies, beam, truss, impact.
 
     Its first line points the editor's YAML language server at fbd.schema.json, written
     beside FILE (when not there yet), so mistakes are underlined as you type.

@@ -140,8 +140,13 @@ def tokenize(text: str) -> list[_Token]:
         if m is None:
             ch = text[pos]
             hint = ""
-            if ch == "[":
+            after = tokens[-1] if tokens else None
+            if ch == "[" and after is not None and after.text in FUNCTIONS:
+                hint = f"; write {after.text}(...): a function's argument goes in parentheses"
+            elif ch == "[":
                 hint = " (subscripts are not allowed; write x_1 or x1)"
+            elif ch == '"' and after is not None and after.kind == "name":
+                hint = f"; write {after.written}'' (two single quotes: the second derivative)"
             elif ch == ".":
                 hint = " (attributes are not allowed)"
             elif ch in _COMBINING and tokens and tokens[-1].kind == "name":

@@ -25,7 +25,7 @@ _DYNAMICS = """\
 #   Write x'' for a second derivative, theta' for a first, * for every product.
 # `fbdcheck FILE` says how many independent equations you need, and checks each.
 equations:
-#  - m*x'' = ...
+#  - ... = ...
 """
 
 _STATICS = """\
@@ -34,7 +34,7 @@ _STATICS = """\
 #   sum M = 0 about the point named in moments:. Write * for every product.
 # `fbdcheck FILE` says how many independent equations you need, and checks each.
 equations:
-#  - Ax = 0
+#  - ... = 0
 """
 
 _IMPACT = """\
@@ -43,7 +43,7 @@ _IMPACT = """\
 #   before plus impulses = after; only impulses act (no weights).
 # `fbdcheck FILE` says how many independent equations you need, and checks each.
 equations:
-#  - mb*v0 = ...
+#  - ... = ...
 """
 
 _ANSWERS = """\

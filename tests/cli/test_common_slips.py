@@ -84,12 +84,53 @@ SLIPS = [
         "write them as 2 items, - N = m*g*cos(beta), - m*g*cos(beta) = m*g*cos(beta)",
     ),
     (
+        "a Greek name declared twice",
+        "beta: rad,",
+        "beta: rad, \u03b2: rad,",
+        "\u03b2: rad",
+        "\u03b2",
+        "'\u03b2' and 'beta' are the same name, beta",
+    ),
+    ("x\" for x''", "m*x'' = m*g", 'm*x" = m*g', '"', '"', "write x'' (two single quotes"),
+    (
+        "brackets for a function's argument",
+        "N = m*g*cos(beta)",
+        "N = m*g*cos[beta]",
+        "[",
+        "[",
+        "write cos(...): a function's argument goes in parentheses",
+    ),
+    (
+        "a colon for =",
+        "  - N = m*g*cos(beta)",
+        "  - N: m*g*cos(beta)",
+        "N: m",
+        "N",
+        "write - N = m*g*cos(beta) (a colon after a name",
+    ),
+    (
+        "on: for body:",
+        "normal:   {body: block",
+        "normal:   {on: block",
+        "on:",
+        "on",
+        "unknown key 'on' in force 'normal'; did you mean 'body'?",
+    ),
+    (
+        "a misspelt key, reported once",
+        "vector: [0, N]",
+        "vectr: [0, N]",
+        "vectr",
+        "vectr",
+        "unknown key 'vectr' in force 'normal'; did you mean 'vector'?",
+    ),
+    (
         "a body without mass:",
         "block: {mass: m, center: C}",
         "block: {center: C}",
         "block: {center",
         "block",
-        "body 'block' has no mass:",
+        "body 'block' has no mass: write block: {mass: m, center: C, ...}",
     ),
 ]
 
@@ -118,8 +159,10 @@ def test_a_slip_is_located_and_says_what_to_write(tmp_path, old, new, around, at
     located = [ln for ln in result.output.splitlines() if f"hw.yaml:{line}:{column}: " in ln]
     assert located, result.output
     assert said in located[0]
-    # once, not again at everything that names it (an equation's row may repeat it)
+    # once, not again at everything that names it (an equation's row may repeat it), and
+    # nothing else located: the one slip is the one error
     assert sum(said in ln for ln in result.output.splitlines() if "hw.yaml:" in ln) == 1
+    assert len([ln for ln in result.output.splitlines() if "hw.yaml:" in ln]) == 1, result.output
 
 
 def test_a_greek_letter_declares_the_same_name_as_its_spelling(tmp_path):

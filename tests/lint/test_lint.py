@@ -283,3 +283,15 @@ def test_pre_commit_hooks_name_the_two_commands():
 def test_the_shipped_problem_set_lints_clean():
     result = run("lint", PROBLEMS, "--strict")
     assert result.exit_code == 0, result.output
+
+
+def test_lint_text_is_wrapped_to_the_width_when_piped(tmp_path, monkeypatch):
+    """Issue 19: piped lint text had lines of up to 555 characters."""
+    monkeypatch.delenv("COLUMNS", raising=False)
+    path = tmp_path / "p.yaml"
+    path.write_text(CLEAN.replace("N = m*g*cos(beta)", "N = m*g*sin(beta)"))
+    output = run("lint", path, "--format", "text").output
+    lines = output.splitlines()
+    assert "wrong" in output and len(lines) > 3
+    assert all(len(line) <= 80 and line == line.rstrip() for line in lines), lines
+    assert "\x1b[" not in output  # no colour into a pipe

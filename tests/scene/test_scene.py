@@ -45,14 +45,14 @@ def test_every_problem_is_reported_at_once():
     msgs = errors(text)
     assert any("did you mean 'P'" in m for m in msgs)
     assert any("unknown key 'centre'" in m and "did you mean 'center'" in m for m in msgs)
-    assert any("has no center" in m for m in msgs)
+    assert not any("has no center" in m for m in msgs)  # the slip once: centre read as center
     assert any("3 components" in m for m in msgs)
 
 
 def test_norway_problem_words_stay_text():
     msgs = errors(GOOD.replace("w: {body: b,", "w: {on: b,"))
-    assert any("unknown key 'on'" in m for m in msgs)
-    assert any("needs body: B" in m for m in msgs)
+    assert any("unknown key 'on'" in m and "did you mean 'body'" in m for m in msgs)
+    assert not any("needs body: B" in m for m in msgs)  # on: read as body:, reported once
     msgs = errors(GOOD.replace("body: b,", "body: no,"))
     assert any("'no' is not a declared body" in m and "boolean" in m for m in msgs)
 
@@ -124,7 +124,8 @@ def test_a_body_with_an_error_is_reported_once_not_at_every_force_that_names_it(
     )
     with pytest.raises(InputInvalid) as caught:
         build_scene(parse_yaml(text))
-    assert [(e.line, e.message) for e in caught.value.errors] == [(5, "body 'b' has no mass:")]
+    ((line, message),) = [(e.line, e.message) for e in caught.value.errors]
+    assert line == 5 and message.startswith("body 'b' has no mass: write b: {mass: m, center: C")
     with pytest.raises(InputInvalid) as other:
         build_scene(parse_yaml(text.replace("{body: b,", "{body: c,", 1)))
     assert any("'c' is not a declared body" in e.message for e in other.value.errors)

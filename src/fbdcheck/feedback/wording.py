@@ -240,8 +240,8 @@ def parallel_axis(m: Mistake, eq: ReferenceEquation, where: str) -> str:
 
 @diagnosis(
     "missing_transport_term",
-    hint="ΣM = I·α does not hold about {point}, which is neither the centre of mass nor the "
-    "instantaneous centre: what does the acceleration of the centre of mass add?",
+    hint="ΣM = I·α does not hold about {point} here: what does the acceleration of the centre "
+    "of mass add to the moment equation?",
 )
 def missing_transport_term(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """Moments about a point that is neither the centre of mass nor a valid
@@ -262,10 +262,9 @@ def missing_transport_term(m: Mistake, eq: ReferenceEquation, where: str) -> str
             "moments about any point)"
         )
     return (
-        f"{q} is neither the centre of mass nor the instantaneous centre, so the "
-        f"moment equation needs the term m·r_{q}C × a_C = {right(m)} (ΣM_Q = I_C·α + m·r_QC × "
-        "a_C holds about every point Q; the last term vanishes only about the centre of mass "
-        "or a valid instantaneous centre)"
+        f"about {q} the moment equation needs the term m·r_{q}C × a_C = {right(m)} (ΣM_Q = "
+        "I_C·α + m·r_QC × a_C holds about every point Q; the last term vanishes only about "
+        "the centre of mass or a point whose acceleration points at it)"
     )
 
 

@@ -1,6 +1,6 @@
 """How lint findings are written: for people, for tools, for CI (one registry).
 
-- ``text``: grouped by file (rich; colour only on a terminal);
+- ``text``: grouped by file, wrapped to the width (colour only on a terminal);
 - ``parsable``: ``file:line:col: [level] message (check-id)``, one per line;
 - ``github``: workflow commands (``::error file=…,line=…,col=…,title=…::…``), which
   GitHub Actions shows as annotations on the lines;
@@ -111,26 +111,24 @@ def as_json(files: list[FileFindings], out: TextIO) -> None:
 
 def text(files: list[FileFindings], out: TextIO) -> None:
     """grouped by file, for people"""
-    from rich.console import Console
-    from rich.markup import escape
+    from ..report.terminal import Terminal
 
-    console = Console(file=out, highlight=False)
+    terminal = Terminal(out)
     errors = warnings = 0
     for ff in files:
         if not ff.findings:
             continue
-        console.print(f"[bold]{escape(ff.path)}[/bold]")
+        terminal.line((ff.path, "bold"))
         for f in ff.findings:
-            style = "red" if f.level == "error" else "yellow"
-            console.print(
-                f"  {f.line}:{f.column}  [{style}]{f.level}[/{style}]  {escape(f.message)}"
-                f"  [dim]({f.check})[/dim]",
-                soft_wrap=True,
+            where = f"{f.line}:{f.column}"
+            level = (f.level, "red" if f.level == "error" else "yellow")
+            terminal.line(
+                where, "  ", level, f"  {f.message}  ({f.check})", indent=2, hang=len(where) + 2
             )
             errors += f.level == "error"
             warnings += f.level != "error"
     clean = sum(not ff.findings for ff in files)
-    console.print(f"{len(files)} files: {errors} errors, {warnings} warnings; {clean} files clean")
+    terminal.line(f"{len(files)} files: {errors} errors, {warnings} warnings; {clean} files clean")
 
 
 FORMATS: dict[str, Callable[[list[FileFindings], TextIO], None]] = {

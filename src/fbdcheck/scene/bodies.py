@@ -34,7 +34,12 @@ def read_bodies(r: SceneReader, section: Section, root: Mapping, scene: Scene) -
         mass = r.scalar(spec.get("mass"), "mass")
         center = r.scalar(spec.get("center"), "center")
         if mass is None and spec.get("mass") is None:
-            r.error(key, f"body {quote(key.text)} has no mass:")
+            r.error(
+                key,
+                f"body {quote(key.text)} has no mass: write {key.text}: {{mass: m, center: C, "
+                "...} with m declared under given: (a scene with coordinates is dynamics: "
+                "every body has a mass)",
+            )
         if center is None and spec.get("center") is None:
             r.error(key, f"body {quote(key.text)} has no center: (the point at its centre of mass)")
         unplaced = at_rest and center is not None and not center.text  # complete_bodies

@@ -60,9 +60,11 @@ def read_coordinates(r: SceneReader, section: Section, root: Mapping, scene: Sce
     """``coordinates: {x: m}``, or a plain list of names (units unstated)."""
     node = root.get(section.name)
     if isinstance(node, Sequence):
+        seen: dict[str, str] = {}
         for item in node.items:
             s = r.scalar(item, "a coordinate")
-            if s is not None and r.name(s, section.item):
+            written = s.text if s is not None else ""
+            if s is not None and r.name(s, section.item) and r.spelt_once(s, written, seen):
                 scene.coordinates[s.text] = Coordinate(s, None)
         return
     for key, value in r.named(node, section.name, section.item):

@@ -22,19 +22,27 @@ from typing import TypeVar
 from ..load import BOOLEAN_WORDS, Mapping, Node, Scalar, Sequence, SourceError, cut, quote
 from ..names import normalize_name
 
+SYNONYMS = {"on": "body", "point": "at", "where": "at", "force": "vector", "components": "vector"}
+"""Words a newcomer writes for a key that is spelt otherwise (no spelling hint finds them)."""
 MAX_HINT_NAME = 100  # longer words get no "did you mean" (difflib is quadratic in length)
 T = TypeVar("T")
 
 
-def did_you_mean(word: str, choices: list[str] | tuple[str, ...]) -> str:
-    """``"; did you mean 'P'?"`` when a close match exists, else ``""``."""
+def closest(word: str, choices: list[str] | tuple[str, ...]) -> str | None:
+    """The choice ``word`` is probably a misspelling of, if any."""
     from difflib import get_close_matches
 
     if len(word) > MAX_HINT_NAME:
-        return ""
+        return None
     names = [c for c in choices if len(c) <= MAX_HINT_NAME]
     close = get_close_matches(word, names, n=1, cutoff=0.5)
-    return f"; did you mean {quote(close[0])}?" if close else ""
+    return close[0] if close else None
+
+
+def did_you_mean(word: str, choices: list[str] | tuple[str, ...]) -> str:
+    """``"; did you mean 'P'?"`` when a close match exists, else ``""``."""
+    meant = closest(word, choices)
+    return f"; did you mean {quote(meant)}?" if meant is not None else ""
 
 
 def listing(names: list[str], most: int = 10) -> str:
@@ -146,18 +154,34 @@ class NodeReader:
         self.error(node, f"{what} must be a single value, not a {type(node).__name__.lower()}")
         return None
 
-    def keys(self, mapping: Mapping, allowed: tuple[str, ...], what: str) -> None:
-        """Each key of ``mapping`` one of ``allowed``; an unknown one gets a hint."""
+    def keys(
+        self, mapping: Mapping, allowed: tuple[str, ...], what: str, read_as_meant: bool = True
+    ) -> None:
+        """Each key of ``mapping`` one of ``allowed``; an unknown one gets a hint. A key that
+        is probably a misspelling of an allowed key the mapping lacks (``vectr:``, ``on:``
+        for ``body:``) is then read as that key (unless not ``read_as_meant``: a misspelt
+        section stays out, as graders count it), so it is reported once, not again as a
+        key missing; the part it is in still has its error."""
+        present = {key.text for key, _ in mapping.entries}
         for key, _ in mapping.entries:
             if key.text not in allowed:
-                hint = did_you_mean(key.text, allowed)
-                if key.text.lower() in BOOLEAN_WORDS and not hint:
-                    hint = (
-                        " (note: YAML 1.1 reads this word as a boolean; fbdcheck keeps it as text)"
-                    )
-                if not hint:
-                    hint = f"; expected one of: {', '.join(allowed)}"
+                hint, meant = self._hint(key.text, allowed)
                 self.error(key, f"unknown key {quote(key.text)} in {what}{hint}")
+                if read_as_meant and meant is not None and meant not in present:
+                    key.text = meant
+                    present.add(meant)
+
+    @staticmethod
+    def _hint(word: str, allowed: tuple[str, ...]) -> tuple[str, str | None]:
+        """What an unknown key probably meant: the hint, and the key (None if no guess)."""
+        meant = closest(word, allowed)
+        if meant is None and SYNONYMS.get(word.lower()) in allowed:
+            meant = SYNONYMS[word.lower()]
+        if meant is not None:
+            return f"; did you mean {quote(meant)}?", meant
+        if word.lower() in BOOLEAN_WORDS:
+            return " (note: YAML 1.1 reads this word as a boolean; fbdcheck keeps it as text)", None
+        return f"; expected one of: {', '.join(allowed)}", None
 
     def name(self, key: Scalar, what: str) -> bool:
         """Whether ``key`` is a plain name (letters, digits, _; not starting with a digit).
@@ -183,13 +207,28 @@ class NodeReader:
     ) -> Iterator[tuple[Scalar, Node]]:
         """The ``name: value`` entries of section ``what`` whose name is plain and not
         ``reserved`` (a reserved name is reported with its message)."""
+        seen: dict[str, str] = {}
         for key, value in self.entries(node, what):
-            if not self.name(key, item):
+            written = key.text
+            if not self.name(key, item) or not self.spelt_once(key, written, seen):
                 continue
             if reserved and key.text in reserved:
                 self.error(key, reserved[key.text])
                 continue
             yield key, value
+
+    def spelt_once(self, key: Scalar, written: str, seen: dict[str, str]) -> bool:
+        """Whether ``key`` (as ``written``) is the first of its section to spell its name:
+        ``β`` after ``beta`` is the same name twice, an error (YAML sees two keys)."""
+        first = seen.setdefault(key.text, written)
+        if first == written:
+            return True
+        self.error(
+            key,
+            f"{quote(written)} and {quote(first)} are the same name, {key.text} (a Greek "
+            "letter is the name it spells): declare it once",
+        )
+        return False
 
     def named_specs(
         self,

@@ -169,7 +169,7 @@ def read_sections(r: SceneReader, root: Mapping) -> Scene:
     in table order."""
     scene = Scene()
     mark = len(r.errors)
-    r.keys(root, TOP_LEVEL_KEYS, "the problem")
+    r.keys(root, TOP_LEVEL_KEYS, "the problem", read_as_meant=False)  # a section left out
     r.dropped += r.errors[mark:]  # a misspelt section (answer:) is a part left out
     del r.errors[mark:]
     for section in SECTIONS.values():

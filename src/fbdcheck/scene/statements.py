@@ -47,6 +47,15 @@ def read_texts(r: SceneReader, section: Section, root: Mapping, scene: Scene) ->
     if section.name == "equations":  # each equation is a part: one bad one costs that one
         items = r.parts(items, target)
     for item in items:
+        if isinstance(item, Mapping) and len(item.entries) == 1:  # - N: m*g, a colon for =
+            ((key, value),) = item.entries
+            wrote = f"{key.text} = {value.text}" if isinstance(value, Scalar) else "lhs = rhs"
+            r.error(
+                item,
+                f"{section.item} must be a single value, not a mapping: write - {wrote} "
+                "(a colon after a name makes YAML read a key and a value)",
+            )
+            continue
         s = r.scalar(item, section.item)
         if s is not None:
             target.append(s)
