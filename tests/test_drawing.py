@@ -2,8 +2,6 @@
 
 import math
 import re
-import shutil
-import subprocess
 from html.parser import HTMLParser
 from pathlib import Path
 from xml.etree import ElementTree as ET
@@ -16,6 +14,7 @@ from fbdcheck.cli import main
 from fbdcheck.derivation import derive_file
 from fbdcheck.drawing import FONT, HEIGHT, crosses, draw_svg
 from tests.support import PROBLEMS, problem_text
+from tests.support.browser import screenshot as browser_screenshot
 
 NS = {"s": "http://www.w3.org/2000/svg"}
 
@@ -219,37 +218,16 @@ def test_the_html_report_is_self_contained_with_picture_and_mathml(tmp_path):
     assert "<mover" in text  # theta'' typeset with dots
 
 
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-
-
 def screenshot(page: Path, tmp_path: Path) -> tuple[Image.Image, str]:
     shot = tmp_path / "shot.png"
-    run = subprocess.run(
-        [
-            CHROMIUM,
-            "--headless=new",
-            "--no-sandbox",
-            "--disable-gpu",
-            "--hide-scrollbars",
-            "--window-size=1000,1400",
-            "--enable-logging=stderr",
-            "--log-level=0",
-            f"--screenshot={shot}",
-            page.as_uri(),
-        ],
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
-    assert shot.exists(), run.stderr[-2000:]
-    return Image.open(shot).convert("L"), run.stderr
+    log = browser_screenshot(page, shot)
+    return Image.open(shot).convert("L"), log
 
 
 def console_errors(log: str) -> list[str]:
     return [line for line in log.splitlines() if "CONSOLE" in line or "Uncaught" in line]
 
 
-@pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (.ci/run installs it)")
 def test_the_report_renders_in_a_headless_browser(tmp_path):
     out = html_report(tmp_path)
     image, log = screenshot(out, tmp_path)
