@@ -354,3 +354,50 @@ def test_the_incline_angle_is_marked_between_the_weight_and_the_normal():
     assert "β" in {t.get("data-label") for t in root.iterfind(".//s:text", NS)}
     _, level = drawn(PROBLEMS / "rod-pinned.yaml")  # the weight along the vertical
     assert level.find(".//s:g[@class='angle']", NS) is None
+
+
+@pytest.mark.parametrize(
+    ("look", "shape"),
+    [
+        ("{shape: sphere, size: r}", "sphere"),
+        ("{shape: ring}", "ring"),  # the size from the inertia (r)
+        ("{shape: block}", "block"),
+        ("{shape: rod}", "rod"),
+    ],
+)
+def test_a_body_s_draw_key_states_its_shape(tmp_path, look, shape):
+    """Issue 18: `draw: {shape, size}` per body; the inertia says a disk (½·m·r²)."""
+    path = tmp_path / "ball.yaml"
+    text = SPHERE.replace("2/5*m*r^2", "1/2*m*r^2")
+    path.write_text(text.replace("angle: -theta}", f"angle: -theta, draw: {look}}}"))
+    _, root = drawn(path)
+    assert root.find(".//*[@class='body']", NS).get("data-shape") == shape
+    assert check_ok(path)  # drawing hints change nothing in the physics
+
+
+def test_a_stated_size_is_the_radius_drawn(tmp_path):
+    path = tmp_path / "ball.yaml"
+    path.write_text(SPHERE.replace("angle: -theta}", "angle: -theta, draw: {size: 2*r}}"))
+    _, root = drawn(path)
+    circle = root.find(".//*[@class='body']/s:circle", NS)
+    centre = root.find(".//s:circle[@data-point='C']", NS)
+    contact = root.find(".//s:circle[@data-point='P']", NS)
+    gap = math.dist(
+        (float(centre.get("cx")), float(centre.get("cy"))),
+        (float(contact.get("cx")), float(contact.get("cy"))),
+    )
+    assert float(circle.get("r")) == pytest.approx(2 * gap, abs=0.05)
+
+
+def test_an_unknown_shape_is_a_located_error(tmp_path):
+    path = tmp_path / "ball.yaml"
+    path.write_text(SPHERE.replace("angle: -theta}", "angle: -theta, draw: {shape: sphear}}"))
+    result = CliRunner().invoke(main, ["check", str(path)])
+    assert result.exit_code == 2
+    line = SPHERE.splitlines().index(next(ln for ln in SPHERE.splitlines() if "ball:" in ln)) + 1
+    assert f"ball.yaml:{line}:" in result.output
+    assert "'sphear' is not a shape the picture draws; did you mean 'sphere'?" in result.output
+
+
+def check_ok(path) -> bool:
+    return CliRunner().invoke(main, ["check", str(path)]).exit_code == 0

@@ -41,6 +41,7 @@ from .scene import (
 )
 from .scene.impact import MOTION_KEYS, RESTITUTION_KEYS
 from .scene.meta import FEEDBACK_LEVELS
+from .scene.objects import LOOK_KEYS, SHAPES
 
 SCHEMA_FILE = "fbd.schema.json"
 SCHEMA_ID = "https://fbdcheck.example.org/fbd.schema.json"
@@ -198,6 +199,11 @@ def bodies_schema() -> dict:
             "frame": documented(NAME, "bodies/frame"),
             "about": documented(NAME, "bodies/about"),
             "particle": documented({"type": "boolean"}, "bodies/particle"),
+            "draw": keyed(
+                LOOK_KEYS,
+                {"shape": {"enum": list(SHAPES)}, "size": EXPR},
+                doc="bodies/draw",
+            ),
         },
     )  # mass and center are required with coordinates: (structure), not in statics
     return named(body, "bodies")

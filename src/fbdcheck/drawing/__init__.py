@@ -42,7 +42,7 @@ from .context import angle_svg, coordinate_legend, incline_angle, support_svg, s
 from .differences import TAGS, mark_arrows
 from .geometry import Canvas, Scene, positions
 from .labels import Text, plain, symbol_of
-from .shapes import BLOCK, ROUND, body_shape, kind_of, particle_shape
+from .shapes import BLOCK, body_shape, particle_shape, round_of
 from .values import _CTX, DrawError, NotDrawable, number, parse_value
 
 __all__ = ["DrawError", "NotDrawable", "draw_png", "draw_svg", "parse_value", "FORMATS"]
@@ -416,8 +416,8 @@ def _fitted_canvas(
         body = model.bodies[name]
         c = pos[body.center]
         r = max((math.dist(c, pos[a.at]) for a in panel.arrows if a.body == name), default=0.0)
-        found = kind_of(body.inertia, body.mass) if body.inertia is not None else None
-        if found is not None and found[0] in ROUND:
+        found = round_of(body)
+        if found is not None:
             try:
                 r = max(r, scene.scaled(number(found[1], values)))
             except NotDrawable:

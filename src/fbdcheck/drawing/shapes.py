@@ -61,33 +61,65 @@ def body_shape(
     body = model.bodies[name]
     center = scene.pos[body.center]
     tag = f'class="body" data-body="{escape(name)}"'
-    if body.is_particle:
+    shape = stated_shape(body)
+    if shape in ("block", "dot") or (shape is None and body.is_particle):
         x, y = canvas(center)
-        if particle_shape(model, name) == "dot":
+        if (shape or particle_shape(model, name)) == "dot":
             return f'<circle {tag} data-shape="dot" cx="{x}" cy="{y}" r="6"/>'
-        h = BLOCK / 2
+        h = round(stated_size(body, values, canvas, scene, BLOCK), 2) / 2
         return (
-            f'<rect {tag} data-shape="block" x="{x - h}" y="{y - h}" width="{BLOCK}" '
-            f'height="{BLOCK}"/>'
+            f'<rect {tag} data-shape="block" x="{x - h}" y="{y - h}" width="{2 * h}" '
+            f'height="{2 * h}"/>'
         )
-    round_shape = _round(model, body, values, canvas, scene, tag)
+    round_shape = None if shape == "rod" else _round(model, body, values, canvas, scene, tag)
     if round_shape is not None:
         return round_shape
     return _from_points(tag, center, [scene.pos[p] for p in own], canvas)
 
 
+def round_of(
+    body: BodyModel, from_inertia: tuple[str, sympy.Expr] | None = None
+) -> tuple[str, sympy.Expr] | None:
+    """A round body's kind and radius: what its ``draw:`` states, else what its inertia
+    says (planar: I_C; in 3D the caller's ``from_inertia``); None for other bodies."""
+    found = from_inertia
+    if found is None and body.inertia is not None:
+        found = kind_of(body.inertia, body.mass)
+    shape, size = body.look if body.look is not None else (None, None)
+    if shape is not None and shape not in ROUND:
+        return None
+    kind = shape or (found[0] if found else None)
+    radius = size if size is not None else (found[1] if found else None)
+    if kind not in ROUND or radius is None:
+        return None
+    return kind, radius
+
+
+def stated_shape(body: BodyModel) -> str | None:
+    """The shape the body's ``draw:`` states, if any."""
+    return body.look[0] if body.look is not None else None
+
+
+def stated_size(body: BodyModel, values: dict, canvas: Canvas, scene: Scene, default: float):
+    """The body's ``draw: {size}`` in pixels, else ``default``."""
+    size = body.look[1] if body.look is not None else None
+    if size is None:
+        return default
+    try:
+        return scene.scaled(number(size, values)) * canvas.scale
+    except NotDrawable:
+        return default
+
+
 def _round(
     model: Model, body: BodyModel, values: dict, canvas: Canvas, scene: Scene, tag: str
 ) -> str | None:
-    """A disk, ring or sphere of the radius its inertia gives; None for other bodies."""
-    axis = 2
-    if body.inertia_tensor is not None:
-        spatial = _kind_3d(body)
-        found = spatial[:2] if spatial else None
-        axis = spatial[2] if spatial else axis
-    else:
-        found = kind_of(body.inertia, body.mass) if body.inertia is not None else None
-    if found is None or found[0] not in ROUND:
+    """A disk, ring or sphere of the radius its inertia gives, or its ``draw:`` states;
+    None for other bodies."""
+    spatial = _kind_3d(body) if body.inertia_tensor is not None else None
+    axis = spatial[2] if spatial else 2
+    found = round_of(body, spatial[:2] if spatial else None)
+    if found is None:
         return None
     kind, radius = found
     try:

@@ -77,6 +77,7 @@ class BodyModel:
     rotation: sympy.Matrix | None = None  # 3D: body-frame components -> N components
     frame: str | None = None  # 3D: the body-fixed frame
     inertia_tensor: sympy.Matrix | None = None  # 3D: I_C in the body frame's components
+    look: tuple[str | None, sympy.Expr | None] | None = None  # draw: its shape and size
 
     @property
     def is_particle(self) -> bool:
@@ -150,6 +151,14 @@ class Model:
     restitution: list[RestitutionModel] = field(default_factory=list)
     gravity: Vector | None = None  # the gravity vector (each weight is mass × it)
     finite_forces: list[ForceModel] = field(default_factory=list)  # impact: not impulses
+
+
+def with_look(body: BodyModel, b: Body, expr) -> BodyModel:
+    """``body`` with its ``draw: {shape, size}`` (the size an expression, by ``expr``)."""
+    if b.look is not None:
+        size = expr(b.look.size) if b.look.size is not None else None
+        body.look = (b.look.shape.text if b.look.shape is not None else None), size
+    return body
 
 
 class _SceneReader:
@@ -565,7 +574,7 @@ class _ModelBuilder(_SceneReader):
                 else self.spatial_body(name, b)
             )
             if body is not None:
-                self.bodies[name] = body
+                self.bodies[name] = with_look(body, b, lambda s: self.expr(s, self.positions))
 
     def _initialize_forces(self) -> None:
         """Applied forces (with their reactions), then springs and dampers, then weights."""

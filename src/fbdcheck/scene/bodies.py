@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING, cast
 
 from ..load import Mapping, Node, Scalar, Sequence, quote
 from .nodes import did_you_mean
-from .objects import INERTIAL, Body, Scene
+from .objects import INERTIAL, LOOK_KEYS, SHAPES, Body, Look, Scene
 from .references import SceneReader
 
 if TYPE_CHECKING:
@@ -51,9 +51,27 @@ def read_bodies(r: SceneReader, section: Section, root: Mapping, scene: Scene) -
             body = planar_body(r, key, spec, mass, center)
         if body is not None:
             body.implied = implied
+            body.look = read_look(r, spec, key)
             scene.bodies[key.text] = body
         elif key.text not in scene.bodies:  # its errors are said: its name still resolves,
             scene.bodies[key.text] = stand_in(key, scene)  # not "not a declared body" again
+
+
+def read_look(r: SceneReader, spec: Mapping, key: Scalar) -> Look | None:
+    """A body's ``draw: {shape: disk, size: R}`` (either key may be left out)."""
+    node = spec.get("draw")
+    if node is None:
+        return None
+    look = r.mapping(node, f"draw: of body {quote(key.text)}")
+    if look is None:
+        return None
+    r.keys(look, LOOK_KEYS, f"draw: of body {quote(key.text)}")
+    shape = r.scalar(look.get("shape"), "shape")
+    if shape is not None and shape.text not in SHAPES:
+        hint = did_you_mean(shape.text, SHAPES) or f"; one of {', '.join(SHAPES)}"
+        r.error(shape, f"{quote(shape.text)} is not a shape the picture draws{hint}")
+        shape = None
+    return Look(shape, r.scalar(look.get("size"), "size"))
 
 
 def equilibrium_spec(

@@ -66,6 +66,20 @@ class Frame:
     axis: list[Scalar] | None = None  # axis-angle: one turn by ``angle`` about this axis
 
 
+SHAPES = ("disk", "ring", "sphere", "shell", "rod", "block", "dot")
+"""What ``draw: {shape: …}`` of a body may say (docs/pictures.md)."""
+LOOK_KEYS = ("shape", "size")
+
+
+@dataclass
+class Look:
+    """A body's ``draw: {shape, size}``: its outline in the picture, and the radius (round
+    shapes), length (a rod) or side (a block), an expression of the givens."""
+
+    shape: Scalar | None
+    size: Scalar | None
+
+
 @dataclass
 class Body:
     """A rigid body (with inertia) or a particle (without)."""
@@ -78,6 +92,7 @@ class Body:
     frame: Scalar | None = None  # 3D: the body-fixed frame
     about: Scalar | None = None  # the point the inertia is given about (default: the centre)
     implied: frozenset[str] = frozenset()  # statics: the keys the scene filled in (massless ...)
+    look: Look | None = None  # draw: how the picture draws it (else as its inertia says)
 
     @property
     def is_particle(self) -> bool:

@@ -39,7 +39,7 @@ from .meta import (
     read_student,
     read_title,
 )
-from .objects import Scene
+from .objects import LOOK_KEYS, Scene
 from .references import VECTOR_KEYS, SceneReader
 from .statements import (
     read_find,
@@ -100,8 +100,9 @@ SECTIONS: dict[str, Section] = _table(
         read_bodies,
         5,
         "body",
-        ("mass", "center", "inertia", "angle", "frame", "about", "particle"),
+        ("mass", "center", "inertia", "angle", "frame", "about", "particle", "draw"),
         50,
+        parts={"draw": LOOK_KEYS},
     ),
     Section(
         "forces",
