@@ -18,7 +18,7 @@ from .feedback import Feedback, explain, explain_answer, show
 from .feedback.written import decimals_of, named_as, written_as
 from .field import Resample
 from .mechanics import Mechanics
-from .mechanics.interactions import third_law_mismatches
+from .mechanics.interactions import third_law_mismatches, weights_drawn_twice
 from .results import (
     UNDEFINED,
     AnswerResult,
@@ -193,6 +193,9 @@ def _scene_findings(judge: Judge) -> list[Problem]:
     found = _findings(step, "checking the units", ProblemKind.UNITS, _unit_problems, mech)
     found += _findings(
         step, "checking Newton's third law", ProblemKind.PHYSICS, third_law_mismatches, mech.model
+    )
+    found += _findings(
+        step, "checking the weights", ProblemKind.PHYSICS, weights_drawn_twice, mech.model
     )
     found += [Problem(c.message, ProblemKind.PHYSICS) for c in mech.contradictions]
     found += [

@@ -180,3 +180,17 @@ def test_a_file_with_no_equations_is_not_a_pass(tmp_path):
     # answers alone are work to check: no complaint about equations
     alone = CORRECT.split("equations:")[0] + "answers:\n  x'': g*(sin(beta) - mu*cos(beta))\n"
     assert "no equations yet" not in check(tmp_path, alone).output
+
+
+def test_a_weight_drawn_twice_is_named_not_blamed_on_a_correct_equation(tmp_path):
+    """Issue 19 (a new student's trial): a weight: force and gravity: both, and the correct
+    N = m*g*cos(beta) was told 'weight of block is missing … add its term g*m'."""
+    gravity = "gravity: [g*sin(beta), -g*cos(beta)]\nunknowns: [N]"
+    twice = CORRECT.replace("unknowns: [N]", gravity)
+    result = check(tmp_path, twice)
+    assert result.exit_code == 1
+    assert "the weight of block is drawn twice: as the force 'weight' and by gravity:" in (
+        result.output
+    )
+    once = twice.replace("  weight:   {body: block, vector: [m*g*sin(beta), -m*g*cos(beta)]}\n", "")
+    assert check(tmp_path, once).exit_code == 0  # gravity: alone gives the one weight

@@ -39,3 +39,20 @@ def third_law_mismatches(model: Model) -> list[str]:
 
 def _symbols(force: ForceModel) -> set[sympy.Symbol]:
     return set().union(*(c.free_symbols for c in force.vector))
+
+
+def weights_drawn_twice(model: Model) -> list[str]:
+    """A sentence for each body whose weight is both a force of its own and the weight
+    ``gravity:`` adds: the scene then has it twice (a slip, not two forces)."""
+    weights = {f.body: f for f in model.forces if f.kind == "weight"}
+    out = []
+    for f in model.forces:
+        w = weights.get(f.body)
+        if f.kind != "applied" or w is None:
+            continue
+        if all(sympy.expand(x - y) == 0 for x, y in zip(f.vector, w.vector, strict=True)):
+            out.append(
+                f"the weight of {f.body} is drawn twice: as the force {f.name!r} and by "
+                "gravity:, which adds every body's weight — keep one of them"
+            )
+    return out
