@@ -9,7 +9,7 @@ points:
   P: [x + l*cos(theta), y + l*sin(theta)]
   Q: [x - l*cos(theta), y - l*sin(theta)]
 bodies:
-  dumbbell: {mass: 2*m, center: C, inertia: 2*m*l^2, angle: theta}
+  dumbbell: {mass: 2*m, center: C, inertia: 2*m*l^2, angle: theta, draw: {shape: rod}}
 forces:
   push: {body: dumbbell, at: P, vector: [-f*sin(theta), f*cos(theta)]}
 moments: {dumbbell: C}

@@ -6,8 +6,8 @@ points:
   C2: [2*R, 0]
   P: [R, 0]        # the contact point; the normal is along x
 bodies:
-  disk1: {mass: m1, center: C1}   # smooth disks: no impulse along the tangent, no spin
-  disk2: {mass: m2, center: C2}
+  disk1: {mass: m1, center: C1, draw: {shape: disk, size: R}}   # smooth: no spin, no tangential impulse
+  disk2: {mass: m2, center: C2, draw: {shape: disk, size: R}}
 impact:
   before: {disk1: {velocity: [v1, 0]}, disk2: {velocity: [v2, 0]}}
   after: {disk1: {velocity: [u1, 0]}, disk2: {velocity: [u2, 0]}}

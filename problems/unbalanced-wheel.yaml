@@ -9,7 +9,7 @@ points:
   C: [R*theta + e*sin(theta), R + e*cos(theta)]
   P: [R*theta, 0]
 bodies:
-  wheel: {mass: m, center: C, inertia: J, angle: -theta}
+  wheel: {mass: m, center: C, inertia: J, angle: -theta, draw: {shape: disk, size: R, at: O}}
 forces:
   normal:   {body: wheel, at: P, vector: [0, N]}
   friction: {body: wheel, at: P, vector: [F, 0]}
@@ -21,4 +21,5 @@ equations:
   - N - m*g = -m*e*(sin(theta)*theta'' + cos(theta)*theta'^2)
   # about P by sum M_P = I_C*alpha + m*r_PC x a_C, which holds about any point
   - m*g*e*sin(theta) = (J + m*(R^2 + e^2 + 2*R*e*cos(theta)))*theta'' - m*R*e*sin(theta)*theta'^2
+draw: {e: 0.4}   # the picture: the centre of mass inside the rim (e < R)
 lint: {disable: [no-answers]}   # its accelerations have no short closed form to ask for

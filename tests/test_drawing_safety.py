@@ -145,8 +145,8 @@ def test_hostile_names_and_labels_give_well_formed_svg(tmp_path):
     forces = {e.get("data-force") for e in root.iterfind(".//s:line[@class='force']", NS)}
     assert forces and all(f.endswith(clean(HOSTILE)) for f in forces)
     labels = [e.text for e in root.iterfind(".//s:text[@class='label']", NS)]
-    # the points keep their names; the arrows are labelled by symbol (tau, N, m·g)
-    assert sum(text.endswith(clean(HOSTILE)) for text in labels) >= len(model.points) + 1
+    # the points keep their names; the arrows and the couple are labelled by symbol (τ, N)
+    assert sum(text.endswith(clean(HOSTILE)) for text in labels) >= len(model.points)
     assert root.find(".//s:path[@class='couple']", NS).get("data-couple").startswith("motor<")
     assert root.find(".//s:script", NS) is None
 

@@ -19,6 +19,7 @@ from click.testing import CliRunner
 from fbdcheck.cli import main
 from fbdcheck.derivation import derive_file
 from fbdcheck.drawing import draw_svg
+from fbdcheck.drawing.configuration import PLACE
 from fbdcheck.drawing.geometry import project
 from fbdcheck.expressions import coordinate_symbol
 from fbdcheck.mechanics.symbols import TIME_SYMBOL
@@ -88,7 +89,8 @@ def _state(root, model) -> dict:
         name, value = item.split("=")
         values[coordinate_symbol(name)] = float(value)
     values[TIME_SYMBOL] = 0.0
-    values.update({u: 0.0 for u in model.unknowns})  # an unknown point of application at 0
+    placing = {s for p in model.points.values() for c in p for s in sympy.sympify(c).free_symbols}
+    values.update({u: (PLACE if u in placing else 0.0) for u in model.unknowns})
     for name, symbol in model.given.items():
         if symbol in model.given_values:
             values[symbol] = float(model.given_values[symbol])
@@ -97,6 +99,9 @@ def _state(root, model) -> dict:
             values[symbol] = 0.5 if unit is not None and unit.text == "rad" else 1.0
     for symbol, value in model.instant.items():
         values[symbol] = float(sympy.sympify(value).subs(values).evalf())
+    for name, value in model.scene.draw.items():  # draw: {e: 0.4}
+        if name in model.given:
+            values[model.given[name]] = float(value.text)
     return values
 
 
@@ -401,3 +406,45 @@ def test_an_unknown_shape_is_a_located_error(tmp_path):
 
 def check_ok(path) -> bool:
     return CliRunner().invoke(main, ["check", str(path)]).exit_code == 0
+
+
+def test_a_spring_and_damper_are_drawn_at_the_default_state_with_their_symbols():
+    """A teacher's review: at the default state the spring was at its natural length (no
+    force, not drawn) and the damper still (no rate): neither was on the block."""
+    _, root = drawn(PROBLEMS / "spring-mass-damper.yaml")
+    labels = {a.get("data-label") for a in arrows(root)}
+    assert "k·Δℓ + c·ℓ'" in labels
+
+
+def test_a_push_by_a_hand_has_no_support_behind_it():
+    _, root = drawn(PROBLEMS / "crate-tipping.yaml")
+    assert [k for k, _ in supports_of(root)] == ["surface"]  # the floor under K only
+    (normal,) = [n for _, n in supports_of(root)]
+    assert normal == pytest.approx((0, 1))
+
+
+def test_friction_at_a_foot_is_not_taken_for_the_normal():
+    """A teacher's review: a wall was drawn at the ladder's foot, across the friction."""
+    _, root = drawn(PROBLEMS / "ladder-impending-slip.yaml")
+    normals = sorted((round(x, 6), round(y, 6)) for _, (x, y) in supports_of(root))
+    assert normals == [(0, 1), (1, 0)]  # the floor at A and the wall at B
+
+
+def test_a_massless_beam_is_drawn_between_its_points_not_round_its_moment_point():
+    _, root = drawn(PROBLEMS / "beam-linear-load.yaml")
+    bar = root.find(".//s:line[@class='body']", NS)
+    xs = sorted((float(bar.get("x1")), float(bar.get("x2"))))
+    ends = [float(root.find(f".//s:circle[@data-point='{p}']", NS).get("cx")) for p in ("A", "B")]
+    assert xs == pytest.approx(sorted(ends), abs=0.05)
+
+
+def test_the_system_draws_each_body_by_its_own_points():
+    model, root = drawn(PROBLEMS / "a-frame.yaml", system=True)
+    for body in root.iterfind(".//*[@class='body']", NS):
+        corners = (body.get("points") or "").split()
+        assert len(corners) <= len(model.points) - 1, body.get("data-body")
+
+
+def test_a_couple_is_labelled_by_its_moment():
+    _, root = drawn(PROBLEMS / "driven-wheel.yaml")
+    assert "τ" in {t.get("data-label") for t in root.iterfind(".//s:text", NS)}

@@ -201,7 +201,7 @@ def bodies_schema() -> dict:
             "particle": documented({"type": "boolean"}, "bodies/particle"),
             "draw": keyed(
                 LOOK_KEYS,
-                {"shape": {"enum": list(SHAPES)}, "size": EXPR},
+                {"shape": {"enum": list(SHAPES)}, "size": EXPR, "at": NAME},
                 doc="bodies/draw",
             ),
         },

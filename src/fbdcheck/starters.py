@@ -13,8 +13,6 @@ True
 
 from __future__ import annotations
 
-from importlib import resources
-
 KINDS = ("particle", "rolling-body", "pendulum", "two-bodies", "beam", "truss", "impact")
 """What ``fbdcheck new`` writes: the common problems of a first course."""
 
@@ -57,6 +55,8 @@ def starter(kind: str, solved: bool = False) -> str:
     """The text of a starter problem of ``kind`` (one of :data:`KINDS`)."""
     if kind not in KINDS:
         raise ValueError(f"no starter {kind!r}: the kinds are {', '.join(KINDS)}")
+    from importlib import resources
+
     from .schema import SCHEMA_FILE  # the command line lists KINDS without the scene
 
     template = resources.files("fbdcheck").joinpath("templates").joinpath(f"{kind}.yaml")

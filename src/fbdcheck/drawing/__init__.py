@@ -36,13 +36,13 @@ from ..expressions import coordinate_symbol
 from ..markup import escape
 from ..mechanics.model import CoupleModel, Model
 from ..results import DiagramMark
-from .arrows import Arrow, arrows
+from .arrows import Arrow, arrows, force_label_of, order_of
 from .configuration import configuration
 from .context import angle_svg, coordinate_legend, incline_angle, support_svg, supports
 from .differences import TAGS, mark_arrows
-from .geometry import Canvas, Scene, positions
+from .geometry import OBLIQUE, Canvas, Scene, positions
 from .labels import Text, plain, symbol_of
-from .shapes import BLOCK, body_shape, particle_shape, round_of
+from .shapes import BLOCK, body_shape, particle_shape, round_of, shape_centre
 from .values import _CTX, DrawError, NotDrawable, number, parse_value
 
 __all__ = ["DrawError", "NotDrawable", "draw_png", "draw_svg", "parse_value", "FORMATS"]
@@ -207,7 +207,7 @@ def _draw(
     values = configuration(model, at, notes)
     scene = positions(model, values)
     forces = arrows(model, values, scene, notes)
-    forces = mark_arrows(forces, differences, values, scene, notes, model.unknowns)
+    forces = mark_arrows(forces, differences, values, scene, notes, model)
     shown = panels(model, forces, system)
     single = len(shown) == 1
     size = (WIDTH, HEIGHT, MARGIN) if single else (PANEL_WIDTH, PANEL_HEIGHT, PANEL_MARGIN)
@@ -275,8 +275,9 @@ def _panel(
     pos = scene.pos
     picture = Picture(canvas.width, canvas.height)
     for name in panel.bodies:
-        mine = [p for p in own if p != model.bodies[name].center]
-        picture.shapes.append(body_shape(model, name, values, canvas, scene, mine))
+        picture.shapes.append(
+            body_shape(model, name, values, canvas, scene, points_of(model, name))
+        )
     if panel.title:
         title = Label(plain(panel.title), 8, FONT + 4, f"body {panel.title}", "title")
         picture.labels.append(title)
@@ -286,7 +287,9 @@ def _panel(
     points = [_point_svg(name, canvas(pos[name]), scene.raw[name]) for name in sorted(own)]
     axes = axes_svg(picture, model.dimension)
     couples = [
-        couple_svg(picture, c.name, canvas(pos[model.bodies[c.body].center]), sense)
+        couple_svg(
+            picture, c.name, canvas(pos[model.bodies[c.body].center]), sense, couple_label(model, c)
+        )
         for c, sense in senses
         if c.body in panel.bodies
     ]
@@ -355,7 +358,14 @@ def _context(
         block = model.bodies[body].is_particle and particle_shape(model, body) == "block"
         return BLOCK / 2 if block else 0.0
 
-    found = supports([a for a, _ in drawn], [s for _, s in drawn], view.internal, centre_of, under)
+    found = supports(
+        [a for a, _ in drawn],
+        [s for _, s in drawn],
+        view.internal,
+        centre_of,
+        under,
+        model.dimension == 3,
+    )
     for kind, body, at, normal in found:
         out.append(support_svg(kind, at, normal))
         tx, ty = -normal[1], normal[0]
@@ -374,6 +384,15 @@ def _context(
             out.append(marked[0])
             place(picture, symbol_of(name), marked[1], f"angle {name}")
     return out
+
+
+def points_of(model: Model, body: str) -> list[str]:
+    """A body's own points but its centre: where its forces act, its moment point."""
+    names = {f.at for f in model.forces if f.body == body}
+    moment = model.moment_points.get(body)
+    if moment is not None and moment.text in model.points:
+        names.add(moment.text)
+    return sorted(names - {model.bodies[body].center})
 
 
 def _points_of(model: Model, panel: Panel) -> list[str]:
@@ -414,7 +433,7 @@ def _fitted_canvas(
     outline = [pos[p] for p in own]
     for name in panel.bodies:  # a round body reaches beyond its points
         body = model.bodies[name]
-        c = pos[body.center]
+        c = pos[shape_centre(body)]
         r = max((math.dist(c, pos[a.at]) for a in panel.arrows if a.body == name), default=0.0)
         found = round_of(body)
         if found is not None:
@@ -564,11 +583,11 @@ def note_labels(picture: Picture, notes: list[str], skip: int = 0) -> None:
 
 def axes_svg(picture: Picture, dimension: int = 2) -> str:
     """The inertial frame's axes, bottom left: x and y, or in 3D x, y and z as the oblique
-    view draws them (x right, z up, y receding)."""
+    view draws them (x right, z up, y receding into the page: a right-handed frame)."""
     ox, oy = 40, picture.height - 30
     ends = {"x": (40.0, 0.0), "y": (0.0, 40.0)}
     if dimension == 3:
-        ends = {"x": (40.0, 0.0), "y": (-40.0 * 0.45, -40.0 * 0.3), "z": (0.0, 40.0)}
+        ends = {"x": (40.0, 0.0), "y": (40.0 * OBLIQUE[0], 40.0 * OBLIQUE[1]), "z": (0.0, 40.0)}
     lines = []
     for axis, (dx, dy) in ends.items():
         end = (ox + dx, oy - dy)
@@ -584,7 +603,15 @@ def axes_svg(picture: Picture, dimension: int = 2) -> str:
     return '<g class="axes" stroke="#333" stroke-width="1.5">' + "".join(lines) + "</g>"
 
 
-def couple_svg(picture: Picture, name: str, centre: tuple[float, float], sense: int) -> str:
+def couple_label(model: Model, c: CoupleModel) -> Text:
+    """A couple's symbol: its moment (``τ``), else its name."""
+    moment = c.moment if isinstance(c.moment, tuple) else (c.moment,)
+    return force_label_of(moment, order_of(model)) or symbol_of(c.name)
+
+
+def couple_svg(
+    picture: Picture, name: str, centre: tuple[float, float], sense: int, label: Text | None = None
+) -> str:
     """A curved arrow round a body's centre, counter-clockwise for a positive moment."""
     r = 26
     start, end = (200, -40) if sense > 0 else (-40, 200)  # degrees, drawn on screen (y down)
@@ -605,7 +632,7 @@ def couple_svg(picture: Picture, name: str, centre: tuple[float, float], sense: 
             )
         )
     picture.heads.append((ex, ey, ex, ey))
-    place(picture, symbol_of(name), (ex, ey), name)
+    place(picture, label or symbol_of(name), (ex, ey), name)
     return (
         f'<path class="couple" data-couple="{escape(name)}" d="M{sx:.2f},{sy:.2f} '
         f'A{r},{r} 0 1,{sweep} {ex:.2f},{ey:.2f}" marker-end="url(#head)"/>'

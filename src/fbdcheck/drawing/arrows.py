@@ -41,6 +41,8 @@ def order_of(model: Model) -> list[str]:
 def force_label(model: Model, f: ForceModel, unknown: sympy.Symbol | None) -> Text:
     """An arrow's symbol: the unknown's part of the force (``N``, ``μ·N``, ``P_x``), or a
     known force's magnitude (``m·g``), else the force's name."""
+    if f.kind == "spring":
+        return spring_label(model, f)
     vector = f.vector
     if unknown is not None:
         vector = tuple(sympy.expand(as_expr(c)).coeff(unknown) * unknown for c in f.vector)
@@ -48,6 +50,21 @@ def force_label(model: Model, f: ForceModel, unknown: sympy.Symbol | None) -> Te
     if found is None and unknown is not None:
         return symbol_of(str(unknown))
     return found or plain(f.name)
+
+
+def spring_label(model: Model, f: ForceModel) -> Text:
+    """A spring's pull as a teacher writes it: k·Δℓ, c·ℓ' for a damper, or both."""
+    spring = next((s for s in model.scene.springs if s.name is f.source), None)
+    if spring is None:
+        return plain(f.name)
+    parts = []
+    if spring.stiffness is not None:
+        parts.append(symbol_of(spring.stiffness.text) + plain("·Δℓ"))
+    if spring.damping is not None:
+        parts.append(symbol_of(spring.damping.text) + plain("·ℓ'"))
+    if not parts or any(len(p.plain) > 8 for p in parts):
+        return plain(f.name)
+    return parts[0] if len(parts) == 1 else parts[0] + plain(" + ") + parts[1]
 
 
 def force_label_of(vector: Sequence, order: Sequence[str] = ()) -> Text | None:

@@ -16,7 +16,7 @@ from collections.abc import Mapping
 
 import sympy
 
-from ..expressions import coordinate_symbol
+from ..expressions import as_expr, coordinate_symbol
 from ..mechanics.model import Model
 from ..mechanics.symbols import TIME_SYMBOL
 from .values import _CTX, DrawError, NotDrawable, Real, number, parse_value, short
@@ -24,7 +24,9 @@ from .values import _CTX, DrawError, NotDrawable, Real, number, parse_value, sho
 ANGLE_DEFAULT = 0.5  # rad, for a given angle without a value
 LENGTH_DEFAULT = 1.0
 COORDINATE_ANGLES = (0.5, 1.1, 0.8, 1.4, 0.3, 1.7)  # rad: the k-th angle coordinate's default
-COORDINATE_LENGTHS = (1.0, 1.6, 0.7, 1.3, 0.4, 1.9)
+COORDINATE_LENGTHS = (1.3, 1.9, 0.7, 1.6, 0.4, 2.2)  # not 1, the givens': springs stretched
+RATE = 0.5  # each coordinate's rate, before the constraints: dampers and slip have a sense
+PLACE = 0.4  # an unknown that places a point (a point of application to find)
 NEWTON_STEPS = 40
 
 
@@ -57,8 +59,8 @@ def configuration(
         else:
             default, lengths = COORDINATE_LENGTHS[lengths % len(COORDINATE_LENGTHS)], lengths + 1
         values[coordinate_symbol(name)] = _CTX.mpf(default)
-        for order in (1, 2):
-            values[coordinate_symbol(name, order)] = _CTX.zero
+        values[coordinate_symbol(name, 1)] = _CTX.mpf(RATE)
+        values[coordinate_symbol(name, 2)] = _CTX.zero
     stated = set()
     for symbol, value in model.instant.items():
         try:
@@ -78,8 +80,9 @@ def configuration(
             raise DrawError(f"--at {key}=…: {key!r} is not a coordinate or a given symbol")
         values[symbol] = value
         stated.add(symbol)
-    for u in model.unknowns:
-        values[u] = _CTX.zero
+    placing = {s for p in model.points.values() for c in p for s in as_expr(c).free_symbols}
+    for u in model.unknowns:  # 0, so an unknown force is drawn by its components alone
+        values[u] = _CTX.mpf(PLACE) if u in placing else _CTX.zero
     _meet_constraints(model, values, stated, notes if notes is not None else [])
     return values
 
@@ -103,6 +106,31 @@ def _meet_constraints(model: Model, values: dict, stated: set, notes: list[str])
             residual = None
         if residual is None or abs(residual) > 1e-9:
             notes.append(f"drawn without meeting the constraint {short(source.text)}")
+    _meet_rates(model, values, stated)
+
+
+def _meet_rates(model: Model, values: dict, stated: set) -> None:
+    """The rates made to satisfy each constraint's rate form (ġ = Σ ∂g/∂q·q' = 0, or the
+    constraint itself when it is one of rates), each solved for the last rate in it not
+    fixed yet; a rate that cannot be met is left (only dampers and slip use them)."""
+    fixed = {s for s in stated if str(s).endswith("'")}
+    order = [coordinate_symbol(q, 1) for q in model.coordinates]
+    for _, expr in model.constraints:
+        rates = (
+            expr
+            if any(str(s).endswith("'") for s in expr.free_symbols)
+            else sum(
+                sympy.diff(expr, coordinate_symbol(q)) * coordinate_symbol(q, 1)
+                for q in model.coordinates
+            )
+        )
+        symbols = as_expr(rates).free_symbols
+        free = [r for r in order if r in symbols and r not in fixed]
+        try:
+            if free and _solved(as_expr(rates), free[-1], values):
+                fixed |= {r for r in order if r in symbols}
+        except (NotDrawable, ZeroDivisionError):
+            continue
 
 
 def _solved(expr: sympy.Expr, q: sympy.Symbol, values: dict) -> bool:

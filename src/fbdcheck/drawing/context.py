@@ -5,8 +5,9 @@ the coordinates' positive senses and the angle of an incline.
   bodies): one reaction drawn in components (``[Ox, Oy]``) is a pin — a circle on a
   hatched base on the side away from the body; otherwise (a normal force, with friction
   or not) a surface, a hatched line through the point across the reaction that pushes
-  the body, hatched on the far side. A reaction that pulls (a string's tension, one
-  pointing away from the body) has no support drawn.
+  the body, hatched on the far side; in 3D the floor under the point. Only a reaction
+  that a support gives is drawn so (named or labelled as one: a normal, a pin, an axle,
+  ``N``, ``Ox``); a push by a hand, a load and a string's pull have none.
 - The **coordinates**, top right: a translation as a short arrow in the direction the
   body's centre moves as it grows, a rotation as a curved arrow in the sense the body
   turns (counter-clockwise for a body angle that grows with it).
@@ -30,6 +31,13 @@ from .values import NotDrawable, number
 
 STRING = re.compile(r"string|strand|rope|cable|cord|tension|^T\d*\b", re.I)
 """A force (or its label) that pulls along a string, not a support's push."""
+SUPPORT = re.compile(
+    r"normal|reaction|pin|hinge|axle|bearing|joint|support|roller|floor|ground|wall|track|"
+    r"table|surface|incline|contact|tip|pivot|^N|^[A-Z]_?[xyz]$",
+    re.I,
+)
+"""A force (or its label) a support gives: what a push by a hand or a load is not."""
+FRICTION = re.compile(r"friction|^F$|^F_|μ|mu", re.I)
 GROUND = 70  # px: a surface's length
 HATCH = 8  # px between hatch strokes
 INK = 'stroke="#444" stroke-width="1.5" fill="none"'
@@ -41,6 +49,7 @@ def supports(
     internal: set[int],
     centre_of,
     under=lambda body: 0.0,
+    spatial: bool = False,
 ) -> list[tuple[str, str, tuple[float, float], tuple[float, float]]]:
     """Each support of a panel: its kind ("pin" or "surface"), the body, its point in
     pixels and the unit normal (pixels, pointing towards the body); a surface lies
@@ -49,21 +58,28 @@ def supports(
     at_points: dict[str, list[tuple[Arrow, tuple]]] = {}
     for a, s in zip(arrows, segments, strict=True):
         pulls = STRING.search(a.force) or STRING.search(a.label.plain)
-        if a.kind == "unknown" and id(a.source) not in internal and not a.difference and not pulls:
-            at_points.setdefault(a.at, []).append((a, s))
+        supported = SUPPORT.search(a.force) or SUPPORT.search(a.label.plain)
+        if a.kind == "unknown" and id(a.source) not in internal and not a.difference:
+            if supported and not pulls:
+                at_points.setdefault(a.at, []).append((a, s))
     for here in at_points.values():
         tail = (here[0][1][0], here[0][1][1])
         body = here[0][0].body
         cx, cy = centre_of(body)
         towards = _unit((cx - tail[0], cy - tail[1]))
         dirs = [_unit((s[2] - s[0], s[3] - s[1])) for _, s in here]
+        if spatial:  # 3D: the floor under the point (a top's tip, a coin's contact)
+            found.append(("surface", body, tail, (0.0, -1.0)))
+            continue
         names = [a.force for a, _ in here]
         components = len(set(names)) < len(names)  # one force in components: a pin's
         if components and any(abs(_cross(d, dirs[0])) > 0.1 for d in dirs[1:]):
             away = (-towards[0], -towards[1]) if any(towards) else (0.0, 1.0)
-            found.append(("pin", body, tail, (-away[0], -away[1])))
+            snapped = _snapped(away)  # a pin's base is fixed: below, above or beside it
+            found.append(("pin", body, tail, (-snapped[0], -snapped[1])))
             continue
-        normal = max(dirs, key=lambda d: abs(d[0] * towards[0] + d[1] * towards[1]))
+        scores = [_pushes(a, d, towards) for (a, _), d in zip(here, dirs, strict=True)]
+        normal = dirs[scores.index(max(scores))]
         push = normal[0] * towards[0] + normal[1] * towards[1]
         if any(towards) and push < 0.2:  # it pulls the body away, or acts along it: no push
             continue
@@ -88,7 +104,7 @@ def support_svg(kind: str, at: tuple[float, float], normal: tuple[float, float])
         parts.append(f'<circle cx="{x:.2f}" cy="{y:.2f}" r="5"/>')
         parts.append(
             f'<path d="M{x - 4 * nx:.2f},{y - 4 * ny:.2f} L{left[0]:.2f},{left[1]:.2f} '
-            f'L{right[0]:.2f},{right[1]:.2f} Z"/>'
+            f'L{right[0]:.2f},{right[1]:.2f} z"/>'
         )
         x, y, half = base[0], base[1], 20.0
     else:
@@ -220,6 +236,19 @@ def angle_svg(centre: tuple[float, float], weight: tuple[float, float], normal, 
 def _is_angle(model: Model, name: str) -> bool:
     unit = model.scene.given[name].unit
     return unit is not None and unit.text == "rad"
+
+
+def _pushes(a: Arrow, d: tuple[float, float], towards: tuple[float, float]) -> float:
+    """How much an arrow looks like a support's normal push (friction never does)."""
+    friction = FRICTION.search(a.force) or FRICTION.search(a.label.plain)
+    return abs(d[0] * towards[0] + d[1] * towards[1]) - (2.0 if friction else 0.0)
+
+
+def _snapped(v: tuple[float, float]) -> tuple[float, float]:
+    """The one of down, up, left and right (pixels) closest to ``v``."""
+    return max(
+        ((0.0, 1.0), (0.0, -1.0), (-1.0, 0.0), (1.0, 0.0)), key=lambda d: d[0] * v[0] + d[1] * v[1]
+    )
 
 
 def _unit(v: tuple[float, float]) -> tuple[float, float]:

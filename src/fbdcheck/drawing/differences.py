@@ -13,8 +13,9 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from ..expressions import as_expr
+from ..mechanics.model import Model
 from ..results import DiagramMark
-from .arrows import Arrow, force_label_of
+from .arrows import Arrow, force_label_of, order_of
 from .geometry import Scene, project
 from .labels import plain
 from .values import _CTX, NotDrawable, Real, _checked, number
@@ -45,7 +46,7 @@ def mark_arrows(
     values: dict,
     scene: Scene,
     notes: list[str],
-    unknowns: Sequence = (),
+    model: Model,
 ) -> list[Arrow]:
     """``arrows`` with the student's marked ones flagged (``difference``, and for a misplaced
     one ``moved_to``), and a ghost arrow for each of the key's forces missing (its unknowns
@@ -59,12 +60,18 @@ def mark_arrows(
                 if m.kind == "misplaced" and m.at:
                     a.moved_to, a.belongs = key_position(m, values, scene), m.point
     missing = [m for m in marks if m.kind == "missing"]
-    senses = {**values, **{u: _CTX.one for u in unknowns}}
-    return arrows + [g for m in missing for g in ghosts(m, senses, values, scene, notes)]
+    senses = {**values, **{u: _CTX.one for u in model.unknowns}}
+    order = order_of(model)
+    return arrows + [g for m in missing for g in ghosts(m, senses, values, scene, notes, order)]
 
 
 def ghosts(
-    m: DiagramMark, senses: dict, values: dict, scene: Scene, notes: list[str]
+    m: DiagramMark,
+    senses: dict,
+    values: dict,
+    scene: Scene,
+    notes: list[str],
+    order: Sequence[str] = (),
 ) -> list[Arrow]:
     """The key's missing force as a ghost arrow at the key's point (none, with a note, where
     it cannot be evaluated at the student's state); ``senses``: the values with every
@@ -79,7 +86,7 @@ def ghosts(
     if start is None or not size:
         notes.append(f"{m.name} is missing from {m.body}")
         return []
-    label = (force_label_of(m.vector) or plain(m.name)) + plain(" missing")
+    label = (force_label_of(m.vector, order) or plain(m.name)) + plain(" missing")
     direction = (float(x / size), float(y / size))
     ghost = Arrow("missing", f"{m.name} (missing)", m.point, start, direction, 1.0, m.body, label)
     ghost.force, ghost.difference = m.name, "missing"

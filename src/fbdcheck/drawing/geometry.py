@@ -10,14 +10,15 @@ from ..deadline import checkpoint
 from ..mechanics.model import Model
 from .values import _CTX, DrawError, NotDrawable, Real, _checked, number
 
-OBLIQUE = (0.45, 0.3)  # 3D: how far y recedes, left and down, per unit
+OBLIQUE = (0.45, 0.3)  # 3D: how far y recedes into the page, right and up, per unit
 
 
 def project(v: tuple[Real, ...]) -> tuple[Real, Real]:
-    """Planar: as it is. 3D: an oblique view — x to the right, z up, y receding."""
+    """Planar: as it is. 3D: an oblique view of a right-handed frame — x to the right, z
+    up, y into the page (drawn receding up and to the right)."""
     if len(v) == 2:
         return v[0], v[1]
-    return v[0] - OBLIQUE[0] * v[1], v[2] - OBLIQUE[1] * v[1]
+    return v[0] + OBLIQUE[0] * v[1], v[2] + OBLIQUE[1] * v[1]
 
 
 @dataclass

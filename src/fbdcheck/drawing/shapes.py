@@ -74,7 +74,8 @@ def body_shape(
     round_shape = None if shape == "rod" else _round(model, body, values, canvas, scene, tag)
     if round_shape is not None:
         return round_shape
-    return _from_points(tag, center, [scene.pos[p] for p in own], canvas)
+    symmetric = body.mass != 0  # a uniform rod about its centre; a massless link: its points
+    return _from_points(tag, center, [scene.pos[p] for p in own], canvas, symmetric)
 
 
 def round_of(
@@ -85,7 +86,7 @@ def round_of(
     found = from_inertia
     if found is None and body.inertia is not None:
         found = kind_of(body.inertia, body.mass)
-    shape, size = body.look if body.look is not None else (None, None)
+    shape, size, _ = body.look if body.look is not None else (None, None, None)
     if shape is not None and shape not in ROUND:
         return None
     kind = shape or (found[0] if found else None)
@@ -93,6 +94,11 @@ def round_of(
     if kind not in ROUND or radius is None:
         return None
     return kind, radius
+
+
+def shape_centre(body: BodyModel) -> str:
+    """The point a body's shape is centred on: its ``draw: {at}``, else its centre."""
+    return body.look[2] if body.look is not None and body.look[2] else body.center
 
 
 def stated_shape(body: BodyModel) -> str | None:
@@ -126,7 +132,7 @@ def _round(
         r = scene.scaled(number(radius, values))
     except NotDrawable:
         return None
-    x, y = canvas(scene.pos[body.center])
+    x, y = canvas(scene.pos[shape_centre(body)])
     pixels = round(r * canvas.scale, 2)
     if body.inertia_tensor is not None and kind == "disk" and body.rotation is not None:
         return _rim(body, values, canvas, scene, (r, axis), tag)
@@ -184,9 +190,15 @@ def _rim(
 
 
 def _from_points(
-    tag: str, center: tuple[float, float], own: list[tuple[float, float]], canvas: Canvas
+    tag: str,
+    center: tuple[float, float],
+    own: list[tuple[float, float]],
+    canvas: Canvas,
+    symmetric: bool = True,
 ) -> str:
-    """A bar when the points line up with the centre, else their polygon."""
+    """A bar when the points line up with the centre (as far each way as the farthest
+    point, for a body with mass: a uniform rod; else from point to point), else their
+    polygon."""
     own = [p for p in own if p != center]
     if not own:
         x, y = canvas(center)
@@ -198,8 +210,9 @@ def _from_points(
     if all(abs((p[0] - center[0]) * uy - (p[1] - center[1]) * ux) < 1e-6 * (1 + far) for p in own):
         ts = [(p[0] - center[0]) * ux + (p[1] - center[1]) * uy for p in own]
         reach = max(abs(t) for t in ts)
-        a = canvas((center[0] - reach * ux, center[1] - reach * uy))
-        b = canvas((center[0] + reach * ux, center[1] + reach * uy))
+        lo, hi = (-reach, reach) if symmetric else (min(0.0, *ts), max(0.0, *ts))
+        a = canvas((center[0] + lo * ux, center[1] + lo * uy))
+        b = canvas((center[0] + hi * ux, center[1] + hi * uy))
         return f'<line {tag} data-shape="rod" x1="{a[0]}" y1="{a[1]}" x2="{b[0]}" y2="{b[1]}"/>'
     corners = [canvas(p) for p in [center, *own]]
     mid = (sum(c[0] for c in corners) / len(corners), sum(c[1] for c in corners) / len(corners))

@@ -77,7 +77,7 @@ class BodyModel:
     rotation: sympy.Matrix | None = None  # 3D: body-frame components -> N components
     frame: str | None = None  # 3D: the body-fixed frame
     inertia_tensor: sympy.Matrix | None = None  # 3D: I_C in the body frame's components
-    look: tuple[str | None, sympy.Expr | None] | None = None  # draw: its shape and size
+    look: tuple[str | None, sympy.Expr | None, str | None] | None = None  # draw: shape, size, at
 
     @property
     def is_particle(self) -> bool:
@@ -157,7 +157,8 @@ def with_look(body: BodyModel, b: Body, expr) -> BodyModel:
     """``body`` with its ``draw: {shape, size}`` (the size an expression, by ``expr``)."""
     if b.look is not None:
         size = expr(b.look.size) if b.look.size is not None else None
-        body.look = (b.look.shape.text if b.look.shape is not None else None), size
+        shape = b.look.shape.text if b.look.shape is not None else None
+        body.look = shape, size, (b.look.at.text if b.look.at is not None else None)
     return body
 
 

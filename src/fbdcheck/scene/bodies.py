@@ -51,14 +51,14 @@ def read_bodies(r: SceneReader, section: Section, root: Mapping, scene: Scene) -
             body = planar_body(r, key, spec, mass, center)
         if body is not None:
             body.implied = implied
-            body.look = read_look(r, spec, key)
+            body.look = read_look(r, spec, key, scene)
             scene.bodies[key.text] = body
         elif key.text not in scene.bodies:  # its errors are said: its name still resolves,
             scene.bodies[key.text] = stand_in(key, scene)  # not "not a declared body" again
 
 
-def read_look(r: SceneReader, spec: Mapping, key: Scalar) -> Look | None:
-    """A body's ``draw: {shape: disk, size: R}`` (either key may be left out)."""
+def read_look(r: SceneReader, spec: Mapping, key: Scalar, scene: Scene) -> Look | None:
+    """A body's ``draw: {shape: disk, size: R, at: O}`` (any key may be left out)."""
     node = spec.get("draw")
     if node is None:
         return None
@@ -71,7 +71,10 @@ def read_look(r: SceneReader, spec: Mapping, key: Scalar) -> Look | None:
         hint = did_you_mean(shape.text, SHAPES) or f"; one of {', '.join(SHAPES)}"
         r.error(shape, f"{quote(shape.text)} is not a shape the picture draws{hint}")
         shape = None
-    return Look(shape, r.scalar(look.get("size"), "size"))
+    at = r.scalar(look.get("at"), "at")
+    if at is not None and not r.point_ref(at, scene, "at"):
+        at = None
+    return Look(shape, r.scalar(look.get("size"), "size"), at)
 
 
 def equilibrium_spec(

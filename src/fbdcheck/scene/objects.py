@@ -68,16 +68,18 @@ class Frame:
 
 SHAPES = ("disk", "ring", "sphere", "shell", "rod", "block", "dot")
 """What ``draw: {shape: …}`` of a body may say (docs/pictures.md)."""
-LOOK_KEYS = ("shape", "size")
+LOOK_KEYS = ("shape", "size", "at")
 
 
 @dataclass
 class Look:
-    """A body's ``draw: {shape, size}``: its outline in the picture, and the radius (round
-    shapes), length (a rod) or side (a block), an expression of the givens."""
+    """A body's ``draw: {shape, size, at}``: its outline in the picture, the radius (round
+    shapes), length (a rod) or side (a block), an expression of the givens, and the point
+    the shape is centred on (an unbalanced wheel's geometric centre)."""
 
     shape: Scalar | None
     size: Scalar | None
+    at: Scalar | None = None  # the shape's centre, a point (default: the centre of mass)
 
 
 @dataclass
