@@ -141,7 +141,7 @@ def grading_options(o: dict) -> Options:
         limits=Limits(o["submission_time_limit"], o["memory_limit"]),
         jobs=o["jobs"] or os.cpu_count() or 1,
         html=bool(o["html"]),
-        images=o.get("fmt") == "prairielearn",  # its results.json shows the diagram
+        images=o.get("fmt") in ("prairielearn", "gradescope"),  # their results show the diagram
         feedback=Levels.every(o["feedback"]) if o.get("feedback") else None,
     )
 

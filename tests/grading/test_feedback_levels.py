@@ -5,6 +5,7 @@ under another."""
 
 from __future__ import annotations
 
+import html
 import json
 import re
 
@@ -181,7 +182,9 @@ def test_the_store_keeps_each_level_apart(tmp_path):
 
     def feedback(*more: str) -> str:
         assert runner.invoke(main, [*args, *more]).exit_code == 0
-        return json.loads(out.read_text())["output"]
+        doc = json.loads(out.read_text())
+        # with the student's picture the feedback is HTML (the Markdown in a <pre>)
+        return html.unescape(doc["output"]) if doc["output_format"] == "html" else doc["output"]
 
     hint = feedback()
     assert "parallel-axis" in hint and "R^2\\*m\\*theta''" not in hint

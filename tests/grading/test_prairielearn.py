@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import base64
 import json
+import re
 import time
 from pathlib import Path
 from xml.etree import ElementTree
@@ -200,3 +201,19 @@ def test_the_graded_image_marks_what_differs_from_the_key(grader, tmp_path):
     got = answer(grader, tmp_path, flipped)
     assert 'data-difference="reversed"' in got["svg"]
     assert "data-difference" not in answer(grader, tmp_path, KEY_TEXT)["svg"]
+
+
+def test_gradescope_output_shows_the_difference_picture_in_html(tmp_path):
+    """Issue 18: Gradescope shows an image only in HTML output, and only embedded."""
+    folder = tmp_path / "student"
+    folder.mkdir()
+    flipped = KEY_TEXT.replace("[m*g*sin(beta), -m*g*cos(beta)]", "[-m*g*sin(beta), m*g*cos(beta)]")
+    (folder / "hw3.yaml").write_text(flipped)
+    out = tmp_path / "results.json"
+    run("grade", KEY, folder, "--format", "gradescope", "-o", out, "--store", tmp_path / "s")
+    doc = json.loads(out.read_text())
+    assert doc["output_format"] == "html"
+    (url,) = re.findall(r'src="(data:image/svg\+xml;base64,[^"]+)"', doc["output"])
+    svg = base64.b64decode(url[len(SVG_URL) :], validate=True).decode("utf-8")
+    assert 'data-difference="reversed"' in svg
+    assert "<pre" in doc["output"] and "wrong" in doc["output"]  # the feedback, as written

@@ -17,7 +17,7 @@ from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 
 from ..report.markdown import escape_text
-from .images import image_entry
+from .images import LABEL, data_url, image_entry
 from .outputs import cell, dump, feedback_markdown, number, part_max
 from .plaintext import feedback_text, one_line, score_line, wrapped
 
@@ -113,6 +113,17 @@ def json_lines(records: Iterable[dict], columns: list[str] | None = None) -> Ite
     return (json.dumps(r, sort_keys=True, ensure_ascii=False) + "\n" for r in records)
 
 
+def pictured_html(feedback: str, svg: str) -> str:
+    """The feedback (Markdown, shown as written) under the student's diagram, as the HTML
+    Gradescope renders: the picture a ``data:`` URL (Gradescope keeps no files)."""
+    from ..markup import escape
+
+    return (
+        f'<p><img alt="{escape(LABEL)}" src="{data_url(svg)}" style="max-width:100%"></p>'
+        f'<pre style="white-space:pre-wrap">{escape(feedback)}</pre>'
+    )
+
+
 def gradescope_results(record: dict) -> dict:
     """Gradescope's autograder ``results.json``: a score and one test per rubric part."""
     if record["status"] == "ungradable":
@@ -137,10 +148,12 @@ def gradescope_results(record: dict) -> dict:
                 "visibility": "visible",
             }
         )
+    shown = {"output": feedback, "output_format": "md"}
+    if record.get("svg"):  # Gradescope shows an image only in HTML output, embedded
+        shown = {"output": pictured_html(feedback, record["svg"]), "output_format": "html"}
     return {
         "score": record["score"],
-        "output": feedback,
-        "output_format": "md",
+        **shown,
         "visibility": "visible",
         "tests": tests,
         "extra_data": {"status": doc.get("status")},
