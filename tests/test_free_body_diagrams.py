@@ -242,13 +242,7 @@ def test_a_round_body_is_drawn_as_its_inertia_says(tmp_path, inertia, shape):
     body = root.find(".//*[@class='body']", NS)
     assert body.get("data-shape") == shape
     circle = body.find("s:circle", NS)
-    centre = root.find(".//s:circle[@data-point='C']", NS)
-    contact = root.find(".//s:circle[@data-point='P']", NS)
-    gap = math.dist(
-        (float(centre.get("cx")), float(centre.get("cy"))),
-        (float(contact.get("cx")), float(contact.get("cy"))),
-    )
-    assert float(circle.get("r")) == pytest.approx(gap, abs=0.05)  # radius r: it touches P
+    assert float(circle.get("r")) == pytest.approx(gap(root, "C", "P"), abs=0.05)  # r: it touches P
     if shape == "sphere":
         assert body.find("s:ellipse[@class='equator']", NS) is not None
 
@@ -385,13 +379,7 @@ def test_a_stated_size_is_the_radius_drawn(tmp_path):
     path.write_text(SPHERE.replace("angle: -theta}", "angle: -theta, draw: {size: 2*r}}"))
     _, root = drawn(path)
     circle = root.find(".//*[@class='body']/s:circle", NS)
-    centre = root.find(".//s:circle[@data-point='C']", NS)
-    contact = root.find(".//s:circle[@data-point='P']", NS)
-    gap = math.dist(
-        (float(centre.get("cx")), float(centre.get("cy"))),
-        (float(contact.get("cx")), float(contact.get("cy"))),
-    )
-    assert float(circle.get("r")) == pytest.approx(2 * gap, abs=0.05)
+    assert float(circle.get("r")) == pytest.approx(2 * gap(root, "C", "P"), abs=0.05)
 
 
 def test_an_unknown_shape_is_a_located_error(tmp_path):
@@ -402,6 +390,14 @@ def test_an_unknown_shape_is_a_located_error(tmp_path):
     line = SPHERE.splitlines().index(next(ln for ln in SPHERE.splitlines() if "ball:" in ln)) + 1
     assert f"ball.yaml:{line}:" in result.output
     assert "'sphear' is not a shape the picture draws; did you mean 'sphere'?" in result.output
+
+
+def gap(root, a: str, b: str) -> float:
+    """The distance in pixels between two drawn points."""
+    p, q = (root.find(f".//s:circle[@data-point='{n}']", NS) for n in (a, b))
+    return math.dist(
+        (float(p.get("cx")), float(p.get("cy"))), (float(q.get("cx")), float(q.get("cy")))
+    )
 
 
 def check_ok(path) -> bool:
