@@ -444,3 +444,34 @@ def test_the_system_draws_each_body_by_its_own_points():
 def test_a_couple_is_labelled_by_its_moment():
     _, root = drawn(PROBLEMS / "driven-wheel.yaml")
     assert "τ" in {t.get("data-label") for t in root.iterfind(".//s:text", NS)}
+
+
+def test_an_icr_moment_point_is_marked_where_the_body_turns_about():
+    """A teacher's review: moments about ICR were not marked (the ICR is no declared point).
+    It is found at the drawn state: the contact of a rolling disk; for the ladder sliding
+    between wall and floor, a point L/2 from its centre (its comment says so)."""
+    _, root = drawn(PROBLEMS / "rolling-disk-icr.yaml")
+    (mark,) = root.iterfind(".//s:g[@class='moment-point']", NS)
+    assert mark.get("data-point") == "ICR"
+    centre = mark.find("s:circle", NS)
+    contact = root.find(".//s:circle[@data-point='P']", NS)
+    assert (float(centre.get("cx")), float(centre.get("cy"))) == pytest.approx(
+        (float(contact.get("cx")), float(contact.get("cy"))), abs=0.01
+    )
+    assert "ICR" in {t.get("data-label") for t in root.iterfind(".//s:text", NS)}
+    model, ladder = drawn(PROBLEMS / "ladder-icr.yaml")
+    (mark,) = ladder.iterfind(".//s:g[@class='moment-point']", NS)
+    icr = mark.find("s:circle", NS)
+    c = ladder.find(".//s:circle[@data-point='C']", NS)
+    a = ladder.find(".//s:circle[@data-point='A']", NS)
+    b = ladder.find(".//s:circle[@data-point='B']", NS)
+    half = (
+        math.dist(
+            (float(a.get("cx")), float(a.get("cy"))), (float(b.get("cx")), float(b.get("cy")))
+        )
+        / 2
+    )
+    from_c = math.dist(
+        (float(icr.get("cx")), float(icr.get("cy"))), (float(c.get("cx")), float(c.get("cy")))
+    )
+    assert from_c == pytest.approx(half, abs=0.05)

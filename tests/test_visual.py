@@ -11,8 +11,9 @@ from PIL import Image, ImageDraw
 
 from tests.support.browser import PAGES, REFERENCES, difference, render
 
-MEAN, SHARE = 0.3, 0.0003  # a pixel's mean difference (of 255); the share that differs a lot
-"""Renders on one machine are identical (0, 0); the slack is for another machine's fonts."""
+MEAN, SHARE = 0.1, 0.0001  # a pixel's mean difference (of 255); the share that differs a lot
+"""Renders on one machine are identical (0, 0); the slack is for another machine's fonts
+(adding the ICR's mark and label to the difference picture, about 150 pixels, failed it)."""
 
 
 @pytest.mark.parametrize("name", sorted(PAGES))

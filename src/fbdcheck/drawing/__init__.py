@@ -36,9 +36,17 @@ from ..expressions import coordinate_symbol
 from ..markup import escape
 from ..mechanics.model import CoupleModel, Model
 from ..results import DiagramMark
+from ..scene import ICR
 from .arrows import Arrow, arrows, force_label_of, order_of
 from .configuration import configuration
-from .context import angle_svg, coordinate_legend, incline_angle, support_svg, supports
+from .context import (
+    angle_svg,
+    coordinate_legend,
+    incline_angle,
+    instant_centre,
+    support_svg,
+    supports,
+)
 from .differences import TAGS, mark_arrows
 from .geometry import OBLIQUE, Canvas, Scene, positions
 from .labels import Text, plain, symbol_of
@@ -293,7 +301,7 @@ def _panel(
         for c, sense in senses
         if c.body in panel.bodies
     ]
-    marks = _moment_marks(model, panel, canvas, scene)
+    marks = _moment_marks(model, panel, view, picture)
     lines = [_force_line(a, segment) for a, segment in drawn]
     for a, segment in drawn:
         place(picture, a.label, (segment[2], segment[3]), a.name, segment)
@@ -482,14 +490,24 @@ def _couple_senses(model: Model, values: dict, notes: list[str]) -> list[tuple[C
     return senses
 
 
-def _moment_marks(model: Model, panel: Panel, canvas: Canvas, scene: Scene) -> list[str]:
+def _moment_marks(model: Model, panel: Panel, view: View, picture: Picture) -> list[str]:
     """A crossed circle at each of the panel's bodies' moment point (named by the point's
-    own label)."""
+    own label; the instantaneous centre, found at the drawn state, labelled ICR)."""
+    canvas, scene = view.canvas, view.scene
     marks = []
     for body, node in model.moment_points.items():
-        if body not in panel.bodies or node.text not in scene.pos:
+        if body not in panel.bodies:
             continue
-        x, y = canvas(scene.pos[node.text])
+        if node.text == ICR:
+            found = instant_centre(model, body, view.values)
+            if found is None:
+                continue
+            x, y = canvas(scene.placed(found))
+            place(picture, plain(ICR), (x, y), f"moment point {body}")
+        elif node.text in scene.pos:
+            x, y = canvas(scene.pos[node.text])
+        else:
+            continue
         marks.append(
             f'<g class="moment-point" data-body="{escape(body)}" '
             f'data-point="{escape(node.text)}"><circle cx="{x}" cy="{y}" r="7"/>'

@@ -258,3 +258,28 @@ def _unit(v: tuple[float, float]) -> tuple[float, float]:
 
 def _cross(a: tuple[float, float], b: tuple[float, float]) -> float:
     return a[0] * b[1] - a[1] * b[0]
+
+
+def instant_centre(model: Model, name: str, values: dict) -> tuple[float, float] | None:
+    """Where a planar body's instantaneous centre is at the drawn state (its rates meet
+    the constraints): C + (−v_y, v_x)/ω, in the scene's units; None when it does not turn."""
+    from ..mechanics.symbols import TIME_SYMBOL
+
+    body = model.bodies[name]
+    if body.angle is None or model.dimension != 2:
+        return None
+    rates = [(coordinate_symbol(q), values[coordinate_symbol(q, 1)]) for q in model.coordinates]
+    rates.append((TIME_SYMBOL, 1))
+
+    def rate(e) -> float:
+        return float(sum(number(sympy.diff(e, s), values) * r for s, r in rates))
+
+    try:
+        cx, cy = (float(number(c, values)) for c in model.points[body.center])
+        vx, vy = (rate(c) for c in model.points[body.center])
+        w = rate(body.angle)
+    except NotDrawable:
+        return None
+    if abs(w) < 1e-12:
+        return None
+    return cx - vy / w, cy + vx / w
