@@ -475,3 +475,26 @@ def test_an_icr_moment_point_is_marked_where_the_body_turns_about():
         (float(icr.get("cx")), float(icr.get("cy"))), (float(c.get("cx")), float(c.get("cy")))
     )
     assert from_c == pytest.approx(half, abs=0.05)
+
+
+@pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.stem)
+def test_no_arrow_is_drawn_over_another(path):
+    """A teacher's review: a weight down from the centre lay on a normal force up from
+    the contact below it (disk on a moving plank); such arrows are set side by side."""
+    from fbdcheck.drawing import collinear_overlap
+
+    _, root = drawn(path)
+    for panel in panels(root).values():
+        lines = [tuple(float(a.get(k)) for k in ("x1", "y1", "x2", "y2")) for a in arrows(panel)]
+        for i, a in enumerate(lines):
+            assert not any(collinear_overlap(a, b) for b in lines[i + 1 :]), (path.stem, a)
+
+
+def test_collinear_overlap_tells_arrows_on_one_line_from_parallel_ones():
+    from fbdcheck.drawing import collinear_overlap
+
+    assert collinear_overlap((0, 0, 0, 100), (0, 50, 0, 150))  # one line, 50 px shared
+    assert collinear_overlap((0, 0, 0, 100), (1, 100, 1, 10))  # opposite senses, 1 px apart
+    assert not collinear_overlap((0, 0, 0, 100), (8, 0, 8, 100))  # side by side
+    assert not collinear_overlap((0, 0, 0, 100), (0, 102, 0, 200))  # end to end
+    assert not collinear_overlap((0, 0, 0, 100), (0, 0, 100, 0))  # at right angles

@@ -129,6 +129,22 @@ def crosses(box: tuple[float, float, float, float], seg: tuple[float, float, flo
     return False
 
 
+def collinear_overlap(a: tuple, b: tuple, gap: float = 3.0, least: float = 4.0) -> bool:
+    """Whether two segments lie on one line (within ``gap`` px) and share more than
+    ``least`` px of it: one arrow drawn over another."""
+    ax, ay, bx, by = a
+    length = math.hypot(bx - ax, by - ay)
+    other = math.hypot(b[2] - b[0], b[3] - b[1])
+    if length < 1e-9 or other < 1e-9:
+        return False
+    ux, uy = (bx - ax) / length, (by - ay) / length
+    vx, vy = (b[2] - b[0]) / other, (b[3] - b[1]) / other
+    if abs(ux * vy - uy * vx) > 1e-3 or abs((b[0] - ax) * uy - (b[1] - ay) * ux) > gap:
+        return False
+    lo, hi = sorted(((b[0] - ax) * ux + (b[1] - ay) * uy, (b[2] - ax) * ux + (b[3] - ay) * uy))
+    return min(hi, length) - max(lo, 0.0) > least
+
+
 def overlaps(a: tuple, b: tuple) -> bool:
     return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
 
@@ -469,6 +485,16 @@ def _arrow_segments(
         nx, ny = -a.direction[1] * 8 * k, -a.direction[0] * 8 * k  # perpendicular, in pixels
         s, e = (s[0] + nx, s[1] + ny), (e[0] + nx, e[1] + ny)
         segment = (round(s[0], 2), round(s[1], 2), round(e[0], 2), round(e[1], 2))
+        for _ in range(3):  # one on another's line (a weight down onto a normal force up)
+            if not any(collinear_overlap(segment, other) for _, other in drawn):
+                break
+            dx, dy = -a.direction[1] * 8, -a.direction[0] * 8
+            segment = (
+                round(segment[0] + dx, 2),
+                round(segment[1] + dy, 2),
+                round(segment[2] + dx, 2),
+                round(segment[3] + dy, 2),
+            )
         picture.segments.append(segment)
         picture.heads.append(head_of(segment))
         drawn.append((a, segment))
