@@ -474,7 +474,7 @@ def _arrow_segments(
 ) -> list[tuple[Arrow, tuple[float, float, float, float]]]:
     """Each arrow's segment in pixels (kept in ``picture`` for label placement, with its
     head); arrows along the same line from the same point are set side by side, 8 px apart."""
-    drawn = []
+    drawn: list[tuple[Arrow, tuple[float, float, float, float]]] = []
     seen: dict[tuple, int] = {}
     for a in forces:
         length = reach * (0.55 + 0.45 * a.weight)
