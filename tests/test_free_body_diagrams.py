@@ -498,3 +498,13 @@ def test_collinear_overlap_tells_arrows_on_one_line_from_parallel_ones():
     assert not collinear_overlap((0, 0, 0, 100), (8, 0, 8, 100))  # side by side
     assert not collinear_overlap((0, 0, 0, 100), (0, 102, 0, 200))  # end to end
     assert not collinear_overlap((0, 0, 0, 100), (0, 0, 100, 0))  # at right angles
+
+
+def test_system_leaves_out_a_string_s_tension_between_its_bodies():
+    """A teacher's review: with --system the Atwood machine's T1 and T2 were drawn as if
+    from outside; an unknown on two of the bodies is a force between them."""
+    model, root = drawn(PROBLEMS / "atwood-massive-pulley.yaml", system=True)
+    names = {base_name(a.get("data-force"), model) for a in arrows(root)}
+    assert names == {"axle", "weight of block1", "weight of block2", "weight of pulley"}
+    _, apart = drawn(PROBLEMS / "atwood-massive-pulley.yaml")
+    assert "T_1" in {a.get("data-label") for a in arrows(panels(apart)["block1"])}

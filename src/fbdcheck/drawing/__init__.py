@@ -37,7 +37,7 @@ from ..markup import escape
 from ..mechanics.model import CoupleModel, Model
 from ..results import DiagramMark
 from ..scene import ICR
-from .arrows import Arrow, arrows, force_label_of, order_of
+from .arrows import Arrow, arrows, force_label_of, internal_arrows, order_of
 from .configuration import configuration
 from .context import (
     angle_svg,
@@ -109,11 +109,8 @@ def panels(model: Model, forces: list[Arrow], system: bool) -> list[Panel]:
     if len(model.bodies) == 1:
         return [Panel("", list(model.bodies), forces)]
     if system:
-        owners: dict[int, set[str]] = {}
-        for a in forces:
-            owners.setdefault(id(a.source), set()).add(a.body)
-        external = [a for a in forces if len(owners[id(a.source)]) == 1]
-        return [Panel("", list(model.bodies), external)]
+        internal = internal_arrows(forces)
+        return [Panel("", list(model.bodies), [a for a in forces if id(a) not in internal])]
     return [Panel(name, [name], [a for a in forces if a.body == name]) for name in model.bodies]
 
 
@@ -245,10 +242,7 @@ def _draw(
     scale = min(c.scale for c in canvases)  # one scale: the panels' arrows compare
     for c in canvases:
         c.scale = scale
-    owners: dict[int, set[str]] = {}
-    for a in forces:
-        owners.setdefault(id(a.source), set()).add(a.body)
-    internal = {k for k, bodies in owners.items() if len(bodies) > 1}
+    internal = internal_arrows(forces)
     groups = [
         _panel(
             model,
@@ -283,7 +277,7 @@ class View:
     canvas: Canvas
     reach: float
     own: list[str]  # the points it shows
-    internal: set[int]  # the declarations of the forces between two of the system's bodies
+    internal: set[int]  # the ids of the arrows of forces between two of the system's bodies
 
 
 def _panel(

@@ -31,6 +31,7 @@ class Arrow:
     difference: str = ""  # against a key: "missing", "extra", "reversed", "misplaced", "wrong"
     moved_to: tuple[float, float] | None = None  # misplaced: where the key applies it
     belongs: str = ""  # misplaced: the key's point, by name
+    unknown: str = ""  # the unknown this arrow is a component of ("" for a known force)
 
 
 def order_of(model: Model) -> list[str]:
@@ -111,10 +112,27 @@ def arrows(model: Model, values: dict, scene: Scene, notes: list[str]) -> list[A
             label = force_label(model, f, u)
             start = scene.pos[f.at]
             arrow = Arrow(kind, name, f.at, start, direction, size, f.body, label, f.source)
-            arrow.force = f.name
+            arrow.force, arrow.unknown = f.name, str(u) if u is not None else ""
             out.append(arrow)
     biggest = max((a.weight for a in out if a.kind == "force"), default=_CTX.one)
     out = [a for a in out if a.kind != "force" or a.weight >= 1e-12 * biggest]
     for a in out:
         a.weight = float(a.weight / biggest) if a.kind == "force" else 1.0
     return out
+
+
+def internal_arrows(forces: Sequence[Arrow]) -> set[int]:
+    """The ids of the arrows of forces between two of the system's bodies: a ``between:``
+    pair (one declaration, two bodies), or an unknown on two bodies (a string's tension
+    ``T1`` on a block and on the pulley it runs over, a pin drawn on each body)."""
+    by_source: dict[int, set[str]] = {}
+    by_unknown: dict[str, set[str]] = {}
+    for a in forces:
+        by_source.setdefault(id(a.source), set()).add(a.body)
+        if a.unknown:
+            by_unknown.setdefault(a.unknown, set()).add(a.body)
+    return {
+        id(a)
+        for a in forces
+        if len(by_source[id(a.source)]) > 1 or (a.unknown and len(by_unknown[a.unknown]) > 1)
+    }

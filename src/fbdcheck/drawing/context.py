@@ -59,7 +59,7 @@ def supports(
     for a, s in zip(arrows, segments, strict=True):
         pulls = STRING.search(a.force) or STRING.search(a.label.plain)
         supported = SUPPORT.search(a.force) or SUPPORT.search(a.label.plain)
-        if a.kind == "unknown" and id(a.source) not in internal and not a.difference:
+        if a.kind == "unknown" and id(a) not in internal and not a.difference:
             if supported and not pulls:
                 at_points.setdefault(a.at, []).append((a, s))
     for here in at_points.values():
