@@ -387,3 +387,25 @@ def test_the_class_page_escapes_student_names():
     ]
     page = check_page(class_page(summary, records, {HOSTILE: "x.html", "ann": "ann.html"}))
     assert page.text.count(clean(HOSTILE)) >= 2
+
+
+@pytest.mark.parametrize(
+    "look",
+    [
+        "{shape: block, size: 1e400}",
+        "{shape: disk, size: -1}",
+        "{shape: block, size: -2}",
+        "{size: 1e-400}",
+        "{size: 0}",
+    ],
+)
+def test_a_draw_hint_of_any_size_draws_finite_and_positive(tmp_path, look):
+    """A review of the change: size: 1e400 wrote width="inf", size: -1 a negative radius."""
+    old = "angle: -theta}"
+    model = shipped("rolling-disk-icr", tmp_path, old, f"angle: -theta, draw: {look}}}")
+    root = parsed(draw_svg(model))
+    for e in root.iter():
+        for key in ("r", "width", "height"):
+            value = e.get(key)
+            if value is not None and not value.endswith("%") and e.tag.endswith(("circle", "rect")):
+                assert float(value) > 0, (e.tag, key, value)

@@ -382,14 +382,30 @@ def test_a_stated_size_is_the_radius_drawn(tmp_path):
     assert float(circle.get("r")) == pytest.approx(2 * gap(root, "C", "P"), abs=0.05)
 
 
-def test_an_unknown_shape_is_a_located_error(tmp_path):
+@pytest.mark.parametrize(
+    ("look", "said"),
+    [
+        ("{shape: sphear}", "'sphear' is not a shape drawn"),
+        ("{size: x''}", "is not an expression of the givens"),
+        ("{size: N}", "is not an expression of the givens"),
+        ("{at: Z}", "'Z' is not a declared point"),
+        ("{colour: red}", "unknown key 'colour' in draw: of ball"),
+    ],
+)
+def test_a_draw_hint_the_picture_cannot_use_is_a_lint_warning_not_an_error(tmp_path, look, said):
+    """A cosmetic hint never invalidates a file (a student's grade must not hang on it):
+    the file checks and draws as if it were not there, and lint says what is wrong."""
+    from fbdcheck.lint import lint_file
+
     path = tmp_path / "ball.yaml"
-    path.write_text(SPHERE.replace("angle: -theta}", "angle: -theta, draw: {shape: sphear}}"))
-    result = CliRunner().invoke(main, ["check", str(path)])
-    assert result.exit_code == 2
-    line = SPHERE.splitlines().index(next(ln for ln in SPHERE.splitlines() if "ball:" in ln)) + 1
-    assert f"ball.yaml:{line}:" in result.output
-    assert "'sphear' is not a shape the picture draws; did you mean 'sphere'?" in result.output
+    path.write_text(SPHERE.replace("angle: -theta}", f"angle: -theta, draw: {look}}}"))
+    assert check_ok(path)
+    _, root = drawn(path)
+    assert root.find(".//*[@class='body']", NS).get("data-shape") == "sphere"  # its inertia
+    (finding,) = [f for f in lint_file(path).findings if f.check == "draw-hint"]
+    assert said in finding.message and finding.level == "warning"
+    line = next(i for i, ln in enumerate(SPHERE.splitlines(), 1) if "ball:" in ln)
+    assert finding.line == line
 
 
 def gap(root, a: str, b: str) -> float:

@@ -194,3 +194,15 @@ def test_a_weight_drawn_twice_is_named_not_blamed_on_a_correct_equation(tmp_path
     )
     once = twice.replace("  weight:   {body: block, vector: [m*g*sin(beta), -m*g*cos(beta)]}\n", "")
     assert check(tmp_path, once).exit_code == 0  # gravity: alone gives the one weight
+
+
+def test_greek_point_and_body_names_are_the_names_they_spell(tmp_path):
+    """Greek letters are spelt out in declarations, so references must be too (Π at: Π)."""
+    text = CORRECT.replace("  C: [x, 0]", "  \u03a0: [x, 0]").replace("center: C", "center: \u03a0")
+    text = text.replace("block", "\u03b4")  # a body named δ, forces on body: δ
+    assert check(tmp_path, text).exit_code == 0
+    path = tmp_path / "hw.yaml"
+    result = CliRunner().invoke(
+        main, ["draw", str(path), "-o", str(tmp_path / "f.svg"), "--at", "x=2"]
+    )
+    assert result.exit_code == 0, result.output

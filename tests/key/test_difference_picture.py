@@ -124,3 +124,28 @@ def test_check_key_html_shows_the_difference_picture(tmp_path):
     )
     assert result.exit_code == 1, result.output
     assert 'data-difference="missing"' in out.read_text()
+
+
+def test_a_missing_force_at_a_point_the_student_named_otherwise_is_still_drawn(tmp_path):
+    """The key's point P is the student's Q: the ghost goes where P is (was a KeyError)."""
+    result, root = picture(
+        tmp_path,
+        KEY,
+        [
+            ("  P: [x, 0]", "  Q: [x, 0]"),
+            ("at: P, vector: [0, N]", "at: Q, vector: [0, N]"),
+            ("  friction: {body: disk, at: P, vector: [-F, 0]}\n", ""),
+        ],
+    )
+    assert differences(root) == {"friction (missing)": "missing"}
+    ghost = root.find(".//s:line[@data-difference='missing']", NS)
+    contact = root.find(".//s:circle[@data-point='Q']", NS)
+    assert float(ghost.get("x1")) == pytest.approx(float(contact.get("cx")), abs=0.01)
+
+
+def test_at_hint_level_a_misplaced_force_is_tagged_without_where_it_belongs(tmp_path):
+    moved = [("weight:   {body: disk, at: C", "weight:   {body: disk, at: P")]
+    _, root = picture(tmp_path, KEY, moved, level="hint")
+    assert differences(root) == {"weight": "misplaced"}
+    assert tags(root) == ["misplaced"]  # not "belongs at C": the hint text withholds it
+    assert root.find(".//s:line[@class='moved']", NS) is None

@@ -86,6 +86,7 @@ FIRES = {
     "wrong-answer": ("x'': 2/3*g*sin(beta)", "x'': g*sin(beta)"),
     "no-answers": ("answers:\n  x'': 2/3*g*sin(beta)\n  F: m*g*sin(beta)/3\n", ""),
     "unknown-check": ("title:", "lint: {disable: [no-such-check]}\ntitle:"),
+    "draw-hint": ("angle: -theta}", "angle: -theta, draw: {shape: wheel}}"),
     "undecided-equation": ("  - N = m*g*cos(beta)\n", "  - N = m*g*cos(beta)\n  - abs(N) = N\n"),
     "undecided-answer": ("F: m*g*sin(beta)/3", "F: abs(F)"),
 }

@@ -264,7 +264,9 @@ def _draw(
             f'<g class="panel" data-body="{who}" transform="translate({ox},{oy})">{body}</g>'
         )
     title = escape(model.scene.title or "free-body diagram")
-    state = ";".join(f"{q}={float(values[coordinate_symbol(q)]):.12g}" for q in model.coordinates)
+    state = ";".join(
+        f"{q}={_CTX.nstr(values[coordinate_symbol(q)], 12)}" for q in model.coordinates
+    )
     return _svg_document(title, width, height, placed, escape(state))
 
 
@@ -418,7 +420,8 @@ def _points_of(model: Model, panel: Panel) -> list[str]:
     points (every point for the whole system)."""
     if not panel.title:
         return sorted(model.points)
-    names = {model.bodies[b].center for b in panel.bodies} | {a.at for a in panel.arrows}
+    names = {model.bodies[b].center for b in panel.bodies}
+    names |= {a.at for a in panel.arrows if a.at in model.points}  # a ghost's may be the key's
     names |= {
         n.text
         for b, n in model.moment_points.items()
@@ -452,13 +455,15 @@ def _fitted_canvas(
     for name in panel.bodies:  # a round body reaches beyond its points
         body = model.bodies[name]
         c = pos[shape_centre(body)]
-        r = max((math.dist(c, pos[a.at]) for a in panel.arrows if a.body == name), default=0.0)
+        r = max((math.dist(c, a.start) for a in panel.arrows if a.body == name), default=0.0)
         found = round_of(body)
         if found is not None:
             try:
-                r = max(r, scene.scaled(number(found[1], values)))
+                radius = scene.scaled(number(found[1], values))
             except NotDrawable:
-                pass
+                radius = 0.0
+            if math.isfinite(radius) and 0 < radius <= 10 * scene.extent:  # else drawn by points
+                r = max(r, radius)
         outline += [(c[0] - r, c[1] - r), (c[0] + r, c[1] + r)]
     return Canvas(outline, reach, *size)
 

@@ -19,6 +19,7 @@ import sympy
 from ..expressions import as_expr, coordinate_symbol
 from ..mechanics.model import Model
 from ..mechanics.symbols import TIME_SYMBOL
+from ..names import normalize_name
 from .values import _CTX, DrawError, NotDrawable, Real, number, parse_value, short
 
 ANGLE_DEFAULT = 0.5  # rad, for a given angle without a value
@@ -73,11 +74,12 @@ def configuration(
         for k, v in scene.draw.items()
     }
     flags = {k: parse_value(v, f"--at {short(k)}={short(v)}") for k, v in (at or {}).items()}
-    for key, value in {**drawn, **flags}.items():
+    for written, value in {**drawn, **flags}.items():
+        key = normalize_name(written)  # --at θ=0.3 is theta's
         symbol = coordinate_symbol(key) if key in scene.coordinates else None
         symbol = symbol or model.given.get(key)
         if symbol is None:
-            raise DrawError(f"--at {key}=…: {key!r} is not a coordinate or a given symbol")
+            raise DrawError(f"--at {written}=…: {written!r} is not a coordinate or a given symbol")
         values[symbol] = value
         stated.add(symbol)
     placing = {s for p in model.points.values() for c in p for s in as_expr(c).free_symbols}

@@ -260,26 +260,28 @@ def _cross(a: tuple[float, float], b: tuple[float, float]) -> float:
     return a[0] * b[1] - a[1] * b[0]
 
 
-def instant_centre(model: Model, name: str, values: dict) -> tuple[float, float] | None:
+def instant_centre(model: Model, name: str, values: dict):
     """Where a planar body's instantaneous centre is at the drawn state (its rates meet
-    the constraints): C + (−v_y, v_x)/ω, in the scene's units; None when it does not turn."""
+    the constraints): C + (−v_y, v_x)/ω, in the scene's units (exact reals, so a scene of
+    any size is placed as its points are); None when it does not turn."""
     from ..mechanics.symbols import TIME_SYMBOL
+    from .values import _CTX, _checked
 
     body = model.bodies[name]
     if body.angle is None or model.dimension != 2:
         return None
     rates = [(coordinate_symbol(q), values[coordinate_symbol(q, 1)]) for q in model.coordinates]
-    rates.append((TIME_SYMBOL, 1))
+    rates.append((TIME_SYMBOL, _CTX.one))
 
-    def rate(e) -> float:
-        return float(sum(number(sympy.diff(e, s), values) * r for s, r in rates))
+    def rate(e):
+        return _CTX.fsum(number(sympy.diff(e, s), values) * r for s, r in rates)
 
     try:
-        cx, cy = (float(number(c, values)) for c in model.points[body.center])
+        cx, cy = (number(c, values) for c in model.points[body.center])
         vx, vy = (rate(c) for c in model.points[body.center])
         w = rate(body.angle)
-    except NotDrawable:
+        if not w or abs(w) < 1e-12 * (1 + abs(vx) + abs(vy)):
+            return None
+        return _checked(cx - vy / w), _checked(cy + vx / w)
+    except (NotDrawable, ZeroDivisionError):
         return None
-    if abs(w) < 1e-12:
-        return None
-    return cx - vy / w, cy + vx / w

@@ -89,5 +89,6 @@ def ghosts(
     label = (force_label_of(m.vector, order) or plain(m.name)) + plain(" missing")
     direction = (float(x / size), float(y / size))
     ghost = Arrow("missing", f"{m.name} (missing)", m.point, start, direction, 1.0, m.body, label)
+    # m.point is the key's name for the point: the student may have none of that name
     ghost.force, ghost.difference = m.name, "missing"
     return [ghost]

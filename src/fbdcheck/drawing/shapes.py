@@ -112,9 +112,10 @@ def stated_size(body: BodyModel, values: dict, canvas: Canvas, scene: Scene, def
     if size is None:
         return default
     try:
-        return scene.scaled(number(size, values)) * canvas.scale
+        pixels = scene.scaled(number(size, values)) * canvas.scale
     except NotDrawable:
         return default
+    return pixels if math.isfinite(pixels) and 0 < pixels < 4 * canvas.width else default
 
 
 def _round(
@@ -132,6 +133,8 @@ def _round(
         r = scene.scaled(number(radius, values))
     except NotDrawable:
         return None
+    if not (math.isfinite(r) and 0 < r <= 10 * scene.extent):
+        return None  # no radius to draw (negative, zero or beyond the scene): by its points
     x, y = canvas(scene.pos[shape_centre(body)])
     pixels = round(r * canvas.scale, 2)
     if body.inertia_tensor is not None and kind == "disk" and body.rotation is not None:

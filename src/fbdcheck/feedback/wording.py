@@ -264,7 +264,7 @@ def missing_transport_term(m: Mistake, eq: ReferenceEquation, where: str) -> str
     return (
         f"about {q} the moment equation needs the term m·r_{q}C × a_C = {right(m)} (ΣM_Q = "
         "I_C·α + m·r_QC × a_C holds about every point Q; the last term vanishes only about "
-        "the centre of mass or a point whose acceleration points at it)"
+        "the centre of mass or where r_QC lies along a_C)"
     )
 
 

@@ -91,6 +91,42 @@ def title(ctx: Context) -> Iterator[tuple[int, int, str]]:
         yield 1, 1, "the problem has no title:"
 
 
+@check("draw-hint", "warning")
+def draw_hint(ctx: Context) -> Iterator[tuple[int, int, str]]:
+    """A body's ``draw:`` hint that the picture cannot use (a shape it does not draw, a size
+    that is not an expression of the givens, a point not declared, an unknown key): the
+    picture draws the body as its inertia says instead. A hint never invalidates a file."""
+    from ..expressions import ExpressionError, Namespace, parse_expression
+    from ..scene.objects import LOOK_KEYS, SHAPES
+
+    bodies = ctx.tree.get("bodies") if ctx.tree is not None else None
+    if ctx.scene is None or not isinstance(bodies, Mapping):
+        return
+    given = Namespace(given=set(ctx.scene.given), time=False)
+    for name, spec in bodies.entries:
+        look = spec.get("draw") if isinstance(spec, Mapping) else None
+        if look is None:
+            continue
+        if not isinstance(look, Mapping):
+            yield look.line, look.column, f"draw: of {name.text} must be {{shape, size, at}}"
+            continue
+        for key, value in look.entries:
+            text = value.text if isinstance(value, Scalar) else ""
+            if key.text not in LOOK_KEYS:
+                yield key.line, key.column, f"unknown key {key.text!r} in draw: of {name.text}"
+            elif key.text == "shape" and text not in SHAPES:
+                shapes = ", ".join(SHAPES)
+                yield value.line, value.column, f"{text!r} is not a shape drawn ({shapes})"
+            elif key.text == "at" and text not in ctx.scene.points:
+                yield value.line, value.column, f"{text!r} is not a declared point"
+            elif key.text == "size":
+                try:
+                    parse_expression(text, given)
+                except ExpressionError as exc:
+                    message = f"size {text!r} is not an expression of the givens ({exc.message})"
+                    yield value.line, value.column, message
+
+
 @check("unused-symbol", "warning")
 def unused_symbol(ctx: Context) -> Iterator[tuple[int, int, str]]:
     """A given constant, coordinate or unknown is declared but used nowhere — not in a

@@ -153,10 +153,17 @@ class Model:
     finite_forces: list[ForceModel] = field(default_factory=list)  # impact: not impulses
 
 
-def with_look(body: BodyModel, b: Body, expr) -> BodyModel:
-    """``body`` with its ``draw: {shape, size}`` (the size an expression, by ``expr``)."""
+def with_look(body: BodyModel, b: Body, given: set[str]) -> BodyModel:
+    """``body`` with its ``draw: {shape, size, at}``. The size is an expression of the
+    givens; one that is not is left out (a picture's hint never invalidates a file: lint
+    warns of it, check-draw-hint)."""
     if b.look is not None:
-        size = expr(b.look.size) if b.look.size is not None else None
+        size = None
+        if b.look.size is not None:
+            try:
+                size = parse_expression(b.look.size.text, Namespace(given=given, time=False))
+            except ExpressionError:
+                size = None
         shape = b.look.shape.text if b.look.shape is not None else None
         body.look = shape, size, (b.look.at.text if b.look.at is not None else None)
     return body
@@ -575,7 +582,7 @@ class _ModelBuilder(_SceneReader):
                 else self.spatial_body(name, b)
             )
             if body is not None:
-                self.bodies[name] = with_look(body, b, lambda s: self.expr(s, self.positions))
+                self.bodies[name] = with_look(body, b, set(self.ns.given))
 
     def _initialize_forces(self) -> None:
         """Applied forces (with their reactions), then springs and dampers, then weights."""

@@ -128,12 +128,17 @@ def file_page(r: FileResult, picture: str | None = None, heading: str = "") -> s
 def _drawn(model: Model, marks: list[DiagramMark]) -> tuple[str | None, str]:
     """The file's picture drawn (with ``marks``, what differs from the key), or None and why
     it cannot be."""
+    from ..deadline import OutOfTime
     from ..drawing import DrawError, draw_svg
 
     try:
         return draw_svg(model, differences=marks), ""
     except DrawError as exc:
         return None, str(exc)
+    except OutOfTime:
+        raise  # the file's own deadline: its owner's
+    except Exception as exc:  # a bug in drawing: no picture; the report and grade stand
+        return None, f"the picture could not be drawn ({type(exc).__name__})"
 
 
 def _heading_html(r: FileResult, heading: str) -> list[str]:

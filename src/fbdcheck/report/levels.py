@@ -116,9 +116,9 @@ def _key(k: KeyReport, level: str) -> KeyReport:
     finding that it differs (with nothing of the key's at ``verdict``)."""
     if level == "full":
         return k
-    if level == "hint":  # the student's own arrows marked; none of the key's drawn
+    if level == "hint":  # the student's own arrows marked; nothing of the key's drawn
         found = [hinted(d) for d in k.diagram]
-        own = [m for m in k.marks if m.kind != "missing"]
+        own = [replace(m, at=(), point="") for m in k.marks if m.kind != "missing"]
         return replace(k, diagram=[d for d in found if d is not None], marks=own)
     differs = [Diagnosis("diagram", DIAGRAM_DIFFERS)] if k.diagram else []
     return replace(k, diagram=differs, unknowns={}, aimed=[], marks=[])

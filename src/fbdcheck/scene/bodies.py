@@ -6,8 +6,9 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, cast
 
 from ..load import Mapping, Node, Scalar, Sequence, quote
+from ..names import normalize_name
 from .nodes import did_you_mean
-from .objects import INERTIAL, LOOK_KEYS, SHAPES, Body, Look, Scene
+from .objects import INERTIAL, SHAPES, Body, Look, Scene
 from .references import SceneReader
 
 if TYPE_CHECKING:
@@ -58,23 +59,20 @@ def read_bodies(r: SceneReader, section: Section, root: Mapping, scene: Scene) -
 
 
 def read_look(r: SceneReader, spec: Mapping, key: Scalar, scene: Scene) -> Look | None:
-    """A body's ``draw: {shape: disk, size: R, at: O}`` (any key may be left out)."""
+    """A body's ``draw: {shape: disk, size: R, at: O}`` (any key may be left out). It is a
+    hint for the picture only: what is wrong in it is left out, never an error of the file
+    (``fbdcheck lint`` warns of it: the draw-hint check)."""
     node = spec.get("draw")
-    if node is None:
+    if not isinstance(node, Mapping):
         return None
-    look = r.mapping(node, f"draw: of body {quote(key.text)}")
-    if look is None:
-        return None
-    r.keys(look, LOOK_KEYS, f"draw: of body {quote(key.text)}")
-    shape = r.scalar(look.get("shape"), "shape")
-    if shape is not None and shape.text not in SHAPES:
-        hint = did_you_mean(shape.text, SHAPES) or f"; one of {', '.join(SHAPES)}"
-        r.error(shape, f"{quote(shape.text)} is not a shape the picture draws{hint}")
-        shape = None
-    at = r.scalar(look.get("at"), "at")
-    if at is not None and not r.point_ref(at, scene, "at"):
-        at = None
-    return Look(shape, r.scalar(look.get("size"), "size"), at)
+    shape = node.get("shape")
+    size = node.get("size")
+    at = node.get("at")
+    return Look(
+        shape if isinstance(shape, Scalar) and shape.text in SHAPES else None,
+        size if isinstance(size, Scalar) and size.text else None,
+        at if isinstance(at, Scalar) and normalize_name(at.text) in scene.points else None,
+    )
 
 
 def equilibrium_spec(

@@ -6,6 +6,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from ..load import Mapping, Scalar, Sequence, cut, quote
+from ..names import normalize_name
 from .nodes import did_you_mean, finite_number, size
 from .objects import AXES, ICR, INERTIAL, Coordinate, Frame, Given, Scene
 from .references import SceneReader
@@ -86,6 +87,8 @@ def read_frames(r: SceneReader, section: Section, root: Mapping, scene: Scene) -
     specs = r.named_specs(node, section.name, section.item, section.keys, reserved=reserved)
     for key, spec in specs:
         parent = r.scalar(spec.get("parent"), "parent")
+        if parent is not None:
+            parent.text = normalize_name(parent.text)
         if parent is not None and parent.text != INERTIAL and parent.text not in scene.frames:
             hint = did_you_mean(parent.text, [INERTIAL, *scene.frames])
             r.error(parent, f"parent {quote(parent.text)} is not a frame declared above{hint}")

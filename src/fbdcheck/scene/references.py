@@ -8,6 +8,7 @@ force acts on, and a vector (its components, its frame, its origin point).
 from __future__ import annotations
 
 from ..load import Mapping, Node, Scalar, Sequence, quote
+from ..names import normalize_name
 from .nodes import NodeReader, did_you_mean, listing
 from .objects import INERTIAL, Scene, VectorSpec
 
@@ -18,7 +19,9 @@ class SceneReader(NodeReader):
     """Checks nodes against the scene built so far (declared frames, points, bodies)."""
 
     def point_ref(self, node: Scalar, scene: Scene, what: str) -> bool:
-        """Whether ``node`` names a declared point (else an error with the points there are)."""
+        """Whether ``node`` names a declared point (else an error with the points there are);
+        a Greek letter in it is spelt out, as in the declaration (``Π`` is ``Pi``)."""
+        node.text = normalize_name(node.text)
         if node.text in scene.points:
             return True
         self.error(
@@ -32,9 +35,10 @@ class SceneReader(NodeReader):
         return False
 
     def body_ref(self, node: Scalar | None, scene: Scene, what: str) -> bool:
-        """Whether ``node`` names a declared body."""
+        """Whether ``node`` names a declared body (its Greek letters spelt out)."""
         if node is None:
             return False
+        node.text = normalize_name(node.text)
         if node.text in scene.bodies:
             return True
         hint = did_you_mean(node.text, list(scene.bodies))
