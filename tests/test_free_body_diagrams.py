@@ -10,6 +10,7 @@ written.
 from __future__ import annotations
 
 import math
+import re
 from xml.etree import ElementTree as ET
 
 import pytest
@@ -524,3 +525,22 @@ def test_system_leaves_out_a_string_s_tension_between_its_bodies():
     assert names == {"axle", "weight of block1", "weight of block2", "weight of pulley"}
     _, apart = drawn(PROBLEMS / "atwood-massive-pulley.yaml")
     assert "T_1" in {a.get("data-label") for a in arrows(panels(apart)["block1"])}
+
+
+def test_the_system_draws_a_string_s_strands():
+    _, root = drawn(PROBLEMS / "atwood-massive-pulley.yaml", system=True)
+    (rope,) = root.iterfind(".//s:path[@class='string']", NS)
+    assert rope.get("data-contact") == "rope"
+    ends = [
+        tuple(map(float, m.split(","))) for m in re.findall(r"[ML]([-\d.]+,[-\d.]+)", rope.get("d"))
+    ]
+    where = {
+        p: (float(c.get("cx")), float(c.get("cy")))
+        for p in ("C1", "A", "B", "C2")
+        for c in [root.find(f".//s:circle[@data-point='{p}']", NS)]
+    }
+    expected = [where["C1"], where["A"], where["B"], where["C2"]]
+    flat = [v for p in ends for v in p]
+    assert flat == pytest.approx([v for p in expected for v in p], abs=0.01)
+    _, apart = drawn(PROBLEMS / "atwood-massive-pulley.yaml")
+    assert apart.find(".//s:path[@class='string']", NS) is None  # a body's own: cut

@@ -44,6 +44,7 @@ from .context import (
     coordinate_legend,
     incline_angle,
     instant_centre,
+    strings_svg,
     support_svg,
     supports,
 )
@@ -394,6 +395,8 @@ def _context(
         )
         if kind == "surface":
             normals.setdefault(body, normal)
+    if not panel.title:  # the whole system (or one body): its strings as they run
+        out += strings_svg(model, canvas, pos)
     legend, names = coordinate_legend(model, panel.bodies, view.values, picture.width)
     out += legend
     for q, x, y in names:

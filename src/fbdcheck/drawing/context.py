@@ -285,3 +285,26 @@ def instant_centre(model: Model, name: str, values: dict):
         return _checked(cx - vy / w), _checked(cy + vx / w)
     except (NotDrawable, ZeroDivisionError):
         return None
+
+
+def strings_svg(model: Model, canvas, pos: dict) -> list[str]:
+    """Each string of the scene (``contacts: … kind: string``) as its strands: from one end
+    to where it meets its pulley, and from where it leaves it to the other end (the whole
+    system's picture; a body's own shows the string cut, its tension an arrow)."""
+    out = []
+    for c in model.scene.contacts:
+        if c.kind.text != "string" or c.other_at is None:
+            continue
+        over = [o.text for o in c.over or []]
+        ends = [(c.at.text, over[0] if over else c.other_at.text)]
+        if over:  # round the pulley between its points is its rim, drawn already
+            ends.append((over[-1], c.other_at.text))
+        if not all(n in pos for pair in ends for n in pair):
+            continue
+        strands = [(canvas(pos[a]), canvas(pos[b])) for a, b in ends]
+        path = " ".join(f"M{p[0]:.2f},{p[1]:.2f} L{q[0]:.2f},{q[1]:.2f}" for p, q in strands)
+        out.append(
+            f'<path class="string" data-contact="{escape(c.name.text)}" d="{path}" '
+            'stroke="#8a6d3b" stroke-width="1.5" fill="none"/>'
+        )
+    return out
