@@ -11,12 +11,10 @@ from xml.etree import ElementTree as ET
 import pytest
 from click.testing import CliRunner
 
-from fbdcheck.check import check_file
 from fbdcheck.cli import main
-from fbdcheck.derivation import load_key
 from fbdcheck.drawing import draw_svg
 from fbdcheck.report.levels import at_level
-from tests.support import PROBLEMS
+from tests.support import PROBLEMS, checked_against_key
 
 NS = {"s": "http://www.w3.org/2000/svg"}
 KEY = PROBLEMS / "rolling-disk-icr.yaml"
@@ -24,13 +22,7 @@ LADDER = PROBLEMS / "ladder-icr.yaml"
 
 
 def picture(tmp_path, key, replacements, level="full"):
-    text = key.read_text()
-    for old, new in replacements:
-        assert old in text, old
-        text = text.replace(old, new)
-    path = tmp_path / "submission.yaml"
-    path.write_text(text)
-    result = check_file(path, key=load_key(key))
+    result = checked_against_key(tmp_path, key, replacements)
     shown = at_level(result, level)
     svg = draw_svg(result.model, differences=shown.key.marks)
     return result, ET.fromstring(svg)

@@ -9,7 +9,7 @@ from click.testing import CliRunner
 from fbdcheck.check import check_file
 from fbdcheck.cli import main
 from fbdcheck.derivation import KeyInvalid, load_key
-from tests.support import PROBLEMS, problem_text
+from tests.support import PROBLEMS, checked_against_key, problem_text
 
 KEY = PROBLEMS / "rolling-disk-icr.yaml"
 
@@ -19,13 +19,7 @@ def graded(tmp_path):
     """Check a submission (the key's text with replacements) against a shipped key."""
 
     def run(replacements: list[tuple[str, str]], key=KEY):
-        text = key.read_text()
-        for old, new in replacements:
-            assert old in text, old
-            text = text.replace(old, new)
-        path = tmp_path / "submission.yaml"
-        path.write_text(text)
-        return check_file(path, key=load_key(key))
+        return checked_against_key(tmp_path, key, replacements)
 
     return run
 

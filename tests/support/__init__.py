@@ -29,6 +29,21 @@ def check_text(folder: Path, text: str, name: str = "problem.yaml"):
     return check_file(path)
 
 
+def checked_against_key(folder: Path, key: Path, replacements: list[tuple[str, str]]):
+    """A student's file — ``key``'s text with each ``(old, new)`` replaced (each must be
+    there) — written to ``folder`` and checked against ``key`` (a FileResult)."""
+    from fbdcheck.check import check_file
+    from fbdcheck.derivation import load_key
+
+    text = key.read_text()
+    for old, new in replacements:
+        assert old in text, old
+        text = text.replace(old, new)
+    path = folder / "submission.yaml"
+    path.write_text(text)
+    return check_file(path, key=load_key(key))
+
+
 def answer_verdicts(result) -> dict[str, str]:
     """Each answer's verdict, by its quantity."""
     return {a.quantity: a.verdict for a in result.answers}

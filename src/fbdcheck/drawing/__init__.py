@@ -51,7 +51,7 @@ from .context import (
 from .differences import TAGS, mark_arrows
 from .geometry import OBLIQUE, Canvas, Scene, positions
 from .labels import Text, plain, symbol_of
-from .shapes import BLOCK, body_shape, particle_shape, round_of, shape_centre
+from .shapes import BLOCK, body_shape, drawn_radius, particle_shape, shape_centre
 from .values import _CTX, DrawError, NotDrawable, number, parse_value
 
 __all__ = ["DrawError", "NotDrawable", "draw_png", "draw_svg", "parse_value", "FORMATS"]
@@ -104,13 +104,12 @@ class Panel:
     arrows: list[Arrow]
 
 
-def panels(model: Model, forces: list[Arrow], system: bool) -> list[Panel]:
+def panels(model: Model, forces: list[Arrow], system: bool, internal: set[int]) -> list[Panel]:
     """One panel per body (each isolated with every force on it); one for a single body,
-    or for the whole system with the forces between its bodies left out."""
+    or for the whole system with the forces between its bodies (``internal``) left out."""
     if len(model.bodies) == 1:
         return [Panel("", list(model.bodies), forces)]
     if system:
-        internal = internal_arrows(forces)
         return [Panel("", list(model.bodies), [a for a in forces if id(a) not in internal])]
     return [Panel(name, [name], [a for a in forces if a.body == name]) for name in model.bodies]
 
@@ -230,7 +229,8 @@ def _draw(
     scene = positions(model, values)
     forces = arrows(model, values, scene, notes)
     forces = mark_arrows(forces, differences, values, scene, notes, model)
-    shown = panels(model, forces, system)
+    internal = internal_arrows(forces)
+    shown = panels(model, forces, system, internal)
     single = len(shown) == 1
     size = (WIDTH, HEIGHT, MARGIN) if single else (PANEL_WIDTH, PANEL_HEIGHT, PANEL_MARGIN)
     reach = 0.35 * scene.extent
@@ -243,7 +243,6 @@ def _draw(
     scale = min(c.scale for c in canvases)  # one scale: the panels' arrows compare
     for c in canvases:
         c.scale = scale
-    internal = internal_arrows(forces)
     groups = [
         _panel(
             model,
@@ -459,14 +458,9 @@ def _fitted_canvas(
         body = model.bodies[name]
         c = pos[shape_centre(body)]
         r = max((math.dist(c, a.start) for a in panel.arrows if a.body == name), default=0.0)
-        found = round_of(body)
+        found = drawn_radius(body, values, scene)
         if found is not None:
-            try:
-                radius = scene.scaled(number(found[1], values))
-            except NotDrawable:
-                radius = 0.0
-            if math.isfinite(radius) and 0 < radius <= 10 * scene.extent:  # else drawn by points
-                r = max(r, radius)
+            r = max(r, found[1])
         outline += [(c[0] - r, c[1] - r), (c[0] + r, c[1] + r)]
     return Canvas(outline, reach, *size)
 

@@ -26,8 +26,9 @@ import sympy
 from ..expressions import as_expr, coordinate_symbol
 from ..markup import escape
 from ..mechanics.model import Model
+from ..mechanics.symbols import TIME_SYMBOL
 from .arrows import Arrow
-from .values import NotDrawable, number
+from .values import _CTX, NotDrawable, _checked, number
 
 STRING = re.compile(r"string|strand|rope|cable|cord|tension|^T\d*\b", re.I)
 """A force (or its label) that pulls along a string, not a support's push."""
@@ -264,9 +265,6 @@ def instant_centre(model: Model, name: str, values: dict):
     """Where a planar body's instantaneous centre is at the drawn state (its rates meet
     the constraints): C + (−v_y, v_x)/ω, in the scene's units (exact reals, so a scene of
     any size is placed as its points are); None when it does not turn."""
-    from ..mechanics.symbols import TIME_SYMBOL
-    from .values import _CTX, _checked
-
     body = model.bodies[name]
     if body.angle is None or model.dimension != 2:
         return None

@@ -118,23 +118,32 @@ def stated_size(body: BodyModel, values: dict, canvas: Canvas, scene: Scene, def
     return pixels if math.isfinite(pixels) and 0 < pixels < 4 * canvas.width else default
 
 
+def drawn_radius(body: BodyModel, values: dict, scene: Scene) -> tuple[str, float, int] | None:
+    """A round body's kind, its radius in the picture's positions and (3D) the axis of a
+    disk; None for a body not drawn round — or whose radius is negative, zero or beyond
+    the scene (then it is drawn by its points)."""
+    spatial = _kind_3d(body) if body.inertia_tensor is not None else None
+    found = round_of(body, spatial[:2] if spatial else None)
+    if found is None:
+        return None
+    try:
+        r = scene.scaled(number(found[1], values))
+    except NotDrawable:
+        return None
+    if not (math.isfinite(r) and 0 < r <= 10 * scene.extent):
+        return None
+    return found[0], r, spatial[2] if spatial else 2
+
+
 def _round(
     model: Model, body: BodyModel, values: dict, canvas: Canvas, scene: Scene, tag: str
 ) -> str | None:
     """A disk, ring or sphere of the radius its inertia gives, or its ``draw:`` states;
     None for other bodies."""
-    spatial = _kind_3d(body) if body.inertia_tensor is not None else None
-    axis = spatial[2] if spatial else 2
-    found = round_of(body, spatial[:2] if spatial else None)
+    found = drawn_radius(body, values, scene)
     if found is None:
         return None
-    kind, radius = found
-    try:
-        r = scene.scaled(number(radius, values))
-    except NotDrawable:
-        return None
-    if not (math.isfinite(r) and 0 < r <= 10 * scene.extent):
-        return None  # no radius to draw (negative, zero or beyond the scene): by its points
+    kind, r, axis = found
     x, y = canvas(scene.pos[shape_centre(body)])
     pixels = round(r * canvas.scale, 2)
     if body.inertia_tensor is not None and kind == "disk" and body.rotation is not None:
