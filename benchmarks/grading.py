@@ -166,7 +166,7 @@ def main() -> int:
 
             from fbdcheck.grading.cluster import grade_on_cluster
 
-            with LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=None) as c:
+            with LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=":0") as c:
                 grade_on_cluster(c.scheduler_address, grader, submissions[:4])  # workers warm
                 started = time.perf_counter()
                 records["dask"] = grade_on_cluster(c.scheduler_address, grader, submissions)

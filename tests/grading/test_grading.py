@@ -318,7 +318,7 @@ def test_dask_local_cluster_gives_the_local_records(tmp_path):
     grader = Grader.load(KEY, Options(jobs=2))
     submissions = find_submissions([str(subs)])
     local = grade(grader, submissions)
-    with LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=None) as cluster:
+    with LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=":0") as cluster:
         remote = grade_on_cluster(cluster.scheduler_address, grader, submissions)
     assert json.dumps(remote, sort_keys=True) == json.dumps(local, sort_keys=True)
 

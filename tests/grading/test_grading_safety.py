@@ -169,7 +169,7 @@ def test_a_cluster_run_refuses_the_same_files(tmp_path):
     (subs / "mallory" / "hw3.yaml").symlink_to(OTHER_KEY)
     grader = Grader.load(KEY, Options(jobs=1))
     submissions = find_submissions([str(subs)])
-    with LocalCluster(n_workers=1, threads_per_worker=1, dashboard_address=None) as cluster:
+    with LocalCluster(n_workers=1, threads_per_worker=1, dashboard_address=":0") as cluster:
         remote = grade_on_cluster(cluster.scheduler_address, grader, submissions)
     assert json.dumps(remote, sort_keys=True) == json.dumps(
         grade(grader, submissions), sort_keys=True

@@ -112,7 +112,7 @@ def test_the_dask_path_uses_the_store_and_reads_shared_files_itself(tmp_path, mo
 
     monkeypatch.setattr(cluster, "_rounds", recorded)
     with ResultStore(tmp_path / "store.sqlite") as store:
-        with LocalCluster(n_workers=1, threads_per_worker=1, dashboard_address=None) as c:
+        with LocalCluster(n_workers=1, threads_per_worker=1, dashboard_address=":0") as c:
             remote = cluster.grade_on_cluster(c.scheduler_address, grader, submissions, store)
             assert sent == [(len(submissions), False), (0, True)]  # by path only: shared disk
             again = cluster.grade_on_cluster(c.scheduler_address, grader, submissions, store)
