@@ -221,12 +221,12 @@ def find_config(start: Path | None = None) -> Config:
             values, where = _read_yaml(own)
             return Config(str(own), _validate(values, str(own), where))
         project = here / "pyproject.toml"
-        if project.is_file():
+        text = project.read_text(encoding="utf-8") if project.is_file() else ""
+        if "fbdcheck" in text:  # no [tool.fbdcheck] without the word: not parsed, not ours
             if sys.version_info >= (3, 11):
                 import tomllib
             else:  # Python 3.10 (Gradescope's Ubuntu 22.04): the same parser, as tomli
                 import tomli as tomllib
-            text = project.read_text(encoding="utf-8")
             try:
                 table = tomllib.loads(text)
             except tomllib.TOMLDecodeError as exc:

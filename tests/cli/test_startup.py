@@ -32,6 +32,51 @@ def test_a_check_never_loads_sympys_tensor_algebra_or_physics_or_rich():
         assert loaded_after_check(PROBLEMS / f"{name}.yaml") == ["_Stand", "False", "False"]
 
 
+LATE = [  # what only a wrong equation, an impact or proof mode needs
+    "fbdcheck.mechanics.mistakes",
+    "fbdcheck.mechanics.misreadings",
+    "fbdcheck.verdicts.search",
+    "fbdcheck.verdicts.projection",
+    "fbdcheck.feedback.repair",
+    "fbdcheck.verdicts.proof",
+    "fbdcheck.verdicts.laurent",
+    "fbdcheck.mechanics.impulse",
+]
+
+MODULES = """
+import runpy, sys
+sys.argv = ["fbdcheck", *{args!r}]
+try:
+    runpy.run_module("fbdcheck", run_name="__main__")
+except SystemExit:
+    pass
+print(*(m in sys.modules for m in {late!r}), file=sys.stderr)
+"""
+
+
+def late_loaded(*args) -> dict[str, bool]:
+    code = MODULES.format(args=[str(a) for a in args], late=LATE)
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    return dict(zip(LATE, [w == "True" for w in run.stderr.split()[-len(LATE) :]], strict=True))
+
+
+def test_a_correct_check_loads_no_mistake_catalogue_certificates_or_impact_model():
+    for name in ("rolling-disk-icr", "spinning-top", "falling-chimney"):  # answers too
+        assert not any(late_loaded(PROBLEMS / f"{name}.yaml").values()), name
+
+
+def test_what_is_loaded_late_is_loaded_when_needed(tmp_path):
+    wrong = tmp_path / "wrong.yaml"
+    text = (PROBLEMS / "rod-pinned.yaml").read_text()
+    wrong.write_text(text.replace("m*L^2/3*theta", "m*L^2/12*theta", 1))
+    assert wrong.read_text() != text
+    loaded = late_loaded(wrong)
+    assert loaded["fbdcheck.mechanics.mistakes"] and loaded["fbdcheck.feedback.repair"]
+    assert not loaded["fbdcheck.verdicts.proof"]
+    assert late_loaded(PROBLEMS / "rod-pinned.yaml", "--check", "proof")["fbdcheck.verdicts.proof"]
+    assert late_loaded(PROBLEMS / "ball-hits-step.yaml")["fbdcheck.mechanics.impulse"]
+
+
 def test_the_stand_in_gives_way_to_the_real_module_when_tensors_are_used():
     code = """
 from fbdcheck import deferred

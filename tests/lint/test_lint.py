@@ -226,6 +226,19 @@ def test_configuration_from_pyproject(tmp_path, monkeypatch):
     assert result.exit_code == 1
 
 
+def test_another_projects_pyproject_is_passed_over_even_if_it_is_not_toml(tmp_path):
+    from fbdcheck.config import ConfigError, find_config
+
+    (tmp_path / ".fbdcheck.yaml").write_text("strict: true\n")
+    inner = tmp_path / "project"
+    inner.mkdir()
+    (inner / "pyproject.toml").write_text('[project]\nname = "x\n')  # broken, not ours
+    assert find_config(inner).source == str(tmp_path / ".fbdcheck.yaml")  # the folder above's
+    (inner / "pyproject.toml").write_text('[tool.fbdcheck]\nstrict = "yes\n')
+    with pytest.raises(ConfigError, match="pyproject.toml"):
+        find_config(inner)
+
+
 def test_check_reads_its_defaults_from_the_configuration(tmp_path, monkeypatch):
     (tmp_path / ".fbdcheck.yaml").write_text("check: fast\n")
     path = tmp_path / "p.yaml"

@@ -87,7 +87,7 @@ def test_a_vacuous_and_an_unparsed_equation_through_the_parts():
 def test_answers_through_the_parts():
     mech = mechanics("rolling-disk-icr")
     prepared = PreparedReference(mech)
-    answers = AnswerJudge(prepared, MistakeSearch(prepared))
+    answers = AnswerJudge(prepared, lambda: MistakeSearch(prepared))
     judge = Judge(mech)
     for quantity, value in mech.model.answers:
         alone, through = answers.answer(quantity, value), judge.answer(quantity, value)

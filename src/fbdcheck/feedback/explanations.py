@@ -11,20 +11,23 @@ from __future__ import annotations
 import functools
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
+from typing import TYPE_CHECKING
 
 import sympy
 
 from ..deadline import OutOfTime, limit
 from ..expressions import as_expr
 from ..mechanics.dimensions import Dimension, DimensionMismatch
-from ..mechanics.mistakes import Mistake
 from ..verdicts import EquationVerdict, Judge
-from ..verdicts.judge import AnswerVerdict
-from ..verdicts.projection import Projection
 from .kinds import REGISTRY, Aim, Diagnosis, finding
-from .repair import Repair, repair
 from .wording import describe, show, sum_name
 from .written import decimals_written
+
+if TYPE_CHECKING:  # a wrong equation's parts, loaded when one is explained
+    from ..mechanics.mistakes import Mistake
+    from ..verdicts.judge import AnswerVerdict
+    from ..verdicts.projection import Projection
+    from .repair import Repair
 
 
 @dataclass
@@ -323,7 +326,7 @@ def wrong(
         found, projection = projected_mistakes(verdict, judge, ranked[0])
     row = found[0].row if found else ranked[0]
     ref = judge.mech.reference[row]
-    fixed = repair(verdict, judge, found[0], projection) if found else None
+    fixed = repaired(verdict, judge, found, projection)
     expected = repaired_text(fixed) if fixed is not None else reference_text(judge, row)
     factors = fixed.multipliers if fixed is not None else None
     if projection is not None:
@@ -356,6 +359,18 @@ def wrong(
         return Feedback(ref.label, message, diagnosis, hint, aim)
     aimed = f"wrong: it does not follow from the free-body diagram; it looks aimed at {ref.label}"
     return Feedback(ref.label, f"{aimed}, which reads {expected}", diagnosis, aimed, aim)
+
+
+def repaired(
+    verdict: EquationVerdict, judge: Judge, found: list[Mistake], projection: Projection | None
+) -> Repair | None:
+    """The first mistake found, in the student's terms (:mod:`.repair`, loaded here: only a
+    wrong equation needs it); None if none was found."""
+    if not found:
+        return None
+    from .repair import repair
+
+    return repair(verdict, judge, found[0], projection)
 
 
 def reference_text(judge: Judge, row: int) -> str:

@@ -14,10 +14,14 @@ contact adds (v_B⁺ − v_A⁺)·n = −e·(v_B⁻ − v_A⁻)·n for the two c
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import sympy
 
 from .vectors import Vector, dot, spin, sub
+
+if TYPE_CHECKING:
+    from .model import _SceneReader
 
 
 @dataclass
@@ -49,6 +53,37 @@ class RestitutionModel:
     normal: Vector
     e: sympy.Expr
     name: str
+
+
+def impact_motions(reader: _SceneReader) -> dict[str, Motion]:
+    """``impact:``: each body's velocities before (default at rest) and after."""
+    assert reader.scene.impact is not None
+    zero = (sympy.Integer(0), sympy.Integer(0))
+    motions = {}
+    for m in reader.scene.impact.motions:
+        parts = [
+            reader.vector(m.velocity_before) if m.velocity_before else zero,
+            reader.expr(m.omega_before) if m.omega_before else sympy.Integer(0),
+            reader.vector(m.velocity_after) if m.velocity_after else zero,
+            reader.expr(m.omega_after) if m.omega_after else sympy.Integer(0),
+        ]
+        if all(p is not None for p in parts):
+            motions[m.body.text] = Motion(*parts)  # type: ignore[arg-type]
+    return motions
+
+
+def restitutions(reader: _SceneReader) -> list[RestitutionModel]:
+    """Each coefficient of restitution of the impact, with its contact normal."""
+    assert reader.scene.impact is not None
+    out: list[RestitutionModel] = []
+    for r in reader.scene.impact.restitutions:
+        normal, e = reader.vector(r.normal), reader.expr(r.e)
+        if normal is None or e is None:
+            continue
+        first = r.bodies[1].text if len(r.bodies) == 2 else None
+        name = f"restitution at {r.at.text}"
+        out.append(RestitutionModel(first, r.bodies[0].text, r.at.text, normal, e, name))
+    return out
 
 
 def point_velocity(motion: Motion, centre: Vector, point: Vector, after: bool) -> Vector:

@@ -34,14 +34,14 @@ from ..scene import (
 )
 from ..scene.nodes import each_part
 from .distributed import NotALoad, resultant
-from .impulse import Motion, RestitutionModel
 from .kinematics import time_derivative, vanishes
 from .oscillation import is_oscillation_quantity, oscillation_symbol
 from .symbols import coordinate_symbol, given_symbol, unknown_symbol
 from .vectors import Vector, length, negated, rotation, scaled, squared_length, sub
 
-if TYPE_CHECKING:  # annotations only: the scene's item classes
+if TYPE_CHECKING:  # annotations only: the scene's item classes, an impact's records
     from ..scene import Body, Frame, Spring
+    from .impulse import Motion, RestitutionModel
 
 __all__ = [
     "BodyModel",
@@ -386,36 +386,6 @@ class _SceneReader:
                 values[q] = value
         return values
 
-    def impact_motions(self) -> dict[str, Motion] | None:
-        """``impact:``: each body's velocities before (default at rest) and after."""
-        impact = self.scene.impact
-        if impact is None:
-            return None
-        zero = (sympy.Integer(0), sympy.Integer(0))
-        motions = {}
-        for m in impact.motions:
-            parts = [
-                self.vector(m.velocity_before) if m.velocity_before else zero,
-                self.expr(m.omega_before) if m.omega_before else sympy.Integer(0),
-                self.vector(m.velocity_after) if m.velocity_after else zero,
-                self.expr(m.omega_after) if m.omega_after else sympy.Integer(0),
-            ]
-            if all(p is not None for p in parts):
-                motions[m.body.text] = Motion(*parts)  # type: ignore[arg-type]
-        return motions
-
-    def restitutions(self) -> list[RestitutionModel]:
-        """Each coefficient of restitution of the impact, with its contact normal."""
-        out: list[RestitutionModel] = []
-        for r in self.scene.impact.restitutions if self.scene.impact is not None else []:
-            normal, e = self.vector(r.normal), self.expr(r.e)
-            if normal is None or e is None:
-                continue
-            first = r.bodies[1].text if len(r.bodies) == 2 else None
-            name = f"restitution at {r.at.text}"
-            out.append(RestitutionModel(first, r.bodies[0].text, r.at.text, normal, e, name))
-        return out
-
     def answer_quantity(self, node: Scalar) -> Parsed:
         """An answer's quantity: an expression, in a ``linearize:`` problem one of the
         oscillation's quantities (``omega_n``, ``period``, ``zeta``, ``omega_1`` ...), or
@@ -469,6 +439,16 @@ class _SceneReader:
             self.errors.append(node.error("a constraint must relate coordinates (x, x')"))
             return None
         return residual
+
+
+def impact_of(reader: _SceneReader) -> tuple[dict[str, Motion] | None, list[RestitutionModel]]:
+    """``impact:``'s motions and restitutions (none without one: then its module, the
+    impulse model, is not even loaded)."""
+    if reader.scene.impact is None:
+        return None, []
+    from .impulse import impact_motions, restitutions
+
+    return impact_motions(reader), restitutions(reader)
 
 
 def constant_form(expr: sympy.Expr) -> sympy.Expr:
@@ -695,7 +675,7 @@ class _ModelBuilder(_SceneReader):
         the equilibrium to linearize about."""
         self.instant, self.initial = self.state("instant"), self.state("initial")
         self.linearize = self.equilibrium()
-        self.impact, self.restitution = self.impact_motions(), self.restitutions()
+        self.impact, self.restitution = impact_of(self)
 
     def _initialize_tolerance(self) -> None:
         """The relative tolerance of decimal answers (default 1e-3)."""

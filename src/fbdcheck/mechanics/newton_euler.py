@@ -20,7 +20,6 @@ import sympy
 from ..expressions import as_expr
 from ..load import InputInvalid
 from ..scene import CENTER, ICR
-from .impulse import restitution_residual
 from .kinematics import Reduction
 from .model import ForceModel, Model
 from .symbols import coordinate_symbol
@@ -302,6 +301,8 @@ def reference_equations(model: Model, red: Reduction) -> list[ReferenceEquation]
 
 def restitution_equations(model: Model) -> list[ReferenceEquation]:
     """(v_B⁺ − v_A⁺)·n = −e·(v_B⁻ − v_A⁻)·n at each stated contact (mechanics.impulse)."""
+    from .impulse import restitution_residual  # an impact's parts: loaded only for one
+
     assert model.impact is not None
     centres = {name: model.points[b.center] for name, b in model.bodies.items()}
     out = []

@@ -10,13 +10,14 @@ wrong one gets the single mistakes that would give it (:class:`.search.MistakeSe
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import sympy
 
 from ..deadline import DEFAULT_TIME_LIMIT, OutOfTime, limit
 from ..mechanics.lagrange import lagrange_symbol, lagrange_values
-from ..mechanics.mistakes import Mistake
 from ..mechanics.model import Parsed
 from ..mechanics.oscillation import MATRIX, SINGLE, oscillation_symbol
 from ..mechanics.symbols import coordinate_symbol
@@ -33,9 +34,12 @@ from .oscillation import (
     stiffness_and_damping,
 )
 from .references import PreparedReference
-from .search import MistakeSearch
 from .trajectory import ON_TRAJECTORY, Integral, known_integrals, on_trajectory
 from .work import working_forces
+
+if TYPE_CHECKING:
+    from ..mechanics.mistakes import Mistake
+    from .search import MistakeSearch
 
 MISTAKE_SECONDS = 2.0  # for the mistakes that explain a wrong answer
 
@@ -52,12 +56,13 @@ class AnswerVerdict:
 
 
 class AnswerJudge:
-    """Judges answers against the solved reference, each under a time limit."""
+    """Judges answers against the solved reference, each under a time limit. ``search``
+    gives the mistake search when a wrong answer needs it (the judge makes it then)."""
 
     def __init__(
         self,
         prepared: PreparedReference,
-        search: MistakeSearch,
+        search: Callable[[], MistakeSearch],
         time_limit: float = DEFAULT_TIME_LIMIT,
     ):
         self.prepared = prepared
@@ -191,7 +196,7 @@ class AnswerJudge:
         try:
             with limit(MISTAKE_SECONDS, "searching the mistakes") as deadline:
                 for i in rows:
-                    for mistake, edited, also in self.search.candidates(i):
+                    for mistake, edited, also in self.search().candidates(i):
                         key = (mistake.kind, mistake.subject, mistake.point, i)
                         if key not in found and self.prepared.tester.explains(row, i, edited, also):
                             found[key] = mistake

@@ -18,7 +18,6 @@ import sympy
 from ..deadline import DEFAULT_TIME_LIMIT, OutOfTime, limit
 from ..mechanics.model import Parsed
 from .engine import Membership, Row
-from .proof import certify
 from .references import PreparedReference
 
 VERDICTS = ("matches", "combination", "wrong", "vacuous", "undecided", "unparsed")
@@ -120,6 +119,8 @@ class EquationJudge:
         """In ``proof`` mode, whether sympy certifies the rank test's finding."""
         if self.prepared.mode != "proof":
             return True
+        from .proof import certify  # the certificates' algebra: proof mode only
+
         try:
             return certify(self.prepared.tester, row, found)
         except OutOfTime:

@@ -11,24 +11,28 @@
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import sympy
 
 from ..deadline import DEFAULT_TIME_LIMIT, limit
 from ..mechanics import Mechanics
-from ..mechanics.mistakes import Mistake
 from ..mechanics.model import Parsed
 from .answers import AnswerJudge, AnswerVerdict
 from .engine import Backend, Membership, RankTester, Row
 from .equations import CORRECT, VERDICTS, EquationJudge, EquationVerdict
 from .memo import StageMemo
 from .modes import DEFAULT_MODE
-from .projection import Projection
 from .references import PreparedReference
-from .search import Candidate, MistakeSearch
 from .sufficiency import Sufficiency
 from .work import working_forces
+
+if TYPE_CHECKING:  # the mistake search is loaded when something is wrong
+    from ..mechanics.mistakes import Mistake
+    from .projection import Projection
+    from .search import Candidate, MistakeSearch
 
 __all__ = [  # the verdicts the façade returns, with the façade
     "CORRECT",
@@ -45,7 +49,8 @@ class Judge:
 
     Built from :class:`PreparedReference` (``prepared``) and the parts that use
     it: ``equations``, ``answers``, ``search`` and ``sufficiency``. Setting
-    ``time_limit`` sets it for every part.
+    ``time_limit`` sets it for every part. The mistake search (and the catalogue of
+    mistakes it loads) is made when a wrong equation or answer first asks for it.
     """
 
     def __init__(
@@ -56,12 +61,18 @@ class Judge:
         mode: str = DEFAULT_MODE,
     ):
         self.prepared = PreparedReference(mech, seed, mode)
-        self.search = MistakeSearch(self.prepared)
         self.equations = EquationJudge(self.prepared, time_limit)
-        self.answers = AnswerJudge(self.prepared, self.search, time_limit)
+        self.answers = AnswerJudge(self.prepared, lambda: self.search, time_limit)
         self.sufficiency = Sufficiency(self.prepared, time_limit)
         self.memo = StageMemo()  # for later stages (feedback's tidied reference text)
         self._time_limit = time_limit
+
+    @functools.cached_property
+    def search(self) -> MistakeSearch:
+        """The mistakes that explain a wrong equation or answer (made on first use)."""
+        from .search import MistakeSearch
+
+        return MistakeSearch(self.prepared)
 
     @property
     def time_limit(self) -> float:
