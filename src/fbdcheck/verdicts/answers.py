@@ -69,6 +69,7 @@ class AnswerJudge:
         self.search = search
         self.time_limit = time_limit
         self._scene_integrals: list[Integral] | None = None  # made on first use
+        self._solved: dict[sympy.Expr, Expected] = {}  # each quantity solved once
 
     def answer(
         self, quantity: Parsed, value: Parsed, verdicts: list[EquationVerdict] | None = None
@@ -104,8 +105,14 @@ class AnswerJudge:
             if again.status in ("in_span", "zero") and not again.approximate:
                 reason = "correct for the given values"
                 return AnswerVerdict(quantity, value, "correct", expected=value.lhs, reason=reason)
+        tried = AnswerVerdict(quantity, value, "wrong")
+        exact = found.status == "not_in_span" and not found.approximate
+        if model.initial and not value.decimal and exact:  # first: it needs no expected value
+            self._trajectory(tried, difference, verdicts)
+            if tried.verdict != "wrong":
+                return tried
         solved = self.solve(quantity.lhs)
-        result = AnswerVerdict(quantity, value, "wrong", expected=solved.value)
+        result = AnswerVerdict(quantity, value, "wrong", expected=solved.value, reason=tried.reason)
         if value.decimal and solved.value is None:  # a tolerance needs the value
             result.verdict = "undecided"
             result.reason = f"its decimals cannot be compared: {solved.reason}"
@@ -127,12 +134,8 @@ class AnswerJudge:
         solved: Expected,
         verdicts: list[EquationVerdict],
     ) -> None:
-        """Not the reference for every state: on the trajectory from ``initial:``, perhaps;
-        else wrong, with the mistakes (in equations the student got wrong) that give it."""
-        if self.prepared.mech.model.initial:
-            self._trajectory(result, difference, verdicts)
-            if result.verdict != "wrong":
-                return
+        """Wrong for every state and (with ``initial:``) on the trajectory: the mistakes (in
+        equations the student got wrong) that give it."""
         if solved.value is None:
             result.reason = _joined(result.reason, f"no expected value: {solved.reason}")
         prepared = self.prepared
@@ -286,8 +289,12 @@ class AnswerJudge:
             if p.value is None or n.value is None or n.value == 0:
                 return Expected(None, p.reason or n.reason, p.determined and n.determined)
             return Expected(sympy.cancel(p.value / n.value), determined=True)
-        tester = prepared.tester_for(mode="exact")
-        return expected_value(tester, tester.row(prepared.prepare(quantity)[0]))
+        if quantity not in self._solved:  # an oscillation's answers share their solutions
+            tester = prepared.tester_for(mode="exact")
+            self._solved[quantity] = expected_value(
+                tester, tester.row(prepared.prepare(quantity)[0])
+            )
+        return self._solved[quantity]
 
     def expected(self, quantity: sympy.Expr) -> sympy.Expr | None:
         """The quantity solved from the reference, or None if it is not determined."""

@@ -11,7 +11,6 @@
 
 from __future__ import annotations
 
-import functools
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
@@ -62,17 +61,24 @@ class Judge:
     ):
         self.prepared = PreparedReference(mech, seed, mode)
         self.equations = EquationJudge(self.prepared, time_limit)
-        self.answers = AnswerJudge(self.prepared, lambda: self.search, time_limit)
+        self._search: MistakeSearch | None = None
+        self.answers = AnswerJudge(self.prepared, self.mistake_search, time_limit)
         self.sufficiency = Sufficiency(self.prepared, time_limit)
         self.memo = StageMemo()  # for later stages (feedback's tidied reference text)
         self._time_limit = time_limit
 
-    @functools.cached_property
-    def search(self) -> MistakeSearch:
-        """The mistakes that explain a wrong equation or answer (made on first use)."""
-        from .search import MistakeSearch
+    def mistake_search(self) -> MistakeSearch:
+        """The mistakes that explain a wrong equation or answer, made on first use (a
+        method, not a closure: a judge is pickled to the workers that grade)."""
+        if self._search is None:
+            from .search import MistakeSearch
 
-        return MistakeSearch(self.prepared)
+            self._search = MistakeSearch(self.prepared)
+        return self._search
+
+    @property
+    def search(self) -> MistakeSearch:
+        return self.mistake_search()
 
     @property
     def time_limit(self) -> float:
