@@ -88,3 +88,35 @@ def test_minors_vanish_for_proportional_rows_and_not_otherwise():
     assert minors_vanish([[[row[0], row[j]], [double[0], double[j]]] for j in (1, 2)])
     bent = [row[0] * 2, row[1] * 2, row[2] * 3]
     assert not minors_vanish([[[row[0], row[j]], [bent[0], bent[j]]] for j in (1, 2)])
+
+
+def random_entry(rng: random.Random) -> sympy.Expr:
+    """A trigonometric polynomial with negative powers of the symbols too (1/R, 1/m²)."""
+    return random_trig_polynomial(rng) * rng.choice([1, 1 / R, m / R**2, R / m])
+
+
+@pytest.mark.parametrize("seed", range(30))
+def test_a_determinant_vanishes_exactly_when_the_fields_test_says_so(seed):
+    """Derived two ways: the certificate's determinant (rows netted and shifted to
+    polynomials, expanded along the sparsest line) against sympy's own determinant tested
+    in the field. Half the matrices are singular by construction — the last row a
+    combination of the others with state-dependent multipliers, or a rescaled copy — and
+    zero entries are sprinkled in."""
+    rng = random.Random(2000 + seed)
+    n = rng.randint(2, 4)
+    rows = [
+        [sympy.Integer(0) if rng.random() < 0.2 else random_entry(rng) for _ in range(n)]
+        for _ in range(n - 1)
+    ]
+    if seed % 2 == 0:
+        multipliers = [rng.choice([2, cos(x), R / m, sympy.Rational(-1, 3)]) for _ in rows]
+        last = [
+            sum((k * r[j] for k, r in zip(multipliers, rows, strict=True)), 0) for j in range(n)
+        ]
+        rows.append(last if seed % 4 == 0 else [sympy.Rational(3, 2) * e for e in rows[0]])
+    else:
+        rows.append([random_entry(rng) for _ in range(n)])
+    expected = identically_zero(sympy.Matrix(rows).det(method="berkowitz"))
+    assert minors_vanish([rows]) == expected
+    if seed % 2 == 0:
+        assert expected

@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Sequence
-from itertools import permutations
+from itertools import combinations
 
 import sympy
 from sympy.polys.domains import QQ
@@ -178,13 +178,14 @@ class Converter:
 
     # the canonical form ----------------------------------------------------------------
 
-    def vanishes(self, p: PolyElement) -> bool:
-        """Whether ``p`` is zero once s·(1/s) = 1, z·(1/z) = 1 and i² = −1."""
+    def net(self, p: PolyElement) -> dict[tuple[int, ...], object]:
+        """``p`` as a Laurent polynomial: s·(1/s) = 1, z·(1/z) = 1 and i² = −1 applied, each
+        monomial's exponents netted onto the generator (negative for an inverse)."""
         inverse = {
             self.keys[PAIRS[k], key]: self.keys[k, key] for k, key in self.keys if k in PAIRS
         }
         i = self.keys.get(("i", None))
-        folded: dict[tuple, object] = {}
+        folded: dict[tuple[int, ...], object] = {}
         for monomial, coefficient in p.terms():
             net = list(monomial)
             for j, partner in inverse.items():
@@ -197,7 +198,29 @@ class Converter:
                     coefficient = -coefficient
             key = tuple(net)
             folded[key] = folded.get(key, QQ(0)) + coefficient
-        return not any(folded.values())
+        return {k: c for k, c in folded.items() if c}
+
+    def vanishes(self, p: PolyElement) -> bool:
+        """Whether ``p`` is zero once s·(1/s) = 1, z·(1/z) = 1 and i² = −1."""
+        return not self.net(p)
+
+    def polynomial_rows(self, rows: list[list[PolyElement]]) -> list[list[PolyElement]]:
+        """The rows netted (:meth:`net`), each then multiplied by the monomial that clears
+        its negative exponents: polynomials again, whose determinant is the original's
+        times a monomial (a unit), so zero exactly when it is — and smaller, with nothing
+        left for a product to carry that s·(1/s) = 1 would cancel."""
+        out = []
+        for row in rows:
+            nets = [self.net(e) for e in row]
+            low = [min((m[g] for d in nets for m in d), default=0) for g in range(len(self.gens))]
+            shift = [max(-b, 0) for b in low]
+            out.append([self.ring.from_dict(_shifted(d, shift)) for d in nets])
+        return out
+
+
+def _shifted(terms: dict[tuple[int, ...], object], shift: list[int]) -> dict:
+    """The terms times the monomial with exponents ``shift``."""
+    return {tuple(e + k for e, k in zip(m, shift, strict=True)): c for m, c in terms.items()}
 
 
 def scales(exprs: Sequence[sympy.Expr]) -> dict[tuple[str, sympy.Expr], int]:
@@ -227,39 +250,56 @@ def minors_vanish(matrices: Sequence[Sequence[Sequence[sympy.Expr]]]) -> bool:
         if len(m) > MAX_LAPLACE:  # sympy's division-free determinant, then the ring
             value = converter.convert(sympy.Matrix(m).det(method="berkowitz"))
         else:
-            value = determinant([[converter.convert(e) for e in row] for row in m], converter.ring)
+            rows = converter.polynomial_rows([[converter.convert(e) for e in row] for row in m])
+            value = determinant(rows, converter.ring)
         if not converter.vanishes(value):
             return False
     return True
 
 
 def determinant(rows: list[list[PolyElement]], r) -> PolyElement:
-    """The determinant of a small square matrix of ring elements, by permutations (no
-    division, so nothing but ring arithmetic)."""
+    """The determinant of a small square matrix of ring elements by cofactors (no division,
+    so nothing but ring arithmetic), each time along the row or column with the most zero
+    entries: a zero line ends it at once, and no product is formed of a term that a zero
+    cancels.
+
+    >>> R, x, y = ring("x y", QQ)
+    >>> determinant([[x, y, 0], [y, x, 0], [x, 1, 0]], R)
+    0
+    >>> determinant([[x, y], [y, x]], R) == x**2 - y**2
+    True
+    """
     n = len(rows)
     if n == 1:
         return rows[0][0]
+    columns = [list(c) for c in zip(*rows, strict=True)]
+    if _proportional_pair(rows) or _proportional_pair(columns):  # a student's row, rescaled
+        return r.zero
+    lines = [(sum(not e for e in rows[i]), False, i) for i in range(n)]
+    lines += [(sum(not rows[i][j] for i in range(n)), True, j) for j in range(n)]
+    zeros, by_column, k = max(lines)
+    if zeros == n:
+        return r.zero
     total = r.zero
-    for perm in permutations(range(n)):
-        sign = _sign(perm)
-        term = r.one
-        for i, j in enumerate(perm):
-            term *= rows[i][j]
-            if not term:
-                break
-        else:
-            total += term if sign > 0 else -term
+    for m in range(n):
+        i, j = (m, k) if by_column else (k, m)
+        if not rows[i][j]:
+            continue
+        minor = [[e for c, e in enumerate(row) if c != j] for a, row in enumerate(rows) if a != i]
+        term = rows[i][j] * determinant(minor, r)
+        total += term if (i + j) % 2 == 0 else -term
     return total
 
 
-def _sign(perm: tuple[int, ...]) -> int:
-    sign, seen = 1, [False] * len(perm)
-    for start in range(len(perm)):
-        length, j = 0, start
-        while not seen[j]:
-            seen[j] = True
-            j = perm[j]
-            length += 1
-        if length and length % 2 == 0:
-            sign = -sign
-    return sign
+def _proportional_pair(lines: list[list[PolyElement]]) -> bool:
+    """Whether two of the lines are multiples of each other by a rational number (which
+    makes the determinant zero without a product: a student's equation that is a reference
+    equation rescaled gives such a pair)."""
+    for a, b in combinations(lines, 2):
+        k = next((j for j, e in enumerate(a) if e), None)
+        if k is None or not b[k]:
+            continue
+        factor = b[k].LC / a[k].LC
+        if all(y == x * factor for x, y in zip(a, b, strict=True)):
+            return True
+    return False
