@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, TextIO, TypedDict
 
 import click
 
-from . import __version__, deferred
+from . import __version__, collection, deferred
 from .deadline import OutOfTime
 from .starters import KINDS
 
@@ -83,6 +83,16 @@ def main(ctx: click.Context, debug: bool) -> None:
     fbdcheck check a.yaml b.yaml --format json
     """
     ctx.obj = {"debug": debug}
+
+
+def run() -> None:
+    """The console command, ``fbdcheck``: :func:`main` in a process that ends with it (so
+    the garbage collector can leave what it loaded alone: :mod:`fbdcheck.collection`)."""
+    collection.short_lived()
+    try:
+        main()
+    finally:
+        collection.ending()
 
 
 class Seconds(click.ParamType):
@@ -279,10 +289,11 @@ def check(
 
     Exit status: 0 all correct, 1 mistakes found, 2 input not checkable, 3 internal error.
     """
-    from .check import check_files
-    from .derivation import KeyInvalid, load_key
-    from .report import render
-    from .report.levels import at_level
+    with collection.loading():  # what is loaded lives as long as the process
+        from .check import check_files
+        from .derivation import KeyInvalid, load_key
+        from .report import render
+        from .report.levels import at_level
 
     s = resolved(mode=mode, time_limit=time_limit, seed=seed, budget=budget)
     files = problem_files(files, s.patterns)
@@ -482,8 +493,9 @@ def lint(
     """
     import os
 
-    from .lint import NoFiles, exit_code, find_files, lint_files
-    from .lint.formats import FORMATS
+    with collection.loading():  # what is loaded lives as long as the process
+        from .lint import NoFiles, exit_code, find_files, lint_files
+        from .lint.formats import FORMATS
 
     s = resolved(mode=mode, time_limit=time_limit, seed=seed, budget=budget, strict=strict)
     # the flag, else annotations inside GitHub Actions, else the configured format

@@ -153,4 +153,4 @@ def test_the_wheel_a_workflow_can_build_carries_the_templates_and_schema(tmp_pat
     assert "fbdcheck/fbd.schema.json" in names
     assert {f"fbdcheck/templates/{k}.yaml" for k in ("particle", "beam", "impact")} <= names
     entry = next(n for n in names if n.endswith("entry_points.txt"))
-    assert "fbdcheck = fbdcheck.cli:main" in zipfile.ZipFile(wheel).read(entry).decode()
+    assert "fbdcheck = fbdcheck.cli:run" in zipfile.ZipFile(wheel).read(entry).decode()

@@ -92,3 +92,32 @@ print(type(A(i) + B(i)).__name__)
 """
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert run.stdout.split() == ["TensAdd"], run.stderr
+
+
+COLLECTOR = """
+import gc, sys
+from fbdcheck import cli
+sys.argv = ["fbdcheck", {path!r}]
+{how}
+print(gc.isenabled(), gc.get_freeze_count() > 0, file=sys.stderr)
+"""
+
+
+def collector_after(path, how: str) -> list[str]:
+    code = COLLECTOR.format(path=str(path), how=how)
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    return run.stderr.split()[-2:]
+
+
+def test_the_command_line_leaves_what_it_loaded_to_the_end_of_the_process():
+    path = PROBLEMS / "rod-pinned.yaml"
+    # the console command: loaded objects frozen, the collector on for what comes after
+    assert collector_after(path, "try:\n    cli.run()\nexcept SystemExit:\n    pass") == [
+        "True",
+        "True",
+    ]
+    # fbdcheck as a library (or click's test runner): Python's defaults, untouched
+    library = "from fbdcheck.check import check_file\ncheck_file(sys.argv[1])"
+    assert collector_after(path, library) == ["True", "False"]
+    runner = "from click.testing import CliRunner\nCliRunner().invoke(cli.main, sys.argv[1:])"
+    assert collector_after(path, runner) == ["True", "False"]

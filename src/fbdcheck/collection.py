@@ -1,0 +1,54 @@
+"""Garbage collection for one short command, not for a long-lived process.
+
+A check imports sympy and fbdcheck — tens of thousands of objects that live until the
+process ends — and then works with expressions, which hold no reference cycles.
+Python's collector walks the imported objects again and again: in each full collection
+while they are imported, and in the collections at shutdown — together about a sixth
+of a check's wall time, spent finding nothing. So the command line, and only it
+(:func:`short_lived`), imports with the collector off and then moves what it loaded
+out of the collector's sight (:func:`gc.freeze`; the collector runs as usual on what
+is made after), and before the interpreter shuts down moves everything there, so that
+its last collections have nothing to walk. Memory is returned by the operating system
+when the process ends; exit handlers and open files are closed as always. A program
+that uses fbdcheck as a library keeps Python's defaults.
+
+>>> with loading():  # not a short-lived process: nothing changes
+...     import fractions
+>>> gc.isenabled()
+True
+"""
+
+from __future__ import annotations
+
+import gc
+from collections.abc import Iterator
+from contextlib import contextmanager
+
+_short_lived = False
+
+
+def short_lived() -> None:
+    """Mark this process as one command's: the console script and ``python -m fbdcheck``."""
+    global _short_lived
+    _short_lived = True
+
+
+@contextmanager
+def loading() -> Iterator[None]:
+    """Imports made inside run with the collector off, and what they loaded (with
+    everything before) is frozen at the end — in a short-lived process only."""
+    if not _short_lived:
+        yield
+        return
+    gc.disable()
+    try:
+        yield
+    finally:
+        gc.freeze()
+        gc.enable()
+
+
+def ending() -> None:
+    """The command is done and the process ends: its final collections skip everything."""
+    if _short_lived:
+        gc.freeze()
