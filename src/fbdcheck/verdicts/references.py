@@ -38,7 +38,7 @@ def clear_denominators(
 ) -> tuple[sympy.Expr, list[str]]:
     """``m*g*cos(beta)/N - 1`` -> ``m*g*cos(beta) - N``, noting the assumption ``N ≠ 0``."""
     u = set(unknowns)
-    if not divides_by_unknowns(expr, u, set()):
+    if not divides_by_unknowns(expr, u):
         return expr, []
     numerator, denominator = sympy.fraction(sympy.together(expr))
     assumptions = [
@@ -47,15 +47,25 @@ def clear_denominators(
     return sympy.expand(numerator) if numerator.is_Add else numerator, assumptions
 
 
-def divides_by_unknowns(expr: sympy.Expr, unknowns: set[sympy.Symbol], seen: set) -> bool:
+def divides_by_unknowns(expr: sympy.Expr, unknowns: set[sympy.Symbol]) -> bool:
     """Whether an unknown is in a denominator (a negative power) somewhere in ``expr``; a
-    subexpression shared by many terms is looked at once (``seen``)."""
-    if expr.is_Atom or expr in seen:
-        return False
-    seen.add(expr)
-    if expr.is_Pow and expr.exp.is_negative and any(s in unknowns for s in expr.base.free_symbols):
-        return True
-    return any(divides_by_unknowns(a, unknowns, seen) for a in expr.args)
+    subexpression shared by many terms is looked at once (one loop, no recursion: this
+    walks every equation, as long as it is).
+
+    >>> x, N = sympy.symbols("x N")
+    >>> divides_by_unknowns(x + 1 / (2 + N), {N}), divides_by_unknowns(N / x, {N})
+    (True, False)
+    """
+    stack, seen = [expr], set()
+    while stack:
+        e = stack.pop()
+        if e.is_Atom or e in seen:
+            continue
+        seen.add(e)
+        if e.is_Pow and e.exp.is_negative and not unknowns.isdisjoint(e.base.free_symbols):
+            return True
+        stack.extend(e.args)
+    return False
 
 
 def at_state(expr: sympy.Expr, state: dict[sympy.Symbol, sympy.Expr]) -> sympy.Expr:
