@@ -5,7 +5,9 @@
 For the n-link pendulum (benchmarks/pendulum.py), n = 1, 2, 4, 8, ... : fbdcheck loads
 the problem, derives the Newton–Euler reference and judges all 3n student equations;
 KanesMethod derives the n equations of motion of the same system. Both run in this
-process, one after the other, with sympy's cache cleared before each.
+process, one after the other, with sympy's cache cleared before each, and with what
+was imported frozen out of the garbage collector's sight, as `fbdcheck FILE` runs a
+check (fbdcheck.collection).
 
 Beside the wall time, the *essential work* of the same check, measured in the same run:
 the reference rows and the student rows evaluated at the two sample points in F_p (the
@@ -17,6 +19,7 @@ equations grow with n² (link i's acceleration has i terms).
 from __future__ import annotations
 
 import argparse
+import gc
 import json
 import math
 import sys
@@ -117,6 +120,9 @@ def main() -> None:
     parser.add_argument("--kane-max-n", type=int, default=16)
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
+    import sympy.physics.mechanics  # noqa: F401  loaded before the freeze, as fbdcheck is
+
+    gc.freeze()  # what is loaded is out of the collector's sight, as the command line has it
     rows = []
     with tempfile.TemporaryDirectory() as d:
         for n in sizes(args.max_n):
