@@ -170,8 +170,9 @@ def large_pairs(sizes: tuple[int, ...] = (100, 1000, 10_000)) -> list[dict]:
     return rows
 
 
-def shipped_proofs() -> list[dict]:
-    """Each shipped file in exact and in proof mode: seconds, undecided, the ratio."""
+def shipped_proofs(repeat: int = 3) -> list[dict]:
+    """Each shipped file in exact and in proof mode: seconds (the median of ``repeat``
+    runs, the modes interleaved), undecided, the ratio."""
     from sympy.core.cache import clear_cache
 
     from fbdcheck.check import check_file
@@ -179,11 +180,16 @@ def shipped_proofs() -> list[dict]:
     rows = []
     for path in sorted((HERE.parent / "problems").glob("*.yaml")):
         row: dict = {"problem": path.stem}
-        for mode in ("exact", "proof"):
-            clear_cache()
-            started = time.perf_counter()
-            result = check_file(path, mode=mode, time_limit=30)
-            row[f"{mode}_s"] = round(time.perf_counter() - started, 4)
+        times: dict[str, list[float]] = {"exact": [], "proof": []}
+        results = {}
+        for _ in range(repeat):
+            for mode in times:
+                clear_cache()
+                started = time.perf_counter()
+                results[mode] = check_file(path, mode=mode, time_limit=30)
+                times[mode].append(time.perf_counter() - started)
+        for mode, result in results.items():
+            row[f"{mode}_s"] = round(statistics.median(times[mode]), 4)
             row[f"{mode}_status"] = result.status
             row[f"{mode}_undecided"] = sum(e.verdict == "undecided" for e in result.equations)
         row["ratio"] = round(row["proof_s"] / row["exact_s"], 2)
