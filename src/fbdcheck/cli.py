@@ -87,7 +87,9 @@ def main(ctx: click.Context, debug: bool) -> None:
 
 def run() -> None:
     """The console command, ``fbdcheck``: :func:`main` in a process that ends with it (so
-    the garbage collector can leave what it loaded alone: :mod:`fbdcheck.collection`)."""
+    the garbage collector can leave what it loaded alone: :mod:`fbdcheck.collection`).
+    A program that goes on after a command calls :func:`main`, not this: everything alive
+    here stays out of the collector's sight for the rest of the process."""
     collection.short_lived()
     try:
         main()

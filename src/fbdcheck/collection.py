@@ -4,11 +4,12 @@ A check imports sympy and fbdcheck — tens of thousands of objects that live un
 process ends — and then works with expressions, which hold no reference cycles.
 Python's collector walks the imported objects again and again: in each full collection
 while they are imported, and in the collections at shutdown — together about a sixth
-of a check's wall time, spent finding nothing. So the command line, and only it
-(:func:`short_lived`), imports with the collector off and then moves what it loaded
-out of the collector's sight (:func:`gc.freeze`; the collector runs as usual on what
-is made after), and before the interpreter shuts down moves everything there, so that
-its last collections have nothing to walk. Memory is returned by the operating system
+of a check's wall time, spent finding nothing. So on the command line, and only there
+(:func:`short_lived`), ``check`` and ``lint`` import with the collector off and then
+move what they loaded out of the collector's sight (:func:`gc.freeze`; the collector
+runs as usual on what is made after), and every command, once done, moves everything
+there before the interpreter shuts down, so that its last collections have nothing to
+walk. Memory is returned by the operating system
 when the process ends; exit handlers and open files are closed as always. A program
 that uses fbdcheck as a library keeps Python's defaults.
 

@@ -46,18 +46,22 @@ LATE = [  # what only a wrong equation, an impact or proof mode needs
 MODULES = """
 import runpy, sys
 sys.argv = ["fbdcheck", *{args!r}]
+status = 0
 try:
     runpy.run_module("fbdcheck", run_name="__main__")
-except SystemExit:
-    pass
-print(*(m in sys.modules for m in {late!r}), file=sys.stderr)
+except SystemExit as exc:
+    status = exc.code
+print("loaded:", status, *(m in sys.modules for m in {late!r}), file=sys.stderr)
 """
 
 
-def late_loaded(*args) -> dict[str, bool]:
+def late_loaded(*args, status: int = 0) -> dict[str, bool]:
+    """Which of :data:`LATE` a check with ``args`` loaded (it must end with ``status``)."""
     code = MODULES.format(args=[str(a) for a in args], late=LATE)
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
-    return dict(zip(LATE, [w == "True" for w in run.stderr.split()[-len(LATE) :]], strict=True))
+    words = run.stderr.split("loaded:")[-1].split()
+    assert len(words) == 1 + len(LATE) and words[0] == str(status), run.stderr
+    return dict(zip(LATE, [w == "True" for w in words[1:]], strict=True))
 
 
 def test_a_correct_check_loads_no_mistake_catalogue_certificates_or_impact_model():
@@ -70,7 +74,7 @@ def test_what_is_loaded_late_is_loaded_when_needed(tmp_path):
     text = (PROBLEMS / "rod-pinned.yaml").read_text()
     wrong.write_text(text.replace("m*L^2/3*theta", "m*L^2/12*theta", 1))
     assert wrong.read_text() != text
-    loaded = late_loaded(wrong)
+    loaded = late_loaded(wrong, status=1)
     assert loaded["fbdcheck.mechanics.mistakes"] and loaded["fbdcheck.feedback.repair"]
     assert not loaded["fbdcheck.verdicts.proof"]
     assert late_loaded(PROBLEMS / "rod-pinned.yaml", "--check", "proof")["fbdcheck.verdicts.proof"]
@@ -107,6 +111,22 @@ def collector_after(path, how: str) -> list[str]:
     code = COLLECTOR.format(path=str(path), how=how)
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     return run.stderr.split()[-2:]
+
+
+def test_a_short_lived_process_loads_with_the_collector_off_and_then_freezes():
+    code = """
+import gc
+from fbdcheck import collection
+with collection.loading():
+    print(gc.isenabled(), gc.get_freeze_count() > 0)  # not short-lived: untouched
+collection.short_lived()
+with collection.loading():
+    print(gc.isenabled(), gc.get_freeze_count() > 0)  # off while loading
+    import fractions
+print(gc.isenabled(), gc.get_freeze_count() > 0)  # on again, what was loaded frozen
+"""
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert run.stdout.split() == ["True", "False", "False", "False", "True", "True"], run.stderr
 
 
 def test_the_command_line_leaves_what_it_loaded_to_the_end_of_the_process():

@@ -120,3 +120,31 @@ def test_a_determinant_vanishes_exactly_when_the_fields_test_says_so(seed):
     assert minors_vanish([rows]) == expected
     if seed % 2 == 0:
         assert expected
+
+
+def test_known_determinants_with_zeros_and_inverse_powers():
+    """Fixed cases for the cofactor expansion's signs and the shift of each row: the 3×3
+    and 4×4 determinants below are non-zero (computed by hand); two proportional columns
+    make one zero, and one entry off spoils the proportion."""
+    c, s = cos(x), sin(x)
+    three = [[c, s / R, 0], [0, m, 1 / m], [R, 0, c]]  # c·m·c − s/R·(−R/m) = m·c² + s/m
+    assert not minors_vanish([three])
+    assert identically_zero(sympy.Matrix(three).det() - (m * c**2 + s / m))
+    four = [[0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1], [c / R, 0, 0, 0]]  # a cycle: −c/R
+    assert not minors_vanish([four])
+    columns = [[c, 2 * c, s], [s / R, 2 * s / R, m], [R, 2 * R, 1]]  # column 2 = 2 · column 1
+    assert minors_vanish([columns])
+    columns[2][1] = 2 * R + 1 / m
+    assert not minors_vanish([columns])
+
+
+def test_a_singular_matrix_whose_zero_comes_from_the_signs_of_the_cofactors():
+    """No zero entry, no proportional pair: only the cofactors' signs make these zero."""
+    c, s = cos(x), sin(y)
+    r1, r2, r3 = [c, s, R, 1 / m], [m, 1 / R, s, c], [1, c * s, m / R, R]
+    both = [a + c * b for a, b in zip(r1, r2, strict=True)]
+    assert minors_vanish([[r1[:3], r2[:3], both[:3]]])
+    r4 = [a - b / R + s * d for a, b, d in zip(r1, r2, r3, strict=True)]
+    assert minors_vanish([[r1, r2, r3, r4]])
+    r4[2] += 1  # one entry off: no longer singular
+    assert not minors_vanish([[r1, r2, r3, r4]])

@@ -68,6 +68,38 @@ def test_an_answer_wrong_on_the_trajectory_is_wrong(tmp_path):
     assert result.status == "fail"
 
 
+@pytest.mark.parametrize(
+    "line, verdict",
+    [
+        ("  Nr: m*g*(2.5*cos(theta) - 1.5)", "correct"),  # decimals, exactly the right one
+        ("  theta'^2: 3.0*g/L*(1 - cos(theta))", "correct"),
+        ("  Nr: m*g*(2.5*cos(theta) - 1.0)", "wrong"),
+    ],
+)
+def test_a_decimal_answer_is_judged_on_the_trajectory_too(tmp_path, line, verdict):
+    """A decimal answer is tried on the trajectory after its tolerance (not before, like an
+    exact one, and not never: a stop once marked the first two wrong)."""
+    quantity = line.split(":")[0].strip()
+    got = answer(checked(tmp_path, variant(NR, line)), quantity)
+    assert got.verdict == verdict
+    if verdict == "correct":
+        assert got.message == ON_TRAJECTORY
+    else:
+        assert "neither" in got.message and got.expected is not None
+
+
+def test_an_answer_undecided_on_the_trajectory_still_shows_its_expected_value(
+    tmp_path, monkeypatch
+):
+    import fbdcheck.verdicts.answers as answers
+
+    undecided = type("Found", (), {"status": "undecided", "reason": "no time", "exact": False})
+    monkeypatch.setattr(answers, "on_trajectory", lambda *args: undecided)
+    nr = answer(checked(tmp_path, variant(NR, "  Nr: m*g*(5*cos(theta) - 2)/2")), "Nr")
+    assert nr.verdict == "undecided" and "no time" in nr.message
+    assert nr.expected is not None and "cos" in nr.expected
+
+
 def test_without_initial_the_trajectory_answer_does_not_hold_for_every_state(tmp_path):
     result = checked(tmp_path, variant(REST + "\n", "", variant(ENERGY, "")))
     nr = answer(result, "Nr")

@@ -105,14 +105,17 @@ class AnswerJudge:
             if again.status in ("in_span", "zero") and not again.approximate:
                 reason = "correct for the given values"
                 return AnswerVerdict(quantity, value, "correct", expected=value.lhs, reason=reason)
-        tried = AnswerVerdict(quantity, value, "wrong")
+        # On the trajectory from initial: first, as an answer right there needs no expected
+        # value; a decimal answer is tried there only after its tolerance (in _wrong).
+        tried = None
         exact = found.status == "not_in_span" and not found.approximate
-        if model.initial and not value.decimal and exact:  # first: it needs no expected value
+        if model.initial and not value.decimal and exact:
+            tried = AnswerVerdict(quantity, value, "wrong")
             self._trajectory(tried, difference, verdicts)
-            if tried.verdict != "wrong":
+            if tried.verdict == "correct":
                 return tried
         solved = self.solve(quantity.lhs)
-        result = AnswerVerdict(quantity, value, "wrong", expected=solved.value, reason=tried.reason)
+        result = AnswerVerdict(quantity, value, "wrong", expected=solved.value)
         if value.decimal and solved.value is None:  # a tolerance needs the value
             result.verdict = "undecided"
             result.reason = f"its decimals cannot be compared: {solved.reason}"
@@ -124,7 +127,7 @@ class AnswerJudge:
             result.verdict = "undecided"
             result.reason = f"the equations of the scene do not determine {quantity.text}"
         else:
-            self._wrong(result, difference, solved, verdicts)
+            self._wrong(result, difference, solved, verdicts, tried)
         return result
 
     def _wrong(
@@ -133,9 +136,18 @@ class AnswerJudge:
         difference: sympy.Expr,
         solved: Expected,
         verdicts: list[EquationVerdict],
+        tried: AnswerVerdict | None = None,
     ) -> None:
-        """Wrong for every state and (with ``initial:``) on the trajectory: the mistakes (in
-        equations the student got wrong) that give it."""
+        """Not the reference for every state: on the trajectory from ``initial:``, perhaps
+        (``tried`` there already, unless it is a decimal answer); else wrong, with the
+        mistakes (in equations the student got wrong) that give it."""
+        if self.prepared.mech.model.initial:
+            if tried is None:
+                self._trajectory(result, difference, verdicts)
+            else:  # tried before solving, and not correct there: its outcome stands
+                result.verdict, result.reason = tried.verdict, tried.reason
+            if result.verdict != "wrong":
+                return
         if solved.value is None:
             result.reason = _joined(result.reason, f"no expected value: {solved.reason}")
         prepared = self.prepared
@@ -196,10 +208,11 @@ class AnswerJudge:
         by then is the diagnosis)."""
         rows = [i for i in range(self.prepared.newton_euler) if support is None or i in support]
         found: dict[tuple[str, str, str, int], Mistake] = {}
+        search = self.search()
         try:
             with limit(MISTAKE_SECONDS, "searching the mistakes") as deadline:
                 for i in rows:
-                    for mistake, edited, also in self.search().candidates(i):
+                    for mistake, edited, also in search.candidates(i):
                         key = (mistake.kind, mistake.subject, mistake.point, i)
                         if key not in found and self.prepared.tester.explains(row, i, edited, also):
                             found[key] = mistake
