@@ -9,9 +9,9 @@ of a check's wall time, spent finding nothing. So on the command line, and only 
 move what they loaded out of the collector's sight (:func:`gc.freeze`; the collector
 runs as usual on what is made after), and every command, once done, moves everything
 there before the interpreter shuts down, so that its last collections have nothing to
-walk. Memory is returned by the operating system
-when the process ends; exit handlers and open files are closed as always. A program
-that uses fbdcheck as a library keeps Python's defaults.
+walk. Memory is returned by the operating system when the process ends; exit handlers
+and open files are closed as always. A program that uses fbdcheck as a library keeps
+Python's defaults.
 
 >>> with loading():  # not a short-lived process: nothing changes
 ...     import fractions
