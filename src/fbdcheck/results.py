@@ -153,6 +153,37 @@ def status_of(result: FileResult) -> str:
     return "fail" if mistakes else "pass"
 
 
+def undetermined_message(names: list[str], equations: list[tuple[int, str]]) -> str:
+    """What a report says when the correct equations leave ``names`` undetermined — in one
+    wording everywhere. An equation may be missing, or be there and not right yet
+    (``equations``: each one's number and verdict): then the sentence says which.
+
+    >>> undetermined_message(["N"], [(1, "matches")])
+    'Your correct equations leave N undetermined: an equation is missing.'
+    >>> undetermined_message(["N"], [(1, "matches"), (2, "unparsed")]).split(": ")[1]
+    'equation 2 cannot be read yet; fix it, or an equation is missing.'
+    """
+    unread = [i for i, verdict in equations if verdict == "unparsed"]
+    other = [i for i, verdict in equations if verdict not in ("matches", "combination", "unparsed")]
+    parts = []
+    if unread:
+        parts.append(f"{_numbered(unread)} cannot be read yet")
+    if other:
+        parts.append(f"{_numbered(other)} {'is' if len(other) == 1 else 'are'} not right yet")
+    start = f"Your correct equations leave {', '.join(names)} undetermined: "
+    if not parts:
+        return start + "an equation is missing."
+    fix = "it" if len(unread) + len(other) == 1 else "them"
+    return start + f"{' and '.join(parts)}; fix {fix}, or an equation is missing."
+
+
+def _numbered(indices: list[int]) -> str:
+    """``equation 2``, ``equations 2 and 3``, ``equations 1, 2 and 4``."""
+    if len(indices) == 1:
+        return f"equation {indices[0]}"
+    return "equations " + ", ".join(map(str, indices[:-1])) + f" and {indices[-1]}"
+
+
 class KeyInvalid(Exception):
     """The key itself cannot be checked; ``result`` says why (file, line, column)."""
 

@@ -5,10 +5,13 @@ unedited file passes, so the message is the slip's."""
 
 from __future__ import annotations
 
+import json
+
 import pytest
 from click.testing import CliRunner
 
 from fbdcheck.cli import main
+from fbdcheck.grading.plaintext import Text, document_text
 from tests.support import problem_text
 
 CORRECT = problem_text("block-rough-incline")
@@ -206,3 +209,32 @@ def test_greek_point_and_body_names_are_the_names_they_spell(tmp_path):
         main, ["draw", str(path), "-o", str(tmp_path / "f.svg"), "--at", "x=2"]
     )
     assert result.exit_code == 0, result.output
+
+
+@pytest.mark.parametrize(
+    ("new", "says"),
+    [
+        ("N = m*g*cos(beta", "equation 2 cannot be read yet; fix it, or an equation is missing"),
+        ("N = m*g*sin(beta)", "equation 2 is not right yet; fix it, or an equation is missing"),
+        ("0 = 0", "equation 2 is not right yet; fix it, or an equation is missing"),
+    ],
+)
+def test_what_is_left_undetermined_points_at_the_equation_that_is_not_right(tmp_path, new, says):
+    """A trial by a new student: an equation that could not be parsed, then "an equation is
+    missing" — it was there. Every report says which of the student's is not right yet; with
+    nothing written for it, that one is missing (the text, markdown, html and Gradescope's)."""
+    text = CORRECT.replace("N = m*g*cos(beta)", new, 1)
+    result = check(tmp_path, text)
+    assert f"undetermined: {says}." in result.output
+    for fmt in ("markdown", "html"):
+        other = CliRunner().invoke(main, ["check", str(tmp_path / "hw.yaml"), "--format", fmt])
+        assert says in other.output, fmt
+    doc = json.loads(
+        CliRunner().invoke(main, ["check", str(tmp_path / "hw.yaml"), "--format", "json"]).output
+    )["files"][0]
+    gradescope = Text()
+    document_text(doc, gradescope)
+    assert says in " ".join(gradescope.text().split())
+    dropped = CORRECT.replace("  - N = m*g*cos(beta)\n", "", 1)
+    assert dropped != CORRECT
+    assert "undetermined: an equation is missing." in check(tmp_path, dropped).output

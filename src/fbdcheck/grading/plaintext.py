@@ -22,6 +22,7 @@ import re
 import textwrap
 import unicodedata
 
+from ..results import undetermined_message
 from .outputs import number
 
 WIDTH = 100
@@ -167,8 +168,8 @@ def _equations_text(doc: dict, out: Text) -> None:
             label = "expected" if d["kind"] == "reference" else f"also ({one_line(d['kind'])})"
             out.add(f"{label}: {one_line(d['message'])}", 7)
     if doc.get("undetermined"):
-        names = one_line(", ".join(doc["undetermined"]))
-        out.add(f"Your correct equations leave {names} undetermined: an equation is missing.", 2)
+        numbered = [(e["index"], e["verdict"]) for e in doc["equations"]]
+        out.add(one_line(undetermined_message(doc["undetermined"], numbered)), 2)
 
 
 def _answers_text(doc: dict, out: Text) -> None:

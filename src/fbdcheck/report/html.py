@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, TextIO
 from xml.etree import ElementTree
 
 from ..markup import clean, escape
-from ..results import DiagramMark, FileResult
+from ..results import DiagramMark, FileResult, undetermined_message
 from .jsondoc import file_document
 
 if TYPE_CHECKING:
@@ -206,8 +206,8 @@ def _equations_html(r: FileResult) -> list[str]:
     if r.equations:
         body.append("</ol>")
     if r.undetermined:
-        names = escape(", ".join(r.undetermined))
-        body.append(f"<p>Your correct equations leave {names} undetermined.</p>")
+        numbered = [(e.index, e.verdict) for e in r.equations]
+        body.append(f"<p>{escape(undetermined_message(r.undetermined, numbered))}</p>")
     return body
 
 

@@ -16,7 +16,7 @@ import html
 import re
 from typing import TextIO
 
-from ..results import FileResult
+from ..results import FileResult, undetermined_message
 from .jsondoc import file_document
 
 MARK = {"matches": "✓", "combination": "✓", "correct": "✓", "vacuous": "·", "undecided": "?"}
@@ -121,8 +121,8 @@ def _equations_md(doc: dict) -> list[str]:
     if doc["equations"]:
         out.append("")
     if doc.get("undetermined"):
-        names = escape_text(", ".join(doc["undetermined"]))
-        out += [f"Your correct equations leave {names} undetermined: an equation is missing.", ""]
+        numbered = [(e["index"], e["verdict"]) for e in doc["equations"]]
+        out += [escape_text(undetermined_message(doc["undetermined"], numbered)), ""]
     return out
 
 

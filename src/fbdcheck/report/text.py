@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import TextIO
 
-from ..results import FileResult
+from ..results import FileResult, undetermined_message
 from .terminal import Terminal
 
 STYLE = {
@@ -122,14 +122,8 @@ def _render_file(out: Terminal, r: FileResult) -> None:
             if d.message not in eq.message:
                 out.line(f"{label}: {d.message}", indent=11)
     if r.undetermined:
-        out.line(
-            (
-                f"Your correct equations leave {', '.join(r.undetermined)} "
-                "undetermined: an equation is missing.",
-                "red",
-            ),
-            indent=2,
-        )
+        numbered = [(e.index, e.verdict) for e in r.equations]
+        out.line((undetermined_message(r.undetermined, numbered), "red"), indent=2)
     elif r.dof is not None and any(e.verdict in ("matches", "combination") for e in r.equations):
         asked = r.model is not None and r.model.scene.find is not None
         every = (
