@@ -65,6 +65,17 @@ def test_rounded_third_is_reported_as_rounding(variant):
     assert e.diagnosis[0].kind == "rounding"
 
 
+def test_a_rounded_decimal_is_named_as_written_on_either_side(variant):
+    """On the right-hand side 0.3333333333 becomes −0.3333333333 in lhs − rhs; the message
+    names it as the student wrote it (a stop once said "-1/3 for -0.3333333333")."""
+    result = variant("yo-yo", "1/2*m*r^2*theta'' = T*r", "2/3*T*r = 0.3333333333*m*r^2*theta''")
+    e = result.equations[1]
+    assert e.verdict == "wrong" and "1/3 for 0.3333333333" in e.message, e.message
+    assert "-1/3" not in e.message and "-0.3333333333" not in e.message
+    result = variant("yo-yo", "1/2*m*r^2*theta'' = T*r", "-0.3333333333*m*r^2*theta'' = -2/3*T*r")
+    assert "-1/3 for -0.3333333333" in result.equations[1].message  # written negative
+
+
 def test_a_genuinely_wrong_decimal_is_not_called_rounding(variant):
     result = variant("yo-yo", "1/2*m*r^2*theta'' = T*r", "0.3*m*r^2*theta'' = 2/3*T*r")
     assert result.equations[1].verdict == "wrong" and "rounding" not in result.equations[1].message

@@ -154,7 +154,7 @@ class EquationJudge:
                 verdict.verdict, verdict.reason = "vacuous", "it restates a given value"
                 return verdict
         if verdict.parsed.decimal:
-            verdict.rounding = rounding(prepared, residual)
+            verdict.rounding = rounding(prepared, verdict.parsed.lhs, verdict.parsed.rhs)
         return self._unproven(verdict, residual, found)
 
     def _unproven(
@@ -195,10 +195,12 @@ def float_opinion(prepared: PreparedReference, residual: sympy.Expr) -> str:
     return "a floating-point check cannot decide either"
 
 
-def rounding(prepared: PreparedReference, residual: sympy.Expr) -> str:
-    """If replacing long decimals by nearby simple fractions makes it correct, say how."""
+def rounding(prepared: PreparedReference, lhs: sympy.Expr, rhs: sympy.Expr) -> str:
+    """If replacing long decimals by nearby simple fractions makes ``lhs = rhs`` correct,
+    say how — each decimal as it stands on its side (``1/3 for 0.3333333333``, not the
+    negative it becomes in lhs − rhs)."""
     swaps, worst = {}, 0.0
-    for r in residual.atoms(sympy.Rational):
+    for r in lhs.atoms(sympy.Rational) | rhs.atoms(sympy.Rational):
         if int(r.q) <= 1000 or sympy.factorint(int(r.q)).keys() - {2, 5}:
             continue
         near = Fraction(int(r.p), int(r.q)).limit_denominator(1000)
@@ -206,7 +208,8 @@ def rounding(prepared: PreparedReference, residual: sympy.Expr) -> str:
         if 0 < error <= 1e-6:
             swaps[r] = sympy.Rational(near.numerator, near.denominator)
             worst = max(worst, error)
-    if not swaps or prepared.membership(residual.xreplace(swaps)).status != "in_span":
+    exact = lhs.xreplace(swaps) - rhs.xreplace(swaps)
+    if not swaps or prepared.membership(exact).status != "in_span":
         return ""
     pairs = ", ".join(f"{v} for {float(k)!r}" for k, v in swaps.items())
     return f"{pairs}, to {worst:.0e}"
