@@ -172,11 +172,15 @@ class AnswerJudge:
                 f"is not followed ({why})"
             )
             return
-        found = on_trajectory(self.prepared, integrals, difference)
+        found, reason = on_trajectory(self.prepared, integrals, difference), ON_TRAJECTORY
+        if found.status in ("fails", "undecided") and self.prepared.mech.model.given_values:
+            numbers = on_trajectory(self.prepared, integrals, difference, values=True)
+            if numbers.status == "holds":  # written with the given values' numbers
+                found, reason = numbers, f"{ON_TRAJECTORY}, for the given values"
         if found.status == "unused":
             return
         if found.status == "holds":
-            result.verdict, result.reason, result.on_trajectory = "correct", ON_TRAJECTORY, True
+            result.verdict, result.reason, result.on_trajectory = "correct", reason, True
             result.expected = result.value.lhs
         elif found.status == "undecided":
             result.verdict = "undecided"
@@ -255,21 +259,35 @@ class AnswerJudge:
         if value.lhs.is_nonpositive:
             return AnswerVerdict(quantity, value, "wrong", reason=f"{name} is positive")
         expected = expected_oscillation(name, *found)
-        if not self.prepared.tester.is_zero(relation(name, value.lhs, *found)):
+        holds = self._vanishes(relation(name, value.lhs, *found), value, expected)
+        if holds is None:
             why = ""
             if name in ("omega_n", "period"):
                 stiffness, is_zero = found[0][0][0], self.prepared.tester.is_zero
                 why = inertia_slip(mech.model, mech.reduction, value.lhs, stiffness, name, is_zero)
             return AnswerVerdict(quantity, value, "wrong", expected=expected, reason=why)
         misplaced = (
-            not self.prepared.tester.is_zero(value.lhs**2 - expected**2)
+            self._vanishes(value.lhs**2 - expected**2, value, expected) is None
             if expected is not None
             else name not in SINGLE and not numbered_as(name, value.lhs, found[0])
         )
         if misplaced:
             reason = "a natural frequency, but not this one: they are numbered from the lowest"
             return AnswerVerdict(quantity, value, "wrong", expected=expected, reason=reason)
-        return AnswerVerdict(quantity, value, "correct", expected=value.lhs)
+        return AnswerVerdict(quantity, value, "correct", expected=value.lhs, reason=holds)
+
+    def _vanishes(self, expr: sympy.Expr, value: Parsed, expected: sympy.Expr | None) -> str | None:
+        """Whether an oscillation's relation ``expr`` holds: ``""`` exactly; else as the
+        problem's numbers allow it, with the reason — at the given values, or, for a decimal
+        answer, ``expected`` within the tolerance; None if it does not."""
+        is_zero, given = self.prepared.tester.is_zero, self.prepared.mech.model.given_values
+        if is_zero(expr):
+            return ""
+        if given and is_zero(expr.xreplace(given)):
+            return "correct for the given values"
+        if value.decimal and expected is not None and self._close(expected, value.lhs):
+            return "within the tolerance"
+        return None
 
     def _lagrange(self, quantity: Parsed, value: Parsed) -> AnswerVerdict:
         """T, V (up to a constant: its gradient in the free coordinates) or a generalized

@@ -100,13 +100,21 @@ def known_integrals(
 
 
 def on_trajectory(
-    prepared: PreparedReference, integrals: list[Integral], difference: sympy.Expr
+    prepared: PreparedReference,
+    integrals: list[Integral],
+    difference: sympy.Expr,
+    values: bool = False,
 ) -> OnTrajectory:
     """Whether ``difference`` (quantity − answer) vanishes on the level set of
-    ``integrals``: ``holds`` there (so on the trajectory), ``fails``, or ``undecided``."""
-    tester = prepared.tester_for(mode="exact")
+    ``integrals``: ``holds`` there (so on the trajectory), ``fails``, or ``undecided``.
+    With ``values``, the problem's given values stand for their symbols everywhere (the
+    reference, the integrals, the answer): an answer written with the numbers."""
+    tester = prepared.tester_for(values=values, mode="exact")
+    if values:
+        given = prepared.mech.model.given_values
+        integrals = [Integral(i.label, i.residual.xreplace(given)) for i in integrals]
     rates = sorted((s for s in state_symbols(prepared) if s.name.endswith("'")), key=str)
-    exprs = [r.expr for r in tester.reference] + [prepared.prepare(difference)[0]]
+    exprs = [r.expr for r in tester.reference] + [prepared.prepare(difference, values)[0]]
     level = LevelSet(tester, rates, integrals, exprs)
     level.solve_linear()
     level.pick_quadratic()
