@@ -330,3 +330,26 @@ def test_a_finding_about_several_forces_costs_each_of_them(tmp_path):
     answer = grader.grade_one(Submission("rev", str(path)))
     assert answer["parts"]["force normal"] == answer["parts"]["force friction"] == 0
     assert answer["parts"]["force weight"] == 1
+
+
+def test_an_answer_judged_by_the_key_says_the_keys_reason_not_the_students(tmp_path):
+    """A trial: friction left off the diagram, and a decimal answer right for the student's
+    own physics — "wrong (within the tolerance)": the key's verdict with the student's
+    physics' reason. The key's verdict comes with the key's reason."""
+    from tests.support import PROBLEMS, checked_against_key
+
+    key = tmp_path / "key.yaml"
+    numbers = "given: {m: kg, g: {unit: m/s^2, value: 9.81}, beta: {unit: rad, value: pi/6}, "
+    numbers += "mu: {unit: 1, value: 1/5}}"
+    text = (PROBLEMS / "block-rough-incline.yaml").read_text()
+    text = text.replace("given: {m: kg, g: m/s^2, beta: rad, mu: 1}", numbers)
+    key.write_text(text + "  N: m*g*cos(beta)\n")  # a second answer, right either way
+    replacements = [
+        ("  friction: {body: block, vector: [-mu*N, 0]}\n", ""),
+        ("m*x'' = m*g*sin(beta) - mu*N", "m*x'' = m*g*sin(beta)"),
+        ("x'': g*(sin(beta) - mu*cos(beta))", "x'': 4.904"),  # g·sin β = 4.905: 2e-4 off
+    ]
+    result = checked_against_key(tmp_path, key, replacements)
+    x = next(a for a in result.answers if a.quantity == "x''")
+    assert x.verdict == "wrong" and "tolerance" not in x.message
+    assert next(a for a in result.answers if a.quantity == "N").verdict == "correct"

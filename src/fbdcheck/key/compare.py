@@ -227,7 +227,11 @@ def _answers(
         out.append(r)
         if ka.verdict in ("correct", "wrong"):
             expected = show(ka.expected) if ka.expected is not None else None
-            out[-1] = replace(
-                r, verdict=ka.verdict, expected=expected, diagnosis=explain_answer(ka, key.judge)
+            out[-1] = replace(  # the key's reason too: not the student's physics' words
+                r,
+                verdict=ka.verdict,
+                expected=expected,
+                message=ka.reason,
+                diagnosis=explain_answer(ka, key.judge),
             )
     return out
