@@ -197,7 +197,10 @@ def _scene_findings(judge: Judge) -> list[Problem]:
     found += _findings(
         step, "checking the weights", ProblemKind.PHYSICS, weights_drawn_twice, mech.model
     )
-    found += [Problem(c.message, ProblemKind.PHYSICS) for c in mech.contradictions]
+    found += [
+        Problem(c.message, ProblemKind.PHYSICS, c.constraint.line, c.constraint.column)
+        for c in mech.contradictions
+    ]
     found += [
         Problem(
             f"{f.name} is a force, not an impulse: over the instant of the impact it gives "

@@ -34,22 +34,27 @@ class ProblemKind(enum.Enum):
 
 class Problem(str):
     """A finding about the scene: the sentence reports print (it *is* that string, so
-    reports and the JSON document are unchanged) and its :class:`ProblemKind`.
+    reports and the JSON document are unchanged), its :class:`ProblemKind`, and where in
+    the file it is, if one place is (``line``, ``column``: lint points there).
 
     >>> p = Problem("units: in ΣF_x on b, ...", ProblemKind.UNITS)
-    >>> (p.kind.value, p.startswith("units"))
-    ('units', True)
+    >>> (p.kind.value, p.startswith("units"), p.line)
+    ('units', True, None)
     """
 
     kind: ProblemKind
+    line: int | None
+    column: int | None
 
-    def __new__(cls, message: str, kind: ProblemKind) -> Problem:
+    def __new__(
+        cls, message: str, kind: ProblemKind, line: int | None = None, column: int | None = None
+    ) -> Problem:
         self = super().__new__(cls, message)
-        self.kind = kind
+        self.kind, self.line, self.column = kind, line, column
         return self
 
     def __reduce__(self) -> tuple:  # worker processes send results back pickled
-        return (Problem, (str(self), self.kind))
+        return (Problem, (str(self), self.kind, self.line, self.column))
 
 
 UNDEFINED = Problem(

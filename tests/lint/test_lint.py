@@ -113,6 +113,15 @@ def test_each_check_fires_on_its_mistake_and_not_on_a_clean_key(tmp_path, check_
     assert check_id in found, found
 
 
+def test_a_constraint_that_contradicts_a_contact_is_located_at_the_constraint(tmp_path):
+    """A trial: the finding sat at 1:1, the constraint was on line 17."""
+    text = problem_text("yo-yo")
+    path = key_with(tmp_path, "  - y' = r*theta'", "  - y = -r*theta", text)
+    (finding,) = [f for f in lint_file(path).findings if f.check == "physics"]
+    lines = path.read_text().splitlines()
+    assert lines[finding.line - 1][finding.column - 1 :].startswith("y = -r*theta"), finding
+
+
 def test_a_file_can_silence_a_check_for_itself(tmp_path):
     path = key_with(tmp_path, "beta: rad}", "beta: rad, mu: 1}")
     assert [f.check for f in lint_file(path).findings] == ["unused-symbol"]

@@ -198,7 +198,7 @@ def physics(ctx: Context) -> Iterator[tuple[int, int, str]]:
             ProblemKind.MISSING,
             ProblemKind.NO_EQUATIONS,  # the no-equations check
         ):
-            yield 1, 1, p
+            yield p.line or 1, p.column or 1, p  # a contradicted constraint: at it
 
 
 @check("wrong-equation", "error")
