@@ -17,6 +17,7 @@ from .derivation import DEFAULT_BUDGET, Key, derive_file, too_large
 from .feedback import Feedback, explain, explain_answer, show
 from .feedback.written import decimals_of, named_as, written_as
 from .field import Resample
+from .load import Scalar
 from .mechanics import Mechanics
 from .mechanics.interactions import third_law_mismatches, weights_drawn_twice
 from .results import (
@@ -186,6 +187,11 @@ def _own_wrong() -> Feedback:
     return OWN_WRONG
 
 
+def _at(message: str, kind: ProblemKind, node: Scalar) -> Problem:
+    """A finding located where ``node`` is written (a constraint)."""
+    return Problem(message, kind, node.line, node.column)
+
+
 def _scene_findings(judge: Judge) -> list[Problem]:
     """What is wrong with the scene itself: units, the third law, contradictions, and
     unknowns its Newton–Euler equations leave free."""
@@ -197,10 +203,7 @@ def _scene_findings(judge: Judge) -> list[Problem]:
     found += _findings(
         step, "checking the weights", ProblemKind.PHYSICS, weights_drawn_twice, mech.model
     )
-    found += [
-        Problem(c.message, ProblemKind.PHYSICS, c.constraint.line, c.constraint.column)
-        for c in mech.contradictions
-    ]
+    found += [_at(c.message, ProblemKind.PHYSICS, c.constraint) for c in mech.contradictions]
     found += [
         Problem(
             f"{f.name} is a force, not an impulse: over the instant of the impact it gives "

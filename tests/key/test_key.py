@@ -353,3 +353,61 @@ def test_an_answer_judged_by_the_key_says_the_keys_reason_not_the_students(tmp_p
     x = next(a for a in result.answers if a.quantity == "x''")
     assert x.verdict == "wrong" and "tolerance" not in x.message
     assert next(a for a in result.answers if a.quantity == "N").verdict == "correct"
+
+
+TABLE_AND_HANGING_BLOCK = """\
+title: Block on a rough table pulled by a hanging block over a small pulley
+given: {m1: kg, m2: kg, g: m/s^2, mu: 1}
+coordinates: {x: m, y: m}
+points:
+  A: [0, 0]
+  C1: [x, 0]
+  C2: [0, -y]
+bodies:
+  block1: {mass: m1, center: C1}
+  block2: {mass: m2, center: C2}
+gravity: [0, -g]
+forces:
+  rope1: {body: block1, vector: [T, 0]}
+  table: {body: block1, vector: [0, N]}
+  rub:   {body: block1, friction: {mu: mu, normal: N, slip: [1, 0]}}
+  rope2: {body: block2, vector: [0, T]}
+unknowns: [T, N]
+contacts:
+  rope: {kind: string, between: [block1, block2], at: [C1, C2], over: [A, A], lengths: [-x, y]}
+constraints:
+  - x' = y'
+equations:
+  - m1*x'' = T - mu*N
+  - N = m1*g
+  - m2*y'' = m2*g - T
+answers:
+  y'': (m2 - mu*m1)*g/(m1 + m2)
+"""
+
+
+def test_a_force_left_off_one_body_is_missing_not_absorbed_into_a_shared_unknown(tmp_path):
+    """A trial: friction left off block 1 of two, the one tension T on both. The sums on
+    block 1 made the student's T the key's T − μ·N, on block 2 the key's T: reported as
+    Newton's third law on the rope, and her correct equation for block 2 marked wrong for
+    the problem. The missing friction is the finding, and block 2's equation is right."""
+    from tests.support import checked_against_key
+
+    key = tmp_path / "key.yaml"
+    key.write_text(TABLE_AND_HANGING_BLOCK)
+    result = checked_against_key(
+        tmp_path,
+        key,
+        [
+            ("  rub:   {body: block1, friction: {mu: mu, normal: N, slip: [1, 0]}}\n", ""),
+            ("m1*x'' = T - mu*N", "m1*x'' = T"),
+        ],
+    )
+    kinds = [d.kind for d in result.key.diagram]
+    assert kinds == ["missing_force"] and "rub on block1" in result.key.diagram[0].message
+    verdicts = [e.verdict for e in result.equations]
+    assert verdicts == ["wrong", "matches", "matches"], [e.message for e in result.equations]
+    # a tension drawn with one sense on both blocks is still Newton's third law
+    reversed_rope = [("vector: [0, T]}", "vector: [0, -T]}")]
+    both = checked_against_key(tmp_path, key, reversed_rope)
+    assert [d.kind for d in both.key.diagram] == ["third_law"]

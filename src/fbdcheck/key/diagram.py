@@ -59,6 +59,7 @@ class Renamings:
 
     renaming: dict[sympy.Symbol, sympy.Expr]
     named_by: dict[sympy.Symbol, tuple[str, list[ForceModel]]] = field(default_factory=dict)
+    clashed: set[sympy.Symbol] = field(default_factory=set)  # given two values by two bodies
 
     def add(self, renaming: dict, body: str, group: list[ForceModel], same) -> tuple | None:
         """Keep what matching ``group`` (the key's forces on ``body``) gave. One unknown is
@@ -71,6 +72,7 @@ class Renamings:
             u for u, v in renaming.items() if u in self.renaming and not same(self.renaming[u], v)
         ]
         wrong_body, wrong, clashing = body, group, sorted(str(u) for u in clash)
+        self.clashed.update(clash)
         if clash and group:
             earlier_body, earlier = self.named_by[clash[0]]
             if _reactions(earlier) and not _reactions(group):  # this group is the key's own
@@ -176,6 +178,7 @@ class DiagramComparer:
         self.out = Comparison()
         self.names = Renamings(self.out.renaming)
         self.body = ""  # the student's body being compared
+        self.fixed: dict[sympy.Symbol, sympy.Expr] = {}  # unknowns a renaming must keep
 
     def mark(self, kind: str, mine: ForceModel | None, key: ForceModel | None = None) -> None:
         """A difference to draw: the student's force ``mine``, the key's ``key``."""
@@ -214,36 +217,8 @@ class DiagramComparer:
         )
         self.mark("extra", f)
 
-    def match_bodies(self) -> None:
-        key_bodies, student_bodies = list(self.k.bodies), list(self.s.bodies)
-        for name in student_bodies:
-            if name in self.k.bodies:
-                self.out.bodies[name] = name
-        if len(key_bodies) == len(student_bodies) == 1 and not self.out.bodies:
-            self.out.bodies[student_bodies[0]] = key_bodies[0]
-        for name in key_bodies:  # renamed bodies: the same mass and centre
-            if name in self.out.bodies.values():
-                continue
-            kb = self.k.bodies[name]
-            for other in student_bodies:
-                sb = self.s.bodies[other]
-                if (
-                    other not in self.out.bodies
-                    and self.same(sb.mass, kb.mass)
-                    and self.same_vector(self.s.points[sb.center], self.k.points[kb.center])
-                ):
-                    self.out.bodies[other] = name
-                    break
-        for name in key_bodies:
-            if name not in self.out.bodies.values():
-                self.report(
-                    "missing_body",
-                    f"the key has a body {name!r} that your diagram lacks",
-                    subject=name,
-                )
-
     def compare(self) -> Comparison:
-        self.match_bodies()
+        match_bodies(self)
         for student_body, key_body in self.out.bodies.items():
             self.body = student_body
             self.forces(student_body, key_body)
@@ -377,26 +352,30 @@ class DiagramComparer:
         """Match the forces at one point; return the key's forces missing there (an excess
         of the student's is put back into ``elsewhere``)."""
         renaming = self.solve(here, group)
-        if renaming is not None:
+        if renaming is not None and self.fits(renaming):
             self.rename(renaming, body, group)
             return []
         pairs = self.pairwise(here, group)  # collinear forces at one point: match one by one
-        if pairs is not None:
+        if pairs is not None and self.fits(pairs):
             self.rename(pairs, body, group)
             return []
         for f in group:  # one of the key's forces left out?
             rest = [g for g in group if g is not f]
             renaming = self.solve(here, rest) if rest else None
-            if renaming is not None:
+            if renaming is not None and self.fits(renaming):
                 self.rename(renaming, body, rest)
                 return [f]
         for f in here:  # or one too many drawn?
             rest = [g for g in here if g is not f]
             renaming = self.solve(rest, group) if rest else None
-            if renaming is not None:
+            if renaming is not None and self.fits(renaming):
                 self.rename(renaming, body, group)
                 elsewhere.append([f])
                 return []
+        renaming = self.solve(here, group)  # nothing fits what is fixed: as the sums say
+        if renaming is not None:
+            self.rename(renaming, body, group)
+            return []
         names = ", ".join(f.name for f in here)
         expected = ", ".join(f.name for f in group)
         for f in here:
@@ -408,6 +387,10 @@ class DiagramComparer:
             subject=", ".join(f.name for f in group),
         )
         return []
+
+    def fits(self, renaming: dict) -> bool:
+        """Whether ``renaming`` agrees with the unknowns fixed before comparing (``fixed``)."""
+        return agrees(self.fixed, renaming, self.same)
 
     def rename(self, renaming: dict, body: str, group: list[ForceModel]) -> None:
         """Keep what matching ``group`` (the key's on ``body``) gave: :meth:`Renamings.add`."""
@@ -471,6 +454,56 @@ class DiagramComparer:
         return None
 
 
+def match_bodies(c: DiagramComparer) -> None:
+    """Pair the student's bodies with the key's: by name, the one body of each, or the
+    same mass and centre (a body renamed); a key's body left without one is missing."""
+    key_bodies, student_bodies = list(c.k.bodies), list(c.s.bodies)
+    for name in student_bodies:
+        if name in c.k.bodies:
+            c.out.bodies[name] = name
+    if len(key_bodies) == len(student_bodies) == 1 and not c.out.bodies:
+        c.out.bodies[student_bodies[0]] = key_bodies[0]
+    for name in key_bodies:  # renamed bodies: the same mass and centre
+        if name in c.out.bodies.values():
+            continue
+        kb = c.k.bodies[name]
+        for other in student_bodies:
+            sb = c.s.bodies[other]
+            if (
+                other not in c.out.bodies
+                and c.same(sb.mass, kb.mass)
+                and c.same_vector(c.s.points[sb.center], c.k.points[kb.center])
+            ):
+                c.out.bodies[other] = name
+                break
+    for name in key_bodies:
+        if name not in c.out.bodies.values():
+            c.report(
+                "missing_body",
+                f"the key has a body {name!r} that your diagram lacks",
+                subject=name,
+            )
+
+
 def compare_diagrams(student: Judge, key: Judge) -> Comparison:
-    """How the student's diagram differs from the key's, and the renaming of unknowns."""
-    return DiagramComparer(student, key).compare()
+    """How the student's diagram differs from the key's, and the renaming of unknowns.
+
+    A clash — one unknown given two values by two bodies, reported as Newton's third law —
+    can instead be a force left out (or added) on one body, whose difference the sums there
+    put into the unknown (friction left off one block: its ``T`` is the key's ``T − μ·N``
+    there, ``T`` on the other block). So the comparison is made again with each clashing
+    unknown that the key names alike fixed as the key's, and kept if what differs is then
+    only forces missing or extra, no more of them than there were findings."""
+    first = DiagramComparer(student, key)
+    found = first.compare()
+    keys = {str(u): u for u in key.mech.model.unknowns}
+    fixed = {u: keys[str(u)] for u in first.names.clashed if str(u) in keys}
+    if not fixed:
+        return found
+    again = DiagramComparer(student, key)
+    again.fixed = fixed
+    other = again.compare()
+    plain = all(f.kind in ("missing_force", "extra_force") for f in other.findings)
+    if plain and not again.names.clashed and len(other.findings) <= len(found.findings):
+        return other
+    return found
