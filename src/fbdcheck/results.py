@@ -167,17 +167,25 @@ def undetermined_message(names: list[str], equations: list[tuple[int, str]]) -> 
     'Your correct equations leave N undetermined: an equation is missing.'
     >>> undetermined_message(["N"], [(1, "matches"), (2, "unparsed")]).split(": ")[1]
     'equation 2 cannot be read yet; fix it, or an equation is missing.'
+    >>> undetermined_message(["N"], [(1, "undecided")]).split(": ")[1]
+    'equation 1 could not be decided, or an equation is missing.'
     """
     unread = [i for i, verdict in equations if verdict == "unparsed"]
-    other = [i for i, verdict in equations if verdict not in ("matches", "combination", "unparsed")]
+    open_ = [i for i, verdict in equations if verdict == "undecided"]  # perhaps right
+    settled = ("matches", "combination", "unparsed", "undecided")
+    other = [i for i, verdict in equations if verdict not in settled]
     parts = []
     if unread:
         parts.append(f"{_numbered(unread)} cannot be read yet")
     if other:
         parts.append(f"{_numbered(other)} {'is' if len(other) == 1 else 'are'} not right yet")
+    if open_:
+        parts.append(f"{_numbered(open_)} could not be decided")
     start = f"Your correct equations leave {', '.join(names)} undetermined: "
     if not parts:
         return start + "an equation is missing."
+    if not unread and not other:  # undecided only: nothing to fix for certain
+        return start + f"{parts[0]}, or an equation is missing."
     fix = "it" if len(unread) + len(other) == 1 else "them"
     return start + f"{' and '.join(parts)}; fix {fix}, or an equation is missing."
 

@@ -411,3 +411,43 @@ def test_a_force_left_off_one_body_is_missing_not_absorbed_into_a_shared_unknown
     reversed_rope = [("vector: [0, T]}", "vector: [0, -T]}")]
     both = checked_against_key(tmp_path, key, reversed_rope)
     assert [d.kind for d in both.key.diagram] == ["third_law"]
+
+
+ROPE_AND_GRIP = """\
+title: A block resting on a rough table, held by a rope to a hanging block
+given: {m1: kg, m2: kg, g: m/s^2}
+points: {A: [0, 0], C1: [0, -1], C2: [-2, 0]}
+bodies:
+  hang: {mass: m1, center: C1}
+  rest: {mass: m2, center: C2}
+gravity: [0, -g]
+forces:
+  rope1: {body: hang, vector: [0, T]}
+  rope2: {body: rest, vector: [T, 0]}
+  grip: {body: rest, vector: [-F, 0]}
+  table: {body: rest, vector: [0, N]}
+unknowns: [T, F, N]
+equations:
+  - T = m1*g
+  - T - F = 0
+  - N = m2*g
+answers:
+  F: m1*g
+"""
+
+
+def test_a_rope_reversed_beside_friction_is_still_the_third_law(tmp_path):
+    """A review of the second comparison: with the rope and static friction collinear at one
+    point, setting the reversed rope aside as extra fitted the fixed T vacuously, and the
+    friction became F − T, so the right answer F = m1·g was marked wrong."""
+    from tests.support import checked_against_key
+
+    key = tmp_path / "key.yaml"
+    key.write_text(ROPE_AND_GRIP)
+    reversed_rope = [
+        ("rope2: {body: rest, vector: [T, 0]}", "rope2: {body: rest, vector: [-T, 0]}"),
+        ("  - T - F = 0", "  - -T - F = 0"),
+    ]
+    result = checked_against_key(tmp_path, key, reversed_rope)
+    assert [d.kind for d in result.key.diagram] == ["third_law"]
+    assert [a.verdict for a in result.answers] == ["correct"]

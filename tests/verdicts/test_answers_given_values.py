@@ -135,3 +135,71 @@ def test_a_natural_frequency_or_period_in_the_given_values(tmp_path, answer, ver
     path.write_text(SPRING + f"  {answer}\n")
     (a,) = check_file(path).answers
     assert a.verdict == verdict, (answer, a.message, a.expected)
+
+
+UNCOUPLED = """\
+title: Two blocks, each on its own spring, the numbers given
+given:
+  m1: {unit: kg, value: 1}
+  m2: {unit: kg, value: 1}
+  k1: {unit: N/m, value: 100}
+  k2: {unit: N/m, value: 1}
+  l: m
+coordinates: {x1: m, x2: m}
+points: {O: [0, 0], B1: [x1, 0], B2: [x2, 1], O2: [0, 1]}
+bodies:
+  block1: {mass: m1, center: B1}
+  block2: {mass: m2, center: B2}
+springs:
+  s1: {body: block1, at: B1, anchor: O, stiffness: k1, natural_length: l, length: x1}
+  s2: {body: block2, at: B2, anchor: O2, stiffness: k2, natural_length: l, length: x2}
+unknowns: []
+linearize: {about: {x1: l, x2: l}}
+equations:
+  - m1*x1'' = -k1*(x1 - l)
+  - m2*x2'' = -k2*(x2 - l)
+answers:
+"""
+
+
+@pytest.mark.parametrize(
+    ("answers", "verdicts"),
+    [
+        (["omega_1: 1", "omega_2: 10"], ["correct", "correct"]),  # lowest first, as given
+        (["omega_1: 10", "omega_2: 1"], ["wrong", "wrong"]),
+        (["omega_1: 1.0", "omega_2: 10.0"], ["correct", "correct"]),
+        (["omega_1: sqrt(k2/m2)", "omega_2: sqrt(k1/m1)"], ["correct", "correct"]),
+        (["omega_1: sqrt(k1/m1)", "omega_2: sqrt(k2/m2)"], ["wrong", "wrong"]),
+    ],
+)
+def test_frequencies_are_numbered_from_the_lowest_at_the_given_values(tmp_path, answers, verdicts):
+    """A review: the order was taken at primes (k1 = 5, k2 = 7 …), not at the given values,
+    so the right 1 and 10 (k1 = 100, k2 = 1) were 'a natural frequency, but not this one'."""
+    path = tmp_path / "p.yaml"
+    path.write_text(UNCOUPLED + "".join(f"  {a}\n" for a in answers))
+    assert [a.verdict for a in check_file(path).answers] == verdicts
+
+
+def test_three_frequencies_in_numbers_and_decimals(tmp_path):
+    from tests.mechanics.test_oscillation import THREE
+
+    numbers = "given: {m: {unit: kg, value: 1}, k: {unit: N/m, value: 2}, l: m}"
+    text = THREE.replace("given: {m: kg, k: N/m, l: m}", numbers).split("answers:")[0]
+    path = tmp_path / "p.yaml"
+    for answers, verdicts in [
+        (["omega_1: sqrt(4 - 2*sqrt(2))", "omega_2: 2"], ["correct", "correct"]),
+        (["omega_1: 1.0824", "omega_2: 2.0", "omega_3: 2.6131"], ["correct"] * 3),
+        (["omega_1: 2", "omega_2: 1.0824"], ["wrong", "wrong"]),
+        (["omega_1: 1.2"], ["wrong"]),
+    ]:
+        path.write_text(text + "answers:\n" + "".join(f"  {a}\n" for a in answers))
+        found = check_file(path).answers
+        assert [a.verdict for a in found] == verdicts, (answers, [a.message for a in found])
+
+
+@pytest.mark.parametrize("answer", ["omega_n: 10 - k/10", "period: 2*pi/(k/20 - 20)"])
+def test_a_frequency_negative_at_the_given_values_is_wrong(tmp_path, answer):
+    path = tmp_path / "p.yaml"
+    path.write_text(SPRING + f"  {answer}\n")
+    (a,) = check_file(path).answers
+    assert a.verdict == "wrong" and "is positive" in a.message

@@ -352,23 +352,23 @@ class DiagramComparer:
         """Match the forces at one point; return the key's forces missing there (an excess
         of the student's is put back into ``elsewhere``)."""
         renaming = self.solve(here, group)
-        if renaming is not None and self.fits(renaming):
+        if renaming is not None and self.fits(renaming, here):
             self.rename(renaming, body, group)
             return []
         pairs = self.pairwise(here, group)  # collinear forces at one point: match one by one
-        if pairs is not None and self.fits(pairs):
+        if pairs is not None and self.fits(pairs, here):
             self.rename(pairs, body, group)
             return []
         for f in group:  # one of the key's forces left out?
             rest = [g for g in group if g is not f]
             renaming = self.solve(here, rest) if rest else None
-            if renaming is not None and self.fits(renaming):
+            if renaming is not None and self.fits(renaming, here):
                 self.rename(renaming, body, rest)
                 return [f]
         for f in here:  # or one too many drawn?
             rest = [g for g in here if g is not f]
             renaming = self.solve(rest, group) if rest else None
-            if renaming is not None and self.fits(renaming):
+            if renaming is not None and self.fits(renaming, here):
                 self.rename(renaming, body, group)
                 elsewhere.append([f])
                 return []
@@ -388,8 +388,13 @@ class DiagramComparer:
         )
         return []
 
-    def fits(self, renaming: dict) -> bool:
-        """Whether ``renaming`` agrees with the unknowns fixed before comparing (``fixed``)."""
+    def fits(self, renaming: dict, drawn: list[ForceModel]) -> bool:
+        """Whether ``renaming`` keeps the unknowns fixed before comparing (``fixed``): each
+        one the student drew at this point (``drawn``) given its fixed value — a renaming
+        that leaves one out (its force set aside as extra) does not keep it."""
+        here = set().union(*(unknowns_in(f.vector, self.s) for f in drawn))
+        if any(u in here and u not in renaming for u in self.fixed):
+            return False
         return agrees(self.fixed, renaming, self.same)
 
     def rename(self, renaming: dict, body: str, group: list[ForceModel]) -> None:

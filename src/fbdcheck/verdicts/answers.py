@@ -18,7 +18,7 @@ import sympy
 
 from ..deadline import DEFAULT_TIME_LIMIT, OutOfTime, limit
 from ..mechanics.lagrange import lagrange_symbol, lagrange_values
-from ..mechanics.model import Parsed
+from ..mechanics.model import Model, Parsed
 from ..mechanics.oscillation import MATRIX, SINGLE, oscillation_symbol
 from ..mechanics.symbols import coordinate_symbol
 from .engine import Membership, Row
@@ -256,10 +256,13 @@ class AnswerJudge:
         reason = precondition(name, *found)
         if reason:
             return AnswerVerdict(quantity, value, "undecided", reason=reason)
-        if value.lhs.is_nonpositive:
+        given = mech.model.given_values
+        if value.lhs.is_nonpositive or value.lhs.xreplace(given).is_nonpositive:
             return AnswerVerdict(quantity, value, "wrong", reason=f"{name} is positive")
-        expected = expected_oscillation(name, *found)
+        expected = expected_oscillation(name, *found, given)
         holds = self._vanishes(relation(name, value.lhs, *found), value, expected)
+        if holds is None and value.decimal and expected is None and name not in SINGLE:
+            holds = numbered_within(mech.model, name, value.lhs, found[0])
         if holds is None:
             why = ""
             if name in ("omega_n", "period"):
@@ -269,7 +272,8 @@ class AnswerJudge:
         misplaced = (
             self._vanishes(value.lhs**2 - expected**2, value, expected) is None
             if expected is not None
-            else name not in SINGLE and not numbered_as(name, value.lhs, found[0])
+            else name not in SINGLE
+            and not numbered_as(name, value.lhs, found[0], given, tolerance_for(mech.model, value))
         )
         if misplaced:
             reason = "a natural frequency, but not this one: they are numbered from the lowest"
@@ -341,6 +345,23 @@ class AnswerJudge:
         a, b = sympy.N(a, 30), sympy.N(b, 30)
         scale = max(abs(a), abs(b))
         return bool(scale == 0 or abs(a - b) <= model.tolerance * scale)
+
+
+def tolerance_for(model: Model, value: Parsed) -> float:
+    """How near a float comparison must come: the problem's tolerance for a decimal answer,
+    else only rounding's."""
+    return float(model.tolerance) if value.decimal else 1e-9
+
+
+def numbered_within(model: Model, name: str, value: sympy.Expr, a: list) -> str | None:
+    """A decimal frequency of three or more degrees of freedom (no formula to compare it
+    with): the ``name``-th at the given values within the tolerance, when those make every
+    quantity a number."""
+    symbols = sympy.Matrix(a).free_symbols | value.free_symbols
+    if symbols - model.given_values.keys():
+        return None  # a symbol left: the decimals are exact as written
+    within = numbered_as(name, value, a, model.given_values, float(model.tolerance))
+    return "within the tolerance" if within else None
 
 
 def _joined(first: str, second: str) -> str:

@@ -67,16 +67,17 @@ def relation(
 
 
 def expected_oscillation(
-    name: str, a: list[list[sympy.Expr]], b: list[list[sympy.Expr]]
+    name: str, a: list[list[sympy.Expr]], b: list[list[sympy.Expr]], given: dict | None = None
 ) -> sympy.Expr | None:
     """The expected value, for the message: the natural frequencies of two degrees of
-    freedom in order, by the quadratic formula (none beyond two)."""
+    freedom in order (at the ``given`` values, where the problem states them), by the
+    quadratic formula (none beyond two)."""
     if name not in SINGLE:
         if len(a) != 2:
             return None
         w2 = sympy.Symbol("w2", positive=True)
         roots = list(sympy.roots(sympy.Poly(relation(name, sympy.sqrt(w2), a, b), w2)))
-        sample = generic_sample({s for r in roots for s in r.free_symbols})
+        sample = generic_sample({s for r in roots for s in r.free_symbols}, given)
         ordered = sorted(roots, key=lambda r: complex(r.xreplace(sample)).real)
         index = int(name.split("_")[1]) - 1
         return sympy.sqrt(ordered[index]) if index < len(ordered) else None
@@ -110,18 +111,30 @@ def matrix_entry(model: Model, red: Reduction, name: str) -> sympy.Expr | str:
     )
 
 
-def generic_sample(symbols: set) -> dict:
-    """Distinct primes (5, 7, 11 ...) for ``symbols``: positive, and generic enough to order
-    the natural frequencies by."""
-    return {s: sympy.prime(i + 3) for i, s in enumerate(sorted(symbols, key=str))}
+def generic_sample(symbols: set, given: dict | None = None) -> dict:
+    """The ``given`` values of ``symbols`` where the problem states them (the order of the
+    frequencies is theirs there), distinct primes (5, 7, 11 ...) for the rest: positive,
+    and generic enough to order the natural frequencies by."""
+    given = given or {}
+    rest = sorted((s for s in symbols if s not in given), key=str)
+    return {s: given[s] for s in symbols if s in given} | {
+        s: sympy.prime(i + 3) for i, s in enumerate(rest)
+    }
 
 
-def numbered_as(name: str, value: sympy.Expr, a: list[list[sympy.Expr]]) -> bool:
+def numbered_as(
+    name: str,
+    value: sympy.Expr,
+    a: list[list[sympy.Expr]],
+    given: dict | None = None,
+    tolerance: float = 1e-9,
+) -> bool:
     """Whether ``value`` (already a natural frequency) is the one ``name`` numbers, counting
-    from the lowest — at a generic sample of the given quantities, in floating point (the
-    frequency itself was checked exactly; only its place in the order is compared)."""
+    from the lowest — at the given values and a generic sample of the other quantities, in
+    floating point (the frequency itself was checked exactly; only its place in the order
+    is compared), to a relative ``tolerance``."""
     matrix = sympy.Matrix(a)
-    sample = generic_sample(matrix.free_symbols | value.free_symbols)
+    sample = generic_sample(matrix.free_symbols | value.free_symbols, given)
     w2 = sympy.Symbol("w2")
     squares = sorted(
         complex(r).real
@@ -129,7 +142,7 @@ def numbered_as(name: str, value: sympy.Expr, a: list[list[sympy.Expr]]) -> bool
     )
     k = int(name.split("_")[1]) - 1
     mine = float((value**2).xreplace(sample))
-    return k < len(squares) and abs(mine - squares[k]) <= 1e-9 * max(1.0, abs(squares[k]))
+    return k < len(squares) and abs(mine - squares[k]) <= tolerance * max(1.0, abs(squares[k]))
 
 
 def inertia_slip(
