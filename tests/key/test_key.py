@@ -407,6 +407,21 @@ def test_a_force_left_off_one_body_is_missing_not_absorbed_into_a_shared_unknown
     assert kinds == ["missing_force"] and "rub on block1" in result.key.diagram[0].message
     verdicts = [e.verdict for e in result.equations]
     assert verdicts == ["wrong", "matches", "matches"], [e.message for e in result.equations]
+    # the same with the tension named S: fixed as the value a block gave it, the key's T
+    renamed = checked_against_key(
+        tmp_path,
+        key,
+        [
+            ("  rub:   {body: block1, friction: {mu: mu, normal: N, slip: [1, 0]}}\n", ""),
+            ("m1*x'' = T - mu*N", "m1*x'' = S"),
+            ("vector: [T, 0]", "vector: [S, 0]"),
+            ("vector: [0, T]", "vector: [0, S]"),
+            ("unknowns: [T, N]", "unknowns: [S, N]"),
+            ("m2*y'' = m2*g - T", "m2*y'' = m2*g - S"),
+        ],
+    )
+    assert [d.kind for d in renamed.key.diagram] == ["missing_force"]
+    assert [e.verdict for e in renamed.equations] == ["wrong", "matches", "matches"]
     # a tension drawn with one sense on both blocks is still Newton's third law
     reversed_rope = [("vector: [0, T]}", "vector: [0, -T]}")]
     both = checked_against_key(tmp_path, key, reversed_rope)

@@ -59,7 +59,8 @@ class Renamings:
 
     renaming: dict[sympy.Symbol, sympy.Expr]
     named_by: dict[sympy.Symbol, tuple[str, list[ForceModel]]] = field(default_factory=dict)
-    clashed: set[sympy.Symbol] = field(default_factory=set)  # given two values by two bodies
+    clashed: dict[sympy.Symbol, list[sympy.Expr]] = field(default_factory=dict)  # the values
+    # two bodies gave one unknown
 
     def add(self, renaming: dict, body: str, group: list[ForceModel], same) -> tuple | None:
         """Keep what matching ``group`` (the key's forces on ``body``) gave. One unknown is
@@ -72,7 +73,8 @@ class Renamings:
             u for u, v in renaming.items() if u in self.renaming and not same(self.renaming[u], v)
         ]
         wrong_body, wrong, clashing = body, group, sorted(str(u) for u in clash)
-        self.clashed.update(clash)
+        for u in clash:
+            self.clashed.setdefault(u, [self.renaming[u]]).append(renaming[u])
         if clash and group:
             earlier_body, earlier = self.named_by[clash[0]]
             if _reactions(earlier) and not _reactions(group):  # this group is the key's own
@@ -496,19 +498,32 @@ def compare_diagrams(student: Judge, key: Judge) -> Comparison:
     A clash — one unknown given two values by two bodies, reported as Newton's third law —
     can instead be a force left out (or added) on one body, whose difference the sums there
     put into the unknown (friction left off one block: its ``T`` is the key's ``T − μ·N``
-    there, ``T`` on the other block). So the comparison is made again with each clashing
-    unknown that the key names alike fixed as the key's, and kept if what differs is then
-    only forces missing or extra, no more of them than there were findings."""
+    there, ``T`` on the other block). So the comparison is made again with the clashing
+    unknowns fixed — as the key's unknowns of the same names, else each as one of the key's
+    unknowns a body gave it — and the first that leaves only forces missing or extra, no
+    more of them than there were findings, is kept."""
     first = DiagramComparer(student, key)
     found = first.compare()
-    keys = {str(u): u for u in key.mech.model.unknowns}
-    fixed = {u: keys[str(u)] for u in first.names.clashed if str(u) in keys}
-    if not fixed:
-        return found
-    again = DiagramComparer(student, key)
-    again.fixed = fixed
-    other = again.compare()
-    plain = all(f.kind in ("missing_force", "extra_force") for f in other.findings)
-    if plain and not again.names.clashed and len(other.findings) <= len(found.findings):
-        return other
+    for fixed in _fixings(first.names.clashed, key.mech.model):
+        again = DiagramComparer(student, key)
+        again.fixed = fixed
+        other = again.compare()
+        plain = all(f.kind in ("missing_force", "extra_force") for f in other.findings)
+        if plain and not again.names.clashed and len(other.findings) <= len(found.findings):
+            return other
     return found
+
+
+def _fixings(clashed: dict[sympy.Symbol, list[sympy.Expr]], key: Model) -> list[dict]:
+    """What to fix the clashing unknowns to, in turn: the key's unknowns of the same names;
+    then, for each, a value a body gave it that is one of the key's unknowns (± itself)."""
+    unknowns = {str(u): u for u in key.unknowns}
+    out = []
+    same_name = {u: unknowns[str(u)] for u in clashed if str(u) in unknowns}
+    if same_name:
+        out.append(same_name)
+    for u, values in clashed.items():
+        for v in values:
+            if any(v == w or v == -w for w in key.unknowns) and {u: v} not in out:
+                out.append({u: v})
+    return out
