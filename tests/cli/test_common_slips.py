@@ -238,3 +238,13 @@ def test_what_is_left_undetermined_points_at_the_equation_that_is_not_right(tmp_
     dropped = CORRECT.replace("  - N = m*g*cos(beta)\n", "", 1)
     assert dropped != CORRECT
     assert "undetermined: an equation is missing." in check(tmp_path, dropped).output
+
+
+def test_a_state_as_an_answer_is_undecided_not_wrong_with_itself_expected(tmp_path):
+    """A trial: `x': 2` read "wrong; expected x'" — the equations of motion say nothing of a
+    rate or a position at an instant; docs/format.md says such an answer is undecided."""
+    text = CORRECT.replace("answers:\n", "answers:\n  x': 2\n  x: 1\n", 1)
+    result = check(tmp_path, text)
+    assert "x' = 2: undecided (the equations of the scene do not determine x')" in result.output
+    assert "x = 1: undecided" in result.output and "expected x" not in result.output
+    assert result.exit_code == 1  # undecided is not a pass

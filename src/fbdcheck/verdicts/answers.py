@@ -123,8 +123,9 @@ class AnswerJudge:
             result.verdict, result.reason = "correct", "within the tolerance"
         elif found.status != "not_in_span" or found.approximate:
             result.verdict, result.reason = "undecided", undecidable_answer(found)
-        elif not solved.determined:  # nothing to compare with: not proven wrong
-            result.verdict = "undecided"
+        elif not solved.determined or (solved.value == quantity.lhs and not model.initial):
+            # nothing to compare with: not proven wrong (a state, x' say, solves to itself)
+            result.verdict, result.expected = "undecided", None
             result.reason = f"the equations of the scene do not determine {quantity.text}"
         else:
             self._wrong(result, difference, solved, verdicts, tried)
