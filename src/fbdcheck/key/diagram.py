@@ -174,13 +174,13 @@ def mark_of(
 
 
 class DiagramComparer:
-    def __init__(self, student: Judge, key: Judge):
+    def __init__(self, student: Judge, key: Judge, fixed: dict | None = None):
         self.student, self.key = student, key
         self.s, self.k = student.mech.model, key.mech.model
         self.out = Comparison()
         self.names = Renamings(self.out.renaming)
         self.body = ""  # the student's body being compared
-        self.fixed: dict[sympy.Symbol, sympy.Expr] = {}  # unknowns a renaming must keep
+        self.fixed: dict[sympy.Symbol, sympy.Expr] = fixed or {}  # what a renaming must keep
 
     def mark(self, kind: str, mine: ForceModel | None, key: ForceModel | None = None) -> None:
         """A difference to draw: the student's force ``mine``, the key's ``key``."""
@@ -353,9 +353,9 @@ class DiagramComparer:
     ) -> list[ForceModel]:
         """Match the forces at one point; return the key's forces missing there (an excess
         of the student's is put back into ``elsewhere``)."""
-        renaming = self.solve(here, group)
-        if renaming is not None and self.fits(renaming, here):
-            self.rename(renaming, body, group)
+        whole = self.solve(here, group)
+        if whole is not None and self.fits(whole, here):
+            self.rename(whole, body, group)
             return []
         pairs = self.pairwise(here, group)  # collinear forces at one point: match one by one
         if pairs is not None and self.fits(pairs, here):
@@ -374,9 +374,8 @@ class DiagramComparer:
                 self.rename(renaming, body, group)
                 elsewhere.append([f])
                 return []
-        renaming = self.solve(here, group)  # nothing fits what is fixed: as the sums say
-        if renaming is not None:
-            self.rename(renaming, body, group)
+        if whole is not None:  # nothing fits what is fixed: as the sums say
+            self.rename(whole, body, group)
             return []
         names = ", ".join(f.name for f in here)
         expected = ", ".join(f.name for f in group)
@@ -505,8 +504,7 @@ def compare_diagrams(student: Judge, key: Judge) -> Comparison:
     first = DiagramComparer(student, key)
     found = first.compare()
     for fixed in _fixings(first.names.clashed, key.mech.model):
-        again = DiagramComparer(student, key)
-        again.fixed = fixed
+        again = DiagramComparer(student, key, fixed)
         other = again.compare()
         plain = all(f.kind in ("missing_force", "extra_force") for f in other.findings)
         if plain and not again.names.clashed and len(other.findings) <= len(found.findings):
