@@ -103,6 +103,18 @@ def test_hostile_sizes_are_refused(text, fragment):
         parse(text)
 
 
+@pytest.mark.parametrize("piece", ["x'*", "x^2*", "x**2/", "sin(x)-", "-x+", "(x)*"])
+def test_every_operator_and_call_counts_towards_the_limit_and_brackets_and_commas_do_not(piece):
+    from fbdcheck.expressions import MAX_OPERATIONS, tokenize
+
+    per_piece = {"x'*": 2, "x^2*": 2, "x**2/": 2, "sin(x)-": 2, "-x+": 2, "(x)*": 1}[piece]
+    pieces = MAX_OPERATIONS // per_piece
+    text = piece * pieces + "atan2(x, x)"  # a call of two arguments: one operation
+    tokenize(text[: -len("atan2(x, x)")] + "x")  # exactly the limit: read
+    with pytest.raises(ExpressionError, match=f"{MAX_OPERATIONS + 1} operations"):
+        tokenize(text)
+
+
 def test_large_literal_powers_are_bounded():
     with pytest.raises(ExpressionError, match="1000 digits"):
         parse("((10^60)^60)^60")

@@ -56,9 +56,11 @@ _TOKEN = re.compile(
       | (?P<number>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)
       | (?P<name>[^\W\d]\w*)
       | (?P<op>\*\*|[-+*/^(),='])
+      | (?P<bad>.)
     """,
-    re.VERBOSE,
+    re.VERBOSE | re.DOTALL,
 )
+_COUNTED = frozenset({"+", "-", "*", "/", "^", "**", "=", "'"})  # against MAX_OPERATIONS
 _FRIENDLY = {"−": "-", "·": "*", "×": "*", "’": "'", "′": "'", "″": "''"}
 
 
@@ -129,48 +131,57 @@ class _Token:
 
 
 def tokenize(text: str) -> list[_Token]:
+    """The tokens of ``text`` (spaces dropped), ending with an ``end`` token; raises
+    :class:`ExpressionError` at an unexpected character or past the size limits."""
     if len(text) > MAX_LENGTH:
         raise ExpressionError(f"expression is {len(text)} characters; the limit is {MAX_LENGTH}")
     for bad, good in _FRIENDLY.items():
-        text = text.replace(bad, good)
+        if bad in text:
+            text = text.replace(bad, good)
     tokens: list[_Token] = []
-    pos = 0
-    while pos < len(text):
-        m = _TOKEN.match(text, pos)
-        if m is None:
-            ch = text[pos]
-            hint = ""
-            after = tokens[-1] if tokens else None
-            if ch == "[" and after is not None and after.text in FUNCTIONS:
-                hint = f"; write {after.text}(...): a function's argument goes in parentheses"
-            elif ch == "[":
-                hint = " (subscripts are not allowed; write x_1 or x1)"
-            elif ch == '"' and after is not None and after.kind == "name":
-                hint = f"; write {after.written}'' (two single quotes: the second derivative)"
-            elif ch == ".":
-                hint = " (attributes are not allowed)"
-            elif ch in _COMBINING and tokens and tokens[-1].kind == "name":
-                primes = "'" * _COMBINING[ch]  # θ̈: a dotted letter, as written by hand
-                hint = (
-                    f"; write {tokens[-1].text}{primes} (a time derivative is written with primes)"
-                )
-            raise ExpressionError(f"unexpected character {ch!r}{hint}", pos)
-        kind = m.lastgroup or ""
-        if kind != "space":
-            value = written = m.group()
-            if kind == "name":
-                value = normalize_name(value)
-                if "__" in value:
-                    raise ExpressionError(f"name {value!r} is not allowed", pos)
-            tokens.append(_Token(kind, value, pos, written))
-        pos = m.end()
+    operations = 0
+    for m in _TOKEN.finditer(text):  # every character is matched: ``bad`` takes the rest
+        kind = m.lastgroup
+        if kind == "space":
+            continue
+        value = m.group()
+        if kind == "op":
+            operations += value in _COUNTED
+            tokens.append(_Token(kind, value, m.start(), value))
+        elif kind == "name":
+            name = normalize_name(value)
+            if "__" in name:
+                raise ExpressionError(f"name {name!r} is not allowed", m.start())
+            operations += name in FUNCTIONS
+            tokens.append(_Token(kind, name, m.start(), value))
+        elif kind == "number":
+            tokens.append(_Token(kind, value, m.start(), value))
+        else:
+            raise ExpressionError(_unexpected(value, tokens), m.start())
     tokens.append(_Token("end", "", len(text)))
-    operations = sum(t.kind == "op" and t.text not in "()," or t.text in FUNCTIONS for t in tokens)
     if operations > MAX_OPERATIONS:
         raise ExpressionError(
             f"expression has {operations} operations; the limit is {MAX_OPERATIONS}"
         )
     return tokens
+
+
+def _unexpected(ch: str, tokens: list[_Token]) -> str:
+    """The message for a character no token starts with, and what was probably meant."""
+    hint = ""
+    after = tokens[-1] if tokens else None
+    if ch == "[" and after is not None and after.text in FUNCTIONS:
+        hint = f"; write {after.text}(...): a function's argument goes in parentheses"
+    elif ch == "[":
+        hint = " (subscripts are not allowed; write x_1 or x1)"
+    elif ch == '"' and after is not None and after.kind == "name":
+        hint = f"; write {after.written}'' (two single quotes: the second derivative)"
+    elif ch == ".":
+        hint = " (attributes are not allowed)"
+    elif ch in _COMBINING and after is not None and after.kind == "name":
+        primes = "'" * _COMBINING[ch]  # θ̈: a dotted letter, as written by hand
+        hint = f"; write {after.text}{primes} (a time derivative is written with primes)"
+    return f"unexpected character {ch!r}{hint}"
 
 
 def parse_number(text: str, offset: int = 0) -> sympy.Rational:
@@ -186,6 +197,7 @@ class _Parser:
     def __init__(self, text: str, namespace: Namespace):
         self.tokens = tokenize(text)
         self.i = 0
+        self.tok = self.tokens[0]  # the current token: tokens[i]
         self.ns = namespace
         self.depth = 0
 
@@ -205,13 +217,10 @@ class _Parser:
             prev = t
         return "".join(out).replace("=", " = ")
 
-    @property
-    def tok(self) -> _Token:
-        return self.tokens[self.i]
-
     def advance(self) -> _Token:
-        t = self.tokens[self.i]
+        t = self.tok
         self.i += 1
+        self.tok = self.tokens[self.i]
         return t
 
     def expect(self, op: str) -> _Token:

@@ -15,6 +15,7 @@ R*theta'*cos(theta)
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 import sympy
@@ -76,18 +77,30 @@ def partial(expr: sympy.Expr, symbol: sympy.Symbol) -> sympy.Expr:
 
 
 def time_derivative(expr: sympy.Expr, coordinates: list[str]) -> sympy.Expr:
-    """d/dt of an expression in coordinates, their rates and time."""
+    """d/dt of an expression in coordinates, their rates and time (by the symbols it holds:
+    a term of a chain of many coordinates is not asked about each of them)."""
     present = expr.free_symbols
-    total = partial(expr, T) if T in present else sympy.Integer(0)
-    for q in coordinates:
+    chain = _chain_rule(tuple(coordinates))
+    found = sorted((chain[s] for s in present if s in chain), key=lambda link: link[0])
+    parts = [partial(expr, T)] if T in present else []
+    for _, symbol, rate in found:
+        if rate is None:
+            raise ValueError(f"cannot differentiate an expression containing {symbol}")
+        parts.append(partial(expr, symbol) * rate)
+    return sympy.Add(*parts)
+
+
+@functools.cache
+def _chain_rule(
+    coordinates: tuple[str, ...],
+) -> dict[sympy.Symbol, tuple[int, sympy.Symbol, sympy.Symbol | None]]:
+    """Each coordinate symbol's place, itself and its rate: ``x -> x'``, ``x' -> x''``,
+    ``x'' -> None`` (no third derivatives)."""
+    out = {}
+    for i, q in enumerate(coordinates):
         q0, q1, q2 = (coordinate_symbol(q, k) for k in range(3))
-        if q2 in present:
-            raise ValueError(f"cannot differentiate an expression containing {q}''")
-        if q0 in present:
-            total += partial(expr, q0) * q1
-        if q1 in present:
-            total += partial(expr, q1) * q2
-    return total
+        out[q0], out[q1], out[q2] = (3 * i, q0, q1), (3 * i + 1, q1, q2), (3 * i + 2, q2, None)
+    return out
 
 
 @dataclass

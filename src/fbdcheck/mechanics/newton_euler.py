@@ -315,8 +315,9 @@ def restitution_equations(model: Model) -> list[ReferenceEquation]:
 
 def accelerations(model: Model, *exprs: sympy.Expr) -> frozenset[sympy.Symbol]:
     """The accelerations of the coordinates that ``exprs`` mention (for aiming feedback)."""
-    names = {str(s) for e in exprs for s in as_expr(e).free_symbols}
-    return frozenset(coordinate_symbol(q, 2) for q in model.coordinates if q in names)
+    positions = {coordinate_symbol(q): q for q in model.coordinates}
+    found = {positions[s] for e in exprs for s in as_expr(e).free_symbols if s in positions}
+    return frozenset(coordinate_symbol(q, 2) for q in found)
 
 
 def spatial_moments(

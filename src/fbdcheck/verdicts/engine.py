@@ -45,6 +45,10 @@ class RankMembership:
         """Whether ``v`` is a multiple of a non-zero ``reference``."""
         return any(reference) and self.rank([reference, v], len(v)) == 1
 
+    def multiples(self, sample: Sample, v: list[Any]) -> list[int]:
+        """The reference rows at ``sample`` of which ``v`` is a multiple, in order."""
+        return [i for i, r in enumerate(sample.reference) if self.proportional(r, v)]
+
     def edited_spans(self, sample: Sample, rows: list[list[Any]], v: list[Any], width: int) -> bool:
         """Whether ``v`` is in the span of ``rows``, the reference at ``sample`` edited, where
         the edit keeps every unknown determined and the system not homogeneous.
@@ -126,6 +130,18 @@ class ModularBackend(RankMembership):
             return False
         k = v[pivot] * pow(reference[pivot], -1, PRIME) % PRIME
         return all((k * x - y) % PRIME == 0 for x, y in zip(reference, v, strict=True))
+
+    def multiples(self, sample: Sample, v: list[int]) -> list[int]:
+        """By one look-up of ``v`` scaled to a leading 1 among the reference rows so scaled
+        (made once per point), not a test per row."""
+        if not any(v):  # zero is a multiple of every non-zero row
+            return [i for i, r in enumerate(sample.reference) if any(r)]
+        if sample.scaled is None:
+            sample.scaled = {}
+            for i, r in enumerate(sample.reference):
+                if any(r):
+                    sample.scaled.setdefault(_leading_one(r), []).append(i)
+        return sample.scaled.get(_leading_one(v), [])
 
     def needed(self, sample: Sample, v: list[int], width: int) -> list[int]:
         return echelon(sample, width).needed(v)
@@ -242,6 +258,8 @@ class Backend(Protocol):
 
     def proportional(self, reference: list[Any], v: list[Any]) -> bool: ...
 
+    def multiples(self, sample: Sample, v: list[Any]) -> list[int]: ...
+
     def needed(self, sample: Sample, v: list[Any], width: int) -> list[int]: ...
 
     def edited_spans(
@@ -348,51 +366,68 @@ def polynomial_in(expr: sympy.Expr, unknowns: set[sympy.Symbol], seen: set | Non
     return not any(s in unknowns for s in expr.free_symbols) and not expr.has(*UNDEFINED)
 
 
-class Echelon:
-    """The reference rows at one point, row-reduced once over F_p (with the reduction
-    recorded), so that each equation is tested by one reduction against it.
+def _leading_one(v: list[int]) -> tuple[int, ...]:
+    """``v`` scaled so that its first non-zero entry is 1 (``v`` not zero)."""
+    k = pow(next(x for x in v if x % PRIME), -1, PRIME)
+    return tuple(x * k % PRIME for x in v)
 
-    ``spans(v)`` says whether ``v`` is a combination of the rows, ``needed(v)`` which rows
-    every such combination uses: the rows outside all dependencies among the rows (those
-    whose coefficient is unique) with a non-zero coefficient.
+
+class Echelon:
+    """The reference rows at one point, row-reduced once over F_p, so that each equation is
+    tested by one reduction against them.
+
+    ``spans(v)`` says whether ``v`` is a combination of the rows (by the reduced rows alone),
+    ``needed(v)`` which rows every such combination uses: the rows outside all dependencies
+    among the rows (those whose coefficient is unique) with a non-zero coefficient — for
+    which the reduction is done again, once, recording how (:meth:`_record`).
     """
 
     def __init__(self, rows: list[list[int]], width: int):
-        m = len(rows)
-        self.size = m
+        self.rows, self.width, self.size = rows, width, len(rows)
         self.pivots: list[int] = []  # the pivot column of each basis row
-        self.dependent: set[int] = set()  # rows with a non-zero coefficient in a dependency
         self.basis: nmod_mat | None = None  # the reduced rows (r × width)
-        self.transform: nmod_mat | None = None  # each as a combination of the rows (r × m)
+        self._transform: nmod_mat | None = None  # each as a combination of the rows (r × m)
+        self._dependent: set[int] = set()  # rows with a non-zero coefficient in a dependency
+        self._recorded = False
+        if not rows:
+            return
+        reduced, rank = nmod_mat(self.size, width, [v for row in rows for v in row], PRIME).rref()
+        flat = [int(x) for x in reduced.entries()[: rank * width]]
+        lines = [flat[k * width : (k + 1) * width] for k in range(rank)]
+        self.pivots = [next(j for j, x in enumerate(line) if x) for line in lines]
+        if rank:
+            self.basis = nmod_mat(rank, width, flat, PRIME)
+
+    def _record(self) -> None:
+        """The reduction of the rows beside the identity: each basis row as a combination
+        of the rows, and the rows in a dependency (the left block is :attr:`basis` again:
+        the reduced row echelon form is unique)."""
+        self._recorded = True
+        m, width = self.size, self.width
         if not m:
             return
-        augmented = [[*row, *(int(i == k) for k in range(m))] for i, row in enumerate(rows)]
+        augmented = [[*row, *(int(i == k) for k in range(m))] for i, row in enumerate(self.rows)]
         reduced, rank = nmod_mat(m, width + m, [v for row in augmented for v in row], PRIME).rref()
         flat = [int(x) for x in reduced.entries()]
         lines = [flat[k * (width + m) : (k + 1) * (width + m)] for k in range(rank)]
-        for line in lines:  # rref: the rows with a pivot among the first columns come first
-            column = next(j for j, x in enumerate(line) if x)
-            if column >= width:
-                break
-            self.pivots.append(column)
         r = len(self.pivots)
-        self.dependent = {i for line in lines[r:] for i, x in enumerate(line[width:]) if x}
+        self._dependent = {i for line in lines[r:] for i, x in enumerate(line[width:]) if x}
         if r:
-            self.basis = nmod_mat(r, width, [x for line in lines[:r] for x in line[:width]], PRIME)
-            self.transform = nmod_mat(r, m, [x for line in lines[:r] for x in line[width:]], PRIME)
+            self._transform = nmod_mat(r, m, [x for line in lines[:r] for x in line[width:]], PRIME)
 
     def combination(self, v: list[int]) -> list[int] | None:
         """Coefficients c with c·rows = v, or None if v is not a combination of the rows."""
-        if self.basis is None or self.transform is None:
+        if not self._recorded:
+            self._record()
+        if self.basis is None or self._transform is None:
             return None if any(v) else [0] * self.size
-        d = nmod_mat(1, len(self.pivots), [v[p] for p in self.pivots], PRIME)
-        projected = (d * self.basis).entries()
-        if any((int(a) - b) % PRIME for a, b in zip(projected, v, strict=True)):
+        if not self.spans(v):
             return None
-        return [int(x) for x in (d * self.transform).entries()]
+        d = nmod_mat(1, len(self.pivots), [v[p] for p in self.pivots], PRIME)
+        return [int(x) for x in (d * self._transform).entries()]
 
     def spans(self, v: list[int]) -> bool:
-        return self.combination(v) is not None
+        return not any(self.residual(v))
 
     @property
     def rank(self) -> int:
@@ -407,7 +442,7 @@ class Echelon:
 
     def needed(self, v: list[int]) -> list[int]:
         c = self.combination(v) or []
-        return [i for i, x in enumerate(c) if x and i not in self.dependent]
+        return [i for i, x in enumerate(c) if x and i not in self._dependent]
 
 
 @dataclass
@@ -416,6 +451,8 @@ class Sample:
     reference: list[list]
     approximate: bool
     echelon: Echelon | None = None  # exact mode: the reference rows reduced, made when needed
+    scaled: dict[tuple[int, ...], list[int]] | None = None  # exact: rows by their multiple
+    # with a leading 1 (ModularBackend.multiples), made when needed
     without: dict[int, tuple[Echelon, Echelon, bool]] = field(default_factory=dict)  # per row
     left_rank: int | None = None
 
@@ -530,8 +567,9 @@ class RankTester:
             return Membership("disagree", approximate=approximate)
         if not spans[0]:
             return Membership("not_in_span", approximate=approximate)
-        for i in range(len(self.reference)):
-            if all(self.backend.proportional(s.reference[i], v) for s, v in found):
+        (first, v0), rest = found[0], found[1:]
+        for i in self.backend.multiples(first, v0):
+            if all(self.backend.proportional(s.reference[i], v) for s, v in rest):
                 return Membership("in_span", proportional_to=i, approximate=approximate)
         involved = self.backend.needed(found[0][0], found[0][1], self.width)
         return Membership("in_span", involved=involved, approximate=approximate)
