@@ -19,6 +19,12 @@ def test_shipped_problems_pass_in_every_mode(path, mode):
     polynomial certificates of verdicts.laurent; a search of rewrites left two undecided)."""
     result = check_file(path, mode=mode, time_limit=30)
     assert result.status == "pass", [(e.text, e.message) for e in result.equations]
+    # proof mode says so of each certificate; a first integral is checked through its rate,
+    # by the exact test alone (README, the modes), and says nothing of a proof
+    said = [e.message.endswith("(proved symbolically)") for e in result.equations]
+    integral = [e.message.startswith("correct first integral") for e in result.equations]
+    expected = [mode == "proof" and not i for i in integral]
+    assert said == expected, [e.message for e in result.equations]
 
 
 @pytest.mark.parametrize("mode", ["fast", "proof"])

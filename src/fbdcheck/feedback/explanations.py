@@ -274,6 +274,7 @@ def constraint_attempt(verdict: EquationVerdict, judge: Judge) -> str | None:
     return best
 
 
+PROVED = "proved symbolically"  # --check proof made a certificate of the exact finding
 ENERGY_WRONG = (
     "wrong: as an energy equation its time derivative does not follow from the equations of "
     "motion — {} work here, so T + V is not constant: include that work (work and energy, "
@@ -528,6 +529,8 @@ def explain(
     notes = "".join(f" (assumes {a})" for a in verdict.assumptions)
     if verdict.reason and verdict.verdict in ("matches", "combination"):
         notes += f" ({verdict.reason})"
+    if verdict.proved and verdict.verdict in ("matches", "combination"):
+        notes += f" ({PROVED})"
     kind = verdict.verdict
     if kind == "matches" and verdict.kinematic:
         return Feedback(
@@ -567,9 +570,11 @@ def explain(
 
 
 def explain_answer(answer: AnswerVerdict, judge: Judge) -> list[Diagnosis]:
-    """For a wrong answer, the mistakes that would give it: ``what you get if ...``."""
+    """For a wrong answer, the mistakes that would give it: ``what you get if ...``. A
+    mistake in several equations at once is named without the term of the one it was made
+    from (an answer is solved from all of them)."""
     out = []
     for m in answer.mistakes:
-        d = describe(m, judge.mech.reference[m.row])
+        d = describe(replace(m, correct=None) if m.also else m, judge.mech.reference[m.row])
         out.append(replace(d, message=f"this is what you get if {d.message}"))
     return out

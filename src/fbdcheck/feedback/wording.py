@@ -308,9 +308,16 @@ def missing_centripetal(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     > the centripetal part of the acceleration is missing from ΣF_x on wheel:
     > -e*m*theta'^2*sin(theta) (a point on a rotating body accelerates towards the centre at
     > r·ω²)
+
+    Where the body's motion has two rates or more, the centripetal part of one of them alone
+    is looked for in all of its equations too, and named: a spherical pendulum's radial
+    equation without the azimuth's part, `T - m*g*cos(theta) = m*L*theta'^2`, is "the
+    centripetal part of the acceleration, in phi'^2, is missing from ΣF along [...] on bob".
     """
+    part = f"the centripetal part of the acceleration, in {m.detail}^2," if m.detail else ""
+    term = f": {right(m)}" if m.correct is not None else ""
     return (
-        f"the centripetal part of the acceleration is missing from {where}: {right(m)} "
+        f"{part or 'the centripetal part of the acceleration'} is missing from {where}{term} "
         "(a point on a rotating body accelerates towards the centre at r·ω²)"
     )
 

@@ -165,7 +165,8 @@ def _equations_text(doc: dict, out: Text) -> None:
         out.add(f"{e['index']}. {mark} {one_line(e['text'])}   (line {e['line']})", 2)
         out.add(one_line(e["message"]), 7)
         for d in e["diagnosis"][1:]:
-            label = "expected" if d["kind"] == "reference" else f"also ({one_line(d['kind'])})"
+            kind = one_line(d["kind"])  # another reading of the equation, not a second slip
+            label = "expected" if d["kind"] == "reference" else f"or perhaps ({kind})"
             out.add(f"{label}: {one_line(d['message'])}", 7)
     if doc.get("undetermined"):
         numbered = [(e["index"], e["verdict"]) for e in doc["equations"]]

@@ -76,9 +76,12 @@ def swap_sin_cos(expr: sympy.Expr) -> sympy.Expr:
     return expr.xreplace(swaps)
 
 
-def velocity_parts(expr: sympy.Expr, rates: set[sympy.Symbol]) -> dict[str, sympy.Expr]:
+def velocity_parts(
+    expr: sympy.Expr, rates: set[sympy.Symbol], only: sympy.Symbol | None = None
+) -> dict[str, sympy.Expr]:
     """The acceleration-free parts of an inertia term: centripetal (a rate squared, or a
-    prescribed rotation's Ω²) and Coriolis (a product of two different rates, or rate × Ω)."""
+    prescribed rotation's Ω²) and Coriolis (a product of two different rates, or rate × Ω).
+    With ``only`` (a rate), the centripetal part is that rate's square's alone."""
     parts = {"missing_centripetal": sympy.Integer(0), "missing_coriolis": sympy.Integer(0)}
     for monomial in sympy.Add.make_args(sympy.expand(expr)):
         names = {str(s) for s in monomial.free_symbols}
@@ -87,6 +90,8 @@ def velocity_parts(expr: sympy.Expr, rates: set[sympy.Symbol]) -> dict[str, symp
         powers = [monomial.as_powers_dict().get(r, 0) for r in rates if r in monomial.free_symbols]
         degree = sum(powers)
         centripetal = degree in (0, 2) and len(powers) <= 1
+        if centripetal and only is not None and only not in monomial.free_symbols:
+            continue  # another rate's (or a prescribed rotation's) centripetal part
         parts["missing_centripetal" if centripetal else "missing_coriolis"] += monomial
     return parts
 
@@ -322,29 +327,69 @@ def body_wide(
     model: Model, reference: list[ReferenceEquation], row: int, rates: set[sympy.Symbol]
 ) -> Iterator[Mistake]:
     """A velocity term left out of the body's acceleration everywhere — in every component
-    (a student resolving along a rotating axis combines several inertial ones)."""
+    (a student resolving along a rotating axis combines several inertial ones): all its
+    centripetal, Coriolis or gyroscopic parts, or the centripetal part of one rate of two or
+    more (``detail``: that rate; a spherical pendulum's radial equation without φ'²)."""
     body = reference[row].body
     rows = [i for i, r in enumerate(reference) if r.body == body]
-    for kind in ("missing_centripetal", "missing_coriolis", "missing_gyroscopic"):
-        edits: dict[int, sympy.Expr] = {}
-        dropped = sympy.Integer(0)
-        for i in rows:
-            eq = reference[i]
-            total = eq.residual
-            for t in eq.terms:
-                if kind == "missing_gyroscopic" and t.role == "gyroscopic":
-                    part = t.expr
-                elif kind != "missing_gyroscopic" and t.role in ("inertia", "transport"):
-                    part = velocity_parts(t.expr, rates)[kind]
-                else:
-                    continue
-                total += part  # an inertia-side term: residual = lhs − rhs
-                dropped = dropped if i != row else dropped + part
-            if total != eq.residual:
-                edits[i] = total
-        if len(edits) >= 2 and row in edits:
+
+    parts: dict[tuple[sympy.Expr, sympy.Symbol | None], dict[str, sympy.Expr]] = {}
+
+    def velocity(kind: str, only: sympy.Symbol | None = None) -> Callable[[Term], sympy.Expr]:
+        def part(t: Term) -> sympy.Expr:
+            if t.role not in ("inertia", "transport"):
+                return sympy.Integer(0)
+            if (t.expr, only) not in parts:  # each term expanded once per rate, not per kind
+                parts[t.expr, only] = velocity_parts(t.expr, rates, only)
+            return parts[t.expr, only][kind]
+
+        return part
+
+    def gyroscopic(t: Term) -> sympy.Expr:
+        return t.expr if t.role == "gyroscopic" else sympy.Integer(0)
+
+    made: set[frozenset] = set()  # one rate's part may be all of them: said once
+
+    def left_out(kind: str, part_of: Callable[[Term], sympy.Expr], detail: str = ""):
+        edits, dropped = _dropped_everywhere(reference, rows, row, part_of)
+        edit = frozenset(edits.items())
+        if len(edits) >= 2 and edit not in made:  # a row it leaves as it is, too: a
+            made.add(edit)  # combination of the body's equations may aim at it
             also = {i: e for i, e in edits.items() if i != row}
-            yield Mistake(kind, row, edits[row], subject=body, correct=dropped, also=also)
+            residual = edits.get(row, reference[row].residual)
+            correct = dropped if dropped != 0 else None
+            yield Mistake(
+                kind, row, residual, subject=body, correct=correct, also=also, detail=detail
+            )
+
+    for kind in ("missing_centripetal", "missing_coriolis", "missing_gyroscopic"):
+        yield from left_out(kind, gyroscopic if kind == "missing_gyroscopic" else velocity(kind))
+    spinning = sorted(
+        (r for r in rates if any(r in reference[i].residual.free_symbols for i in rows)), key=str
+    )
+    for rate in spinning if len(spinning) > 1 else []:
+        yield from left_out("missing_centripetal", velocity("missing_centripetal", rate), str(rate))
+
+
+def _dropped_everywhere(
+    reference: list[ReferenceEquation],
+    rows: list[int],
+    row: int,
+    part_of: Callable[[Term], sympy.Expr],
+) -> tuple[dict[int, sympy.Expr], sympy.Expr]:
+    """The rows with each term's ``part_of`` left out (those it changes), and what is left
+    out of row ``row``."""
+    edits: dict[int, sympy.Expr] = {}
+    dropped = sympy.Integer(0)
+    for i in rows:
+        eq = reference[i]
+        left_out = [part_of(t) for t in eq.terms]
+        total = sympy.Add(eq.residual, *left_out)  # inertia-side terms: residual = lhs − rhs
+        if i == row:
+            dropped = sympy.Add(*left_out)
+        if total != eq.residual:
+            edits[i] = total
+    return edits, dropped
 
 
 def magnitude(components: list[sympy.Expr]) -> sympy.Expr | None:

@@ -116,7 +116,7 @@ def _equations_md(doc: dict) -> list[str]:
         text, message = code_span(e["text"]), escape_text(e["message"])
         out.append(f"{e['index']}. {mark} {text} (line {e['line']}) — {message}")
         for d in e["diagnosis"][1:]:
-            label = "expected" if d["kind"] == "reference" else d["kind"]
+            label = "expected" if d["kind"] == "reference" else f"or perhaps ({d['kind']})"
             out.append(f"    - {escape_text(label)}: {escape_text(d['message'])}")
     if doc["equations"]:
         out.append("")

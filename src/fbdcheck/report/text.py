@@ -118,7 +118,8 @@ def _render_file(out: Terminal, r: FileResult) -> None:
         out.line((mark, s), where, eq.text, indent=2, hang=len(mark + where))
         out.line((eq.message, s), indent=11)
         for d in eq.diagnosis[1:]:
-            label = "expected" if d.kind == "reference" else "also"
+            # each further diagnosis explains the equation alone: another reading, not a slip more
+            label = "expected" if d.kind == "reference" else "or perhaps"
             if d.message not in eq.message:
                 out.line(f"{label}: {d.message}", indent=11)
     if r.undetermined:

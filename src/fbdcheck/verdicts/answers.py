@@ -212,19 +212,15 @@ class AnswerJudge:
         only those rows' candidates are tried, within :data:`MISTAKE_SECONDS` (what is found
         by then is the diagnosis)."""
         rows = [i for i in range(self.prepared.newton_euler) if support is None or i in support]
-        found: dict[tuple[str, str, str, int], Mistake] = {}
-        search = self.search()
+        found: list[Mistake] = []
         try:
             with limit(MISTAKE_SECONDS, "searching the mistakes") as deadline:
-                for i in rows:
-                    for mistake, edited, also in search.candidates(i):
-                        key = (mistake.kind, mistake.subject, mistake.point, i)
-                        if key not in found and self.prepared.tester.explains(row, i, edited, also):
-                            found[key] = mistake
+                for mistake in self.search().answer_mistakes(row, rows):
+                    found.append(mistake)  # kept as found: the deadline may stop the search
         except OutOfTime as exc:
             if exc.deadline is not deadline:
                 raise
-        return list(found.values())
+        return found
 
     def theirs(self, mistakes: list[Mistake], verdicts: list[EquationVerdict]) -> list[Mistake]:
         """The mistakes in reference equations that the student's correct equations (with

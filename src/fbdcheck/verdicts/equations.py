@@ -43,6 +43,7 @@ class EquationVerdict:
     row: Row | None = None
     first_integral: bool = False  # an energy or momentum equation, checked through its rate
     rounding: str = ""  # "1/3 for 0.3333333333, to 1e-10": right if the decimals were exact
+    proved: bool = False  # proof mode: a symbolic certificate of the rank test's finding made
 
     @property
     def correct(self) -> bool:
@@ -81,12 +82,14 @@ class EquationJudge:
             # own equations, rescaled, still says something
             verdict.verdict, verdict.reason = "undecided", prepared.CONTRADICTORY
             return verdict
-        if found.status in ("zero", "in_span") and not self._proved(row, found):
-            verdict.verdict = "undecided"
-            verdict.reason = (
-                "the exact test finds it correct, but sympy could not prove it symbolically"
-            )
-            return verdict
+        if found.status in ("zero", "in_span"):
+            if not self._proved(row, found):
+                verdict.verdict = "undecided"
+                verdict.reason = (
+                    "the exact test finds it correct, but sympy could not prove it symbolically"
+                )
+                return verdict
+            verdict.proved = prepared.mode == "proof"
         if found.status == "zero":
             if tester.is_zero(residual):
                 verdict.verdict, verdict.reason = "vacuous", "it reduces to 0 = 0"

@@ -186,7 +186,7 @@ class Judge:
         return self.search.candidates(i)
 
     def answer_mistakes(self, row: Row) -> list[Mistake]:
-        return self.search.answer_mistakes(row)
+        return list(self.search.answer_mistakes(row))
 
     def undetermined(self, verdicts: list[EquationVerdict]) -> list[sympy.Symbol]:
         return self.sufficiency.undetermined(verdicts)

@@ -9,12 +9,13 @@ are prepared as rows once per scene and tested exactly with
 from __future__ import annotations
 
 import itertools
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import replace
 
 import sympy
 
 from ..deadline import OutOfTime, limit
+from ..mechanics import ReferenceEquation
 from ..mechanics.mistakes import Mistake, candidate_mistakes
 from .engine import Row
 from .projection import Projection, directions, projected_candidates, projected_equation
@@ -37,6 +38,18 @@ def combined(a: Row, b: Row, reference: Row) -> Row:
         ],
         a.defined and b.defined,
     )
+
+
+def edit_key(mistake: Mistake, reference: list[ReferenceEquation]) -> tuple:
+    """What a mistake does to the reference: its kind, subject and point with the row it
+    edits — or, for one that edits several rows (a misreading of the whole motion, a velocity
+    term left out of every equation of a body), the rows it changes and how: the same edit
+    whichever of its rows it was made from, so an answer lists it once."""
+    named = (mistake.kind, mistake.subject, mistake.point, mistake.detail)
+    if not mistake.also:
+        return (*named, mistake.row)
+    edits = {mistake.row: mistake.residual, **mistake.also}
+    return (*named, frozenset((j, e) for j, e in edits.items() if e != reference[j].residual))
 
 
 Candidate = tuple[Mistake, Row, dict[int, Row]]  # the mistake, its edited row, rows it also edits
@@ -151,16 +164,18 @@ class MistakeSearch:
                 found[strength][key] = mistake
         return found
 
-    def answer_mistakes(self, row: Row) -> list[Mistake]:
-        """The single mistakes, anywhere in the reference, whose edited system gives this answer
-        (an answer is solved from all the equations, so the slip can be in any of them)."""
-        found: dict[tuple[str, str, str, int], Mistake] = {}
-        for i in range(self.prepared.newton_euler):
+    def answer_mistakes(self, row: Row, rows: Sequence[int] | None = None) -> Iterator[Mistake]:
+        """The single mistakes of the reference ``rows`` (all its Newton–Euler equations by
+        default) whose edited system gives this answer (an answer is solved from all the
+        equations, so the slip can be in any of them), each edit once (:func:`edit_key`)."""
+        seen: set[tuple] = set()
+        reference = self.prepared.mech.reference
+        for i in range(self.prepared.newton_euler) if rows is None else rows:
             for mistake, edited, also in self.candidates(i):
-                key = (mistake.kind, mistake.subject, mistake.point, i)
-                if key not in found and self.prepared.tester.explains(row, i, edited, also):
-                    found[key] = mistake
-        return list(found.values())
+                key = edit_key(mistake, reference)
+                if key not in seen and self.prepared.tester.explains(row, i, edited, also):
+                    seen.add(key)
+                    yield mistake
 
     def projected(self, residual: sympy.Expr, row: int) -> list[tuple[Mistake, Projection]]:
         """Mistakes along a direction of the student's own: ``residual`` (lhs − rhs as
