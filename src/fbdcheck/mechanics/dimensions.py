@@ -179,6 +179,7 @@ class Dimensions:
     def __init__(self, model: Model):
         self.symbols: dict[sympy.Symbol, Dimension] = {TIME_SYMBOL: TIME}
         self.errors: list[SourceError] = []
+        self._found: dict[sympy.Expr, Dimension | None] | None = None  # see below
         scene = model.scene
         for name, given in scene.given.items():
             self._declare(model.given[name], given.unit)
@@ -189,6 +190,9 @@ class Dimensions:
                 self.symbols[coordinate_symbol(name, 2)] = d / TIME**2
         self.in_numbers = self._written_in_numbers(model)
         self._infer_unknowns(model)
+        # every symbol's dimension known from here on: each subexpression's is found once
+        # (a chain's equations share their links' accelerations)
+        self._found = {}
 
     def _written_in_numbers(self, model: Model) -> bool:
         """Whether the scene states a dimensional quantity by a bare number (``mass: 2``,
@@ -276,6 +280,14 @@ class Dimensions:
         Raises :class:`DimensionMismatch` at the first inconsistent sum or argument.
         """
         expr = as_expr(expr)
+        found = self._found  # None while the unknowns' dimensions are inferred
+        if found is None or expr.is_Atom:
+            return self._of(expr)
+        if expr not in found:
+            found[expr] = self._of(expr)
+        return found[expr]
+
+    def _of(self, expr: sympy.Expr) -> Dimension | None:
         if expr.is_Number or expr is sympy.pi or expr.is_NumberSymbol:
             return DIMENSIONLESS
         if expr.is_Symbol:

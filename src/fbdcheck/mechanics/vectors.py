@@ -19,8 +19,27 @@ Vector = tuple[sympy.Expr, ...]  # components in the inertial frame N: 2 planar,
 
 
 def sub(a: Vector, b: Vector) -> Vector:
-    """a − b."""
-    return tuple(x - y for x, y in zip(a, b, strict=True))
+    """a − b (by :func:`difference`)."""
+    return tuple(difference(x, y) for x, y in zip(a, b, strict=True))
+
+
+def difference(a: sympy.Expr, b: sympy.Expr) -> sympy.Expr:
+    """``a - b``, the terms two sums share cancelled before the sum is made: two points of a
+    chain share every joint above them, and sympy would sort all of their terms to find
+    the few that are left. The same expression as ``a - b``.
+
+    >>> x, y, z = sympy.symbols("x y z")
+    >>> difference(x + 2*y + z, x + y), difference(x + y, x + y)
+    (y + z, 0)
+    """
+    if not (isinstance(a, sympy.Add) and isinstance(b, sympy.Add)):
+        return a - b
+    coefficients: dict[sympy.Expr, sympy.Expr] = {}
+    for sign, terms in ((1, a.args), (-1, b.args)):
+        for term in terms:
+            c, rest = term.as_coeff_Mul()
+            coefficients[rest] = coefficients.get(rest, sympy.Integer(0)) + sign * c
+    return sympy.Add(*(c * rest for rest, c in coefficients.items() if c != 0))
 
 
 def negated(a: Vector) -> Vector:

@@ -10,6 +10,7 @@ the constraint manifold; a false accept has probability ≤ degree/p per point.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -482,10 +483,21 @@ class RankTester:
         self.width = len(unknowns) + 1
         self.index = {u: j for j, u in enumerate(unknowns)}
         self.reference = [self.row(e) for e in reference]
-        self.undefined = not all(r.defined for r in self.reference)
         self.seed = seed
         self._samples: dict[tuple[int, int], Sample] = {}
         self._values: dict[tuple[int, sympy.Expr], tuple[list[Any], bool, bool]] = {}
+
+    @functools.cached_property
+    def undefined(self) -> bool:
+        """Whether a reference row cannot be evaluated at U = 0 and the unit vectors (no
+        verdict then). Asked after the first sample point's rows: a row evaluated there in
+        one pass is a polynomial in the unknowns, defined (:meth:`Row.evaluated`), so only
+        the others are walked."""
+        try:
+            self.sample(0, 0)
+        except Resample:
+            pass
+        return not all(r.defined for r in self.reference)
 
     def row(self, expr: sympy.Expr) -> Row:
         """The coefficient row of an equation (its coefficients are made when asked for)."""

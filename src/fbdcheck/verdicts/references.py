@@ -213,13 +213,19 @@ class PreparedReference:
     def is_kinematic(self, expr: sympy.Expr) -> bool:
         """No unknown force and no acceleration: a relation among coordinates and rates (in
         statics, with no coordinates, there is none: such an equation relates givens only)."""
-        model = self.mech.model
-        if not model.coordinates:
+        if not self.mech.model.coordinates:
             return False
-        unknowns = set(self.accelerations) | set(model.unknowns)
+        unknowns, states = self._kinematic_symbols
+        present = expr.free_symbols
+        return present.isdisjoint(unknowns) and not present.isdisjoint(states)
+
+    @functools.cached_property
+    def _kinematic_symbols(self) -> tuple[set[sympy.Symbol], set[sympy.Symbol]]:
+        """The unknowns with the accelerations, and the states (coordinates, rates, speeds:
+        an equation of the given quantities alone is no kinematic one)."""
+        model = self.mech.model
         states = {coordinate_symbol(q, k) for q in model.coordinates for k in (0, 1)}
-        states |= set(model.speeds)  # an equation of the given quantities alone is none
-        return not expr.free_symbols & unknowns and bool(expr.free_symbols & states)
+        return set(self.accelerations) | set(model.unknowns), states | set(model.speeds)
 
     def is_identity(self, expr: sympy.Expr) -> bool:
         """Whether an expression in the scene's coordinates vanishes on the motion."""
