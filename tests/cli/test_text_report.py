@@ -90,3 +90,42 @@ def test_width_sets_the_line_length_of_the_text_report():
     assert "".join(narrow.split()) == "".join(wide.split())  # the same text, wrapped apart
     refused = CliRunner().invoke(cli.main, ["check", "--width", "5", path])
     assert refused.exit_code == 2
+
+
+@pytest.mark.parametrize(
+    ("problem", "dropped", "also", "says"),
+    [
+        (  # the axle left out: six equations for five unknowns
+            "atwood-massive-pulley",
+            "  axle: {body: pulley, at: O, vector: [Ox, Oy]}\n",
+            (
+                "unknowns: [T1, T2, Ox, Oy]",
+                "unknowns: [T1, T2]",
+                "  - Ox = 0\n",
+                "",
+                "  - Oy = M*g + T1 + T2\n",
+                "",
+            ),
+            "enough equations  no  more equations than unknowns (6 against 5)",
+        ),
+        (  # the no-slip constraint left out: three equations for four unknowns
+            "rolling-disk-center",
+            "constraints:\n  - x = R*theta\n",
+            (),
+            "enough equations  no  fewer equations than unknowns (3 against 4)",
+        ),
+    ],
+)
+def test_a_count_that_does_not_square_away_says_which_way_it_is_off(
+    tmp_path, monkeypatch, problem, dropped, also, says
+):
+    """Not "no: equations available = unknowns" beside two different numbers."""
+    monkeypatch.chdir(tmp_path)
+    text = (PROBLEMS / f"{problem}.yaml").read_text()
+    for old, new in [(dropped, ""), *zip(also[::2], also[1::2], strict=True)]:
+        assert old in text
+        text = text.replace(old, new)
+    (tmp_path / "p.yaml").write_text(text)
+    report = " ".join(piped("p.yaml", COLUMNS="200").split())
+    assert " ".join(says.split()) in report
+    assert "no equations available = unknowns" not in report

@@ -168,3 +168,30 @@ def test_every_kind_the_mechanics_makes_has_words(problem):
             assert REGISTRY[m.kind].words is not None, m.kind
             d = describe(m, eq)
             assert d.kind == m.kind and not d.message.startswith(f"{m.kind} in ")
+
+
+@pytest.mark.parametrize(
+    "problem",
+    ["unbalanced-wheel", "bead-rotating-hoop", "spinning-top", "disk-on-moving-plank"],
+)
+def test_a_mistake_of_several_equations_reads_whole_without_its_term(problem):
+    """An answer names a mistake that edits several equations without the term of the one it
+    was made from (feedback.explanations.explain_answer): its words must still read, with no
+    empty place where the term was ("missing from the equations of bead:  (the 2·ω …")."""
+    from dataclasses import replace
+
+    from fbdcheck.load import read_problem_file
+    from fbdcheck.mechanics import build_model, derive
+    from fbdcheck.scene import build_scene
+
+    mech = derive(build_model(build_scene(read_problem_file(PROBLEMS / f"{problem}.yaml"))))
+    seen = set()
+    for row, eq in enumerate(mech.reference):
+        for m in candidate_mistakes(mech.model, mech.reduction, mech.reference, row):
+            if not m.also:
+                continue
+            seen.add(m.kind)
+            message = describe(replace(m, correct=None), eq).message
+            assert "  " not in message and ": (" not in message and ":;" not in message, message
+            assert not message.rstrip().endswith((":", "is", "of")), message
+    assert seen  # each scene has a mistake of several equations

@@ -341,6 +341,23 @@ def test_canvas_file_names_give_the_canvas_user_and_its_id(tmp_path):
     assert [line[0] for line in lines] == ["broken", "doejane", "smithjohn"]
 
 
+def test_a_canvas_user_who_uploaded_no_yaml_gets_an_ungradable_row(tmp_path):
+    subs = canvas_export(tmp_path / "submissions")
+    write(subs / "patelraj_66666_67895_hw3.txt", RIGHT)  # the right text, the wrong suffix
+    write(subs / "patelraj_66666_67896_notes.pdf", "not a problem")
+    write(subs / "doejane_LATE_23456_78902_notes.txt", "she uploaded a YAML file too")
+    write(subs / "README.txt", "an instructor's note, no Canvas name: not a submission")
+    out = tmp_path / "g.jsonl"
+    assert run("grade", KEY, subs, "--format", "jsonl", "-o", out, "-j", "1").exit_code == 0
+    records = {r["student"]: r for r in map(json.loads, out.read_text().splitlines())}
+    assert sorted(records) == ["broken", "doejane", "patelraj", "smithjohn"]
+    patel = records["patelraj"]
+    assert (patel["status"], patel["id"], patel["id_kind"]) == ("ungradable", "66666", "canvas")
+    assert "holds no .yaml or .yml file" in patel["reason"]
+    assert "patelraj_66666_67895_hw3.txt, patelraj_66666_67896_notes.pdf" in patel["reason"]
+    assert records["doejane"]["status"] == "graded"  # her YAML file is graded, the rest aside
+
+
 def test_two_canvas_users_of_one_login_are_told_apart_by_their_ids(tmp_path):
     subs = tmp_path / "subs"
     write(subs / "smithjohn_12345_1_hw3.yaml", RIGHT)

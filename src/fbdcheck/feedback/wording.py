@@ -337,8 +337,9 @@ def missing_coriolis(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     > -2*Omega*R*m*theta'*sin(Omega*t)*cos(theta) (the 2·ω × v_rel of a = a_O + α × r +
     > ω × (ω × r) + 2·ω × v_rel + a_rel)
     """
+    term = f": {right(m)}" if m.correct is not None else ""
     return (
-        f"the Coriolis part of the acceleration is missing from {where}: {right(m)} "
+        f"the Coriolis part of the acceleration is missing from {where}{term} "
         "(the 2·ω × v_rel of a = a_O + α × r + ω × (ω × r) + 2·ω × v_rel + a_rel)"
     )
 
@@ -354,9 +355,10 @@ def missing_gyroscopic(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     > the gyroscopic term ω × (I_C·ω) is missing from ΣM_C on body along its x axis: along
     > this axis it is -(A - C3)*(…)/4 (Euler's equations, ΣM_C = I_C·α + ω × (I_C·ω))
     """
+    term = f": along this axis it is {right(m)}" if m.correct is not None else ""
     return (
-        f"the gyroscopic term ω × (I_C·ω) is missing from {where}: along this axis it is "
-        f"{right(m)} (Euler's equations, ΣM_C = I_C·α + ω × (I_C·ω))"
+        f"the gyroscopic term ω × (I_C·ω) is missing from {where}{term} "
+        "(Euler's equations, ΣM_C = I_C·α + ω × (I_C·ω))"
     )
 
 

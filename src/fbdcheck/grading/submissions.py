@@ -292,12 +292,36 @@ def _folder(
         per_folder.setdefault(parts[0] if len(parts) > 1 else "", []).append((f, refused))
     metadata, untrusted = _metadata(path, root)
     found = _flat(per_folder.pop("", []), metadata, choice)
+    found += _canvas_without_yaml(path, {s.canvas_id for s in found if s.canvas_id})
     for folder, group in per_folder.items():
         sub = _grouped(folder, path / folder, group, choice)
         found.append(_named(sub, folder, metadata, untrusted))
     for folder in _folders(path) - set(per_folder):  # a student who uploaded hw3.txt
         sub = Submission(folder, str(path / folder), no_yaml(path / folder))
         found.append(_named(sub, folder, metadata, untrusted))
+    return found
+
+
+def _canvas_without_yaml(path: Path, graded: AbstractSet[str]) -> list[Submission]:
+    """A row for each Canvas user whose uploads directly in ``path`` hold no problem file
+    (``patelraj_66666_67895_hw3.txt``): a student is never left out of the grades."""
+    uploads: dict[str, list[str]] = {}
+    try:
+        entries = sorted(os.scandir(path), key=lambda e: e.name)
+    except OSError:
+        entries = []
+    for entry in entries:
+        name = canvas_name(entry.name)
+        if name is not None and name.user_id not in graded and not is_yaml(entry.name):
+            if entry.is_file(follow_symlinks=False):
+                uploads.setdefault(name.user_id, []).append(entry.name)
+    found = []
+    for user_id, names in uploads.items():
+        login = canvas_name(names[0])
+        assert login is not None
+        held = ", ".join(names)
+        refused = f"the submission holds no .yaml or .yml file (it holds {held})"
+        found.append(Submission(login.login, str(path / names[0]), refused, canvas_id=user_id))
     return found
 
 

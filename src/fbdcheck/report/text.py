@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
-from typing import TextIO
+from typing import TYPE_CHECKING, TextIO
 
 from ..results import FileResult, undetermined_message
 from .terminal import Terminal
+
+if TYPE_CHECKING:
+    from ..mechanics.dof import DegreesOfFreedom
 
 STYLE = {
     "matches": "green",
@@ -58,18 +61,24 @@ def _dof_rows(r: FileResult) -> list[tuple[str, str, str, str]]:
     elif d.statics and d.squares_away:
         rows.append(("determinate", "yes", "equations = unknowns", ""))
     elif d.statics:
-        more = "more" if d.equations_available > len(d.unknowns) else "fewer"
-        rows.append(("determinate", "no", f"{more} equations than unknowns", "red"))
+        rows.append(("determinate", "no", _unbalanced(d), "red"))
+    elif d.squares_away:
+        rows.append(("enough equations", "yes", "equations available = unknowns", ""))
     else:
-        squares = "yes" if d.squares_away else "no"
-        note = "equations available = unknowns"
-        rows.append(("enough equations", squares, note, "" if d.squares_away else "red"))
+        rows.append(("enough equations", "no", _unbalanced(d), "red"))
     if d.linearized_about:
         rows.append(("linearized about", "", d.linearized_about, ""))
     if d.zero_force:
         rows.append(("zero-force members", str(len(d.zero_force)), ", ".join(d.zero_force), ""))
     rows.append(("you need", str(d.equations_needed), f"independent {d.wanted}", ""))
     return rows
+
+
+def _unbalanced(d: DegreesOfFreedom) -> str:
+    """What is wrong with a count that does not square away: "more equations than unknowns
+    (5 against 4)"."""
+    more = "more" if d.equations_available > len(d.unknowns) else "fewer"
+    return f"{more} equations than unknowns ({d.equations_available} against {len(d.unknowns)})"
 
 
 def _dof_table(out: Terminal, r: FileResult) -> None:
