@@ -325,3 +325,24 @@ def test_a_tilted_slip_direction_of_length_one_is_decided(tmp_path):
     assert only(result, "m*s'' = m*g*sin(beta) - mu*N").verdict in ("matches", "combination")
     wrong = only(result, "N = m*g")
     assert wrong.verdict == "wrong" and wrong.diagnosis[0].kind == "mass_for_weight"
+
+
+@pytest.mark.parametrize(
+    "equation",
+    [
+        "m*x'' - c*x' + k*(x - l0) = 0",  # the damper's sign slipped
+        "m*x'' + c*x' - k*(x - l0) = 0",  # the spring's (found by the second trial)
+    ],
+)
+def test_a_direction_holds_lengths_and_angles_only(tmp_path, equation):
+    """A sign slip in one part of a spring-damper is no slip along a direction
+    [1, -2*k*(x - l0)/(g*m)] whose weight component cancels it: the factors of a direction
+    are a direction's cosines, not masses, stiffnesses or g."""
+    text = problem_text("spring-mass-damper").replace("m*x'' + c*x' + k*(x - l0) = 0", equation)
+    path = tmp_path / "spring.yaml"
+    path.write_text(text)
+    wrong = check_file(path).equations[0]
+    assert wrong.verdict == "wrong"
+    assert "along [" not in wrong.message, wrong.message
+    assert wrong.target == "block: forces along x" and wrong.aim is not None
+    assert wrong.aim.along == "x"

@@ -74,6 +74,7 @@ class Dimension:
 
 
 DIMENSIONLESS = Dimension()
+LENGTH = Dimension(0, 1, 0)
 TIME = Dimension(0, 0, 1)
 FORCE = Dimension(1, 1, -2)
 MOMENT = Dimension(1, 2, -2)

@@ -21,6 +21,7 @@ import sympy
 from ..deadline import OutOfTime, limit
 from ..field import Resample
 from ..mechanics import Mechanics
+from ..mechanics.dimensions import DIMENSIONLESS, LENGTH
 from ..mechanics.mistakes import Editing, Mistake, candidate_mistakes
 from ..mechanics.newton_euler import ReferenceEquation, Term
 from ..mechanics.symbols import coordinate_symbol
@@ -129,9 +130,22 @@ def directions(
     for subset in square_subsystems(a, list(range(a.rows)), prepared):
         factors = dict(zip(rows, solve(a, b, subset), strict=True))
         geometric = all(not c.free_symbols & moving for c in factors.values())
+        geometric = geometric and of_lengths_and_angles(factors, prepared)
         if geometric and sum(1 for c in factors.values() if c != 0) > 1 and factors not in out:
             out.append(factors)
     return out
+
+
+def of_lengths_and_angles(factors: dict[int, sympy.Expr], prepared: PreparedReference) -> bool:
+    """Whether the factors' ratios hold lengths and angles only, as a direction's cosines do
+    (an incline's [sin β, cos β], a member's [3, 4]/5, a cable's [a, h]): not a mass, a
+    stiffness or g — ``[1, -2*k*(x - l0)/(m*g)]`` is no direction but a weight's
+    component made to cancel a sign slip in the spring's. A symbol of no known dimension
+    is let through (a scene written in numbers is not checked)."""
+    nonzero = [c for c in factors.values() if c != 0]
+    dimensions = prepared.mech.dimensions
+    symbols = set().union(*(sympy.cancel(c / nonzero[0]).free_symbols for c in nonzero[1:]))
+    return all(dimensions.symbols.get(s) in (None, LENGTH, DIMENSIONLESS) for s in symbols)
 
 
 def rates_of(prepared: PreparedReference) -> set[sympy.Symbol]:
