@@ -8,6 +8,7 @@ read it; it knows nothing of rendering.
 from __future__ import annotations
 
 import enum
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -156,6 +157,18 @@ def status_of(result: FileResult) -> str:
         or (result.key is not None and result.key.diagram)
     )
     return "fail" if mistakes else "pass"
+
+
+def further_diagnoses(message: str, found: Sequence[tuple[str, str]]) -> list[tuple[str, str, str]]:
+    """What to show under an equation's message of its diagnoses (kind, message), each as
+    (label, kind, message): the expected equation (``expected``) and each other reading
+    (``or perhaps``: it explains the equation alone) — not the first, which is the message,
+    nor the second slip of a pair, which the message already says."""
+    return [
+        ("expected" if kind == "reference" else "or perhaps", kind, text)
+        for kind, text in found[1:]
+        if text not in message
+    ]
 
 
 def undetermined_message(names: list[str], equations: list[tuple[int, str]]) -> str:

@@ -4,6 +4,7 @@ import csv
 import io
 import json
 import os
+import re
 import signal
 import time
 from pathlib import Path
@@ -341,3 +342,20 @@ def test_piped_stderr_gets_the_summary_line_and_no_blank_line(tmp_path):
     result = CliRunner().invoke(main, ["grade", str(KEY), str(subs), "-o", str(tmp_path / "g.csv")])
     assert result.exit_code == 0
     assert result.output.splitlines() == ["fbdcheck: 1 of 1 submissions graded"]  # -o: no stdout
+
+
+def test_the_class_summary_shows_the_mean_as_points_a_person_reads(tmp_path):
+    from fbdcheck.grading.outputs import summary_markdown
+    from fbdcheck.report.html import class_page
+
+    summary = {"graded": 7, "submissions": 7, "mean": round(131.5 / 7, 6), "median": 18.0,
+               "max": 21.0, "histogram": [], "kinds": {}, "ungradable": []}  # fmt: skip
+    assert "mean 18.79, median 18 of 21." in summary_markdown(summary)  # not 18.785714
+    assert "mean 18.79, median 18 of 21." in class_page(summary, [], {})
+    nobody = {**summary, "graded": 0, "mean": None, "median": None}
+    assert "mean —, median — of 21." in summary_markdown(nobody)  # not "mean None"
+    subs = make_class(tmp_path / "subs")
+    out = tmp_path / "summary.md"
+    assert run("grade", KEY, subs, "--summary", out).exit_code == 0
+    line = next(x for x in out.read_text().splitlines() if "submissions graded" in x)
+    assert re.search(r"mean \d+(\.\d{1,2})?, median", line), line

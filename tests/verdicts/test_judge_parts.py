@@ -148,3 +148,10 @@ def test_preparing_clears_denominators_and_keeps_sines_of_rational_angles():
     q = sympy.Symbol("q", real=True)
     kept = at_state(sympy.sin(q), {q: sympy.pi / 5})
     assert kept.func is sympy.sin and kept.args[0] == sympy.pi / 5
+
+
+def test_a_damped_springs_work_is_its_dampers():
+    """The spring part of a damped spring is in V: what does work is its damper (the
+    energy feedback said "spring mount does work")."""
+    prepared = PreparedReference(mechanics("spring-mass-damper"))
+    assert working_forces(prepared) == ["the damping of spring mount"]

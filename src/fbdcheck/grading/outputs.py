@@ -23,7 +23,7 @@ from collections import defaultdict
 from collections.abc import Iterable
 from pathlib import Path
 
-from ..report.markdown import code_span, escape_text, markdown_document
+from ..report.markdown import code_span, escape_text, markdown_document, shown_points
 
 HISTOGRAM_BINS = 10
 # a spreadsheet reads a cell starting so as a formula (OWASP: CSV injection)
@@ -178,7 +178,8 @@ def summary_markdown(s: dict) -> str:
         "# Class summary",
         "",
         f"{s['graded']} of {s['submissions']} submissions graded; "
-        f"mean {s['mean']}, median {s['median']} of {s['max']}.",
+        f"mean {shown_points(s['mean'])}, median {shown_points(s['median'])} of "
+        f"{shown_points(s['max'])}.",
         "",
         "## Scores",
         "",

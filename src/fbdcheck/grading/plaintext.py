@@ -22,7 +22,7 @@ import re
 import textwrap
 import unicodedata
 
-from ..results import undetermined_message
+from ..results import further_diagnoses, undetermined_message
 from .outputs import number
 
 WIDTH = 100
@@ -164,10 +164,10 @@ def _equations_text(doc: dict, out: Text) -> None:
         mark = MARK.get(e["verdict"], "✗")
         out.add(f"{e['index']}. {mark} {one_line(e['text'])}   (line {e['line']})", 2)
         out.add(one_line(e["message"]), 7)
-        for d in e["diagnosis"][1:]:
-            kind = one_line(d["kind"])  # another reading of the equation, not a second slip
-            label = "expected" if d["kind"] == "reference" else f"or perhaps ({kind})"
-            out.add(f"{label}: {one_line(d['message'])}", 7)
+        found = [(d["kind"], d["message"]) for d in e["diagnosis"]]
+        for label, kind, said in further_diagnoses(e["message"], found):
+            label = label if kind == "reference" else f"{label} ({one_line(kind)})"
+            out.add(f"{label}: {one_line(said)}", 7)
     if doc.get("undetermined"):
         numbered = [(e["index"], e["verdict"]) for e in doc["equations"]]
         out.add(one_line(undetermined_message(doc["undetermined"], numbered)), 2)

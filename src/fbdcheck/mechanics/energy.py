@@ -51,7 +51,9 @@ def nonconservative_power(model: Model, red: Reduction) -> list[tuple[str, sympy
         if not names & varying:  # a constant force: its work is −ΔV of V = −F·r
             continue
         v = material_velocity(model, red, f.body, f.at)
-        out.append((f.name, red.reduce(dot(f.vector, v))))
+        # a damped spring's spring part is in V: the work done is its damper's
+        name = f"the damping of {f.name}" if f.kind == "spring" else f.name
+        out.append((name, red.reduce(dot(f.vector, v))))
     for c in model.couples:
         omega = body_kinematics(model, red, c.body).omega
         if model.dimension == 3:

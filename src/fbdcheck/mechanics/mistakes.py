@@ -350,11 +350,22 @@ def body_wide(
 
     made: set[frozenset] = set()  # one rate's part may be all of them: said once
 
+    def alike(edits: dict[int, sympy.Expr]) -> bool:
+        """Whether the rows an edit changes are equations of the kind of ``row``, which it
+        leaves as it is: a student's combination of the body's force equations may aim at
+        any of them (not a force equation at an edit of the moment equations: that edit
+        changes the solution elsewhere, which explains nothing)."""
+        aim = reference[row]
+        return all(
+            reference[i].kind.is_force == aim.kind.is_force and reference[i].point == aim.point
+            for i in edits
+        )
+
     def left_out(kind: str, part_of: Callable[[Term], sympy.Expr], detail: str = ""):
         edits, dropped = _dropped_everywhere(reference, rows, row, part_of)
         edit = frozenset(edits.items())
-        if len(edits) >= 2 and edit not in made:  # a row it leaves as it is, too: a
-            made.add(edit)  # combination of the body's equations may aim at it
+        if len(edits) >= 2 and edit not in made and (row in edits or alike(edits)):
+            made.add(edit)
             also = {i: e for i, e in edits.items() if i != row}
             residual = edits.get(row, reference[row].residual)
             correct = dropped if dropped != 0 else None

@@ -16,6 +16,7 @@ from xml.etree import ElementTree
 from ..markup import clean, escape
 from ..results import DiagramMark, FileResult, undetermined_message
 from .jsondoc import file_document
+from .markdown import shown_points
 
 if TYPE_CHECKING:
     import sympy
@@ -270,8 +271,8 @@ def class_page(summary: dict, records: Iterable[dict], links: dict[str, str]) ->
     body = [
         "<h1>Class summary</h1>",
         f"<p>{escape(summary['graded'])} of {escape(summary['submissions'])} submissions "
-        f"graded; mean {escape(summary['mean'])}, median {escape(summary['median'])} of "
-        f"{escape(summary['max'])}.</p>",
+        f"graded; mean {shown_points(summary['mean'])}, median "
+        f"{shown_points(summary['median'])} of {shown_points(summary['max'])}.</p>",
         "<h2>Scores (fraction of the points)</h2>",
         f"<figure>{bar_chart(histogram, 'score histogram')}</figure>",
         "<h2>Mistakes (diagnosis kinds)</h2>",

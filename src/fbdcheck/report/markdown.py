@@ -16,7 +16,7 @@ import html
 import re
 from typing import TextIO
 
-from ..results import FileResult, undetermined_message
+from ..results import FileResult, further_diagnoses, undetermined_message
 from .jsondoc import file_document
 
 MARK = {"matches": "✓", "combination": "✓", "correct": "✓", "vacuous": "·", "undecided": "?"}
@@ -115,9 +115,10 @@ def _equations_md(doc: dict) -> list[str]:
         mark = MARK.get(e["verdict"], "✗")
         text, message = code_span(e["text"]), escape_text(e["message"])
         out.append(f"{e['index']}. {mark} {text} (line {e['line']}) — {message}")
-        for d in e["diagnosis"][1:]:
-            label = "expected" if d["kind"] == "reference" else f"or perhaps ({d['kind']})"
-            out.append(f"    - {escape_text(label)}: {escape_text(d['message'])}")
+        found = [(d["kind"], d["message"]) for d in e["diagnosis"]]
+        for label, kind, said in further_diagnoses(e["message"], found):
+            label = label if kind == "reference" else f"{label} ({kind})"
+            out.append(f"    - {escape_text(label)}: {escape_text(said)}")
     if doc["equations"]:
         out.append("")
     if doc.get("undetermined"):
@@ -145,3 +146,12 @@ def _answers_md(doc: dict) -> list[str]:
 def render_markdown(results: list[FileResult], stream: TextIO) -> None:
     """Markdown, for an LMS comment or a pull request"""
     stream.write("\n".join(markdown_document(file_document(r)) for r in results))
+
+
+def shown_points(points: float | None) -> str:
+    """Points as a person reads them: ``18.79`` (not 18.785714), ``18``; ``—`` for none.
+
+    >>> shown_points(131.5 / 7), shown_points(18.0), shown_points(None)
+    ('18.79', '18', '—')
+    """
+    return "—" if points is None else f"{round(points, 2):g}"

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, TextIO
 
-from ..results import FileResult, undetermined_message
+from ..results import FileResult, further_diagnoses, undetermined_message
 from .terminal import Terminal
 
 if TYPE_CHECKING:
@@ -126,11 +126,9 @@ def _render_file(out: Terminal, r: FileResult) -> None:
         where = f" {eq.index:>2}  line {eq.line:<4} "  # a wrapped equation goes on under itself
         out.line((mark, s), where, eq.text, indent=2, hang=len(mark + where))
         out.line((eq.message, s), indent=11)
-        for d in eq.diagnosis[1:]:
-            # each further diagnosis explains the equation alone: another reading, not a slip more
-            label = "expected" if d.kind == "reference" else "or perhaps"
-            if d.message not in eq.message:
-                out.line(f"{label}: {d.message}", indent=11)
+        found = [(d.kind, d.message) for d in eq.diagnosis]
+        for label, _, message in further_diagnoses(eq.message, found):
+            out.line(f"{label}: {message}", indent=11)
     if r.undetermined:
         numbered = [(e.index, e.verdict) for e in r.equations]
         out.line((undetermined_message(r.undetermined, numbered), "red"), indent=2)

@@ -230,7 +230,10 @@ class AnswerJudge:
             return mistakes
         tester = self.prepared.tester
         covered = tester.covered([*rows, *tester.reference[self.prepared.newton_euler :]])
-        return [m for m in mistakes if not any(covered[i] for i in (m.row, *m.also))]
+        from .search import edited_rows  # loaded with the search that found the mistakes
+
+        reference = self.prepared.mech.reference
+        return [m for m in mistakes if not any(covered[i] for i in edited_rows(m, reference))]
 
     def _oscillation(self, quantity: Parsed, value: Parsed) -> AnswerVerdict:
         """ω_n, the period, ζ or a natural frequency, by its relation to the linearized

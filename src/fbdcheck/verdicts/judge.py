@@ -185,9 +185,6 @@ class Judge:
     def candidates(self, i: int) -> list[Candidate]:
         return self.search.candidates(i)
 
-    def answer_mistakes(self, row: Row) -> list[Mistake]:
-        return list(self.search.answer_mistakes(row))
-
     def undetermined(self, verdicts: list[EquationVerdict]) -> list[sympy.Symbol]:
         return self.sufficiency.undetermined(verdicts)
 

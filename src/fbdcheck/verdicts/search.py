@@ -49,7 +49,14 @@ def edit_key(mistake: Mistake, reference: list[ReferenceEquation]) -> tuple:
     if not mistake.also:
         return (*named, mistake.row)
     edits = {mistake.row: mistake.residual, **mistake.also}
-    return (*named, frozenset((j, e) for j, e in edits.items() if e != reference[j].residual))
+    return (*named, frozenset((j, edits[j]) for j in edited_rows(mistake, reference)))
+
+
+def edited_rows(mistake: Mistake, reference: list[ReferenceEquation]) -> list[int]:
+    """The reference rows a mistake changes: its own (unless it leaves it as it is, being
+    made there for a combination aimed at it) and those it also edits."""
+    own = [mistake.row] if mistake.residual != reference[mistake.row].residual else []
+    return [*own, *mistake.also]
 
 
 Candidate = tuple[Mistake, Row, dict[int, Row]]  # the mistake, its edited row, rows it also edits
@@ -152,11 +159,11 @@ class MistakeSearch:
                 return all(self.prepared.tester.explains(c, i, edited) for c in correct)
         return True
 
-    def _explaining(self, row: Row, i: int) -> dict[int, dict[tuple[str, str, str], Mistake]]:
+    def _explaining(self, row: Row, i: int) -> dict[int, dict[tuple[str, ...], Mistake]]:
         """The candidates of row ``i`` that explain ``row``, by strength (2 exact, 1 in span)."""
-        found: dict[int, dict[tuple[str, str, str], Mistake]] = {1: {}, 2: {}}
+        found: dict[int, dict[tuple[str, ...], Mistake]] = {1: {}, 2: {}}
         for mistake, edited, also in self.candidates(i):
-            key = (mistake.kind, mistake.subject, mistake.point)
+            key = (mistake.kind, mistake.subject, mistake.point, mistake.detail)
             if key in found[2] or key in found[1]:
                 continue
             strength = self.prepared.tester.explains(row, i, edited, also)
