@@ -14,6 +14,7 @@ from pathlib import Path
 
 from .deadline import OutOfTime, limit, within
 from .derivation import DEFAULT_BUDGET, Key, derive_file, too_large
+from .expressions import coordinate_symbol
 from .feedback import Feedback, explain, explain_answer, show
 from .feedback.written import decimals_of, named_as, written_as
 from .field import Resample
@@ -292,10 +293,23 @@ def _equations_determine(result: FileResult, judge: Judge, verdicts: list[Equati
     result.undetermined = [str(u) for u in free or []]
     asked = judge.mech.model.scene.find
     if asked is not None:  # find: only these must be determined (a method of sections)
-        wanted = {u.text for u in asked}
+        wanted = _wanted(judge, [u.text for u in asked])
         result.undetermined = [u for u in result.undetermined if u in wanted]
     elif result.dof is not None and result.dof.indeterminate:
         _indeterminate(result, judge, verdicts)
+
+
+def _wanted(judge: Judge, asked: list[str]) -> set[str]:
+    """The unknowns ``find:`` asks for, an acceleration as the free accelerations it is made
+    of (``x''`` eliminated by ``x = R*theta`` is ``theta''``)."""
+    wanted = set()
+    for name in asked:
+        if not name.endswith("''"):
+            wanted.add(name)
+            continue
+        made_of = judge.mech.reduction.reduce(coordinate_symbol(name[:-2], 2)).free_symbols
+        wanted |= {str(s) for s in made_of if str(s).endswith("''")}
+    return wanted
 
 
 def _indeterminate(result: FileResult, judge: Judge, verdicts: list[EquationVerdict]) -> None:

@@ -410,6 +410,22 @@ def test_find_asks_for_some_unknowns_only(tmp_path):
     assert bad.status == "invalid" and "is not a declared unknown" in bad.errors[0].message
 
 
+def test_find_may_ask_for_the_motion_only_an_eliminated_coordinates_acceleration_too(tmp_path):
+    """``find: [theta'']``: the accelerations must be determined, not the reactions (the
+    floor's N and F here); ``x''``, eliminated by x = R*theta, stands for theta''."""
+    text = shipped("rolling-disk-center").split("answers:")[0]
+    no_normal = text.replace("  - N - m*g*cos(beta) = 0\n", "")
+    assert check_text(tmp_path, no_normal).undetermined == ["N"]
+    for asked in ("theta''", "x''"):
+        motion = no_normal.replace("equations:", f"find: [{asked}]\nequations:", 1)
+        result = check_text(tmp_path, motion)
+        assert result.status == "pass" and result.undetermined == [], asked
+        moment = motion.replace("  - 1/2*m*R^2*theta'' = F*R\n", "")  # no longer determined
+        assert check_text(tmp_path, moment).undetermined == ["theta''"], asked
+    bad = check_text(tmp_path, text.replace("equations:", "find: [y'']\nequations:", 1))
+    assert bad.status == "invalid" and "or a coordinate's acceleration" in bad.errors[0].message
+
+
 # -- tipping or slipping: the floor's point of application unknown ------------------------
 
 

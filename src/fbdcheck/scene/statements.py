@@ -24,18 +24,24 @@ def read_unknowns(r: SceneReader, section: Section, root: Mapping, scene: Scene)
 
 
 def read_find(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
-    """``find: [name, ...]``: the unknowns the equations must determine (default: all)."""
+    """``find: [name, ...]``: the unknowns the equations must determine (default: all) — a
+    declared unknown, or a coordinate's acceleration (``theta''``: only the motion asked)."""
     node = root.get(section.name)
     if node is None:
         return
     declared = {u.text for u in scene.unknowns}
+    accelerations = {f"{q}''" for q in scene.coordinates}
     scene.find = []
     for item in r.sequence(node, section.name):
         s = r.scalar(item, "an unknown to find")
         if s is None:
             continue
-        if s.text not in declared:
-            r.error(s, f"{quote(s.text)} is not a declared unknown (find: names unknowns)")
+        if s.text not in declared | accelerations:
+            r.error(
+                s,
+                f"{quote(s.text)} is not a declared unknown or a coordinate's acceleration "
+                "(find: names unknowns, and accelerations such as x'')",
+            )
         else:
             scene.find.append(s)
 
