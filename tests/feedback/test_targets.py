@@ -117,3 +117,39 @@ def test_a_missing_force_is_added_on_the_forces_side(tmp_path):
     assert wrong.diagnosis[0].kind == "missing_force"
     assert wrong.aim.expected == "L^2*m*theta''/3 = -L*g*m*sin(theta)/2"
     assert wrong.diagnosis[0].term == "-L*g*m*sin(theta)/2"  # as it reads on that side
+
+
+SHELF = """title: A shelf pinned to a wall at A, propped at D, a weight at its end B
+given: {W: N, b: m, d: m}
+points: {A: [0, 0], D: [d, 0], B: [b, 0]}
+bodies: {shelf: {}}
+forces:
+  hinge: {body: shelf, at: A, vector: [Ax, Ay]}
+  prop: {body: shelf, at: D, vector: [0, Dy]}
+  weight: {body: shelf, at: B, vector: [0, -W]}
+unknowns: [Ax, Ay, Dy]
+moments: {shelf: A}
+equations:
+  - Ax = 0
+  - Ay + Dy = W
+  - MOMENT
+"""
+
+
+@pytest.mark.parametrize(
+    ("moment", "first", "other"),
+    [  # both readings are exact; first the one the student's equation is times a number
+        ("Dy*b = W*b", "the moment of prop about A is taken as if it acted at B", "weight"),
+        ("2*Dy*b = 2*W*b", "the moment of prop about A is taken as if it acted at B", "weight"),
+        ("Dy*d = W*d", "the moment of weight about A is taken as if it acted at D", "prop"),
+    ],
+)
+def test_of_two_exact_readings_the_one_at_a_numeric_scale_comes_first(
+    tmp_path, moment, first, other
+):
+    path = tmp_path / "shelf.yaml"
+    path.write_text(SHELF.replace("MOMENT", moment))
+    wrong = check_file(path).equations[2]
+    assert wrong.verdict == "wrong"
+    assert wrong.message.startswith(f"wrong: {first}"), wrong.message
+    assert any(f"the moment of {other} about A" in d.message for d in wrong.diagnosis[1:])

@@ -15,9 +15,10 @@ from dataclasses import replace
 import sympy
 
 from ..deadline import OutOfTime, limit
+from ..field import Resample
 from ..mechanics import ReferenceEquation
 from ..mechanics.mistakes import Mistake, candidate_mistakes
-from .engine import Row
+from .engine import SLOTS, RankTester, Row
 from .projection import Projection, directions, projected_candidates, projected_equation
 from .references import PreparedReference
 
@@ -57,6 +58,23 @@ def edited_rows(mistake: Mistake, reference: list[ReferenceEquation]) -> list[in
     made there for a combination aimed at it) and those it also edits."""
     own = [mistake.row] if mistake.residual != reference[mistake.row].residual else []
     return [*own, *mistake.also]
+
+
+def numeric_scale(tester: RankTester, row: Row, other: Row) -> bool:
+    """Whether ``row`` is ``other`` times one and the same factor at both sample points — a
+    number, not a ratio of the scene's symbols, which differs between independent points."""
+    ratios = []
+    for slot in range(len(SLOTS)):
+        try:
+            s, values, _ = tester.evaluate(row, slot)
+            theirs = tester.values(s.point, other)
+        except Resample:
+            return False
+        j = next((k for k, x in enumerate(theirs) if x), None)
+        if j is None:
+            return False
+        ratios.append(tester.backend.ratio(values[j], theirs[j]))
+    return tester.backend.equal(ratios[0], ratios[1])
 
 
 Candidate = tuple[Mistake, Row, dict[int, Row]]  # the mistake, its edited row, rows it also edits
@@ -109,15 +127,21 @@ class MistakeSearch:
         edited: a slip the student did not make in their other equations). The same
         kind about the same force is reported once.
         """
-        exact: list[Mistake] = []
+        exact: list[tuple[Mistake, Row]] = []
         spanned: list[Mistake] = []
         for i in targets:
             found = self._explaining(row, i)
-            exact += found[2].values()
+            edited = {id(m): e for m, e, _ in self.candidates(i)}
+            exact += [(m, edited[id(m)]) for m in found[2].values()]
             if found[1] and i == targets[0]:
                 spanned = [m for m in found[1].values() if self.consistent(m, i, correct)]
+        # of two exact readings, first one that is the student's equation times a number:
+        # "Dy's arm is L, not a" before "the load acts at D", by which the student's
+        # Dy*L = P*L is the edited Dy*a = P*a times L/a
+        tester = self.prepared.tester
+        exact.sort(key=lambda found: not numeric_scale(tester, row, found[1]))
         pairs = targets[:PAIR_TARGETS] if pair_targets is None else list(pair_targets)
-        return exact or self.pairs(row, pairs) or spanned
+        return [m for m, _ in exact] or self.pairs(row, pairs) or spanned
 
     def pairs(self, row: Row, targets: list[int]) -> list[Mistake]:
         """Two slips in one reference equation (of the first ``targets``) whose edits
