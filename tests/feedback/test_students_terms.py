@@ -346,3 +346,41 @@ def test_a_direction_holds_lengths_and_angles_only(tmp_path, equation):
     assert "along [" not in wrong.message, wrong.message
     assert wrong.target == "block: forces along x" and wrong.aim is not None
     assert wrong.aim.along == "x"
+
+
+COLLAR = """title: A collar sliding on a smooth arm turning at a constant rate w (from above)
+given: {m: kg, w: rad/s}
+coordinates: {s: m}
+frames:
+  arm: {angle: w*t}
+points:
+  P: {in: arm, components: [s, 0]}
+bodies:
+  collar: {mass: m, center: P}
+forces:
+  push: {body: collar, vector: {in: arm, components: [0, Q]}}
+unknowns: [Q]
+equations:
+  - m*(s'' - s*w^2) = 0
+  - ACROSS
+"""
+
+
+@pytest.mark.parametrize(
+    ("across", "verdict"),
+    [("Q = 2*m*w*s'", "combination"), ("Q = 0", "wrong"), ("Q = m*w*s'", "wrong")],
+)
+def test_across_a_turning_arm_the_coriolis_term_is_named_along_the_arms_normal(
+    tmp_path, across, verdict
+):
+    """``Q = 0`` is the x equation without its inertia side times sin(w*t): an exact reading
+    only at a ratio of symbols, so the student's own direction is tried, where the slip is
+    the equation itself (found by the second trial: it read 'the inertia side of ΣF_x')."""
+    path = tmp_path / "collar.yaml"
+    path.write_text(COLLAR.replace("ACROSS", across))
+    second = check_file(path).equations[1]
+    assert second.verdict == verdict, second.message
+    if across == "Q = 0":
+        assert second.diagnosis[0].kind == "missing_coriolis", second.message
+        assert "along [-sin(t*w), cos(t*w)]" in second.message
+        assert second.aim is not None and second.aim.expected == "Q = 2*m*s'*w"

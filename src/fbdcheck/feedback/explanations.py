@@ -323,8 +323,12 @@ def wrong(
     if not found and (impending := not_impending(verdict, judge, ranked[0])) is not None:
         return impending
     projection = None
-    if not found and not verdict.rounding:
-        found, projection = projected_mistakes(verdict, judge, ranked[0])
+    if not verdict.rounding and (not found or symbols_scale(verdict, judge, found[0])):
+        # nothing found, or only the equation times a ratio of symbols: along the student's
+        # own direction a slip may be the equation itself (N = 0 without the Coriolis term)
+        along, projection = projected_mistakes(verdict, judge, ranked[0])
+        found = along or found
+        projection = projection if along else None
     row = found[0].row if found else ranked[0]
     ref = judge.mech.reference[row]
     fixed = repaired(verdict, judge, found, projection)
@@ -360,6 +364,11 @@ def wrong(
         return Feedback(ref.label, message, diagnosis, hint, aim)
     aimed = f"wrong: it does not follow from the free-body diagram; it looks aimed at {ref.label}"
     return Feedback(ref.label, f"{aimed}, which reads {expected}", diagnosis, aimed, aim)
+
+
+def symbols_scale(verdict: EquationVerdict, judge: Judge, mistake: Mistake) -> bool:
+    """Whether the first mistake found is the equation only times a ratio of symbols."""
+    return verdict.row is not None and judge.at_a_symbols_scale(verdict.row, mistake)
 
 
 def repaired(

@@ -181,12 +181,17 @@ def inertia_side(ed: Editing) -> Iterator[Mistake]:
     dynamic -= rates
     for t in eq.terms:
         statics = residual_with(eq, t, None)
+        parts = {}
+        if t.role in ("inertia", "transport") and model.impact is None:  # no rates: jumps
+            parts = {kind: part for kind, part in velocity_parts(t.expr, rates).items() if part}
+        whole = [kind for kind, part in parts.items() if ed.is_zero(t.expr - part)]
+        for kind in whole:  # the whole inertia term is this part: named first (Coriolis)
+            yield ed.edit(kind, t, t.expr - parts[kind], subject=eq.body, correct=parts[kind])
         if t.role == "inertia" and t.expr != 0 and statics.free_symbols & dynamic:
             yield ed.edit("missing_inertia", t, None, subject=eq.body, correct=t.expr)
-        if t.role in ("inertia", "transport") and model.impact is None:  # no rates: jumps
-            for kind, part in velocity_parts(t.expr, rates).items():
-                if part != 0:
-                    yield ed.edit(kind, t, t.expr - part, subject=eq.body, correct=part)
+        for kind, part in parts.items():
+            if kind not in whole:
+                yield ed.edit(kind, t, t.expr - part, subject=eq.body, correct=part)
         if t.role == "gyroscopic" and t.expr != 0:
             yield ed.edit("missing_gyroscopic", t, None, subject=eq.body, correct=t.expr)
         if t.role == "transport" and ed.moment and eq.origin is None:  # 3D: about Q ≠ C

@@ -138,14 +138,31 @@ def directions(
 
 def of_lengths_and_angles(factors: dict[int, sympy.Expr], prepared: PreparedReference) -> bool:
     """Whether the factors' ratios hold lengths and angles only, as a direction's cosines do
-    (an incline's [sin β, cos β], a member's [3, 4]/5, a cable's [a, h]): not a mass, a
-    stiffness or g — ``[1, -2*k*(x - l0)/(m*g)]`` is no direction but a weight's
+    (an incline's [sin β, cos β], a member's [3, 4]/5, a cable's [a, h], a turning rod's
+    [-sin(Ω·t), cos(Ω·t)]: inside a function anything goes): not a mass, a stiffness or
+    g — ``[1, -2*k*(x - l0)/(m*g)]`` is no direction but a weight's
     component made to cancel a sign slip in the spring's. A symbol of no known dimension
     is let through (a scene written in numbers is not checked)."""
     nonzero = [c for c in factors.values() if c != 0]
     dimensions = prepared.mech.dimensions
-    symbols = set().union(*(sympy.cancel(c / nonzero[0]).free_symbols for c in nonzero[1:]))
+    ratios = [sympy.cancel(c / nonzero[0]) for c in nonzero[1:]]
+    symbols = set().union(*(outside_functions(r) for r in ratios))
     return all(dimensions.symbols.get(s) in (None, LENGTH, DIMENSIONLESS) for s in symbols)
+
+
+def outside_functions(expr: sympy.Expr) -> set[sympy.Symbol]:
+    """The symbols of ``expr`` not inside a function's argument (an argument is a
+    dimensionless whole: ``tan(Omega*t)`` turns with the rod, a direction).
+
+    >>> a, b, w, t = sympy.symbols("a b w t")
+    >>> sorted(outside_functions(a / b * sympy.tan(w * t)), key=str)
+    [a, b]
+    """
+    if isinstance(expr, sympy.Symbol):
+        return {expr}
+    if isinstance(expr, sympy.Function):
+        return set()
+    return set().union(set(), *(outside_functions(a) for a in expr.args))
 
 
 def rates_of(prepared: PreparedReference) -> set[sympy.Symbol]:

@@ -60,6 +60,19 @@ def edited_rows(mistake: Mistake, reference: list[ReferenceEquation]) -> list[in
     return [*own, *mistake.also]
 
 
+def once(mistakes: list[Mistake]) -> list[Mistake]:
+    """The first of each kind about each subject and point: the search tells the one-rate
+    edit from the all-rates one, a student reads one centripetal slip."""
+    seen: set[tuple[str, str, str]] = set()
+    out = []
+    for m in mistakes:
+        key = (m.kind, m.subject, m.point)
+        if key not in seen:
+            seen.add(key)
+            out.append(m)
+    return out
+
+
 def numeric_scale(tester: RankTester, row: Row, other: Row) -> bool:
     """Whether ``row`` is ``other`` times one and the same factor at both sample points — a
     number, not a ratio of the scene's symbols, which differs between independent points."""
@@ -71,7 +84,7 @@ def numeric_scale(tester: RankTester, row: Row, other: Row) -> bool:
         except Resample:
             return False
         j = next((k for k, x in enumerate(theirs) if x), None)
-        if j is None:
+        if j is None or not tester.backend.proportional(theirs, values):
             return False
         ratios.append(tester.backend.ratio(values[j], theirs[j]))
     return tester.backend.equal(ratios[0], ratios[1])
@@ -141,7 +154,21 @@ class MistakeSearch:
         tester = self.prepared.tester
         exact.sort(key=lambda found: not numeric_scale(tester, row, found[1]))
         pairs = targets[:PAIR_TARGETS] if pair_targets is None else list(pair_targets)
-        return [m for m, _ in exact] or self.pairs(row, pairs) or spanned
+        return once([m for m, _ in exact]) or self.pairs(row, pairs) or once(spanned)
+
+    def at_a_symbols_scale(self, row: Row, mistake: Mistake) -> bool:
+        """Whether the mistake's edited equation is ``row`` exactly but only times a ratio of
+        the scene's symbols (``N*sin(Omega*t) = 0`` for a student's ``N = 0``): the student
+        may have written along a direction of their own, where a slip is the equation at a
+        numeric scale (:meth:`projected`)."""
+        if mistake.together:
+            return False
+        tester = self.prepared.tester
+        for m, edited, _ in self.candidates(mistake.row):
+            if m is mistake:
+                exact = tester.explains(row, mistake.row, edited) == 2 and not mistake.also
+                return exact and not numeric_scale(tester, row, edited)
+        return False
 
     def pairs(self, row: Row, targets: list[int]) -> list[Mistake]:
         """Two slips in one reference equation (of the first ``targets``) whose edits
