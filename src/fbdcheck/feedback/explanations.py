@@ -322,13 +322,7 @@ def wrong(
     found = [] if verdict.rounding else mistakes_in(verdict, judge, ranked, others)
     if not found and (impending := not_impending(verdict, judge, ranked[0])) is not None:
         return impending
-    projection = None
-    if not verdict.rounding and (not found or symbols_scale(verdict, judge, found[0])):
-        # nothing found, or only the equation times a ratio of symbols: along the student's
-        # own direction a slip may be the equation itself (N = 0 without the Coriolis term)
-        along, projection = projected_mistakes(verdict, judge, ranked[0])
-        found = along or found
-        projection = projection if along else None
+    found, projection = along_their_direction(verdict, judge, ranked[0], found)
     row = found[0].row if found else ranked[0]
     ref = judge.mech.reference[row]
     fixed = repaired(verdict, judge, found, projection)
@@ -366,9 +360,19 @@ def wrong(
     return Feedback(ref.label, f"{aimed}, which reads {expected}", diagnosis, aimed, aim)
 
 
-def symbols_scale(verdict: EquationVerdict, judge: Judge, mistake: Mistake) -> bool:
-    """Whether the first mistake found is the equation only times a ratio of symbols."""
-    return verdict.row is not None and judge.at_a_symbols_scale(verdict.row, mistake)
+def along_their_direction(
+    verdict: EquationVerdict, judge: Judge, row: int, found: list[Mistake]
+) -> tuple[list[Mistake], Projection | None]:
+    """The mistakes to report, and the student's direction they are along: where nothing
+    was found, or only the equation times a ratio of symbols, a slip along a direction of
+    the student's own may be the equation itself (``N = 0`` across a turning rod: the
+    Coriolis term); else ``found`` as it is."""
+    if verdict.rounding:
+        return found, None
+    if found and not (verdict.row is not None and judge.at_a_symbols_scale(verdict.row, found[0])):
+        return found, None
+    along, projection = projected_mistakes(verdict, judge, row)
+    return (along, projection) if along else (found, None)
 
 
 def repaired(
