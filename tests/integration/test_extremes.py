@@ -128,3 +128,40 @@ def test_near_singular_configuration_is_reported(check_yaml):
 def test_instant_is_checked_there_and_generically(variant):
     at_instant = variant("rod-released-horizontal", "  - Ox = 0", "  - Ox = 0")
     assert "not in general" in at_instant.equations[0].message
+
+
+SHELF_VALUES = """title: A shelf under a triangular load, in numbers
+given:
+  w0: {unit: N/m, value: 600}
+  L: {unit: m, value: 2}
+points: {A: [0, 0], B: [L, 0]}
+bodies: {shelf: {}}
+forces:
+  load: {body: shelf, distributed: {from: A, to: B, per_length: [0, -w0*s/L]}}
+  pin: {body: shelf, at: A, vector: [Ax, Ay]}
+  roller: {body: shelf, at: B, vector: [0, By]}
+unknowns: [Ax, Ay, By]
+moments: {shelf: A}
+equations:
+  - Ax = 0
+  - Ay + By = 600
+  - MOMENT
+"""
+
+
+@pytest.mark.parametrize(
+    ("moment", "note"),
+    [  # w0*L^2/3 = 800 = 2*By: right for the given values once the decimals are exact
+        ("2*By = 600*1.3333333333", "matches if you meant 800 for 799.99999998"),
+        ("2*By = 799.99999998", "matches if you meant 800 for 799.99999998"),
+    ],
+)
+def test_a_rounded_decimal_right_only_for_the_given_values_is_reported_as_rounding(
+    check_yaml, moment, note
+):
+    e = check_yaml(SHELF_VALUES.replace("MOMENT", moment)).equations[2]
+    assert e.verdict == "wrong" and note in e.message, e.message
+    assert e.diagnosis[0].kind == "rounding"
+    # a real slip stays a plain wrong: no fraction nearby makes it right
+    slip = check_yaml(SHELF_VALUES.replace("MOMENT", "2*By = 600*1.4")).equations[2]
+    assert slip.verdict == "wrong" and "rounding?" not in slip.message

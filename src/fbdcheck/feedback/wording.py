@@ -685,7 +685,9 @@ declare(
 declare(
     "rounding",
     """A decimal that would be right as a simple fraction: "matches if you meant 1/3
-    for 0.3333333333, to 1e-10 — rounding? Write the exact value.\"""",
+    for 0.3333333333, to 1e-10 — rounding? Write the exact value." Right for the given
+    values counts too: `2*By = 600*1.3333333333` for a load w0 = 600 N/m on L = 2 m is
+    "800 for 799.99999998" (the decimal is named as the product it makes).\"""",
     partial=Fraction(3, 4),
     hint="a rounded decimal stands where an exact value belongs: write it exactly",
 )

@@ -212,7 +212,12 @@ def rounding(prepared: PreparedReference, lhs: sympy.Expr, rhs: sympy.Expr) -> s
             swaps[r] = sympy.Rational(near.numerator, near.denominator)
             worst = max(worst, error)
     exact = lhs.xreplace(swaps) - rhs.xreplace(swaps)
-    if not swaps or prepared.membership(exact).status != "in_span":
+    if not swaps:
+        return ""
+    right = prepared.membership(exact).status == "in_span"
+    if not right and prepared.mech.model.given_values:  # 1000*1.3333333333 for w0*L^2/3
+        right = prepared.membership(exact, values=True).status == "in_span"
+    if not right:
         return ""
     pairs = ", ".join(f"{v} for {float(k)!r}" for k, v in swaps.items())
     return f"{pairs}, to {worst:.0e}"
