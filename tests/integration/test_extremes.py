@@ -165,3 +165,45 @@ def test_a_rounded_decimal_right_only_for_the_given_values_is_reported_as_roundi
     # a real slip stays a plain wrong: no fraction nearby makes it right
     slip = check_yaml(SHELF_VALUES.replace("MOMENT", "2*By = 600*1.4")).equations[2]
     assert slip.verdict == "wrong" and "rounding?" not in slip.message
+
+
+CRATE_VALUES = """title: A crate on a 30 degree ramp, in numbers
+given:
+  m: {unit: kg, value: 2}
+  g: {unit: m/s^2, value: 9.81}
+  beta: {unit: rad, value: pi/6}
+coordinates: {s: m}
+points: {C: [s*cos(beta), s*sin(beta)]}
+bodies: {crate: {mass: m, center: C}}
+gravity: [0, -g]
+forces:
+  ramp: {body: crate, vector: [-N*sin(beta), N*cos(beta)]}
+unknowns: [N]
+equations:
+  - m*s'' = -m*g*sin(beta)
+  - NORMAL
+"""
+
+
+@pytest.mark.parametrize(
+    ("normal", "tolerance", "noted"),
+    [
+        ("N = 2*9.81*0.866", "", True),  # cos 30° rounded: 3e-5 off at the given values
+        ("N = 16.99", "", True),
+        ("N = 2*9.81*0.5", "", False),  # sin for cos: a slip, not a rounding
+        ("N = 2*9.81*0.86", "", False),  # 0.7 % off: beyond the default 1e-3
+        ("N = 2*9.81*0.86", "tolerance: 1e-2\n", True),  # within a stated 1e-2
+    ],
+)
+def test_a_decimal_equation_within_the_tolerance_at_the_given_values_is_noted_as_rounding(
+    check_yaml, normal, tolerance, noted
+):
+    """Numbers are exact as written — the verdict stays wrong — but a rounded cos 30° is
+    told as a rounding, not read as a slip along a direction of its own (the second
+    trial's slide-incline: 'N is used where its component belongs: along [-424773*…]')."""
+    e = check_yaml(tolerance + CRATE_VALUES.replace("NORMAL", normal)).equations[1]
+    assert e.verdict == "wrong"
+    assert ("rounding?" in e.message) == noted, e.message
+    if noted:
+        assert "at the given values it is off by" in e.message
+        assert e.diagnosis[0].kind == "rounding"

@@ -687,7 +687,11 @@ declare(
     """A decimal that would be right as a simple fraction: "matches if you meant 1/3
     for 0.3333333333, to 1e-10 — rounding? Write the exact value." Right for the given
     values counts too: `2*By = 600*1.3333333333` for a load w0 = 600 N/m on L = 2 m is
-    "800 for 799.99999998" (the decimal is named as the product it makes).\"""",
+    "800 for 799.99999998" (the decimal is named as the product it makes). Where no simple
+    fraction will do (a rounded cos 30°, `N = 2*9.81*0.866`), an equation that holds at the
+    given values to within the problem's `tolerance`, at the diagram's solution, is told so:
+    "exact values for its decimals (at the given values it is off by 3e-05 of its largest
+    term)". The verdict stays `wrong`: decimals are exact as written.\"""",
     partial=Fraction(3, 4),
     hint="a rounded decimal stands where an exact value belongs: write it exactly",
 )

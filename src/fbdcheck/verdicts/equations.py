@@ -16,8 +16,10 @@ from fractions import Fraction
 import sympy
 
 from ..deadline import DEFAULT_TIME_LIMIT, OutOfTime, limit
+from ..field import Resample
 from ..mechanics.model import Parsed
-from .engine import Membership, Row
+from .engine import SLOTS, Membership, Row
+from .floating import off_the_solution
 from .references import PreparedReference
 
 VERDICTS = ("matches", "combination", "wrong", "vacuous", "undecided", "unparsed")
@@ -158,6 +160,7 @@ class EquationJudge:
                 return verdict
         if verdict.parsed.decimal:
             verdict.rounding = rounding(prepared, verdict.parsed.lhs, verdict.parsed.rhs)
+            verdict.rounding = verdict.rounding or within_tolerance(prepared, residual)
         return self._unproven(verdict, residual, found)
 
     def _unproven(
@@ -221,6 +224,32 @@ def rounding(prepared: PreparedReference, lhs: sympy.Expr, rhs: sympy.Expr) -> s
         return ""
     pairs = ", ".join(f"{v} for {float(k)!r}" for k, v in swaps.items())
     return f"{pairs}, to {worst:.0e}"
+
+
+def within_tolerance(prepared: PreparedReference, residual: sympy.Expr) -> str:
+    """Where the scene gives values, whether a decimal equation holds, at them, within the
+    problem's ``tolerance`` at the diagram's solution (``N = 2*9.81*0.866`` for m·g·cos 30°:
+    off by 3e-5 of its largest term): a rounding to say so, in floats at two sample points
+    — a note only, the verdict stays exact."""
+    if not prepared.mech.model.given_values:
+        return ""
+    tolerance = float(prepared.mech.model.tolerance)
+    tester = prepared.tester_for(values=True, mode="fast")
+    row = tester.row(prepared.prepare(residual, values=True)[0])
+    worst = 0.0
+    for slot in range(len(SLOTS)):
+        try:
+            sample, values, linear = tester.evaluate(row, slot)
+        except Resample:
+            return ""
+        off = off_the_solution(values, sample.reference) if linear else None
+        if off is None or off > tolerance:
+            return ""
+        worst = max(worst, off)
+    return (
+        "exact values for its decimals (at the given values it is off by "
+        f"{worst:.0e} of its largest term)"
+    )
 
 
 def first_integral(

@@ -106,6 +106,35 @@ class FloatPoint:
         return 0j if abs(v) <= ZERO_LEVEL * scale else v
 
 
+def off_the_solution(v: list[complex], rows: list[list[complex]]) -> float | None:
+    """How far the equation ``v`` (coefficients, then the constant: Σ vⱼ·uⱼ + c = 0) is from
+    holding at the solution of ``rows``, relative to its largest term; None where the rows
+    do not determine every unknown.
+
+    >>> round(off_the_solution([1, 0, -16.87], [[1, 0, -16.99], [0, 2, 9.81]]), 4)
+    0.0071
+    """
+    n = len(v) - 1
+    m = [list(r) for r in rows]
+    pivots: list[int] = []
+    for col in range(n):  # Gauss–Jordan with partial pivoting
+        free = [i for i in range(len(m)) if i not in pivots]
+        if not free:
+            return None
+        best = max(free, key=lambda i: abs(m[i][col]))
+        if abs(m[best][col]) <= PIVOT_TOLERANCE * max(1.0, max(abs(x) for x in m[best])):
+            return None
+        for i in range(len(m)):
+            if i != best and m[i][col]:
+                k = m[i][col] / m[best][col]
+                m[i] = [a - k * b for a, b in zip(m[i], m[best], strict=True)]
+        pivots.append(best)
+    u = [-m[i][n] / m[i][col] for col, i in enumerate(pivots)]
+    terms = [a * x for a, x in zip(v, u, strict=False)] + [v[n]]
+    size = max(abs(t) for t in terms)
+    return abs(sum(terms)) / size if size else None
+
+
 def float_rank(rows: list[list[complex]], width: int) -> int:
     """Rank by Gaussian elimination on rows scaled to unit size, with a relative tolerance."""
     m = []
