@@ -83,3 +83,29 @@ def test_a_second_slip_of_a_pair_is_in_the_message_not_another_reading(tmp_path)
     plain = gradescope.text()
     for report in (markdown, plain):
         assert "or perhaps" not in report and "expected" in report
+
+
+def test_a_moment_equation_about_another_point_may_aim_at_an_edit_of_the_force_rows(tmp_path):
+    """ΣM_A of the ladder without the ω² part of a_C combines the force equations: the
+    body-wide centripetal edit explains it (a review of the same-kind rule)."""
+    text = problem_text("ladder-icr").replace(
+        "  - m*g*L/2*cos(theta) = -m*L^2/3*theta''",
+        "  - -L*sin(theta)*NB + m*g*L/2*cos(theta) = "
+        "m*L^2/4*(sin(theta)^2 - cos(theta)^2)*theta'' - m*L^2/12*theta''",
+    )
+    wrong = next(e for e in checked(tmp_path, text).equations if e.verdict == "wrong")
+    assert wrong.diagnosis[0].kind == "missing_centripetal", wrong.message
+
+
+def test_an_equation_divided_by_the_mass_keeps_its_slip(tmp_path):
+    """An exact reading at a symbol's scale (÷m) stays the diagnosis: not replaced by a slip
+    along a direction [1, tan(beta)] of the student's own (a review of a withdrawn change)."""
+    right = "  - m*x'' = m*g*sin(beta) - k*(x - l0) - c*x'"
+    for slip, kind in [
+        ("  - x'' = -k*(x - l0)/m - c*x'/m", "missing_force"),
+        ("  - x'' = g*cos(beta) - k*(x - l0)/m - c*x'/m", "component"),
+        ("  - x'' = g - k*(x - l0)/m - c*x'/m", "mass_for_weight"),
+    ]:
+        text = problem_text("spring-mass-incline-damped").replace(right, slip)
+        wrong = checked(tmp_path, text).equations[0]
+        assert wrong.diagnosis[0].kind == kind and "along [" not in wrong.message, wrong.message

@@ -370,17 +370,11 @@ equations:
     ("across", "verdict"),
     [("Q = 2*m*w*s'", "combination"), ("Q = 0", "wrong"), ("Q = m*w*s'", "wrong")],
 )
-def test_across_a_turning_arm_the_coriolis_term_is_named_along_the_arms_normal(
-    tmp_path, across, verdict
-):
-    """``Q = 0`` is the x equation without its inertia side times sin(w*t): an exact reading
-    only at a ratio of symbols, so the student's own direction is tried, where the slip is
-    the equation itself (found by the second trial: it read 'the inertia side of ΣF_x')."""
+def test_across_a_turning_arm_the_coriolis_term_decides_the_verdict(tmp_path, across, verdict):
+    """Only the verdicts: ``Q = 0`` is read as the x equation without its inertia side
+    (exact, times sin(w*t)); naming the Coriolis term along the arm's normal instead was
+    tried and withdrawn — it replaced right readings at a symbol's scale (÷m) too."""
     path = tmp_path / "collar.yaml"
     path.write_text(COLLAR.replace("ACROSS", across))
     second = check_file(path).equations[1]
     assert second.verdict == verdict, second.message
-    if across == "Q = 0":
-        assert second.diagnosis[0].kind == "missing_coriolis", second.message
-        assert "along [-sin(t*w), cos(t*w)]" in second.message
-        assert second.aim is not None and second.aim.expected == "Q = 2*m*s'*w"

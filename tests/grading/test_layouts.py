@@ -468,3 +468,27 @@ def test_file_prefers_the_file_at_that_path_over_a_copy_in_a_subfolder(tmp_path)
     table = {r["student"]: r for r in rows(run("grade", KEY, subs, "--file", "hw3.yaml").stdout)}
     assert table["cat"]["score"] == str(SIGN_ERROR)
     assert table["cat"]["note"] == "graded hw3.yaml (--file); ignored old/hw3.yaml"
+
+
+def test_a_canvas_users_row_is_one_row_whatever_else_they_uploaded(tmp_path):
+    """A review of the no-YAML row: a user refused by --file, one graded from a folder, one
+    whose only upload is a link, and a folder that is no Canvas export."""
+    subs = canvas_export(tmp_path / "submissions")
+    write(subs / "smithjohn_12345_67991_notes.txt", "notes beside the YAML file")
+    write(subs / "kimtom_77777_1_hw3" / "hw3.yaml", RIGHT)  # an unzipped upload, a folder
+    write(subs / "kimtom_77777_2_readme.txt", "and a note at the top")
+    (subs / "leeamy_88888_3_hw3.txt").symlink_to(tmp_path / "elsewhere.txt")
+    out = tmp_path / "g.jsonl"
+    args = ("grade", KEY, subs, "--format", "jsonl", "-o", out, "-j", "1", "--file", "x.yaml")
+    run(*args)
+    records = [json.loads(line) for line in out.read_text().splitlines()]
+    names = [r["student"] for r in records]
+    assert names.count("smithjohn") == 1 and names.count("kimtom_77777_1_hw3") == 1
+    assert "kimtom" not in names and "leeamy" in names  # the link's owner is not left out
+    smith = next(r for r in records if r["student"] == "smithjohn")
+    assert "holds no .yaml" not in smith["reason"]  # refused by --file, not YAML-less
+    plain = tmp_path / "plain"
+    write(plain / "alice.yaml", RIGHT)
+    write(plain / "rubric_2024_10_notes.txt", "an instructor's file, no student's")
+    result = run("grade", KEY, plain, "-j", "1")
+    assert [r["student"] for r in rows(result.stdout)] == ["alice"]

@@ -424,6 +424,8 @@ def test_find_may_ask_for_the_motion_only_an_eliminated_coordinates_acceleration
         assert check_text(tmp_path, moment).undetermined == ["theta''"], asked
     bad = check_text(tmp_path, text.replace("equations:", "find: [y'']\nequations:", 1))
     assert bad.status == "invalid" and "or a coordinate's acceleration" in bad.errors[0].message
+    greek = no_normal.replace("theta", "θ").replace("equations:", "find: [θ'']\nequations:", 1)
+    assert check_text(tmp_path, greek).status == "pass"  # θ'' is theta''
 
 
 # -- tipping or slipping: the floor's point of application unknown ------------------------

@@ -363,16 +363,12 @@ def wrong(
 def along_their_direction(
     verdict: EquationVerdict, judge: Judge, row: int, found: list[Mistake]
 ) -> tuple[list[Mistake], Projection | None]:
-    """The mistakes to report, and the student's direction they are along: where nothing
-    was found, or only the equation times a ratio of symbols, a slip along a direction of
-    the student's own may be the equation itself (``N = 0`` across a turning rod: the
-    Coriolis term); else ``found`` as it is."""
-    if verdict.rounding:
+    """The mistakes to report, and the student's direction they are along: where the
+    reference's own rows explain nothing, a slip along a direction of the student's own
+    (``N = m*g`` normal to an incline); else ``found`` as it is."""
+    if verdict.rounding or found:
         return found, None
-    if found and not (verdict.row is not None and judge.at_a_symbols_scale(verdict.row, found[0])):
-        return found, None
-    along, projection = projected_mistakes(verdict, judge, row)
-    return (along, projection) if along else (found, None)
+    return projected_mistakes(verdict, judge, row)
 
 
 def repaired(

@@ -291,8 +291,9 @@ def _folder(
         parts = f.relative_to(path).parts
         per_folder.setdefault(parts[0] if len(parts) > 1 else "", []).append((f, refused))
     metadata, untrusted = _metadata(path, root)
-    found = _flat(per_folder.pop("", []), metadata, choice)
-    found += _canvas_without_yaml(path, {s.canvas_id for s in found if s.canvas_id})
+    flat = per_folder.pop("", [])
+    found = _flat(flat, metadata, choice)
+    found += _canvas_without_yaml(path, [f.name for f, _ in flat] + list(_folders(path)))
     for folder, group in per_folder.items():
         sub = _grouped(folder, path / folder, group, choice)
         found.append(_named(sub, folder, metadata, untrusted))
@@ -302,9 +303,15 @@ def _folder(
     return found
 
 
-def _canvas_without_yaml(path: Path, graded: AbstractSet[str]) -> list[Submission]:
+def _canvas_without_yaml(path: Path, submitted: list[str]) -> list[Submission]:
     """A row for each Canvas user whose uploads directly in ``path`` hold no problem file
-    (``patelraj_66666_67895_hw3.txt``): a student is never left out of the grades."""
+    (``patelraj_66666_67895_hw3.txt``) in a Canvas export (a folder where some YAML file has
+    a Canvas name): a student is never left out of the grades. ``submitted``: the names of
+    the YAML files and folders directly in ``path``, whose Canvas users have their rows."""
+    users = [canvas_name(n) for n in submitted]
+    graded = {u.user_id for u in users if u is not None}
+    if not any(is_yaml(n) and canvas_name(n) is not None for n in submitted):
+        return []  # not a Canvas export: a file named like one is no student's
     uploads: dict[str, list[str]] = {}
     try:
         entries = sorted(os.scandir(path), key=lambda e: e.name)
@@ -313,13 +320,13 @@ def _canvas_without_yaml(path: Path, graded: AbstractSet[str]) -> list[Submissio
     for entry in entries:
         name = canvas_name(entry.name)
         if name is not None and name.user_id not in graded and not is_yaml(entry.name):
-            if entry.is_file(follow_symlinks=False):
+            if entry.is_symlink() or entry.is_file(follow_symlinks=False):  # never read
                 uploads.setdefault(name.user_id, []).append(entry.name)
     found = []
     for user_id, names in uploads.items():
         login = canvas_name(names[0])
         assert login is not None
-        held = ", ".join(names)
+        held = ", ".join(names[:10]) + (f" and {len(names) - 10} more" if len(names) > 10 else "")
         refused = f"the submission holds no .yaml or .yml file (it holds {held})"
         found.append(Submission(login.login, str(path / names[0]), refused, canvas_id=user_id))
     return found

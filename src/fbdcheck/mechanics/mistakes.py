@@ -356,15 +356,12 @@ def body_wide(
     made: set[frozenset] = set()  # one rate's part may be all of them: said once
 
     def alike(edits: dict[int, sympy.Expr]) -> bool:
-        """Whether the rows an edit changes are equations of the kind of ``row``, which it
-        leaves as it is: a student's combination of the body's force equations may aim at
-        any of them (not a force equation at an edit of the moment equations: that edit
-        changes the solution elsewhere, which explains nothing)."""
-        aim = reference[row]
-        return all(
-            reference[i].kind.is_force == aim.kind.is_force and reference[i].point == aim.point
-            for i in edits
-        )
+        """Whether an edit of other rows may be made for ``row``, which it leaves as it is: a
+        student's combination of the body's force equations may aim at any of them, and a
+        moment equation about another point combines the force equations too — but a force
+        equation is no combination of moment equations (their edit changes the solution
+        elsewhere, which explains nothing about it)."""
+        return not reference[row].kind.is_force or all(reference[i].kind.is_force for i in edits)
 
     def left_out(kind: str, part_of: Callable[[Term], sympy.Expr], detail: str = ""):
         edits, dropped = _dropped_everywhere(reference, rows, row, part_of)

@@ -8,6 +8,7 @@ from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
 from ..load import Mapping, Node, Scalar, cut, quote
+from ..names import normalize_name
 from .objects import CENTER, ICR, Scene
 from .references import SceneReader
 
@@ -36,6 +37,7 @@ def read_find(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> 
         s = r.scalar(item, "an unknown to find")
         if s is None:
             continue
+        s.text = normalize_name(s.text)  # θ'' is theta''
         if s.text not in declared | accelerations:
             r.error(
                 s,

@@ -182,9 +182,6 @@ class Judge:
     def projected(self, residual: sympy.Expr, row: int) -> list[tuple[Mistake, Projection]]:
         return self.search.projected(residual, row)
 
-    def at_a_symbols_scale(self, row: Row, mistake: Mistake) -> bool:
-        return self.search.at_a_symbols_scale(row, mistake)
-
     def candidates(self, i: int) -> list[Candidate]:
         return self.search.candidates(i)
 

@@ -156,20 +156,6 @@ class MistakeSearch:
         pairs = targets[:PAIR_TARGETS] if pair_targets is None else list(pair_targets)
         return once([m for m, _ in exact]) or self.pairs(row, pairs) or once(spanned)
 
-    def at_a_symbols_scale(self, row: Row, mistake: Mistake) -> bool:
-        """Whether the mistake's edited equation is ``row`` exactly but only times a ratio of
-        the scene's symbols (``N*sin(Omega*t) = 0`` for a student's ``N = 0``): the student
-        may have written along a direction of their own, where a slip is the equation at a
-        numeric scale (:meth:`projected`)."""
-        if mistake.together:
-            return False
-        tester = self.prepared.tester
-        for m, edited, _ in self.candidates(mistake.row):
-            if m is mistake:
-                exact = tester.explains(row, mistake.row, edited) == 2 and not mistake.also
-                return exact and not numeric_scale(tester, row, edited)
-        return False
-
     def pairs(self, row: Row, targets: list[int]) -> list[Mistake]:
         """Two slips in one reference equation (of the first ``targets``) whose edits
         together *are* the wrong equation, rescaled — "the sign of friction and the
