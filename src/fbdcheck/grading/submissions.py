@@ -185,13 +185,18 @@ def is_yaml(name: str) -> bool:
     return name.lower().endswith(SUFFIXES) and name not in METADATA_NAMES
 
 
+def held_names(names: list[str]) -> str:
+    """Up to ten file names, then how many more: what a submission without YAML holds."""
+    return ", ".join(names[:10]) + (f" and {len(names) - 10} more" if len(names) > 10 else "")
+
+
 def no_yaml(folder: Path) -> str:
     """Why a submission folder holding no problem file is not graded, naming what it holds."""
     try:
         names = sorted(e.name for e in os.scandir(folder))
     except OSError:
         names = []
-    held = ", ".join(names[:10]) + (f" and {len(names) - 10} more" if len(names) > 10 else "")
+    held = held_names(names)
     return "the submission holds no .yaml or .yml file" + (f" (it holds {held})" if names else "")
 
 
@@ -326,7 +331,7 @@ def _canvas_without_yaml(path: Path, submitted: list[str]) -> list[Submission]:
     for user_id, names in uploads.items():
         login = canvas_name(names[0])
         assert login is not None
-        held = ", ".join(names[:10]) + (f" and {len(names) - 10} more" if len(names) > 10 else "")
+        held = held_names(names)
         refused = f"the submission holds no .yaml or .yml file (it holds {held})"
         found.append(Submission(login.login, str(path / names[0]), refused, canvas_id=user_id))
     return found
