@@ -428,7 +428,7 @@ def test_a_key_past_its_budget_is_an_invalid_key(tmp_path):
     from fbdcheck.derivation import KeyInvalid, load_key
 
     key = tmp_path / "key.yaml"  # the 20,000-file fuzz run: OutOfTime escaped load_key
-    key.write_text(slow_key())
+    key.write_text(slow_key(48))  # 24 links came within 0.02 s once the chain got faster
     with pytest.raises(KeyInvalid) as caught:
         load_key(key, time_limit=0.01, budget=0.02)
     assert "took longer than" in caught.value.result.errors[0].message
