@@ -105,6 +105,10 @@ class Namespace:
     unknowns: set[str] = field(default_factory=set)
     time: bool = True
     max_order: int = 2  # the highest time derivative allowed (0 where a position is given)
+    terms: dict[tuple, tuple[sympy.Expr, int]] = field(
+        default_factory=dict, compare=False, repr=False
+    )  # (a term's text, the names it may use) -> its value and the nesting it took: each
+    # term is read once (a chain's file repeats each joint's terms in every link below it)
 
     def symbol(self, name: str) -> sympy.Symbol | None:
         if name in self.given:
@@ -135,9 +139,7 @@ def tokenize(text: str) -> list[_Token]:
     :class:`ExpressionError` at an unexpected character or past the size limits."""
     if len(text) > MAX_LENGTH:
         raise ExpressionError(f"expression is {len(text)} characters; the limit is {MAX_LENGTH}")
-    for bad, good in _FRIENDLY.items():
-        if bad in text:
-            text = text.replace(bad, good)
+    text = friendly(text)
     tokens: list[_Token] = []
     operations = 0
     for m in _TOKEN.finditer(text):  # every character is matched: ``bad`` takes the rest
@@ -164,6 +166,60 @@ def tokenize(text: str) -> list[_Token]:
             f"expression has {operations} operations; the limit is {MAX_OPERATIONS}"
         )
     return tokens
+
+
+def friendly(text: str) -> str:
+    """The text with the look-alike characters of typeset mathematics replaced (``−`` by
+    ``-``, ``·`` by ``*``): the text the tokens' offsets count in."""
+    for bad, good in _FRIENDLY.items():
+        if bad in text:
+            text = text.replace(bad, good)
+    return text
+
+
+_TERM_START_AFTER = frozenset({"(", ",", "="})  # an operator token after which a term starts
+_OPERAND_END = frozenset({")", "'"})  # an op token ending an operand: a sign after it is binary
+
+
+def term_ends(tokens: list[_Token]) -> dict[int, int]:
+    """Where each term (a product, ``-a*b^2/c``) of the token list ends: the index of the token
+    after its last, by the index of its first. A term begins the text, follows ``(``, ``,``,
+    ``=`` or a binary sign, and ends at the next of those, a ``)`` or the end at its depth
+    (a sign after an operator is the term's own: ``a*-b``).
+
+    >>> ends = term_ends(tokenize("a*(b - c) + d"))
+    >>> ends[0], ends[3], ends[5], ends[8]
+    (7, 4, 6, 9)
+    """
+    ends: dict[int, int] = {}
+    open_at: list[int | None] = [None]  # per depth: the start of the term not yet ended
+    previous, after_sign = None, False
+    for i, t in enumerate(tokens):
+        op = t.text if t.kind == "op" else ""
+        binary = (
+            op in ("+", "-")
+            and previous is not None
+            and (previous.kind in ("name", "number") or previous.text in _OPERAND_END)
+        )
+        if binary or t.kind == "end" or op in (")", ",", "="):
+            start = open_at[-1]
+            if start is not None:
+                ends[start] = i
+                open_at[-1] = None
+            if op == ")":
+                if len(open_at) == 1:
+                    return ends  # unbalanced: the parser says so, and reads on without ends
+                open_at.pop()
+        elif open_at[-1] is None and (
+            previous is None
+            or after_sign
+            or (previous.kind == "op" and previous.text in _TERM_START_AFTER)
+        ):
+            open_at[-1] = i
+        if op == "(":
+            open_at.append(None)
+        previous, after_sign = t, binary
+    return ends
 
 
 def _unexpected(ch: str, tokens: list[_Token]) -> str:
@@ -196,10 +252,20 @@ def parse_number(text: str, offset: int = 0) -> sympy.Rational:
 class _Parser:
     def __init__(self, text: str, namespace: Namespace):
         self.tokens = tokenize(text)
+        self.text = friendly(text)  # what the tokens' offsets count in
+        self.ends = term_ends(self.tokens)
         self.i = 0
         self.tok = self.tokens[0]  # the current token: tokens[i]
         self.ns = namespace
         self.depth = 0
+        self.peak = 0  # the deepest nesting reached
+        self.reading = (  # everything but the text a term's value depends on
+            frozenset(namespace.given),
+            frozenset(namespace.coordinates),
+            frozenset(namespace.unknowns),
+            namespace.time,
+            namespace.max_order,
+        )
 
     def with_stars(self) -> str:
         """The text with '*' wherever two operands stand side by side: ``2 m g`` -> ``2*m*g``."""
@@ -231,6 +297,7 @@ class _Parser:
 
     def nested(self):
         self.depth += 1
+        self.peak = max(self.peak, self.depth)
         if self.depth > MAX_DEPTH:
             raise ExpressionError(f"expression nested deeper than {MAX_DEPTH}", self.tok.offset)
 
@@ -247,6 +314,25 @@ class _Parser:
 
     # term := unary (('*'|'/') unary)*
     def term(self) -> sympy.Expr:
+        """A term, read once per text: a term written again (in the same names) is the value
+        read before, if the nesting it took still fits here."""
+        end = self.ends.get(self.i)
+        if end is None:
+            return self.product()
+        key = (self.text[self.tok.offset : self.tokens[end].offset], self.reading)
+        hit = self.ns.terms.get(key)
+        if hit is not None and self.depth + hit[1] <= MAX_DEPTH:
+            self.peak = max(self.peak, self.depth + hit[1])
+            self.i, self.tok = end, self.tokens[end]
+            return hit[0]
+        outer, self.peak = self.peak, self.depth
+        value = self.product()
+        if self.i == end:
+            self.ns.terms[key] = (value, self.peak - self.depth)
+        self.peak = max(outer, self.peak)
+        return value
+
+    def product(self) -> sympy.Expr:
         factors = [self.unary()]  # multiplied once, like the terms of a sum
         while True:
             if self.tok.kind == "op" and self.tok.text in "*/":
@@ -412,11 +498,20 @@ def _digits(number: sympy.Rational) -> float:
 def _bounded_numbers(value: sympy.Expr) -> sympy.Expr:
     """``value``, unless a number in it has over MAX_VALUE_DIGITS digits (a product of
     many large literals or powers)."""
-    for number in value.atoms(sympy.Rational):
-        if _digits(number) > MAX_VALUE_DIGITS:
-            raise ExpressionError(
-                f"number too large: a number here has over {MAX_VALUE_DIGITS} digits"
-            )
+    seen: set[int] = set()  # each shared subexpression walked once (by identity)
+    stack = [value]
+    while stack:
+        e = stack.pop()
+        if e.is_Rational:
+            if _digits(e) > MAX_VALUE_DIGITS:
+                raise ExpressionError(
+                    f"number too large: a number here has over {MAX_VALUE_DIGITS} digits"
+                )
+            continue
+        for a in e.args:
+            if id(a) not in seen:
+                seen.add(id(a))
+                stack.append(a)
     return value
 
 
