@@ -135,6 +135,8 @@ class FieldPoint:
         self.assigned = {k: v % PRIME for k, v in (assigned or {}).items()}
         self.values: dict[object, int] = {}
         self.cache: dict[sympy.Expr, tuple[int, bool]] = {}
+        self.jets: dict[sympy.Expr, Jet] | None = {}  # see shared_jets
+        self.jets_unknowns: dict[sympy.Symbol, int] | None = None
         self.approximate = False
 
     def random(self, key: object) -> int:
@@ -325,18 +327,42 @@ def affine_values(point: FieldPoint, expr: sympy.Expr, unknowns: dict[sympy.Symb
 
 
 def affine_row(
-    point: FieldPoint, expr: sympy.Expr, unknowns: dict[sympy.Symbol, int]
+    point: FieldPoint,
+    expr: sympy.Expr,
+    unknowns: dict[sympy.Symbol, int],
+    memo: dict[sympy.Expr, Jet] | None = None,
 ) -> tuple[list[int], int]:
     """:func:`affine_values`, and a bound on the degree of ``expr`` in the unknowns: where it
     is at most 1 (no two unknowns multiplied, no power of one), the row *is* the
-    expression, and no further evaluation need show that it is linear."""
-    memo: dict[sympy.Expr, Jet] = {}
+    expression, and no further evaluation need show that it is linear. ``memo`` holds the
+    jets of subexpressions already evaluated at this point in these unknowns
+    (:func:`shared_jets`); by default, this expression's own."""
+    memo = {} if memo is None else memo
     base, at, degree = _jet(point, as_expr(expr), unknowns, memo)
     row = [0] * (len(unknowns) + 1)
     for j, v in at.items():
         row[j] = (v - base) % PRIME
     row[-1] = base
     return row, degree
+
+
+def shared_jets(point: FieldPoint, unknowns: dict[sympy.Symbol, int]) -> dict[sympy.Expr, Jet]:
+    """The jets of the subexpressions evaluated at ``point`` so far, for the rows of many
+    equations in the same unknowns: a subexpression they share (a chain's joint, in the
+    equations of every link below it) is evaluated once per point. A fresh memo where
+    the point has been used with other unknowns, or where a value rested on an
+    approximation (:func:`stop_sharing`): a shared jet would hide it from the next row.
+    """
+    other = point.jets_unknowns is not None and point.jets_unknowns is not unknowns
+    if point.jets is None or other:
+        return {}
+    point.jets_unknowns = unknowns
+    return point.jets
+
+
+def stop_sharing(point: FieldPoint) -> None:
+    """No more jets shared at ``point`` (a value there rests on an approximation)."""
+    point.jets = None
 
 
 _CONSTANT: dict[int, int] = {}

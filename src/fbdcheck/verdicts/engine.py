@@ -18,7 +18,15 @@ import sympy
 from flint import nmod_mat
 
 from ..expressions import as_expr
-from ..field import PRIME, FieldPoint, NotAffine, Resample, affine_row
+from ..field import (
+    PRIME,
+    FieldPoint,
+    NotAffine,
+    Resample,
+    affine_row,
+    shared_jets,
+    stop_sharing,
+)
 from .floating import FloatPoint, close, float_rank
 
 SLOTS = ("first", "second")
@@ -112,11 +120,14 @@ class ModularBackend(RankMembership):
         unknowns: no need to test it at a point)."""
         if row.by_expression and not row.known_undefined:  # (undefined: zero coefficients)
             try:
-                values, degree = affine_row(point, row.expr, index)
+                values, degree = affine_row(point, row.expr, index, shared_jets(point, index))
                 row.evaluated()
                 return values, degree <= 1
             except NotAffine:
                 pass
+            finally:
+                if point.approximate:  # (the row's own: RankTester._row clears it before)
+                    stop_sharing(point)
         return [point.value(c) for c in row.coefficients], False
 
     def rank(self, rows: list[list[int]], width: int) -> int:
