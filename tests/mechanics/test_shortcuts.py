@@ -9,7 +9,8 @@ import random
 import pytest
 import sympy
 
-from fbdcheck.mechanics.kinematics import partial, time_derivative
+from fbdcheck.mechanics.kinematics import Reduction, partial, time_derivative
+from fbdcheck.mechanics.misreadings import StillFrames
 from fbdcheck.mechanics.symbols import TIME_SYMBOL, coordinate_symbol
 from fbdcheck.mechanics.vectors import difference
 
@@ -78,3 +79,24 @@ def test_a_time_derivative_asks_only_about_the_symbols_of_its_term(seed):
 def test_a_time_derivative_of_an_acceleration_is_refused_naming_it():
     with pytest.raises(ValueError, match="containing theta2''"):
         time_derivative(L * coordinate_symbol("theta2", 2) * coordinate_symbol("x", 2), NAMES)
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_a_second_derivative_term_by_term_is_the_derivative_of_the_derivative(seed):
+    """Reduction.second_derivative (the acceleration straight from a position), with a
+    constraint and in a subclass that changes d/dt (the misreading of a turning frame as
+    still): the same expression as differentiating twice, each time as a whole."""
+    rng = random.Random(seed)
+    positions = [sympy.Add(*(a_term(rng) for _ in range(rng.randint(1, 5)))) for _ in range(3)]
+    positions = [p.xreplace({q: 0 for q in Q[1::2]}) for p in positions]  # no rates
+    positions[0] += TIME_SYMBOL * L * sympy.sin(Q[0])
+    for kind in (Reduction, StillFrames):
+        red = kind(NAMES)
+        if seed % 2:
+            red.add(coordinate_symbol("x"), L * sympy.cos(Q[0]))  # x fixed by theta1
+            red.add(coordinate_symbol("x", 1), red.derivative(L * sympy.cos(Q[0])))
+            red.add(coordinate_symbol("x", 2), red.derivative(red.substitutions[Q[5 - 1]]))
+        for p in positions:
+            assert red.second_derivative(p) == kind(NAMES, dict(red.substitutions)).derivative(
+                kind(NAMES, dict(red.substitutions)).derivative(p)
+            )

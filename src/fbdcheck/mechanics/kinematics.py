@@ -122,6 +122,7 @@ class Reduction:
     sources: list[Scalar] = field(default_factory=list)  # each index above: a student's
     # constraint, or the contact that gives it
     rates: dict[sympy.Expr, sympy.Expr] = field(default_factory=dict, repr=False)  # per term
+    seconds: dict[sympy.Expr, sympy.Expr] = field(default_factory=dict, repr=False)  # per term
 
     def reduce(self, expr: sympy.Expr) -> sympy.Expr:
         return as_expr(expr).xreplace(self.substitutions) if self.substitutions else expr
@@ -130,6 +131,23 @@ class Reduction:
         """d/dt on the constraint manifold, term by term: a term shared by several
         expressions (a joint of a chain in every link after it) is differentiated once."""
         return sympy.Add(*(self._rate(t) for t in sympy.Add.make_args(self.reduce(expr))))
+
+    def second_derivative(self, expr: sympy.Expr) -> sympy.Expr:
+        """d²/dt² on the constraint manifold, term by term (each term's second derivative
+        made once): ``derivative(derivative(expr))`` without summing the rates between
+        (a subclass that changes :meth:`derivative` changes this too).
+
+        >>> theta, L = coordinate_symbol("theta"), sympy.Symbol("L")
+        >>> Reduction(["theta"]).second_derivative(L * sympy.sin(theta))
+        -L*theta'**2*sin(theta) + L*theta''*cos(theta)
+        """
+        return sympy.Add(*(self._second(t) for t in sympy.Add.make_args(self.reduce(expr))))
+
+    def _second(self, term: sympy.Expr) -> sympy.Expr:
+        second = self.seconds.get(term)
+        if second is None:
+            second = self.seconds[term] = self.derivative(self._rate(term))
+        return second
 
     def _rate(self, term: sympy.Expr) -> sympy.Expr:
         rate = self.rates.get(term)
@@ -156,6 +174,7 @@ class Reduction:
     def add(self, symbol: sympy.Symbol, value: sympy.Expr) -> None:
         rule = {symbol: value}
         self.rates.clear()
+        self.seconds.clear()
         self.substitutions = {k: v.xreplace(rule) for k, v in self.substitutions.items()}
         self.substitutions[symbol] = value
 

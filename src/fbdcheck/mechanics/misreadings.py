@@ -218,6 +218,9 @@ class StillFrames(Reduction):
             total += sympy.diff(reduced, q0) * q1 + sympy.diff(reduced, q1) * q2
         return self.reduce(total)
 
+    def second_derivative(self, expr: sympy.Expr) -> sympy.Expr:
+        return self.derivative(self.derivative(expr))  # d/dt twice, as a whole (above)
+
 
 def prescribed_rates(model: Model) -> dict[str, sympy.Expr]:
     """Frame → the rate of its prescribed turning (∂/∂t of its angles), for the frames

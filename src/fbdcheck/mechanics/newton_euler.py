@@ -12,6 +12,7 @@ kinematics (so the student's EQ 8 shortcut is judged, not assumed).
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from enum import Enum
 
@@ -139,8 +140,8 @@ class ReferenceEquation:
     rhs: sympy.Expr = field(init=False)
 
     def __post_init__(self) -> None:
-        self.lhs = sum((t.expr for t in self.terms if t.role in APPLIED), sympy.Integer(0))
-        self.rhs = sum((t.expr for t in self.terms if t.role not in APPLIED), sympy.Integer(0))
+        self.lhs = sympy.Add(*(t.expr for t in self.terms if t.role in APPLIED))
+        self.rhs = sympy.Add(*(t.expr for t in self.terms if t.role not in APPLIED))
 
     @property
     def residual(self) -> sympy.Expr:
@@ -175,11 +176,19 @@ class ReferenceEquation:
 @dataclass
 class BodyKinematics:
     position: Vector
-    velocity: Vector
+    rate: Vector | Reduction  # the velocity, or the reduction that differentiates position
     acceleration: Vector
     omega: sympy.Expr | Vector  # planar: a scalar (ccw); 3D: a vector in N components
     alpha: sympy.Expr | Vector
     body_omega: Vector | None = None  # 3D: ω in the body frame's components
+
+    @functools.cached_property
+    def velocity(self) -> Vector:
+        """The centre's velocity, made when asked for (the Newton–Euler equations need only
+        the acceleration, found from the position directly)."""
+        if isinstance(self.rate, Reduction):
+            return tuple(self.rate.derivative(c) for c in self.position)
+        return self.rate
 
 
 def body_kinematics(model: Model, red: Reduction, body: str) -> BodyKinematics:
@@ -189,18 +198,18 @@ def body_kinematics(model: Model, red: Reduction, body: str) -> BodyKinematics:
     if model.impact is not None:  # over an impact: the jumps in velocity stand for the rates
         m = model.impact[body]
         return BodyKinematics(r, m.velocity_after, m.velocity_jump, m.omega_after, m.omega_jump)
-    v = tuple(red.derivative(c) for c in r)
-    a = tuple(red.derivative(c) for c in v)
+    a = tuple(red.second_derivative(c) for c in r)
     if model.dimension == 2:
         omega = red.derivative(b.angle) if b.angle is not None else sympy.Integer(0)
-        return BodyKinematics(r, v, a, omega, red.derivative(omega))
+        return BodyKinematics(r, red, a, omega, red.derivative(omega))
     if b.rotation is None or b.frame is None:  # a particle (a rigid body has both)
         zero = (sympy.Integer(0),) * 3
-        return BodyKinematics(r, v, a, zero, zero)
+        return BodyKinematics(r, red, a, zero, zero)
     rot = b.rotation.applyfunc(red.reduce)
     body_rate = [red.reduce(c) for c in frame_rate(model, red, b.frame)]
     omega = tuple(rot * sympy.Matrix(body_rate))
-    return BodyKinematics(r, v, a, omega, tuple(red.derivative(c) for c in omega), tuple(body_rate))
+    alpha = tuple(red.derivative(c) for c in omega)
+    return BodyKinematics(r, red, a, omega, alpha, tuple(body_rate))
 
 
 def frame_rate(model: Model, red: Reduction, name: str) -> sympy.Matrix:
