@@ -34,12 +34,11 @@ def difference(a: sympy.Expr, b: sympy.Expr) -> sympy.Expr:
     """
     if not (isinstance(a, sympy.Add) and isinstance(b, sympy.Add)):
         return a - b
-    coefficients: dict[sympy.Expr, sympy.Expr] = {}
-    for sign, terms in ((1, a.args), (-1, b.args)):
-        for term in terms:
-            c, rest = term.as_coeff_Mul()
-            coefficients[rest] = coefficients.get(rest, sympy.Integer(0)) + sign * c
-    return sympy.Add(*(c * rest for rest, c in coefficients.items() if c != 0))
+    shared = set(a.args).intersection(b.args)  # the same term in both (a joint above)
+    if not shared:
+        return a - b
+    left = sympy.Add(*(t for t in a.args if t not in shared))
+    return left - sympy.Add(*(t for t in b.args if t not in shared))
 
 
 def negated(a: Vector) -> Vector:
