@@ -1,6 +1,6 @@
 """fbdcheck's reference derivation plus check, against sympy.physics.mechanics.KanesMethod.
 
-    python benchmarks/derivation.py [--max-n 32] [--kane-max-n 16] [--json]
+    python benchmarks/derivation.py [--max-n 32] [--kane-max-n 16] [--repeat 3] [--json]
 
 For the n-link pendulum (benchmarks/pendulum.py), n = 1, 2, 4, 8, ... : fbdcheck loads
 the problem, derives the Newton–Euler reference and judges all 3n student equations;
@@ -13,7 +13,8 @@ Beside the wall time, the *essential work* of the same check, measured in the sa
 the reference rows and the student rows evaluated at the two sample points in F_p (the
 coefficient matrices) and two ranks at each — what any rank test must do. ``growth`` is the
 exponent k of t ∝ n^k from the row before; ``chars`` the size of the file, whose
-equations grow with n² (link i's acceleration has i terms).
+equations grow with n² (link i's acceleration has i terms). Each time is the least of
+``--repeat`` runs (the machine's noise only ever adds).
 """
 
 from __future__ import annotations
@@ -118,6 +119,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--max-n", type=int, default=32)
     parser.add_argument("--kane-max-n", type=int, default=16)
+    parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
     import sympy.physics.mechanics  # noqa: F401  loaded before the freeze, as fbdcheck is
@@ -128,9 +130,10 @@ def main() -> None:
         for n in sizes(args.max_n):
             path = Path(d) / f"pendulum-{n}.yaml"
             path.write_text(pendulum(n))
-            ours = time_fbdcheck(path)
-            essential = time_essential(path)
-            kane = time_kane(n) if n <= args.kane_max_n else None
+            runs = range(args.repeat)
+            ours = min(time_fbdcheck(path) for _ in runs)
+            essential = min(time_essential(path) for _ in runs)
+            kane = min(time_kane(n) for _ in runs) if n <= args.kane_max_n else None
             rows.append(
                 {
                     "n": n,
