@@ -363,6 +363,28 @@ def missing_gyroscopic(m: Mistake, eq: ReferenceEquation, where: str) -> str:
 
 
 @diagnosis(
+    "moment_of_inertia",
+    partial=HALF,
+    hint="check the moment of inertia of {body} about its centre of mass: the I_C·α term of "
+    "{where} uses another value than the diagram's",
+)
+def moment_of_inertia(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """The moment of inertia about the centre of mass recalled as another textbook value
+    (a disk's m·R²/2 as a hoop's m·R², a rod's m·L²/12 as m·L²/3).
+    `yo-yo`, `m*r^2*theta'' = T*r`:
+
+    > the moment of inertia of yoyo about its centre of mass is m*r^2/2 (its inertia: in the
+    > diagram), not m*r^2: the I_C·α term of ΣM_C on yoyo is m*r^2*theta''/2
+    """
+    assert m.inertia is not None  # (the diagram's, the one used)
+    diagram, used = (show(simple(i)) for i in m.inertia)
+    return (
+        f"the moment of inertia of {eq.body} about its centre of mass is {diagram} (its "
+        f"inertia: in the diagram), not {used}: the I_C·α term of {where} is {right(m)}"
+    )
+
+
+@diagnosis(
     "missing_inertia",
     hint="{body} has mass and accelerates: the inertia side of {where} is not 0",
 )

@@ -24,7 +24,7 @@ from typing import Any
 
 import sympy
 
-from ..expressions import coordinate_symbol
+from ..expressions import as_expr, coordinate_symbol
 from ..scene import ICR
 from . import misreadings
 from .kinematics import Reduction
@@ -52,6 +52,7 @@ class Mistake:
     written: sympy.Expr | None = None  # the mistaken term (None: left out)
     point: str = ""  # another point involved (lever arm, moment point)
     detail: str = ""  # which variant of the kind (for the message)
+    inertia: tuple[sympy.Expr, sympy.Expr] | None = None  # the diagram's I_C, the one used
     also: dict[int, sympy.Expr] = field(default_factory=dict)  # other rows edited alike
     together: tuple[Mistake, ...] = ()  # two slips: the single mistakes this one combines
 
@@ -203,6 +204,39 @@ def inertia_side(ed: Editing) -> Iterator[Mistake]:
             yield ed.edit(kind, t, None, subject=eq.body, correct=t.expr, point=eq.point or "")
 
 
+TEXTBOOK_INERTIAS = tuple(
+    sympy.Rational(c) for c in ("1", "1/2", "1/3", "1/4", "1/12", "2/5", "2/3", "3/2", "7/5")
+)
+"""The coefficients c of I = c·m·d² that students recall: a hoop or a rod about its end, a
+disk, a rod about its centre, a sphere solid or hollow, and those about a rim point."""
+
+
+def inertia_value(ed: Editing) -> Iterator[Mistake]:
+    """A planar rigid body's I_C written as another textbook value (a disk's m·R²/2 as
+    m·R², a rod's m·L²/12 as m·L²/3): the I_C·α term scaled, anything about a point
+    Q ≠ C (the m·r_QC × a_C term) kept as it is."""
+    body = ed.model.bodies[ed.eq.body]
+    if not ed.moment or ed.eq.origin is None or body.inertia is None:
+        return
+    coefficient, rest = as_expr(body.inertia).as_coeff_Mul()
+    if not coefficient.is_Rational or coefficient <= 0 or rest.is_Symbol or rest == 1:
+        return  # a number, or a symbol (I): nothing the student recalls wrongly
+    term = next((t for t in ed.eq.terms if t.role == "inertia" and t.expr != 0), None)
+    if term is None:
+        return
+    for recalled in TEXTBOOK_INERTIAS:
+        if recalled != coefficient:
+            yield ed.edit(
+                "moment_of_inertia",
+                term,
+                recalled / coefficient * term.expr,
+                subject=ed.eq.body,
+                correct=term.expr,
+                written=recalled / coefficient * term.expr,
+                inertia=(body.inertia, recalled * rest),
+            )
+
+
 def other_bodies(ed: Editing) -> Iterator[Mistake]:
     """A force on another body in this body's sum (see :func:`extra_forces`)."""
     yield from extra_forces(ed.model, ed.red, ed.eq, ed.axis, ed.edit)
@@ -298,6 +332,7 @@ GENERATORS: tuple[Callable[[Editing], Iterator[Mistake]], ...] = (
     applied_terms,
     moment_points,
     inertia_side,
+    inertia_value,
     other_bodies,
     whole_body,
     moving_support,
