@@ -100,6 +100,10 @@ def test_a_weight_kept_in_an_impulse_equation_is_diagnosed(tmp_path):
     kept = check_text(tmp_path, text.replace("- m*vy = 0", "- m*vy = -m*g"))
     assert kept.equations[1].verdict == "wrong"
     assert kept.equations[1].diagnosis[0].kind == "non_impulsive"
+    # the weight is taken out where it stands, not cancelled on the other side
+    left = check_text(tmp_path, text.replace("- m*vy = 0", "- m*vy + m*g = 0")).equations[1]
+    assert left.diagnosis[0].kind == "non_impulsive"
+    assert left.aim is not None and left.aim.expected == "m*vy = 0"
 
 
 def test_the_rods_blow_gives_the_textbook_velocities(tmp_path):

@@ -143,12 +143,30 @@ def side_for(fix: sympy.Expr, lhs: sympy.Expr, rhs: sympy.Expr, judge: Judge) ->
     symbols = tidy_sum(fix).free_symbols - set(judge.mech.model.given.values())
     moving = bool(symbols & accelerations or rates(fix))
 
-    def score(side: str) -> tuple[int, bool]:
+    def score(side: str) -> tuple[int, int, bool]:
         expr, other = (lhs, rhs) if side == "lhs" else (rhs, lhs)
         shared = len(symbols & (expr.free_symbols - other.free_symbols))
-        return shared, bool(expr.free_symbols & accelerations) == moving
+        added = fix if side == "lhs" else -fix
+        return cancelled(expr, added), shared, bool(expr.free_symbols & accelerations) == moving
 
     return max(("rhs", "lhs"), key=score)
+
+
+def cancelled(side: sympy.Expr, fix: sympy.Expr) -> int:
+    """How many terms adding the fix to a side takes away (two where it cancels a term the
+    side holds, one where it merges with one): a term written where none belongs (a weight
+    in an impulse equation) is taken out where it stands.
+
+    >>> P, m, g = sympy.symbols("P m g")
+    >>> cancelled(P - m*g, m*g), cancelled(P, m*g), cancelled(-P, 2*P)
+    (2, 0, 1)
+    """
+    return _terms(side) + _terms(fix) - _terms(side + fix)
+
+
+def _terms(expr: sympy.Expr) -> int:
+    expanded = sympy.expand(expr)
+    return 0 if expanded == 0 else len(sympy.Add.make_args(expanded))
 
 
 def tidy_sum(expr: sympy.Expr) -> sympy.Expr:
