@@ -99,6 +99,7 @@ def test_default_partial_credit_comes_from_the_registry_and_is_what_it_was():
         **dict.fromkeys(["friction_direction", "linearized", "wrong_equilibrium"], half),
         **dict.fromkeys(["moving_support", "rotating_frame"], quarter),
         "moment_of_inertia": half,  # a textbook I_C recalled for another body's
+        "restitution": half,  # the restitution relation's sign, or e left out or misplaced
     }
     assert Rubric().partial == {k.name: k.partial for k in REGISTRY.values() if k.partial}
 

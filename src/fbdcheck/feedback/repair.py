@@ -128,8 +128,8 @@ def placed(
     for fix in fixes:
         side = side_for(fix, lhs, rhs, judge)
         changes.append((side, fix if side == "lhs" else -fix))
-    new_lhs = tidy_sum(lhs + sum((c for side, c in changes if side == "lhs"), sympy.Integer(0)))
-    new_rhs = tidy_sum(rhs + sum((c for side, c in changes if side == "rhs"), sympy.Integer(0)))
+    new_lhs = fixed_side(lhs, [c for side, c in changes if side == "lhs"])
+    new_rhs = fixed_side(rhs, [c for side, c in changes if side == "rhs"])
     if sympy.count_ops(new_lhs - new_rhs) > 3 * sympy.count_ops(lhs - rhs) + MAX_EXTRA_OPS:
         return None  # no longer the student's equation: the reference reads better
     if judge.membership(new_lhs - new_rhs).status != "in_span":
@@ -167,6 +167,27 @@ def cancelled(side: sympy.Expr, fix: sympy.Expr) -> int:
 def _terms(expr: sympy.Expr) -> int:
     expanded = sympy.expand(expr)
     return 0 if expanded == 0 else len(sympy.Add.make_args(expanded))
+
+
+def fixed_side(side: sympy.Expr, changes: list[sympy.Expr]) -> sympy.Expr:
+    """A side with its fixes: as the student wrote it where each fix only merges with or
+    cancels terms written there (``m*x'' - c*x' + k*(x - l0)`` + ``2*c*x'`` keeps
+    ``k*(x - l0)``), else tidied (:func:`tidy_sum`).
+
+    >>> x, c, k = sympy.symbols("x c k")
+    >>> fixed_side(-c*x + k*(x - 1), [2*c*x]), fixed_side(k*(x - 1), [c*x])
+    (c*x + k*(x - 1), c*x + k*x - k)
+    """
+    if not changes:
+        return tidy_sum(side)
+    fixed = sympy.Add(side, *changes)
+    if (
+        side != 0
+        and fixed != 0
+        and len(sympy.Add.make_args(fixed)) <= len(sympy.Add.make_args(side))
+    ):
+        return fixed
+    return tidy_sum(fixed)
 
 
 def tidy_sum(expr: sympy.Expr) -> sympy.Expr:

@@ -97,7 +97,10 @@ def rates_in(expr: sympy.Expr) -> list[str]:
 
 
 def sum_name(eq: ReferenceEquation) -> str:
-    """``ΣF_x on disk``, ``ΣM_P on disk``, ``ΣM_O on top along its x axis``."""
+    """``ΣF_x on disk``, ``ΣM_P on disk``, ``ΣM_O on top along its x axis``, ``the
+    restitution at P`` (an impact's)."""
+    if eq.kind.value == "restitution":  # (the kind's value: no mechanics imported here)
+        return f"the restitution at {eq.point}"
     if eq.kind.is_force:
         return f"ΣF_{eq.kind.axis} on {eq.body}"
     along = f" along its {eq.kind.axis} axis" if eq.kind.axis is not None else ""
@@ -146,11 +149,18 @@ def describe(m: Mistake, eq: ReferenceEquation, where: str | None = None) -> Dia
     "positive direction of your other terms?",
 )
 def sign(m: Mistake, eq: ReferenceEquation, where: str) -> str:
-    """A force or couple with the wrong sign relative to the other terms.
-    `rolling-disk-icr`, `m*x'' = m*g*sin(beta) + F`:
+    """A force or couple with the wrong sign relative to the other terms; a damped spring's
+    elastic force k·(ℓ − ℓ0) and damping c·ℓ' each count as a term of their own (the
+    damping alone left out is `missing_force`). `rolling-disk-icr`,
+    `m*x'' = m*g*sin(beta) + F`:
 
     > friction has the wrong sign in ΣF_x on disk: flip the sign of its term (F) relative to
     > the other terms
+
+    `spring-mass-damper`, `m*x'' - c*x' + k*(x - l0) = 0`:
+
+    > the damping of spring mount has the wrong sign in ΣF_x on block: flip the sign of its
+    > term (c*x') relative to the other terms
     """
     return (
         f"{m.subject} has the wrong sign in {where}: flip the sign of its term "
@@ -359,6 +369,39 @@ def missing_gyroscopic(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     return (
         f"the gyroscopic term ω × (I_C·ω) is missing from {where}{term} "
         "(Euler's equations, ΣM_C = I_C·α + ω × (I_C·ω))"
+    )
+
+
+RESTITUTION = "(v_B⁺ − v_A⁺)·n = −e·(v_B⁻ − v_A⁻)·n"
+
+
+@diagnosis(
+    "restitution",
+    partial=HALF,
+    hint="check {where}: the normal relative velocity after the impact is −e times the one before",
+)
+def restitution(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """The restitution relation with the velocities before the impact of the wrong sign,
+    without e, or with e on the velocities after it. `two-disks-colliding`,
+    `u2 - u1 = e*(v2 - v1)`:
+
+    > the velocities before the impact have the wrong sign in the restitution at P: the normal
+    > relative velocity after it is −e times the one before, (v_B⁺ − v_A⁺)·n = −e·(v_B⁻ −
+    > v_A⁻)·n
+    """
+    if m.detail == "e omitted":
+        return (
+            f"the coefficient of restitution e is missing from {where}: {RESTITUTION} "
+            "(without e the impact would be perfectly elastic)"
+        )
+    if m.detail == "e inverted":
+        return (
+            f"e multiplies the velocities after the impact in {where}; it multiplies those "
+            f"before: {RESTITUTION}"
+        )
+    return (
+        f"the velocities before the impact have the wrong sign in {where}: the normal "
+        f"relative velocity after it is −e times the one before, {RESTITUTION}"
     )
 
 

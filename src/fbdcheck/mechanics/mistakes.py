@@ -19,7 +19,7 @@ mechanics.misreadings and edit every equation the misreading touches at once.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import sympy
@@ -32,6 +32,7 @@ from .model import Model
 from .newton_euler import (
     APPLIED,
     BodyKinematics,
+    EquationKind,
     ReferenceEquation,
     Term,
     body_kinematics,
@@ -154,6 +155,8 @@ def applied_terms(ed: Editing) -> Iterator[Mistake]:
         yield ed.edit(missing, t, None, subject=t.name, correct=t.expr)
         if t.force is None:
             continue
+        if t.force.kind == "spring":
+            yield from damper_parts(ed, t)
         for g in ed.gravity & t.expr.free_symbols:
             yield ed.misread("mass_for_weight", t, t.expr.xreplace({g: 1}))
         swapped = swap_sin_cos(t.expr)
@@ -166,6 +169,26 @@ def applied_terms(ed: Editing) -> Iterator[Mistake]:
                 yield ed.misread("mass_for_weight", t, -size, detail="magnitude")
         if moment and eq.origin is not None:
             yield from lever_arms(ed.model, ed.red, eq, t, ed.misread)
+
+
+MAX_SPRING_TERMS = 40  # a damped spring's term expanded: beyond this, not split in two
+
+
+def damper_parts(ed: Editing, t: Term) -> Iterator[Mistake]:
+    """A damped spring's term has two parts, the elastic k·(ℓ − ℓ0) and the damping c·ℓ'
+    (the terms in a rate): each with the wrong sign by itself, and the damping left out."""
+    terms = sympy.Add.make_args(sympy.expand(t.expr))
+    if len(terms) > MAX_SPRING_TERMS:
+        return
+    damping = sympy.Add(*(a for a in terms if a.free_symbols & ed.rates))
+    elastic = sympy.Add(*(a for a in terms if not a.free_symbols & ed.rates))
+    if damping == 0 or elastic == 0:
+        return
+    for part, rest, what in ((damping, elastic, "damping"), (elastic, damping, "elastic force")):
+        subject = f"the {what} of {t.name}"
+        yield ed.edit("sign", t, rest - part, subject=subject, correct=part, written=-part)
+    subject = f"the damping of {t.name}"
+    yield ed.edit("missing_force", t, elastic, subject=subject, correct=damping)
 
 
 def moment_points(ed: Editing) -> Iterator[Mistake]:
@@ -315,6 +338,31 @@ def non_impulsive(ed: Editing) -> Iterator[Mistake]:
             yield ed.edit("non_impulsive", None, kept, subject=name, written=kept)
 
 
+RESTITUTION_SLIPS = ("sign", "e omitted", "e inverted")  # the variants of `restitution`
+
+
+def restitution_slips(ed: Editing) -> Iterator[Mistake]:
+    """The restitution relation (v⁺·n = −e·v⁻·n, relative normal velocities at the contact)
+    with the velocities before the impact of the wrong sign, without e (a perfectly
+    elastic impact), or with e on the velocities after it."""
+    eq, model = ed.eq, ed.model
+    if eq.kind is not EquationKind.RESTITUTION or model.impact is None or not eq.terms:
+        return
+    found = [r for r in model.restitution if r.at == eq.point and r.second == eq.body]
+    if len(found) != 1 or found[0].e == 0:
+        return
+    from .impulse import restitution_residual  # an impact's parts: loaded only for one
+
+    r, term = found[0], eq.terms[0]
+    centres = {name: model.points[b.center] for name, b in model.bodies.items()}
+    at = model.points[r.at]
+    after = restitution_residual(replace(r, e=sympy.Integer(0)), model.impact, centres, at)
+    approach = term.expr - after  # e·(the normal relative velocity before)
+    edits = (after - approach, after + approach / r.e, after + approach / r.e**2)
+    for detail, new in zip(RESTITUTION_SLIPS, edits, strict=True):
+        yield ed.edit("restitution", term, new, subject=r.name, detail=detail)
+
+
 def wrong_equilibrium(ed: Editing) -> Iterator[Mistake]:
     """A ``linearize:`` problem's equations linearized about the other equilibrium."""
     yield from misreading(ed, "wrong_equilibrium")
@@ -327,6 +375,7 @@ def small_angles(ed: Editing) -> Iterator[Mistake]:
 
 GENERATORS: tuple[Callable[[Editing], Iterator[Mistake]], ...] = (
     non_impulsive,
+    restitution_slips,
     wrong_equilibrium,
     friction_sense,
     applied_terms,

@@ -1,0 +1,76 @@
+"""A damped spring's force has two parts, k·(ℓ − ℓ0) and c·ℓ': a slip in one of them (its
+sign, the damping left out) is named for that part, and the repaired equation keeps the
+student's grouping where the fix only merges with a term they wrote."""
+
+from __future__ import annotations
+
+import pytest
+
+from fbdcheck.load import read_problem_file
+from fbdcheck.mechanics import build_model, derive
+from fbdcheck.mechanics.mistakes import candidate_mistakes
+from fbdcheck.scene import build_scene
+from tests.support import PROBLEMS, problem_text
+
+RIGHT = "  - m*x'' + c*x' + k*(x - l0) = 0"
+
+
+@pytest.mark.parametrize(
+    ("written", "kind", "said", "expected"),
+    [
+        (
+            "  - m*x'' - c*x' + k*(x - l0) = 0",
+            "sign",
+            "the damping of spring mount has the wrong sign",
+            "c*x' + k*(-l0 + x) + m*x'' = 0",
+        ),
+        (
+            "  - m*x'' + c*x' - k*(x - l0) = 0",
+            "sign",
+            "the elastic force of spring mount has the wrong sign",
+            None,
+        ),
+        (
+            "  - m*x'' + k*(x - l0) = 0",
+            "missing_force",
+            "the damping of spring mount is missing",
+            None,
+        ),
+    ],
+)
+def test_a_slip_in_one_part_of_a_damped_spring_is_named_for_it(
+    check_yaml, written, kind, said, expected
+):
+    text = problem_text("spring-mass-damper")
+    assert RIGHT in text
+    result = check_yaml(text.replace(RIGHT, written))
+    eq = result.equations[0]
+    assert eq.verdict == "wrong"
+    assert eq.diagnosis[0].kind == kind
+    assert said in eq.diagnosis[0].message
+    if expected is not None:
+        assert eq.aim is not None and eq.aim.expected == expected
+
+
+def test_the_whole_spring_force_reversed_is_still_one_sign_slip(check_yaml):
+    text = problem_text("spring-mass-damper")
+    result = check_yaml(text.replace(RIGHT, "  - m*x'' - c*x' - k*(x - l0) = 0"))
+    first = result.equations[0].diagnosis[0]
+    assert first.kind == "sign" and first.message.startswith("spring mount has the wrong sign")
+
+
+def subjects(name: str) -> set[str]:
+    mech = derive(build_model(build_scene(read_problem_file(PROBLEMS / f"{name}.yaml"))))
+    return {
+        m.subject
+        for row in range(len(mech.reference))
+        for m in candidate_mistakes(mech.model, mech.reduction, mech.reference, row)
+    }
+
+
+def test_an_undamped_spring_has_no_parts_to_slip_in():
+    assert "the damping of spring mount" in subjects("spring-mass-damper")
+    assert not any(
+        s.startswith(("the damping of", "the elastic force of"))
+        for s in subjects("two-dof-oscillator")
+    )

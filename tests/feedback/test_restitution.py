@@ -1,0 +1,58 @@
+"""The restitution relation's slips (``restitution``): the velocities before the impact with
+the wrong sign, e left out, e on the velocities after it — each named for the restitution
+at the contact; and nothing of the kind where an impact states no restitution."""
+
+from __future__ import annotations
+
+import pytest
+
+from fbdcheck.load import read_problem_file
+from fbdcheck.mechanics import build_model, derive
+from fbdcheck.mechanics.mistakes import candidate_mistakes
+from fbdcheck.scene import build_scene
+from tests.support import PROBLEMS, problem_text
+
+RIGHT = "  - u2 - u1 = e*(v1 - v2)"
+
+
+@pytest.mark.parametrize(
+    ("written", "said"),
+    [
+        ("  - u2 - u1 = e*(v2 - v1)", "the velocities before the impact have the wrong sign"),
+        ("  - u1 - u2 = e*(v1 - v2)", "the velocities before the impact have the wrong sign"),
+        ("  - u2 - u1 = v1 - v2", "the coefficient of restitution e is missing"),
+        ("  - e*(u2 - u1) = v1 - v2", "e multiplies the velocities after the impact"),
+    ],
+)
+def test_a_slip_in_the_restitution_relation_is_named(check_yaml, written, said):
+    text = problem_text("two-disks-colliding")
+    assert RIGHT in text
+    eq = check_yaml(text.replace(RIGHT, written)).equations[1]
+    assert eq.verdict == "wrong"
+    assert eq.diagnosis[0].kind == "restitution"
+    assert said in eq.diagnosis[0].message
+    assert "the restitution at P" in eq.diagnosis[0].message
+
+
+def test_the_right_relation_and_a_momentum_slip_are_not_restitution_slips(check_yaml):
+    text = problem_text("two-disks-colliding")
+    assert check_yaml(text).status == "pass"
+    momentum = "  - m1*u1 + m2*u2 = m1*v1 + m2*v2"
+    eq = check_yaml(text.replace(momentum, "  - m1*u1 - m2*u2 = m1*v1 + m2*v2")).equations[0]
+    assert eq.verdict == "wrong"
+    assert all(d.kind != "restitution" for d in eq.diagnosis)
+
+
+def kinds(name: str) -> set[str]:
+    mech = derive(build_model(build_scene(read_problem_file(PROBLEMS / f"{name}.yaml"))))
+    return {
+        m.kind
+        for row in range(len(mech.reference))
+        for m in candidate_mistakes(mech.model, mech.reduction, mech.reference, row)
+    }
+
+
+def test_only_an_impact_with_a_restitution_has_these_slips():
+    assert "restitution" in kinds("two-disks-colliding")
+    for name in ("ball-hits-step", "ballistic-pendulum", "yo-yo"):  # no restitution: stated
+        assert "restitution" not in kinds(name), name
