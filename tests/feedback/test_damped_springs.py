@@ -6,11 +6,7 @@ from __future__ import annotations
 
 import pytest
 
-from fbdcheck.load import read_problem_file
-from fbdcheck.mechanics import build_model, derive
-from fbdcheck.mechanics.mistakes import candidate_mistakes
-from fbdcheck.scene import build_scene
-from tests.support import PROBLEMS, problem_text
+from tests.support import PROBLEMS, candidates, problem_text
 
 RIGHT = "  - m*x'' + c*x' + k*(x - l0) = 0"
 
@@ -60,12 +56,7 @@ def test_the_whole_spring_force_reversed_is_still_one_sign_slip(check_yaml):
 
 
 def subjects(name: str) -> set[str]:
-    mech = derive(build_model(build_scene(read_problem_file(PROBLEMS / f"{name}.yaml"))))
-    return {
-        m.subject
-        for row in range(len(mech.reference))
-        for m in candidate_mistakes(mech.model, mech.reduction, mech.reference, row)
-    }
+    return {m.subject for m in candidates(PROBLEMS / f"{name}.yaml")}
 
 
 def test_an_undamped_spring_has_no_parts_to_slip_in():

@@ -7,11 +7,7 @@ from __future__ import annotations
 
 import pytest
 
-from fbdcheck.load import read_problem_file
-from fbdcheck.mechanics import build_model, derive
-from fbdcheck.mechanics.mistakes import candidate_mistakes
-from fbdcheck.scene import build_scene
-from tests.support import PROBLEMS, problem_text
+from tests.support import PROBLEMS, candidates, problem_text
 
 YOYO = "  - 1/2*m*r^2*theta'' = T*r"
 ROD = "  - -m*g*L/2*sin(theta) = m*L^2/3*theta''"
@@ -66,12 +62,7 @@ def test_a_correct_moment_equation_gets_no_diagnosis(check_yaml):
 def kinds_of(text: str, tmp_path) -> set[str]:
     path = tmp_path / "p.yaml"
     path.write_text(text)
-    mech = derive(build_model(build_scene(read_problem_file(path))))
-    return {
-        m.kind
-        for row in range(len(mech.reference))
-        for m in candidate_mistakes(mech.model, mech.reduction, mech.reference, row)
-    }
+    return {m.kind for m in candidates(path)}
 
 
 def test_only_an_inertia_written_as_a_formula_has_values_to_misremember(tmp_path):

@@ -14,12 +14,10 @@ import sympy
 from fbdcheck.check import check_file
 from fbdcheck.feedback.wording import REGISTRY
 from fbdcheck.load import read_problem_file
-from fbdcheck.mechanics import build_model, derive
 from fbdcheck.mechanics.misreadings import FINDERS, first_order
-from fbdcheck.mechanics.mistakes import candidate_mistakes
 from fbdcheck.mechanics.symbols import coordinate_symbol
 from fbdcheck.scene import build_scene
-from tests.support import PROBLEMS
+from tests.support import PROBLEMS, candidates
 from tests.support.benchmarks import diagnoses
 
 OWN = Path(__file__).parent / "problems"
@@ -51,15 +49,6 @@ def diagnosed(check_yaml, path: Path, old: str, new: str) -> list[str]:
 def message_of(check_yaml, path: Path, old: str, new: str, kind: str) -> str:
     wrong = wrong_ones(check_yaml, text_of(path).replace(old, new, 1))
     return next(d.message for d in wrong[0].diagnosis if d.kind == kind)
-
-
-def candidates(path: Path) -> list:
-    mech = derive(build_model(build_scene(read_problem_file(path))))
-    return [
-        m
-        for row in range(len(mech.reference))
-        for m in candidate_mistakes(mech.model, mech.reduction, mech.reference, row)
-    ]
 
 
 # Each kind on its example ------------------------------------------------------------------

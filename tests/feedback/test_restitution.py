@@ -6,11 +6,7 @@ from __future__ import annotations
 
 import pytest
 
-from fbdcheck.load import read_problem_file
-from fbdcheck.mechanics import build_model, derive
-from fbdcheck.mechanics.mistakes import candidate_mistakes
-from fbdcheck.scene import build_scene
-from tests.support import PROBLEMS, problem_text
+from tests.support import PROBLEMS, candidates, problem_text
 
 RIGHT = "  - u2 - u1 = e*(v1 - v2)"
 
@@ -44,12 +40,7 @@ def test_the_right_relation_and_a_momentum_slip_are_not_restitution_slips(check_
 
 
 def kinds(name: str) -> set[str]:
-    mech = derive(build_model(build_scene(read_problem_file(PROBLEMS / f"{name}.yaml"))))
-    return {
-        m.kind
-        for row in range(len(mech.reference))
-        for m in candidate_mistakes(mech.model, mech.reduction, mech.reference, row)
-    }
+    return {m.kind for m in candidates(PROBLEMS / f"{name}.yaml")}
 
 
 def test_only_an_impact_with_a_restitution_has_these_slips():

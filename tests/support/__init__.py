@@ -57,3 +57,18 @@ def thorough() -> bool:
 def sampled(items: list, every: int) -> list:
     """All of ``items`` in the full run; every ``every``-th (from the first) otherwise."""
     return list(items) if thorough() else list(items)[::every]
+
+
+def candidates(path: Path) -> list:
+    """Every candidate mistake (mechanics.mistakes) of every reference equation of a file."""
+    from fbdcheck.load import read_problem_file
+    from fbdcheck.mechanics import build_model, derive
+    from fbdcheck.mechanics.mistakes import candidate_mistakes
+    from fbdcheck.scene import build_scene
+
+    mech = derive(build_model(build_scene(read_problem_file(path))))
+    return [
+        m
+        for row in range(len(mech.reference))
+        for m in candidate_mistakes(mech.model, mech.reduction, mech.reference, row)
+    ]
