@@ -14,7 +14,8 @@ the reference rows and the student rows evaluated at the two sample points in F_
 coefficient matrices) and two ranks at each — what any rank test must do. ``growth`` is the
 exponent k of t ∝ n^k from the row before; ``chars`` the size of the file, whose
 equations grow with n² (link i's acceleration has i terms). Each time is the least of
-``--repeat`` runs (the machine's noise only ever adds).
+``--repeat`` runs (the machine's noise only ever adds; fbdcheck's own few per-process
+caches, its symbols and chain rules, are warm after the first run, as in a grader).
 """
 
 from __future__ import annotations

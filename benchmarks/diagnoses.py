@@ -34,7 +34,7 @@ import sympy
 
 from fbdcheck.expressions import parse_equation
 from fbdcheck.feedback import explain, show
-from fbdcheck.feedback.explanations import dimension_of
+from fbdcheck.feedback.explanations import dimension_of, edits_what_was_written
 from fbdcheck.load import Scalar, read_problem_file
 from fbdcheck.mechanics import build_model, derive
 from fbdcheck.mechanics.mistakes import candidate_mistakes
@@ -64,13 +64,13 @@ def parsed(judge: Judge, text: str) -> Parsed:
 
 
 def single_slips(judge: Judge):
-    """(kinds, residual) for every candidate mistake of every reference equation."""
+    """(kinds, residual, mistake) for every candidate mistake of every reference equation."""
     mech = judge.mech
     for row in range(len(mech.reference)):
         for mistake in candidate_mistakes(
             mech.model, mech.reduction, mech.reference, row, judge.is_identity
         ):
-            yield (mistake.kind,), mistake.residual
+            yield (mistake.kind,), mistake.residual, mistake
 
 
 def two_slips(judge: Judge, per_problem: int):
@@ -88,7 +88,7 @@ def two_slips(judge: Judge, per_problem: int):
         ]
         pairs.append(
             [
-                ((a.kind, b.kind), a.residual + b.residual - eq.residual)
+                ((a.kind, b.kind), a.residual + b.residual - eq.residual, None)
                 for a, b in itertools.combinations(single, 2)
                 if a.subject != b.subject
             ]
@@ -107,7 +107,7 @@ def cases(path: Path, pairs: int = 0):
     judge = judge_for(path)
     seen: set[str] = set()
     made = itertools.chain(single_slips(judge), two_slips(judge, pairs) if pairs else ())
-    for kinds_made, residual in made:
+    for kinds_made, residual, mistake in made:
         text = student_text(residual)
         if text in seen:
             continue
@@ -116,6 +116,9 @@ def cases(path: Path, pairs: int = 0):
         verdict = judge.equation(1, parsed(judge, text))
         if verdict.verdict != "wrong":  # the edit changed nothing (e.g. a zero term)
             continue
+        if mistake is not None and not edits_what_was_written(mistake, verdict, judge):
+            continue  # written out, it no longer shows the slip: the −2 of student_text
+            # gives back the diagram's I_C where the slip halved it (the other side doubled)
         feedback = explain(verdict, judge)
         kinds = [d.kind for d in feedback.diagnosis]
         elapsed = time.perf_counter() - started

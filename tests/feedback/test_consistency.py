@@ -30,7 +30,7 @@ def test_no_advice_contradicts_the_equation_it_is_about(name):
     unknowns = {str(u) for u in judge.mech.model.unknowns}
     made = [*diagnoses.single_slips(judge), *diagnoses.two_slips(judge, 12)]
     checked = 0
-    for _, residual in made:
+    for _, residual, _ in made:
         text = diagnoses.student_text(residual)
         verdict = judge.equation(1, diagnoses.parsed(judge, text))
         if verdict.verdict != "wrong":

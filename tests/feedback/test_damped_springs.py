@@ -65,3 +65,21 @@ def test_an_undamped_spring_has_no_parts_to_slip_in():
         s.startswith(("the damping of", "the elastic force of"))
         for s in subjects("two-dof-oscillator")
     )
+
+
+def test_a_spring_driven_in_time_is_not_split_by_its_rates(tmp_path):
+    """Found by a review: with the anchor driven at v0, ℓ' = x' - v0 has a part without a
+    rate, which the split by rates called elastic."""
+    text = problem_text("spring-mass-damper")
+    text = text.replace("given: {m: kg,", "given: {v0: m/s, m: kg,").replace(
+        "  O: [0, 0]", "  O: [v0*t, 0]"
+    )
+    text = text.replace(
+        "natural_length: l0, damping: c, length: x}",
+        "natural_length: l0, damping: c, length: x - v0*t}",
+    )
+    path = tmp_path / "driven.yaml"
+    path.write_text(text.replace("linearize: {about: {x: l0}}\n", ""))
+    found = {m.subject for m in candidates(path)}
+    assert "spring mount" in found
+    assert not any(s.startswith(("the damping of", "the elastic force of")) for s in found)

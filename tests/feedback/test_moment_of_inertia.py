@@ -53,6 +53,38 @@ def test_other_slips_keep_their_own_kind(check_yaml, name, old, new, kind):
     assert all(d.kind != "moment_of_inertia" for d in eq.diagnosis)
 
 
+@pytest.mark.parametrize(
+    ("name", "old", "new"),
+    [  # the diagram's inertia as written, the applied side halved (found by a review)
+        ("yo-yo", YOYO, "  - 1/2*m*r^2*theta'' = T*r/2"),
+        (
+            "rolling-disk-icr",
+            "  - 3/2*m*R^2*theta'' = m*g*R*sin(beta)",
+            "  - 3/2*m*R^2*theta'' = m*g*R*sin(beta)/2",
+        ),
+        (
+            "atwood-massive-pulley",
+            "  - r*T1 - r*T2 = M*r^2/2*theta''",
+            "  - r*T1/2 - r*T2/2 = M*r^2/2*theta''",
+        ),
+    ],
+)
+def test_an_inertia_written_as_the_diagram_has_it_is_not_called_wrong(check_yaml, name, old, new):
+    eq = wrong(check_yaml, name, old, new)
+    assert all(d.kind != "moment_of_inertia" for d in eq.diagnosis), eq.diagnosis
+
+
+def test_over_an_impact_the_term_is_the_jump_in_omega(check_yaml):
+    eq = wrong(
+        check_yaml,
+        "rod-struck-at-end",
+        "  - m*L^2/12*w = -J*L/2",
+        "  - m*L^2/4*w = -J*L/2",  # (m*L^2/3 would be the end's: a parallel-axis slip)
+    )
+    assert eq.diagnosis[0].kind == "moment_of_inertia"
+    assert "the I_C·Δω term" in eq.diagnosis[0].message
+
+
 def test_a_correct_moment_equation_gets_no_diagnosis(check_yaml):
     result = check_yaml(problem_text("yo-yo"))
     assert result.status == "pass"

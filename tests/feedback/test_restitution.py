@@ -47,3 +47,11 @@ def test_only_an_impact_with_a_restitution_has_these_slips():
     assert "restitution" in kinds("two-disks-colliding")
     for name in ("ball-hits-step", "ballistic-pendulum", "yo-yo"):  # no restitution: stated
         assert "restitution" not in kinds(name), name
+
+
+def test_with_e_one_only_the_sign_can_slip(tmp_path):
+    text = problem_text("two-disks-colliding").replace("e: e}", "e: 1}")
+    assert "e: 1}" in text
+    path = tmp_path / "elastic.yaml"
+    path.write_text(text)
+    assert {m.detail for m in candidates(path) if m.kind == "restitution"} == {"sign"}

@@ -18,6 +18,7 @@ import sympy
 from ..deadline import OutOfTime, limit
 from ..expressions import as_expr
 from ..mechanics.dimensions import Dimension, DimensionMismatch
+from ..mechanics.newton_euler import APPLIED
 from ..verdicts import EquationVerdict, Judge
 from .kinds import REGISTRY, Aim, Diagnosis, finding
 from .wording import describe, show, sum_name
@@ -191,6 +192,8 @@ def edits_what_was_written(mistake: Mistake, verdict: EquationVerdict, judge: Ju
         return all(edits_what_was_written(m, verdict, judge) for m in mistake.together)
     if verdict.parsed.lhs is None or verdict.parsed.rhs is None:
         return True
+    if mistake.kind == "moment_of_inertia":
+        return not inertia_as_written(mistake, verdict, judge)
     unknowns = set(judge.mech.model.unknowns) - motion_unknowns(judge)
     named = (verdict.parsed.lhs - verdict.parsed.rhs).free_symbols
     if mistake.written is None:
@@ -198,6 +201,22 @@ def edits_what_was_written(mistake: Mistake, verdict: EquationVerdict, judge: Ju
         return not left_out or not left_out <= named
     forces = mistake.written.free_symbols & unknowns
     return not forces or bool(forces & named)
+
+
+def inertia_as_written(mistake: Mistake, verdict: EquationVerdict, judge: Judge) -> bool:
+    """Whether the student's inertia side is the diagram's (each acceleration's coefficient,
+    in the free coordinates, that of I_C·α + m·r_QC × a_C, or its negative): then a scale
+    between the sides is a slip of the applied side (``1/2*m*r^2*theta'' = T*r/2``), not a
+    moment of inertia recalled wrongly."""
+    eq = judge.mech.reference[mistake.row]
+    side = sympy.expand(sympy.Add(*(t.expr for t in eq.terms if t.role not in APPLIED)))
+    accelerations = side.free_symbols & set(judge.accelerations)
+    assert verdict.parsed.lhs is not None and verdict.parsed.rhs is not None
+    written = sympy.expand(judge.prepare(verdict.parsed.lhs - verdict.parsed.rhs)[0])
+    return bool(accelerations) and any(
+        all(sympy.expand(written.coeff(a) - sign * side.coeff(a)) == 0 for a in accelerations)
+        for sign in (1, -1)
+    )
 
 
 def not_impending(verdict: EquationVerdict, judge: Judge, row: int) -> Feedback | None:

@@ -421,9 +421,10 @@ def moment_of_inertia(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """
     assert m.inertia is not None  # (the diagram's, the one used)
     diagram, used = (show(simple(i)) for i in m.inertia)
+    term = "I_C·Δω" if eq.impulsive else "I_C·α"  # over an impact: the jump in ω
     return (
         f"the moment of inertia of {eq.body} about its centre of mass is {diagram} (its "
-        f"inertia: in the diagram), not {used}: the I_C·α term of {where} is {right(m)}"
+        f"inertia: in the diagram), not {used}: the {term} term of {where} is {right(m)}"
     )
 
 

@@ -134,8 +134,9 @@ class Reduction:
 
     def second_derivative(self, expr: sympy.Expr) -> sympy.Expr:
         """d²/dt² on the constraint manifold, term by term (each term's second derivative
-        made once): ``derivative(derivative(expr))`` without summing the rates between
-        (a subclass that changes :meth:`derivative` changes this too).
+        made once): ``derivative(derivative(expr))`` without summing the rates between.
+        It differentiates by the chain rule of :meth:`_rate`: a subclass that changes
+        :meth:`derivative` must change this too (misreadings.StillFrames does).
 
         >>> theta, L = coordinate_symbol("theta"), sympy.Symbol("L")
         >>> Reduction(["theta"]).second_derivative(L * sympy.sin(theta))

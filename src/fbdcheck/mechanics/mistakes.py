@@ -38,6 +38,7 @@ from .newton_euler import (
     body_kinematics,
     instantaneous_center,
 )
+from .symbols import TIME_SYMBOL
 from .vectors import cross, sub
 
 MAX_OTHER_POINTS = 8  # lever arms and moment points tried per equation
@@ -176,7 +177,11 @@ MAX_SPRING_TERMS = 40  # a damped spring's term expanded: beyond this, not split
 
 def damper_parts(ed: Editing, t: Term) -> Iterator[Mistake]:
     """A damped spring's term has two parts, the elastic k·(ℓ − ℓ0) and the damping c·ℓ'
-    (the terms in a rate): each with the wrong sign by itself, and the damping left out."""
+    (the terms in a rate): each with the wrong sign by itself, and the damping left out.
+    Not where the spring moves in time by itself (an anchor driven at v0: ℓ' = x' − v0 has
+    a part without a rate)."""
+    if TIME_SYMBOL in t.expr.free_symbols:
+        return
     terms = sympy.Add.make_args(sympy.expand(t.expr))
     if len(terms) > MAX_SPRING_TERMS:
         return
@@ -360,7 +365,8 @@ def restitution_slips(ed: Editing) -> Iterator[Mistake]:
     approach = term.expr - after  # e·(the normal relative velocity before)
     edits = (after - approach, after + approach / r.e, after + approach / r.e**2)
     for detail, new in zip(RESTITUTION_SLIPS, edits, strict=True):
-        yield ed.edit("restitution", term, new, subject=r.name, detail=detail)
+        if detail == "sign" or r.e != 1:  # with e = 1, leaving e out or moving it is no slip
+            yield ed.edit("restitution", term, new, subject=r.name, detail=detail)
 
 
 def wrong_equilibrium(ed: Editing) -> Iterator[Mistake]:
