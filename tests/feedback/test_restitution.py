@@ -55,3 +55,11 @@ def test_with_e_one_only_the_sign_can_slip(tmp_path):
     path = tmp_path / "elastic.yaml"
     path.write_text(text)
     assert {m.detail for m in candidates(path) if m.kind == "restitution"} == {"sign"}
+
+
+def test_the_restitution_relation_reads_after_on_the_left(check_yaml):
+    """It was shown as `0 = -e*(v1 - v2) - u1 + u2` (every term on the inertia side)."""
+    text = problem_text("two-disks-colliding").replace(RIGHT, "  - u2 - u1 = e*(v1 + v2)")
+    eq = check_yaml(text).equations[1]
+    assert eq.verdict == "wrong"
+    assert "which reads -u1 + u2 = e*(v1 - v2)" in eq.message

@@ -407,7 +407,13 @@ def reference_text(judge: Judge, row: int) -> str:
     key = ("reference text", row)
     if key not in judge.memo:  # tidying takes trigsimp: once per reference equation
         ref = judge.mech.reference[row]
-        judge.memo[key] = equation_text(ref.lhs, ref.rhs, judge.unknowns)
+        lhs, rhs = ref.lhs, ref.rhs
+        if ref.kind.value == "restitution":  # 0 = after + e·before: after = −e·before
+            terms = sympy.Add.make_args(sympy.expand(ref.rhs - ref.lhs))
+            after = motion_unknowns(judge)
+            lhs = sympy.Add(*(t for t in terms if t.free_symbols & after))
+            rhs = -sympy.Add(*(t for t in terms if not t.free_symbols & after))
+        judge.memo[key] = equation_text(lhs, rhs, judge.unknowns)
     return judge.memo[key]
 
 
