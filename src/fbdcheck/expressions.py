@@ -251,8 +251,8 @@ def parse_number(text: str, offset: int = 0) -> sympy.Rational:
 
 class _Parser:
     def __init__(self, text: str, namespace: Namespace):
-        self.tokens = tokenize(text)
         self.text = friendly(text)  # what the tokens' offsets count in
+        self.tokens = tokenize(self.text)
         self.ends = term_ends(self.tokens)
         self.i = 0
         self.tok = self.tokens[0]  # the current token: tokens[i]

@@ -211,8 +211,9 @@ def inertia_as_written(mistake: Mistake, verdict: EquationVerdict, judge: Judge)
     eq = judge.mech.reference[mistake.row]
     side = sympy.expand(sympy.Add(*(t.expr for t in eq.terms if t.role not in APPLIED)))
     accelerations = side.free_symbols & set(judge.accelerations)
-    assert verdict.parsed.lhs is not None and verdict.parsed.rhs is not None
-    written = sympy.expand(judge.prepare(verdict.parsed.lhs - verdict.parsed.rhs)[0])
+    if verdict.row is None:
+        return False
+    written = sympy.expand(verdict.row.expr)  # the equation as judged (prepared)
     return bool(accelerations) and any(
         all(sympy.expand(written.coeff(a) - sign * side.coeff(a)) == 0 for a in accelerations)
         for sign in (1, -1)
@@ -409,10 +410,8 @@ def reference_text(judge: Judge, row: int) -> str:
         ref = judge.mech.reference[row]
         lhs, rhs = ref.lhs, ref.rhs
         if ref.kind.value == "restitution":  # 0 = after + e·before: after = −e·before
-            terms = sympy.Add.make_args(sympy.expand(ref.rhs - ref.lhs))
-            after = motion_unknowns(judge)
-            lhs = sympy.Add(*(t for t in terms if t.free_symbols & after))
-            rhs = -sympy.Add(*(t for t in terms if not t.free_symbols & after))
+            part = {t.role: t.expr for t in ref.terms}
+            lhs, rhs = part["separation"], -part["approach"]
         judge.memo[key] = equation_text(lhs, rhs, judge.unknowns)
     return judge.memo[key]
 

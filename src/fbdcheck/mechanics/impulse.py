@@ -94,10 +94,11 @@ def point_velocity(motion: Motion, centre: Vector, point: Vector, after: bool) -
     return (v[0] + turn[0], v[1] + turn[1])
 
 
-def restitution_residual(
+def restitution_parts(
     r: RestitutionModel, motions: dict[str, Motion], centres: dict[str, Vector], at: Vector
-) -> sympy.Expr:
-    """The restitution relation's residual (zero when it holds)."""
+) -> tuple[sympy.Expr, sympy.Expr]:
+    """The restitution relation's two parts, whose sum is zero when it holds: the normal
+    relative velocity after, (v_B⁺ − v_A⁺)·n, and e times the one before (the approach)."""
 
     def normal_speed(after: bool) -> sympy.Expr:
         second = point_velocity(motions[r.second], centres[r.second], at, after)
@@ -106,7 +107,7 @@ def restitution_residual(
         first = point_velocity(motions[r.first], centres[r.first], at, after)
         return dot(sub(second, first), r.normal)
 
-    return normal_speed(True) + r.e * normal_speed(False)
+    return normal_speed(True), r.e * normal_speed(False)
 
 
-__all__ = ["Motion", "RestitutionModel", "point_velocity", "restitution_residual"]
+__all__ = ["Motion", "RestitutionModel", "point_velocity", "restitution_parts"]

@@ -19,7 +19,7 @@ mechanics.misreadings and edit every equation the misreading touches at once.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import Any
 
 import sympy
@@ -235,8 +235,9 @@ def inertia_side(ed: Editing) -> Iterator[Mistake]:
 TEXTBOOK_INERTIAS = tuple(
     sympy.Rational(c) for c in ("1", "1/2", "1/3", "1/4", "1/12", "2/5", "2/3", "3/2", "7/5")
 )
-"""The coefficients c of I = c·m·d² that students recall: a hoop or a rod about its end, a
-disk, a rod about its centre, a sphere solid or hollow, and those about a rim point."""
+"""The coefficients c of I = c·m·d² that students recall: a hoop, a disk, a rod about its
+end, a disk about a diameter, a rod about its centre, a sphere solid and hollow, a disk and
+a sphere about a point of their rim."""
 
 
 def inertia_value(ed: Editing) -> Iterator[Mistake]:
@@ -350,23 +351,16 @@ def restitution_slips(ed: Editing) -> Iterator[Mistake]:
     """The restitution relation (v⁺·n = −e·v⁻·n, relative normal velocities at the contact)
     with the velocities before the impact of the wrong sign, without e (a perfectly
     elastic impact), or with e on the velocities after it."""
-    eq, model = ed.eq, ed.model
-    if eq.kind is not EquationKind.RESTITUTION or model.impact is None or not eq.terms:
+    if ed.eq.kind is not EquationKind.RESTITUTION:
         return
-    found = [r for r in model.restitution if r.at == eq.point and r.second == eq.body]
-    if len(found) != 1 or found[0].e == 0:
+    approach = next(t for t in ed.eq.terms if t.role == "approach")
+    e = next(r.e for r in ed.model.restitution if r.name == approach.name)
+    if e == 0:
         return
-    from .impulse import restitution_residual  # an impact's parts: loaded only for one
-
-    r, term = found[0], eq.terms[0]
-    centres = {name: model.points[b.center] for name, b in model.bodies.items()}
-    at = model.points[r.at]
-    after = restitution_residual(replace(r, e=sympy.Integer(0)), model.impact, centres, at)
-    approach = term.expr - after  # e·(the normal relative velocity before)
-    edits = (after - approach, after + approach / r.e, after + approach / r.e**2)
+    edits = (-approach.expr, approach.expr / e, approach.expr / e**2)
     for detail, new in zip(RESTITUTION_SLIPS, edits, strict=True):
-        if detail == "sign" or r.e != 1:  # with e = 1, leaving e out or moving it is no slip
-            yield ed.edit("restitution", term, new, subject=r.name, detail=detail)
+        if detail == "sign" or e != 1:  # with e = 1, leaving e out or moving it is no slip
+            yield ed.edit("restitution", approach, new, subject=approach.name, detail=detail)
 
 
 def wrong_equilibrium(ed: Editing) -> Iterator[Mistake]:

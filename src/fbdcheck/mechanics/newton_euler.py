@@ -116,7 +116,9 @@ class Term:
 
     ``role`` is ``force`` or ``couple`` (left-hand side: a component or a moment),
     ``inertia`` (m·a_C along an axis, or I_C·α), ``transport`` (m·r_QC × a_C, EQ 9)
-    or ``gyroscopic`` (ω × I_C·ω). The diagnosis of wrong equations edits these.
+    or ``gyroscopic`` (ω × I_C·ω); in a restitution relation ``separation`` (the normal
+    relative velocity after) and ``approach`` (e times the one before). The diagnosis of
+    wrong equations edits these.
     """
 
     role: str
@@ -310,15 +312,15 @@ def reference_equations(model: Model, red: Reduction) -> list[ReferenceEquation]
 
 def restitution_equations(model: Model) -> list[ReferenceEquation]:
     """(v_B⁺ − v_A⁺)·n = −e·(v_B⁻ − v_A⁻)·n at each stated contact (mechanics.impulse)."""
-    from .impulse import restitution_residual  # an impact's parts: loaded only for one
+    from .impulse import restitution_parts  # an impact's parts: loaded only for one
 
     assert model.impact is not None
     centres = {name: model.points[b.center] for name, b in model.bodies.items()}
     out = []
     for r in model.restitution:
-        residual = restitution_residual(r, model.impact, centres, model.points[r.at])
-        term = Term("velocity", r.name, residual)
-        out.append(ReferenceEquation(r.second, EquationKind.RESTITUTION, r.at, [term]))
+        after, approach = restitution_parts(r, model.impact, centres, model.points[r.at])
+        terms = [Term("separation", r.name, after), Term("approach", r.name, approach)]
+        out.append(ReferenceEquation(r.second, EquationKind.RESTITUTION, r.at, terms))
     return out
 
 

@@ -162,7 +162,7 @@ def outside_functions(expr: sympy.Expr) -> set[sympy.Symbol]:
         return {expr}
     if isinstance(expr, sympy.Function):
         return set()
-    return set().union(set(), *(outside_functions(a) for a in expr.args))
+    return set().union(*(outside_functions(a) for a in expr.args))
 
 
 def rates_of(prepared: PreparedReference) -> set[sympy.Symbol]:
