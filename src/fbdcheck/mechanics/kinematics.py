@@ -147,8 +147,34 @@ class Reduction:
     def _second(self, term: sympy.Expr) -> sympy.Expr:
         second = self.seconds.get(term)
         if second is None:
-            second = self.seconds[term] = self.derivative(self._rate(term))
+            second = self._turning(term)
+            if second is None:
+                second = self.derivative(self._rate(term))
+            self.seconds[term] = second
         return second
+
+    def _turning(self, term: sympy.Expr) -> sympy.Expr | None:
+        """d²/dt² of ``c·sin q`` or ``c·cos q`` (c constant, q a free coordinate) straight
+        from the chain rule, ``c·(f'(q)·q'' + f''(q)·q'²)``: the terms of a chain's
+        positions, each otherwise four partial derivatives and their products; None for any
+        other term."""
+        chain = _chain_rule(tuple(self.coordinates))
+        factors = term.args if term.is_Mul else (term,)
+        turning = [f for f in factors if f.free_symbols & chain.keys() or T in f.free_symbols]
+        if len(turning) != 1 or not isinstance(turning[0], (sympy.sin, sympy.cos)):
+            return None
+        f = turning[0]
+        link = chain.get(f.args[0])
+        if link is None or link[0] % 3:  # not the sine or cosine of a position coordinate
+            return None
+        q, rate = link[1], link[2]
+        assert rate is not None  # a position coordinate has a rate, and the rate its own
+        acceleration = chain[rate][2]
+        if self.substitutions.keys() & {q, rate, acceleration}:
+            return None
+        c = [a for a in factors if a is not f]
+        slope = sympy.cos(q) if isinstance(f, sympy.sin) else -sympy.sin(q)
+        return sympy.Add(sympy.Mul(*c, slope, acceleration), sympy.Mul(*c, -f, rate**2))
 
     def _rate(self, term: sympy.Expr) -> sympy.Expr:
         rate = self.rates.get(term)
