@@ -121,6 +121,20 @@ def test_large_literal_powers_are_bounded():
     assert parse("10^60") == 10**60
 
 
+def test_a_product_of_large_literals_is_refused_every_time_it_is_read():
+    """The subexpressions found within the bound are remembered per namespace (a term shared
+    by many equations is walked once): an expression refused is not among them, so reading it
+    again, or within another, is refused again."""
+    ns = Namespace(given={"m"})
+    big = "*".join(["9" * 399] * 30)  # each literal within its limit, their product not
+    assert parse_expression("m + 1", ns) == ns.symbol("m") + 1
+    for text in [f"m + m*{big}", f"m + m*{big}", f"sin(m + m*{big}) + m"]:
+        with pytest.raises(ExpressionError, match="a number here has over 10000 digits"):
+            parse_expression(text, ns)
+    with pytest.raises(ExpressionError, match="a number here has over"):
+        parse_equation(f"m + 1 = m*{big}", ns)
+
+
 def test_internal_conversion_refuses_text():
     from fbdcheck.expressions import as_expr
 

@@ -109,6 +109,8 @@ class Namespace:
         default_factory=dict, compare=False, repr=False
     )  # (a term's text, the names it may use) -> its value and the nesting it took: each
     # term is read once (a chain's file repeats each joint's terms in every link below it)
+    bounded: set[sympy.Basic] = field(default_factory=set, compare=False, repr=False)
+    # the subexpressions whose numbers are known to be within MAX_VALUE_DIGITS (walked once)
 
     def symbol(self, name: str) -> sympy.Symbol | None:
         if name in self.given:
@@ -495,23 +497,24 @@ def _digits(number: sympy.Rational) -> float:
     return max(abs(int(number.p)).bit_length(), int(number.q).bit_length()) * math.log10(2)
 
 
-def _bounded_numbers(value: sympy.Expr) -> sympy.Expr:
+def _bounded_numbers(value: sympy.Expr, bounded: set[sympy.Basic]) -> sympy.Expr:
     """``value``, unless a number in it has over MAX_VALUE_DIGITS digits (a product of
-    many large literals or powers)."""
-    seen: set[int] = set()  # each shared subexpression walked once (by identity)
-    stack = [value]
+    many large literals or powers). ``bounded`` holds the subexpressions known to be within
+    the limit (a namespace's: a term shared by many expressions is walked once), and gains
+    those of ``value``."""
+    seen = set() if value in bounded else {value}
+    stack = list(seen)
     while stack:
         e = stack.pop()
-        if e.is_Rational:
-            if _digits(e) > MAX_VALUE_DIGITS:
-                raise ExpressionError(
-                    f"number too large: a number here has over {MAX_VALUE_DIGITS} digits"
-                )
-            continue
+        if e.is_Rational and _digits(e) > MAX_VALUE_DIGITS:
+            raise ExpressionError(
+                f"number too large: a number here has over {MAX_VALUE_DIGITS} digits"
+            )
         for a in e.args:
-            if id(a) not in seen:
-                seen.add(id(a))
+            if a not in seen and a not in bounded:
+                seen.add(a)
                 stack.append(a)
+    bounded |= seen  # only once all of it is known to be within the limit
     return value
 
 
@@ -599,7 +602,7 @@ def parse_expression(text: str, namespace: Namespace) -> sympy.Expr:
         t = parser.tok
         hint = " (use '=' only in equations)" if t.text == "=" else ""
         raise ExpressionError(f"unexpected {t.text!r}{hint}", t.offset)
-    return _bounded_numbers(value)
+    return _bounded_numbers(value, namespace.bounded)
 
 
 def parse_equation(text: str, namespace: Namespace) -> tuple[sympy.Expr, sympy.Expr]:
@@ -621,7 +624,7 @@ def parse_equation(text: str, namespace: Namespace) -> tuple[sympy.Expr, sympy.E
         t = parser.tok
         msg = _chained(text, parser.tokens) if t.text == "=" else f"unexpected {t.text!r}"
         raise ExpressionError(msg, t.offset)
-    return _bounded_numbers(lhs), _bounded_numbers(rhs)
+    return _bounded_numbers(lhs, namespace.bounded), _bounded_numbers(rhs, namespace.bounded)
 
 
 def _chained(text: str, tokens: list[_Token]) -> str:

@@ -205,6 +205,8 @@ class _SceneReader:
         parts = tuple(p for p in parsed if p is not None)
         if len(parts) != len(parsed):
             return None
+        if not isinstance(spec, FrictionSpec) and spec.frame is None and spec.origin is None:
+            return parts  # in N already: no matrix to make
         column = sympy.Matrix(parts)
         if isinstance(spec, FrictionSpec):  # −μ·N along the unit slip direction
             mu, normal = self.expr(spec.mu), self.expr(spec.normal)
