@@ -496,7 +496,7 @@ class RankTester:
         self.reference = [self.row(e) for e in reference]
         self.seed = seed
         self._samples: dict[tuple[int, int], Sample] = {}
-        self._values: dict[tuple[int, sympy.Expr], tuple[list[Any], bool, bool]] = {}
+        self._values: dict[tuple[Any, sympy.Expr], tuple[list[Any], bool, bool]] = {}
 
     @functools.cached_property
     def undefined(self) -> bool:
@@ -525,7 +525,8 @@ class RankTester:
     def _row(self, point: Any, row: Row) -> tuple[list[Any], bool]:
         """The values and whether linear by structure; the point is marked approximate if
         they rest on a value the field cannot represent (kept with them)."""
-        key = (id(point), row.expr)  # the points live in self._samples as long as self
+        key = (point, row.expr)  # the point itself, not its id: a point given up on (a
+        # Resample) is freed, and a new one could have its id and find its values here
         hit = self._values.get(key) if row.by_expression else None
         if hit is None:
             outer, point.approximate = point.approximate, False
