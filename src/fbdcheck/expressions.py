@@ -15,6 +15,7 @@ from __future__ import annotations
 import functools
 import math
 import re
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from fractions import Fraction
 
@@ -500,22 +501,43 @@ def _digits(number: sympy.Rational) -> float:
 def _bounded_numbers(value: sympy.Expr, bounded: set[sympy.Basic]) -> sympy.Expr:
     """``value``, unless a number in it has over MAX_VALUE_DIGITS digits (a product of
     many large literals or powers). ``bounded`` holds the subexpressions known to be within
-    the limit (a namespace's: a term shared by many expressions is walked once), and gains
-    those of ``value``."""
-    seen = set() if value in bounded else {value}
+    the limit (a namespace's: a term shared by many expressions is walked once)."""
+    if first_node(value, _oversized, bounded) is not None:
+        raise ExpressionError(f"number too large: a number here has over {MAX_VALUE_DIGITS} digits")
+    return value
+
+
+def _oversized(e: sympy.Basic) -> bool:
+    return bool(e.is_Rational) and _digits(e) > MAX_VALUE_DIGITS
+
+
+def first_node(
+    expr: sympy.Basic, wanted: Callable[[sympy.Basic], bool], passed: set[sympy.Basic]
+) -> sympy.Basic | None:
+    """A subexpression of ``expr`` (itself included) that is ``wanted``, or None; each shared
+    subexpression is looked at once, and none of ``passed`` (known not to hold one). If none
+    is found, ``passed`` gains every subexpression of ``expr`` (so it holds only those of
+    expressions found clean whole: one walked in vain is walked again).
+
+    >>> x, y = sympy.symbols("x y")
+    >>> passed = set()
+    >>> first_node(x + 2 * y, lambda e: e == 2, passed), first_node(x + y, lambda e: e == 2, passed)
+    (2, None)
+    >>> sorted(map(str, passed))
+    ['x', 'x + y', 'y']
+    """
+    seen = set() if expr in passed else {expr}
     stack = list(seen)
     while stack:
         e = stack.pop()
-        if e.is_Rational and _digits(e) > MAX_VALUE_DIGITS:
-            raise ExpressionError(
-                f"number too large: a number here has over {MAX_VALUE_DIGITS} digits"
-            )
+        if wanted(e):
+            return e
         for a in e.args:
-            if a not in seen and a not in bounded:
+            if a not in seen and a not in passed:
                 seen.add(a)
                 stack.append(a)
-    bounded |= seen  # only once all of it is known to be within the limit
-    return value
+    passed |= seen
+    return None
 
 
 _DOTS = (("_ddot", 2), ("ddot", 2), ("_dd", 2), ("dd", 2), ("_dot", 1), ("dot", 1), ("d", 1))

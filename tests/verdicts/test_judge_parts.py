@@ -150,6 +150,23 @@ def test_preparing_clears_denominators_and_keeps_sines_of_rational_angles():
     assert kept.func is sympy.sin and kept.args[0] == sympy.pi / 5
 
 
+def test_denominators_are_cleared_in_every_equation_that_shares_a_clean_term():
+    """The subexpressions found free of unknowns in denominators are remembered across
+    equations (a file's equations share their terms); an equation with an unknown in a
+    denominator is cleared however much of it was seen before, and an equation found to
+    have one leaves nothing remembered that would hide it."""
+    n, x = sympy.Symbol("N", real=True), sympy.Symbol("x", real=True)
+    m = sympy.Symbol("m", positive=True)
+    shared = m * sympy.sin(x) ** 2 * (x + 1)  # a term, kept whole in the sums below
+    clean: set[sympy.Basic] = set()
+    assert clear_denominators(shared - m, [n], clean) == (shared - m, [])
+    assert shared in clean
+    for _ in range(2):
+        assert clear_denominators(shared + m / n, [n], clean)[1] == ["N ≠ 0"]
+    assert clear_denominators((shared + m / n) * x, [n], clean)[1] == ["N ≠ 0"]
+    assert clear_denominators(shared * n - m / x, [n], clean)[1] == []  # 1/x: no unknown
+
+
 def test_a_damped_springs_work_is_its_dampers():
     """The spring part of a damped spring is in V: what does work is its damper (the
     energy feedback said "spring mount does work")."""

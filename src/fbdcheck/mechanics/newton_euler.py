@@ -145,8 +145,9 @@ class ReferenceEquation:
         self.lhs = sympy.Add(*(t.expr for t in self.terms if t.role in APPLIED))
         self.rhs = sympy.Add(*(t.expr for t in self.terms if t.role not in APPLIED))
 
-    @property
+    @functools.cached_property
     def residual(self) -> sympy.Expr:
+        """``lhs - rhs``, made once (the terms are not changed after: a variant is a copy)."""
         return self.lhs - self.rhs
 
     @property
@@ -267,7 +268,8 @@ def reference_equations(model: Model, red: Reduction) -> list[ReferenceEquation]
 
     for name, body in model.bodies.items():
         kin = body_kinematics(model, red, name)
-        translation = accelerations(model, *model.points[body.center])
+        along = [accelerations(model, c) for c in model.points[body.center]]
+        translation = frozenset().union(*along)
         forces = [f for f in model.forces if f.body == name]
         for axis, k in zip("xyz", range(model.dimension), strict=False):
             terms = [Term("force", f.name, red.reduce(f.vector[k]), f) for f in forces]
@@ -278,7 +280,7 @@ def reference_equations(model: Model, red: Reduction) -> list[ReferenceEquation]
                 EquationKind.force(axis),
                 None,
                 terms,
-                accelerations(model, model.points[body.center][k]),
+                along[k],
             )
             if force.residual != 0:  # 0 = 0 (nothing acts or moves along this axis) says nothing
                 equations.append(force)

@@ -13,7 +13,7 @@ import functools
 
 import sympy
 
-from ..expressions import as_expr
+from ..expressions import as_expr, first_node
 from ..load import InputInvalid
 from ..mechanics import Mechanics
 from ..mechanics.symbols import coordinate_symbol
@@ -34,11 +34,12 @@ def unknown_points(mech: Mechanics) -> dict[sympy.Symbol, Location]:
 
 
 def clear_denominators(
-    expr: sympy.Expr, unknowns: list[sympy.Symbol]
+    expr: sympy.Expr, unknowns: list[sympy.Symbol], clean: set[sympy.Basic] | None = None
 ) -> tuple[sympy.Expr, list[str]]:
-    """``m*g*cos(beta)/N - 1`` -> ``m*g*cos(beta) - N``, noting the assumption ``N ≠ 0``."""
+    """``m*g*cos(beta)/N - 1`` -> ``m*g*cos(beta) - N``, noting the assumption ``N ≠ 0``.
+    ``clean``: subexpressions known to have no unknown in a denominator (for these unknowns)."""
     u = set(unknowns)
-    if not divides_by_unknowns(expr, u):
+    if not divides_by_unknowns(expr, u, clean):
         return expr, []
     numerator, denominator = sympy.fraction(sympy.together(expr))
     assumptions = [
@@ -47,25 +48,22 @@ def clear_denominators(
     return sympy.expand(numerator) if numerator.is_Add else numerator, assumptions
 
 
-def divides_by_unknowns(expr: sympy.Expr, unknowns: set[sympy.Symbol]) -> bool:
+def divides_by_unknowns(
+    expr: sympy.Expr, unknowns: set[sympy.Symbol], clean: set[sympy.Basic] | None = None
+) -> bool:
     """Whether an unknown is in a denominator (a negative power) somewhere in ``expr``; a
-    subexpression shared by many terms is looked at once (one loop, no recursion: this
-    walks every equation, as long as it is).
+    subexpression shared by many terms is looked at once, and none of ``clean`` (which gains
+    those of an expression found clean: the equations of a file share their terms).
 
     >>> x, N = sympy.symbols("x N")
     >>> divides_by_unknowns(x + 1 / (2 + N), {N}), divides_by_unknowns(N / x, {N})
     (True, False)
     """
-    stack, seen = [expr], set()
-    while stack:
-        e = stack.pop()
-        if e.is_Atom or e in seen:
-            continue
-        seen.add(e)
-        if e.is_Pow and e.exp.is_negative and not unknowns.isdisjoint(e.base.free_symbols):
-            return True
-        stack.extend(e.args)
-    return False
+
+    def dividing(e: sympy.Basic) -> bool:
+        return bool(e.is_Pow and e.exp.is_negative) and not unknowns.isdisjoint(e.base.free_symbols)
+
+    return first_node(expr, dividing, set() if clean is None else clean) is not None
 
 
 def at_state(expr: sympy.Expr, state: dict[sympy.Symbol, sympy.Expr]) -> sympy.Expr:
@@ -128,6 +126,7 @@ class PreparedReference:
         self.unknowns = [self.locations[u][0] if u in self.locations else u for u in mech.unknowns]
         self.instant = checked_instant(mech)
         self._testers: dict[tuple[bool, bool, str], RankTester] = {}
+        self._clean: set[sympy.Basic] = set()  # no unknown in a denominator (clear_denominators)
         self.tester = self.tester_for()
         self.reference = [row.expr for row in self.tester.reference]
 
@@ -172,7 +171,7 @@ class PreparedReference:
             e = at_state(e, self.instant)
         if values and self.mech.model.given_values:
             e = e.xreplace(self.mech.model.given_values)
-        return clear_denominators(e, self.unknowns)
+        return clear_denominators(e, self.unknowns, self._clean)
 
     def tester_for(
         self, values: bool = False, instant: bool = True, mode: str | None = None
