@@ -223,10 +223,10 @@ class Dimensions:
             for node in (spring.stiffness, spring.natural_length, spring.damping):
                 if node is not None and NUMBER.fullmatch(node.text.strip()):
                     return True
-        for expr in dimensional:
-            terms = sympy.Add.make_args(as_expr(expr))
-            if any(t != 0 and not t.free_symbols for t in terms):
-                return True  # a bare number (or a number times pi, sqrt(3))
+        # each term once (a chain's points share theirs): a bare number, or pi, sqrt(3)
+        terms = {t for expr in dimensional for t in sympy.Add.make_args(as_expr(expr))}
+        if any(t != 0 and not t.free_symbols for t in terms):
+            return True
         for expr in angles:  # a rate written as a number: 3*t
             for term in sympy.Add.make_args(as_expr(expr)):
                 coefficient, rest = term.as_coeff_Mul()
@@ -262,9 +262,10 @@ class Dimensions:
         for motion in (model.impact or {}).values():
             sources += [(c, VELOCITY) for c in motion.velocity_after]
             sources.append((motion.omega_after, RATE))
+        present = [as_expr(expr).free_symbols for expr, _ in sources]  # once per source
         for u in model.unknowns:
-            for expr, dimension in sources:
-                if u not in as_expr(expr).free_symbols:
+            for (expr, dimension), symbols in zip(sources, present, strict=True):
+                if u not in symbols:
                     continue
                 coefficient = sympy.diff(expr, u)
                 try:

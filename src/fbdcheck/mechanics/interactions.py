@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import sympy
 
+from .kinematics import vanishes
 from .model import ForceModel, Model
 
 
@@ -50,7 +51,7 @@ def weights_drawn_twice(model: Model) -> list[str]:
         w = weights.get(f.body)
         if f.kind != "applied" or w is None:
             continue
-        if all(sympy.expand(x - y) == 0 for x, y in zip(f.vector, w.vector, strict=True)):
+        if all(vanishes(x - y) for x, y in zip(f.vector, w.vector, strict=True)):
             out.append(
                 f"the weight of {f.body} is drawn twice: as the force {f.name!r} and by "
                 "gravity:, which adds every body's weight — keep one of them"

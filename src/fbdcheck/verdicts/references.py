@@ -147,9 +147,10 @@ class PreparedReference:
         """How many reference rows are Newton–Euler equations (the rest: constraints)."""
         return len(self.mech.reference)
 
-    @property
+    @functools.cached_property
     def labels(self) -> list[str]:
-        """A label per reference row: the equation, or the constraint differentiated."""
+        """A label per reference row: the equation, or the constraint differentiated (made
+        once: every equation's feedback names the rows)."""
         out = [r.label for r in self.mech.reference]
         students = {id(c) for c in self.mech.model.scene.constraints}
         for i, _ in self.mech.reduction.implicit:
