@@ -162,3 +162,24 @@ def test_a_common_slip_in_a_name_says_what_to_write(text, said):
     with pytest.raises(ExpressionError) as caught:
         parse_expression(text, ns)
     assert said in str(caught.value)
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_the_symbols_found_once_per_subexpression_are_sympys(seed):
+    """symbols_in, with one memo for many expressions sharing terms, against free_symbols."""
+    import random
+
+    from fbdcheck.expressions import symbols_in
+
+    rng = random.Random(seed)
+    a, b, c, t = sympy.symbols("a b c t")
+    pool: list[sympy.Expr] = [a, b, c, t, sympy.Integer(2), sympy.pi, sympy.Rational(1, 3)]
+    for _ in range(30):
+        x, y = rng.choice(pool), rng.choice(pool)
+        made = rng.choice(
+            [x + y, x * y, x**2, sympy.sin(x), sympy.atan2(x, y), sympy.sqrt(x), sympy.Abs(x - y)]
+        )
+        pool.append(made)
+    memo: dict = {}
+    for e in rng.sample(pool, len(pool)):
+        assert symbols_in(e, memo) == e.free_symbols

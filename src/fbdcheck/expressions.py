@@ -145,24 +145,25 @@ def tokenize(text: str) -> list[_Token]:
     text = friendly(text)
     tokens: list[_Token] = []
     operations = 0
-    for m in _TOKEN.finditer(text):  # every character is matched: ``bad`` takes the rest
-        kind = m.lastgroup
-        if kind == "space":
+    offset = 0  # every character is matched (``bad`` takes the rest), so the matches tile
+    for space, number, name, op, bad in _TOKEN.findall(text):  # the text: offsets add up
+        if space:
+            offset += len(space)
             continue
-        value = m.group()
-        if kind == "op":
-            operations += value in _COUNTED
-            tokens.append(_Token(kind, value, m.start(), value))
-        elif kind == "name":
-            name = normalize_name(value)
-            if "__" in name:
-                raise ExpressionError(f"name {name!r} is not allowed", m.start())
-            operations += name in FUNCTIONS
-            tokens.append(_Token(kind, name, m.start(), value))
-        elif kind == "number":
-            tokens.append(_Token(kind, value, m.start(), value))
+        if op:
+            operations += op in _COUNTED
+            tokens.append(_Token("op", op, offset, op))
+        elif name:
+            spelt = normalize_name(name)
+            if "__" in spelt:
+                raise ExpressionError(f"name {spelt!r} is not allowed", offset)
+            operations += spelt in FUNCTIONS
+            tokens.append(_Token("name", spelt, offset, name))
+        elif number:
+            tokens.append(_Token("number", number, offset, number))
         else:
-            raise ExpressionError(_unexpected(value, tokens), m.start())
+            raise ExpressionError(_unexpected(bad, tokens), offset)
+        offset += len(op or name or number)
     tokens.append(_Token("end", "", len(text)))
     if operations > MAX_OPERATIONS:
         raise ExpressionError(
@@ -666,6 +667,35 @@ def has_decimal(text: str) -> bool:
     if not re.search(r"\d[.eE]|\.\d", text):  # no literal can be one: no need to tokenize
         return False
     return any(t.kind == "number" and not t.text.isdigit() for t in tokenize(text))
+
+
+def symbols_in(
+    expr: sympy.Basic, memo: dict[sympy.Basic, frozenset[sympy.Symbol]]
+) -> frozenset[sympy.Symbol]:
+    """``expr.free_symbols``, each subexpression's found once and kept in ``memo`` (sympy
+    walks the whole tree on every call, and the equations of a file share their terms).
+
+    >>> x, y = sympy.symbols("x y")
+    >>> memo = {}
+    >>> sorted(map(str, symbols_in(x * sympy.sin(y) + 1, memo))), sympy.sin(y) in memo
+    (['x', 'y'], True)
+    """
+    stack = [expr]
+    while stack:
+        e = stack[-1]
+        if e in memo:
+            stack.pop()
+        elif not (e.is_Add or e.is_Mul or e.is_Pow or isinstance(e, sympy.Function)):
+            memo[e] = frozenset(e.free_symbols)  # an atom (or something that binds a symbol)
+            stack.pop()
+        else:
+            missing = [a for a in e.args if a not in memo]
+            if missing:
+                stack += missing
+            else:
+                memo[e] = frozenset().union(*(memo[a] for a in e.args))
+                stack.pop()
+    return memo[expr]
 
 
 def as_expr(value: sympy.Basic | int) -> sympy.Expr:

@@ -21,6 +21,7 @@ import sympy
 
 from ..expressions import as_expr
 from ..load import Scalar, SourceError
+from .kinematics import partial
 from .model import Model
 from .symbols import TIME_SYMBOL, coordinate_symbol
 
@@ -267,7 +268,7 @@ class Dimensions:
             for (expr, dimension), symbols in zip(sources, present, strict=True):
                 if u not in symbols:
                     continue
-                coefficient = sympy.diff(expr, u)
+                coefficient = partial(as_expr(expr), u)
                 try:
                     d = self.of(coefficient) if u not in coefficient.free_symbols else None
                 except DimensionMismatch:  # reported with the equations it is part of

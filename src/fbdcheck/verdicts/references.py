@@ -13,7 +13,7 @@ import functools
 
 import sympy
 
-from ..expressions import as_expr, first_node
+from ..expressions import as_expr, first_node, symbols_in
 from ..load import InputInvalid
 from ..mechanics import Mechanics
 from ..mechanics.symbols import coordinate_symbol
@@ -127,6 +127,7 @@ class PreparedReference:
         self.instant = checked_instant(mech)
         self._testers: dict[tuple[bool, bool, str], RankTester] = {}
         self._clean: set[sympy.Basic] = set()  # no unknown in a denominator (clear_denominators)
+        self._symbols: dict[sympy.Basic, frozenset[sympy.Symbol]] = {}  # symbols_in
         self.tester = self.tester_for()
         self.reference = [row.expr for row in self.tester.reference]
 
@@ -216,7 +217,7 @@ class PreparedReference:
         if not self.mech.model.coordinates:
             return False
         unknowns, states = self._kinematic_symbols
-        present = expr.free_symbols
+        present = symbols_in(expr, self._symbols)
         return present.isdisjoint(unknowns) and not present.isdisjoint(states)
 
     @functools.cached_property
