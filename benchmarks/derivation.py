@@ -15,7 +15,8 @@ coefficient matrices) and two ranks at each — what any rank test must do. ``gr
 exponent k of t ∝ n^k from the row before; ``chars`` the size of the file, whose
 equations grow with n² (link i's acceleration has i terms). Each time is the least of
 ``--repeat`` runs (the machine's noise only ever adds; fbdcheck's own few per-process
-caches, its symbols and chain rules, are warm after the first run, as in a grader).
+caches, its symbols and chain rules, are warm after the first run, as in a grader); the
+runs of the three alternate, so that a slow spell of the machine falls on each alike.
 """
 
 from __future__ import annotations
@@ -131,10 +132,14 @@ def main() -> None:
         for n in sizes(args.max_n):
             path = Path(d) / f"pendulum-{n}.yaml"
             path.write_text(pendulum(n))
-            runs = range(args.repeat)
-            ours = min(time_fbdcheck(path) for _ in runs)
-            essential = min(time_essential(path) for _ in runs)
-            kane = min(time_kane(n) for _ in runs) if n <= args.kane_max_n else None
+            times: dict[str, list[float]] = {"ours": [], "essential": [], "kane": []}
+            for _ in range(args.repeat):  # alternated: a slow spell of the machine hits all
+                times["ours"].append(time_fbdcheck(path))
+                times["essential"].append(time_essential(path))
+                if n <= args.kane_max_n:
+                    times["kane"].append(time_kane(n))
+            ours, essential = min(times["ours"]), min(times["essential"])
+            kane = min(times["kane"]) if times["kane"] else None
             rows.append(
                 {
                     "n": n,
