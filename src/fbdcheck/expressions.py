@@ -183,6 +183,7 @@ def friendly(text: str) -> str:
 
 _TERM_START_AFTER = frozenset({"(", ",", "="})  # an operator token after which a term starts
 _OPERAND_END = frozenset({")", "'"})  # an op token ending an operand: a sign after it is binary
+_TERM_END = frozenset({")", ",", "="})  # an op token that ends the term before it
 
 
 def term_ends(tokens: list[_Token]) -> dict[int, int]:
@@ -197,15 +198,16 @@ def term_ends(tokens: list[_Token]) -> dict[int, int]:
     """
     ends: dict[int, int] = {}
     open_at: list[int | None] = [None]  # per depth: the start of the term not yet ended
-    previous, after_sign = None, False
+    before = None  # the previous token's kind, or None at the start
+    before_op = ""  # the previous token's text if it is an operator
+    after_sign = False
     for i, t in enumerate(tokens):
-        op = t.text if t.kind == "op" else ""
-        binary = (
-            op in ("+", "-")
-            and previous is not None
-            and (previous.kind in ("name", "number") or previous.text in _OPERAND_END)
+        kind = t.kind
+        op = t.text if kind == "op" else ""
+        binary = (op == "+" or op == "-") and (
+            before == "name" or before == "number" or before_op in _OPERAND_END
         )
-        if binary or t.kind == "end" or op in (")", ",", "="):
+        if binary or kind == "end" or op in _TERM_END:
             start = open_at[-1]
             if start is not None:
                 ends[start] = i
@@ -215,14 +217,12 @@ def term_ends(tokens: list[_Token]) -> dict[int, int]:
                     return ends  # unbalanced: the parser says so, and reads on without ends
                 open_at.pop()
         elif open_at[-1] is None and (
-            previous is None
-            or after_sign
-            or (previous.kind == "op" and previous.text in _TERM_START_AFTER)
+            before is None or after_sign or before_op in _TERM_START_AFTER
         ):
             open_at[-1] = i
         if op == "(":
             open_at.append(None)
-        previous, after_sign = t, binary
+        before, before_op, after_sign = kind, op, binary
     return ends
 
 

@@ -151,6 +151,9 @@ class Model:
     restitution: list[RestitutionModel] = field(default_factory=list)
     gravity: Vector | None = None  # the gravity vector (each weight is mass × it)
     finite_forces: list[ForceModel] = field(default_factory=list)  # impact: not impulses
+    symbols: dict[sympy.Basic, frozenset[sympy.Symbol]] = field(
+        default_factory=dict, repr=False, compare=False
+    )  # the symbols of its expressions' parts (expressions.symbols_in), found once each
 
 
 def with_look(body: BodyModel, b: Body, given: set[str]) -> BodyModel:

@@ -18,7 +18,7 @@ from enum import Enum
 
 import sympy
 
-from ..expressions import as_expr
+from ..expressions import as_expr, symbols_in
 from ..load import InputInvalid
 from ..scene import CENTER, ICR
 from .kinematics import Reduction
@@ -329,7 +329,9 @@ def restitution_equations(model: Model) -> list[ReferenceEquation]:
 def accelerations(model: Model, *exprs: sympy.Expr) -> frozenset[sympy.Symbol]:
     """The accelerations of the coordinates that ``exprs`` mention (for aiming feedback)."""
     positions = {coordinate_symbol(q): q for q in model.coordinates}
-    found = {positions[s] for e in exprs for s in as_expr(e).free_symbols if s in positions}
+    found = {
+        positions[s] for e in exprs for s in symbols_in(as_expr(e), model.symbols) if s in positions
+    }
     return frozenset(coordinate_symbol(q, 2) for q in found)
 
 

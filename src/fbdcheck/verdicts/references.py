@@ -24,9 +24,8 @@ from .modes import DEFAULT_MODE, MODES  # the registry of --check modes
 
 def unknown_points(mech: Mechanics) -> dict[sympy.Symbol, Location]:
     """The unknowns in the positions of points that the reference holds only as N·x."""
-    placed = {
-        s for point in mech.model.points.values() for c in point for s in as_expr(c).free_symbols
-    }
+    components = [as_expr(c) for point in mech.model.points.values() for c in point]
+    placed = {s for c in components for s in symbols_in(c, mech.model.symbols)}
     candidates = placed & set(mech.model.unknowns)
     if not candidates:
         return {}
