@@ -63,3 +63,15 @@ def test_the_restitution_relation_reads_after_on_the_left(check_yaml):
     eq = check_yaml(text).equations[1]
     assert eq.verdict == "wrong"
     assert "which reads -u1 + u2 = e*(v1 - v2)" in eq.message
+
+
+def test_e_on_the_velocities_after_is_repaired_without_the_factor_it_added(check_yaml):
+    """Repaired in the student's scale, ``e*(u2 - u1) = v1 - v2`` read
+    ``-e*u1 + e*u2 = e^2*v1 - e^2*v2``: true, but e is what moved. A factor the student
+    wrote on both sides stays theirs."""
+    text = problem_text("two-disks-colliding")
+    eq = check_yaml(text.replace(RIGHT, "  - e*(u2 - u1) = v1 - v2")).equations[1]
+    assert eq.aim.expected == "-u1 + u2 = e*v1 - e*v2"
+    scaled = check_yaml(text.replace(RIGHT, "  - e*(u2 - u1) = e^2*(v2 - v1)")).equations[1]
+    assert scaled.diagnosis[0].kind == "restitution"  # the sign, in their scale e
+    assert scaled.aim.expected == "-e*u1 + e*u2 = e^2*v1 - e^2*v2"

@@ -130,11 +130,65 @@ def placed(
         changes.append((side, fix if side == "lhs" else -fix))
     new_lhs = fixed_side(lhs, [c for side, c in changes if side == "lhs"])
     new_rhs = fixed_side(rhs, [c for side, c in changes if side == "rhs"])
+    givens = set(judge.mech.model.given.values())
+    new_lhs, new_rhs = without_new_factor(new_lhs, new_rhs, lhs, rhs, givens)
     if sympy.count_ops(new_lhs - new_rhs) > 3 * sympy.count_ops(lhs - rhs) + MAX_EXTRA_OPS:
         return None  # no longer the student's equation: the reference reads better
     if judge.membership(new_lhs - new_rhs).status != "in_span":
         return None
     return Repair(new_lhs, new_rhs, tuple(changes), found)
+
+
+def without_new_factor(
+    new_lhs: sympy.Expr,
+    new_rhs: sympy.Expr,
+    lhs: sympy.Expr,
+    rhs: sympy.Expr,
+    givens: set[sympy.Symbol],
+) -> tuple[sympy.Expr, sympy.Expr]:
+    """The repaired sides without a factor of given constants (positive: a factor never
+    zero) that every term of both now shares and the student's own sides did not: their
+    scale put e on the velocities after an impact, ``e*(u2 - u1) = v1 - v2``, and the
+    repair in that scale reads ``-e*u1 + e*u2 = e^2*v1 - e^2*v2``; it is ``-u1 + u2 =
+    e*v1 - e*v2``. A factor the student wrote on both sides (``m*x'' = m*g``) is theirs.
+
+    >>> e, u, v, m, g, x = sympy.symbols("e u v m g x", positive=True)
+    >>> without_new_factor(e*u, e**2*v, e*u, v, {e, m, g})
+    (u, e*v)
+    >>> without_new_factor(m*x, m*g, m*x, m*g + m*x, {e, m, g})
+    (m*x, g*m)
+    >>> without_new_factor(m*x, m*g, m*x, 0, {e, m, g})
+    (m*x, g*m)
+    """
+    new = _shared_powers([new_lhs, new_rhs], givens)
+    old = _shared_powers([lhs, rhs], givens)
+    extra = sympy.Mul(*(s ** (k - old.get(s, 0)) for s, k in new.items() if k > old.get(s, 0)))
+    if extra == 1:
+        return new_lhs, new_rhs
+    return sympy.expand(new_lhs / extra), sympy.expand(new_rhs / extra)
+
+
+def _shared_powers(sides: list[sympy.Expr], givens: set[sympy.Symbol]) -> dict[sympy.Symbol, int]:
+    """The power of each given symbol that every term of the sides has (a side that is zero
+    has no terms: ``m*L^2/3*theta'' = 0`` shares m·L² however its repair reads)."""
+    terms = [t for side in sides for t in sympy.Add.make_args(sympy.expand(side)) if t != 0]
+    if not terms:
+        return {}
+    shared: dict[sympy.Symbol, int] | None = None
+    for t in terms:
+        powers = {
+            b: int(k)
+            for b, k in t.as_powers_dict().items()
+            if b in givens and k.is_Integer and k > 0
+        }
+        shared = (
+            powers
+            if shared is None
+            else {b: min(k, powers[b]) for b, k in shared.items() if b in powers}
+        )
+        if not shared:
+            return {}
+    return shared or {}
 
 
 def side_for(fix: sympy.Expr, lhs: sympy.Expr, rhs: sympy.Expr, judge: Judge) -> str:
