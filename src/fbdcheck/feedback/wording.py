@@ -364,8 +364,19 @@ def missing_gyroscopic(m: Mistake, eq: ReferenceEquation, where: str) -> str:
 
     > the gyroscopic term ω × (I_C·ω) is missing from ΣM_C on body along its x axis: along
     > this axis it is -(A - C3)*(…)/4 (Euler's equations, ΣM_C = I_C·α + ω × (I_C·ω))
+
+    About a fixed point, in Euler's form with I_O (`spinning-top`, `A0*w1' = m*g*l*…`):
+
+    > the gyroscopic term ω × (I_O·ω) is missing from ΣM_O on top along its x axis: along
+    > this axis it is … (Euler's equations about the fixed point O, ΣM_O = I_O·α + ω × (I_O·ω))
     """
     term = f": along this axis it is {right(m)}" if m.correct is not None else ""
+    if m.detail == "about the point":  # Euler's equations about a fixed point Q, with I_Q
+        q = m.point
+        return (
+            f"the gyroscopic term ω × (I_{q}·ω) is missing from {where}{term} (Euler's "
+            f"equations about the fixed point {q}, ΣM_{q} = I_{q}·α + ω × (I_{q}·ω))"
+        )
     return (
         f"the gyroscopic term ω × (I_C·ω) is missing from {where}{term} "
         "(Euler's equations, ΣM_C = I_C·α + ω × (I_C·ω))"

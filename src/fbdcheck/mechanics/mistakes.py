@@ -25,7 +25,7 @@ from typing import Any
 import sympy
 
 from ..expressions import as_expr, coordinate_symbol
-from ..scene import ICR
+from ..scene import CENTER, ICR
 from . import misreadings
 from .kinematics import Reduction
 from .model import Model
@@ -39,7 +39,7 @@ from .newton_euler import (
     instantaneous_center,
 )
 from .symbols import TIME_SYMBOL
-from .vectors import cross, sub
+from .vectors import cross, cross3, sub
 
 MAX_OTHER_POINTS = 8  # lever arms and moment points tried per equation
 
@@ -232,6 +232,66 @@ def inertia_side(ed: Editing) -> Iterator[Mistake]:
             yield ed.edit(kind, t, None, subject=eq.body, correct=t.expr, point=eq.point or "")
 
 
+def gyroscopic_about_point(ed: Editing) -> Iterator[Mistake]:
+    """Euler's equations about a fixed point Q without their gyroscopic term ω × (I_Q·ω),
+    I_Q = I_C + m·(|r|²·1 − r·rᵀ) (r = r_QC): the top's ``A0*w1' = m*g*l*…`` about its tip.
+    The reference holds ω × (I_C·ω) in its gyroscopic term and the rest of ω × (I_Q·ω) in
+    its transport term m·r_QC × a_C (Q fixed); the mistake takes both out, so the
+    gyroscopic term becomes −ω × (I_par·ω)."""
+    eq, model, red = ed.eq, ed.model, ed.red
+    body = model.bodies[eq.body]
+    axis = eq.kind.axis_index
+    gyroscopic = next((t for t in eq.terms if t.role == "gyroscopic"), None)
+    if eq.point in (None, CENTER) or eq.point not in model.points or axis is None:
+        return
+    if gyroscopic is None or not ed.moment:
+        return
+    if body.rotation is None or any(
+        not red.reduce(c).free_symbols.isdisjoint(ed.rates | _positions(model))
+        for c in model.points[eq.point]
+    ):
+        return  # Q moves: Euler's equations about it do not hold
+    kin = body_kinematics(model, red, eq.body)
+    if kin.body_omega is None or body.inertia_tensor is None:
+        return
+    to_body = body.rotation.applyfunc(red.reduce).T
+    r = to_body * sympy.Matrix(sub(kin.position, model.points[eq.point]))
+    if not all(ed.is_zero(red.derivative(c)) for c in r):
+        return  # Q is not a point of the body: I_Q is not constant in its frame
+    w = sympy.Matrix(kin.body_omega)
+    rest = red.reduce(cross3(tuple(w), tuple(parallel_inertia(body.mass, r) * w))[axis])
+    if ed.is_zero(rest):
+        return  # ω × (I_par·ω) vanishes along this axis: the plain slip says it
+    arm = r.xreplace({s: 0 for s in _positions(model)})  # constant: its value anywhere
+    yield ed.edit(
+        "missing_gyroscopic",
+        gyroscopic,
+        -rest,
+        subject=eq.body,
+        correct=_gyroscopic_as_written(
+            model, body.inertia_tensor + parallel_inertia(body.mass, arm), w, axis
+        ),
+        point=eq.point,
+        detail="about the point",
+    )
+
+
+def parallel_inertia(mass: sympy.Expr, r: sympy.Matrix) -> sympy.Matrix:
+    """m·(|r|²·1 − r·rᵀ): what the parallel-axis theorem adds to I_C about a point at −r."""
+    return mass * ((r.T * r)[0] * sympy.eye(3) - r * r.T)
+
+
+def _gyroscopic_as_written(
+    model: Model, about: sympy.Matrix, w: sympy.Matrix, axis: int
+) -> sympy.Expr:
+    """ω × (I_Q·ω) along an axis as the student writes it: in their generalized speeds
+    where ω's components are theirs (the top's ``-A0*w2*w3 + C3*w2*w3``), else in the
+    rates of the coordinates."""
+    speeds = {e: s for s, e in model.speeds.items() if not str(s).endswith("'")}
+    omega = sympy.Matrix([speeds.get(c, c) for c in w])
+    return sympy.expand(cross3(tuple(omega), tuple(about * omega))[axis])
+
+
 TEXTBOOK_INERTIAS = tuple(
     sympy.Rational(c) for c in ("1", "1/2", "1/3", "1/4", "1/12", "2/5", "2/3", "3/2", "7/5")
 )
@@ -386,13 +446,16 @@ GENERATORS: tuple[Callable[[Editing], Iterator[Mistake]], ...] = (
     whole_body,
     moving_support,
     rotating_frame,
+    gyroscopic_about_point,
     small_angles,
 )
 """The families of candidate mistakes, in the order they are tried (most common first).
 Where two make the same edit, the order is the order of the diagnoses: the other
 equilibrium of a linearization before the sign of the weight it flips; a reversed kinetic
 friction before the plain sign slip (it names the cause); a missing centripetal or
-Coriolis part before the rotating frame (it names the one part that is missing)."""
+Coriolis part before the rotating frame (it names the one part that is missing); the
+rotating frame before Euler's gyroscopic term about a point (a governor arm's
+centrifugal moment is both: the shaft's turning left out names the cause)."""
 
 
 def candidate_mistakes(
