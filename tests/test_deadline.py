@@ -340,3 +340,36 @@ def test_a_deadline_never_outlives_its_limit():
                 while True:
                     checkpoint()
         assert deadline._local.stack == []
+
+
+@pytest.mark.skipif(not has_alarm(), reason="the alarm is POSIX's, main thread")
+def test_the_outer_deadline_is_on_time_right_after_an_inner_one_passed():
+    """An inner deadline passing switches the alarm to repeating every 50 ms; the outer
+    deadline 10 ms later still arrives on time (a lazier alarm, tried once, let it wait for
+    the next repeat: 40 ms late)."""
+    started = time.monotonic()
+    with pytest.raises(OutOfTime) as info:
+        with limit(0.11, "the outer"):
+            within(0.1, "the inner", None, spin, 5.0)
+            spin(5.0)
+    late = time.monotonic() - started - 0.11
+    assert info.value.deadline.what == "the outer" and late < 0.025, late
+
+
+@pytest.mark.skipif(not has_alarm(), reason="the alarm is POSIX's, main thread")
+def test_a_library_alarm_inside_a_limit_does_not_lose_the_deadline():
+    """Code inside a limit that uses SIGALRM for itself (and stops the timer) loses
+    nothing: the next limit entered sets the deadlines' alarm again."""
+    import signal
+
+    started = time.monotonic()
+    with pytest.raises(OutOfTime):
+        with limit(0.3, "the outer"):
+            theirs = signal.signal(signal.SIGALRM, lambda *a: None)
+            signal.setitimer(signal.ITIMER_REAL, 0.01)
+            spin(0.02)
+            signal.signal(signal.SIGALRM, theirs)
+            with limit(5, "a step"):
+                spin(0.01)
+            spin(2.0)
+    assert time.monotonic() - started < 0.5

@@ -88,7 +88,6 @@ class _Deadlines(threading.local):
 
     def __init__(self) -> None:
         self.stack: list[Deadline] = []
-        self.armed_at = math.inf  # when the alarm fires next (time.monotonic()); inf: off
 
 
 _local = _Deadlines()
@@ -96,7 +95,6 @@ _local = _Deadlines()
 
 def _forget_in_child() -> None:  # a forked worker starts with no deadline of its parent's
     _local.stack = []
-    _local.armed_at = math.inf  # (a fork has no timer of its parent's)
 
 
 if hasattr(os, "register_at_fork"):
@@ -166,22 +164,10 @@ def _arm() -> None:
         return
     if not _local.stack:
         signal.setitimer(signal.ITIMER_REAL, 0)
-        _local.armed_at = math.inf
         return
-    now = time.monotonic()
-    left = max(min(d.at for d in _local.stack) - now, 1e-4)
+    left = min(d.at for d in _local.stack) - time.monotonic()
     signal.signal(signal.SIGALRM, _on_alarm)
-    signal.setitimer(signal.ITIMER_REAL, left, REPEAT)
-    _local.armed_at = now + left
-
-
-def _arm_for(deadline: Deadline) -> None:
-    """Arm the alarm for a deadline just added, unless it fires in time already: it is set
-    for an earlier deadline (one left since: the alarm then finds nothing passed and is set
-    again, for the next), and it is not repeating after a deadline passed."""
-    armed_at = _local.armed_at
-    if deadline.at < armed_at or armed_at <= time.monotonic():
-        _arm()
+    signal.setitimer(signal.ITIMER_REAL, max(left, 1e-4), REPEAT)
 
 
 @contextmanager
@@ -220,13 +206,12 @@ def limit(seconds: float | None, what: str = "the check") -> Iterator[Deadline |
     try:
         with _alarm_blocked():
             _local.stack.append(deadline)
-            _arm_for(deadline)
+            _arm()
         yield deadline
     finally:
         with _alarm_blocked():
             _local.stack[:] = [d for d in _local.stack if d is not deadline]
-            if not _local.stack:  # the last one: no alarm left behind (the others' alarm
-                _arm()  # may fire early, and is then set again for the next)
+            _arm()
 
 
 def within(seconds: float | None, what: str, default, fn, *args):
