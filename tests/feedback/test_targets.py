@@ -153,3 +153,27 @@ def test_of_two_exact_readings_the_one_at_a_numeric_scale_comes_first(
     assert wrong.verdict == "wrong"
     assert wrong.message.startswith(f"wrong: {first}"), wrong.message
     assert any(f"the moment of {other} about A" in d.message for d in wrong.diagnosis[1:])
+
+
+TWO_PARTICLES = """title: two particles, one falling freely, one held by a rope
+given: {m1: kg, m2: kg, g: m/s^2, L: m}
+coordinates: {y1: m}
+points: {C1: [0, y1], C2: [L, 0]}
+bodies: {b1: {mass: m1, center: C1}, b2: {mass: m2, center: C2}}
+forces:
+  rope: {body: b2, at: C2, vector: [0, T]}
+gravity: [0, -g]
+unknowns: [T]
+equations:
+  - m1*y1'' = -m1*g + T
+  - T = m2*g
+"""
+
+
+def test_a_repair_keeps_a_factor_the_student_wrote_on_both_sides(check_yaml):
+    """The rope's T written on the falling particle: taken out, the repair is
+    ``m1*y1'' = -g*m1`` — m1 is the student's (their equation is the diagram's in its own
+    scale), not a factor the repair brought in (a review found ``y1'' = -g``)."""
+    first = check_yaml(TWO_PARTICLES).equations[0]
+    assert first.verdict == "wrong"
+    assert first.aim.expected == "m1*y1'' = -g*m1"

@@ -130,8 +130,12 @@ def placed(
         changes.append((side, fix if side == "lhs" else -fix))
     new_lhs = fixed_side(lhs, [c for side, c in changes if side == "lhs"])
     new_rhs = fixed_side(rhs, [c for side, c in changes if side == "rhs"])
-    givens = set(judge.mech.model.given.values())
-    new_lhs, new_rhs = without_new_factor(new_lhs, new_rhs, lhs, rhs, givens)
+    givens = {g for g in judge.mech.model.given.values() if g.is_positive}  # never zero
+    scale = [c for c in found.values() if c != 0]  # their equation's multiple of the rows
+    extra = new_factor(new_lhs, new_rhs, lhs, rhs, scale, givens)
+    if extra != 1:
+        new_lhs, new_rhs = sympy.expand(new_lhs / extra), sympy.expand(new_rhs / extra)
+        changes = [(side, sympy.expand(c / extra)) for side, c in changes]
     if sympy.count_ops(new_lhs - new_rhs) > 3 * sympy.count_ops(lhs - rhs) + MAX_EXTRA_OPS:
         return None  # no longer the student's equation: the reference reads better
     if judge.membership(new_lhs - new_rhs).status != "in_span":
@@ -139,33 +143,41 @@ def placed(
     return Repair(new_lhs, new_rhs, tuple(changes), found)
 
 
-def without_new_factor(
+def new_factor(
     new_lhs: sympy.Expr,
     new_rhs: sympy.Expr,
     lhs: sympy.Expr,
     rhs: sympy.Expr,
+    scale: list[sympy.Expr],
     givens: set[sympy.Symbol],
-) -> tuple[sympy.Expr, sympy.Expr]:
-    """The repaired sides without a factor of given constants (positive: a factor never
-    zero) that every term of both now shares and the student's own sides did not: their
+) -> sympy.Expr:
+    """The factor of given constants to take out of the repaired sides: the student's scale
+    (in every multiplier of the reference rows their equation combines, ``scale``), that
+    every term of both sides now has and that the student's own sides did not share: their
     scale put e on the velocities after an impact, ``e*(u2 - u1) = v1 - v2``, and the
     repair in that scale reads ``-e*u1 + e*u2 = e^2*v1 - e^2*v2``; it is ``-u1 + u2 =
-    e*v1 - e*v2``. A factor the student wrote on both sides (``m*x'' = m*g``) is theirs.
+    e*v1 - e*v2``. A factor they wrote on both sides (``m*x'' = m*g``), or one their
+    equation holds in the diagram's own scale (``m1*y1'' = -m1*g + T``, T left out: the
+    repair keeps ``m1*y1'' = -g*m1``), is theirs. The givens are positive: never zero.
 
-    >>> e, u, v, m, g, x = sympy.symbols("e u v m g x", positive=True)
-    >>> without_new_factor(e*u, e**2*v, e*u, v, {e, m, g})
-    (u, e*v)
-    >>> without_new_factor(m*x, m*g, m*x, m*g + m*x, {e, m, g})
-    (m*x, g*m)
-    >>> without_new_factor(m*x, m*g, m*x, 0, {e, m, g})
-    (m*x, g*m)
+    >>> e, u, v, m, g, x, T = sympy.symbols("e u v m g x T", positive=True)
+    >>> new_factor(e*u, e**2*v, e*u, v, [e], {e, m, g})
+    e
+    >>> new_factor(m*x, m*g, m*x, m*g + m*x, [m], {e, m, g})
+    1
+    >>> new_factor(m*x, -m*g, m*x, -m*g + T, [1], {e, m, g})
+    1
     """
     new = _shared_powers([new_lhs, new_rhs], givens)
     old = _shared_powers([lhs, rhs], givens)
-    extra = sympy.Mul(*(s ** (k - old.get(s, 0)) for s, k in new.items() if k > old.get(s, 0)))
-    if extra == 1:
-        return new_lhs, new_rhs
-    return sympy.expand(new_lhs / extra), sympy.expand(new_rhs / extra)
+    theirs = _shared_powers(scale, givens)
+    return sympy.Mul(
+        *(
+            b ** min(k - old.get(b, 0), theirs[b])
+            for b, k in new.items()
+            if b in theirs and k > old.get(b, 0)
+        )
+    )
 
 
 def _shared_powers(sides: list[sympy.Expr], givens: set[sympy.Symbol]) -> dict[sympy.Symbol, int]:
