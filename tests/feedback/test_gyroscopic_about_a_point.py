@@ -50,3 +50,34 @@ def test_the_whole_top_is_right_and_other_slips_are_not_this_one(check_yaml):
     eq = check_yaml(text.replace(EULER[0], halved)).equations[0]
     assert eq.verdict == "wrong"
     assert all(d.kind != "missing_gyroscopic" for d in eq.diagnosis)
+
+
+def test_the_expected_equation_about_the_tip_reads_without_the_pythagorean_clutter(check_yaml):
+    """The reference about the tip, in body axes, holds ``l²·m·ψ'²·(sin²ψ + cos²ψ − 1)…``
+    terms too long for trigsimp in its time: written with sin² + cos² = 1 it is 8 terms,
+    not 16, and still the reference (it is re-derived, not edited)."""
+    text = problem_text("spinning-top")
+    eq = check_yaml(text.replace(EULER[0], "  - A0*w1' = m*g*l*sin(theta)*cos(phi)")).equations[0]
+    assert "sin(psi)" not in eq.aim.expected and "cos(psi)" not in eq.aim.expected
+    assert eq.aim.expected.count("*") < 80, eq.aim.expected
+
+
+@pytest.mark.parametrize("seed", range(30))
+def test_writing_sine_squares_as_one_minus_cosine_squares_is_exact(seed):
+    import random
+
+    import sympy
+
+    from fbdcheck.feedback.explanations import pythagorean
+    from fbdcheck.field import identically_zero
+
+    rng = random.Random(seed)
+    x, y, a = sympy.symbols("x y a")
+    pieces = [sympy.sin(x), sympy.cos(x), sympy.sin(y), sympy.cos(y), a, sympy.Integer(2)]
+    expr = sum(
+        rng.choice([-1, 1, 3]) * sympy.Mul(*(rng.choice(pieces) ** rng.randint(1, 4) for _ in "ab"))
+        for _ in range(rng.randint(1, 6))
+    )
+    tidied = pythagorean(expr)
+    assert identically_zero(tidied - expr)
+    assert len(sympy.Add.make_args(tidied)) <= len(sympy.Add.make_args(sympy.expand(expr)))

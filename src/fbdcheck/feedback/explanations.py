@@ -50,11 +50,46 @@ def tidy(expr: sympy.Expr, unknowns: list[sympy.Symbol]) -> sympy.Expr:
     for key, coefficient in terms.items():
         try:
             with limit(0.5):
-                coefficient = sympy.factor(sympy.trigsimp(coefficient))
+                coefficient = pythagorean(coefficient)
+                simpler = sympy.trigsimp(coefficient)
+                if _angles(simpler) <= _angles(coefficient):  # no sin(φ - 2θ) brought in
+                    coefficient = simpler
+                coefficient = sympy.factor(coefficient)
         except (OutOfTime, Exception):
             pass
         out += coefficient * key
     return out
+
+
+def _angles(expr: sympy.Expr) -> set[sympy.Expr]:
+    return {f.args[0] for f in expr.atoms(sympy.sin, sympy.cos, sympy.tan)}
+
+
+def pythagorean(expr: sympy.Expr) -> sympy.Expr:
+    """``expr`` expanded, with sin(x)² written 1 − cos(x)² (or cos(x)² as 1 − sin(x)²) for
+    each angle where that leaves fewer terms: a 3D body's transport term holds
+    ``sin(ψ)²·a + cos(ψ)²·a - a``, which is 0, in an expression too long for trigsimp.
+    Exact: only the identity sin² + cos² = 1.
+
+    >>> x, a = sympy.symbols("x a")
+    >>> pythagorean(a*sympy.sin(x)**2 + a*sympy.cos(x)**2 - a + sympy.sin(x))
+    sin(x)
+    """
+    best = sympy.expand(expr)
+    angles = {f.args[0] for f in best.atoms(sympy.sin, sympy.cos)}
+    for angle in sorted(angles, key=sympy.default_sort_key):
+        for square, other in ((sympy.sin, sympy.cos), (sympy.cos, sympy.sin)):
+            f = square(angle)
+            written = best.replace(
+                lambda e, f=f: e.is_Pow and e.base == f and e.exp.is_Integer and e.exp >= 2,
+                lambda e, angle=angle, other=other: (
+                    (1 - other(angle) ** 2) ** (int(e.exp) // 2) * e.base ** (int(e.exp) % 2)
+                ),
+            )
+            written = sympy.expand(written)
+            if len(sympy.Add.make_args(written)) < len(sympy.Add.make_args(best)):
+                best = written
+    return best
 
 
 def equation_text(lhs: sympy.Expr, rhs: sympy.Expr, unknowns: list[sympy.Symbol]) -> str:
