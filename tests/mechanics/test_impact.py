@@ -167,10 +167,26 @@ def test_a_weight_drawn_as_a_force_is_left_out_and_said_so(tmp_path):
     [
         (("normal: [1, 0], e: e", "normal: [0, 0], e: e"), "is not zero"),
         (("normal: [1, 0], e: e", "normal: [1, 0], e: 2"), "between 0 and 1"),
+        (("normal: [1, 0], e: e", "normal: [1, 0], e: 3/2"), "between 0 and 1, not 3/2"),
+        (("normal: [1, 0], e: e", "normal: [1, 0], e: -1/2"), "between 0 and 1, not -1/2"),
+        (("normal: [1, 0], e: e", "normal: [1, 0], e: sqrt(2)"), "not sqrt(2)"),
+        (("e: 1, R: m}", "e: {unit: 1, value: 3}, R: m}"), "not e (= 3)"),
         (("at: P, normal: [1, 0], e: e", "at: P, normal: [1, 0]"), "needs e:"),
     ],
 )
 def test_a_restitution_that_cannot_be_right_is_located(tmp_path, change, message):
-    result = check_text(tmp_path, shipped("two-disks-colliding").replace(*change))
+    text = shipped("two-disks-colliding")
+    assert change[0] in text
+    result = check_text(tmp_path, text.replace(*change))
     assert result.status == "invalid"
     assert any(message in err.message for err in result.errors), result.errors
+
+
+@pytest.mark.parametrize("e", ["1/2", "0", "1", "sqrt(2)/2", "{unit: 1, value: 3/4}"])
+def test_a_restitution_within_the_range_is_kept(tmp_path, e):
+    text = shipped("two-disks-colliding")
+    if e.startswith("{"):  # a given with a value
+        text = text.replace("e: 1, R: m}", f"e: {e}, R: m}}")
+    else:
+        text = text.replace("normal: [1, 0], e: e", f"normal: [1, 0], e: {e}")
+    assert check_text(tmp_path, text).status != "invalid"

@@ -80,6 +80,15 @@ def restitutions(reader: _SceneReader) -> list[RestitutionModel]:
         normal, e = reader.vector(r.normal), reader.expr(r.e)
         if normal is None or e is None:
             continue
+        value = e.xreplace(reader.given_values)
+        if value.is_number and value.is_comparable and not 0 <= value <= 1:
+            stated = "" if value == e else f" (= {value})"
+            reader.errors.append(
+                r.e.error(
+                    f"a coefficient of restitution is between 0 and 1, not {r.e.text}{stated}"
+                )
+            )
+            continue
         first = r.bodies[1].text if len(r.bodies) == 2 else None
         name = f"restitution at {r.at.text}"
         out.append(RestitutionModel(first, r.bodies[0].text, r.at.text, normal, e, name))

@@ -193,6 +193,7 @@ class _SceneReader:
         self.frames: dict[str, sympy.Matrix] = {INERTIAL: sympy.eye(scene.dimension)}
         self.frame_chain: dict[str, tuple[str, list[tuple[str | Vector, sympy.Expr]]]] = {}
         self.points: dict[str, Vector] = {}
+        self.given_values: dict[sympy.Symbol, sympy.Expr] = {}  # the givens stated a value
 
     def expr(self, node: Scalar, ns: Namespace | None = None) -> sympy.Expr | None:
         """An expression of the scene, or None (its error kept)."""
@@ -482,7 +483,6 @@ class _ModelBuilder(_SceneReader):
     def __init__(self, scene: Scene, partial: bool = False):
         super().__init__(scene)
         self.partial = partial  # leave out a force or couple with errors (build_model)
-        self.given_values: dict[sympy.Symbol, sympy.Expr] = {}
         self.bodies: dict[str, BodyModel] = {}
         self.forces: list[ForceModel] = []
         self.couples: list[CoupleModel] = []
