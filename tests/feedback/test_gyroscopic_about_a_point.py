@@ -81,3 +81,31 @@ def test_writing_sine_squares_as_one_minus_cosine_squares_is_exact(seed):
     tidied = pythagorean(expr)
     assert identically_zero(tidied - expr)
     assert len(sympy.Add.make_args(tidied)) <= len(sympy.Add.make_args(sympy.expand(expr)))
+
+
+@pytest.mark.parametrize(
+    ("problem", "right", "flipped", "about"),
+    [
+        (
+            "spinning-top",
+            EULER[1],
+            "  - A0*w2' + (C3 - A0)*w3*w1 = -m*g*l*sin(theta)*sin(phi)",
+            "O",
+        ),
+        (
+            "torque-free-axisymmetric",
+            "  - A*w1' + (C3 - A)*w2*w3 = 0",
+            "  - A*w1' + (A - C3)*w2*w3 = 0",
+            "C",
+        ),
+    ],
+)
+def test_the_gyroscopic_term_with_the_wrong_sign_is_named(
+    check_yaml, problem, right, flipped, about
+):
+    text = problem_text(problem)
+    assert right in text
+    eq = next(e for e in check_yaml(text.replace(right, flipped)).equations if e.verdict == "wrong")
+    first = eq.diagnosis[0]
+    assert first.kind == "missing_gyroscopic"
+    assert f"ω × (I_{about}·ω) has the wrong sign in" in first.message, first.message

@@ -369,18 +369,20 @@ def missing_gyroscopic(m: Mistake, eq: ReferenceEquation, where: str) -> str:
 
     > the gyroscopic term ω × (I_O·ω) is missing from ΣM_O on top along its x axis: along
     > this axis it is … (Euler's equations about the fixed point O, ΣM_O = I_O·α + ω × (I_O·ω))
+
+    Written with the wrong sign (`(A0 - C3)*w2*w3` for `(C3 - A0)*w2*w3`): "the gyroscopic
+    term ω × (I_O·ω) has the wrong sign in ΣM_O on top along its x axis: …".
     """
     term = f": along this axis it is {right(m)}" if m.correct is not None else ""
-    if m.detail == "about the point":  # Euler's equations about a fixed point Q, with I_Q
-        q = m.point
-        return (
-            f"the gyroscopic term ω × (I_{q}·ω) is missing from {where}{term} (Euler's "
-            f"equations about the fixed point {q}, ΣM_{q} = I_{q}·α + ω × (I_{q}·ω))"
-        )
-    return (
-        f"the gyroscopic term ω × (I_C·ω) is missing from {where}{term} "
-        "(Euler's equations, ΣM_C = I_C·α + ω × (I_C·ω))"
+    q = m.point if m.detail.endswith("about the point") else "C"  # Euler's about a fixed Q
+    slip = "has the wrong sign in" if m.detail.startswith("sign") else "is missing from"
+    law = f"ΣM_{q} = I_{q}·α + ω × (I_{q}·ω)"
+    euler = (
+        f"Euler's equations about the fixed point {q}, {law}"
+        if q != "C"
+        else f"Euler's equations, {law}"
     )
+    return f"the gyroscopic term ω × (I_{q}·ω) {slip} {where}{term} ({euler})"
 
 
 RESTITUTION = "(v_B⁺ − v_A⁺)·n = −e·(v_B⁻ − v_A⁻)·n"

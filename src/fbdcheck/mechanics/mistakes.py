@@ -223,6 +223,9 @@ def inertia_side(ed: Editing) -> Iterator[Mistake]:
                 yield ed.edit(kind, t, t.expr - part, subject=eq.body, correct=part)
         if t.role == "gyroscopic" and t.expr != 0:
             yield ed.edit("missing_gyroscopic", t, None, subject=eq.body, correct=t.expr)
+            yield ed.edit(
+                "missing_gyroscopic", t, -t.expr, subject=eq.body, correct=t.expr, detail="sign"
+            )
         if t.role == "transport" and ed.moment and eq.origin is None:  # 3D: about Q ≠ C
             fixed = all(
                 ed.red.reduce(c).free_symbols.isdisjoint(rates | _positions(model))
@@ -263,17 +266,21 @@ def gyroscopic_about_point(ed: Editing) -> Iterator[Mistake]:
     if ed.is_zero(rest):
         return  # ω × (I_par·ω) vanishes along this axis: the plain slip says it
     arm = r.xreplace({s: 0 for s in _positions(model)})  # constant: its value anywhere
-    yield ed.edit(
-        "missing_gyroscopic",
-        gyroscopic,
-        -rest,
-        subject=eq.body,
-        correct=_gyroscopic_as_written(
-            model, body.inertia_tensor + parallel_inertia(body.mass, arm), w, axis
-        ),
-        point=eq.point,
-        detail="about the point",
-    )
+    about = body.inertia_tensor + parallel_inertia(body.mass, arm)
+    written = _gyroscopic_as_written(model, about, w, axis)
+    for detail, new in (
+        ("about the point", -rest),
+        ("sign about the point", -gyroscopic.expr - 2 * rest),
+    ):
+        yield ed.edit(
+            "missing_gyroscopic",
+            gyroscopic,
+            new,
+            subject=eq.body,
+            correct=written,
+            point=eq.point,
+            detail=detail,
+        )
 
 
 def parallel_inertia(mass: sympy.Expr, r: sympy.Matrix) -> sympy.Matrix:
