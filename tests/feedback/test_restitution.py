@@ -18,6 +18,8 @@ RIGHT = "  - u2 - u1 = e*(v1 - v2)"
         ("  - u1 - u2 = e*(v1 - v2)", "the velocities before the impact have the wrong sign"),
         ("  - u2 - u1 = v1 - v2", "the coefficient of restitution e is missing"),
         ("  - e*(u2 - u1) = v1 - v2", "e multiplies the velocities after the impact"),
+        ("  - u2 - u1 = e*(v1 + v2)", "the velocity of disk2 before the impact has the wrong"),
+        ("  - u2 - u1 = -e*(v1 + v2)", "the velocity of disk1 before the impact has the wrong"),
     ],
 )
 def test_a_slip_in_the_restitution_relation_is_named(check_yaml, written, said):
@@ -49,17 +51,18 @@ def test_only_an_impact_with_a_restitution_has_these_slips():
         assert "restitution" not in kinds(name), name
 
 
-def test_with_e_one_only_the_sign_can_slip(tmp_path):
+def test_with_e_one_only_signs_can_slip(tmp_path):
     text = problem_text("two-disks-colliding").replace("e: e}", "e: 1}")
     assert "e: 1}" in text
     path = tmp_path / "elastic.yaml"
     path.write_text(text)
-    assert {m.detail for m in candidates(path) if m.kind == "restitution"} == {"sign"}
+    found = {m.detail for m in candidates(path) if m.kind == "restitution"}
+    assert found == {"sign", "sign of disk1", "sign of disk2"}
 
 
 def test_the_restitution_relation_reads_after_on_the_left(check_yaml):
     """It was shown as `0 = -e*(v1 - v2) - u1 + u2` (every term on the inertia side)."""
-    text = problem_text("two-disks-colliding").replace(RIGHT, "  - u2 - u1 = e*(v1 + v2)")
+    text = problem_text("two-disks-colliding").replace(RIGHT, "  - u2 - u1 = e*(v1 - 2*v2)")
     eq = check_yaml(text).equations[1]
     assert eq.verdict == "wrong"
     assert "which reads -u1 + u2 = e*(v1 - v2)" in eq.message

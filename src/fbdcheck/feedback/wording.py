@@ -401,6 +401,10 @@ def restitution(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     > the velocities before the impact have the wrong sign in the restitution at P: the normal
     > relative velocity after it is −e times the one before, (v_B⁺ − v_A⁺)·n = −e·(v_B⁻ −
     > v_A⁻)·n
+
+    One body's velocity with the wrong sign, `u2 - u1 = e*(v1 + v2)`: "the velocity of disk2
+    before the impact has the wrong sign in the restitution at P (each body's velocity along
+    the same normal n): …".
     """
     if m.detail == "e omitted":
         return (
@@ -411,6 +415,12 @@ def restitution(m: Mistake, eq: ReferenceEquation, where: str) -> str:
         return (
             f"e multiplies the velocities after the impact in {where}; it multiplies those "
             f"before: {RESTITUTION}"
+        )
+    if m.detail.startswith("sign of "):
+        body = m.detail.removeprefix("sign of ")
+        return (
+            f"the velocity of {body} before the impact has the wrong sign in {where} (each "
+            f"body's velocity along the same normal n): {RESTITUTION}"
         )
     return (
         f"the velocities before the impact have the wrong sign in {where}: the normal "

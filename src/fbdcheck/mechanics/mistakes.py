@@ -39,7 +39,7 @@ from .newton_euler import (
     instantaneous_center,
 )
 from .symbols import TIME_SYMBOL
-from .vectors import cross, cross3, sub
+from .vectors import cross, cross3, dot, sub
 
 MAX_OTHER_POINTS = 8  # lever arms and moment points tried per equation
 
@@ -428,6 +428,33 @@ def restitution_slips(ed: Editing) -> Iterator[Mistake]:
     for detail, new in zip(RESTITUTION_SLIPS, edits, strict=True):
         if detail == "sign" or e != 1:  # with e = 1, leaving e out or moving it is no slip
             yield ed.edit("restitution", approach, new, subject=approach.name, detail=detail)
+    yield from one_velocity_flipped(ed, approach, e)
+
+
+def one_velocity_flipped(ed: Editing, approach: Term, e: sympy.Expr) -> Iterator[Mistake]:
+    """The restitution relation with one body's velocity before the impact of the wrong
+    sign (its direction taken the other way): e·(v_B⁻ + v_A⁻)·n for e·(v_B⁻ − v_A⁻)·n."""
+    from .impulse import point_velocity  # an impact's parts: loaded only for one
+
+    model = ed.model
+    r = next(r for r in model.restitution if r.name == approach.name)
+    if model.impact is None:
+        return
+    at = model.points[r.at]
+    for body, sign in ((r.second, 1), (r.first, -1)):
+        if body is None or body not in model.impact:
+            continue
+        centre = model.points[model.bodies[body].center]
+        before = dot(point_velocity(model.impact[body], centre, at, False), r.normal)
+        if ed.is_zero(before) or ed.is_zero(approach.expr - sign * e * before):
+            continue  # at rest before, or the only velocity: the whole sign says it
+        yield ed.edit(
+            "restitution",
+            approach,
+            approach.expr - 2 * sign * e * before,
+            subject=approach.name,
+            detail=f"sign of {body}",
+        )
 
 
 def wrong_equilibrium(ed: Editing) -> Iterator[Mistake]:
