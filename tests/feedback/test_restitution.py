@@ -78,3 +78,24 @@ def test_e_on_the_velocities_after_is_repaired_without_the_factor_it_added(check
     scaled = check_yaml(text.replace(RIGHT, "  - e*(u2 - u1) = e^2*(v2 - v1)")).equations[1]
     assert scaled.diagnosis[0].kind == "restitution"  # the sign, in their scale e
     assert scaled.aim.expected == "-e*u1 + e*u2 = e^2*v1 - e^2*v2"
+
+
+@pytest.mark.parametrize(
+    ("right", "written", "said"),
+    [
+        ("  - m2*(u2 - v2) = J", "  - m2*(u2 + v2) = J", "the momentum of disk2 before the impact"),
+    ],
+)
+def test_a_momentum_before_the_impact_with_the_wrong_sign_is_named(
+    check_yaml, right, written, said
+):
+    """Over an impact the sums are of impulses and momenta: named so, not ΣF."""
+    text = problem_text("two-disks-colliding")
+    assert right in text
+    eq = next(e for e in check_yaml(text.replace(right, written)).equations if e.verdict == "wrong")
+    first = eq.diagnosis[0]
+    assert first.kind == "sign"
+    assert f"{said} has the wrong sign in the impulse and momentum along x on disk2" in (
+        first.message
+    ), first.message
+    assert "(m2*v2)" in first.message  # the term as the student wrote it, not twice it

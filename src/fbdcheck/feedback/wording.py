@@ -97,13 +97,18 @@ def rates_in(expr: sympy.Expr) -> list[str]:
 
 
 def sum_name(eq: ReferenceEquation) -> str:
-    """``ΣF_x on disk``, ``ΣM_P on disk``, ``ΣM_O on top along its x axis``, ``the
-    restitution at P`` (an impact's)."""
+    """``ΣF_x on disk``, ``ΣM_P on disk``, ``ΣM_O on top along its x axis``; over an impact
+    ``the restitution at P``, ``the impulse and momentum along x on disk`` and ``the angular
+    impulse and momentum about P on disk`` (no forces summed over an instant)."""
     if eq.kind.value == "restitution":  # (the kind's value: no mechanics imported here)
         return f"the restitution at {eq.point}"
+    along = f" along its {eq.kind.axis} axis" if eq.kind.axis is not None else ""
+    if eq.impulsive and eq.kind.is_force:
+        return f"the impulse and momentum along {eq.kind.axis} on {eq.body}"
+    if eq.impulsive:
+        return f"the angular impulse and momentum about {eq.point} on {eq.body}{along}"
     if eq.kind.is_force:
         return f"ΣF_{eq.kind.axis} on {eq.body}"
-    along = f" along its {eq.kind.axis} axis" if eq.kind.axis is not None else ""
     return f"ΣM_{eq.point} on {eq.body}{along}"
 
 

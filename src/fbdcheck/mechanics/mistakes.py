@@ -221,6 +221,8 @@ def inertia_side(ed: Editing) -> Iterator[Mistake]:
         for kind, part in parts.items():
             if kind not in whole:
                 yield ed.edit(kind, t, t.expr - part, subject=eq.body, correct=part)
+        if t.role == "inertia" and model.impact is not None:
+            yield from momentum_before_flipped(ed, t)
         if t.role == "gyroscopic" and t.expr != 0:
             yield ed.edit("missing_gyroscopic", t, None, subject=eq.body, correct=t.expr)
             yield ed.edit(
@@ -233,6 +235,26 @@ def inertia_side(ed: Editing) -> Iterator[Mistake]:
             )
             kind = "parallel_axis" if fixed else "missing_transport_term"
             yield ed.edit(kind, t, None, subject=eq.body, correct=t.expr, point=eq.point or "")
+
+
+def momentum_before_flipped(ed: Editing, inertia: Term) -> Iterator[Mistake]:
+    """An impulse equation along an axis with the body's momentum before the impact of the
+    wrong sign (its velocity taken the other way): m·(v⁺ + v⁻) for m·(v⁺ − v⁻)."""
+    eq, model = ed.eq, ed.model
+    motion = (model.impact or {}).get(eq.body)
+    if motion is None or ed.axis is None:
+        return
+    before = ed.red.reduce(model.bodies[eq.body].mass * motion.velocity_before[ed.axis])
+    if ed.is_zero(before):
+        return  # at rest along this axis before: no sign to slip
+    yield ed.edit(
+        "sign",
+        inertia,
+        inertia.expr + 2 * before,
+        subject=f"the momentum of {eq.body} before the impact",
+        correct=-before,
+        written=before,
+    )
 
 
 def gyroscopic_about_point(ed: Editing) -> Iterator[Mistake]:
