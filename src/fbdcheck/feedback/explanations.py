@@ -76,8 +76,7 @@ def pythagorean(expr: sympy.Expr) -> sympy.Expr:
     sin(x)
     """
     best = sympy.expand(expr)
-    angles = {f.args[0] for f in best.atoms(sympy.sin, sympy.cos)}
-    for angle in sorted(angles, key=sympy.default_sort_key):
+    for angle in sorted(_angles(best), key=sympy.default_sort_key):
         for square, other in ((sympy.sin, sympy.cos), (sympy.cos, sympy.sin)):
             f = square(angle)
             written = best.replace(

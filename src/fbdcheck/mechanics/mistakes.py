@@ -229,11 +229,7 @@ def inertia_side(ed: Editing) -> Iterator[Mistake]:
                 "missing_gyroscopic", t, -t.expr, subject=eq.body, correct=t.expr, detail="sign"
             )
         if t.role == "transport" and ed.moment and eq.origin is None:  # 3D: about Q ≠ C
-            fixed = all(
-                ed.red.reduce(c).free_symbols.isdisjoint(rates | _positions(model))
-                for c in (model.points.get(eq.point, ()) if eq.point is not None else ())
-            )
-            kind = "parallel_axis" if fixed else "missing_transport_term"
+            kind = "parallel_axis" if _stands_still(ed, eq.point) else "missing_transport_term"
             yield ed.edit(kind, t, None, subject=eq.body, correct=t.expr, point=eq.point or "")
 
 
@@ -271,10 +267,7 @@ def gyroscopic_about_point(ed: Editing) -> Iterator[Mistake]:
         return
     if gyroscopic is None or not ed.moment:
         return
-    if body.rotation is None or any(
-        not red.reduce(c).free_symbols.isdisjoint(ed.rates | _positions(model))
-        for c in model.points[eq.point]
-    ):
+    if body.rotation is None or not _stands_still(ed, eq.point):
         return  # Q moves: Euler's equations about it do not hold
     kin = body_kinematics(model, red, eq.body)
     if kin.body_omega is None or body.inertia_tensor is None:
@@ -303,6 +296,13 @@ def gyroscopic_about_point(ed: Editing) -> Iterator[Mistake]:
             point=eq.point,
             detail=detail,
         )
+
+
+def _stands_still(ed: Editing, point: str | None) -> bool:
+    """Whether a point of the scene is fixed: its position holds no coordinate or rate."""
+    moving = ed.rates | _positions(ed.model)
+    position = ed.model.points.get(point, ()) if point is not None else ()
+    return all(ed.red.reduce(c).free_symbols.isdisjoint(moving) for c in position)
 
 
 def parallel_inertia(mass: sympy.Expr, r: sympy.Matrix) -> sympy.Matrix:
@@ -459,9 +459,9 @@ def one_velocity_flipped(ed: Editing, approach: Term, e: sympy.Expr) -> Iterator
     from .impulse import point_velocity  # an impact's parts: loaded only for one
 
     model = ed.model
-    r = next(r for r in model.restitution if r.name == approach.name)
     if model.impact is None:
         return
+    r = next(r for r in model.restitution if r.name == approach.name)
     at = model.points[r.at]
     for body, sign in ((r.second, 1), (r.first, -1)):
         if body is None or body not in model.impact:

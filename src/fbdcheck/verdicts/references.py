@@ -126,7 +126,6 @@ class PreparedReference:
         self.instant = checked_instant(mech)
         self._testers: dict[tuple[bool, bool, str], RankTester] = {}
         self._clean: set[sympy.Basic] = set()  # no unknown in a denominator (clear_denominators)
-        self._symbols: dict[sympy.Basic, frozenset[sympy.Symbol]] = {}  # symbols_in
         self.tester = self.tester_for()
         self.reference = [row.expr for row in self.tester.reference]
 
@@ -216,7 +215,7 @@ class PreparedReference:
         if not self.mech.model.coordinates:
             return False
         unknowns, states = self._kinematic_symbols
-        present = symbols_in(expr, self._symbols)
+        present = symbols_in(expr, self.mech.model.symbols)  # the file's one memo
         return present.isdisjoint(unknowns) and not present.isdisjoint(states)
 
     @functools.cached_property
