@@ -131,8 +131,7 @@ def _check_scene(result: FileResult, judge: Judge, key: Key | None) -> None:
         d = judge.mech.dof
         result.problems.append(
             Problem(
-                f"no equations yet: write your {d.equations_needed} independent {d.wanted} "
-                "under equations:, one per line",
+                f"no equations yet: write your {d.needed} under equations:, one per line",
                 ProblemKind.NO_EQUATIONS,
             )
         )
@@ -262,7 +261,7 @@ def _contradiction(mech: Mechanics) -> str:
         f"; is {_listing(frictions)} really at its maximum (slip impending)?" if frictions else ""
     )
     return (
-        f"the diagram {what}: its {mech.dof.newton_euler} {mech.dof.kind} equations contradict "
+        f"the diagram {what}: its {mech.dof.kind} equations contradict "
         "each other for every value of the unknowns (a support or a reaction missing, a "
         f"given force nothing balances){hint}"
     )

@@ -129,3 +129,32 @@ def test_a_count_that_does_not_square_away_says_which_way_it_is_off(
     report = " ".join(piped("p.yaml", COLUMNS="200").split())
     assert " ".join(says.split()) in report
     assert "no equations available = unknowns" not in report
+
+
+def test_an_impacts_restitution_is_counted_apart_from_its_impulses():
+    """Two disks colliding: two impulse–momentum equations and one restitution relation, not
+    "3 impulse–momentum" (a restitution relation is no impulse)."""
+    report = " ".join(piped(str(PROBLEMS / "two-disks-colliding.yaml"), COLUMNS="200").split())
+    assert "equations available 3 2 impulse–momentum + 1 restitution" in report
+    assert "you need 3 independent impulse–momentum and restitution equations" in report
+    plain = " ".join(piped(str(PROBLEMS / "ball-hits-step.yaml"), COLUMNS="200").split())
+    assert "restitution" not in plain.split("Equations")[0]  # no restitution stated there
+
+
+def test_with_find_the_table_asks_for_what_determines_the_unknowns_asked_for(tmp_path, monkeypatch):
+    """A method of sections with ``find:`` needs the equations that fix the member forces
+    asked for, not all eight of the truss's: five pass, and the table says so."""
+    monkeypatch.chdir(tmp_path)
+    text = (PROBLEMS / "truss-section.yaml").read_text()
+    for line in ["  - Ay + 3/5*F_AD + F_BD = P\n", "  - Ax + F_AB + 4/5*F_AD = 0\n"]:
+        assert line in text
+        text = text.replace(line, "")
+    text = text.replace("  - Cy + 3/5*F_CD = 0\n", "").replace("  F_BD: P\n", "")
+    text = text.replace("equations:\n", "find: [F_BC, F_AD]\nequations:\n", 1)
+    (tmp_path / "p.yaml").write_text(text)
+    report = " ".join(piped("p.yaml", COLUMNS="200").split())
+    assert "you need independent equilibrium equations that determine F_BC, F_AD (find:)" in report
+    assert "8 independent" not in report
+    assert "PASS" in report
+    whole = " ".join(piped(str(PROBLEMS / "truss-section.yaml"), COLUMNS="200").split())
+    assert "you need 8 independent equilibrium equations" in whole  # without find: all eight

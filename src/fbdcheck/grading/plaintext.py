@@ -148,7 +148,7 @@ def _dof_text(dof: dict, out: Text) -> None:
     squares = "yes" if dof["squares_away"] else "no"
     out.add(
         f"equations available {dof['equations_available']} (enough equations: {squares}); "
-        f"you need {dof['equations_needed']}",
+        f"you need {dof.get('needed', dof['equations_needed'])}",
         2,
     )
     if dof.get("indeterminate"):

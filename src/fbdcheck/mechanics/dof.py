@@ -24,6 +24,8 @@ class DegreesOfFreedom:
     indeterminate: list[str] = field(default_factory=list)  # statics: what equilibrium leaves free
     zero_force: list[str] = field(default_factory=list)  # members whose force equilibrium makes 0
     linearized_about: str = ""  # linearize: the equilibrium, and whether it was found
+    restitution: int = 0  # impact: the restitution relations among the reference equations
+    asked: list[str] | None = None  # find: the unknowns asked for (None: every unknown)
 
     @property
     def equations_available(self) -> int:
@@ -36,17 +38,39 @@ class DegreesOfFreedom:
 
     @property
     def kind(self) -> str:
-        """What the reference equations are called: of equilibrium or of motion."""
+        """What the reference equations are, counted: ``3 Newton–Euler``, ``8 equilibrium``,
+        ``2 impulse–momentum + 1 restitution`` (a restitution relation is no impulse)."""
+        if self.impact and self.restitution:
+            impulses = self.newton_euler - self.restitution
+            return f"{impulses} impulse–momentum + {self.restitution} restitution"
         if self.impact:
-            return "impulse–momentum"
-        return "equilibrium" if self.statics else "Newton–Euler"
+            return f"{self.newton_euler} impulse–momentum"
+        return f"{self.newton_euler} {'equilibrium' if self.statics else 'Newton–Euler'}"
 
     @property
     def wanted(self) -> str:
         """What the student writes: ``equations of motion``, of equilibrium or of impulse."""
+        if self.impact and self.restitution:
+            return "impulse–momentum and restitution equations"
         if self.impact:
             return "impulse–momentum equations"
         return "equilibrium equations" if self.statics else "equations of motion"
+
+    @property
+    def needed(self) -> str:
+        """What the student must write, in words: ``8 independent equilibrium equations``,
+        or with ``find:`` the equations that determine what it asks for (as few as that
+        takes: a method of sections needs three, not every joint's).
+
+        >>> d = DegreesOfFreedom(0, 0, 0, ["F1", "F2"], 2, 2, statics=True, asked=["F1"])
+        >>> d.needed
+        'independent equilibrium equations that determine F1 (find:)'
+        """
+        if self.asked is None:
+            return f"{self.equations_needed} independent {self.wanted}"
+        if not self.asked:
+            return "no unknown to determine (find: [])"
+        return f"independent {self.wanted} that determine {', '.join(self.asked)} (find:)"
 
 
 def degrees_of_freedom(model: Model, red: Reduction, newton_euler: int) -> DegreesOfFreedom:
@@ -67,4 +91,6 @@ def degrees_of_freedom(model: Model, red: Reduction, newton_euler: int) -> Degre
         equations_needed=len(unknowns) - constraints,
         statics=not model.coordinates and model.impact is None,
         impact=model.impact is not None,
+        restitution=len(model.restitution) if model.impact is not None else 0,
+        asked=None if model.scene.find is None else [s.text for s in model.scene.find],
     )

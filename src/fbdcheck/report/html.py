@@ -177,7 +177,7 @@ def _dof_html(d: dict) -> list[str]:
         ("unknowns", ", ".join(d["unknowns"])),
         ("equations available", d["equations_available"]),
         ("enough equations", "yes" if d["squares_away"] else "no"),
-        ("you need", d["equations_needed"]),
+        ("you need", d.get("needed", d["equations_needed"])),
     ]
     if d.get("indeterminate"):  # statics: what equilibrium cannot determine
         rows.insert(-1, ("statically indeterminate", ", ".join(d["indeterminate"])))

@@ -24,6 +24,7 @@ def file_document(r: FileResult) -> dict[str, Any]:
             "dof": r.dof.dof,
             "unknowns": r.dof.unknowns,
             "equations_needed": r.dof.equations_needed,
+            "needed": r.dof.needed,
             "equations_available": r.dof.equations_available,
             "squares_away": r.dof.squares_away,
             "statics": r.dof.statics,

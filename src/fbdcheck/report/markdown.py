@@ -103,7 +103,7 @@ def _dof_md(dof: dict) -> list[str]:
             if dof.get("zero_force")
             else []
         ),
-        f"| you need | {dof['equations_needed']} |",
+        f"| you need | {escape_text(dof.get('needed', dof['equations_needed']))} |",
         "",
     ]
 

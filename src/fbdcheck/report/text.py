@@ -50,7 +50,7 @@ def _dof_rows(r: FileResult) -> list[tuple[str, str, str, str]]:
         ]
     )
     rows.append(("unknowns", str(len(d.unknowns)), ", ".join(d.unknowns), ""))
-    available = f"{d.newton_euler} {d.kind}"
+    available = d.kind
     if d.constraints or not one_state:
         available += f" + {d.constraints} constraint{plural}"
     rows.append(("equations available", str(d.equations_available), available, ""))
@@ -70,7 +70,8 @@ def _dof_rows(r: FileResult) -> list[tuple[str, str, str, str]]:
         rows.append(("linearized about", "", d.linearized_about, ""))
     if d.zero_force:
         rows.append(("zero-force members", str(len(d.zero_force)), ", ".join(d.zero_force), ""))
-    rows.append(("you need", str(d.equations_needed), f"independent {d.wanted}", ""))
+    number = str(d.equations_needed) if d.asked is None else ""  # find: as few as determine it
+    rows.append(("you need", number, d.needed.removeprefix(number).lstrip(), ""))
     return rows
 
 
