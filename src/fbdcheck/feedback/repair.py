@@ -105,10 +105,26 @@ def fix_of(part: Mistake, found: dict[int, sympy.Expr], judge: Judge) -> sympy.E
     edited = {part.row: part.residual, **part.also}
     return sympy.expand(
         sum(
-            (found[j] * (reference[j].residual - e) for j, e in edited.items() if j in found),
+            (
+                found[j] * as_named(part, reference[j].residual - e, judge)
+                for j, e in edited.items()
+                if j in found
+            ),
             sympy.Integer(0),
         )
     )
+
+
+def as_named(part: Mistake, change: sympy.Expr, judge: Judge) -> sympy.Expr:
+    """What fixing a term left out adds to its row, as the mistake names the term (a 3D
+    parallel-axis part in the student's speeds, not in the angles' rates): ``±correct`` where
+    that is the change, else the change as derived."""
+    if part.written is not None or part.correct is None or part.also:
+        return change
+    for named in (part.correct, -part.correct):
+        if judge.tester.is_zero(judge.prepare(change - named, instant=False)[0]):
+            return named
+    return change
 
 
 def placed(

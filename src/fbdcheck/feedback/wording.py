@@ -239,6 +239,13 @@ def parallel_axis(m: Mistake, eq: ReferenceEquation, where: str) -> str:
 
     > the moment of inertia about ICR is I_C + m·d² (parallel-axis theorem): the m·d²·α term
     > -R^2*m*theta'' is missing from ΣM_ICR on disk
+
+    In 3D, about a fixed point O of the body, the parallel-axis part of Euler's equations
+    (a rod hinged at O, ``m*L^2/12*w1' - m*L^2/12*w2*w3 = -m*g*L/2*sin(theta)``):
+
+    > the moment of inertia about O is I_C + m·(d²·1 − d·dᵀ) (parallel-axis theorem): its
+    > part of I_O·α + ω × (I_O·ω), -L^2*m*(-w1' + w2*w3)/4, is missing from ΣM_O on rod
+    > along its x axis
     """
     if m.point and m.point != about(eq):
         return (
@@ -246,6 +253,13 @@ def parallel_axis(m: Mistake, eq: ReferenceEquation, where: str) -> str:
             f"mass belongs: remove {show(simple(m.written - m.correct))} "  # type: ignore[operator]
             "(parallel-axis theorem, I_P = I_C + m·d²: the m·d² part is already in the "
             "m·r_PC × a_C term of ΣM_P = I_C·α + m·r_PC × a_C)"
+        )
+    if m.detail == "euler":
+        point = about(eq)
+        return (
+            f"the moment of inertia about {point} is I_C + m·(d²·1 − d·dᵀ) (parallel-axis "
+            f"theorem): its part of I_{point}·α + ω × (I_{point}·ω), {right(m)}, is missing "
+            f"from {where}"
         )
     return (
         f"the moment of inertia about {about(eq)} is I_C + m·d² (parallel-axis theorem): the "

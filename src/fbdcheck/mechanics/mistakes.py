@@ -214,6 +214,8 @@ def inertia_side(ed: Editing) -> Iterator[Mistake]:
         if t.role in ("inertia", "transport") and model.impact is None:  # no rates: jumps
             parts = {kind: part for kind, part in velocity_parts(t.expr, rates).items() if part}
         whole = [kind for kind, part in parts.items() if ed.is_zero(t.expr - part)]
+        if t.role == "transport" and ed.moment and eq.origin is None:  # 3D: about Q ≠ C
+            yield transport_left_out(ed, t)  # before its Coriolis part: I_C about Q, likelier
         for kind in whole:  # the whole inertia term is this part: named first (Coriolis)
             yield ed.edit(kind, t, t.expr - parts[kind], subject=eq.body, correct=parts[kind])
         if t.role == "inertia" and t.expr != 0 and statics.free_symbols & dynamic:
@@ -228,9 +230,79 @@ def inertia_side(ed: Editing) -> Iterator[Mistake]:
             yield ed.edit(
                 "missing_gyroscopic", t, -t.expr, subject=eq.body, correct=t.expr, detail="sign"
             )
-        if t.role == "transport" and ed.moment and eq.origin is None:  # 3D: about Q ≠ C
-            kind = "parallel_axis" if _stands_still(ed, eq.point) else "missing_transport_term"
-            yield ed.edit(kind, t, None, subject=eq.body, correct=t.expr, point=eq.point or "")
+
+
+def transport_left_out(ed: Editing, transport: Term) -> Mistake:
+    """Euler's equations about a point Q ≠ C without the transport term m·r_QC × a_C: about
+    a fixed point, I_C used where I_Q belongs (the parallel-axis part of I_Q, named in the
+    student's speeds where Q is a point of the body), else the transport term missing."""
+    eq = ed.eq
+    if not _stands_still(ed, eq.point):
+        return ed.edit(
+            "missing_transport_term",
+            transport,
+            None,
+            subject=eq.body,
+            correct=transport.expr,
+            point=eq.point or "",
+        )
+    written = _parallel_part_as_written(ed, transport)
+    return ed.edit(
+        "parallel_axis",
+        transport,
+        None,
+        subject=eq.body,
+        correct=transport.expr if written is None else written,
+        point=eq.point or "",
+        detail="" if written is None else "euler",
+    )
+
+
+def _parallel_part_as_written(ed: Editing, transport: Term) -> sympy.Expr | None:
+    """The transport term about a fixed point Q of the body as the parallel-axis part of
+    Euler's equations, I_par·α + ω × (I_par·ω) with I_par = m·(|r|²·1 − r·rᵀ), along the
+    axis in the student's speeds (a rod hinged at O: ``L^2*m*w1'/4 - L^2*m*w2*w3/4``);
+    None where Q is no point of the body or the two forms differ."""
+    eq, model, red = ed.eq, ed.model, ed.red
+    axis = eq.kind.axis_index
+    arm = _arm_in_body(ed)
+    if arm is None or axis is None:
+        return None
+    kin = body_kinematics(model, red, eq.body)
+    assert kin.body_omega is not None  # _arm_in_body: a rigid body with its frame
+    speeds = {e: s for s, e in model.speeds.items() if not str(s).endswith("'")}
+    omega = [speeds.get(c, c) for c in kin.body_omega]
+    alpha = [
+        coordinate_symbol(str(speeds[c]), 1) if c in speeds else red.derivative(c)
+        for c in kin.body_omega
+    ]
+    part = parallel_inertia(model.bodies[eq.body].mass, arm)
+    spun = part * sympy.Matrix(omega)
+    written = sympy.expand(
+        (part * sympy.Matrix(alpha))[axis] + cross3(tuple(omega), tuple(spun))[axis]
+    )
+    if not ed.is_zero(red.reduce(written.xreplace(model.speeds)) - transport.expr):
+        return None
+    return written
+
+
+def _arm_in_body(ed: Editing) -> sympy.Matrix | None:
+    """r_QC in the body's frame, Q the moment point, if it is constant there (Q a point of
+    the body) and the body rotates with a frame and an inertia tensor; else None."""
+    eq, model, red = ed.eq, ed.model, ed.red
+    body = model.bodies[eq.body]
+    if eq.point in (None, CENTER) or eq.point not in model.points:
+        return None
+    if body.rotation is None or body.inertia_tensor is None:
+        return None
+    kin = body_kinematics(model, red, eq.body)
+    if kin.body_omega is None:
+        return None
+    to_body = body.rotation.applyfunc(red.reduce).T
+    r = to_body * sympy.Matrix(sub(kin.position, model.points[eq.point]))
+    if not all(ed.is_zero(red.derivative(c)) for c in r):
+        return None  # Q is not a point of the body: I_Q is not constant in its frame
+    return r.xreplace({s: 0 for s in _positions(model)})  # constant: its value anywhere
 
 
 def momentum_before_flipped(ed: Editing, inertia: Term) -> Iterator[Mistake]:
@@ -263,24 +335,18 @@ def gyroscopic_about_point(ed: Editing) -> Iterator[Mistake]:
     body = model.bodies[eq.body]
     axis = eq.kind.axis_index
     gyroscopic = next((t for t in eq.terms if t.role == "gyroscopic"), None)
-    if eq.point in (None, CENTER) or eq.point not in model.points or axis is None:
+    if axis is None or gyroscopic is None or not ed.moment:
         return
-    if gyroscopic is None or not ed.moment:
-        return
-    if body.rotation is None or not _stands_still(ed, eq.point):
+    if not _stands_still(ed, eq.point):
         return  # Q moves: Euler's equations about it do not hold
-    kin = body_kinematics(model, red, eq.body)
-    if kin.body_omega is None or body.inertia_tensor is None:
+    arm = _arm_in_body(ed)
+    if arm is None or body.inertia_tensor is None:
         return
-    to_body = body.rotation.applyfunc(red.reduce).T
-    r = to_body * sympy.Matrix(sub(kin.position, model.points[eq.point]))
-    if not all(ed.is_zero(red.derivative(c)) for c in r):
-        return  # Q is not a point of the body: I_Q is not constant in its frame
+    kin = body_kinematics(model, red, eq.body)
     w = sympy.Matrix(kin.body_omega)
-    rest = red.reduce(cross3(tuple(w), tuple(parallel_inertia(body.mass, r) * w))[axis])
+    rest = red.reduce(cross3(tuple(w), tuple(parallel_inertia(body.mass, arm) * w))[axis])
     if ed.is_zero(rest):
         return  # ω × (I_par·ω) vanishes along this axis: the plain slip says it
-    arm = r.xreplace({s: 0 for s in _positions(model)})  # constant: its value anywhere
     about = body.inertia_tensor + parallel_inertia(body.mass, arm)
     written = _gyroscopic_as_written(model, about, w, axis)
     for detail, new in (
