@@ -615,6 +615,15 @@ def explain(
         )
     if verdict.first_integral:
         return Feedback("energy", f"wrong: {verdict.reason}", aim=Aim("energy"))
+    if kind == "combination" and verdict.on_trajectory:
+        from ..verdicts.trajectory import ON_TRAJECTORY  # with initial: only
+
+        return Feedback(
+            None,
+            f"correct {ON_TRAJECTORY}: it holds where the first integrals (the energy) keep "
+            "their initial values, not for every state — a rate put in from them"
+            + "".join(f" (assumes {a})" for a in verdict.assumptions),
+        )
     if kind == "combination":
         used = ", ".join(labels[i] for i in verdict.involved) or "the reference equations"
         return Feedback(None, f"correct: a combination of {used}" + notes)

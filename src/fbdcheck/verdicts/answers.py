@@ -34,7 +34,13 @@ from .oscillation import (
     stiffness_and_damping,
 )
 from .references import PreparedReference
-from .trajectory import ON_TRAJECTORY, Integral, known_integrals, on_trajectory
+from .trajectory import (
+    ON_TRAJECTORY,
+    Integral,
+    known_integrals,
+    on_trajectory,
+    scene_integrals,
+)
 from .work import working_forces
 
 if TYPE_CHECKING:
@@ -68,7 +74,6 @@ class AnswerJudge:
         self.prepared = prepared
         self.search = search
         self.time_limit = time_limit
-        self._scene_integrals: list[Integral] | None = None  # made on first use
         self._solved: dict[sympy.Expr, Expected] = {}  # each quantity solved once
 
     def answer(
@@ -201,9 +206,9 @@ class AnswerJudge:
 
     def integrals(self, verdicts: list[EquationVerdict]) -> list[Integral]:
         """The first integrals known here: the scene's energy (made once), the student's."""
-        if self._scene_integrals is None:
-            self._scene_integrals = known_integrals(self.prepared)
-        return self._scene_integrals + known_integrals(self.prepared, verdicts, scene=False)
+        return scene_integrals(self.prepared) + known_integrals(
+            self.prepared, verdicts, scene=False
+        )
 
     def mistakes(self, row: Row, support: list[int] | None) -> list[Mistake]:
         """The single mistakes whose edited system gives this answer. Only an edit of a row

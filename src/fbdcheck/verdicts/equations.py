@@ -46,6 +46,8 @@ class EquationVerdict:
     first_integral: bool = False  # an energy or momentum equation, checked through its rate
     rounding: str = ""  # "1/3 for 0.3333333333, to 1e-10": right if the decimals were exact
     proved: bool = False  # proof mode: a symbolic certificate of the rank test's finding made
+    on_trajectory: bool = False  # right on the motion from initial:, not for every state (its
+    # row, outside the span, then stands for nothing: row is None)
 
     @property
     def correct(self) -> bool:
@@ -157,6 +159,13 @@ class EquationJudge:
                 return correct(verdict, again, "correct for the given values")
             if again.status == "zero":
                 verdict.verdict, verdict.reason = "vacuous", "it restates a given value"
+                return verdict
+        if prepared.mech.model.initial and not found.approximate:
+            from .trajectory import ON_TRAJECTORY, holds_on_trajectory  # with initial: only
+
+            if holds_on_trajectory(prepared, residual):  # θ'² from the energy put in
+                verdict.verdict, verdict.reason = "combination", ON_TRAJECTORY
+                verdict.on_trajectory, verdict.row = True, None
                 return verdict
         if verdict.parsed.decimal:
             verdict.rounding = rounding(prepared, verdict.parsed.lhs, verdict.parsed.rhs)

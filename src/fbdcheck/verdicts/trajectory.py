@@ -20,6 +20,7 @@ must put the answer in the span of the reference; nothing else is accepted.
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 
 import sympy
@@ -97,6 +98,31 @@ def known_integrals(
             candidates.append((f"equation {v.index}", v.parsed.lhs - v.parsed.rhs))
     found = (verified(prepared, label, e) for label, e in candidates)
     return [i for i in found if i is not None]
+
+
+_SCENE_INTEGRALS: weakref.WeakKeyDictionary[PreparedReference, list[Integral]] = (
+    weakref.WeakKeyDictionary()
+)
+
+
+def scene_integrals(prepared: PreparedReference) -> list[Integral]:
+    """The scene's own first integrals that hold (:func:`known_integrals`), found once."""
+    if prepared not in _SCENE_INTEGRALS:
+        _SCENE_INTEGRALS[prepared] = known_integrals(prepared)
+    return _SCENE_INTEGRALS[prepared]
+
+
+def holds_on_trajectory(prepared: PreparedReference, residual: sympy.Expr) -> bool:
+    """Whether an equation not right for every state (``residual`` = lhs − rhs) holds on the
+    trajectory from ``initial:``, by the scene's first integrals: a rod's radial equation
+    with θ'² = 3·g·sin θ/L from its energy put in.
+
+    Only a scene's own integrals are used (the student's are judged alongside); what the
+    level set leaves undecided is not claimed."""
+    integrals = scene_integrals(prepared)
+    if not integrals:
+        return False
+    return on_trajectory(prepared, integrals, residual).status == "holds"
 
 
 def on_trajectory(

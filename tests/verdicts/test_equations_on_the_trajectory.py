@@ -1,0 +1,75 @@
+"""An equation with a rate put in from the energy holds on the motion from ``initial:``,
+not for every state: a rod released from rest, its radial equation with
+θ'² = 3·g·sin θ / L substituted (a new student's file, called wrong before: "it does not
+follow from the free-body diagram"). It is correct there, and says so; the same equation
+with a wrong rate, from another initial state, or with no initial state stays wrong."""
+
+from __future__ import annotations
+
+import pytest
+
+ROD = """\
+title: Uniform rod pinned at one end, released from rest horizontal
+given: {m: kg, L: m, g: m/s^2}
+coordinates: {theta: rad}
+points:
+  O: [0, 0]
+  C: [L/2*cos(theta), -L/2*sin(theta)]
+bodies:
+  rod: {mass: m, center: C, inertia: m*L^2/12, angle: -theta}
+gravity: [0, -g]
+forces:
+  pin: {body: rod, at: O, vector: [Ox, Oy]}
+unknowns: [Ox, Oy]
+moments: {rod: O}
+initial: {theta: 0, "theta'": 0}
+equations:
+  - m*L^2/3*theta'' = m*g*L/2*cos(theta)
+  - Ox*cos(theta) - Oy*sin(theta) + m*g*sin(theta) = -m*L/2*theta'^2
+  - -Ox*sin(theta) - Oy*cos(theta) + m*g*cos(theta) = m*L/2*theta''
+  - Ox*cos(theta) - Oy*sin(theta) + m*g*sin(theta) = -3/2*m*g*sin(theta)
+"""
+RADIAL = "  - Ox*cos(theta) - Oy*sin(theta) + m*g*sin(theta) = -3/2*m*g*sin(theta)"
+INITIAL = """initial: {theta: 0, "theta'": 0}\n"""
+
+
+def test_the_radial_equation_with_the_energys_rate_is_correct_on_the_trajectory(check_yaml):
+    """The general radial equation (θ'² in it) is a combination of the rows; with θ'² from
+    T + V = 0 put in it holds on the motion from rest — derived a second way: the
+    energy ½·(m·L²/3)·θ'² = m·g·(L/2)·sin θ gives m·(L/2)·θ'² = (3/2)·m·g·sin θ."""
+    result = check_yaml(ROD)
+    general, substituted = result.equations[1], result.equations[3]
+    assert general.verdict == "combination"
+    assert substituted.verdict == "combination"
+    assert "on the trajectory from the initial state" in substituted.message
+    assert "not for every state" in substituted.message
+    assert result.status == "pass"
+
+
+@pytest.mark.parametrize(
+    ("old", "new"),
+    [
+        (RADIAL, RADIAL.replace("-3/2*m*g", "-2*m*g")),  # the energy's factor slipped
+        (RADIAL, RADIAL.replace("-3/2*m*g*sin(theta)", "-3/2*m*g*cos(theta)")),
+        (INITIAL, """initial: {theta: 0, "theta'": 1}\n"""),  # not released from rest
+        (INITIAL, ""),  # no initial state: no trajectory to hold on
+    ],
+)
+def test_a_wrong_rate_or_another_motion_leaves_it_wrong(check_yaml, old, new):
+    assert old in ROD
+    result = check_yaml(ROD.replace(old, new))
+    radial = result.equations[3]
+    assert radial.verdict == "wrong", radial.message
+    assert "trajectory" not in radial.message
+    assert [e.verdict for e in result.equations[:3]] == ["matches", "combination", "combination"]
+
+
+def test_a_trajectory_equation_stands_for_nothing_in_what_the_equations_determine(check_yaml):
+    """Alone with the moment equation, the substituted radial equation is correct, but its
+    row (outside the span) does not determine Ox and Oy for every state."""
+    text = ROD.replace(
+        "  - Ox*cos(theta) - Oy*sin(theta) + m*g*sin(theta) = -m*L/2*theta'^2\n", ""
+    ).replace("  - -Ox*sin(theta) - Oy*cos(theta) + m*g*cos(theta) = m*L/2*theta''\n", "")
+    result = check_yaml(text)
+    assert [e.verdict for e in result.equations] == ["matches", "combination"]
+    assert {"Ox", "Oy"} <= set(map(str, result.undetermined))
