@@ -204,7 +204,7 @@ def test_json_and_text_formats(problem_set):
     found = {f["check"] for f in by_path["wrong.yml"]}
     assert found == {"wrong-equation", "underdetermined", "unused-symbol"}
     text = run("lint", problem_set).output
-    assert "3 files: " in text and "1 files clean" in text
+    assert "3 files: " in text and "1 file clean" in text
 
 
 def test_configuration_from_a_parent_folder_and_flags_win(problem_set, monkeypatch):
@@ -318,3 +318,21 @@ def test_lint_text_is_wrapped_to_the_width_when_piped(tmp_path, monkeypatch):
     assert "wrong" in output and len(lines) > 3
     assert all(len(line) <= 80 and line == line.rstrip() for line in lines), lines
     assert "\x1b[" not in output  # no colour into a pipe
+
+
+@pytest.mark.parametrize(
+    ("declared", "used"),
+    [("β", "β"), ("β", "beta"), ("beta", "β")],
+)
+def test_a_greek_name_is_used_however_it_is_spelt(tmp_path, declared, used):
+    """A new user's ladder with β, μ_A, μ_B: every one was "declared but never used"."""
+    text = CLEAN.replace("beta: rad}", f"{declared}: rad}}").replace("sin(beta)", f"sin({used})")
+    text = text.replace("cos(beta)", f"cos({used})")
+    path = tmp_path / "key.yaml"
+    path.write_text(text)
+    assert "beta" not in text or declared == "beta" or used == "beta"
+    assert [f.message for f in lint_file(path).findings] == []
+    unused = tmp_path / "unused.yaml"
+    unused.write_text(text.replace(f"{declared}: rad}}", f"{declared}: rad, μ_A: 1}}"))
+    found = [f.message for f in lint_file(unused).findings if f.check == "unused-symbol"]
+    assert found == ["'μ_A' is declared but never used"]

@@ -11,12 +11,13 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 
 from ..load import Mapping, Node, Scalar, Sequence
+from ..names import normalize_name
 from ..results import FileResult, ProblemKind
 from ..scene import Scene
 
 LEVELS = ("error", "warning")
 MODELINE = "# yaml-language-server: $schema="
-IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+IDENTIFIER = re.compile(r"[^\W\d]\w*")  # a name, Greek letters and all (β, μ_A)
 
 
 @dataclass
@@ -148,8 +149,9 @@ def unused_symbol(ctx: Context) -> Iterator[tuple[int, int, str]]:
     for key, value in ctx.tree.entries:
         if key.text not in ("given", "coordinates", "unknowns", "title", "lint", "rubric"):
             used |= identifiers(value)
+    used = {normalize_name(u) for u in used}  # β in an equation is the beta declared
     for name in declared:
-        if name.text not in used:
+        if normalize_name(name.text) not in used:
             yield name.line, name.column, f"{name.text!r} is declared but never used"
 
 

@@ -128,7 +128,15 @@ def text(files: list[FileFindings], out: TextIO) -> None:
             errors += f.level == "error"
             warnings += f.level != "error"
     clean = sum(not ff.findings for ff in files)
-    terminal.line(f"{len(files)} files: {errors} errors, {warnings} warnings; {clean} files clean")
+    terminal.line(
+        f"{counted(len(files), 'file')}: {counted(errors, 'error')}, "
+        f"{counted(warnings, 'warning')}; {counted(clean, 'file')} clean"
+    )
+
+
+def counted(n: int, noun: str) -> str:
+    """``1 file``, ``3 files``."""
+    return f"{n} {noun}{'' if n == 1 else 's'}"
 
 
 FORMATS: dict[str, Callable[[list[FileFindings], TextIO], None]] = {

@@ -166,6 +166,8 @@ def spatial_body(
         if frame is None:
             r.error(key, f"rigid body {quote(key.text)} needs frame: (its body-fixed frame)")
             return None
+    if frame is not None:
+        frame.text = normalize_name(frame.text)  # a Greek letter spelt out, as declared
     if frame is not None and frame.text not in scene.frames and frame.text != INERTIAL:
         r.error(
             frame,

@@ -115,11 +115,14 @@ class SceneReader(NodeReader):
         """``{in: B, from: P, components: [...]}``: the frame, the origin, the components."""
         self.keys(node, VECTOR_KEYS if point else VECTOR_KEYS[:1] + VECTOR_KEYS[2:], what)
         frame = self.scalar(node.get("in"), "in")
+        origin = self.scalar(node.get("from"), "from")
+        for name in (frame, origin):  # a Greek letter spelt out, as where it is declared
+            if name is not None:
+                name.text = normalize_name(name.text)
         if frame is not None and frame.text != INERTIAL and frame.text not in scene.frames:
             hint = did_you_mean(frame.text, [INERTIAL, *scene.frames])
             self.error(frame, f"{quote(frame.text)} is not a declared frame{hint}")
             return None
-        origin = self.scalar(node.get("from"), "from")
         if origin is not None and origin.text not in scene.points:
             self.error(
                 origin,

@@ -113,6 +113,7 @@ def read_linearize(r: SceneReader, section: Section, root: Mapping, scene: Scene
     about = {}
     for key, value in r.entries(spec.get("about"), "about") if spec.get("about") else []:
         v = r.scalar(value, f"the equilibrium value of {cut(key.text)}")
+        key.text = normalize_name(key.text)  # θ is theta, as where it is declared
         if key.text not in scene.coordinates:
             r.error(key, f"{quote(key.text)} is not a coordinate (linearize about coordinates)")
         elif v is not None:
