@@ -160,13 +160,18 @@ def grade_all(
         return graded(grader, submissions, store, advance, o["fresh"], runner)
 
 
+def names_folder(output: str) -> bool:
+    """Whether ``-o`` names a folder: one that exists, or a path ending in a separator."""
+    return Path(output).is_dir() or output.endswith(("/", os.sep))
+
+
 def store_path(o: dict) -> str:
     """The result store: ``--store``, else beside ``-o`` (in it, for a folder of results),
     else in the user's cache folder — never the working directory."""
     if o["store"]:
         return o["store"]
     output = o["output"]
-    folder = bool(output) and GRADEBOOKS[o["fmt"]].per_submission and Path(output).is_dir()
+    folder = bool(output) and GRADEBOOKS[o["fmt"]].per_submission and names_folder(output)
     return str(default_store(output, folder))
 
 
@@ -231,7 +236,9 @@ def write_gradebook(
             outputs.write_atomic(Path(output) / name, text)
         return
     chunks = book.chunks(records, grader.columns, assignment_name(grader, o))
-    if output:
+    if output and book.per_submission and names_folder(output):  # /autograder/results
+        outputs.write_atomic(Path(output) / "results.json", chunks)
+    elif output:
         outputs.write_atomic(output, chunks)
     else:
         sys.stdout.writelines(chunks)

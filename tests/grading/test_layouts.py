@@ -492,3 +492,43 @@ def test_a_canvas_users_row_is_one_row_whatever_else_they_uploaded(tmp_path):
     write(plain / "rubric_2024_10_notes.txt", "an instructor's file, no student's")
     result = run("grade", KEY, plain, "-j", "1")
     assert [r["student"] for r in rows(result.stdout)] == ["alice"]
+
+
+@pytest.mark.parametrize("fmt", ["gradescope", "prairielearn"])
+@pytest.mark.parametrize("trailing", ["", "/"])
+def test_one_students_folder_with_o_its_results_folder_writes_results_json_there(
+    tmp_path, fmt, trailing
+):
+    """Gradescope's ``-o /autograder/results`` (a folder that always exists): was "cannot
+    write …: Is a directory", exit 2, no results at all."""
+    submission = tmp_path / "autograder" / "submission"
+    write(submission / "hw3.yaml", WRONG)
+    results = tmp_path / "autograder" / "results"
+    results.mkdir()
+    out = str(results) + trailing
+    assert run("grade", KEY, submission, "--format", fmt, "-o", out, "-j", "1").exit_code == 0
+    doc = json.loads((results / "results.json").read_text())
+    graded = doc["score"] if fmt == "gradescope" else doc["score"] * FULL
+    assert graded == SIGN_ERROR
+    assert [p.name for p in results.glob("*.json")] == ["results.json"]
+
+
+def test_a_canvas_download_folder_is_a_class_not_one_students_folder(tmp_path):
+    """A Canvas "Download Submissions" folder holds every student's file directly: with a
+    per-submission format it was graded as one submission ("1 of 1 submissions graded"),
+    the others' files listed as ignored in that one student's results."""
+    subs = tmp_path / "subs"
+    write(subs / "smithjohn_12345_67890_hw3.yaml", RIGHT)
+    write(subs / "doejane_12346_67891_hw3.yaml", WRONG)
+    out = tmp_path / "gs" / ""
+    result = run("grade", KEY, subs, "--format", "gradescope", "-o", f"{out}/", "-j", "1")
+    assert result.exit_code == 0
+    docs = {p.name: json.loads(p.read_text()) for p in (tmp_path / "gs").glob("*.json")}
+    assert sorted(docs) == ["doejane.json", "smithjohn.json"]
+    assert docs["smithjohn.json"]["score"] == FULL and docs["doejane.json"]["score"] == SIGN_ERROR
+    assert all("ignored" not in d["output"] for d in docs.values())
+    one = tmp_path / "one"  # one Canvas user's two uploads: still one student's folder
+    write(one / "smithjohn_12345_67890_hw3.yaml", WRONG, mtime=1_700_000_000)
+    write(one / "smithjohn_LATE_12345_67899_hw3.yaml", RIGHT, mtime=1_700_000_100)
+    found = find_submissions([str(one)], whole=True)
+    assert len(found) == 1

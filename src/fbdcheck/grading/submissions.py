@@ -233,7 +233,9 @@ def find_submissions(
     for argument in arguments:
         path = Path(argument)
         if path.is_dir():
-            one = len(arguments) == 1 and (single or (whole and _holds_yaml(path, exclude)))
+            one = len(arguments) == 1 and (
+                single or (whole and _holds_yaml(path, exclude) and not _canvas_class(path))
+            )
             found += _folder(path, exclude, choice, one)
         elif os.path.lexists(path) and not glob.has_magic(argument):
             refused = refusal(path, Path(os.path.realpath(path.parent)))
@@ -265,6 +267,17 @@ def _holds_yaml(folder: Path, exclude: AbstractSet[Path]) -> bool:
         is_yaml(e.name) and (e.is_symlink() or Path(e.path).resolve() not in exclude)
         for e in entries
     )
+
+
+def _canvas_class(folder: Path) -> bool:
+    """Whether the YAML files in ``folder`` itself carry Canvas names of two users or more:
+    a class's "Download Submissions", not one student's folder."""
+    try:
+        names = [e.name for e in os.scandir(folder) if is_yaml(e.name)]
+    except OSError:
+        return False
+    users = {c.user_id for c in map(canvas_name, names) if c is not None}
+    return len(users) > 1
 
 
 def _file(path: Path, refused: str) -> Submission:
