@@ -1,6 +1,14 @@
 import pytest
 
-from fbdcheck.load import MAX_NODES, InputInvalid, Mapping, Scalar, Sequence, parse_yaml
+from fbdcheck.load import (
+    MAX_NODES,
+    InputInvalid,
+    Mapping,
+    Scalar,
+    Sequence,
+    parse_yaml,
+    read_problem_file,
+)
 
 
 def errors_of(text: str) -> list:
@@ -74,3 +82,26 @@ def test_a_tab_in_the_indentation_is_named_with_its_column():
     with pytest.raises(InputInvalid) as other:
         parse_yaml("title: [x\n")
     assert "tab" not in other.value.errors[0].message
+
+
+def test_a_pipe_or_a_device_is_refused_not_read_forever(tmp_path):
+    """``fbdcheck check pipe.yaml`` blocked on the open (``grade`` refused it already)."""
+    import os
+
+    fifo = tmp_path / "pipe.yaml"
+    os.mkfifo(fifo)
+    for path in (fifo, "/dev/zero", tmp_path):
+        with pytest.raises(InputInvalid) as caught:
+            read_problem_file(path)
+        assert caught.value.errors[0].message.startswith("not a regular file")
+
+
+def test_a_byte_that_is_not_utf8_is_located_where_it_is(tmp_path):
+    """A Latin-1 é on line 2 was reported at 1:1; columns count characters (é is one)."""
+    path = tmp_path / "latin1.yaml"
+    path.write_bytes("title: ok\n# é x ".encode() + b"\xe9\n")
+    with pytest.raises(InputInvalid) as caught:
+        read_problem_file(path)
+    (error,) = caught.value.errors
+    assert (error.line, error.column) == (2, 7)
+    assert "save it as UTF-8" in error.message

@@ -12,6 +12,7 @@ stages can read numbers exactly and point at the spot of every mistake.
 
 from __future__ import annotations
 
+import stat
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -173,7 +174,12 @@ def read_problem_file(path: str | Path) -> Mapping:
     """Read and parse a problem file; raise :class:`InputInvalid` with located errors."""
     p = Path(path)
     try:
-        size = p.stat().st_size
+        status = p.stat()
+        if not stat.S_ISREG(status.st_mode):  # a pipe or a device would block or never end
+            raise InputInvalid(
+                [SourceError(1, 1, "not a regular file (a pipe, a device or a folder)")]
+            )
+        size = status.st_size
         if size > MAX_FILE_BYTES:
             raise InputInvalid(
                 [SourceError(1, 1, f"file is {size} bytes; the limit is {MAX_FILE_BYTES}")]
@@ -184,7 +190,14 @@ def read_problem_file(path: str | Path) -> Mapping:
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:
-        raise InputInvalid([SourceError(1, 1, f"file is not UTF-8 text ({exc.reason})")]) from None
+        line = raw.count(b"\n", 0, exc.start) + 1
+        start = raw.rfind(b"\n", 0, exc.start) + 1  # the line's; valid UTF-8 up to the byte
+        column = len(raw[start : exc.start].decode("utf-8")) + 1
+        message = (
+            f"file is not UTF-8 text ({exc.reason}, byte 0x{raw[exc.start]:02x}): save it "
+            "as UTF-8 (an editor's 'Save with encoding', or iconv -f latin1 -t utf-8)"
+        )
+        raise InputInvalid([SourceError(line, column, message)]) from None
     return parse_yaml(text, str(path))
 
 
