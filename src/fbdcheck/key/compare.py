@@ -65,7 +65,11 @@ def translated(parsed: Parsed, renaming: dict, key: Judge) -> Parsed | str:
 def key_report(key: Key, comparison: Comparison) -> KeyReport:
     """The report of a diagram compared with the key's, before any equation is judged."""
     # in the key's own terms, whatever names the feedback is shown in (feedback.written)
-    renaming = {str(k): sympy.sstr(v).replace("**", "^") for k, v in comparison.renaming.items()}
+    renaming = {  # a renamed coordinate once, not with each of its rates
+        str(k): sympy.sstr(v).replace("**", "^")
+        for k, v in comparison.renaming.items()
+        if not str(k).endswith("'")
+    }
     return KeyReport(key.path, comparison.findings, renaming, marks=comparison.marks)
 
 

@@ -14,11 +14,13 @@ the key's physics.
 
 from __future__ import annotations
 
+import dataclasses
+import itertools
 from dataclasses import dataclass, field
 
 import sympy
 
-from ..expressions import as_expr
+from ..expressions import as_expr, coordinate_symbol
 from ..feedback import Diagnosis, show
 from ..feedback.kinds import REGISTRY, finding
 from ..mechanics.model import CoupleModel, ForceModel, Model
@@ -174,10 +176,18 @@ def mark_of(
 
 
 class DiagramComparer:
-    def __init__(self, student: Judge, key: Judge, fixed: dict | None = None):
+    def __init__(
+        self,
+        student: Judge,
+        key: Judge,
+        fixed: dict | None = None,
+        coordinates: dict[sympy.Symbol, sympy.Symbol] | None = None,
+    ):
         self.student, self.key = student, key
         self.s, self.k = student.mech.model, key.mech.model
-        self.out = Comparison()
+        if coordinates:  # the student's coordinates named otherwise: read as the key's
+            self.s = renamed_model(self.s, coordinates)
+        self.out = Comparison(renaming=dict(coordinates or {}))
         self.names = Renamings(self.out.renaming)
         self.body = ""  # the student's body being compared
         self.fixed: dict[sympy.Symbol, sympy.Expr] = fixed or {}  # what a renaming must keep
@@ -491,6 +501,75 @@ def match_bodies(c: DiagramComparer) -> None:
             )
 
 
+MAX_RENAMED_COORDINATES = 4  # coordinates matched by trying each pairing (4! = 24 at most)
+
+
+def coordinate_renaming(student: Judge, key: Judge) -> dict[sympy.Symbol, sympy.Symbol]:
+    """The student's coordinates (and their rates) as the key's, where their names differ:
+    ``xc, phi`` for the key's ``x, theta``. A coordinate of the key's name is the key's;
+    the others are paired, of the same unit, as puts the most of the student's points
+    where the key's are (on the key's motion); a pairing that places none is not taken.
+
+    Without it a renamed coordinate put every point elsewhere ("weight acts at the wrong
+    point: at C in the key, at C in your diagram") and each equation out of the key's
+    reach."""
+    s, k = student.mech.model, key.mech.model
+    mine = [q for q in s.coordinates if q not in k.coordinates]
+    theirs = [q for q in k.coordinates if q not in s.coordinates]
+    if not mine or len(mine) != len(theirs) or len(mine) > MAX_RENAMED_COORDINATES:
+        return {}
+    units = {q: str(s.scene.coordinates[q].unit) for q in mine}
+    key_units = {q: str(k.scene.coordinates[q].unit) for q in theirs}
+    targets = [sympy.Matrix(p) for p in k.points.values()]
+    best: tuple[int, dict] = (0, {})
+    for pairing in itertools.permutations(theirs):
+        if any(units[a] != key_units[b] for a, b in zip(mine, pairing, strict=True)):
+            continue
+        renaming = {
+            coordinate_symbol(a, order): coordinate_symbol(b, order)
+            for a, b in zip(mine, pairing, strict=True)
+            for order in (0, 1, 2)
+        }
+        placed = sum(
+            any(_same_point(key, sympy.Matrix(p).xreplace(renaming), t) for t in targets)
+            for p in s.points.values()
+            if as_expr_set(p) & set(renaming)
+        )
+        if placed > best[0]:
+            best = (placed, renaming)
+    return best[1]
+
+
+def as_expr_set(point: Vector) -> set[sympy.Symbol]:
+    """The symbols of a point's position."""
+    return set().union(*(as_expr(c).free_symbols for c in point))
+
+
+def _same_point(key: Judge, a: sympy.Matrix, b: sympy.Matrix) -> bool:
+    return a.shape == b.shape and all(key.is_identity(x - y) for x, y in zip(a, b, strict=True))
+
+
+def renamed_model(model: Model, renaming: dict[sympy.Symbol, sympy.Symbol]) -> Model:
+    """The student's model with its coordinates renamed as the key's (what the diagram
+    comparison reads: points, forces, couples, bodies)."""
+
+    def to(e):
+        return (
+            tuple(as_expr(c).xreplace(renaming) for c in e)
+            if isinstance(e, tuple)
+            else (as_expr(e).xreplace(renaming))
+        )
+
+    return dataclasses.replace(
+        model,
+        points={n: to(p) for n, p in model.points.items()},
+        forces=[dataclasses.replace(f, vector=to(f.vector)) for f in model.forces],
+        couples=[dataclasses.replace(c, moment=to(c.moment)) for c in model.couples],
+        bodies={n: dataclasses.replace(b, mass=to(b.mass)) for n, b in model.bodies.items()},
+        symbols={},
+    )
+
+
 def compare_diagrams(student: Judge, key: Judge) -> Comparison:
     """How the student's diagram differs from the key's, and the renaming of unknowns.
 
@@ -501,10 +580,11 @@ def compare_diagrams(student: Judge, key: Judge) -> Comparison:
     unknowns fixed — as the key's unknowns of the same names, else each as one of the key's
     unknowns a body gave it — and the first that leaves only forces missing or extra, no
     more of them than there were findings, is kept."""
-    first = DiagramComparer(student, key)
+    coordinates = coordinate_renaming(student, key)
+    first = DiagramComparer(student, key, coordinates=coordinates)
     found = first.compare()
     for fixed in _fixings(first.names.clashed, key.mech.model):
-        again = DiagramComparer(student, key, fixed)
+        again = DiagramComparer(student, key, fixed, coordinates)
         other = again.compare()
         plain = all(f.kind in ("missing_force", "extra_force") for f in other.findings)
         if plain and not again.names.clashed and len(other.findings) <= len(found.findings):

@@ -157,7 +157,7 @@ def _render_key(out: Terminal, r: FileResult) -> None:
         out.line(("✓ the same forces and couples as the key's", "green"), indent=2)
     renamed = [f"{k} = {v}" for k, v in r.key.unknowns.items() if k != v]
     if renamed:
-        out.line(f"your unknowns in the key's terms: {', '.join(renamed)}", indent=2, hang=2)
+        out.line(f"your names in the key's terms: {', '.join(renamed)}", indent=2, hang=2)
 
 
 def _render_answers(out: Terminal, r: FileResult) -> None:
