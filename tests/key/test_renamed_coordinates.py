@@ -66,4 +66,8 @@ def test_a_coordinate_that_is_not_the_keys_is_not_renamed_onto_it(tmp_path):
         [("  C: [xc, R]", "  C: [-xc, R]"), ("  P: [xc, 0]", "  P: [-xc, 0]")],
     )
     assert "xc" not in result.key.unknowns
-    assert result.key.diagram != []
+    messages = [d.message for d in result.key.diagram]
+    assert (
+        "weight on disk acts at the wrong point: it is applied at C = [x, R] in the key, "
+        "at C = [-xc, R] in your diagram" in messages
+    ), messages
