@@ -532,3 +532,21 @@ def test_a_canvas_download_folder_is_a_class_not_one_students_folder(tmp_path):
     write(one / "smithjohn_LATE_12345_67899_hw3.yaml", RIGHT, mtime=1_700_000_100)
     found = find_submissions([str(one)], whole=True)
     assert len(found) == 1
+
+
+@pytest.mark.parametrize("quoted", [True, False])
+def test_a_canvas_users_two_uploads_given_as_files_are_one_row(tmp_path, quoted):
+    """``grade KEY subs/*.yaml`` (expanded by the shell or not) gave a Canvas user's first
+    upload and late one two rows with one Canvas id: which score Canvas kept was chance."""
+    subs = tmp_path / "subs"
+    write(subs / "smithjohn_12345_67890_hw3.yaml", WRONG, mtime=1_700_000_000)
+    write(subs / "smithjohn_LATE_12345_67899_hw3.yaml", RIGHT, mtime=1_700_000_100)
+    write(subs / "doejane_12346_67891_hw3.yaml", WRONG)
+    files = [str(subs / "*.yaml")] if quoted else sorted(str(p) for p in subs.glob("*.yaml"))
+    table = {r["student"]: r for r in rows(run("grade", KEY, *files, "-j", "1").stdout)}
+    assert sorted(table) == ["doejane", "smithjohn"]
+    assert table["smithjohn"]["score"] == str(FULL)  # the late upload, the newest
+    assert "ignored smithjohn_12345_67890_hw3.yaml" in table["smithjohn"]["note"]
+    canvas = run("grade", KEY, *files, "--format", "canvas", "-j", "1").stdout
+    ids = [line.split(",")[1] for line in canvas.splitlines()[2:]]
+    assert sorted(ids) == ["12345", "12346"]

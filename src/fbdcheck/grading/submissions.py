@@ -230,6 +230,7 @@ def find_submissions(
     holds: no student is left out silently.
     """
     found: list[Submission] = []
+    loose: list[tuple[Path, str]] = []  # files given or matched: by file, or Canvas user
     for argument in arguments:
         path = Path(argument)
         if path.is_dir():
@@ -239,7 +240,7 @@ def find_submissions(
             found += _folder(path, exclude, choice, one)
         elif os.path.lexists(path) and not glob.has_magic(argument):
             refused = refusal(path, Path(os.path.realpath(path.parent)))
-            found.append(_file(path, _link_to_key(path, refused, exclude)))
+            loose.append((path, _link_to_key(path, refused, exclude)))
         elif glob.has_magic(argument):
             root = Path(os.path.realpath(_glob_root(argument)))
             for m in sorted(Path(m) for m in glob.glob(argument, recursive=True)):
@@ -248,9 +249,10 @@ def find_submissions(
                 refused = refusal(m, root)
                 if not refused and not Path(os.path.realpath(m)).is_relative_to(root):
                     refused = "the file is behind a symbolic link leading outside the folder"
-                found.append(_file(m, _link_to_key(m, refused, exclude)))
+                loose.append((m, _link_to_key(m, refused, exclude)))
         else:
             raise NoSubmissions(f"{argument}: no such file or folder")
+    found += _matches(list(dict.fromkeys(loose)), choice)
     found = [s for s in found if Path(s.path).name not in METADATA_NAMES]  # never graded
     unique = {os.path.normpath(os.path.abspath(s.path)): s for s in reversed(found)}
     return sorted(unique.values(), key=lambda s: (s.student, s.path))
@@ -318,6 +320,30 @@ def _folder(
     for folder in _folders(path) - set(per_folder):  # a student who uploaded hw3.txt
         sub = Submission(folder, str(path / folder), no_yaml(path / folder))
         found.append(_named(sub, folder, metadata, untrusted))
+    return found
+
+
+def _matches(files: list[tuple[Path, str]], choice: FileChoice) -> list[Submission]:
+    """The submissions of the files given or matched by a glob: one per file, except that a
+    Canvas user's files in one folder are one submission (``subs/*.yaml`` over a late
+    upload and the first: one row for the user id, as for the folder), the file
+    :func:`layouts.choose` picks."""
+    found: list[Submission] = []
+    canvas: dict[tuple[Path, str], list[tuple[Path, str]]] = {}
+    for f, refused in files:
+        name = canvas_name(f.name)
+        if name is None:
+            found.append(_file(f, refused))
+        else:
+            canvas.setdefault((f.parent, name.user_id), []).append((f, refused))
+    for (folder, _), group in canvas.items():
+        first = min(group)[0]
+        if len(group) == 1:
+            found.append(_file(first, group[0][1]))
+            continue
+        login = canvas_name(first.name)
+        assert login is not None
+        found.append(_grouped(login.login, folder, group, choice, home=first))
     return found
 
 
