@@ -183,13 +183,15 @@ def test_the_store_keeps_each_level_apart(tmp_path):
     def feedback(*more: str) -> str:
         assert runner.invoke(main, [*args, *more]).exit_code == 0
         doc = json.loads(out.read_text())
-        # with the student's picture the feedback is HTML (the Markdown in a <pre>)
-        return html.unescape(doc["output"]) if doc["output_format"] == "html" else doc["output"]
+        # with the student's picture the feedback is HTML (its Markdown rendered): as text
+        if doc["output_format"] == "html":
+            return html.unescape(re.sub("<[^>]+>", "", doc["output"]))
+        return doc["output"].replace("\\*", "*")
 
     hint = feedback()
-    assert "parallel-axis" in hint and "R^2\\*m\\*theta''" not in hint
+    assert "parallel-axis" in hint and "R^2*m*theta''" not in hint
     full = feedback("--feedback", "full")
-    assert "expected" in full and "R^2\\*m\\*theta''" in full  # not the stored hint
+    assert "expected" in full and "R^2*m*theta''" in full  # not the stored hint
     assert feedback() == hint  # nor the hint the stored full record
     with ResultStore(store) as s:
         assert len(s.keys()) == 2

@@ -216,4 +216,4 @@ def test_gradescope_output_shows_the_difference_picture_in_html(tmp_path):
     (url,) = re.findall(r'src="(data:image/svg\+xml;base64,[^"]+)"', doc["output"])
     svg = base64.b64decode(url[len(SVG_URL) :], validate=True).decode("utf-8")
     assert 'data-difference="reversed"' in svg
-    assert "<pre" in doc["output"] and "wrong" in doc["output"]  # the feedback, as written
+    assert "<h2>Equations</h2>" in doc["output"] and "wrong" in doc["output"]  # rendered

@@ -114,13 +114,14 @@ def json_lines(records: Iterable[dict], columns: list[str] | None = None) -> Ite
 
 
 def pictured_html(feedback: str, svg: str) -> str:
-    """The feedback (Markdown, shown as written) under the student's diagram, as the HTML
+    """The feedback (its Markdown as HTML) under the student's diagram, as the HTML
     Gradescope renders: the picture a ``data:`` URL (Gradescope keeps no files)."""
-    from ..markup import escape
+    from ..markup import clean, escape
+    from .markdown_html import markdown_html
 
     return (
         f'<p><img alt="{escape(LABEL)}" src="{data_url(svg)}" style="max-width:100%"></p>'
-        f'<pre style="white-space:pre-wrap">{escape(feedback)}</pre>'
+        f"{clean(markdown_html(feedback))}"
     )
 
 

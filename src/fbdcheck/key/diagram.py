@@ -159,6 +159,17 @@ def grouped(forces: list[ForceModel], position, same) -> list[list[ForceModel]]:
     return out
 
 
+def places(key: Model, student: Model, theirs: ForceModel, mine: ForceModel) -> str:
+    """Where the key's force and the student's act: ``P in the key, at C in your diagram``;
+    by position where the point has one name and two places (a coordinate measured
+    otherwise), not ``C in the key, at C in your diagram``."""
+    if theirs.at != mine.at:
+        return f"{theirs.at} in the key, at {mine.at} in your diagram"
+    key_at = moment_text(tuple(key.points[theirs.at]))
+    mine_at = moment_text(tuple(student.points[mine.at]))
+    return f"{theirs.at} = {key_at} in the key, at {mine.at} = {mine_at} in your diagram"
+
+
 def mark_of(
     kind: str, body: str, mine: ForceModel | None, key: ForceModel | None, where: tuple
 ) -> DiagramMark:
@@ -203,16 +214,6 @@ class DiagramComparer:
 
     def same_vector(self, a: Vector, b: Vector) -> bool:
         return len(a) == len(b) and all(self.same(x, y) for x, y in zip(a, b, strict=True))
-
-    def where(self, theirs: ForceModel, mine: ForceModel) -> str:
-        """Where the key's force and the student's act: ``P in the key, C in your diagram``;
-        by position where the point has one name and two places (a coordinate measured
-        otherwise), not ``C in the key, C in your diagram``."""
-        if theirs.at != mine.at:
-            return f"{theirs.at} in the key, at {mine.at} in your diagram"
-        key_at = moment_text(tuple(self.position(self.k, theirs)))
-        mine_at = moment_text(tuple(self.position(self.s, mine)))
-        return f"{theirs.at} = {key_at} in the key, at {mine.at} = {mine_at} in your diagram"
 
     def position(self, model: Model, f: ForceModel) -> Vector:
         return model.points[f.at]
@@ -291,7 +292,7 @@ class DiagramComparer:
                 self.report(
                     "wrong_point_of_application",
                     f"{elsewhere.name} on {body} acts at the wrong point: it is applied at "
-                    f"{self.where(f, elsewhere)}",
+                    f"{places(self.k, self.s, f, elsewhere)}",
                     subject=f.name,
                 )
             elif (drawn := self.drawn_otherwise(f, left)) is not None:
@@ -355,7 +356,8 @@ class DiagramComparer:
                 self.mark("misplaced", moved, f)
                 self.report(
                     "wrong_point_of_application",
-                    f"{moved.name} on {body} acts at the wrong point: at {self.where(f, moved)}",
+                    f"{moved.name} on {body} acts at the wrong point: at "
+                    + places(self.k, self.s, f, moved),
                     subject=f.name,
                 )
                 continue
