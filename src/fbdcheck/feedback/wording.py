@@ -490,8 +490,8 @@ def missing_inertia(m: Mistake, eq: ReferenceEquation, where: str) -> str:
 @diagnosis(
     "moment_arm",
     partial=HALF,
-    hint="check the lever arm of {subject}: its moment about {point} is r × F, with r from "
-    "{point} to where the force acts",
+    hint="check the lever arm of {subject}: its moment about {about} is r × F, with r from "
+    "{about} to where the force acts",
 )
 def moment_arm(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """A wrong lever arm: sin and cos swapped, one half of r × F only, or the force
@@ -522,7 +522,8 @@ def moment_arm(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     "resultant_point",
     partial=HALF,
     hint="where does the resultant of {subject} act? At the centroid of the load's "
-    "intensity, not halfway along it unless the load is uniform",
+    "intensity: halfway along a uniform load, two thirds of the way towards the large end "
+    "of a triangular one — not at an end",
 )
 def resultant_point(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """A distributed load's resultant placed at the wrong point: at the middle of the

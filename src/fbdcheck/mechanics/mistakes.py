@@ -706,12 +706,12 @@ def lever_arms(
     if all(h != 0 for h in halves):
         for written in halves:
             yield misread("moment_arm", t, written, detail="half")
+    if t.force.spread is not None:  # a distributed load's resultant at the wrong point: a
+        yield from resultant_points(model, red, eq, t, misread)  # load's end, named first
     for p in [p for p in model.points if p != t.force.at][:MAX_OTHER_POINTS]:
         written = red.reduce(cross(sub(model.points[p], eq.origin), f))
         if written != t.expr:
             yield misread("moment_arm", t, written, point=p, detail="point")
-    if t.force.spread is not None:  # a distributed load's resultant at the wrong point
-        yield from resultant_points(model, red, eq, t, misread)
 
 
 def resultant_points(
