@@ -196,9 +196,15 @@ def mistakes_in(
     try:
         with limit(judge.time_limit):
             found = judge.explanations(verdict.row, targets or ranked, correct, pairs)
+            kept = [m for m in found if edits_what_was_written(m, verdict, judge)]
+            rest = [i for i in ranked if targets is not None and i not in targets]
+            if not kept and rest:  # of another dimension: only an edit that *is* the
+                # equation, rescaled — ΣM_O without the pulley's inertia, over r: T1 = T2
+                found = judge.explanations(verdict.row, rest, correct, [], exact_only=True)
+                kept = [m for m in found if edits_what_was_written(m, verdict, judge)]
     except OutOfTime:
         return []
-    return [m for m in found if edits_what_was_written(m, verdict, judge)]
+    return kept
 
 
 def of_its_dimension(verdict: EquationVerdict, judge: Judge, ranked: list[int]) -> list[int] | None:

@@ -176,8 +176,9 @@ class Judge:
         targets: list[int],
         correct: Sequence[Row] = (),
         pair_targets: Sequence[int] | None = None,
+        exact_only: bool = False,
     ) -> list[Mistake]:
-        return self.search.explanations(row, targets, correct, pair_targets)
+        return self.search.explanations(row, targets, correct, pair_targets, exact_only)
 
     def projected(self, residual: sympy.Expr, row: int) -> list[tuple[Mistake, Projection]]:
         return self.search.projected(residual, row)

@@ -123,6 +123,7 @@ class MistakeSearch:
         targets: list[int],
         correct: Sequence[Row] = (),
         pair_targets: Sequence[int] | None = None,
+        exact_only: bool = False,
     ) -> list[Mistake]:
         """The mistakes that explain a wrong equation's row.
 
@@ -138,7 +139,8 @@ class MistakeSearch:
         satisfy the row, which explains nothing — and only those consistent with the
         student's ``correct`` equations (each still in the span of the reference so
         edited: a slip the student did not make in their other equations). The same
-        kind about the same force is reported once.
+        kind about the same force is reported once. With ``exact_only``, only the edits
+        whose result is the student's equation.
         """
         exact: list[tuple[Mistake, Row]] = []
         spanned: list[Mistake] = []
@@ -153,6 +155,8 @@ class MistakeSearch:
         # Dy*L = P*L is the edited Dy*a = P*a times L/a
         tester = self.prepared.tester
         exact.sort(key=lambda found: not numeric_scale(tester, row, found[1]))
+        if exact_only:
+            return once([m for m, _ in exact])
         pairs = targets[:PAIR_TARGETS] if pair_targets is None else list(pair_targets)
         return once([m for m, _ in exact]) or self.pairs(row, pairs) or once(spanned)
 
