@@ -112,6 +112,35 @@ def test_a_misspelt_section_costs_what_leaving_it_out_costs(incline, tmp_path):
     assert "unknown key 'answer'" in record["reason"]
 
 
+DISK = PROBLEMS / "rolling-disk-icr.yaml"
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "message"),
+    [
+        ("moments: {disk: ICR}", "moments: {disc: ICR}", "'disc' is not a declared body"),
+        ("moments: {disk: ICR}", "moments: {disk: Q}", "moment point 'Q' is not a declared"),
+        ("unknowns: [N, F]", "unknowns: [N, F, F]", "'F' is listed twice under unknowns"),
+    ],
+)
+def test_a_moments_typo_or_an_unknown_listed_twice_costs_no_more_than_itself(
+    tmp_path, old, new, message
+):
+    """An instructor's trial: each of these scored 0, the whole file ungradable. The
+    moment point is no part of the rubric (moments about C are as right), and an unknown
+    listed twice is one unknown: full marks, the error in the reason."""
+    text = DISK.read_text()
+    assert old in text
+    record = graded(Grader.load(DISK, Options()), tmp_path, text.replace(old, new))
+    assert record["status"] == "graded"
+    assert record["score"] == record["max"]
+    assert message in record["reason"]
+    alone = tmp_path / "alone.yaml"  # checked on its own, the file is still invalid
+    alone.write_text(text.replace(old, new))
+    result = check_file(alone)
+    assert result.status == "invalid" and message in result.errors[0].message
+
+
 @pytest.mark.parametrize(
     ("text", "message"),
     [

@@ -27,16 +27,26 @@ def duplicate_names(r: NodeReader, scene: Scene) -> None:
         ("given", [g.name for g in scene.given.values()]),
         ("coordinate", [c.name for c in scene.coordinates.values()]),
         ("speed", [Scalar(v.line, v.column, text=k) for k, v in scene.speeds.items()]),
-        ("unknown", scene.unknowns),
+        ("unknown", list(scene.unknowns)),  # a copy: a name listed twice is taken out
     ]
     for kind, names in groups:
         for name in names:
-            if name.text in seen:
-                other, first = seen[name.text]
-                r.error(
-                    name,
-                    f"{quote(name.text)} is declared twice: as {other} "
-                    f"(line {first.line}) and as {kind}",
-                )
-            else:
+            if name.text not in seen:
                 seen[name.text] = (kind, name)
+                continue
+            other, first = seen[name.text]
+            if other == kind == "unknown":  # listed twice: one part of the diagram, not fatal
+                lines = (
+                    f"line {name.line}"
+                    if first.line == name.line
+                    else f"lines {first.line} and {name.line}"
+                )
+                message = f"{quote(name.text)} is listed twice under unknowns: ({lines})"
+                r.dropped.append(name.error(message))
+                scene.unknowns.remove(name)
+                continue
+            r.error(
+                name,
+                f"{quote(name.text)} is declared twice: as {other} "
+                f"(line {first.line}) and as {kind}",
+            )

@@ -70,8 +70,11 @@ def read_texts(r: SceneReader, section: Section, root: Mapping, scene: Scene) ->
 
 
 def read_moments(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
-    """``moments: {body: point}``: C, ICR or a declared point, for a rigid body."""
-    for key, value in r.entries(root.get(section.name), section.name):
+    """``moments: {body: point}``: C, ICR or a declared point, for a rigid body. Each entry
+    is a part: one naming no body or point leaves that body's moments about C (and its
+    error the part's, in a grade)."""
+    kept: list[tuple[str, Scalar]] = []
+    for key, value in r.parts(r.entries(root.get(section.name), section.name), kept):
         point = r.scalar(value, f"moment point of {cut(key.text)}")
         if not r.body_ref(key, scene, "moments for") or point is None:
             continue
@@ -81,7 +84,8 @@ def read_moments(r: SceneReader, section: Section, root: Mapping, scene: Scene) 
                 f"{quote(key.text)} is a particle (no inertia:), so it has no moment equation",
             )
         elif point.text in (CENTER, ICR) or r.point_ref(point, scene, "moment point"):
-            scene.moments[key.text] = point
+            kept.append((key.text, point))
+    scene.moments.update(kept)
 
 
 def read_values(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> None:
