@@ -377,7 +377,31 @@ def test_a_name_claimed_twice_is_given_to_neither(tmp_path, grader):
     subs = folders(tmp_path / "subs", {s: "student: carol\n" + KEY_TEXT for s in ("x", "y")})
     records = grade(grader, find_submissions([str(subs)]))
     assert [r["student"] for r in records] == ["x", "y"]
-    assert all("another submission claims it too" in r["note"] for r in records)
+    assert all("student: 'carol' is not used" in r["note"] for r in records)
+
+
+def test_a_claim_differing_in_case_spacing_or_invisible_characters_takes_no_ones_name(
+    tmp_path, grader
+):
+    """An instructor's trial: ``SmithJohn``, ``"smithjohn "`` and a claim with a terminal's
+    escape codes stood beside the real smithjohn as rows of their own; and the note told the
+    claimant a classmate by that name had submitted ("the layout gives it to another
+    submission")."""
+    claims = {
+        "eve": "student: SmithJohn\n",
+        "mallory": 'student: "smithjohn "\n',
+        "oscar": 'student: "smith\\u202ejohn\\u200b"\n',
+        "zed": 'student: "\\x1b[31mred"\n',
+        "trent": 'student: "Trent\\nLee\\u200b Jr"\n',
+    }
+    texts = {"smithjohn": KEY_TEXT, **{k: v + KEY_TEXT for k, v in claims.items()}}
+    subs = folders(tmp_path / "subs", texts)
+    records = grade(grader, find_submissions([str(subs)]))
+    by_name = {r["student"]: r for r in records}
+    assert sorted(by_name) == ["Trent Lee Jr", "[31mred", "eve", "mallory", "oscar", "smithjohn"]
+    notes = [by_name[k]["note"] for k in ("eve", "mallory", "oscar")]
+    assert all("is not used" in n and "layout or another file" in n for n in notes)
+    assert all("\x1b" not in r["student"] and "\u202e" not in r["student"] for r in records)
 
 
 def test_a_free_name_is_taken_and_says_so(tmp_path, grader):

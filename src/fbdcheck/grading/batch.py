@@ -9,7 +9,9 @@ Unchanged submissions are taken from the result store.
 from __future__ import annotations
 
 import functools
+import re
 import time
+import unicodedata
 from collections import Counter
 from collections.abc import Callable, Iterable
 from dataclasses import asdict, dataclass, field
@@ -357,20 +359,25 @@ def assign_identities(records: list[dict], submissions: list[Submission]) -> lis
     submission (:func:`layout_fields`).
     """
     records = [layout_fields(r, s) for r, s in zip(records, submissions, strict=True)]
-    layout = Counter(s.student for s in submissions)
+    for r, s in zip(records, submissions, strict=True):  # a claim as a name reads: no
+        r["student"] = claimed_name(r["student"]) or s.student  # controls, one-spaced
+    layout = Counter(folded(s.student) for s in submissions)
     claims = Counter(
-        r["student"] for r, s in zip(records, submissions, strict=True) if r["student"] != s.student
+        folded(r["student"])
+        for r, s in zip(records, submissions, strict=True)
+        if r["student"] != s.student
     )
     named: list[dict] = []
     for r, s in zip(records, submissions, strict=True):
         claim = r["student"]
         if claim == s.student:
             named.append(r)
-        elif layout[claim] or claims[claim] > 1:
-            whose = "the layout gives it to another submission"
-            if not layout[claim]:
-                whose = "another submission claims it too"
-            note = f"the file's student: {claim!r} is not used ({whose})"
+        elif layout[folded(claim)] or claims[folded(claim)] > 1:
+            # the same words whoever else has the name: a note tells no one who submitted
+            note = (
+                f"the file's student: {claim!r} is not used (a name the layout or another "
+                f"file gives, in any case or spacing); the layout names it {s.student!r}"
+            )
             named.append(_renamed(r, s.student, note))
         else:
             note = f"named by the file's student: field (the layout gives {s.student!r})"
@@ -411,6 +418,25 @@ def layout_fields(record: dict, submission: Submission) -> dict:
     if submission.submitters:
         extra["submitters"] = [asdict(p) for p in submission.submitters]
     return {**record, **extra} if extra else record
+
+
+_INVISIBLE = re.compile(
+    "[\x00-\x1f\x7f-\x9f\u061c\u200b-\u200f\u202a-\u202e\u2060-\u2069\ufeff]"
+)  # controls, zero-width characters and the bidirectional overrides
+
+
+def claimed_name(text: str) -> str:
+    """A ``student:`` claim as a name: without controls, zero-width characters or
+    bidirectional overrides, its blanks one space (``"smith\x1b[31mjohn \n"`` ->
+    ``smithjohn``)."""
+    words = (_INVISIBLE.sub("", word) for word in text.split())  # a line break: a blank
+    return " ".join(word for word in words if word)
+
+
+def folded(name: str) -> str:
+    """A name as compared with another: case-folded, compatibility-normalized, one-spaced
+    (``SmithJohn``, ``smithjohn `` and ``ｓｍｉｔｈjohn`` are ``smithjohn``)."""
+    return claimed_name(unicodedata.normalize("NFKC", name)).casefold()
 
 
 def _renamed(record: dict, student: str, note: str) -> dict:
