@@ -183,3 +183,32 @@ def test_the_symbols_found_once_per_subexpression_are_sympys(seed):
     memo: dict = {}
     for e in rng.sample(pool, len(pool)):
         assert symbols_in(e, memo) == e.free_symbols
+
+
+@pytest.mark.parametrize(
+    ("text", "says"),
+    [
+        ("m*g*cos(30 deg)", "angles are in radians: write 30*pi/180 for 30 degrees"),
+        ("m*g*cos(45 degrees)", "angles are in radians: write 45*pi/180 for 45 degrees"),
+        ("sin(30°)", "unexpected character '°'; angles are in radians: write 30*pi/180 for 30°"),
+    ],
+)
+def test_an_angle_in_degrees_is_told_to_be_radians(text, says):
+    """A new user's ``cos(30 deg)`` was told "did you mean m*g*cos(30*deg)?", which then
+    said "undeclared name 'deg'"; ``sin(30°)`` only "unexpected character '°'"."""
+    ns = Namespace(given={"m", "g"})
+    with pytest.raises(ExpressionError) as caught:
+        parse_expression(text, ns)
+    assert caught.value.message == says
+    declared = Namespace(given={"m", "g", "deg"})  # a given named deg: a plain missing '*'
+    with pytest.raises(ExpressionError) as caught:
+        parse_expression("m*g*cos(30 deg)", declared)
+    assert "did you mean m*g*cos(30*deg)?" in caught.value.message
+
+
+def test_a_power_in_a_unit_without_its_caret_says_how_to_write_it():
+    from fbdcheck.mechanics.dimensions import UnitError, parse_unit
+
+    with pytest.raises(UnitError, match=r"a power is written with \^: s\^2"):
+        parse_unit("m/s2")
+    assert parse_unit("m/s^2") == parse_unit("m*s^-2")

@@ -61,6 +61,7 @@ _TOKEN = re.compile(
     """,
     re.VERBOSE | re.DOTALL,
 )
+DEGREES = frozenset({"deg", "degree", "degrees"})  # after a number: an angle in degrees
 _COUNTED = frozenset({"+", "-", "*", "/", "^", "**", "=", "'"})  # against MAX_OPERATIONS
 _FRIENDLY = {"−": "-", "·": "*", "×": "*", "’": "'", "′": "'", "″": "''"}
 
@@ -238,6 +239,9 @@ def _unexpected(ch: str, tokens: list[_Token]) -> str:
         hint = f"; write {after.written}'' (two single quotes: the second derivative)"
     elif ch == ".":
         hint = " (attributes are not allowed)"
+    elif ch == "°":
+        angle = after.text if after is not None and after.kind == "number" else "x"
+        hint = f"; angles are in radians: write {angle}*pi/180 for {angle}°"
     elif ch in _COMBINING and after is not None and after.kind == "name":
         primes = "'" * _COMBINING[ch]  # θ̈: a dotted letter, as written by hand
         hint = f"; write {after.text}{primes} (a time derivative is written with primes)"
@@ -347,6 +351,17 @@ class _Parser:
                 if op.text == "/" and rhs == 0:
                     raise ExpressionError("division by zero", op.offset)
                 factors.append(rhs if op.text == "*" else sympy.Pow(rhs, -1))
+            elif (
+                self.tok.kind == "name"
+                and self.tok.text.lower() in DEGREES
+                and self.ns.symbol(self.tok.text) is None  # no given of that name
+            ):
+                before = self.tokens[self.i - 1]
+                angle = before.text if before.kind == "number" else "x"
+                raise ExpressionError(
+                    f"angles are in radians: write {angle}*pi/180 for {angle} degrees",
+                    self.tok.offset,
+                )
             elif self.tok.kind in ("name", "number") or self.tok.text == "(":
                 raise ExpressionError(
                     f"missing operator before {self.tok.text!r}; no implicit multiplication "

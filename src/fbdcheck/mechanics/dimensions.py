@@ -144,7 +144,12 @@ def parse_unit(text: str) -> Dimension:
 
     result = product()
     if at != len(tokens):
-        raise UnitError(f"unexpected {tokens[at][1]!r} in the unit {text!r}")
+        kind, value = tokens[at]
+        after = tokens[at - 1] if at else None
+        hint = ""
+        if kind == "int" and after is not None and after[0] == "name":  # m/s2
+            hint = f" (a power is written with ^: {after[1]}^{value})"
+        raise UnitError(f"unexpected {value!r} in the unit {text!r}{hint}")
     return result
 
 
