@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import pytest
 
+from tests.support import problem_text
+
 ROD = """\
 title: Uniform rod pinned at one end, released from rest horizontal
 given: {m: kg, L: m, g: m/s^2}
@@ -73,3 +75,20 @@ def test_a_trajectory_equation_stands_for_nothing_in_what_the_equations_determin
     result = check_yaml(text)
     assert [e.verdict for e in result.equations] == ["matches", "combination"]
     assert {"Ox", "Oy"} <= set(map(str, result.undetermined))
+
+
+def test_an_energy_equation_that_is_0_0_at_the_instant_is_vacuous_not_kinematics(check_yaml):
+    """At θ = 0, θ' = 0 the energy equation ``m*L^2/6*θ'^2 = m*g*L/2*sin(θ)`` is 0 = 0: a
+    new user's file was told "correct kinematics: it follows from the constraints" in a
+    scene without constraints."""
+    text = ROD.replace(INITIAL, """instant: {theta: 0, "theta'": 0}\n""").replace(
+        RADIAL, "  - m*L^2/6*theta'^2 = m*g*L/2*sin(theta)"
+    )
+    energy = check_yaml(text).equations[3]
+    assert energy.verdict == "vacuous"
+    assert "at the given instant it reduces to 0 = 0" in energy.message
+    assert "kinematics" not in energy.message
+    instant = "instant: {theta: 0, \"theta'\": 0}\nequations:\n  - x' = R*theta'\n"
+    disk = problem_text("rolling-disk-icr").replace("equations:\n", instant, 1)
+    kinematic = check_yaml(disk).equations[0]
+    assert kinematic.verdict == "matches" and "constraints" in kinematic.message

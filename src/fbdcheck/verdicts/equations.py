@@ -97,6 +97,12 @@ class EquationJudge:
         if found.status == "zero":
             if tester.is_zero(residual):
                 verdict.verdict, verdict.reason = "vacuous", "it reduces to 0 = 0"
+            elif (
+                prepared.instant
+                and prepared.membership(residual, instant=False).status != "zero"
+            ):  # 0 = 0 only where the instant puts it: an energy equation at rest, θ = 0
+                verdict.verdict = "vacuous"
+                verdict.reason = "at the given instant it reduces to 0 = 0"
             else:
                 verdict.verdict, verdict.kinematic = "matches", True
             return verdict
