@@ -552,7 +552,18 @@ def component(m: Mistake, eq: ReferenceEquation, where: str) -> str:
 
     > sin and cos are swapped in the component of weight: it is g*m*sin(beta), not
     > g*m*cos(beta)
+
+    Or a force's two components exchanged where they are numbers times its magnitude (a
+    3-4-5 member along y, ``Ay + 3/5*F_AC = 0``):
+
+    > the components of AC are exchanged: along this axis it is 4*F_AC/5, not 3*F_AC/5
+    > (the other axis's)
     """
+    if m.detail == "cosines":
+        return (
+            f"the components of {m.subject} are exchanged: along this axis it is {right(m)}, "
+            f"not {wrote(m)} (the other axis's)"
+        )
     return (
         f"sin and cos are swapped in the component of {m.subject}: it is {right(m)}, not {wrote(m)}"
     )

@@ -163,6 +163,8 @@ def applied_terms(ed: Editing) -> Iterator[Mistake]:
         swapped = swap_sin_cos(t.expr)
         if swapped != t.expr:
             yield ed.misread("moment_arm" if moment else "component", t, swapped)
+        if ed.axis is not None and len(t.force.vector) == 2:
+            yield from swapped_cosines(ed, t)
         if ed.axis is not None:
             size = magnitude([ed.red.reduce(c) for c in t.force.vector])
             if size is not None:
@@ -170,6 +172,22 @@ def applied_terms(ed: Editing) -> Iterator[Mistake]:
                 yield ed.misread("mass_for_weight", t, -size, detail="magnitude")
         if moment and eq.origin is not None:
             yield from lever_arms(ed.model, ed.red, eq, t, ed.misread)
+
+
+def swapped_cosines(ed: Editing, t: Term) -> Iterator[Mistake]:
+    """A planar force's components exchanged where they are numbers times one magnitude:
+    ``3/5*F_AC`` along y for a 3-4-5 member whose y-component is ``4/5*F_AC`` (with sines
+    and cosines, :func:`swap_sin_cos` reads it)."""
+    assert t.force is not None and ed.axis is not None
+    here = t.expr
+    other = ed.red.reduce(t.force.vector[1 - ed.axis])
+    if here == 0 or other == 0:
+        return
+    ratio = sympy.cancel(other / here)
+    if not ratio.is_number or ratio in (1, -1):
+        return
+    for written in (other, -other):
+        yield ed.misread("component", t, written, detail="cosines")
 
 
 MAX_SPRING_TERMS = 40  # a damped spring's term expanded: beyond this, not split in two

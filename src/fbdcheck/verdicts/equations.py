@@ -98,8 +98,7 @@ class EquationJudge:
             if tester.is_zero(residual):
                 verdict.verdict, verdict.reason = "vacuous", "it reduces to 0 = 0"
             elif (
-                prepared.instant
-                and prepared.membership(residual, instant=False).status != "zero"
+                prepared.instant and prepared.membership(residual, instant=False).status != "zero"
             ):  # 0 = 0 only where the instant puts it: an energy equation at rest, θ = 0
                 verdict.verdict = "vacuous"
                 verdict.reason = "at the given instant it reduces to 0 = 0"
