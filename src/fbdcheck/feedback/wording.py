@@ -500,12 +500,24 @@ def moment_arm(m: Mistake, eq: ReferenceEquation, where: str) -> str:
 
     > sin and cos are swapped in the lever arm of weight of rod: its moment about O is
     > -L*g*m*sin(theta)/2, not -L*g*m*cos(theta)/2
+
+    Or the arm's length times the whole force, |r|·|F| (a boom held by a 3-4-5 cable,
+    ``4*T = 2*m*g + 4*P``):
+
+    > the moment of cable about A is r × F, not |r|·|F|: only the part of the force at
+    > right angles to r turns it (or the arm at right angles to the force): 12*T/5, not 4*T
     """
     if m.detail == "point":
         return (
             f"the moment of {m.subject} about {about(eq)} is taken as if it acted at "
             f"{m.point}: with its true point of application the moment is {right(m)}, "
             f"not {wrote(m)}"
+        )
+    if m.detail == "whole":
+        return (
+            f"the moment of {m.subject} about {about(eq)} is r × F, not |r|·|F|: only the part "
+            f"of the force at right angles to r turns it (or the arm at right angles to the "
+            f"force): {right(m)}, not {wrote(m)}"
         )
     if m.detail == "half":
         return (

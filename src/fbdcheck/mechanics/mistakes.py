@@ -704,6 +704,21 @@ def magnitude(components: list[sympy.Expr]) -> sympy.Expr | None:
     return None if isinstance(size, sympy.Pow) and size.exp == sympy.Rational(1, 2) else size
 
 
+def distance(r: list[sympy.Expr]) -> sympy.Expr | None:
+    """|r| of a lever arm, if it simplifies (``4``, ``5``, ``L``, ``sqrt(13)``; not a root
+    of squares of symbols); None for a zero arm."""
+    if all(c == 0 for c in r) or sum(sympy.count_ops(c) for c in r) > 40:
+        return None
+    size = sympy.sqrt(sympy.factor(sympy.trigsimp(sum(c**2 for c in r))))
+    size = size.xreplace({a: a.args[0] for a in size.atoms(sympy.Abs) if a.args[0].is_Symbol})
+    if size.atoms(sympy.Abs) or any(
+        isinstance(p, sympy.Pow) and p.exp == sympy.Rational(1, 2) and not p.base.is_number
+        for p in sympy.preorder_traversal(size)
+    ):
+        return None
+    return size
+
+
 def _positions(model: Model) -> set[sympy.Symbol]:
     return {coordinate_symbol(q) for q in model.coordinates}
 
@@ -724,6 +739,13 @@ def lever_arms(
     if all(h != 0 for h in halves):
         for written in halves:
             yield misread("moment_arm", t, written, detail="half")
+    size = magnitude([red.reduce(c) for c in f])
+    arm = distance([red.reduce(c) for c in r])
+    if size is not None and arm is not None:  # |r|·|F|: the angle between them forgotten
+        whole = sympy.expand(size * arm)
+        if whole not in (t.expr, -t.expr):
+            for written in (whole, -whole):
+                yield misread("moment_arm", t, written, detail="whole")
     if t.force.spread is not None:  # a distributed load's resultant at the wrong point: a
         yield from resultant_points(model, red, eq, t, misread)  # load's end, named first
     for p in [p for p in model.points if p != t.force.at][:MAX_OTHER_POINTS]:
