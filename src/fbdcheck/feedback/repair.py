@@ -221,9 +221,10 @@ def _shared_powers(sides: list[sympy.Expr], givens: set[sympy.Symbol]) -> dict[s
 
 def side_for(fix: sympy.Expr, lhs: sympy.Expr, rhs: sympy.Expr, judge: Judge) -> str:
     """The side of the student's equation a fix belongs on (see :func:`placed`)."""
-    accelerations = set(judge.accelerations)
+    speeds = set(judge.mech.model.speeds)  # w1 and w1': a rate and an acceleration
+    accelerations = set(judge.accelerations) | {s for s in speeds if str(s).endswith("'")}
     symbols = tidy_sum(fix).free_symbols - set(judge.mech.model.given.values())
-    moving = bool(symbols & accelerations or rates(fix))
+    moving = bool(symbols & accelerations or rates(fix) or symbols & speeds)
 
     def score(side: str) -> tuple[int, int, bool]:
         expr, other = (lhs, rhs) if side == "lhs" else (rhs, lhs)
