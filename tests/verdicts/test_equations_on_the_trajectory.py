@@ -92,3 +92,39 @@ def test_an_energy_equation_that_is_0_0_at_the_instant_is_vacuous_not_kinematics
     disk = problem_text("rolling-disk-icr").replace("equations:\n", instant, 1)
     kinematic = check_yaml(disk).equations[0]
     assert kinematic.verdict == "matches" and "constraints" in kinematic.message
+
+
+CHIMNEY_RADIAL = "  - Nr - m*g*cos(theta) = -m*L/2*theta'^2"
+
+
+@pytest.mark.parametrize(
+    ("inertia", "start"), [("m*L^2/12", "0"), ("m*L^2/3", "pi/6"), ("0", "pi/3")]
+)
+def test_generated_released_bodies_take_the_energys_rate_put_in_and_no_other(
+    check_yaml, inertia, start
+):
+    """A generator of the case the trial found: a body pivoted at O released from rest at
+    θ0, I_C = c·m·L², its radial equation with θ'² from the energy put in. The energy
+    ½·(I_C + m·L²/4)·θ'² = m·g·(L/2)·(cos θ0 − cos θ) gives θ'² = g·(cos θ0 − cos θ) /
+    (L·(c + 1/4)): the equation is correct on the trajectory; the same with the factor 2
+    wrong, or from another initial angle, is wrong."""
+    text = problem_text("falling-chimney")
+    assert CHIMNEY_RADIAL in text and "inertia: m*L^2/12" in text
+    text = text.replace("inertia: m*L^2/12", f"inertia: {inertia}")
+    text = text.replace(
+        """initial: {theta: 0, "theta'": 0}""", f"""initial: {{theta: {start}, "theta'": 0}}"""
+    )
+    c = {"m*L^2/12": "1/12", "m*L^2/3": "1/3", "0": "0"}[inertia]
+    rate = f"g*(cos({start}) - cos(theta))/(L*({c} + 1/4))"
+    text = "\n".join(line for line in text.splitlines() if "m*L^2/6*theta'^2" not in line)
+    text = text.split("answers:")[0]  # the answers are the chimney's own: left out
+    for factor, verdict in [("1", "combination"), ("2", "wrong")]:
+        put_in = f"  - Nr - m*g*cos(theta) = -m*L/2*{factor}*{rate}"
+        result = check_yaml(text.replace(CHIMNEY_RADIAL, put_in))
+        radial = next(e for e in result.equations if "Nr" in e.text)
+        assert radial.verdict == verdict, (inertia, start, factor, radial.message)
+    other = "pi/4" if start != "pi/4" else "0"
+    shifted = text.replace(CHIMNEY_RADIAL, f"  - Nr - m*g*cos(theta) = -m*L/2*{rate}")
+    shifted = shifted.replace(f"theta: {start},", f"theta: {other},")
+    radial = next(e for e in check_yaml(shifted).equations if "Nr" in e.text)
+    assert radial.verdict == "wrong"
