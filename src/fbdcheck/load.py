@@ -12,6 +12,7 @@ stages can read numbers exactly and point at the spot of every mistake.
 
 from __future__ import annotations
 
+import os
 import stat
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -163,7 +164,7 @@ def find_files(paths: list[str], patterns: tuple[str, ...] = DEFAULT_PATTERNS) -
     for p in map(Path, paths):
         if p.is_dir():
             out += sorted({f for pattern in patterns for f in p.rglob(pattern) if f.is_file()})
-        elif p.is_file():
+        elif os.path.lexists(p):  # a pipe or a device too: reading it refuses it, located
             out.append(p)
         else:
             raise NoFiles(f"{p}: no such file or folder")

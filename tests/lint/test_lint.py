@@ -336,3 +336,27 @@ def test_a_greek_name_is_used_however_it_is_spelt(tmp_path, declared, used):
     unused.write_text(text.replace(f"{declared}: rad}}", f"{declared}: rad, μ_A: 1}}"))
     found = [f.message for f in lint_file(unused).findings if f.check == "unused-symbol"]
     assert found == ["'μ_A' is declared but never used"]
+
+
+def test_an_invalid_files_checks_that_did_not_run_are_skipped_in_junit(tmp_path):
+    """JUnit counted the sixteen checks an invalid file never ran as passed."""
+    path = tmp_path / "bad.yaml"
+    path.write_text("title: x\nbodies: [\n")
+    result = run("lint", "--format", "junit", str(path))
+    suite = ET.fromstring(result.output).find("testsuite")
+    assert suite is not None
+    cases = suite.findall("testcase")
+    ran = [c for c in cases if c.find("skipped") is None]
+    assert [c.get("name") for c in ran] == ["invalid"] and ran[0].find("failure") is not None
+    assert len(cases) == len(REGISTRY) and suite.get("skipped") == str(len(REGISTRY) - 1)
+
+
+def test_a_pipe_given_to_lint_is_refused_at_once(tmp_path):
+    """``fbdcheck lint pipe.yaml`` said "no such file or folder", and read past the check's
+    refusal until its time ran out."""
+    import os
+
+    fifo = tmp_path / "pipe.yaml"
+    os.mkfifo(fifo)
+    (found,) = lint_file(fifo).findings
+    assert found.check == "invalid" and found.message.startswith("not a regular file")

@@ -66,8 +66,8 @@ def _lint(
     # the check gets most of the budget, so that its report is kept for the lint checks
     check_budget = CHECK_SHARE * budget
     result = check_file(path, time_limit=time_limit, seed=seed, mode=mode, budget=check_budget)
-    try:
-        text = Path(path).read_text(encoding="utf-8")
+    try:  # a pipe or a device: check_file has refused it, and reading it would block
+        text = Path(path).read_text(encoding="utf-8") if Path(path).is_file() else ""
     except (OSError, UnicodeDecodeError):
         text = ""
     scene = result.model.scene if result.model is not None else None
@@ -83,9 +83,10 @@ def _lint(
     for check in REGISTRY.values():
         if check.id in silenced and check.can_disable:
             continue
-        out.checks.append(check.id)
         if result.errors and check.id != "invalid":
-            continue  # an invalid file: only its errors, located
+            out.skipped.append(check.id)  # an invalid file: only its errors, located
+            continue
+        out.checks.append(check.id)
         for line, column, message in check.run(ctx):
             out.findings.append(Finding(check.id, check.level, line, column, message))
     out.findings.sort(key=lambda f: (f.line, f.column, f.check))

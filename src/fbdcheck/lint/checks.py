@@ -296,3 +296,4 @@ class FileFindings:
     path: str
     findings: list[Finding] = field(default_factory=list)
     checks: list[str] = field(default_factory=list)  # the checks that ran (for JUnit)
+    skipped: list[str] = field(default_factory=list)  # not run: the file is invalid

@@ -72,10 +72,14 @@ def junit(files: list[FileFindings], out: TextIO) -> None:
                 system_out.text = "\n".join(
                     f"{ff.path}:{f.line}:{f.column}: warning: {f.message}" for f in warnings
                 )
-        suite.set("tests", str(len(ff.checks)))
+        for check in ff.skipped:  # not run on an invalid file: skipped, never passed
+            case = ET.SubElement(suite, "testcase", name=check, classname=ff.path)
+            ET.SubElement(case, "skipped", message="the file is invalid: only its errors")
+        suite.set("tests", str(len(ff.checks) + len(ff.skipped)))
         suite.set("failures", str(failures))
         suite.set("errors", "0")
-        total_tests += len(ff.checks)
+        suite.set("skipped", str(len(ff.skipped)))
+        total_tests += len(ff.checks) + len(ff.skipped)
         total_failures += failures
     suites.set("tests", str(total_tests))
     suites.set("failures", str(total_failures))
