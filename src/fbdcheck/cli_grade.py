@@ -38,6 +38,8 @@ def run_grade(key: str, arguments: list[str], o: dict) -> int:
         grader = load_grader(key, o, known)  # not derived if the store knows the key
     if grader is None:
         return 2
+    for warning in grader.key_summary().warnings:  # graded by its diagram all the same
+        click.echo(f"fbdcheck: warning: {warning}", err=True)
     named_by = "--file" if o.get("file") else "the rubric's file:"  # --file wins
     chosen = o.get("file") or grader.rubric.file
     choice = FileChoice(file=chosen, key_name=Path(key).name, named_by=named_by)

@@ -550,3 +550,24 @@ def test_a_canvas_users_two_uploads_given_as_files_are_one_row(tmp_path, quoted)
     canvas = run("grade", KEY, *files, "--format", "canvas", "-j", "1").stdout
     ids = [line.split(",")[1] for line in canvas.splitlines()[2:]]
     assert sorted(ids) == ["12345", "12346"]
+
+
+def test_a_key_wrong_by_its_own_diagram_is_graded_with_a_warning(tmp_path):
+    """An instructor's trial: a key with a wrong equation or answer graded silently (rc 0).
+    The students are graded by the key's diagram all the same; the instructor is told,
+    again when the key's summary comes from the store."""
+    text = RIGHT.replace("m*g*sin(beta) - mu*N", "m*g*sin(beta) + mu*N")
+    assert text != RIGHT
+    key = write(tmp_path / "key.yaml", text)
+    write(tmp_path / "subs" / "alice.yaml", RIGHT)
+    store = tmp_path / "store.sqlite"
+    for _ in range(2):  # derived, then from the store
+        result = CliRunner().invoke(
+            main, ["grade", str(key), str(tmp_path / "subs"), "--store", str(store), "-j", "1"]
+        )
+        assert result.exit_code == 0
+        assert "warning: the key's equation 1 (line" in result.stderr
+        assert "is wrong by its own diagram: m*x'' = m*g*sin(beta) + mu*N" in result.stderr
+        assert {r["student"]: r["score"] for r in rows(result.stdout)} == {"alice": str(FULL)}
+    clean = CliRunner().invoke(main, ["grade", str(KEY), str(tmp_path / "subs"), "-j", "1"])
+    assert "warning" not in clean.stderr

@@ -83,6 +83,7 @@ class KeySummary:
 
     columns: list[str]
     max: float
+    warnings: list[str] = field(default_factory=list)  # the key's own equations found wrong
 
 
 @dataclass
@@ -144,7 +145,7 @@ class Grader:
         most = (
             r.force * forces + r.dof + r.equation * len(reference) + r.answer * len(model.answers)
         )
-        return KeySummary(part_names(self.key), rounded(most))
+        return KeySummary(part_names(self.key), rounded(most), key_warnings(self.key))
 
     def warm(self) -> None:
         """Make and word the key's candidate mistakes once, before forking, so that every
@@ -437,6 +438,28 @@ def folded(name: str) -> str:
     """A name as compared with another: case-folded, compatibility-normalized, one-spaced
     (``SmithJohn``, ``smithjohn `` and ``ｓｍｉｔｈjohn`` are ``smithjohn``)."""
     return claimed_name(unicodedata.normalize("NFKC", name)).casefold()
+
+
+def key_warnings(key: Key) -> list[str]:
+    """What is wrong in a key by its own diagram: its equations and answers judged as a
+    student's are (an instructor's slip grades every student by the diagram regardless,
+    but should be told)."""
+    judge, model = key.judge, key.judge.mech.model
+    verdicts = [judge.equation(i, p) for i, p in enumerate(model.equations, start=1)]
+    out = [
+        f"the key's equation {v.index} (line {v.parsed.source.line}) is {v.verdict} by its "
+        f"own diagram: {v.parsed.text}"
+        for v in verdicts
+        if v.verdict in ("wrong", "vacuous")
+    ]
+    for quantity, value in model.answers:
+        answer = judge.answer(quantity, value, verdicts)
+        if answer.verdict == "wrong":
+            out.append(
+                f"the key's answer {quantity.text} (line {value.source.line}) is wrong by its "
+                f"own diagram: {value.text}"
+            )
+    return out
 
 
 def _renamed(record: dict, student: str, note: str) -> dict:

@@ -102,12 +102,17 @@ class ResultStore:
         if row is None:
             return None
         found = json.loads(row[0])
-        return KeySummary(found["columns"], found["max"])
+        return KeySummary(found["columns"], found["max"], found.get("warnings", []))
 
     def put_summary(self, key: str, summary: KeySummary) -> None:
         self.db.execute(
             "INSERT OR REPLACE INTO summaries (key, summary) VALUES (?, ?)",
-            (key, json.dumps({"columns": summary.columns, "max": summary.max})),
+            (
+                key,
+                json.dumps(
+                    {"columns": summary.columns, "max": summary.max, "warnings": summary.warnings}
+                ),
+            ),
         )
         self.db.commit()
 
