@@ -571,3 +571,24 @@ def test_a_key_wrong_by_its_own_diagram_is_graded_with_a_warning(tmp_path):
         assert {r["student"]: r["score"] for r in rows(result.stdout)} == {"alice": str(FULL)}
     clean = CliRunner().invoke(main, ["grade", str(KEY), str(tmp_path / "subs"), "-j", "1"])
     assert "warning" not in clean.stderr
+
+
+def test_a_moodle_download_names_each_student_and_no_file_renames_them(tmp_path):
+    """Moodle's "Download all submissions": a folder per student, ``Full
+    Name_participant_assignsubmission_file_``. Its names kept the suffix; and a file's
+    ``student: Anna Schmidt_101`` took Karl Weber's row away from his name."""
+    subs = tmp_path / "subs"
+    write(subs / "Anna Schmidt_101_assignsubmission_file_" / "hw3.yaml", RIGHT)
+    claimed = "student: Anna Schmidt_101\n" + WRONG
+    write(subs / "Karl Weber_111_assignsubmission_file_" / "hw3.yaml", claimed)
+    table = {r["student"]: r for r in rows(run("grade", KEY, subs, "-j", "1").stdout)}
+    assert sorted(table) == ["Anna Schmidt", "Karl Weber"]
+    assert "Moodle participant 101" in table["Anna Schmidt"]["note"]
+    karl = table["Karl Weber"]
+    assert karl["score"] == str(SIGN_ERROR)
+    assert "student: 'Anna Schmidt_101' is not used (the LMS names it 'Karl Weber')" in karl["note"]
+    canvas = tmp_path / "canvas"  # a Canvas file name is the LMS's word too
+    write(canvas / "smithjohn_12345_67890_hw3.yaml", "student: someone\n" + RIGHT)
+    write(canvas / "doejane_12346_67891_hw3.yaml", RIGHT)
+    table = {r["student"]: r for r in rows(run("grade", KEY, canvas, "-j", "1").stdout)}
+    assert sorted(table) == ["doejane", "smithjohn"]

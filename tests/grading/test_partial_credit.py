@@ -92,7 +92,9 @@ def test_an_unparsable_answer_costs_that_answer(incline, tmp_path):
 def test_a_unit_that_cannot_be_read_costs_nothing_but_its_dimension_check(incline, tmp_path):
     record = graded(incline, tmp_path, INCLINE.read_text().replace("g: m/s^2", "g: m/s2"))
     assert record["status"] == "graded" and record["score"] == record["max"]
-    assert "line 4, column 19: unexpected '2' in the unit 'm/s2'" == record["reason"]
+    assert record["reason"] == (
+        "line 4, column 19: unexpected '2' in the unit 'm/s2' (a power is written with ^: s^2)"
+    )
 
 
 def test_a_gravity_that_cannot_be_read_costs_the_weights(tmp_path):

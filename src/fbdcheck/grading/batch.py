@@ -373,6 +373,9 @@ def assign_identities(records: list[dict], submissions: list[Submission]) -> lis
         claim = r["student"]
         if claim == s.student:
             named.append(r)
+        elif s.named_by_lms:  # the LMS says who submitted it: the file cannot say otherwise
+            note = f"the file's student: {claim!r} is not used (the LMS names it {s.student!r})"
+            named.append(_renamed(r, s.student, note))
         elif layout[folded(claim)] or claims[folded(claim)] > 1:
             # the same words whoever else has the name: a note tells no one who submitted
             note = (

@@ -57,6 +57,20 @@ def canvas_name(name: str) -> CanvasName | None:
     return CanvasName(found["login"], found["user"], found["file"])
 
 
+_MOODLE = re.compile(r"(?P<name>.+?)_(?P<participant>\d+)_assignsubmission_[a-z]+_?")
+
+
+def moodle_name(folder: str) -> tuple[str, str] | None:
+    """A Moodle download's folder name, ``Full Name_participant_assignsubmission_file_``, as
+    the student's name and participant number; ``None`` for another name.
+
+    >>> moodle_name("Anna Schmidt_101_assignsubmission_file_"), moodle_name("alice")
+    (('Anna Schmidt', '101'), None)
+    """
+    found = _MOODLE.fullmatch(folder)
+    return (found["name"], found["participant"]) if found else None
+
+
 def uploaded_name(name: str) -> str:
     """The name a student gave a file: a Canvas name's last part, without the ``-1`` Canvas
     adds to a resubmitted file of the same name."""

@@ -48,6 +48,7 @@ from .layouts import (
     choose,
     gradescope_submitters,
     group_name,
+    moodle_name,
 )
 
 SYSTEM_ROOTS = ("/proc", "/sys", "/dev")  # pseudo-file systems: never read as submissions
@@ -65,6 +66,13 @@ class Submission:
     note: str = ""  # how its file or its name was chosen, for the record's note
     canvas_id: str = ""  # the Canvas user id its Canvas file name gives
     submitters: tuple[Submitter, ...] = ()  # who Gradescope's metadata says submitted it
+    participant: str = ""  # the Moodle participant number its folder name gives
+
+    @property
+    def named_by_lms(self) -> bool:
+        """Whether an LMS names its student (a Canvas file name, Gradescope's metadata, a
+        Moodle folder): then a ``student:`` field in the file renames nothing."""
+        return bool(self.canvas_id or self.submitters or self.participant)
 
 
 class NoSubmissions(ValueError):
@@ -316,10 +324,10 @@ def _folder(
     found += _canvas_without_yaml(path, [f.name for f, _ in flat] + list(_folders(path)))
     for folder, group in per_folder.items():
         sub = _grouped(folder, path / folder, group, choice)
-        found.append(_named(sub, folder, metadata, untrusted))
+        found.append(_moodle(_named(sub, folder, metadata, untrusted), folder))
     for folder in _folders(path) - set(per_folder):  # a student who uploaded hw3.txt
         sub = Submission(folder, str(path / folder), no_yaml(path / folder))
-        found.append(_named(sub, folder, metadata, untrusted))
+        found.append(_moodle(_named(sub, folder, metadata, untrusted), folder))
     return found
 
 
@@ -463,6 +471,17 @@ def _named(
         why = f"named by its folder: {METADATA_NAMES[0]} names no submitter for {entry!r}"
         return replace(sub, note=_and(sub.note, why))
     return sub
+
+
+def _moodle(sub: Submission, folder: str) -> Submission:
+    """A submission in a Moodle download's folder named by the student it names (``Anna
+    Schmidt``, its participant number in the note), unless metadata named it."""
+    moodle = moodle_name(folder)
+    if moodle is None or sub.student != folder:
+        return sub
+    name, participant = moodle
+    note = _and(sub.note, f"Moodle participant {participant}")
+    return replace(sub, student=name, note=note, participant=participant)
 
 
 def _and(note: str, more: str) -> str:
