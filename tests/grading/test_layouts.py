@@ -592,3 +592,20 @@ def test_a_moodle_download_names_each_student_and_no_file_renames_them(tmp_path)
     write(canvas / "doejane_12346_67891_hw3.yaml", RIGHT)
     table = {r["student"]: r for r in rows(run("grade", KEY, canvas, "-j", "1").stdout)}
     assert sorted(table) == ["doejane", "smithjohn"]
+
+
+def test_file_and_the_keys_name_match_in_any_case_and_either_suffix(tmp_path):
+    """``--file hw3.yaml`` missed ``HW3.YML`` (ungradable, "no file named"), and a file
+    named as the key in capitals lost to a newer draft."""
+    subs = tmp_path / "subs"
+    write(subs / "amy" / "nested" / "HW3.YML", RIGHT, mtime=1_700_000_000)
+    write(subs / "amy" / "notes.yaml", WRONG, mtime=1_700_000_100)
+    table = {r["student"]: r for r in rows(run("grade", KEY, subs, "--file", "hw3.yaml").stdout)}
+    assert table["amy"]["score"] == str(FULL)
+    assert "graded nested/HW3.YML" in table["amy"]["note"]
+    key_named = tmp_path / "k"
+    write(key_named / "bo" / KEY.name.upper(), RIGHT, mtime=1_700_000_000)
+    write(key_named / "bo" / "draft.yaml", WRONG, mtime=1_700_000_100)
+    table = {r["student"]: r for r in rows(run("grade", KEY, key_named, "-j", "1").stdout)}
+    assert table["bo"]["score"] == str(FULL)
+    assert "(named as the key)" in table["bo"]["note"]

@@ -123,13 +123,15 @@ def choose(candidates: list[Candidate], choice: FileChoice) -> tuple[Candidate |
     if choice.file:
         exact = [c for c in listed if c.name == choice.file]  # its path in the folder
         pool = exact or [c for c in listed if choice.file in _names(c)]
+        wanted = _stem_folded(choice.file)  # else in any case and either suffix: BEAM.YML
+        pool = pool or [c for c in listed if wanted in map(_stem_folded, _names(c))]
         if not pool:
             holds = _list(listed)
             return None, f"no file named {choice.file!r} in the submission (it holds {holds})"
         why = choice.named_by
     else:
-        stem = yaml_stem(choice.key_name)
-        pool = [c for c in listed if stem and yaml_stem(uploaded_name(c.path.name)) == stem]
+        stem = _stem_folded(choice.key_name)
+        pool = [c for c in listed if stem and _stem_folded(uploaded_name(c.path.name)) == stem]
         why = "named as the key"
         if not pool:
             pool, why = listed, "the newest"
@@ -140,6 +142,17 @@ def choose(candidates: list[Candidate], choice: FileChoice) -> tuple[Candidate |
         why += ", the newest of them"
     ignored = [c for c in listed if c is not chosen]
     return chosen, f"graded {chosen.name} ({why}); ignored {_list(ignored)}"
+
+
+def _stem_folded(name: str) -> str:
+    """A file name as matched with another: its last part, without a YAML suffix of any
+    case, case-folded (``HW5/BEAM.YML`` and ``beam.yaml`` are both ``beam``)."""
+    last = name.replace("\\", "/").rsplit("/", 1)[-1]
+    lower = last.casefold()
+    for suffix in SUFFIXES:
+        if lower.endswith(suffix):
+            return lower[: -len(suffix)]
+    return lower
 
 
 def _names(candidate: Candidate) -> tuple[str, ...]:
