@@ -105,3 +105,15 @@ def test_a_byte_that_is_not_utf8_is_located_where_it_is(tmp_path):
     (error,) = caught.value.errors
     assert (error.line, error.column) == (2, 7)
     assert "save it as UTF-8" in error.message
+
+
+def test_a_zip_archive_says_to_unzip_it(tmp_path):
+    """An instructor gave Canvas's submissions.zip itself: one row, 'file is not UTF-8'."""
+    import zipfile
+
+    path = tmp_path / "submissions.zip"
+    with zipfile.ZipFile(path, "w") as z:
+        z.writestr("smithjohn_12345_67890_hw3.yaml", "title: x\n")
+    with pytest.raises(InputInvalid) as caught:
+        read_problem_file(path)
+    assert caught.value.errors[0].message.startswith("a zip archive, not a problem file")

@@ -188,6 +188,9 @@ def read_problem_file(path: str | Path) -> Mapping:
         raw = p.read_bytes()
     except OSError as exc:
         raise InputInvalid([SourceError(1, 1, f"cannot read file: {exc.strerror}")]) from None
+    if raw.startswith(b"PK\x03\x04"):  # an LMS's download, given whole
+        message = "a zip archive, not a problem file: unzip it and give the folder"
+        raise InputInvalid([SourceError(1, 1, message)])
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:
