@@ -192,7 +192,7 @@ class DiagramComparer:
         student: Judge,
         key: Judge,
         fixed: dict | None = None,
-        coordinates: dict[sympy.Symbol, sympy.Symbol] | None = None,
+        coordinates: dict[sympy.Symbol, sympy.Expr] | None = None,
     ):
         self.student, self.key = student, key
         self.s, self.k = student.mech.model, key.mech.model
@@ -515,11 +515,16 @@ def match_bodies(c: DiagramComparer) -> None:
 MAX_RENAMED_COORDINATES = 4  # coordinates matched by trying each pairing (4! = 24 at most)
 
 
-def coordinate_renaming(student: Judge, key: Judge) -> dict[sympy.Symbol, sympy.Symbol]:
+def coordinate_renaming(student: Judge, key: Judge) -> dict[sympy.Symbol, sympy.Expr]:
     """The student's coordinates (and their rates) as the key's, where their names differ:
     ``xc, phi`` for the key's ``x, theta``. A coordinate of the key's name is the key's;
-    the others are paired, of the same unit, as puts the most of the student's points
-    where the key's are (on the key's motion); a pairing that places none is not taken.
+    the others are paired, of the same unit and either sense (``phi`` counter-clockwise for
+    the key's clockwise ``theta``: ``phi = -theta``), where one pairing alone puts *every* point
+    that uses them where one of the key's points is, gives each body of the key's name the
+    key's angle, keeps every constraint of the student's true on the key's motion, and
+    places a point or an angle with each renamed coordinate. Anything less (a coordinate
+    measured the other way, a relative angle for an absolute one) is no renaming: the
+    diagram is compared as written.
 
     Without it a renamed coordinate put every point elsewhere ("weight acts at the wrong
     point: at C in the key, at C in your diagram") and each equation out of the key's
@@ -531,24 +536,48 @@ def coordinate_renaming(student: Judge, key: Judge) -> dict[sympy.Symbol, sympy.
         return {}
     units = {q: str(s.scene.coordinates[q].unit) for q in mine}
     key_units = {q: str(k.scene.coordinates[q].unit) for q in theirs}
-    targets = [sympy.Matrix(p) for p in k.points.values()]
-    best: tuple[int, dict] = (0, {})
+    found = []
     for pairing in itertools.permutations(theirs):
         if any(units[a] != key_units[b] for a, b in zip(mine, pairing, strict=True)):
             continue
-        renaming = {
-            coordinate_symbol(a, order): coordinate_symbol(b, order)
-            for a, b in zip(mine, pairing, strict=True)
-            for order in (0, 1, 2)
-        }
-        placed = sum(
-            any(_same_point(key, sympy.Matrix(p).xreplace(renaming), t) for t in targets)
-            for p in s.points.values()
-            if as_expr_set(p) & set(renaming)
-        )
-        if placed > best[0]:
-            best = (placed, renaming)
-    return best[1]
+        for signs in itertools.product((1, -1), repeat=len(mine)):  # φ = −θ: the other way
+            renaming = {
+                coordinate_symbol(a, order): sign * coordinate_symbol(b, order)
+                for a, b, sign in zip(mine, pairing, signs, strict=True)
+                for order in (0, 1, 2)
+            }
+            if _renaming_fits(key, s, renaming, {coordinate_symbol(a) for a in mine}):
+                found.append(renaming)
+    return found[0] if len(found) == 1 else {}
+
+
+def _renaming_fits(key: Judge, s: Model, renaming: dict, renamed: set[sympy.Symbol]) -> bool:
+    """Whether ``renaming`` reads the student's diagram as the key's (see
+    :func:`coordinate_renaming`)."""
+    k = key.mech.model
+    targets = [sympy.Matrix(p) for p in k.points.values()]
+    confirmed: set[sympy.Symbol] = set()
+    for p in s.points.values():
+        uses = as_expr_set(p) & renamed
+        if not uses:
+            continue
+        moved = sympy.Matrix(p).xreplace(renaming)
+        if not any(_same_point(key, moved, t) for t in targets):
+            return False
+        confirmed |= uses
+    for name, body in s.bodies.items():
+        theirs = k.bodies.get(name)
+        if body.angle is None or not (as_expr(body.angle).free_symbols & renamed):
+            continue
+        if theirs is None or theirs.angle is None:
+            return False
+        if not key.is_identity(as_expr(body.angle).xreplace(renaming) - as_expr(theirs.angle)):
+            return False
+        confirmed |= as_expr(body.angle).free_symbols & renamed
+    for _, residual in s.constraints:
+        if not key.is_identity(as_expr(residual).xreplace(renaming)):
+            return False
+    return confirmed == renamed
 
 
 def as_expr_set(point: Vector) -> set[sympy.Symbol]:
@@ -560,7 +589,7 @@ def _same_point(key: Judge, a: sympy.Matrix, b: sympy.Matrix) -> bool:
     return a.shape == b.shape and all(key.is_identity(x - y) for x, y in zip(a, b, strict=True))
 
 
-def renamed_model(model: Model, renaming: dict[sympy.Symbol, sympy.Symbol]) -> Model:
+def renamed_model(model: Model, renaming: dict[sympy.Symbol, sympy.Expr]) -> Model:
     """The student's model with its coordinates renamed as the key's (what the diagram
     comparison reads: points, forces, couples, bodies)."""
 
