@@ -128,3 +128,12 @@ def test_generated_released_bodies_take_the_energys_rate_put_in_and_no_other(
     shifted = shifted.replace(f"theta: {start},", f"theta: {other},")
     radial = next(e for e in check_yaml(shifted).equations if "Nr" in e.text)
     assert radial.verdict == "wrong"
+
+
+def test_a_rate_stated_at_the_instant_is_kinematics_not_vacuous(check_yaml):
+    """The reviewer's case: ``x' = R*w0`` at ``instant: {theta: 0, theta': w0}`` was
+    called vacuous ("reduces to 0 = 0"); each side is R·w0 there, not 0."""
+    disk = problem_text("rolling-disk-icr").replace("beta: rad}", "beta: rad, w0: rad/s}")
+    instant = "instant: {theta: 0, \"theta'\": w0}\nequations:\n  - x' = R*w0\n"
+    eq = check_yaml(disk.replace("equations:\n", instant, 1)).equations[0]
+    assert eq.verdict == "matches" and "constraints" in eq.message

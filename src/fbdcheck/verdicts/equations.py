@@ -97,9 +97,7 @@ class EquationJudge:
         if found.status == "zero":
             if tester.is_zero(residual):
                 verdict.verdict, verdict.reason = "vacuous", "it reduces to 0 = 0"
-            elif (
-                prepared.instant and prepared.membership(residual, instant=False).status != "zero"
-            ):  # 0 = 0 only where the instant puts it: an energy equation at rest, θ = 0
+            elif prepared.instant and self._zero_only_there(parsed, residual):
                 verdict.verdict = "vacuous"
                 verdict.reason = "at the given instant it reduces to 0 = 0"
             else:
@@ -118,6 +116,16 @@ class EquationJudge:
         unknowns = ", ".join(map(str, prepared.unknowns))
         verdict.reason = UNDECIDABLE[found.status].format(unknowns=unknowns)
         return verdict
+
+    def _zero_only_there(self, parsed: Parsed, residual: sympy.Expr) -> bool:
+        """Whether an equation is 0 = 0 at the given instant only: each side 0 there and
+        the relation not true for every state (an energy equation at rest, θ = 0). Not
+        ``x' = R*w0`` (it says what x' is there) nor ``x' = R*theta'`` (true always)."""
+        prepared = self.prepared
+        sides = (parsed.lhs, parsed.rhs)
+        if not all(prepared.tester.is_zero(prepared.prepare(side)[0]) for side in sides):
+            return False
+        return prepared.membership(residual, instant=False).status != "zero"
 
     def _own(self, found: Membership) -> bool:
         """Whether the equation is one of the reference's, rescaled, and one that holds an
