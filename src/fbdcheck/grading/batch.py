@@ -145,7 +145,8 @@ class Grader:
         most = (
             r.force * forces + r.dof + r.equation * len(reference) + r.answer * len(model.answers)
         )
-        return KeySummary(part_names(self.key), rounded(most), key_warnings(self.key))
+        warnings = key_warnings(self.key_path, self.options)
+        return KeySummary(part_names(self.key), rounded(most), warnings)
 
     def warm(self) -> None:
         """Make and word the key's candidate mistakes once, before forking, so that every
@@ -443,25 +444,25 @@ def folded(name: str) -> str:
     return claimed_name(unicodedata.normalize("NFKC", name)).casefold()
 
 
-def key_warnings(key: Key) -> list[str]:
-    """What is wrong in a key by its own diagram: its equations and answers judged as a
+def key_warnings(key_path: str, options: Options) -> list[str]:
+    """What is wrong in a key by its own diagram: its equations and answers checked as a
     student's are (an instructor's slip grades every student by the diagram regardless,
-    but should be told)."""
-    judge, model = key.judge, key.judge.mech.model
-    verdicts = [judge.equation(i, p) for i, p in enumerate(model.equations, start=1)]
+    but should be told). Checked apart from the derived key, whose judge is pickled for
+    spawned workers as it is."""
+    from ..check import check_file
+
+    o = options
+    result = check_file(key_path, o.time_limit, o.seed, o.mode, budget=o.budget)
     out = [
-        f"the key's equation {v.index} (line {v.parsed.source.line}) is {v.verdict} by its "
-        f"own diagram: {v.parsed.text}"
-        for v in verdicts
-        if v.verdict in ("wrong", "vacuous")
+        f"the key's equation {e.index} (line {e.line}) is {e.verdict} by its own diagram: {e.text}"
+        for e in result.equations
+        if e.verdict in ("wrong", "vacuous")
     ]
-    for quantity, value in model.answers:
-        answer = judge.answer(quantity, value, verdicts)
-        if answer.verdict == "wrong":
-            out.append(
-                f"the key's answer {quantity.text} (line {value.source.line}) is wrong by its "
-                f"own diagram: {value.text}"
-            )
+    out += [
+        f"the key's answer {a.quantity} (line {a.line}) is wrong by its own diagram: {a.given}"
+        for a in result.answers
+        if a.verdict == "wrong"
+    ]
     return out
 
 
