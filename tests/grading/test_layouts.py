@@ -542,7 +542,8 @@ def test_a_canvas_users_two_uploads_given_as_files_are_one_row(tmp_path, quoted)
     write(subs / "smithjohn_12345_67890_hw3.yaml", WRONG, mtime=1_700_000_000)
     write(subs / "smithjohn_LATE_12345_67899_hw3.yaml", RIGHT, mtime=1_700_000_100)
     write(subs / "doejane_12346_67891_hw3.yaml", WRONG)
-    files = [str(subs / "*.yaml")] if quoted else sorted(str(p) for p in subs.glob("*.yaml"))
+    write(subs / "smithjohn_LATE_12345_67900_notes.txt", "later notes", mtime=1_700_000_200)
+    files = [str(subs / "*")] if quoted else sorted(str(p) for p in subs.glob("*.yaml"))
     table = {r["student"]: r for r in rows(run("grade", KEY, *files, "-j", "1").stdout)}
     assert sorted(table) == ["doejane", "smithjohn"]
     assert table["smithjohn"]["score"] == str(FULL)  # the late upload, the newest

@@ -344,7 +344,8 @@ def _matches(files: list[tuple[Path, str]], choice: FileChoice) -> list[Submissi
             found.append(_file(f, refused))
         else:
             canvas.setdefault((f.parent, name.user_id), []).append((f, refused))
-    for (folder, _), group in canvas.items():
+    for (folder, _), files in canvas.items():
+        group = [f for f in files if is_yaml(f[0].name)] or files  # a .txt beside: not it
         first = min(group)[0]
         if len(group) == 1:
             found.append(_file(first, group[0][1]))
