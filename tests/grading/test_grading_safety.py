@@ -392,14 +392,25 @@ def test_a_claim_differing_in_case_spacing_or_invisible_characters_takes_no_ones
         "mallory": 'student: "smithjohn "\n',
         "oscar": 'student: "smith\\u202ejohn\\u200b"\n',
         "zed": 'student: "\\x1b[31mred"\n',
+        "ann": 'student: "Smith John"\n',
+        "bea": 'student: "smith\\u00adjohn"\n',
         "trent": 'student: "Trent\\nLee\\u200b Jr"\n',
     }
     texts = {"smithjohn": KEY_TEXT, **{k: v + KEY_TEXT for k, v in claims.items()}}
     subs = folders(tmp_path / "subs", texts)
     records = grade(grader, find_submissions([str(subs)]))
     by_name = {r["student"]: r for r in records}
-    assert sorted(by_name) == ["Trent Lee Jr", "[31mred", "eve", "mallory", "oscar", "smithjohn"]
-    notes = [by_name[k]["note"] for k in ("eve", "mallory", "oscar")]
+    assert sorted(by_name) == [
+        "Trent Lee Jr",
+        "ann",
+        "bea",
+        "eve",
+        "mallory",
+        "oscar",
+        "red",
+        "smithjohn",
+    ]
+    notes = [by_name[k]["note"] for k in ("eve", "mallory", "oscar", "ann", "bea")]
     assert all("is not used" in n and "layout or another file" in n for n in notes)
     assert all("\x1b" not in r["student"] and "\u202e" not in r["student"] for r in records)
 
@@ -449,3 +460,11 @@ def test_a_stored_answer_names_the_submission_it_is_for(tmp_path):
     assert "alice" not in (fb / "zed.md").read_text()
     zed = json.loads(out.read_text().splitlines()[1])
     assert zed["student"] == "zed" and zed["result"]["path"] == str(subs / "zed" / "hw3.yaml")
+
+
+def test_a_layout_name_is_kept_as_it_is_without_a_claim(tmp_path, grader):
+    """The reviewer's folder ``Smith  John`` (two spaces), no ``student:`` field: it was
+    told "the file's student: 'Smith John' is not used"."""
+    subs = folders(tmp_path / "subs", {"Smith  John": KEY_TEXT})
+    (record,) = grade(grader, find_submissions([str(subs)]))
+    assert record["student"] == "Smith  John" and "not used" not in record["note"]

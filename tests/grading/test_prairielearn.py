@@ -103,7 +103,7 @@ def test_student_text_cannot_forge_a_line(tmp_path):
         assert control not in output and control not in doc["message"]
     lines = output.splitlines()
     student = [line for line in lines if "mallory" in line]
-    assert student == ["Student: mallory 100 / 14 points <script>alert(1)</script>[32m"]
+    assert student == ["Student: mallory 100 / 14 points <script>alert(1)</script>"]
     assert not any(
         line.lstrip().startswith((FORGED, "<script>", "9. ✓", "forged")) for line in lines
     )

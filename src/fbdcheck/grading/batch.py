@@ -362,7 +362,8 @@ def assign_identities(records: list[dict], submissions: list[Submission]) -> lis
     """
     records = [layout_fields(r, s) for r, s in zip(records, submissions, strict=True)]
     for r, s in zip(records, submissions, strict=True):  # a claim as a name reads: no
-        r["student"] = claimed_name(r["student"]) or s.student  # controls, one-spaced
+        if r["student"] != s.student:  # controls, one-spaced (a layout's name is as it is)
+            r["student"] = claimed_name(r["student"]) or s.student
     layout = Counter(folded(s.student) for s in submissions)
     claims = Counter(
         folded(r["student"])
@@ -425,23 +426,35 @@ def layout_fields(record: dict, submission: Submission) -> dict:
     return {**record, **extra} if extra else record
 
 
-_INVISIBLE = re.compile(
-    "[\x00-\x1f\x7f-\x9f\u061c\u200b-\u200f\u202a-\u202e\u2060-\u2069\ufeff]"
-)  # controls, zero-width characters and the bidirectional overrides
+_ESCAPES = re.compile(
+    r"\x1b\[[0-?]*[ -/]*[@-~]"  # a terminal's control sequence: ESC [ … final byte
+    r"|\x1b\][^\x07\x1b]*(?:\x07|\x1b\\)?"  # an operating system command (a link)
+    r"|\x1b."  # any other escape
+)
+_FILLERS = frozenset("\u034f\u115f\u1160\u17b4\u17b5\u180e\u3164\uffa0")  # blank
+
+
+def _visible(ch: str) -> bool:
+    """Whether a character shows: not a control or format character (zero-width,
+    bidirectional overrides, the soft hyphen, tags), a variation selector or a filler."""
+    if unicodedata.category(ch) in ("Cc", "Cf", "Cs", "Co", "Cn") or ch in _FILLERS:
+        return False
+    return not ("\ufe00" <= ch <= "\ufe0f" or "\U000e0100" <= ch <= "\U000e01ef")
 
 
 def claimed_name(text: str) -> str:
-    """A ``student:`` claim as a name: without controls, zero-width characters or
-    bidirectional overrides, its blanks one space (``"smith\x1b[31mjohn \n"`` ->
-    ``smithjohn``)."""
-    words = (_INVISIBLE.sub("", word) for word in text.split())  # a line break: a blank
+    """A ``student:`` claim as a name: without a terminal's escape sequences or characters
+    that do not show, its blanks one space (``"smith\x1b[31mjohn \n"`` -> ``smithjohn``).
+    """
+    words = ("".join(ch for ch in _ESCAPES.sub("", word) if _visible(ch)) for word in text.split())
     return " ".join(word for word in words if word)
 
 
 def folded(name: str) -> str:
-    """A name as compared with another: case-folded, compatibility-normalized, one-spaced
-    (``SmithJohn``, ``smithjohn `` and ``ｓｍｉｔｈjohn`` are ``smithjohn``)."""
-    return claimed_name(unicodedata.normalize("NFKC", name)).casefold()
+    """A name as compared with another: compatibility-normalized, case-folded, without
+    blanks (``SmithJohn``, ``Smith John``, ``smithjohn `` and ``ｓｍｉｔｈjohn`` are
+    ``smithjohn``)."""
+    return "".join(claimed_name(unicodedata.normalize("NFKC", name)).split()).casefold()
 
 
 def key_warnings(key_path: str, options: Options) -> list[str]:
