@@ -84,16 +84,46 @@ def test_a_tab_in_the_indentation_is_named_with_its_column():
     assert "tab" not in other.value.errors[0].message
 
 
-def test_a_pipe_or_a_device_is_refused_not_read_forever(tmp_path):
-    """``fbdcheck check pipe.yaml`` blocked on the open (``grade`` refused it already)."""
+def test_a_pipe_or_a_device_is_read_to_its_end_or_its_limit_never_forever(tmp_path):
+    """``fbdcheck check pipe.yaml`` blocked on the open; a pipe no one writes to is empty at
+    once, ``/dev/zero`` stops at the size limit, a folder is refused."""
     import os
 
     fifo = tmp_path / "pipe.yaml"
     os.mkfifo(fifo)
-    for path in (fifo, "/dev/zero", tmp_path):
+    cases = [
+        (fifo, "the file is empty"),
+        ("/dev/zero", "the limit is"),
+        (tmp_path, "not a regular file"),
+    ]
+    for path, says in cases:
         with pytest.raises(InputInvalid) as caught:
             read_problem_file(path)
-        assert caught.value.errors[0].message.startswith("not a regular file")
+        assert says in caught.value.errors[0].message
+
+
+def test_a_file_piped_in_is_read():
+    """``cat problem.yaml | fbdcheck check /dev/stdin`` (the reviewer's case: refused once
+    pipes were): a pipe whose writer sends the file in two pieces, read as /dev/fd/N."""
+    import os
+    import threading
+
+    read_end, write_end = os.pipe()
+    text = b"title: piped\nbodies: {b: {mass: m}}\n"
+
+    def write() -> None:
+        os.write(write_end, text[:10])
+        os.write(write_end, text[10:])
+        os.close(write_end)
+
+    writer = threading.Thread(target=write)
+    writer.start()
+    try:
+        tree = read_problem_file(f"/dev/fd/{read_end}")
+    finally:
+        writer.join(timeout=10)
+        os.close(read_end)
+    assert tree.get("title").text == "piped"
 
 
 def test_a_byte_that_is_not_utf8_is_located_where_it_is(tmp_path):

@@ -176,16 +176,13 @@ def read_problem_file(path: str | Path) -> Mapping:
     p = Path(path)
     try:
         status = p.stat()
-        if not stat.S_ISREG(status.st_mode):  # a pipe or a device would block or never end
-            raise InputInvalid(
-                [SourceError(1, 1, "not a regular file (a pipe, a device or a folder)")]
-            )
-        size = status.st_size
-        if size > MAX_FILE_BYTES:
-            raise InputInvalid(
-                [SourceError(1, 1, f"file is {size} bytes; the limit is {MAX_FILE_BYTES}")]
-            )
-        raw = p.read_bytes()
+        if stat.S_ISREG(status.st_mode):
+            size = status.st_size
+            if size > MAX_FILE_BYTES:
+                raise InputInvalid([SourceError(1, 1, too_big(size))])
+            raw = p.read_bytes()
+        else:
+            raw = read_stream(p, status.st_mode)
     except OSError as exc:
         raise InputInvalid([SourceError(1, 1, f"cannot read file: {exc.strerror}")]) from None
     if raw.startswith(b"PK\x03\x04"):  # an LMS's download, given whole
@@ -203,6 +200,50 @@ def read_problem_file(path: str | Path) -> Mapping:
         )
         raise InputInvalid([SourceError(line, column, message)]) from None
     return parse_yaml(text, str(path))
+
+
+STREAM_SECONDS = 5.0  # a pipe's writer (``cat file |``) has this long to send the file
+
+
+def too_big(size: int) -> str:
+    return f"file is {size} bytes; the limit is {MAX_FILE_BYTES}"
+
+
+def read_stream(path: Path, mode: int) -> bytes:
+    """A pipe's or a character device's bytes (``fbdcheck check /dev/stdin``), read without
+    blocking: to its end, to :data:`MAX_FILE_BYTES` (``/dev/zero`` never ends) or for
+    :data:`STREAM_SECONDS` (a pipe no one writes to is empty at once). A folder, a socket
+    or a block device, and any of them where reads cannot be made non-blocking (Windows),
+    is refused."""
+    nonblocking = getattr(os, "O_NONBLOCK", 0)
+    if not (stat.S_ISFIFO(mode) or stat.S_ISCHR(mode)) or not nonblocking:
+        raise InputInvalid([SourceError(1, 1, "not a regular file (a folder or a device)")])
+    import select
+    import time
+
+    fd = os.open(path, os.O_RDONLY | nonblocking)
+    chunks: list[bytes] = []
+    size = 0
+    deadline = time.monotonic() + STREAM_SECONDS
+    try:
+        while True:
+            try:
+                chunk = os.read(fd, 1 << 16)
+            except BlockingIOError:  # a writer that has not written yet
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    message = f"nothing more came from the stream in {STREAM_SECONDS:g} s"
+                    raise InputInvalid([SourceError(1, 1, message)]) from None
+                select.select([fd], [], [], min(left, 0.1))
+                continue
+            if not chunk:
+                return b"".join(chunks)
+            size += len(chunk)
+            if size > MAX_FILE_BYTES:
+                raise InputInvalid([SourceError(1, 1, too_big(size) + " (or more)")])
+            chunks.append(chunk)
+    finally:
+        os.close(fd)
 
 
 def yaml_error(text: str, line: int, col: int, problem: str) -> SourceError:

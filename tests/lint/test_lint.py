@@ -352,11 +352,11 @@ def test_an_invalid_files_checks_that_did_not_run_are_skipped_in_junit(tmp_path)
 
 
 def test_a_pipe_given_to_lint_is_refused_at_once(tmp_path):
-    """``fbdcheck lint pipe.yaml`` said "no such file or folder", and read past the check's
-    refusal until its time ran out."""
+    """``fbdcheck lint pipe.yaml`` said "no such file or folder", and read it again past
+    the check until its time ran out: a pipe no one writes to is an empty file, at once."""
     import os
 
     fifo = tmp_path / "pipe.yaml"
     os.mkfifo(fifo)
     (found,) = lint_file(fifo).findings
-    assert found.check == "invalid" and found.message.startswith("not a regular file")
+    assert found.check == "invalid" and "the file is empty" in found.message
