@@ -127,11 +127,12 @@ def _check_scene(result: FileResult, judge: Judge, key: Key | None) -> None:
     result.problems += _scene_findings(judge)
     if judge.mech.model.equations:
         _equations_determine(result, judge, verdicts)
-    elif not judge.mech.model.answers:  # a skeleton: nothing of the student's to judge yet
+    elif not judge.mech.model.answers and judge.mech.dof.asked != []:  # a skeleton
         d = judge.mech.dof
+        what = f"your {d.needed}" if d.asked is None else f"the {d.needed}"
         result.problems.append(
             Problem(
-                f"no equations yet: write your {d.needed} under equations:, one per line",
+                f"no equations yet: write {what} under equations:, one per line",
                 ProblemKind.NO_EQUATIONS,
             )
         )

@@ -158,3 +158,21 @@ def test_with_find_the_table_asks_for_what_determines_the_unknowns_asked_for(tmp
     assert "PASS" in report
     whole = " ".join(piped(str(PROBLEMS / "truss-section.yaml"), COLUMNS="200").split())
     assert "you need 8 independent equilibrium equations" in whole  # without find: all eight
+
+
+def test_no_equations_yet_reads_as_a_sentence_with_find(tmp_path, monkeypatch):
+    """The reviewer: "write your no unknown to determine (find: []) under equations:" and
+    "write your independent equations … that determine Ox (find:) under equations:"."""
+    monkeypatch.chdir(tmp_path)
+    text = (PROBLEMS / "truss-section.yaml").read_text()
+    skeleton = text[: text.index("equations:")] + "equations: []\n"
+    said = {}
+    for find in ["", "find: [F_BC]\n", "find: []\n"]:
+        (tmp_path / "p.yaml").write_text(skeleton.replace("equations: []", find + "equations: []"))
+        said[find] = " ".join(piped("p.yaml", COLUMNS="200").split())
+    assert "write your 8 independent equilibrium equations under equations:" in said[""]
+    assert (
+        "write the independent equilibrium equations that determine F_BC (find:) under "
+        "equations:" in said["find: [F_BC]\n"]
+    )
+    assert "no equations yet" not in said["find: []\n"] and "PASS" in said["find: []\n"]
