@@ -240,7 +240,7 @@ def _unexpected(ch: str, tokens: list[_Token]) -> str:
     elif ch == ".":
         hint = " (attributes are not allowed)"
     elif ch == "°":
-        angle = after.text if after is not None and after.kind == "number" else "x"
+        angle = after.text if after is not None and after.kind in ("number", "name") else "x"
         hint = f"; angles are in radians: write {angle}*pi/180 for {angle}°"
     elif ch in _COMBINING and after is not None and after.kind == "name":
         primes = "'" * _COMBINING[ch]  # θ̈: a dotted letter, as written by hand

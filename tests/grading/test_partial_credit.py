@@ -122,7 +122,7 @@ DISK = PROBLEMS / "rolling-disk-icr.yaml"
     [
         ("moments: {disk: ICR}", "moments: {disc: ICR}", "'disc' is not a declared body"),
         ("moments: {disk: ICR}", "moments: {disk: Q}", "moment point 'Q' is not a declared"),
-        ("unknowns: [N, F]", "unknowns: [N, F, F]", "'F' is listed twice under unknowns"),
+        ("unknowns: [N, F]", "unknowns: [N, F, F]", "'F' is listed twice under unknowns (line"),
     ],
 )
 def test_a_moments_typo_or_an_unknown_listed_twice_costs_no_more_than_itself(

@@ -197,7 +197,7 @@ def mistakes_in(
         with limit(judge.time_limit):
             found = judge.explanations(verdict.row, targets or ranked, correct, pairs)
             kept = [m for m in found if edits_what_was_written(m, verdict, judge)]
-            rest = [i for i in ranked if targets is not None and i not in targets]
+            rest = [i for i in ranked if targets and i not in targets]  # none: all searched
             if not kept and rest:  # of another dimension: only an edit that *is* the
                 # equation, rescaled — ΣM_O without the pulley's inertia, over r: T1 = T2
                 found = judge.explanations(verdict.row, rest, correct, [], exact_only=True)

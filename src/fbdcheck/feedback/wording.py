@@ -244,8 +244,8 @@ def parallel_axis(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     (a rod hinged at O, ``m*L^2/12*w1' - m*L^2/12*w2*w3 = -m*g*L/2*sin(theta)``):
 
     > the moment of inertia about O is I_C + m·(d²·1 − d·dᵀ) (parallel-axis theorem): its
-    > part of I_O·α + ω × (I_O·ω), -L^2*m*(-w1' + w2*w3)/4, is missing from ΣM_O on rod
-    > along its x axis
+    > part of I_O·α + ω × (I_O·ω), L^2*m*w1'/4 - L^2*m*w2*w3/4, is missing from ΣM_O on
+    > rod along its x axis
     """
     if m.point and m.point != about(eq):
         return (
@@ -255,11 +255,13 @@ def parallel_axis(m: Mistake, eq: ReferenceEquation, where: str) -> str:
             "m·r_PC × a_C term of ΣM_P = I_C·α + m·r_PC × a_C)"
         )
     if m.detail == "euler":
+        import sympy
+
         point = about(eq)
         return (
             f"the moment of inertia about {point} is I_C + m·(d²·1 − d·dᵀ) (parallel-axis "
-            f"theorem): its part of I_{point}·α + ω × (I_{point}·ω), {right(m)}, is missing "
-            f"from {where}"
+            f"theorem): its part of I_{point}·α + ω × (I_{point}·ω), "
+            f"{show(sympy.expand(simple(m.correct)))}, is missing from {where}"
         )
     return (
         f"the moment of inertia about {about(eq)} is I_C + m·d² (parallel-axis theorem): the "
@@ -535,7 +537,7 @@ def moment_arm(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     partial=HALF,
     hint="where does the resultant of {subject} act? At the centroid of the load's "
     "intensity: halfway along a uniform load, two thirds of the way towards the large end "
-    "of a triangular one — not at an end",
+    "of a triangular one",
 )
 def resultant_point(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """A distributed load's resultant placed at the wrong point: at the middle of the

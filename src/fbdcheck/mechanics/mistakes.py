@@ -320,7 +320,8 @@ def _arm_in_body(ed: Editing) -> sympy.Matrix | None:
     r = to_body * sympy.Matrix(sub(kin.position, model.points[eq.point]))
     if not all(ed.is_zero(red.derivative(c)) for c in r):
         return None  # Q is not a point of the body: I_Q is not constant in its frame
-    return r.xreplace({s: 0 for s in _positions(model)})  # constant: its value anywhere
+    anywhere = {s: sympy.Integer(0) for s in (*_positions(model), TIME_SYMBOL)}
+    return r.xreplace(anywhere)  # constant (in time, so in the frames' own rates): anywhere
 
 
 def momentum_before_flipped(ed: Editing, inertia: Term) -> Iterator[Mistake]:

@@ -41,7 +41,7 @@ def duplicate_names(r: NodeReader, scene: Scene) -> None:
                     if first.line == name.line
                     else f"lines {first.line} and {name.line}"
                 )
-                message = f"{quote(name.text)} is listed twice under unknowns: ({lines})"
+                message = f"{quote(name.text)} is listed twice under unknowns ({lines})"
                 r.dropped.append(name.error(message))
                 scene.unknowns.remove(name)
                 continue
