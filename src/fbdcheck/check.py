@@ -291,6 +291,18 @@ def _equations_determine(result: FileResult, judge: Judge, verdicts: list[Equati
         late = f"which unknowns your equations determine took over {step:g} s"
         result.problems.append(Problem(late, ProblemKind.INCOMPLETE))
     result.undetermined = [str(u) for u in free or []]
+    along = [v.index for v in verdicts if v.on_trajectory]
+    if result.undetermined and along:
+        which = ", ".join(map(str, along))
+        result.problems.append(
+            Problem(
+                f"equation {which} {'holds' if len(along) == 1 else 'hold'} only on the "
+                "trajectory from the initial state, so for every state it determines nothing:"
+                " to count, write it for every state (the rates as rates, not put in from the "
+                "energy)",
+                ProblemKind.MISSING,
+            )
+        )
     asked = judge.mech.model.scene.find
     if asked is not None:  # find: only these must be determined (a method of sections)
         wanted = _wanted(judge, [u.text for u in asked])

@@ -137,3 +137,36 @@ def test_a_rate_stated_at_the_instant_is_kinematics_not_vacuous(check_yaml):
     instant = "instant: {theta: 0, \"theta'\": w0}\nequations:\n  - x' = R*w0\n"
     eq = check_yaml(disk.replace("equations:\n", instant, 1)).equations[0]
     assert eq.verdict == "matches" and "constraints" in eq.message
+
+
+@pytest.mark.parametrize(
+    "written",
+    [
+        "  - (theta'^2 - 3*g*sin(theta)/L)*Ox = 0",
+        "  - Oy*L*theta'^2 = 3*g*sin(theta)*Oy",
+    ],
+)
+def test_an_equation_that_is_0_0_on_the_trajectory_is_vacuous_there(check_yaml, written):
+    """The reviewer's cases: the energy integral times an unknown holds on the trajectory
+    whatever the unknown is; it was "correct on the trajectory"."""
+    eq = check_yaml(ROD.replace(RADIAL, written)).equations[3]
+    assert eq.verdict == "vacuous"
+    assert "on the trajectory from the initial state it reduces to 0 = 0" in eq.message
+
+
+def test_the_given_values_numbers_may_stand_in_an_equation_on_the_trajectory(check_yaml):
+    """The reviewer's rodv: ``-3/2*m*9.81*sin(theta)`` with g given as 9.81."""
+    text = ROD.replace("g: m/s^2", "g: {unit: m/s^2, value: 9.81}")
+    eq = check_yaml(text.replace(RADIAL, RADIAL.replace("m*g*sin(theta)", "m*9.81*sin(theta)", 1)))
+    radial = eq.equations[3]
+    assert radial.verdict == "combination", radial.message
+    wrong = check_yaml(text.replace(RADIAL, RADIAL.replace("-3/2*m*g", "-3/2*m*9.8")))
+    assert wrong.equations[3].verdict == "wrong"
+
+
+def test_an_equation_only_on_the_trajectory_is_said_to_count_for_nothing(check_yaml):
+    """The reviewer's alice: all ✓, FAIL, "an equation is missing", nothing said of why."""
+    text = ROD.replace("  - Ox*cos(theta) - Oy*sin(theta) + m*g*sin(theta) = -m*L/2*theta'^2\n", "")
+    result = check_yaml(text)
+    assert [e.verdict for e in result.equations] == ["matches", "combination", "combination"]
+    assert any("equation 3 holds only on the trajectory" in p for p in result.problems)

@@ -626,7 +626,7 @@ def explain(
 
         return Feedback(
             None,
-            f"correct {ON_TRAJECTORY}: it holds where the first integrals (the energy) keep "
+            f"correct {ON_TRAJECTORY}: it holds where the scene's first integrals keep "
             "their initial values, not for every state — a rate put in from them"
             + "".join(f" (assumes {a})" for a in verdict.assumptions),
         )

@@ -174,11 +174,16 @@ class EquationJudge:
                 verdict.verdict, verdict.reason = "vacuous", "it restates a given value"
                 return verdict
         if prepared.mech.model.initial and not found.approximate:
-            from .trajectory import ON_TRAJECTORY, holds_on_trajectory  # with initial: only
+            from .trajectory import ON_TRAJECTORY, holds_on_trajectory, shifted  # initial:
 
             if holds_on_trajectory(prepared, residual):  # θ'² from the energy put in
+                verdict.row = None  # outside the span: it stands for nothing for every state
+                if holds_on_trajectory(prepared, shifted(prepared, residual)):
+                    verdict.verdict = "vacuous"
+                    verdict.reason = f"{ON_TRAJECTORY} it reduces to 0 = 0"
+                    return verdict
                 verdict.verdict, verdict.reason = "combination", ON_TRAJECTORY
-                verdict.on_trajectory, verdict.row = True, None
+                verdict.on_trajectory = True
                 return verdict
         if verdict.parsed.decimal:
             verdict.rounding = rounding(prepared, verdict.parsed.lhs, verdict.parsed.rhs)

@@ -122,7 +122,19 @@ def holds_on_trajectory(prepared: PreparedReference, residual: sympy.Expr) -> bo
     integrals = scene_integrals(prepared)
     if not integrals:
         return False
-    return on_trajectory(prepared, integrals, residual).status == "holds"
+    if on_trajectory(prepared, integrals, residual).status == "holds":
+        return True
+    if not prepared.mech.model.given_values:  # written with the given values' numbers
+        return False
+    return on_trajectory(prepared, integrals, residual, values=True).status == "holds"
+
+
+def shifted(prepared: PreparedReference, residual: sympy.Expr) -> sympy.Expr:
+    """``residual`` with every unknown and acceleration moved by a constant: an equation
+    that holds on the trajectory both ways says nothing of them there (``(θ'² − f)·Ox = 0``,
+    0 = 0 on the level set), one that holds only as written does."""
+    moved = [*prepared.unknowns, *prepared.accelerations]
+    return residual.xreplace({s: s + 7 for s in moved})
 
 
 def on_trajectory(
