@@ -156,6 +156,7 @@ def _judge_equations(result: FileResult, judge: Judge, key: Key | None) -> list[
     # every verdict first (quick, in the field), then the words: a wrong equation's
     # diagnosis must agree with the student's correct equations, later ones included
     verdicts = [judge.equation(i, p) for i, p in enumerate(judge.mech.model.equations, start=1)]
+    judge.with_their_integrals(verdicts)  # a wrong one right on the motion by their integrals
     for v in verdicts:
         # against a key, a wrong equation is explained by the key's physics; its own
         # diagnosis is made only if the key cannot judge it (key.compare)

@@ -170,3 +170,25 @@ def test_an_equation_only_on_the_trajectory_is_said_to_count_for_nothing(check_y
     result = check_yaml(text)
     assert [e.verdict for e in result.equations] == ["matches", "combination", "combination"]
     assert any("equation 3 holds only on the trajectory" in p for p in result.problems)
+
+
+def test_a_cart_pendulums_equation_with_both_rates_put_in_is_correct_on_its_motion(check_yaml):
+    """The reviewer's cart: released at θ = π/2, the rod's ΣF_x with θ'² from the energy
+    and X' from the momentum along the track (derived a second way, by hand: with
+    (M + m)·X' + m·(L/2)·cos θ·θ' = 0, T + V = 0 gives θ'² = 12·g·(M + m)·cos θ /
+    (L·(4·M + 3·m·sin²θ + m))) is correct on the trajectory, with or without the
+    student's own momentum equation; the fixed pivot's θ'² = 3·g·cos θ / L is wrong."""
+    text = problem_text("cart-pendulum")
+    assert "initial:" not in text
+    head = text[: text.index("equations:")]
+    put_in = (
+        "  - Px = m*(X'' + L/2*(cos(theta)*theta'' - "
+        "sin(theta)*12*g*(M + m)*cos(theta)/(L*(4*M + 3*m*sin(theta)^2 + m))))\n"
+    )
+    fixed_pivot = "  - Px = m*(X'' + L/2*(cos(theta)*theta'' - sin(theta)*3*g*cos(theta)/L))\n"
+    momentum = "  - X' = -m*L*cos(theta)*theta'/(2*(M+m))\n"
+    start = """initial: {X: 0, theta: pi/2, "X'": 0, "theta'": 0}\n"""
+    for extra in ("", momentum):
+        scene = head + start + "equations:\n" + put_in + fixed_pivot + extra
+        verdicts = [e.verdict for e in check_yaml(scene).equations]
+        assert verdicts[:2] == ["combination", "wrong"], (extra, verdicts)

@@ -207,8 +207,21 @@ def test_two_integrals_decide_the_cart_pendulum(tmp_path):
     assert answer(result, "Px").message == ON_TRAJECTORY
 
 
-def test_the_energy_alone_does_not_decide_two_degrees_of_freedom(tmp_path):
+def test_the_scenes_own_momentum_decides_the_cart_without_the_students(tmp_path):
+    """No horizontal force acts on the cart and its rod: the momentum along the track is
+    one of the scene's integrals, found by the rank test, so the answer is right on the
+    trajectory without the student's momentum equation (it was "not decided")."""
     result = check_file(_written(tmp_path, cart_pendulum(tmp_path, momentum=False)))
+    px = answer(result, "Px")
+    assert px.verdict == "correct" and px.message == ON_TRAJECTORY
+
+
+def test_the_energy_alone_does_not_decide_two_degrees_of_freedom(tmp_path):
+    """The track tilted (gravity along it too): the momentum is no integral, the energy
+    alone leaves more than one dimension of states, and the level answer is not decided."""
+    text = cart_pendulum(tmp_path, momentum=False)
+    assert "gravity: [0, -g]" in text
+    result = check_file(_written(tmp_path, text.replace("gravity: [0, -g]", "gravity: [g/10, -g]")))
     px = answer(result, "Px")
     assert px.verdict == "wrong" and "not decided" in px.message
 

@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING
 
 import sympy
 
-from ..deadline import DEFAULT_TIME_LIMIT, limit
+from ..deadline import DEFAULT_TIME_LIMIT, OutOfTime, limit
 from ..mechanics import Mechanics
 from ..mechanics.model import Parsed
 from .answers import AnswerJudge, AnswerVerdict
@@ -161,6 +161,19 @@ class Judge:
 
     def equation(self, index: int, parsed: Parsed) -> EquationVerdict:
         return self.equations.equation(index, parsed)
+
+    def with_their_integrals(self, verdicts: list[EquationVerdict]) -> None:
+        """Wrong equations right on the trajectory by the student's own first integrals
+        (:func:`.trajectory.with_their_integrals`), within the time limit."""
+        if not self.mech.model.initial or not any(v.first_integral for v in verdicts):
+            return
+        from .trajectory import with_their_integrals  # with initial: and their integrals only
+
+        try:
+            with limit(self.time_limit):
+                with_their_integrals(self.prepared, verdicts)
+        except OutOfTime:
+            pass
 
     def answer(
         self, quantity: Parsed, value: Parsed, verdicts: list[EquationVerdict] | None = None

@@ -89,15 +89,39 @@ def verified(prepared: PreparedReference, label: str, expr: sympy.Expr) -> Integ
 def known_integrals(
     prepared: PreparedReference, verdicts: list[EquationVerdict] | None = None, scene: bool = True
 ) -> list[Integral]:
-    """The first integrals that hold: the scene's energy integrals (with ``scene``), then the
-    student's first integrals found correct (an energy or momentum equation)."""
+    """The first integrals that hold: the scene's energy integrals and its momenta along the
+    axes (with ``scene``; each kept only where the rank test finds its rate in the span),
+    then the student's first integrals found correct (an energy or momentum equation)."""
     mech = prepared.mech
-    candidates = energy_integrals(mech.model, mech.reduction) if scene else []
+    candidates = []
+    if scene:
+        candidates = energy_integrals(mech.model, mech.reduction) + momenta(prepared)
     for v in verdicts or []:
         if v.first_integral and v.correct and v.parsed.lhs is not None:
             candidates.append((f"equation {v.index}", v.parsed.lhs - v.parsed.rhs))
     found = (verified(prepared, label, e) for label, e in candidates)
     return [i for i in found if i is not None]
+
+
+def momenta(prepared: PreparedReference) -> list[tuple[str, sympy.Expr]]:
+    """The total momentum Σ m·v_C along each axis of N, as a candidate integral (a cart and
+    its pendulum along the track: no horizontal force acts on the two)."""
+    model, red = prepared.mech.model, prepared.mech.reduction
+    if model.impact is not None:
+        return []
+    out = []
+    for k, axis in zip(range(model.dimension), "xyz", strict=False):
+        total = sum(
+            (
+                b.mass * red.derivative(red.reduce(model.points[b.center][k]))
+                for b in model.bodies.values()
+                if b.center in model.points
+            ),
+            sympy.Integer(0),
+        )
+        if total != 0:
+            out.append((f"the momentum along {axis}", total))
+    return out
 
 
 _SCENE_INTEGRALS: weakref.WeakKeyDictionary[PreparedReference, list[Integral]] = (
@@ -127,6 +151,30 @@ def holds_on_trajectory(prepared: PreparedReference, residual: sympy.Expr) -> bo
     if not prepared.mech.model.given_values:  # written with the given values' numbers
         return False
     return on_trajectory(prepared, integrals, residual, values=True).status == "holds"
+
+
+def with_their_integrals(prepared: PreparedReference, verdicts: list[EquationVerdict]) -> None:
+    """The wrong equations tried once more on the trajectory, with the student's own first
+    integrals found correct beside the scene's (a cart's momentum ``X' = …`` and the energy:
+    a rod's equation with both rates put in, right on the motion). One that holds there is
+    made ``combination`` on the trajectory, in place; nothing else changes."""
+    if not prepared.mech.model.initial:
+        return
+    theirs = known_integrals(prepared, verdicts, scene=False)
+    if not theirs:
+        return
+    integrals = scene_integrals(prepared) + theirs
+    for v in verdicts:
+        if v.verdict != "wrong" or v.kinematic or v.parsed.lhs is None or v.row is None:
+            continue
+        residual = v.parsed.lhs - v.parsed.rhs
+        if on_trajectory(prepared, integrals, residual).status != "holds":
+            continue
+        if on_trajectory(prepared, integrals, shifted(prepared, residual)).status == "holds":
+            continue  # 0 = 0 there whatever the unknowns: left as it was
+        used = ", ".join(i.label for i in theirs)
+        v.verdict, v.reason = "combination", f"{ON_TRAJECTORY} (with {used})"
+        v.on_trajectory, v.row = True, None
 
 
 def shifted(prepared: PreparedReference, residual: sympy.Expr) -> sympy.Expr:
