@@ -147,12 +147,7 @@ def choose(candidates: list[Candidate], choice: FileChoice) -> tuple[Candidate |
 def _stem_folded(name: str) -> str:
     """A file name as matched with another: its last part, without a YAML suffix of any
     case, case-folded (``HW5/BEAM.YML`` and ``beam.yaml`` are both ``beam``)."""
-    last = name.replace("\\", "/").rsplit("/", 1)[-1]
-    lower = last.casefold()
-    for suffix in SUFFIXES:
-        if lower.endswith(suffix):
-            return lower[: -len(suffix)]
-    return lower
+    return yaml_stem(name.replace("\\", "/").rsplit("/", 1)[-1].casefold())
 
 
 def _names(candidate: Candidate) -> tuple[str, ...]:

@@ -696,28 +696,36 @@ def _dropped_everywhere(
 def magnitude(components: list[sympy.Expr]) -> sympy.Expr | None:
     """|F| of a force with two or more non-zero components, if it simplifies (m*g, not a root
     of squares); an unknown magnitude N is |N| = N, as drawn (the exact test has no abs)."""
-    if sum(c != 0 for c in components) < 2 or sum(sympy.count_ops(c) for c in components) > 40:
+    if sum(c != 0 for c in components) < 2:
         return None
-    size = sympy.sqrt(sympy.factor(sympy.trigsimp(sum(c**2 for c in components))))
-    size = size.xreplace({a: a.args[0] for a in size.atoms(sympy.Abs) if a.args[0].is_Symbol})
-    if size.atoms(sympy.Abs):
+    size = _length(components)
+    if size is None or (isinstance(size, sympy.Pow) and size.exp == sympy.Rational(1, 2)):
         return None
-    return None if isinstance(size, sympy.Pow) and size.exp == sympy.Rational(1, 2) else size
+    return size
 
 
 def distance(r: list[sympy.Expr]) -> sympy.Expr | None:
     """|r| of a lever arm, if it simplifies (``4``, ``5``, ``L``, ``sqrt(13)``; not a root
     of squares of symbols); None for a zero arm."""
-    if all(c == 0 for c in r) or sum(sympy.count_ops(c) for c in r) > 40:
+    if all(c == 0 for c in r):
         return None
-    size = sympy.sqrt(sympy.factor(sympy.trigsimp(sum(c**2 for c in r))))
-    size = size.xreplace({a: a.args[0] for a in size.atoms(sympy.Abs) if a.args[0].is_Symbol})
-    if size.atoms(sympy.Abs) or any(
+    size = _length(r)
+    if size is None or any(
         isinstance(p, sympy.Pow) and p.exp == sympy.Rational(1, 2) and not p.base.is_number
         for p in sympy.preorder_traversal(size)
     ):
         return None
     return size
+
+
+def _length(components: list[sympy.Expr]) -> sympy.Expr | None:
+    """√(Σ c²), briefly simplified, |s| of a symbol read as s (lengths and magnitudes are
+    positive as drawn); None where it is too long to try or keeps an abs."""
+    if sum(sympy.count_ops(c) for c in components) > 40:
+        return None
+    size = sympy.sqrt(sympy.factor(sympy.trigsimp(sum(c**2 for c in components))))
+    size = size.xreplace({a: a.args[0] for a in size.atoms(sympy.Abs) if a.args[0].is_Symbol})
+    return None if size.atoms(sympy.Abs) else size
 
 
 def _positions(model: Model) -> set[sympy.Symbol]:

@@ -174,11 +174,12 @@ class EquationJudge:
                 verdict.verdict, verdict.reason = "vacuous", "it restates a given value"
                 return verdict
         if prepared.mech.model.initial and not found.approximate:
-            from .trajectory import ON_TRAJECTORY, holds_on_trajectory, shifted  # initial:
+            from .trajectory import ON_TRAJECTORY, on_the_motion  # with initial: only
 
-            if holds_on_trajectory(prepared, residual):  # θ'² from the energy put in
+            there = on_the_motion(prepared, residual)  # θ'² from the energy put in
+            if there is not None:
                 verdict.row = None  # outside the span: it stands for nothing for every state
-                if holds_on_trajectory(prepared, shifted(prepared, residual)):
+                if there == "vacuous":
                     verdict.verdict = "vacuous"
                     verdict.reason = f"{ON_TRAJECTORY} it reduces to 0 = 0"
                     return verdict

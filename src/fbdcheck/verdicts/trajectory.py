@@ -136,19 +136,26 @@ def scene_integrals(prepared: PreparedReference) -> list[Integral]:
     return _SCENE_INTEGRALS[prepared]
 
 
-def holds_on_trajectory(prepared: PreparedReference, residual: sympy.Expr) -> bool:
-    """Whether an equation not right for every state (``residual`` = lhs − rhs) holds on the
-    trajectory from ``initial:``, by the scene's first integrals: a rod's radial equation
-    with θ'² = 3·g·sin θ/L from its energy put in.
+def on_the_motion(
+    prepared: PreparedReference, residual: sympy.Expr, integrals: list[Integral] | None = None
+) -> str | None:
+    """How an equation not right for every state (``residual`` = lhs − rhs) stands on the
+    trajectory from ``initial:``, by ``integrals`` (the scene's own by default): a rod's
+    radial equation with θ'² = 3·g·sin θ/L from its energy put in ``holds``; the energy
+    integral times ``Ox`` holds whatever the unknowns are, ``vacuous``; otherwise None
+    (what the level set leaves undecided is not claimed)."""
+    integrals = scene_integrals(prepared) if integrals is None else integrals
+    if not integrals or not _holds(prepared, integrals, residual):
+        return None
+    return "vacuous" if _holds(prepared, integrals, shifted(prepared, residual)) else "holds"
 
-    Only a scene's own integrals are used (the student's are judged alongside); what the
-    level set leaves undecided is not claimed."""
-    integrals = scene_integrals(prepared)
-    if not integrals:
-        return False
+
+def _holds(prepared: PreparedReference, integrals: list[Integral], residual: sympy.Expr) -> bool:
+    """Whether ``residual`` vanishes on the level set, as written or with the given values'
+    numbers standing for their symbols."""
     if on_trajectory(prepared, integrals, residual).status == "holds":
         return True
-    if not prepared.mech.model.given_values:  # written with the given values' numbers
+    if not prepared.mech.model.given_values:
         return False
     return on_trajectory(prepared, integrals, residual, values=True).status == "holds"
 
@@ -158,8 +165,6 @@ def with_their_integrals(prepared: PreparedReference, verdicts: list[EquationVer
     integrals found correct beside the scene's (a cart's momentum ``X' = …`` and the energy:
     a rod's equation with both rates put in, right on the motion). One that holds there is
     made ``combination`` on the trajectory, in place; nothing else changes."""
-    if not prepared.mech.model.initial:
-        return
     theirs = known_integrals(prepared, verdicts, scene=False)
     if not theirs:
         return
@@ -167,11 +172,8 @@ def with_their_integrals(prepared: PreparedReference, verdicts: list[EquationVer
     for v in verdicts:
         if v.verdict != "wrong" or v.kinematic or v.parsed.lhs is None or v.row is None:
             continue
-        residual = v.parsed.lhs - v.parsed.rhs
-        if on_trajectory(prepared, integrals, residual).status != "holds":
-            continue
-        if on_trajectory(prepared, integrals, shifted(prepared, residual)).status == "holds":
-            continue  # 0 = 0 there whatever the unknowns: left as it was
+        if on_the_motion(prepared, v.parsed.lhs - v.parsed.rhs, integrals) != "holds":
+            continue  # not there, or 0 = 0 there whatever the unknowns: left as it was
         used = ", ".join(i.label for i in theirs)
         v.verdict, v.reason = "combination", f"{ON_TRAJECTORY} (with {used})"
         v.on_trajectory, v.row = True, None
