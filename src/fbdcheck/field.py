@@ -397,26 +397,26 @@ def _jet(point: FieldPoint, e: sympy.Expr, unknowns: dict, memo: dict) -> Jet:
 
 
 def _combine(parts: list[Jet], add: bool) -> Jet:
-    """The jet of a sum (``add``) or product of jets."""
-    if not any(at for _, at, _ in parts):  # free of the unknowns: one value
-        if add:
-            return sum(b for b, _, _ in parts) % PRIME, _CONSTANT, 0
-        value = 1
-        for b, _, _ in parts:
-            value = value * b % PRIME
-        return value, _CONSTANT, 0
-    keys = set().union(*(at for _, at, _ in parts))
+    """The jet of a sum (``add``) or product of jets, in time linear in their entries (a
+    link's row sums i terms of one unknown each: i entries, not i² by unknown and term)."""
     if add:
         base = sum(b for b, _, _ in parts) % PRIME
-        at = {j: (base + sum(at[j] - b for b, at, _ in parts if j in at)) % PRIME for j in keys}
-        return base, at, max(d for _, _, d in parts)
+        if not any(at for _, at, _ in parts):  # free of the unknowns: one value
+            return base, _CONSTANT, 0
+        shift: dict[int, int] = {}  # e|U=e_j − e|U=0, summed over the terms holding j
+        for b, at, _ in parts:
+            for j, v in at.items():
+                shift[j] = shift.get(j, 0) + v - b
+        return base, {j: (base + d) % PRIME for j, d in shift.items()}, max(d for *_, d in parts)
     base = 1
     for b, _, _ in parts:
         base = base * b % PRIME
-    at = {}
-    for j in keys:
+    if not any(at for _, at, _ in parts):
+        return base, _CONSTANT, 0
+    out = {}  # a product's few factors: each unknown's value through all of them
+    for j in set().union(*(at for _, at, _ in parts)):
         v = 1
         for b, values, _ in parts:
             v = v * values.get(j, b) % PRIME
-        at[j] = v
-    return base, at, sum(d for _, _, d in parts)
+        out[j] = v
+    return base, out, sum(d for *_, d in parts)

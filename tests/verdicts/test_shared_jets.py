@@ -88,3 +88,31 @@ def test_verdicts_with_shared_jets_are_those_without(pool_seed, monkeypatch):
     shared = memberships(pool_seed)
     monkeypatch.setattr(engine, "shared_jets", lambda point, index: {})
     assert shared == memberships(pool_seed)
+
+
+def affine(rng: random.Random, depth: int = 3) -> sympy.Expr:
+    """A random expression linear in the unknowns: sums holding one unknown in several
+    terms, products of a constant and a sum, nested."""
+    if depth == 0:
+        return rng.choice([a, b, c, 3, sympy.sin(a), *UNKNOWNS])
+    kind = rng.choice(["sum", "sum", "product", "leaf"])
+    if kind == "leaf":
+        return affine(rng, 0)
+    if kind == "sum":
+        return sympy.Add(*(affine(rng, depth - 1) for _ in range(rng.randint(2, 5))))
+    constant = rng.choice([a, 2 * b, sympy.cos(c), a + b])
+    return sympy.Mul(constant, affine(rng, depth - 1), evaluate=rng.random() < 0.5)
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_affine_rows_are_the_rows_by_substitution(seed):
+    """The one-pass row (a sum's shifts accumulated term by term) is e|U=e_j − e|U=0 and
+    e|U=0, evaluated; a wrong coefficient of any unknown in any term would show."""
+    rng = random.Random(seed)
+    expr = affine(rng)
+    index = {u: j for j, u in enumerate(UNKNOWNS)}
+    point = FieldPoint(f"substitution/{seed}")
+    values, degree = affine_row(point, expr, index)
+    by_substitution = [point.value(k) for k in Row(expr, UNKNOWNS).coefficients]
+    assert values == by_substitution
+    assert degree <= 1
