@@ -14,7 +14,7 @@ import pytest
 import sympy
 
 from fbdcheck.check import check_file
-from fbdcheck.deadline import OutOfTime, checkpoint, has_alarm, limit, within
+from fbdcheck.deadline import OutOfTime, checkpoint, has_alarm, limit, step_limit, within
 from fbdcheck.watchdog import Overrun, Watchdog
 from tests.support import PROBLEMS
 
@@ -100,7 +100,7 @@ def test_within_interrupts_a_function_that_blocks_in_c_right_below_it():
     the deadlines' bookkeeping, so an alarm over a C function called directly waited
     forever (time.sleep returns early only if the alarm's handler raises)."""
     started = time.monotonic()
-    assert within(0.2, "sleeping", "late", time.sleep, 5) == "late"
+    assert within(0.2, "sleeping", "late", time.sleep, 5, cpu=False) == "late"
     assert time.monotonic() - started < 2
 
 
@@ -373,3 +373,51 @@ def test_a_library_alarm_inside_a_limit_does_not_lose_the_deadline():
                 spin(0.01)
             spin(2.0)
     assert time.monotonic() - started < 0.5
+
+
+def work(cpu_seconds: float) -> str:
+    """Work until this process has used ``cpu_seconds`` of CPU time (checking its deadlines,
+    as a loop of ours does on the portable paths)."""
+    end = time.process_time() + cpu_seconds
+    while time.process_time() < end:
+        checkpoint()
+    return "done"
+
+
+def test_a_step_limit_counts_cpu_time_not_waiting():
+    """A step's limit is the process's own CPU time: waiting uses none of it, work does."""
+    with step_limit(0.1, "a step"):
+        time.sleep(0.3)  # no CPU used: the step is not out of time
+    with pytest.raises(OutOfTime, match="a step"):
+        with step_limit(0.1, "a step"):
+            work(5)
+    with pytest.raises(OutOfTime, match="the file"):  # the wall clock's limit still ends it
+        with limit(0.2, "the file"):
+            with step_limit(30, "a step"):
+                time.sleep(2)
+
+
+@pytest.mark.skipif(not hasattr(os, "sched_setaffinity"), reason="needs CPU affinity")
+def test_a_steps_result_does_not_depend_on_the_machines_load():
+    """Three processes busy on this process's CPU: a step's work takes four times as long by
+    the wall clock, and a wall-clock limit would give it up (a repair or a verdict lost
+    when a class is graded beside other work); the step's own CPU time is what it was."""
+    cpu = min(os.sched_getaffinity(0))
+    burners = [
+        subprocess.Popen(
+            [sys.executable, "-c", f"import os; os.sched_setaffinity(0, {{{cpu}}})\nwhile 1: pass"]
+        )
+        for _ in range(3)
+    ]
+    mask = os.sched_getaffinity(0)
+    try:
+        os.sched_setaffinity(0, {cpu})
+        time.sleep(0.2)  # the burners running
+        started = time.monotonic()
+        assert within(0.6, "a step", "given up", work, 0.3) == "done"
+        assert time.monotonic() - started > 0.6  # it did take longer than its limit by the wall
+    finally:
+        os.sched_setaffinity(0, mask)
+        for b in burners:
+            b.kill()
+            b.wait()

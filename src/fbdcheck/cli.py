@@ -183,7 +183,8 @@ def check_options(command):
             "--time-limit",
             type=Seconds(),
             default=None,
-            help="Seconds allowed per equation before it is reported undecided.  [default: 5]",
+            help="CPU seconds allowed per equation before it is reported undecided (the "
+            "machine's load does not change a verdict).  [default: 5]",
         ),
         click.option(
             "--seed", default=None, help="Seed of the random sample points.  [default: 0]"
@@ -192,8 +193,9 @@ def check_options(command):
             "--budget",
             type=Seconds(),
             default=None,
-            help="Seconds for everything done with one file (reading, deriving, judging, "
-            "feedback, the picture); what is left when it runs out is reported undecided. "
+            help="Seconds (wall clock) for everything done with one file (reading, deriving, "
+            "judging, feedback, the picture); what is left when it runs out is reported "
+            "undecided. "
             " [default: 60]",
         ),
     ]

@@ -1,11 +1,16 @@
 """One wall-clock deadline for everything done with a file, reaching every stage.
 
 A file is checked inside ``limit(budget, "the file")``; each step inside it
-(an equation, a diagnosis, the picture) takes a shorter ``limit`` of its own,
-never later than the file's. When a deadline passes, :class:`OutOfTime` is
-raised in the running code — by a *repeating* ``SIGALRM`` where the platform
-has one, so an ``except`` that swallows one alarm gets the next 50 ms later, and
-the deadline cannot be eaten. An alarm is never raised where Python would only
+(an equation, a diagnosis, a simplification) takes a shorter ``step_limit`` of its
+own, never later than the file's. A step's limit counts the process's own CPU time,
+not the wall clock: what a step finds in time (a verdict, a repair, a tidied
+equation) must not depend on what else the machine is doing — two students'
+identical files, graded beside other work or alone, get the same feedback. The
+file's budget is the wall clock's: it bounds what the grader waits for. When a
+deadline passes, :class:`OutOfTime` is raised in the running code — by a
+*repeating* ``SIGALRM`` (``SIGPROF`` for a step's) where the platform has one, so
+an ``except`` that swallows one alarm gets the next 50 ms later, and the deadline
+cannot be eaten. An alarm is never raised where Python would only
 print and drop it (inside a garbage-collector pass or a ``__del__``), nor inside the
 deadlines' own bookkeeping (a ``limit`` being left): it waits for the next one.
 ``OutOfTime`` derives from ``BaseException`` so that library code's ``except
@@ -66,13 +71,19 @@ def has_fork() -> bool:
 
 @dataclass(frozen=True)
 class Deadline:
-    at: float  # time.monotonic() when it passes
+    at: float  # the clock's reading when it passes
     seconds: float  # as asked for
     what: str  # "the file", "the check", ...
+    cpu: bool = False  # on the process's CPU time (a step's), else the wall clock
 
     @property
     def passed(self) -> bool:
-        return time.monotonic() >= self.at
+        return _clock(self.cpu) >= self.at
+
+
+def _clock(cpu: bool) -> float:
+    """The wall clock (monotonic), or the CPU time this process has used."""
+    return time.process_time() if cpu else time.monotonic()
 
 
 class OutOfTime(BaseException):
@@ -103,8 +114,8 @@ if hasattr(os, "register_at_fork"):
 
 def _expired() -> Deadline | None:
     """The outermost deadline that has passed (the file's wins over a step's)."""
-    now = time.monotonic()
-    return next((d for d in _local.stack if now >= d.at), None)
+    wall, cpu = time.monotonic(), time.process_time()
+    return next((d for d in _local.stack if (cpu if d.cpu else wall) >= d.at), None)
 
 
 class _Collecting:
@@ -159,15 +170,24 @@ def _on_alarm(signum, frame) -> None:
     _arm()  # woken early (a deadline was popped meanwhile): wait for the next one
 
 
+_TIMERS = ((False, "ITIMER_REAL", "SIGALRM"), (True, "ITIMER_PROF", "SIGPROF"))
+# per clock: the interval timer that counts it and the signal it sends
+
+
 def _arm() -> None:
+    """Each clock's timer set for its nearest deadline (or stopped: none on that clock)."""
     if not has_alarm():
         return
-    if not _local.stack:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        return
-    left = min(d.at for d in _local.stack) - time.monotonic()
-    signal.signal(signal.SIGALRM, _on_alarm)
-    signal.setitimer(signal.ITIMER_REAL, max(left, 1e-4), REPEAT)
+    for cpu, timer, sig in _TIMERS:
+        if not hasattr(signal, timer):
+            continue
+        ats = [d.at for d in _local.stack if d.cpu == cpu]
+        if not ats:
+            signal.setitimer(getattr(signal, timer), 0)
+            continue
+        signal.signal(getattr(signal, sig), _on_alarm)
+        left = min(ats) - _clock(cpu)
+        signal.setitimer(getattr(signal, timer), max(left, 1e-4), REPEAT)
 
 
 @contextmanager
@@ -177,11 +197,12 @@ def _alarm_blocked() -> Iterator[None]:
     if not has_alarm() or not hasattr(signal, "pthread_sigmask"):
         yield
         return
-    signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGALRM})
+    signals = {getattr(signal, sig) for _, _, sig in _TIMERS if hasattr(signal, sig)}
+    signal.pthread_sigmask(signal.SIG_BLOCK, signals)
     try:
         yield
     finally:
-        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGALRM})
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, signals)
 
 
 def checkpoint() -> None:
@@ -192,8 +213,11 @@ def checkpoint() -> None:
 
 
 @contextmanager
-def limit(seconds: float | None, what: str = "the check") -> Iterator[Deadline | None]:
-    """Run the body under a deadline ``seconds`` from now (never later than an outer one).
+def limit(
+    seconds: float | None, what: str = "the check", cpu: bool = False
+) -> Iterator[Deadline | None]:
+    """Run the body under a deadline ``seconds`` from now (never later than an outer one),
+    on the wall clock, or with ``cpu`` on this process's CPU time (:func:`step_limit`).
 
     ``None``, 0 or ``inf`` adds no deadline of its own (the outer ones still hold).
     Raises :class:`OutOfTime` at once if an outer deadline has already passed.
@@ -202,7 +226,7 @@ def limit(seconds: float | None, what: str = "the check") -> Iterator[Deadline |
     if not seconds or not math.isfinite(seconds):
         yield None
         return
-    deadline = Deadline(time.monotonic() + seconds, seconds, what)
+    deadline = Deadline(_clock(cpu) + seconds, seconds, what, cpu)
     try:
         with _alarm_blocked():
             _local.stack.append(deadline)
@@ -214,15 +238,32 @@ def limit(seconds: float | None, what: str = "the check") -> Iterator[Deadline |
             _arm()
 
 
-def within(seconds: float | None, what: str, default, fn, *args):
-    """``fn(*args)`` under ``limit(seconds, what)``, or ``default`` if *that* limit passes.
+def step_limit(seconds: float | None, what: str = "the check"):
+    """:func:`limit` on the CPU time this process uses: a step's, whose result must not
+    depend on the machine's load (a step that waits would wait on: only the wall-clock
+    limits around it end that, the file's budget among them).
+
+    >>> try:
+    ...     with step_limit(0.05, "the step"):
+    ...         while True:
+    ...             checkpoint()
+    ... except OutOfTime as exc:
+    ...     print(exc)
+    the step took longer than 0.05 s
+    """
+    return limit(seconds, what, cpu=True)
+
+
+def within(seconds: float | None, what: str, default, fn, *args, cpu: bool = True):
+    """``fn(*args)`` under ``step_limit(seconds, what)`` (``limit`` on the wall clock
+    without ``cpu``: a function that waits), or ``default`` if *that* limit passes.
 
     The file's deadline passing is not swallowed here: it propagates to the
     caller that owns it.
     """
     mine = None
     try:
-        with limit(seconds, what) as mine:
+        with limit(seconds, what, cpu) as mine:
             return fn(*args)
     except OutOfTime as exc:
         if mine is None or exc.deadline is not mine:

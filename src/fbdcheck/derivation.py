@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from .deadline import DEFAULT_BUDGET, OutOfTime, limit
+from .deadline import DEFAULT_BUDGET, OutOfTime, limit, step_limit
 from .load import InputInvalid, OutOfTimeError, SourceError, read_problem_file
 from .mechanics import build_model, derive
 from .results import FileResult, KeyInvalid
@@ -35,7 +35,7 @@ def derive_file(
         scene = build_scene(read_problem_file(path), partial)
         result.title = scene.title
         result.student = scene.student.text if scene.student is not None else ""
-        with limit(DERIVATION_TIME_FACTOR * time_limit, "deriving the reference"):
+        with step_limit(DERIVATION_TIME_FACTOR * time_limit, "deriving the reference"):
             model = build_model(scene, partial)
             mech = derive(model, partial)
             result.errors = list(model.dropped)

@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING
 
 import sympy
 
-from ..deadline import OutOfTime, limit
+from ..deadline import OutOfTime, step_limit
 from ..expressions import as_expr
 from ..mechanics.dimensions import Dimension, DimensionMismatch
 from ..mechanics.newton_euler import APPLIED
@@ -49,7 +49,7 @@ def tidy(expr: sympy.Expr, unknowns: list[sympy.Symbol]) -> sympy.Expr:
     out = sympy.Integer(0)
     for key, coefficient in terms.items():
         try:
-            with limit(0.5):
+            with step_limit(0.5):
                 coefficient = pythagorean(coefficient)
                 simpler = sympy.trigsimp(coefficient)
                 if _angles(simpler) <= _angles(coefficient):  # no sin(φ - 2θ) brought in
@@ -194,7 +194,7 @@ def mistakes_in(
     targets = of_its_dimension(verdict, judge, ranked)
     pairs = targets[:2] if targets is not None else ranked[:1]
     try:
-        with limit(judge.time_limit):
+        with step_limit(judge.time_limit):
             found = judge.explanations(verdict.row, targets or ranked, correct, pairs)
             kept = [m for m in found if edits_what_was_written(m, verdict, judge)]
             rest = [i for i in ranked if targets and i not in targets]  # none: all searched
@@ -533,7 +533,7 @@ def in_students_terms(m: Mistake, fixed: Repair, change: sympy.Expr | None = Non
     if base == 0:
         return m
     try:
-        with limit(0.5):
+        with step_limit(0.5):
             scale = sympy.cancel(change / base)
     except (OutOfTime, ArithmeticError):
         return m
@@ -568,7 +568,7 @@ def direction_name(
         if lhs.free_symbols & accelerations and not rhs.free_symbols & accelerations:
             cosines = [-c for c in cosines]
     try:
-        with limit(0.5):
+        with step_limit(0.5):
             common = functools.reduce(sympy.gcd, cosines)
             cosines = [sympy.factor(sympy.trigsimp(c / common)) for c in cosines]
     except (OutOfTime, ArithmeticError, sympy.PolynomialError):

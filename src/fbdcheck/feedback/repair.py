@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import sympy
 
-from ..deadline import OutOfTime, limit
+from ..deadline import OutOfTime, step_limit
 from ..mechanics.mistakes import Mistake
 from ..verdicts import EquationVerdict, Judge
 from ..verdicts.projection import Projection, multipliers
@@ -60,7 +60,7 @@ def repair(
     if lhs is None or rhs is None:
         return None
     try:
-        with limit(REPAIR_SECONDS):
+        with step_limit(REPAIR_SECONDS):
             if projection is not None:
                 fix = projection.equation.residual - mistake.residual
                 return placed(lhs, rhs, [sympy.expand(fix)], projection.multipliers, judge)
@@ -281,7 +281,7 @@ def tidy_sum(expr: sympy.Expr) -> sympy.Expr:
     if not has_trig_products(expr):  # nothing for trigsimp to do (and it is slow)
         return expr
     try:
-        with limit(0.3):
+        with step_limit(0.3):
             simpler = sympy.expand(sympy.trigsimp(expr))
     except (OutOfTime, Exception):
         return expr

@@ -13,7 +13,7 @@ import functools
 from fractions import Fraction
 from typing import TYPE_CHECKING
 
-from ..deadline import OutOfTime, limit
+from ..deadline import OutOfTime, step_limit
 from .kinds import REGISTRY, Diagnosis, declare, diagnosis
 
 if TYPE_CHECKING:  # the registry needs neither mechanics nor sympy: a rubric reads it
@@ -66,7 +66,7 @@ def simple(expr: sympy.Expr) -> sympy.Expr:
     import sympy
 
     try:
-        with limit(0.5):
+        with step_limit(0.5):
             expanded = sympy.expand(expr)
             if not has_trig_products(expanded):  # trigsimp would find nothing, slowly
                 return sympy.factor(expanded)

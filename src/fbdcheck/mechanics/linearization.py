@@ -19,7 +19,7 @@ from dataclasses import replace
 
 import sympy
 
-from ..deadline import OutOfTime, limit
+from ..deadline import OutOfTime, step_limit
 from .model import Parsed
 from .newton_euler import ReferenceEquation, Term
 from .symbols import coordinate_symbol
@@ -105,7 +105,7 @@ def found_equilibrium(
     rows = [r for r in at_rest(reference, coordinates, stated) if r != 0]
     symbols = [coordinate_symbol(q) for q in free]
     try:
-        with limit(EQUILIBRIUM_SECONDS, "finding an equilibrium"):
+        with step_limit(EQUILIBRIUM_SECONDS, "finding an equilibrium"):
             solutions = sympy.solve(rows, [*symbols, *unknowns], dict=True) if rows else []
     except (OutOfTime, NotImplementedError, ValueError, TypeError):
         return None

@@ -79,11 +79,11 @@ def spin(omega: sympy.Expr, r: Vector) -> Vector:
 def length(v: Vector) -> sympy.Expr:
     """|v|, its square briefly trig-simplified first: ``[cos(b), -sin(b)]`` has length 1,
     not a root of a sum (which the exact test can evaluate at only half its points)."""
-    from ..deadline import OutOfTime, limit
+    from ..deadline import OutOfTime, step_limit
 
     square = squared_length(v)
     try:
-        with limit(0.5):
+        with step_limit(0.5):
             square = sympy.trigsimp(square)
     except (OutOfTime, Exception):
         pass

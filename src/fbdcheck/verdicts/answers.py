@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING
 
 import sympy
 
-from ..deadline import DEFAULT_TIME_LIMIT, OutOfTime, limit
+from ..deadline import DEFAULT_TIME_LIMIT, OutOfTime, step_limit
 from ..mechanics.lagrange import lagrange_symbol, lagrange_values
 from ..mechanics.model import Model, Parsed
 from ..mechanics.oscillation import MATRIX, SINGLE, oscillation_symbol
@@ -86,7 +86,7 @@ class AnswerJudge:
             err = quantity.error or value.error
             return AnswerVerdict(quantity, value, "unparsed", reason=err.message)  # type: ignore[union-attr]
         try:
-            with limit(self.time_limit):
+            with step_limit(self.time_limit):
                 return self._answer(quantity, value, verdicts or [])
         except OutOfTime as exc:
             return AnswerVerdict(quantity, value, "undecided", reason=str(exc))
@@ -219,7 +219,7 @@ class AnswerJudge:
         rows = [i for i in range(self.prepared.newton_euler) if support is None or i in support]
         found: list[Mistake] = []
         try:
-            with limit(MISTAKE_SECONDS, "searching the mistakes") as deadline:
+            with step_limit(MISTAKE_SECONDS, "searching the mistakes") as deadline:
                 for mistake in self.search().answer_mistakes(row, rows):
                     found.append(mistake)  # kept as found: the deadline may stop the search
         except OutOfTime as exc:

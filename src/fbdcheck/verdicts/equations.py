@@ -15,7 +15,7 @@ from fractions import Fraction
 
 import sympy
 
-from ..deadline import DEFAULT_TIME_LIMIT, OutOfTime, limit
+from ..deadline import DEFAULT_TIME_LIMIT, OutOfTime, step_limit
 from ..field import Resample
 from ..mechanics.model import Parsed
 from .engine import SLOTS, Membership, Row
@@ -66,7 +66,7 @@ class EquationJudge:
         if parsed.error is not None:
             return EquationVerdict(index, parsed, "unparsed", reason=parsed.error.message)
         try:
-            with limit(self.time_limit):
+            with step_limit(self.time_limit):
                 return self._equation(index, parsed)
         except OutOfTime as exc:
             return EquationVerdict(index, parsed, "undecided", reason=str(exc))

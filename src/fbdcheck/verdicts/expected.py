@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import sympy
 
-from ..deadline import OutOfTime, limit
+from ..deadline import OutOfTime, step_limit
 from ..field import PRIME, Resample, inverse
 from .engine import SLOTS, RankTester, Row, rank
 
@@ -160,7 +160,7 @@ def tidy(value: sympy.Expr) -> sympy.Expr:
     within :data:`TIDY_SECONDS` is left as it stands (the shortest form so far)."""
     best = [value]
     try:
-        with limit(TIDY_SECONDS, "tidying the expected value") as deadline:
+        with step_limit(TIDY_SECONDS, "tidying the expected value") as deadline:
             expanded = sympy.expand_trig(value)
             numerator, denominator = sympy.fraction(sympy.together(expanded))
             angles = sorted({f.args[0] for f in expanded.atoms(sympy.sin, sympy.cos)}, key=str)
@@ -220,7 +220,7 @@ def expected_value(tester: RankTester, quantity: Row) -> Expected:
         return Expected(None, "the equations of the scene do not determine it", False)
     rows = None
     try:
-        with limit(SOLVE_SECONDS, "writing out the expected value") as deadline:
+        with step_limit(SOLVE_SECONDS, "writing out the expected value") as deadline:
             rows = support(tester, values)
             value = solved(tester, quantity, values, rows)
     except OutOfTime as exc:

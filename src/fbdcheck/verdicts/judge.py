@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING
 
 import sympy
 
-from ..deadline import DEFAULT_TIME_LIMIT, OutOfTime, limit
+from ..deadline import DEFAULT_TIME_LIMIT, OutOfTime, step_limit
 from ..mechanics import Mechanics
 from ..mechanics.model import Parsed
 from .answers import AnswerJudge, AnswerVerdict
@@ -170,7 +170,7 @@ class Judge:
         from .trajectory import with_their_integrals  # with initial: and their integrals only
 
         try:
-            with limit(self.time_limit):
+            with step_limit(self.time_limit):
                 with_their_integrals(self.prepared, verdicts)
         except OutOfTime:
             pass
@@ -216,7 +216,7 @@ class Judge:
     def implied_zero(self, unknown: sympy.Symbol) -> bool:
         """Whether the reference makes ``unknown`` zero (a zero-force member's force)."""
         tester = self.prepared.tester
-        with limit(self.time_limit):
+        with step_limit(self.time_limit):
             return tester.membership(tester.row(unknown)).status == "in_span"
 
     def left_out(self, verdicts: list[EquationVerdict]) -> list[int]:

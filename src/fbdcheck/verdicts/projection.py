@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import sympy
 
-from ..deadline import OutOfTime, limit
+from ..deadline import OutOfTime, step_limit
 from ..field import Resample
 from ..mechanics import Mechanics
 from ..mechanics.dimensions import DIMENSIONLESS, LENGTH
@@ -197,7 +197,7 @@ def brief(expr: sympy.Expr) -> sympy.Expr:
     ``N*sin(beta)**2 + N*cos(beta)**2``)."""
     expr = sympy.expand(expr)
     try:
-        with limit(0.3):
+        with step_limit(0.3):
             return sympy.factor(sympy.trigsimp(expr))
     except (OutOfTime, Exception):
         return expr

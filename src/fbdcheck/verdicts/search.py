@@ -14,7 +14,7 @@ from dataclasses import replace
 
 import sympy
 
-from ..deadline import OutOfTime, limit
+from ..deadline import OutOfTime, step_limit
 from ..field import Resample
 from ..mechanics import ReferenceEquation
 from ..mechanics.mistakes import Mistake, candidate_mistakes
@@ -169,7 +169,7 @@ class MistakeSearch:
         found: list[Mistake] = []
         tester = self.prepared.tester
         try:
-            with limit(PAIR_SECONDS):
+            with step_limit(PAIR_SECONDS):
                 for i in targets:
                     reference = tester.reference[i]
                     single = [(m, r) for m, r, also in self.candidates(i) if not also]
@@ -244,7 +244,7 @@ class MistakeSearch:
         if len(rows) < 2:
             return []
         found: list[tuple[Mistake, Projection]] = []
-        with limit(PROJECTION_SECONDS):
+        with step_limit(PROJECTION_SECONDS):
             for factors in directions(residual, rows, prepared):
                 equation = projected_equation(reference, factors)
                 extended = [*reference, equation]

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import sympy
 
-from ..deadline import DEFAULT_TIME_LIMIT, limit
+from ..deadline import DEFAULT_TIME_LIMIT, step_limit
 from .equations import EquationVerdict
 from .references import PreparedReference
 
@@ -26,13 +26,13 @@ class Sufficiency:
         tester = self.prepared.tester
         rows = [v.row for v in verdicts if v.correct and v.row is not None]
         rows += tester.reference[self.prepared.newton_euler :]
-        with limit(self.time_limit):
+        with step_limit(self.time_limit):
             return [self._named(j) for j in tester.undetermined(rows)]
 
     def reference_undetermined(self, instant: bool = True) -> list[sympy.Symbol]:
         """Unknowns the reference itself leaves free (at the instant, or in general)."""
         tester = self.prepared.tester_for(instant=instant)
-        with limit(self.time_limit):
+        with step_limit(self.time_limit):
             return [self._named(j) for j in tester.undetermined(tester.reference)]
 
     def _named(self, j: int) -> sympy.Symbol:
@@ -46,11 +46,11 @@ class Sufficiency:
         tester = self.prepared.tester
         rows = [v.row for v in verdicts if v.correct and v.row is not None]
         rows += tester.reference[self.prepared.newton_euler :]
-        with limit(self.time_limit):
+        with step_limit(self.time_limit):
             covered = tester.covered(rows)
         return [i for i, ok in enumerate(covered[: self.prepared.newton_euler]) if not ok]
 
     def reference_rank(self) -> int:
         """How many independent equations the reference has (with the constraints)."""
-        with limit(self.time_limit):
+        with step_limit(self.time_limit):
             return self.prepared.tester.reference_rank()
