@@ -114,8 +114,12 @@ if hasattr(os, "register_at_fork"):
 
 def _expired() -> Deadline | None:
     """The outermost deadline that has passed (the file's wins over a step's)."""
-    wall, cpu = time.monotonic(), time.process_time()
-    return next((d for d in _local.stack if (cpu if d.cpu else wall) >= d.at), None)
+    stack = _local.stack
+    if not stack:
+        return None
+    wall = time.monotonic()
+    cpu = time.process_time() if any(d.cpu for d in stack) else 0.0
+    return next((d for d in stack if (cpu if d.cpu else wall) >= d.at), None)
 
 
 class _Collecting:

@@ -35,12 +35,9 @@ def test_the_gyroscopic_term_about_the_tip_is_named_in_the_students_speeds(
     first = eq.diagnosis[0]
     assert first.kind == "missing_gyroscopic"
     assert "ω × (I_O·ω) is missing" in first.message
-    # the term in the student's speeds; its sign is the side of their equation it is shown
-    # on, which depends on whether the repair finished within its time (a known flake)
-    assert f"along this axis it is {term} " in first.message or (
-        f"along this axis it is -{term} " in first.message.replace("--", "")
-        or f"along this axis it is {term[1:]} " in first.message
-    )
+    # in the student's speeds, on the side of their equation the repair puts it: the same
+    # whatever the machine's load (the steps are limited by their CPU time)
+    assert f"along this axis it is {term} " in first.message
     assert "about the fixed point O" in first.message
 
 

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import sympy
 
 from ..deadline import OutOfTime, step_limit
+from ..field import identically_zero
 from ..mechanics.mistakes import Mistake
 from ..verdicts import EquationVerdict, Judge
 from ..verdicts.projection import Projection, multipliers
@@ -276,8 +277,15 @@ def fixed_side(side: sympy.Expr, changes: list[sympy.Expr]) -> sympy.Expr:
 def tidy_sum(expr: sympy.Expr) -> sympy.Expr:
     """A side as a student reads it: expanded, its trigonometry briefly simplified
     (``sin(θ)² + cos(θ)²`` is 1) where that brings in no new angle or root
-    (``cos(β) - sin(β)`` stays, not ``√2·cos(β + π/4)``)."""
-    expr = sympy.expand(expr)
+    (``cos(β) - sin(β)`` stays, not ``√2·cos(β + π/4)``). An angle the side does not
+    depend on is taken out first, exactly (:func:`without_idle_angles`): trigsimp, slow
+    and cut short by its limit, is left only what really varies with an angle.
+
+    >>> a, b, w = sympy.symbols("a b w")
+    >>> tidy_sum(w*sympy.sin(a)**2*sympy.cos(b) + w*sympy.cos(a)**2*sympy.cos(b))
+    w*cos(b)
+    """
+    expr = without_idle_angles(sympy.expand(expr))
     if not has_trig_products(expr):  # nothing for trigsimp to do (and it is slow)
         return expr
     try:
@@ -291,6 +299,29 @@ def tidy_sum(expr: sympy.Expr) -> sympy.Expr:
     if not new <= angles or any(p.exp.is_Rational and not p.exp.is_integer for p in roots):
         return expr
     return simpler
+
+
+def without_idle_angles(expr: sympy.Expr) -> sympy.Expr:
+    """``expr`` (expanded) with each angle it does not depend on set to 0 — where its
+    derivative by the angle is identically zero (tested in the field) and the expression is
+    defined there: the Euler angles of a term in the body's speeds, left over from taking
+    it along an axis, go, and the term reads as in the speeds.
+
+    >>> q, b, w = sympy.symbols("q b w")
+    >>> without_idle_angles(w*sympy.sin(q)**2 + w*sympy.cos(q)**2 + sympy.sin(b))
+    w + sin(b)
+    >>> without_idle_angles(w*sympy.sin(q)**2 + sympy.sin(q))  # q is not idle
+    w*sin(q)**2 + sin(q)
+    """
+    trig = (sympy.sin, sympy.cos, sympy.tan)
+    angles = {s for f in expr.atoms(*trig) for s in f.args[0].free_symbols}
+    for angle in sorted(angles, key=str):  # in one order: the same side, the same result
+        if identically_zero(sympy.diff(expr, angle)) is not True:
+            continue
+        at_zero = sympy.expand(expr.xreplace({angle: sympy.Integer(0)}))
+        if not at_zero.has(sympy.nan, sympy.zoo, sympy.oo, -sympy.oo):
+            expr = at_zero
+    return expr
 
 
 def rates(expr: sympy.Expr) -> set[sympy.Symbol]:

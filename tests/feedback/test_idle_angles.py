@@ -1,0 +1,75 @@
+"""A repaired side's angles that it does not depend on are taken out exactly
+(feedback.repair.without_idle_angles), not left to trigsimp and its time limit: a term in
+a body's speeds taken along an axis holds the Euler angles only through sin² + cos²."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+import sympy
+
+from fbdcheck.feedback.repair import tidy_sum, without_idle_angles
+from fbdcheck.field import identically_zero
+
+psi, theta, phi = sympy.symbols("psi theta phi", real=True)
+w1, w2, w3, A, C = sympy.symbols("w1 w2 w3 A0 C3", real=True)
+ANGLES = (psi, theta, phi)
+SPEEDS = (w1, w2, w3)
+
+
+def in_speeds(rng: random.Random) -> sympy.Expr:
+    """A random polynomial in the speeds and inertias, free of the angles."""
+    monomials = [a * b for a in SPEEDS for b in SPEEDS] + [w1, w2 * A, w3 * C]
+    return sum(
+        (rng.randint(-3, 3) * rng.choice([A, C, A - C]) * m for m in rng.sample(monomials, 3)),
+        sympy.Integer(0),
+    )
+
+
+def one(rng: random.Random, angle: sympy.Symbol) -> sympy.Expr:
+    """1, written as a random product of Pythagorean sums in ``angle``."""
+    s, c = sympy.sin(angle), sympy.cos(angle)
+    return rng.choice([s**2 + c**2, (s**2 + c**2) ** 2, 2 - s**2 - c**2])
+
+
+@pytest.mark.parametrize("seed", range(30))
+def test_a_term_free_of_the_angles_reads_without_them(seed):
+    rng = random.Random(seed)
+    term = in_speeds(rng)
+    written = sympy.expand(term * one(rng, rng.choice(ANGLES)) + term * (one(rng, psi) - 1))
+    assert without_idle_angles(written) == sympy.expand(term)
+
+
+@pytest.mark.parametrize("seed", range(30))
+def test_an_angle_the_side_depends_on_stays_and_the_side_is_the_same(seed):
+    """The negative cases: where the side does vary with an angle, that angle is kept, and
+    whatever is taken out, the result equals the side (checked in the field)."""
+    rng = random.Random(seed)
+    kept = rng.choice(ANGLES)
+    varying = rng.choice([sympy.sin(kept), sympy.cos(kept) ** 2, sympy.sin(kept) * sympy.cos(kept)])
+    side = sympy.expand(in_speeds(rng) * one(rng, rng.choice(ANGLES)) + w1 * varying)
+    out = without_idle_angles(side)
+    assert kept in out.free_symbols
+    assert identically_zero(out - side) is True
+
+
+def test_an_angle_is_not_set_where_the_side_is_undefined_there():
+    """``w1/sin²φ − w1·cos²φ/sin²φ`` is w1, but not at φ = 0: it is left as it is."""
+    s, c = sympy.sin(phi), sympy.cos(phi)
+    side = w1 / s**2 - w1 * c**2 / s**2
+    assert identically_zero(sympy.diff(side, phi)) is True
+    assert without_idle_angles(side) == side
+
+
+def test_tidy_sum_reads_the_term_in_the_speeds_without_trigsimp(monkeypatch):
+    """What trigsimp found for the top's gyroscopic term (when it finished in its 0.3 s), now
+    found whether it finishes or not."""
+    from fbdcheck.feedback import repair
+
+    s, c = sympy.sin(psi), sympy.cos(psi)
+    fix = sympy.expand(
+        w1 * w3 * (A - C) * (s**2 + c**2) * (sympy.sin(theta) ** 2 + sympy.cos(theta) ** 2)
+    )
+    monkeypatch.setattr(repair, "has_trig_products", lambda expr: False)  # trigsimp never asked
+    assert tidy_sum(fix) == sympy.expand(w1 * w3 * (A - C))
