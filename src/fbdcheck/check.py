@@ -9,6 +9,7 @@ and, with a key, :func:`~fbdcheck.key.judge_against_key`.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Iterable, Iterator
 from pathlib import Path
 
@@ -16,7 +17,7 @@ from .deadline import OutOfTime, limit, within
 from .derivation import DEFAULT_BUDGET, Key, derive_file, too_large
 from .expressions import coordinate_symbol
 from .feedback import Feedback, explain, explain_answer, show
-from .feedback.written import decimals_of, named_as, written_as
+from .feedback.written import decimals_of, named_as, names_of, written_as, written_name
 from .field import Resample
 from .load import Scalar
 from .mechanics import Mechanics
@@ -116,8 +117,25 @@ def _out_of_time(result: FileResult, reason: OutOfTime) -> None:
 def _check(result: FileResult, judge: Judge, key: Key | None) -> None:
     """Judge every equation and answer of a derived file, and word the feedback (its
     numbers as written: ``9.81``, not ``981/100``)."""
-    with written_as(lambda: decimals_of(judge.mech.model.scene)):
+    scene = judge.mech.model.scene
+    with written_as(lambda: decimals_of(scene), lambda: names_of(scene)):
         _check_scene(result, judge, key)
+        _as_written(result)
+
+
+def _as_written(result: FileResult) -> None:
+    """The names listed in the result as the student wrote them (``θ''``, not ``theta''``):
+    the scene's own counts are left alone (a key's are shared by every submission)."""
+    result.undetermined = [written_name(u) for u in result.undetermined]
+    dof = result.dof
+    if dof is None:
+        return
+    lists = {"unknowns": dof.unknowns, "indeterminate": dof.indeterminate}
+    if dof.asked is not None:
+        lists["asked"] = dof.asked
+    written = {k: [written_name(u) for u in v] for k, v in lists.items()}
+    if written != lists:
+        result.dof = dataclasses.replace(dof, **written)
 
 
 def _check_scene(result: FileResult, judge: Judge, key: Key | None) -> None:
@@ -227,7 +245,7 @@ def _scene_findings(judge: Judge) -> list[Problem]:
             singular = not general
     except Resample:
         return [*found, UNDEFINED]
-    names = ", ".join(map(str, not_fixed))
+    names = ", ".join(written_name(str(u)) for u in not_fixed)
     if mech.model.scene.members:
         mech.dof.zero_force = within(step, "finding zero-force members", [], _zero_force, judge)
     if not_fixed and mech.dof.statics and not singular:  # statically indeterminate: no mistake

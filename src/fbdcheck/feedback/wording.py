@@ -40,10 +40,13 @@ def show(expr: sympy.Expr) -> str:
 def _printer():  # sympy is imported when something is shown, not with the registry
     from sympy.printing.str import StrPrinter
 
-    from .written import show_number
+    from .written import show_number, written_name
 
     class AsWritten(StrPrinter):
-        """sympy's input syntax, with decimals as the student wrote them."""
+        """sympy's input syntax, with decimals and names as the student wrote them."""
+
+        def _print_Symbol(self, expr):
+            return written_name(super()._print_Symbol(expr))
 
         def _print_Rational(self, expr):
             return show_number(expr) or super()._print_Rational(expr)

@@ -1,5 +1,5 @@
 """Numbers and names as the student wrote them: ``9.81`` in feedback, not ``981/100``;
-``Ff`` where the key calls their friction ``F``.
+``θ''`` where they wrote θ, not ``theta''``; ``Ff`` where the key calls their friction ``F``.
 
 Exact arithmetic reads ``9.81`` as 981/100; a message should give it back as
 written. :func:`decimals_of` collects the decimal literals of a scene's text,
@@ -26,25 +26,65 @@ from ..expressions import ExpressionError, parse_number, tokenize
 from ..load import Scalar
 
 Written = dict[sympy.Rational, str]
+Names = dict[str, str]  # a name spelt out (``theta``) -> as written (``θ``)
 
 WRITTEN: ContextVar[Written | Callable[[], Written] | None] = ContextVar(
     "written decimals", default=None
 )
+NAMES: ContextVar[Names | Callable[[], Names] | None] = ContextVar("written names", default=None)
 NAMED: ContextVar[dict[sympy.Symbol, sympy.Expr] | None] = ContextVar("names", default=None)
 
 
 @contextmanager
-def written_as(decimals: Written | Callable[[], Written]) -> Iterator[None]:
-    """Within: :func:`show_number` prints these rationals as the decimals written.
+def written_as(
+    decimals: Written | Callable[[], Written], names: Names | Callable[[], Names] | None = None
+) -> Iterator[None]:
+    """Within: :func:`show_number` prints these rationals as the decimals written, and
+    :func:`written_name` these names as written.
 
-    ``decimals`` may be a function that finds them: it is called once, when feedback
-    first shows a number (a correct file never needs them).
+    Either may be a function that finds them: it is called once, when feedback first
+    shows a number or a name (a correct file never needs them).
+
+    >>> with written_as({}, {"theta": "θ"}):
+    ...     written_name("theta''"), written_name("Ox")
+    ("θ''", 'Ox')
     """
-    token = WRITTEN.set(decimals)
+    token, named = WRITTEN.set(decimals), NAMES.set(names)
     try:
         yield
     finally:
         WRITTEN.reset(token)
+        NAMES.reset(named)
+
+
+def written_name(name: str) -> str:
+    """A name (a coordinate's rate too: ``theta'``) as the student wrote it (``θ'``)."""
+    names = NAMES.get()
+    if not names:
+        return name
+    if callable(names):
+        names = names()
+        NAMES.set(names)  # within the same context: found once
+    base = name.rstrip("'")
+    written = names.get(base)
+    return name if written is None else written + name[len(base) :]
+
+
+def names_of(scene: object) -> Names:
+    """The names of a scene written otherwise than spelt out (Greek letters), each as first
+    written so: ``{"theta": "θ"}``."""
+    out: Names = {}
+    for text in texts(scene):
+        if text.isascii():
+            continue
+        try:
+            tokens = tokenize(text)
+        except ExpressionError:
+            continue
+        for t in tokens:
+            if t.kind == "name" and t.written != t.text:
+                out.setdefault(t.text, t.written)
+    return out
 
 
 def _written() -> Written:
