@@ -130,12 +130,13 @@ def _as_written(result: FileResult) -> None:
     dof = result.dof
     if dof is None:
         return
-    lists = {"unknowns": dof.unknowns, "indeterminate": dof.indeterminate}
-    if dof.asked is not None:
-        lists["asked"] = dof.asked
-    written = {k: [written_name(u) for u in v] for k, v in lists.items()}
-    if written != lists:
-        result.dof = dataclasses.replace(dof, **written)
+    unknowns = [written_name(u) for u in dof.unknowns]
+    indeterminate = [written_name(u) for u in dof.indeterminate]
+    asked = None if dof.asked is None else [written_name(u) for u in dof.asked]
+    if (unknowns, indeterminate, asked) != (dof.unknowns, dof.indeterminate, dof.asked):
+        result.dof = dataclasses.replace(
+            dof, unknowns=unknowns, indeterminate=indeterminate, asked=asked
+        )
 
 
 def _check_scene(result: FileResult, judge: Judge, key: Key | None) -> None:
