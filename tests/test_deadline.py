@@ -376,10 +376,10 @@ def test_a_library_alarm_inside_a_limit_does_not_lose_the_deadline():
 
 
 def work(cpu_seconds: float) -> str:
-    """Work until this process has used ``cpu_seconds`` of CPU time (checking its deadlines,
+    """Work until this thread has used ``cpu_seconds`` of CPU time (checking its deadlines,
     as a loop of ours does on the portable paths)."""
-    end = time.process_time() + cpu_seconds
-    while time.process_time() < end:
+    end = time.thread_time() + cpu_seconds
+    while time.thread_time() < end:
         checkpoint()
     return "done"
 
@@ -421,3 +421,21 @@ def test_a_steps_result_does_not_depend_on_the_machines_load():
         for b in burners:
             b.kill()
             b.wait()
+
+
+def test_a_step_in_a_thread_is_charged_only_its_own_cpu_time():
+    """Checks run in threads (off the main thread, by checkpoints): a step is not charged
+    for the work of the thread beside it, which the process's CPU time would count."""
+    import threading
+
+    results: dict[str, str] = {}
+
+    def step(name: str, seconds: float) -> None:
+        results[name] = within(0.5, "a step", "given up", work, seconds)
+
+    threads = [threading.Thread(target=step, args=(f"t{i}", 0.3)) for i in range(3)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert results == {"t0": "done", "t1": "done", "t2": "done"}

@@ -2,7 +2,7 @@
 
 A file is checked inside ``limit(budget, "the file")``; each step inside it
 (an equation, a diagnosis, a simplification) takes a shorter ``step_limit`` of its
-own, never later than the file's. A step's limit counts the process's own CPU time,
+own, never later than the file's. A step's limit counts the CPU time its thread uses,
 not the wall clock: what a step finds in time (a verdict, a repair, a tidied
 equation) must not depend on what else the machine is doing — two students'
 identical files, graded beside other work or alone, get the same feedback. The
@@ -74,7 +74,7 @@ class Deadline:
     at: float  # the clock's reading when it passes
     seconds: float  # as asked for
     what: str  # "the file", "the check", ...
-    cpu: bool = False  # on the process's CPU time (a step's), else the wall clock
+    cpu: bool = False  # on the thread's CPU time (a step's), else the wall clock
 
     @property
     def passed(self) -> bool:
@@ -82,8 +82,10 @@ class Deadline:
 
 
 def _clock(cpu: bool) -> float:
-    """The wall clock (monotonic), or the CPU time this process has used."""
-    return time.process_time() if cpu else time.monotonic()
+    """The wall clock (monotonic), or the CPU time this thread has used (a grader running
+    checks in threads charges each its own; ``SIGPROF`` counts the whole process's, so it
+    comes on time or early, and an early alarm waits again)."""
+    return time.thread_time() if cpu else time.monotonic()
 
 
 class OutOfTime(BaseException):
@@ -118,7 +120,7 @@ def _expired() -> Deadline | None:
     if not stack:
         return None
     wall = time.monotonic()
-    cpu = time.process_time() if any(d.cpu for d in stack) else 0.0
+    cpu = time.thread_time() if any(d.cpu for d in stack) else 0.0
     return next((d for d in stack if (cpu if d.cpu else wall) >= d.at), None)
 
 
@@ -221,7 +223,7 @@ def limit(
     seconds: float | None, what: str = "the check", cpu: bool = False
 ) -> Iterator[Deadline | None]:
     """Run the body under a deadline ``seconds`` from now (never later than an outer one),
-    on the wall clock, or with ``cpu`` on this process's CPU time (:func:`step_limit`).
+    on the wall clock, or with ``cpu`` on this thread's CPU time (:func:`step_limit`).
 
     ``None``, 0 or ``inf`` adds no deadline of its own (the outer ones still hold).
     Raises :class:`OutOfTime` at once if an outer deadline has already passed.
@@ -243,7 +245,7 @@ def limit(
 
 
 def step_limit(seconds: float | None, what: str = "the check"):
-    """:func:`limit` on the CPU time this process uses: a step's, whose result must not
+    """:func:`limit` on the CPU time this thread uses: a step's, whose result must not
     depend on the machine's load (a step that waits would wait on: only the wall-clock
     limits around it end that, the file's budget among them).
 
