@@ -73,3 +73,20 @@ def test_tidy_sum_reads_the_term_in_the_speeds_without_trigsimp(monkeypatch):
     )
     monkeypatch.setattr(repair, "has_trig_products", lambda expr: False)  # trigsimp never asked
     assert tidy_sum(fix) == sympy.expand(w1 * w3 * (A - C))
+
+
+@pytest.mark.parametrize(
+    "side",
+    [
+        sympy.atan2(sympy.sin(phi), sympy.cos(phi)) - phi,  # 0 on (−π, π], 2π after a turn
+        sympy.atan(sympy.tan(phi)) - phi,
+        sympy.exp(sympy.atan2(sympy.sin(phi), sympy.cos(phi)) - phi),
+        sympy.atan2(w1 * sympy.sin(phi), w1 * sympy.cos(phi)) - phi,
+        sympy.log(sympy.cos(phi) ** 2) - 2 * sympy.log(sympy.cos(phi)),
+        sympy.sqrt(sympy.sin(phi) ** 2 + sympy.cos(phi) ** 2) * sympy.Abs(sympy.cos(phi) + 2) - 1,
+    ],
+)
+def test_an_angle_through_a_branch_or_a_jump_is_never_set(side):
+    """Found by review: each has a derivative identically zero in φ and yet is not one
+    constant (a branch of atan2 or log); φ is left where it is."""
+    assert phi in without_idle_angles(side).free_symbols
