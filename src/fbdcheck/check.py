@@ -10,6 +10,7 @@ and, with a key, :func:`~fbdcheck.key.judge_against_key`.
 from __future__ import annotations
 
 import dataclasses
+import re
 from collections.abc import Iterable, Iterator
 from pathlib import Path
 
@@ -119,23 +120,29 @@ def _check(result: FileResult, judge: Judge, key: Key | None) -> None:
     numbers as written: ``9.81``, not ``981/100``)."""
     scene = judge.mech.model.scene
     with written_as(lambda: decimals_of(scene), lambda: names_of(scene)):
-        _check_scene(result, judge, key)
-        _as_written(result)
+        try:
+            _check_scene(result, judge, key)
+        finally:  # out of time too: what was found is in the student's names throughout
+            _as_written(result, judge)
 
 
-def _as_written(result: FileResult) -> None:
+def _as_written(result: FileResult, judge: Judge) -> None:
     """The names listed in the result as the student wrote them (``θ''``, not ``theta''``):
     the scene's own counts are left alone (a key's are shared by every submission)."""
     result.undetermined = [written_name(u) for u in result.undetermined]
     dof = result.dof
     if dof is None:
         return
+    about = dof.linearized_about
+    for q in judge.mech.model.linearize or {}:  # "theta = 0, ...": each coordinate named
+        about = re.sub(rf"(?<![\w']){re.escape(q)} = ", f"{written_name(q)} = ", about)
     unknowns = [written_name(u) for u in dof.unknowns]
     indeterminate = [written_name(u) for u in dof.indeterminate]
     asked = None if dof.asked is None else [written_name(u) for u in dof.asked]
-    if (unknowns, indeterminate, asked) != (dof.unknowns, dof.indeterminate, dof.asked):
+    lists = (unknowns, indeterminate, asked, about)
+    if lists != (dof.unknowns, dof.indeterminate, dof.asked, dof.linearized_about):
         result.dof = dataclasses.replace(
-            dof, unknowns=unknowns, indeterminate=indeterminate, asked=asked
+            dof, unknowns=unknowns, indeterminate=indeterminate, asked=asked, linearized_about=about
         )
 
 

@@ -127,6 +127,7 @@ class Scalar(Node):
     text: str = ""
     kind: str = "str"  # what YAML 1.1 would have made of it: str, int, float, bool, null
     quoted: bool = False
+    written: str = ""  # the text as written, where the scene spelt a name out (``θ``)
 
     def __str__(self) -> str:
         return self.text

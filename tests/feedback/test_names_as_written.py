@@ -64,3 +64,66 @@ def test_the_text_report_shows_the_names_as_written(tmp_path):
     assert run.returncode == 1, run.stderr
     assert "theta" not in run.stdout
     assert "θ'', Ox, Oy" in run.stdout
+
+
+def test_a_name_declared_in_greek_is_shown_so_wherever_else_it_is_spelt_out(check_yaml):
+    """Found by review: ``coordinates: {θ: rad}`` with ``theta`` in every expression was
+    shown ``theta``; the declaration's own spelling counts (the scene keeps it)."""
+    text = PENDULUM.replace("Q", "theta").replace("{theta: rad}", "{θ: rad}")
+    result = check_yaml(text)
+    assert "θ''" in result.dof.unknowns
+    assert "θ''" in result.equations[0].aim.expected
+
+
+def test_a_greek_letter_in_the_title_names_nothing(check_yaml):
+    result = check_yaml(PENDULUM.replace("Q", "theta").replace("title: pendulum", "title: θ"))
+    assert result.dof.unknowns == ["theta''", "Ox", "Oy"]
+
+
+SLOW = """\
+title: built to be slow
+given: {m: kg, a: N, b: N, c: N, d: N}
+coordinates: {ξ: m}
+points: {C: [ξ, 0]}
+bodies: {b: {mass: m, center: C}}
+forces:
+  push: {body: b, at: C, vector: [(a+b+c+d)^60/(a+b+c+d)^59, 0]}
+  other: {body: b, at: C, vector: [0, N]}
+unknowns: [N]
+equations:
+  - m*ξ'' = a + b
+  - ξ'^2 = (a+b+c+d+ξ)^40
+  - N = 0
+"""
+
+
+def test_out_of_time_the_names_are_as_written_throughout(tmp_path):
+    """Found by review: when the file's budget ran out, the counts kept ``xi''`` while the
+    feedback already said ``ξ''``."""
+    from fbdcheck.check import check_file
+
+    path = tmp_path / "slow.yaml"
+    path.write_text(SLOW, encoding="utf-8")
+    result = check_file(path, budget=2)
+    assert result.dof is not None
+    assert "ξ''" in result.dof.unknowns and "xi''" not in result.dof.unknowns
+    assert all("xi" not in (e.message or "") for e in result.equations)
+
+
+def test_linearized_about_a_greek_coordinate(check_yaml):
+    text = PENDULUM.replace("Q", "θ") + "linearize: {about: {θ: 0}}\n"
+    result = check_yaml(text)
+    assert result.dof.linearized_about.startswith("θ = 0"), result.dof.linearized_about
+
+
+def test_the_keys_renaming_names_the_students_coordinate_as_written(tmp_path):
+    from fbdcheck.check import check_file
+    from fbdcheck.derivation import load_key
+
+    key = tmp_path / "key.yaml"
+    key.write_text(PENDULUM.replace("Q", "theta").replace("-m*g*L*sin", "-m*g*L/2*sin"))
+    student = tmp_path / "student.yaml"
+    student.write_text(PENDULUM.replace("Q", "φ"), encoding="utf-8")
+    result = check_file(student, key=load_key(key))
+    assert result.key is not None
+    assert result.key.unknowns["φ"] == "theta" and "phi" not in result.key.unknowns

@@ -71,19 +71,12 @@ def written_name(name: str) -> str:
 
 
 def names_of(scene: object) -> Names:
-    """The names of a scene written otherwise than spelt out (Greek letters), each as first
-    written so: ``{"theta": "θ"}``."""
+    """The names a scene declares otherwise than spelt out (in Greek), as declared:
+    ``{"theta": "θ"}`` for ``coordinates: {θ: rad}`` (a title's θ is no name)."""
     out: Names = {}
-    for text in texts(scene):
-        if text.isascii():
-            continue
-        try:
-            tokens = tokenize(text)
-        except ExpressionError:
-            continue
-        for t in tokens:
-            if t.kind == "name" and t.written != t.text:
-                out.setdefault(t.text, t.written)
+    for scalar in scalars(scene):
+        if scalar.written:  # a name the scene spelt out, where it is declared or referred to
+            out.setdefault(scalar.text.rstrip("'"), scalar.written.rstrip("'"))
     return out
 
 
@@ -130,21 +123,27 @@ def decimals_of(scene: object) -> Written:
     return out
 
 
-def texts(node: object, depth: int = 0) -> Iterator[str]:
+def texts(node: object) -> Iterator[str]:
     """The text of every scalar in a scene (its dataclasses, mappings and sequences)."""
+    return (s.text for s in scalars(node))
+
+
+def scalars(node: object, depth: int = 0) -> Iterator[Scalar]:
+    """Every scalar in a scene: its dataclasses, mappings (keys too) and sequences."""
     if depth > 12:
         return
     if isinstance(node, Scalar):
-        yield node.text
+        yield node
     elif dataclasses.is_dataclass(node) and not isinstance(node, type):
         for f in dataclasses.fields(node):
-            yield from texts(getattr(node, f.name), depth + 1)
+            yield from scalars(getattr(node, f.name), depth + 1)
     elif isinstance(node, dict):
-        for value in node.values():
-            yield from texts(value, depth + 1)
+        for key, value in node.items():
+            yield from scalars(key, depth + 1)
+            yield from scalars(value, depth + 1)
     elif isinstance(node, list | tuple):
         for item in node:
-            yield from texts(item, depth + 1)
+            yield from scalars(item, depth + 1)
 
 
 @contextmanager

@@ -15,6 +15,7 @@ from ..deadline import within
 from ..derivation import Key
 from ..feedback import Feedback, explain, explain_answer, show
 from ..feedback.kinds import Diagnosis, finding
+from ..feedback.written import written_name
 from ..field import Resample
 from ..mechanics.model import Parsed
 from ..mechanics.symbols import TIME_SYMBOL, coordinate_symbol
@@ -65,8 +66,8 @@ def translated(parsed: Parsed, renaming: dict, key: Judge) -> Parsed | str:
 def key_report(key: Key, comparison: Comparison) -> KeyReport:
     """The report of a diagram compared with the key's, before any equation is judged."""
     # in the key's own terms, whatever names the feedback is shown in (feedback.written)
-    renaming = {  # a renamed coordinate once, not with each of its rates
-        str(k): sympy.sstr(v).replace("**", "^")
+    renaming = {  # a renamed coordinate once, not with each of its rates; theirs as written
+        written_name(str(k)): sympy.sstr(v).replace("**", "^")
         for k, v in comparison.renaming.items()
         if not str(k).endswith("'")
     }

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING, cast
 
 from ..load import Mapping, Node, Scalar, Sequence, quote
 from ..names import normalize_name
-from .nodes import did_you_mean
+from .nodes import did_you_mean, spell_out
 from .objects import INERTIAL, SHAPES, Body, Look, Scene
 from .references import SceneReader
 
@@ -167,7 +167,7 @@ def spatial_body(
             r.error(key, f"rigid body {quote(key.text)} needs frame: (its body-fixed frame)")
             return None
     if frame is not None:
-        frame.text = normalize_name(frame.text)  # a Greek letter spelt out, as declared
+        spell_out(frame)  # a Greek letter spelt out, as declared
     if frame is not None and frame.text not in scene.frames and frame.text != INERTIAL:
         r.error(
             frame,

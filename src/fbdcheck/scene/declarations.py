@@ -6,8 +6,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from ..load import Mapping, Scalar, Sequence, cut, quote
-from ..names import normalize_name
-from .nodes import did_you_mean, finite_number, size
+from .nodes import did_you_mean, finite_number, size, spell_out
 from .objects import AXES, ICR, INERTIAL, Coordinate, Frame, Given, Scene
 from .references import SceneReader
 
@@ -88,7 +87,7 @@ def read_frames(r: SceneReader, section: Section, root: Mapping, scene: Scene) -
     for key, spec in specs:
         parent = r.scalar(spec.get("parent"), "parent")
         if parent is not None:
-            parent.text = normalize_name(parent.text)
+            spell_out(parent)
         if parent is not None and parent.text != INERTIAL and parent.text not in scene.frames:
             hint = did_you_mean(parent.text, [INERTIAL, *scene.frames])
             r.error(parent, f"parent {quote(parent.text)} is not a frame declared above{hint}")

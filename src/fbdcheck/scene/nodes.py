@@ -98,6 +98,14 @@ def each_part(
     del errors[mark:]
 
 
+def spell_out(node: Scalar) -> None:
+    """A name's Greek letters spelt out in place (``β`` is ``beta``), the text as written
+    kept (``node.written``) for feedback to give back."""
+    spelt = normalize_name(node.text)
+    if spelt != node.text:
+        node.written, node.text = node.text, spelt
+
+
 class NodeReader:
     """Checks the shape of nodes; every problem found is appended to :attr:`errors`."""
 
@@ -194,7 +202,7 @@ class NodeReader:
         ):
             self.error(key, f"{what} name {quote(text)} must be a plain name (letters, digits, _)")
             return False
-        key.text = normalize_name(text)
+        spell_out(key)
         return True
 
     def entries(self, node: Node | None, what: str) -> list[tuple[Scalar, Node]]:

@@ -8,8 +8,7 @@ force acts on, and a vector (its components, its frame, its origin point).
 from __future__ import annotations
 
 from ..load import Mapping, Node, Scalar, Sequence, quote
-from ..names import normalize_name
-from .nodes import NodeReader, did_you_mean, listing
+from .nodes import NodeReader, did_you_mean, listing, spell_out
 from .objects import INERTIAL, Scene, VectorSpec
 
 VECTOR_KEYS = ("in", "from", "components")  # ``from`` for points only
@@ -21,7 +20,7 @@ class SceneReader(NodeReader):
     def point_ref(self, node: Scalar, scene: Scene, what: str) -> bool:
         """Whether ``node`` names a declared point (else an error with the points there are);
         a Greek letter in it is spelt out, as in the declaration (``Π`` is ``Pi``)."""
-        node.text = normalize_name(node.text)
+        spell_out(node)
         if node.text in scene.points:
             return True
         self.error(
@@ -38,7 +37,7 @@ class SceneReader(NodeReader):
         """Whether ``node`` names a declared body (its Greek letters spelt out)."""
         if node is None:
             return False
-        node.text = normalize_name(node.text)
+        spell_out(node)
         if node.text in scene.bodies:
             return True
         hint = did_you_mean(node.text, list(scene.bodies))
@@ -118,7 +117,7 @@ class SceneReader(NodeReader):
         origin = self.scalar(node.get("from"), "from")
         for name in (frame, origin):  # a Greek letter spelt out, as where it is declared
             if name is not None:
-                name.text = normalize_name(name.text)
+                spell_out(name)
         if frame is not None and frame.text != INERTIAL and frame.text not in scene.frames:
             hint = did_you_mean(frame.text, [INERTIAL, *scene.frames])
             self.error(frame, f"{quote(frame.text)} is not a declared frame{hint}")

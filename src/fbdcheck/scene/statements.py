@@ -8,7 +8,7 @@ from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
 from ..load import Mapping, Node, Scalar, cut, quote
-from ..names import normalize_name
+from .nodes import spell_out
 from .objects import CENTER, ICR, Scene
 from .references import SceneReader
 
@@ -37,7 +37,7 @@ def read_find(r: SceneReader, section: Section, root: Mapping, scene: Scene) -> 
         s = r.scalar(item, "an unknown to find")
         if s is None:
             continue
-        s.text = normalize_name(s.text)  # θ'' is theta''
+        spell_out(s)  # θ'' is theta''
         if s.text not in declared | accelerations:
             r.error(
                 s,
@@ -117,7 +117,7 @@ def read_linearize(r: SceneReader, section: Section, root: Mapping, scene: Scene
     about = {}
     for key, value in r.entries(spec.get("about"), "about") if spec.get("about") else []:
         v = r.scalar(value, f"the equilibrium value of {cut(key.text)}")
-        key.text = normalize_name(key.text)  # θ is theta, as where it is declared
+        spell_out(key)  # θ is theta, as where it is declared
         if key.text not in scene.coordinates:
             r.error(key, f"{quote(key.text)} is not a coordinate (linearize about coordinates)")
         elif v is not None:
