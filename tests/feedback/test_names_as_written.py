@@ -127,3 +127,18 @@ def test_the_keys_renaming_names_the_students_coordinate_as_written(tmp_path):
     result = check_file(student, key=load_key(key))
     assert result.key is not None
     assert result.key.unknowns["φ"] == "theta" and "phi" not in result.key.unknowns
+
+
+def test_a_linearization_slip_names_the_coordinate_as_written(check_yaml):
+    """The wrong-equilibrium message wrote ``theta = pi`` beside an expected ``θ''``."""
+    text = (
+        PENDULUM.replace("Q", "θ").replace(
+            "- m*L^2/3*θ'' = -m*g*L*sin(θ)", "- m*L^2/3*θ'' = m*g*L/2*θ"
+        )
+        + "linearize: {about: {θ: 0}}\n"
+    )
+    eq = check_yaml(text).equations[0]
+    assert eq.verdict == "wrong"
+    kinds = {d.kind: d.message for d in eq.diagnosis}
+    assert "wrong_equilibrium" in kinds, kinds
+    assert "about θ = 0" in kinds["wrong_equilibrium"] and "theta" not in kinds["wrong_equilibrium"]

@@ -36,6 +36,14 @@ def show(expr: sympy.Expr) -> str:
     return _printer().doprint(in_students_names(expr)).replace("**", "^")
 
 
+def named(name: str) -> str:
+    """A name of the scene (a coordinate, a point) as the student wrote it: ``θ``, not
+    ``theta`` (feedback.written)."""
+    from .written import written_name
+
+    return written_name(name)
+
+
 @functools.cache
 def _printer():  # sympy is imported when something is shown, not with the registry
     from sympy.printing.str import StrPrinter
@@ -287,7 +295,7 @@ def missing_transport_term(m: Mistake, eq: ReferenceEquation, where: str) -> str
     > theta2))/2 is missing — use ΣM_Q = I_C·α + m·r_QC × a_C, which holds about every point
     > Q (docs/physics.md, moments about any point)
     """
-    q = about(eq)
+    q = named(about(eq))
     if m.detail == "eq8":
         return (
             f"ΣM = I·α about {q} holds only about the centre of mass or a valid "
@@ -398,7 +406,7 @@ def missing_gyroscopic(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     term ω × (I_O·ω) has the wrong sign in ΣM_O on top along its x axis: …".
     """
     term = f": along this axis it is {right(m)}" if m.correct is not None else ""
-    q = m.point if m.detail.endswith("about the point") else "C"  # Euler's about a fixed Q
+    q = named(m.point) if m.detail.endswith("about the point") else "C"  # Euler's about Q
     slip = "has the wrong sign in" if m.detail.startswith("sign") else "is missing from"
     law = f"ΣM_{q} = I_{q}·α + ω × (I_{q}·ω)"
     euler = (
@@ -624,7 +632,7 @@ def wrong_point(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     > the moments of the forces are taken about C, but this equation is about ICR (as
     > declared in moments:): take every moment about ICR
     """
-    q = about(eq)
+    q = named(about(eq))
     if m.detail == "inertia":
         return (
             f"the forces' moments are about {q} but the inertia side is about {m.point}: "
@@ -741,9 +749,10 @@ def linearized(m: Mistake, eq: ReferenceEquation, where: str) -> str:
 
     A problem that asks for the linearized equation (`linearize:`) accepts it.
     """
-    q = m.subject.split(", ")[0]
+    q = named(m.subject.split(", ")[0])
+    near = ", ".join(named(c) for c in m.detail.split(", "))
     return (
-        f"the equation is right only near {m.detail} = 0 (sin {q} ≈ {q}): the problem asks "
+        f"the equation is right only near {near} = 0 (sin {q} ≈ {q}): the problem asks "
         "for the full equation"
     )
 
@@ -781,7 +790,7 @@ def wrong_equilibrium(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     > this is the equation linearized about theta = pi, not about theta = 0, the
     > equilibrium the problem asks for: expand sin(theta) and cos(theta) about theta = 0
     """
-    q, asked = m.subject, m.point
+    q, asked = named(m.subject), m.point
     return (
         f"this is the equation linearized about {q} = {m.detail}, not about {q} = {asked}, "
         f"the equilibrium the problem asks for: expand sin({q}) and cos({q}) about "
