@@ -10,6 +10,8 @@ import sys
 
 import pytest
 
+from tests import test_deadline as deadline_tests
+
 PENDULUM = """\
 title: pendulum
 given: {m: kg, L: m, g: m/s^2}
@@ -80,21 +82,7 @@ def test_a_greek_letter_in_the_title_names_nothing(check_yaml):
     assert result.dof.unknowns == ["theta''", "Ox", "Oy"]
 
 
-SLOW = """\
-title: built to be slow
-given: {m: kg, a: N, b: N, c: N, d: N}
-coordinates: {ξ: m}
-points: {C: [ξ, 0]}
-bodies: {b: {mass: m, center: C}}
-forces:
-  push: {body: b, at: C, vector: [(a+b+c+d)^60/(a+b+c+d)^59, 0]}
-  other: {body: b, at: C, vector: [0, N]}
-unknowns: [N]
-equations:
-  - m*ξ'' = a + b
-  - ξ'^2 = (a+b+c+d+ξ)^40
-  - N = 0
-"""
+SLOW = deadline_tests.SLOW.replace("x", "ξ").replace("= (a+b+c+d)^60\n", "= a + b\n")
 
 
 def test_out_of_time_the_names_are_as_written_throughout(tmp_path):
