@@ -43,7 +43,7 @@ def written_as(
     :func:`written_name` these names as written.
 
     Either may be a function that finds them: it is called once, when feedback first
-    shows a number or a name (a correct file never needs them).
+    shows a number (a correct file never needs one) or a name.
 
     >>> with written_as({}, {"theta": "θ"}):
     ...     written_name("theta''"), written_name("Ox")
