@@ -11,6 +11,7 @@ import sys
 import pytest
 
 from tests import test_deadline as deadline_tests
+from tests.support import PROBLEMS
 
 PENDULUM = """\
 title: pendulum
@@ -130,3 +131,30 @@ def test_a_linearization_slip_names_the_coordinate_as_written(check_yaml):
     kinds = {d.kind: d.message for d in eq.diagnosis}
     assert "wrong_equilibrium" in kinds, kinds
     assert "about θ = 0" in kinds["wrong_equilibrium"] and "theta" not in kinds["wrong_equilibrium"]
+
+
+@pytest.mark.parametrize(("written", "right", "wrong"), [("ω_n", "sqrt(3*g/(2*L))", "sqrt(g/L)")])
+def test_an_oscillation_answer_named_in_greek_is_the_one_spelt_out(
+    check_yaml, written, right, wrong
+):
+    """Found by review (older than the names as written): ``ω_n:`` was "undeclared", where
+    ``omega_n:`` is the natural frequency of a linearize: problem."""
+    text = (PROBLEMS / "compound-pendulum-linearized.yaml").read_text()
+    assert "  omega_n: sqrt(3*g/(2*L))" in text
+    for value, verdict in ((right, "correct"), (wrong, "wrong")):
+        answer = check_yaml(text.replace("  omega_n: sqrt(3*g/(2*L))", f"  {written}: {value}"))
+        found = {a.quantity: a.verdict for a in answer.answers}
+        assert found[written] == verdict, found
+
+
+def test_a_generalized_force_named_in_greek_is_lagranges(check_yaml):
+    from tests.mechanics.test_lagrange import derived, filled
+    from tests.mechanics.test_lagrange import written as text_of
+
+    d = derived()
+    text = filled(t=text_of(d["T"]), v=text_of(d["V"]), q=text_of(d["Q_nc"]))
+    greek = text.replace("  Q_theta:", "  Q_θ:")
+    found = {a.quantity: a.verdict for a in check_yaml(greek).answers}
+    assert found["Q_θ"] == "correct", found
+    wrong = greek.replace(f"  Q_θ: {text_of(d['Q_nc'])}", f"  Q_θ: {text_of(-d['Q_nc'])}")
+    assert {a.quantity: a.verdict for a in check_yaml(wrong).answers}["Q_θ"] == "wrong"

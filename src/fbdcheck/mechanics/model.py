@@ -23,6 +23,7 @@ from ..expressions import (
 )
 from ..field import identically_zero
 from ..load import InputInvalid, Scalar, SourceError
+from ..names import normalize_name
 from ..scene import (
     CENTER,
     INERTIAL,
@@ -116,6 +117,12 @@ class Parsed:
     @property
     def text(self) -> str:
         return self.source.text
+
+    @property
+    def name(self) -> str:
+        """The text with its Greek letters spelt out, as the names it stands for are:
+        an answer's ``ω_n`` is ``omega_n``."""
+        return normalize_name(self.source.text)
 
 
 @dataclass
@@ -396,12 +403,13 @@ class _SceneReader:
         """An answer's quantity: an expression, in a ``linearize:`` problem one of the
         oscillation's quantities (``omega_n``, ``period``, ``zeta``, ``omega_1`` ...), or
         one of Lagrange's (``T``, ``V``, ``Q_theta``) where the scene does not declare it."""
-        if self.scene.linearize is not None and is_oscillation_quantity(node.text, self.ns):
-            return Parsed(node, oscillation_symbol(node.text))
+        name = normalize_name(node.text)  # ω_n is omega_n, Q_θ is Q_theta (Parsed.name)
+        if self.scene.linearize is not None and is_oscillation_quantity(name, self.ns):
+            return Parsed(node, oscillation_symbol(name))
         from .lagrange import is_lagrange_quantity, lagrange_symbol  # it builds on the model
 
-        if self.scene.coordinates and is_lagrange_quantity(node.text, self.ns):
-            return Parsed(node, lagrange_symbol(node.text))
+        if self.scene.coordinates and is_lagrange_quantity(name, self.ns):
+            return Parsed(node, lagrange_symbol(name))
         return self.expression_item(node)
 
     def tension(self, spring: Spring, length: sympy.Expr) -> sympy.Expr | None:

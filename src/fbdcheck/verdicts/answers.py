@@ -97,9 +97,9 @@ class AnswerJudge:
         model = self.prepared.mech.model
         if self.prepared.contradictory:
             return AnswerVerdict(quantity, value, "undecided", reason=self.prepared.CONTRADICTORY)
-        if model.linearize is not None and quantity.lhs == oscillation_symbol(quantity.text):
+        if model.linearize is not None and quantity.lhs == oscillation_symbol(quantity.name):
             return self._oscillation(quantity, value)
-        if quantity.lhs == lagrange_symbol(quantity.text):
+        if quantity.lhs == lagrange_symbol(quantity.name):
             return self._lagrange(quantity, value)
         difference = quantity.lhs - value.lhs  # type: ignore[operator]
         found = self.prepared.membership(difference)
@@ -243,7 +243,7 @@ class AnswerJudge:
     def _oscillation(self, quantity: Parsed, value: Parsed) -> AnswerVerdict:
         """ω_n, the period, ζ or a natural frequency, by its relation to the linearized
         equations solved for the accelerations (verdicts.oscillation)."""
-        mech, name = self.prepared.mech, quantity.text
+        mech, name = self.prepared.mech, quantity.name
         assert mech.model.linearize is not None and value.lhs is not None
         if MATRIX.fullmatch(name):
             entry = matrix_entry(mech.model, mech.reduction, name)
@@ -301,7 +301,7 @@ class AnswerJudge:
     def _lagrange(self, quantity: Parsed, value: Parsed) -> AnswerVerdict:
         """T, V (up to a constant: its gradient in the free coordinates) or a generalized
         force, against the model's (mechanics.lagrange)."""
-        mech, name, prepared = self.prepared.mech, quantity.text, self.prepared
+        mech, name, prepared = self.prepared.mech, quantity.name, self.prepared
         free = mech.reduction.free_positions
         if name.startswith("Q_") and name[2:] not in free:
             reason = f"{name[2:]} is not a free coordinate (the constraints fix it)"
