@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import gc
 import os
+import signal
 import subprocess
 import sys
 import time
@@ -439,3 +440,18 @@ def test_a_step_in_a_thread_is_charged_only_its_own_cpu_time():
     for t in threads:
         t.join()
     assert results == {"t0": "done", "t1": "done", "t2": "done"}
+
+
+@pytest.mark.skipif(not has_alarm(), reason="needs SIGALRM")
+def test_a_wall_clock_limit_leaves_the_cpu_timer_alone():
+    """Only a timer a deadline set is stopped: a check without step limits does not switch
+    off ``ITIMER_PROF``, which a sampling profiler may be running."""
+    handler = signal.signal(signal.SIGPROF, lambda *args: None)
+    signal.setitimer(signal.ITIMER_PROF, 100.0)
+    try:
+        with limit(5, "the file"):
+            pass
+        assert signal.getitimer(signal.ITIMER_PROF)[0] > 0
+    finally:
+        signal.setitimer(signal.ITIMER_PROF, 0)
+        signal.signal(signal.SIGPROF, handler)

@@ -107,7 +107,8 @@ _local = _Deadlines()
 
 
 def _forget_in_child() -> None:  # a forked worker starts with no deadline of its parent's
-    _local.stack = []
+    _local.stack = []  # (nor its timers: a fork does not inherit them)
+    _armed.update({False: False, True: False})
 
 
 if hasattr(os, "register_at_fork"):
@@ -178,10 +179,13 @@ def _on_alarm(signum, frame) -> None:
 
 _TIMERS = ((False, "ITIMER_REAL", "SIGALRM"), (True, "ITIMER_PROF", "SIGPROF"))
 # per clock: the interval timer that counts it and the signal it sends
+_armed = {False: False, True: False}  # per clock: whether we set its timer
 
 
 def _arm() -> None:
-    """Each clock's timer set for its nearest deadline (or stopped: none on that clock)."""
+    """Each clock's timer set for its nearest deadline, or stopped if we set it and no
+    deadline is left on that clock (a timer never set is left alone: a wall-clock-only
+    run does not touch ``ITIMER_PROF``, which a sampling profiler may be using)."""
     if not has_alarm():
         return
     for cpu, timer, sig in _TIMERS:
@@ -189,11 +193,14 @@ def _arm() -> None:
             continue
         ats = [d.at for d in _local.stack if d.cpu == cpu]
         if not ats:
-            signal.setitimer(getattr(signal, timer), 0)
+            if _armed[cpu]:
+                signal.setitimer(getattr(signal, timer), 0)
+                _armed[cpu] = False
             continue
         signal.signal(getattr(signal, sig), _on_alarm)
         left = min(ats) - _clock(cpu)
         signal.setitimer(getattr(signal, timer), max(left, 1e-4), REPEAT)
+        _armed[cpu] = True
 
 
 @contextmanager

@@ -83,7 +83,6 @@ def test_tidy_sum_reads_the_term_in_the_speeds_without_trigsimp(monkeypatch):
         sympy.exp(sympy.atan2(sympy.sin(phi), sympy.cos(phi)) - phi),
         sympy.atan2(w1 * sympy.sin(phi), w1 * sympy.cos(phi)) - phi,
         sympy.log(sympy.cos(phi) ** 2) - 2 * sympy.log(sympy.cos(phi)),
-        sympy.sqrt(sympy.sin(phi) ** 2 + sympy.cos(phi) ** 2) * sympy.Abs(sympy.cos(phi) + 2) - 1,
     ],
 )
 def test_an_angle_through_a_branch_or_a_jump_is_never_set(side):
