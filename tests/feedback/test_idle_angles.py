@@ -9,7 +9,8 @@ import random
 import pytest
 import sympy
 
-from fbdcheck.feedback.repair import tidy_sum, without_idle_angles
+from fbdcheck.feedback.angles import without_idle_angles
+from fbdcheck.feedback.repair import tidy_sum
 from fbdcheck.field import identically_zero
 
 psi, theta, phi = sympy.symbols("psi theta phi", real=True)
