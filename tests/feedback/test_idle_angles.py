@@ -90,3 +90,16 @@ def test_an_angle_through_a_branch_or_a_jump_is_never_set(side):
     """Found by review: each has a derivative identically zero in φ and yet is not one
     constant (a branch of atan2 or log); φ is left where it is."""
     assert phi in without_idle_angles(side).free_symbols
+
+
+def test_a_term_is_worded_in_the_speeds_without_trigsimp(monkeypatch):
+    """The top's gyroscopic term, as its diagnosis words it (wording.simple): trigsimp in a
+    fresh process sometimes took more than its 0.5 s, and the term was shown in ψ and θ."""
+    from fbdcheck.feedback import wording
+
+    s, c = sympy.sin(psi), sympy.cos(psi)
+    pythagorean = (s**2 + c**2) / (sympy.sin(theta) ** 2 + sympy.cos(theta) ** 2)
+    term = sympy.expand(w2 * w3 * (C - A) * pythagorean)
+    monkeypatch.setattr(wording, "has_trig_products", lambda expr: False)  # trigsimp not asked
+    wording.simple.cache_clear()
+    assert wording.simple(term) == sympy.factor(w2 * w3 * (C - A))

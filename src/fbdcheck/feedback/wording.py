@@ -73,12 +73,16 @@ def _printer():  # sympy is imported when something is shown, not with the regis
 @functools.lru_cache(maxsize=8192)
 def simple(expr: sympy.Expr) -> sympy.Expr:
     """A term as short as a brief trigsimp makes it (a student reads it); remembered, since a
-    key's mistakes are described again for every submission graded against it."""
+    key's mistakes are described again for every submission graded against it. The angles
+    it does not depend on are taken out first, exactly (feedback.angles): a term in the
+    speeds reads so whether or not trigsimp would have finished in its time."""
     import sympy
+
+    from .angles import without_idle_angles
 
     try:
         with step_limit(0.5):
-            expanded = sympy.expand(expr)
+            expanded = without_idle_angles(sympy.expand(expr))
             if not has_trig_products(expanded):  # trigsimp would find nothing, slowly
                 return sympy.factor(expanded)
             return sympy.factor(sympy.trigsimp(expanded))
