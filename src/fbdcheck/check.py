@@ -10,7 +10,6 @@ and, with a key, :func:`~fbdcheck.key.judge_against_key`.
 from __future__ import annotations
 
 import dataclasses
-import re
 from collections.abc import Iterable, Iterator
 from pathlib import Path
 
@@ -18,7 +17,15 @@ from .deadline import OutOfTime, limit, within
 from .derivation import DEFAULT_BUDGET, Key, derive_file, too_large
 from .expressions import coordinate_symbol
 from .feedback import Feedback, explain, explain_answer, show
-from .feedback.written import decimals_of, named_as, names_of, written_as, written_name
+from .feedback.kinds import Diagnosis
+from .feedback.written import (
+    as_declared,
+    decimals_of,
+    named_as,
+    names_of,
+    written_as,
+    written_name,
+)
 from .field import Resample
 from .load import Scalar
 from .mechanics import Mechanics
@@ -127,23 +134,64 @@ def _check(result: FileResult, judge: Judge, key: Key | None) -> None:
 
 
 def _as_written(result: FileResult, judge: Judge) -> None:
-    """The names listed in the result as the student wrote them (``θ''``, not ``theta''``):
-    the scene's own counts are left alone (a key's are shared by every submission)."""
+    """The names in the result as the student declared them (``θ''``, not ``theta''``;
+    ``ΣF_y on ρ``, not ``on rho``): every sentence, and the names listed. The scene's own
+    counts are left alone (a key's are shared by every submission), and so is what a rubric
+    matches (a diagnosis's subject)."""
     result.undetermined = [written_name(u) for u in result.undetermined]
+    result.equations = [_equation_as_declared(e) for e in result.equations]
+    for a in result.answers:
+        a.message, a.diagnosis = as_declared(a.message), _diagnoses_as_declared(a.diagnosis)
+    result.problems = [Problem(as_declared(p), p.kind, p.line, p.column) for p in result.problems]
+    if result.key is not None:
+        result.key.diagram = _diagnoses_as_declared(result.key.diagram)
     dof = result.dof
     if dof is None:
         return
-    about = dof.linearized_about
-    for q in judge.mech.model.linearize or {}:  # "theta = 0, ...": each coordinate named
-        about = re.sub(rf"(?<![\w']){re.escape(q)} = ", f"{written_name(q)} = ", about)
     unknowns = [written_name(u) for u in dof.unknowns]
     indeterminate = [written_name(u) for u in dof.indeterminate]
     asked = None if dof.asked is None else [written_name(u) for u in dof.asked]
-    lists = (unknowns, indeterminate, asked, about)
+    lists = (unknowns, indeterminate, asked, as_declared(dof.linearized_about))
     if lists != (dof.unknowns, dof.indeterminate, dof.asked, dof.linearized_about):
         result.dof = dataclasses.replace(
-            dof, unknowns=unknowns, indeterminate=indeterminate, asked=asked, linearized_about=about
+            dof,
+            unknowns=unknowns,
+            indeterminate=indeterminate,
+            asked=asked,
+            linearized_about=lists[-1],
         )
+
+
+def _equation_as_declared(e: EquationResult) -> EquationResult:
+    aim = e.aim
+    if aim is not None:
+        aim = dataclasses.replace(
+            aim,
+            body=as_declared(aim.body),
+            point=as_declared(aim.point),
+            along=as_declared(aim.along),
+            expected=as_declared(aim.expected),
+        )
+    own = None if e.own_message is None else as_declared(e.own_message)
+    return dataclasses.replace(
+        e,
+        target=None if e.target is None else as_declared(e.target),
+        message=as_declared(e.message),
+        hint=as_declared(e.hint),
+        diagnosis=_diagnoses_as_declared(e.diagnosis),
+        aim=aim,
+        own_message=own,
+        own_hint=as_declared(e.own_hint),
+    )
+
+
+def _diagnoses_as_declared(found: list[Diagnosis]) -> list[Diagnosis]:
+    return [
+        dataclasses.replace(
+            d, message=as_declared(d.message), hint=as_declared(d.hint), term=as_declared(d.term)
+        )
+        for d in found
+    ]
 
 
 def _check_scene(result: FileResult, judge: Judge, key: Key | None) -> None:

@@ -8,6 +8,9 @@ expression (``sin(β)``) or a report.
 
 from __future__ import annotations
 
+import functools
+import re
+
 GREEK = {
     "α": "alpha",
     "β": "beta",
@@ -52,3 +55,21 @@ def normalize_name(name: str) -> str:
     if name.isascii():
         return name
     return "".join(GREEK.get(ch, ch) for ch in name)
+
+
+def respelt(text: str, names: dict[str, str]) -> str:
+    """A sentence with each whole name in ``names`` (spelt out) as it was written: a name
+    inside another (``x_rho``, ``ΣM_Omega``) is not one; a rate's primes are kept.
+
+    >>> respelt("weight of rho about theta = 0, x_rho, rhos, theta'", {"rho": "ρ", "theta": "θ"})
+    "weight of ρ about θ = 0, x_rho, rhos, θ'"
+    """
+    if not names or not text:
+        return text
+    return _whole_names(tuple(names)).sub(lambda m: names[m.group(0)], text)
+
+
+@functools.lru_cache(maxsize=64)
+def _whole_names(names: tuple[str, ...]) -> re.Pattern[str]:
+    alternatives = "|".join(map(re.escape, sorted(names, key=len, reverse=True)))
+    return re.compile(rf"(?<!\w)(?:{alternatives})(?!\w)")

@@ -158,3 +158,91 @@ def test_a_generalized_force_named_in_greek_is_lagranges(check_yaml):
     assert found["Q_θ"] == "correct", found
     wrong = greek.replace(f"  Q_θ: {text_of(d['Q_nc'])}", f"  Q_θ: {text_of(-d['Q_nc'])}")
     assert {a.quantity: a.verdict for a in check_yaml(wrong).answers}["Q_θ"] == "wrong"
+
+
+GREEK_ROD = """\
+title: rod
+given: {m: kg, L: m, g: m/s^2}
+coordinates: {θ: rad}
+points:
+  POINT: [0, 0]
+  C: [L/2*sin(θ), -L/2*cos(θ)]
+bodies:
+  BODY: {mass: m, center: C, inertia: m*L^2/12, angle: θ}
+forces:
+  pin: {body: BODY, at: POINT, vector: [Ox, Oy]}
+gravity: [0, -g]
+unknowns: [Ox, Oy]
+moments: {BODY: POINT}
+equations:
+  - Ox = m*L/2*(cos(θ)*θ'' - sin(θ)*θ'^2)
+  - Oy = m*L/2*(sin(θ)*θ'' + cos(θ)*θ'^2)
+  - -m*g*L/2*sin(θ) = m*L^2/12*θ''
+"""
+
+
+def _greek_rod(body: str, point: str) -> str:
+    return GREEK_ROD.replace("BODY", body).replace("POINT", point)
+
+
+def test_bodies_and_points_declared_in_greek_are_named_so_in_every_sentence(check_yaml):
+    """Found at stop 31: the labels mechanics builds (``weight of rho``, ``ΣM_Omega on
+    rho``) spelt the student's ρ and Ω out, in the text and in the JSON's body and point."""
+    result = check_yaml(_greek_rod("ρ", "Ω"))
+    right, weight, inertia = result.equations
+    assert right.verdict == "matches" and right.target == "ρ: forces along x"
+    assert weight.message == "wrong: weight of ρ is missing from ΣF_y on ρ: add its term -g*m"
+    assert "ΣM_Ω on ρ" in inertia.message and "about Ω" in inertia.message
+    assert (weight.aim.body, inertia.aim.body, inertia.aim.point) == ("ρ", "ρ", "Ω")
+    assert all(d.hint.count("ρ") for d in weight.diagnosis if d.kind == "missing_force")
+    seen = " ".join(
+        [e.target or "" for e in result.equations]
+        + [e.message for e in result.equations]
+        + [d.message + d.hint for e in result.equations for d in e.diagnosis]
+    )
+    assert "rho" not in seen and "Omega" not in seen
+
+
+def test_bodies_and_points_named_in_ascii_stay_so(check_yaml):
+    result = check_yaml(_greek_rod("rho", "Omega"))
+    assert "ΣF_y on rho" in result.equations[1].message
+    assert "ΣM_Omega on rho" in result.equations[2].message
+    assert "ρ" not in result.equations[2].message + result.equations[1].message
+
+
+def test_a_name_inside_another_is_not_that_name(check_yaml):
+    """A force ``pin_rho`` on the body ρ keeps its name: only whole names are ρ's."""
+    text = _greek_rod("ρ", "Ω").replace("  pin:", "  pin_rho:").replace("- Ox = m*L", "- 0 = m*L")
+    message = check_yaml(text).equations[0].message
+    assert message == "wrong: pin_rho is missing from ΣF_x on ρ: add its term Ox"
+
+
+def test_a_mistyped_greek_name_is_quoted_as_written(check_yaml):
+    result = check_yaml(_greek_rod("ρ", "Ω").replace("at: Ω,", "at: Ωx,"))
+    assert [e.message for e in result.errors] == [
+        "at 'Ωx' is not a declared point; did you mean 'Ω'?"
+    ]
+    result = check_yaml(_greek_rod("ρ", "Ω").replace("moments: {ρ:", "moments: {ρx:"))
+    assert [e.message for e in result.errors] == [
+        "moments for 'ρx' is not a declared body; did you mean 'ρ'?"
+    ]
+
+
+def test_the_picture_labels_points_as_declared(tmp_path):
+    import xml.etree.ElementTree as ET
+
+    from fbdcheck.derivation import derive_file
+    from fbdcheck.drawing import draw_svg
+
+    texts = {}
+    for point in ("Ω", "Omega"):
+        path = tmp_path / f"{point}.yaml"
+        path.write_text(_greek_rod("ρ", point), encoding="utf-8")
+        _, judge = derive_file(path, 5.0, "0", "exact")
+        assert judge is not None
+        root = ET.fromstring(draw_svg(judge.mech.model))
+        texts[point] = {
+            "".join(e.itertext()) for e in root.iter("{http://www.w3.org/2000/svg}text")
+        }
+    assert "Ω" in texts["Ω"] and "Omega" not in texts["Ω"]
+    assert "Omega" in texts["Omega"]

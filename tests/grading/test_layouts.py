@@ -513,6 +513,24 @@ def test_one_students_folder_with_o_its_results_folder_writes_results_json_there
     assert [p.name for p in results.glob("*.json")] == ["results.json"]
 
 
+def test_a_class_of_one_subfolder_is_written_as_results_json(tmp_path):
+    """A folder holding only a student's subfolder (a class of one, or a student's zip of one
+    folder on Gradescope) with ``-o`` a folder: its one document is results.json (documented),
+    so an autograder finds it; a second student makes it STUDENT.json each."""
+    subs = tmp_path / "subs"
+    write(subs / "alice" / "hw3.yaml", WRONG)
+    out = tmp_path / "results"
+    out.mkdir()
+    assert run("grade", KEY, subs, "--format", "gradescope", "-o", out, "-j", "1").exit_code == 0
+    assert [p.name for p in out.glob("*.json")] == ["results.json"]
+    assert json.loads((out / "results.json").read_text())["score"] == SIGN_ERROR
+    write(subs / "bob" / "hw3.yaml", RIGHT)
+    again = tmp_path / "again"
+    again.mkdir()
+    assert run("grade", KEY, subs, "--format", "gradescope", "-o", again, "-j", "1").exit_code == 0
+    assert sorted(p.name for p in again.glob("*.json")) == ["alice.json", "bob.json"]
+
+
 def test_a_canvas_download_folder_is_a_class_not_one_students_folder(tmp_path):
     """A Canvas "Download Submissions" folder holds every student's file directly: with a
     per-submission format it was graded as one submission ("1 of 1 submissions graded"),

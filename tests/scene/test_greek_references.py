@@ -50,4 +50,4 @@ def test_a_greek_name_that_is_no_coordinate_is_still_refused(check_yaml):
     )
     result = check_yaml(text)
     assert result.status == "invalid"
-    assert any("'phi' is not a coordinate" in e.message for e in result.errors)
+    assert any("'φ' is not a coordinate" in e.message for e in result.errors)  # as written

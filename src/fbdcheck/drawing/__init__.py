@@ -33,6 +33,7 @@ from dataclasses import dataclass, field
 
 from ..deadline import OutOfTime, checkpoint, limit
 from ..expressions import coordinate_symbol
+from ..feedback.written import names_of
 from ..markup import escape
 from ..mechanics.model import CoupleModel, Model
 from ..results import DiagramMark
@@ -293,13 +294,15 @@ def _panel(
     points, axes and labels, in the panel's own pixels; ``notes`` at its top left."""
     values, scene, canvas, reach, own = view.values, view.scene, view.canvas, view.reach, view.own
     pos = scene.pos
+    declared = names_of(model.scene)  # a point or body labelled as declared: Ω, not Omega
     picture = Picture(canvas.width, canvas.height)
     for name in panel.bodies:
         picture.shapes.append(
             body_shape(model, name, values, canvas, scene, points_of(model, name))
         )
     if panel.title:
-        title = Label(plain(panel.title), 8, FONT + 4, f"body {panel.title}", "title")
+        shown = declared.get(panel.title, panel.title)
+        title = Label(plain(shown), 8, FONT + 4, f"body {panel.title}", "title")
         picture.labels.append(title)
     note_labels(picture, notes, 1 if panel.title else 0)
     drawn = _arrow_segments(panel.arrows, canvas, reach, picture)
@@ -321,7 +324,7 @@ def _panel(
             picture.labels[-1].kind = "missing"
     lines += [mark for a, segment in drawn for mark in _difference(a, segment, canvas, picture)]
     for name in sorted(own):
-        place(picture, plain(name), canvas(pos[name]), f"point {name}")
+        place(picture, plain(declared.get(name, name)), canvas(pos[name]), f"point {name}")
     return _layers(picture, points, axes, lines + couples, marks)
 
 

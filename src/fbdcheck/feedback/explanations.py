@@ -22,7 +22,7 @@ from ..mechanics.newton_euler import APPLIED
 from ..verdicts import EquationVerdict, Judge
 from .kinds import REGISTRY, Aim, Diagnosis, finding
 from .wording import describe, show, sum_name
-from .written import decimals_written
+from .written import decimals_written, written_name
 
 if TYPE_CHECKING:  # a wrong equation's parts, loaded when one is explained
     from ..mechanics.mistakes import Mistake
@@ -574,7 +574,7 @@ def direction_name(
     except (OutOfTime, ArithmeticError, sympy.PolynomialError):
         pass
     text = ", ".join(show(c) for c in cosines)
-    what = "ΣF" if eq.kind.is_force else f"ΣM_{eq.point or 'C'}"
+    what = "ΣF" if eq.kind.is_force else f"ΣM_{written_name(eq.point or 'C')}"
     return f"{what} along [{text}] on {eq.body}"
 
 

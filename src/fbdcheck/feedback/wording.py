@@ -124,7 +124,7 @@ def sum_name(eq: ReferenceEquation) -> str:
         return f"the angular impulse and momentum about {eq.point} on {eq.body}{along}"
     if eq.kind.is_force:
         return f"ΣF_{eq.kind.axis} on {eq.body}"
-    return f"ΣM_{eq.point} on {eq.body}{along}"
+    return f"ΣM_{named(about(eq))} on {eq.body}{along}"  # the body: check.as_declared
 
 
 def right(m: Mistake) -> str:
@@ -272,7 +272,7 @@ def parallel_axis(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     if m.detail == "euler":
         import sympy
 
-        point = about(eq)
+        point = named(about(eq))
         return (
             f"the moment of inertia about {point} is I_C + m·(d²·1 − d·dᵀ) (parallel-axis "
             f"theorem): its part of I_{point}·α + ω × (I_{point}·ω), "

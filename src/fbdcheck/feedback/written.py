@@ -24,6 +24,7 @@ import sympy
 
 from ..expressions import ExpressionError, parse_number, tokenize
 from ..load import Scalar
+from ..names import respelt
 
 Written = dict[sympy.Rational, str]
 Names = dict[str, str]  # a name spelt out (``theta``) -> as written (``θ``)
@@ -57,17 +58,34 @@ def written_as(
         NAMES.reset(named)
 
 
-def written_name(name: str) -> str:
-    """A name (a coordinate's rate too: ``theta'``) as the student wrote it (``θ'``)."""
+def _names() -> Names:
     names = NAMES.get()
-    if not names:
-        return name
     if callable(names):
         names = names()
         NAMES.set(names)  # within the same context: found once
+    return names or {}
+
+
+def written_name(name: str) -> str:
+    """A name (a coordinate's rate too: ``theta'``) as the student wrote it (``θ'``)."""
+    names = _names()
+    if not names:
+        return name
     base = name.rstrip("'")
     written = names.get(base)
     return name if written is None else written + name[len(base) :]
+
+
+def as_declared(text: str) -> str:
+    """A sentence with every whole name in it as the student declared it: the labels that
+    mechanics builds (``weight of rho``, ``rho: forces along x``) and any name in prose
+    (:func:`~fbdcheck.names.respelt`).
+
+    >>> with written_as({}, {"rho": "ρ"}):
+    ...     as_declared("weight of rho")
+    'weight of ρ'
+    """
+    return respelt(text, _names())
 
 
 def names_of(scene: object) -> Names:

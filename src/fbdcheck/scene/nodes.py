@@ -20,7 +20,7 @@ from collections.abc import Iterable, Iterator
 from typing import TypeVar
 
 from ..load import BOOLEAN_WORDS, Mapping, Node, Scalar, Sequence, SourceError, cut, quote
-from ..names import normalize_name
+from ..names import normalize_name, respelt
 
 SYNONYMS = {"on": "body", "point": "at", "where": "at", "force": "vector", "components": "vector"}
 """Words a newcomer writes for a key that is spelt otherwise (no spelling hint finds them)."""
@@ -112,10 +112,15 @@ class NodeReader:
     def __init__(self) -> None:
         self.errors: list[SourceError] = []
         self.dropped: list[SourceError] = []  # the errors of parts left out (see parts)
+        self.declared: dict[str, str] = {}  # a name declared in Greek, spelt out -> as written
 
     def error(self, node: Node, message: str) -> None:
-        """Record ``message`` at the line and column of ``node``."""
-        self.errors.append(node.error(message))
+        """Record ``message`` at the line and column of ``node``, its names as the student
+        wrote them (``'ρx' is not a declared body; did you mean 'ρ'?``)."""
+        names = self.declared
+        if isinstance(node, Scalar) and node.written:
+            names = {**names, node.text: node.written}
+        self.errors.append(node.error(respelt(message, names)))
 
     def parts(self, items: Iterable[T], kept: list) -> Iterator[T]:
         """Each of ``items`` read as one part of the diagram: :func:`each_part`."""
@@ -203,6 +208,8 @@ class NodeReader:
             self.error(key, f"{what} name {quote(text)} must be a plain name (letters, digits, _)")
             return False
         spell_out(key)
+        if key.written:
+            self.declared.setdefault(key.text, key.written)
         return True
 
     def entries(self, node: Node | None, what: str) -> list[tuple[Scalar, Node]]:
