@@ -367,7 +367,7 @@ def _equations_determine(result: FileResult, judge: Judge, verdicts: list[Equati
         result.problems.append(Problem(late, ProblemKind.INCOMPLETE))
     result.undetermined = [str(u) for u in free or []]
     along = [v.index for v in verdicts if v.on_trajectory]
-    if result.undetermined and along:
+    if result.undetermined and along and not judge.told_on_the_motion(verdicts):
         which = ", ".join(map(str, along))
         result.problems.append(
             Problem(

@@ -237,3 +237,26 @@ def test_a_part_that_cannot_be_read_costs_what_leaving_it_out_costs(tmp_path, na
         assert broken["status"] == omitted["status"] == "graded", (name, line)
         assert f"line {line}, column" in broken["reason"], (name, line)
         assert broken["parts"] == omitted["parts"], (name, line)
+
+
+def test_equations_right_on_the_motion_only_earn_what_they_determine_there(tmp_path):
+    """A new user's trial: the textbook's released rod (moments about O, the tangential
+    equation, the radial one with θ'² from the energy) graded 5 of 9 against the key's
+    general equations, both force equations at 0. On the motion from rest the three
+    cover ΣF_x and ΣF_y: full marks. Without the tangential one, or with the energy's
+    factor slipped, the force equations are not covered."""
+    from tests.verdicts.test_equations_on_the_trajectory import GENERAL_RADIAL, RADIAL, ROD
+
+    tangential = "  - -Ox*sin(theta) - Oy*cos(theta) + m*g*cos(theta) = m*L/2*theta''\n"
+    key = tmp_path / "key.yaml"
+    key.write_text(ROD.replace(RADIAL + "\n", ""))
+    grader = Grader.load(key, Options())
+    textbook = ROD.replace(GENERAL_RADIAL, "")
+    forces = ("equation rod: forces along x", "equation rod: forces along y")
+    right = graded(grader, tmp_path, textbook)
+    assert right["score"] == right["max"] and right["status"] == "graded"
+    short = graded(grader, tmp_path, textbook.replace(tangential, ""), "bob")
+    assert [short["parts"][f] for f in forces] == [0, 0]
+    assert short["parts"]["equation rod: moments about O"] == 2
+    slipped = textbook.replace("-3/2*m*g", "-2*m*g")
+    assert [graded(grader, tmp_path, slipped, "carol")["parts"][f] for f in forces] == [0, 0]

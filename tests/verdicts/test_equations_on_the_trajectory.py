@@ -164,9 +164,16 @@ def test_the_given_values_numbers_may_stand_in_an_equation_on_the_trajectory(che
     assert wrong.equations[3].verdict == "wrong"
 
 
-def test_an_equation_only_on_the_trajectory_is_said_to_count_for_nothing(check_yaml):
-    """The reviewer's alice: all ✓, FAIL, "an equation is missing", nothing said of why."""
-    text = ROD.replace("  - Ox*cos(theta) - Oy*sin(theta) + m*g*sin(theta) = -m*L/2*theta'^2\n", "")
+def test_where_the_motion_cannot_tell_a_trajectory_equation_is_said_to_count_for_nothing(
+    check_yaml, monkeypatch
+):
+    """The reviewer's alice (all ✓, FAIL, "an equation is missing", nothing said of why),
+    where what it determines on the motion cannot be told (no exact point of the level set):
+    the report says why it counts for nothing."""
+    from fbdcheck.verdicts import trajectory
+
+    monkeypatch.setattr(trajectory, "rows_on_the_motion", lambda *args: None)
+    text = ROD.replace(GENERAL_RADIAL, "")
     result = check_yaml(text)
     assert [e.verdict for e in result.equations] == ["matches", "combination", "combination"]
     assert any("equation 3 holds only on the trajectory" in p for p in result.problems)
@@ -192,3 +199,44 @@ def test_a_cart_pendulums_equation_with_both_rates_put_in_is_correct_on_its_moti
         scene = head + start + "equations:\n" + put_in + fixed_pivot + extra
         verdicts = [e.verdict for e in check_yaml(scene).equations]
         assert verdicts[:2] == ["combination", "wrong"], (extra, verdicts)
+
+
+GENERAL_RADIAL = "  - Ox*cos(theta) - Oy*sin(theta) + m*g*sin(theta) = -m*L/2*theta'^2\n"
+TWICE = "  - 2*Ox*cos(theta) - 2*Oy*sin(theta) + 2*m*g*sin(theta) = -3*m*g*sin(theta)\n"
+
+
+def test_on_the_motion_the_energys_rate_put_in_determines_the_reactions(check_yaml):
+    """The textbook's way (a new user's trial, then a grade of 5 of 9): moments about O, the
+    tangential equation and the radial one with θ'² from the energy. For every state the
+    radial row stands for nothing, but on the motion from rest the three determine θ'', Ox
+    and Oy — at the points of the level set, both roots, two slots — and the file passes."""
+    result = check_yaml(ROD.replace(GENERAL_RADIAL, ""))
+    assert [e.verdict for e in result.equations] == ["matches", "combination", "combination"]
+    assert result.undetermined == [] and result.status == "pass"
+    assert not any("only on the trajectory" in p for p in result.problems)
+
+
+@pytest.mark.parametrize(
+    ("old", "new"),
+    [
+        (RADIAL + "\n", RADIAL + "\n" + TWICE),  # the radial equation again: no new row
+        ("  - -Ox*sin(theta) - Oy*cos(theta) + m*g*cos(theta) = m*L/2*theta''\n", TWICE),
+        (RADIAL, RADIAL.replace("-3/2*m*g", "-2*m*g")),  # wrong: it counts for nothing
+    ],
+)
+def test_on_the_motion_what_is_not_independent_or_not_right_determines_nothing(
+    check_yaml, old, new
+):
+    """The negative cases: the substituted radial equation twice (in place of the
+    tangential one) leaves one reaction free on the motion too; a wrong one counts for
+    nothing; and with the tangential equation gone, neither reaction is determined."""
+    text = ROD.replace(GENERAL_RADIAL, "")
+    assert old in text
+    text = text.replace(old, new)
+    if new.startswith(RADIAL):  # the tangential equation left out as well
+        text = text.replace(
+            "  - -Ox*sin(theta) - Oy*cos(theta) + m*g*cos(theta) = m*L/2*theta''\n", ""
+        )
+    result = check_yaml(text)
+    assert {"Ox", "Oy"} & set(map(str, result.undetermined)), result.equations
+    assert result.status == "fail"

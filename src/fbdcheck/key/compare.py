@@ -96,7 +96,8 @@ def judge_against_key(
     report.aimed = _aimed(judged, key.judge)
     found = _answers(answers, result, comparison, key, report, by_key)
     out = KeyJudgement(report, equations, found)
-    _coverage(out, key.judge, key_rows, bool(verdicts))
+    along = [kv for kv in by_key if kv.correct and kv.on_trajectory]  # on the motion only
+    _coverage(out, key.judge, key_rows + along, bool(verdicts))
     own, theirs = judge.mech.dof, key.judge.mech.dof
     # squares away by rank too: an unknown the scene's equations leave free (a force left
     # out) is no diagram that squares away, whatever the counts say
@@ -187,16 +188,8 @@ def _coverage(
     """Which of the key's reference equations the right equations cover, and which unknowns
     they leave free."""
     n = len(key.mech.reference)
-    constraints = key.tester.reference[n:]
-    rows = [kv.row for kv in key_rows if kv.row is not None]
     try:
-        covered = within(
-            key.time_limit,
-            "comparing with the key",
-            None,
-            key.tester.covered,
-            [*rows, *constraints],
-        )
+        covered = within(key.time_limit, "comparing with the key", None, key.covered, key_rows)
         out.report.covered = covered[:n] if covered is not None else [False] * n
         if any_equations:
             out.undetermined = [show(u) for u in key.undetermined(key_rows)]

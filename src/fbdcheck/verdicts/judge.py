@@ -222,5 +222,13 @@ class Judge:
     def left_out(self, verdicts: list[EquationVerdict]) -> list[int]:
         return self.sufficiency.left_out(verdicts)
 
+    def told_on_the_motion(self, verdicts: list[EquationVerdict]) -> bool:
+        return self.sufficiency.told_on_the_motion(verdicts)
+
+    def covered(self, verdicts: list[EquationVerdict]) -> list[bool]:
+        """Per reference row (then each constraint), whether the correct ``verdicts``
+        account for it (:meth:`Sufficiency.covered`)."""
+        return self.sufficiency.covered(verdicts)
+
     def working_forces(self) -> list[str]:
         return working_forces(self.prepared)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import sympy
 
 from ..deadline import DEFAULT_TIME_LIMIT, step_limit
+from .engine import Row
 from .equations import EquationVerdict
 from .references import PreparedReference
 
@@ -27,7 +28,32 @@ class Sufficiency:
         rows = [v.row for v in verdicts if v.correct and v.row is not None]
         rows += tester.reference[self.prepared.newton_euler :]
         with step_limit(self.time_limit):
-            return [self._named(j) for j in tester.undetermined(rows)]
+            free = tester.undetermined(rows)
+            if free and any(v.on_trajectory for v in verdicts):
+                free = self._on_the_motion(verdicts, rows, free)
+            return [self._named(j) for j in free]
+
+    def _on_the_motion(
+        self, verdicts: list[EquationVerdict], rows: list[Row], free: list[int]
+    ) -> list[int]:
+        """What is left free with the equations right on the trajectory only counted there:
+        a released rod's radial equation with θ'² from the energy, beside its other two,
+        determines the pin's reaction on the motion (at the points of the level set)."""
+        from .trajectory import undetermined_on_the_motion  # with initial: only
+
+        there = undetermined_on_the_motion(self.prepared, verdicts, rows)
+        return free if there is None else [j for j in free if j in there]
+
+    def told_on_the_motion(self, verdicts: list[EquationVerdict]) -> bool:
+        """Whether what the equations right on the trajectory only determine there could be
+        told (else they count for nothing, and the report says why)."""
+        from .trajectory import undetermined_on_the_motion  # with initial: only
+
+        tester = self.prepared.tester
+        rows = [v.row for v in verdicts if v.correct and v.row is not None]
+        rows += tester.reference[self.prepared.newton_euler :]
+        with step_limit(self.time_limit):
+            return undetermined_on_the_motion(self.prepared, verdicts, rows) is not None
 
     def reference_undetermined(self, instant: bool = True) -> list[sympy.Symbol]:
         """Unknowns the reference itself leaves free (at the instant, or in general)."""
@@ -43,12 +69,24 @@ class Sufficiency:
     def left_out(self, verdicts: list[EquationVerdict]) -> list[int]:
         """The Newton–Euler reference rows the correct equations (with the constraints) do not
         account for: what is missing when the reference itself leaves unknowns free."""
+        with step_limit(self.time_limit):
+            covered = self.covered(verdicts)
+        return [i for i, ok in enumerate(covered[: self.prepared.newton_euler]) if not ok]
+
+    def covered(self, verdicts: list[EquationVerdict]) -> list[bool]:
+        """Per reference row, whether the correct equations (with the constraints) account
+        for it: for every state, or on the motion with those right on the trajectory only."""
         tester = self.prepared.tester
         rows = [v.row for v in verdicts if v.correct and v.row is not None]
         rows += tester.reference[self.prepared.newton_euler :]
-        with step_limit(self.time_limit):
-            covered = tester.covered(rows)
-        return [i for i, ok in enumerate(covered[: self.prepared.newton_euler]) if not ok]
+        covered = tester.covered(rows)
+        if not all(covered) and any(v.on_trajectory and v.correct for v in verdicts):
+            from .trajectory import covered_on_the_motion  # with initial: only
+
+            there = covered_on_the_motion(self.prepared, verdicts, rows)
+            if there is not None:
+                covered = [a or b for a, b in zip(covered, there, strict=True)]
+        return covered
 
     def reference_rank(self) -> int:
         """How many independent equations the reference has (with the constraints)."""

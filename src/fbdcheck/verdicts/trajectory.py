@@ -333,3 +333,131 @@ def _at_roots(
         if rank([*rows, mine], width) != rank(rows, width):
             return "fails"
     return "holds"
+
+
+def rows_on_the_motion(
+    prepared: PreparedReference, integrals: list[Integral], exprs: list[sympy.Expr]
+) -> list[list[list[int]]] | None:
+    """The rows of ``exprs`` (prepared; each the coefficients of the unknowns, then the
+    rest) at points of the level set of ``integrals``: at both roots of the quadratic
+    integral at a point of each slot, or at a point of each slot when all are linear in
+    their rates. None where the level set is not used or a slot has no point that can be
+    evaluated exactly on it (nothing is then claimed).
+
+    A rod released from rest: its radial equation with θ'² from the energy put in is, at
+    these points, a combination of the reference rows — the rows of the motion it is on.
+    """
+    tester = prepared.tester_for(mode="exact")
+    rates = sorted((s for s in state_symbols(prepared) if s.name.endswith("'")), key=str)
+    level = LevelSet(tester, rates, integrals, list(exprs))
+    level.solve_linear()
+    level.pick_quadratic()
+    if not level.used:
+        return None
+    sub = RankTester(level.exprs, tester.unknowns, f"{prepared.seed}/trajectory/rows")
+    out = []
+    for slot in range(len(SLOTS)):
+        for attempt in range(ATTEMPTS):
+            try:
+                if level.quadratic is None:
+                    sample = sub.sample(slot, attempt)
+                    found = None if sample.approximate else [sample.reference]
+                else:
+                    seed = f"{prepared.seed}/trajectory/rows/{SLOTS[slot]}/{attempt}"
+                    found = _rows_at_roots(seed, sub.reference, *level.quadratic)
+            except Resample:
+                continue
+            if found is None:
+                return None
+            out += found
+            break
+        else:
+            return None
+    return out
+
+
+def _rows_at_roots(
+    seed: str, rows: list[Row], residual: sympy.Expr, rate: sympy.Symbol
+) -> list[list[list[int]]] | None:
+    """``rows`` at the two points of the level set ``residual = 0`` above a point (raises
+    :class:`Resample` where the discriminant has no square root); None if not exact."""
+    base = FieldPoint(seed)
+    r0, r1, r_1 = (base.value(residual.xreplace({rate: k})) for k in (0, 1, -1))
+    if base.approximate:
+        return None
+    a = ((r1 + r_1) * INV2 - r0) % PRIME  # residual = a·s² + b·s + r0
+    b = (r1 - r_1) * INV2 % PRIME
+    root = field_square_root((b * b - 4 * a * r0) % PRIME)
+    half = inverse(2 * a)
+    out = []
+    for sign in (1, -1):
+        point = FieldPoint(seed, {rate: (sign * root - b) * half})
+        values = [[point.value(c) for c in r.coefficients] for r in rows]
+        if point.approximate or point.value(residual):
+            return None
+        out.append(values)
+    return out
+
+
+def motion_integrals(
+    prepared: PreparedReference, verdicts: list[EquationVerdict]
+) -> list[Integral]:
+    """The scene's first integrals and the student's own found correct."""
+    return scene_integrals(prepared) + known_integrals(prepared, verdicts, scene=False)
+
+
+def _along(prepared: PreparedReference, verdicts: list[EquationVerdict]) -> list[sympy.Expr]:
+    """The equations right on the trajectory only, prepared."""
+    return [
+        prepared.prepare(v.parsed.lhs - v.parsed.rhs)[0]
+        for v in verdicts
+        if v.on_trajectory and v.correct and v.parsed.lhs is not None
+    ]
+
+
+def undetermined_on_the_motion(
+    prepared: PreparedReference, verdicts: list[EquationVerdict], rows: list[Row]
+) -> set[int] | None:
+    """The columns of the unknowns that ``rows`` (the correct equations' rows for every
+    state, and the constraints) with the equations right on the trajectory only leave free
+    at some point of the level set; None if that cannot be told."""
+    along = _along(prepared, verdicts)
+    if not along:
+        return None
+    n = len(prepared.unknowns)
+    found = rows_on_the_motion(
+        prepared, motion_integrals(prepared, verdicts), [r.expr for r in rows] + along
+    )
+    if found is None:
+        return None
+    backend = prepared.tester_for(mode="exact").backend
+    free: set[int] = set()
+    for values in found:
+        free |= set(backend.undetermined([v[:n] for v in values], n)) if values else set(range(n))
+    return free
+
+
+def covered_on_the_motion(
+    prepared: PreparedReference, verdicts: list[EquationVerdict], rows: list[Row]
+) -> list[bool] | None:
+    """Per reference row (the Newton–Euler rows, then the constraints), whether it lies in
+    the span of ``rows`` with the equations right on the trajectory only, at every point
+    of the level set: the key's equations a student's work accounts for on the motion
+    (a released rod's radial equation from its energy covers ΣF_x and ΣF_y there). None if
+    that cannot be told."""
+    along = _along(prepared, verdicts)
+    if not along:
+        return None
+    reference = prepared.tester_for(mode="exact").reference
+    exprs = [r.expr for r in reference] + [r.expr for r in rows] + along
+    found = rows_on_the_motion(prepared, motion_integrals(prepared, verdicts), exprs)
+    if found is None:
+        return None
+    k, width = len(reference), len(prepared.unknowns) + 1
+    covered = [True] * k
+    for values in found:
+        theirs, mine = values[:k], values[k:]
+        base = rank(mine, width)
+        for i in range(k):
+            covered[i] = covered[i] and rank([*mine, theirs[i]], width) == base
+    return covered
