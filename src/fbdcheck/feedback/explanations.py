@@ -9,7 +9,7 @@ of the others) are tested exactly, and the ones that explain it are named
 from __future__ import annotations
 
 import functools
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
@@ -347,12 +347,13 @@ ENERGY_WRONG_CONSERVATIVE = (
 )
 
 
-def looks_like_energy(verdict: EquationVerdict) -> bool:
-    """A relation with a product of rates (x'^2, x'*theta'): meant as T + V = const."""
+def looks_like_energy(verdict: EquationVerdict, speeds: Collection[sympy.Symbol] = ()) -> bool:
+    """A relation with a product of rates (x'^2, x'*theta'; a generalized speed is a rate:
+    w1^2): meant as T + V = const."""
     if verdict.parsed.lhs is None:
         return False
     residual = sympy.expand(verdict.parsed.lhs - verdict.parsed.rhs)
-    rates = [s for s in residual.free_symbols if str(s).endswith("'")]
+    rates = [s for s in residual.free_symbols if str(s).endswith("'") or s in speeds]
     if not rates:
         return False
     return (
@@ -368,7 +369,7 @@ def wrong(
 ) -> Feedback:
     """A wrong equation: an energy slip, a kinematic one, rounding, or the named mistakes of
     the reference equation it was aimed at (else that equation, shown)."""
-    if verdict.kinematic and looks_like_energy(verdict):
+    if verdict.kinematic and looks_like_energy(verdict, judge.mech.model.speeds.keys()):
         working = judge.working_forces()
         if working:
             names = ", ".join(working)

@@ -75,6 +75,7 @@ class EquationJudge:
         prepared, tester = self.prepared, self.prepared.tester
         residual = parsed.lhs - parsed.rhs  # type: ignore[operator]
         kinematic = prepared.is_kinematic(residual)
+        residual = prepared.in_coordinates(residual)  # differentiated below, as it is
         expr, assumptions = prepared.prepare(residual)
         row = tester.row(expr)
         found = tester.membership(row)

@@ -158,12 +158,18 @@ class PreparedReference:
             out.append(f"{what} {source.text!r}, differentiated")
         return out
 
+    def in_coordinates(self, expr: sympy.Expr) -> sympy.Expr:
+        """A student's expression with its generalized speeds (and their rates) written in
+        the coordinates' rates: ``w1`` is ``ψ'·sin θ·sin φ + θ'·cos φ``, no constant, so
+        its time derivative and its value at ``initial:`` are those of that expression."""
+        speeds = self.mech.model.speeds
+        return expr.xreplace(speeds) if speeds else expr
+
     def prepare(
         self, expr: sympy.Expr, values: bool = False, instant: bool = True
     ) -> tuple[sympy.Expr, list[str]]:
         """Reduce to free coordinates, apply the instant (and given values), clear denominators."""
-        if self.mech.model.speeds:  # generalized speeds -> coordinate rates
-            expr = expr.xreplace(self.mech.model.speeds)
+        expr = self.in_coordinates(expr)  # generalized speeds -> coordinate rates
         if self._moved:  # an unknown point of application x -> P/N (verdicts.locations)
             expr = expr.xreplace(self._moved)
         e = self.mech.reduction.reduce(expr)

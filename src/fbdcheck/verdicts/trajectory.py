@@ -71,7 +71,7 @@ def verified(prepared: PreparedReference, label: str, expr: sympy.Expr) -> Integ
     red, initial = prepared.mech.reduction, prepared.mech.model.initial
     if not initial:
         return None
-    reduced = red.reduce(expr)
+    reduced = red.reduce(prepared.in_coordinates(expr))  # a student's speeds in rates
     if TIME_SYMBOL in reduced.free_symbols:  # cos(Ωt)² + sin(Ωt)², or time itself
         if not prepared.tester_for(mode="exact").is_zero(reduced.diff(TIME_SYMBOL)):
             return None  # its initial value would need the initial time
