@@ -113,23 +113,46 @@ def test_special_files_are_ungradable_rows_and_do_not_block(tmp_path):
     assert system[0].refused.startswith("the file is a system file (/proc)")
 
 
+def test_a_link_within_a_students_own_folder_is_followed_and_one_to_another_is_not(tmp_path):
+    """A new instructor's trial: mallory/hw3.yaml -> ../alice/hw3.yaml was graded as
+    mallory's, 13 of 13 for alice's work; so was bob.yaml -> alice.yaml in a flat class."""
+    subs = tmp_path / "subs"
+    (subs / "alice" / "drafts").mkdir(parents=True)
+    (subs / "alice" / "drafts" / "final.yaml").write_text(KEY_TEXT)
+    (subs / "alice" / "hw3.yaml").symlink_to("drafts/final.yaml")  # her own: followed
+    (subs / "mallory").mkdir()
+    (subs / "mallory" / "hw3.yaml").symlink_to("../alice/drafts/final.yaml")
+    found = {s.student: s.refused for s in find_submissions([str(subs)])}
+    assert found["alice"] == ""
+    assert found["mallory"] == "the file is a symbolic link to another submission's file; " + (
+        "it is not followed"
+    )
+    flat = tmp_path / "flat"
+    flat.mkdir()
+    (flat / "alice.yaml").write_text(KEY_TEXT)
+    (flat / "bob.yaml").symlink_to("alice.yaml")
+    found = {s.student: s.refused for s in find_submissions([str(flat)])}
+    assert found["alice"] == "" and "another submission's file" in found["bob"]
+
+
 def test_links_inside_the_folder_are_followed_and_outside_ones_are_not(tmp_path):
     subs = tmp_path / "subs"
     subs.mkdir()
-    (subs / "alice.yaml").write_text(KEY_TEXT)
-    (subs / "bob.yaml").symlink_to("alice.yaml")  # inside the folder: followed
+    (subs / ".alice-final").write_text(KEY_TEXT)  # no problem file: no one's submission
+    (subs / "alice.yaml").symlink_to(".alice-final")  # inside, and no one else's: followed
     outside = tmp_path / "elsewhere"
     (outside / "carol").mkdir(parents=True)
     (outside / "carol" / "hw3.yaml").write_text(KEY_TEXT)
     (subs / "carol").symlink_to(outside / "carol")  # a folder leading outside
     (subs / "dave.yaml").symlink_to(outside / "missing.yaml")  # leads nowhere
     found = {s.student: s.refused for s in find_submissions([str(subs)])}
-    assert found["alice"] == found["bob"] == ""
+    assert found["alice"] == ""
     assert "folder is a symbolic link leading outside" in found["carol"]
     assert found["dave"]  # not silently dropped
     grader = Grader.load(KEY, Options(jobs=1))
     records = {r["student"]: r for r in grade(grader, find_submissions([str(subs)]))}
-    assert records["bob"]["status"] == "graded" and records["bob"]["score"] == records["bob"]["max"]
+    assert records["alice"]["status"] == "graded"
+    assert records["alice"]["score"] == records["alice"]["max"]
     assert records["carol"]["status"] == records["dave"]["status"] == "ungradable"
 
 

@@ -298,6 +298,31 @@ def _file(path: Path, refused: str) -> Submission:
     return Submission(path.stem, str(path), refused)
 
 
+ANOTHERS = "the file is a symbolic link to another submission's file; it is not followed"
+
+
+def _own_files(
+    files: list[tuple[Path, str]], own: Path | None, everyone: list[Path]
+) -> list[tuple[Path, str]]:
+    """A class's files with each link refused that leads out of its student's own folder
+    (``own``), or, for a file of a flat class (``own`` None), to another of the class's
+    files (``everyone``): a student's ``hw3.yaml`` linking to ``../alice/hw3.yaml`` was
+    graded as alice's work."""
+    others = {Path(os.path.realpath(g)): g for g in everyone if not g.is_symlink()}
+    out = []
+    for f, refused in files:
+        if not refused and f.is_symlink():
+            real = Path(os.path.realpath(f))
+            if own is not None:
+                mine = real.is_relative_to(own)
+            else:  # a flat class: each file is a student's
+                mine = others.get(real, f) == f
+            if not mine:
+                refused = ANOTHERS
+        out.append((f, refused))
+    return out
+
+
 def _folder(
     path: Path, exclude: AbstractSet[Path], choice: FileChoice, one: bool
 ) -> list[Submission]:
@@ -319,7 +344,8 @@ def _folder(
         parts = f.relative_to(path).parts
         per_folder.setdefault(parts[0] if len(parts) > 1 else "", []).append((f, refused))
     metadata, untrusted = _metadata(path, root)
-    flat = per_folder.pop("", [])
+    flat = _own_files(per_folder.pop("", []), None, [f for f, _ in files])
+    per_folder = {f: _own_files(group, (path / f).resolve(), []) for f, group in per_folder.items()}
     found = _flat(flat, metadata, choice)
     found += _canvas_without_yaml(path, [f.name for f, _ in flat] + list(_folders(path)))
     for folder, group in per_folder.items():
