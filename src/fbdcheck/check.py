@@ -197,6 +197,13 @@ def _diagnoses_as_declared(found: list[Diagnosis]) -> list[Diagnosis]:
 def _check_scene(result: FileResult, judge: Judge, key: Key | None) -> None:
     result.model = judge.mech.model
     result.dof = judge.mech.dof
+    comparison = None
+    if key is not None:  # the errors so far are parts' (an equation, a force): the rest counts
+        from .key import compare_diagrams, key_report  # with a key only
+
+        comparison = compare_diagrams(judge, key.judge)
+        # kept at once: if the budget runs out judging the equations, the diagram still counts
+        result.key = key_report(key, comparison)
     verdicts = _judge_equations(result, judge, key)
     result.problems += _scene_findings(judge)
     if judge.mech.model.equations:
@@ -211,12 +218,9 @@ def _check_scene(result: FileResult, judge: Judge, key: Key | None) -> None:
             )
         )
     answers = _judge_answers(result, judge, verdicts)
-    if key is not None:  # the errors so far are parts' (an equation, a force): the rest counts
-        from .key import compare_diagrams, judge_against_key, key_report  # with a key only
+    if key is not None and comparison is not None:
+        from .key import judge_against_key  # with a key only
 
-        comparison = compare_diagrams(judge, key.judge)
-        # kept at once: if the budget runs out judging by the key, the diagram still counts
-        result.key = key_report(key, comparison)
         with named_as(comparison.renaming):  # the key's feedback in the student's unknowns
             found = judge_against_key(result, judge, verdicts, answers, key, comparison)
         result.key, result.equations, result.answers = found.report, found.equations, found.answers

@@ -260,3 +260,20 @@ def test_equations_right_on_the_motion_only_earn_what_they_determine_there(tmp_p
     assert short["parts"]["equation rod: moments about O"] == 2
     slipped = textbook.replace("-3/2*m*g", "-2*m*g")
     assert [graded(grader, tmp_path, slipped, "carol")["parts"][f] for f in forces] == [0, 0]
+
+
+def test_a_file_whose_budget_runs_out_on_its_equations_keeps_its_diagrams_credit(tmp_path):
+    """A new instructor's 200 heavy equations: the budget ran out judging them, before the
+    diagram was compared with the key, and the submission was ungradable ("checking the file
+    took longer than 55 s") though its four forces were right. The diagram is compared
+    first now: the forces earn their points, the equations not judged in time nothing."""
+    heavy = "  - m*x'' = m*g*sin(beta) - mu*N + N*(sin(beta) + mu + {k})^64*(x + g/N)^63"
+    heavy += "/(1 + x'^2)^64\n"
+    text = INCLINE.read_text().split("equations:")[0] + "equations:\n"
+    text += "".join(heavy.format(k=k) for k in range(100))
+    grader = Grader.load(INCLINE, Options(budget=4))
+    record = graded(grader, tmp_path, text)
+    assert record["status"] == "graded", record["reason"]
+    forces = {k: v for k, v in record["parts"].items() if k.startswith("force ")}
+    assert forces and all(v == 1 for v in forces.values()), record["parts"]
+    assert record["parts"]["equation block: forces along x"] == 0
