@@ -18,6 +18,7 @@ mechanics.misreadings and edit every equation the misreading touches at once.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from typing import Any
@@ -25,6 +26,7 @@ from typing import Any
 import sympy
 
 from ..expressions import as_expr, coordinate_symbol
+from ..field import identically_zero
 from ..scene import CENTER, ICR
 from . import misreadings
 from .kinematics import Reduction
@@ -39,6 +41,7 @@ from .newton_euler import (
     instantaneous_center,
 )
 from .symbols import TIME_SYMBOL
+from .trig import pythagorean
 from .vectors import cross, cross3, dot, sub
 
 MAX_OTHER_POINTS = 8  # lever arms and moment points tried per equation
@@ -723,9 +726,46 @@ def _length(components: list[sympy.Expr]) -> sympy.Expr | None:
     positive as drawn); None where it is too long to try or keeps an abs."""
     if sum(sympy.count_ops(c) for c in components) > 40:
         return None
-    size = sympy.sqrt(sympy.factor(sympy.trigsimp(sum(c**2 for c in components))))
+    unit = _along_a_unit_vector(components)
+    if unit is not None:
+        return unit
+    squares = sum(c**2 for c in components)
+    tidy = pythagorean(squares)  # exact and quick; trigsimp only where it does not apply
+    size = sympy.sqrt(tidy if tidy is not None else sympy.factor(sympy.trigsimp(squares)))
     size = size.xreplace({a: a.args[0] for a in size.atoms(sympy.Abs) if a.args[0].is_Symbol})
     return None if size.atoms(sympy.Abs) else size
+
+
+def _along_a_unit_vector(components: list[sympy.Expr]) -> sympy.Expr | None:
+    """The length c of ``c·u`` where c is a monomial of symbols (``m*g``, ``mu*N``) common to
+    the components and u a unit vector in the field (Σu² − 1 vanishes identically:
+    ``(sin β, −cos β)``) — what trigsimp would find, without it (it took a new instructor's
+    incline 0.15 s a force, cold, and the step's limit then cut the mistake search short).
+    None for any other vector.
+
+    >>> m, g, b = sympy.symbols("m g beta", positive=True)
+    >>> _along_a_unit_vector([m*g*sympy.sin(b), -m*g*sympy.cos(b)])
+    g*m
+    >>> _along_a_unit_vector([m*g*sympy.sin(b), m*sympy.cos(b)]) is None
+    True
+    """
+    nonzero = [c for c in components if c != 0]
+    try:
+        common = functools.reduce(sympy.gcd, nonzero)
+    except (sympy.PolynomialError, ArithmeticError):
+        return None
+    coefficient, rest = common.as_coeff_Mul()
+    factors = sympy.Mul.make_args(rest)
+    monomial = all(
+        f.is_Symbol or (f.is_Pow and f.base.is_Symbol and f.exp.is_Integer and f.exp > 0)
+        for f in factors
+    )
+    if not monomial or not coefficient or not coefficient.is_Rational:
+        return None
+    squares = sympy.Add(*((c / common) ** 2 for c in nonzero)) - 1
+    if identically_zero(squares) is not True:
+        return None
+    return abs(coefficient) * rest
 
 
 def _positions(model: Model) -> set[sympy.Symbol]:

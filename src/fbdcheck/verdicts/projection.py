@@ -19,12 +19,13 @@ from dataclasses import dataclass
 import sympy
 
 from ..deadline import OutOfTime, step_limit
-from ..field import Resample
+from ..field import FieldPoint, Resample
 from ..mechanics import Mechanics
 from ..mechanics.dimensions import DIMENSIONLESS, LENGTH
 from ..mechanics.mistakes import Editing, Mistake, candidate_mistakes
 from ..mechanics.newton_euler import ReferenceEquation, Term
 from ..mechanics.symbols import coordinate_symbol
+from ..mechanics.trig import pythagorean
 from .engine import ATTEMPTS
 from .references import PreparedReference
 
@@ -93,10 +94,51 @@ def square_subsystems(a: sympy.Matrix, lines: list[int], prepared: PreparedRefer
                 return
 
 
-def solve(a: sympy.Matrix, b: sympy.Matrix, subset: list[int]) -> list[sympy.Expr]:
-    """The factors from a square subsystem, each cancelled and briefly trig-simplified."""
-    solution = a.extract(subset, list(range(a.cols))).LUsolve(b.extract(subset, [0]))
-    return [sympy.factor(sympy.trigsimp(sympy.cancel(c))) for c in solution]
+def solve(
+    a: sympy.Matrix, b: sympy.Matrix, subset: list[int], moving: set[sympy.Symbol]
+) -> list[sympy.Expr] | None:
+    """The factors from a square subsystem (by Cramer's rule: each a ratio of determinants,
+    polynomials in the sines and cosines), each with sin² + cos² = 1 used and cancelled
+    (:func:`~fbdcheck.mechanics.trig.pythagorean`; trigsimp only where that does not apply);
+    None where one of them changes with a ``moving`` symbol (a rate, an acceleration, an
+    unknown: no direction), found in the field before any is tidied."""
+    square = a.extract(subset, list(range(a.cols)))
+    right = b.extract(subset, [0])
+    determinant = sympy.expand(square.det(method="berkowitz"))  # Cramer: no nested fractions
+    raw = []
+    for j in range(a.cols):
+        replaced = square.copy()
+        replaced[:, j] = right
+        raw.append(sympy.expand(replaced.det(method="berkowitz")) / determinant)
+    if any(changes_with(c, moving) for c in raw):
+        return None
+    return [tidy(c) for c in raw]
+
+
+def changes_with(expr: sympy.Expr, symbols: set[sympy.Symbol]) -> bool:
+    """Whether ``expr`` takes another value when ``symbols`` do, the others kept: at two
+    seeded points of F_p (a difference found is exact; none found, it is taken not to)."""
+    present = expr.free_symbols & symbols
+    if not present:
+        return False
+    for attempt in range(2):
+        seed = f"projection/moving/{attempt}"
+        here = FieldPoint(seed)
+        moved = FieldPoint(seed, {x: here.random(("moved", x)) for x in present})
+        try:
+            if here.value(expr) != moved.value(expr) and not (
+                here.approximate or moved.approximate
+            ):
+                return True
+        except Resample:
+            continue
+    return False
+
+
+def tidy(expr: sympy.Expr) -> sympy.Expr:
+    """``expr`` exactly tidied, the same on every run (no time limit decides its form)."""
+    found = pythagorean(expr)
+    return found if found is not None else sympy.factor(sympy.trigsimp(expr))
 
 
 def multipliers(
@@ -107,7 +149,10 @@ def multipliers(
     a, b, _ = coefficient_system(target, rows, prepared)
     moving = set(linear_atoms(prepared)) | rates_of(prepared)
     for subset in square_subsystems(a, list(range(a.rows)), prepared):
-        found = dict(zip(rows, solve(a, b, subset), strict=True))
+        solved = solve(a, b, subset, moving)
+        if solved is None:
+            return None
+        found = dict(zip(rows, solved, strict=True))
         if any(c.free_symbols & moving for c in found.values()):
             return None
         rest = target - sum((c * rows[i] for i, c in found.items()), sympy.Integer(0))
@@ -128,7 +173,10 @@ def directions(
     moving = set(linear_atoms(prepared)) | rates_of(prepared)
     out: list[dict[int, sympy.Expr]] = []
     for subset in square_subsystems(a, list(range(a.rows)), prepared):
-        factors = dict(zip(rows, solve(a, b, subset), strict=True))
+        solved = solve(a, b, subset, moving)
+        if solved is None:
+            continue
+        factors = dict(zip(rows, solved, strict=True))
         geometric = all(not c.free_symbols & moving for c in factors.values())
         geometric = geometric and of_lengths_and_angles(factors, prepared)
         if geometric and sum(1 for c in factors.values() if c != 0) > 1 and factors not in out:
@@ -196,6 +244,9 @@ def brief(expr: sympy.Expr) -> sympy.Expr:
     """A projected term as short as a brief trigsimp makes it (``N``, not
     ``N*sin(beta)**2 + N*cos(beta)**2``)."""
     expr = sympy.expand(expr)
+    found = pythagorean(expr)
+    if found is not None:
+        return found
     try:
         with step_limit(0.3):
             return sympy.factor(sympy.trigsimp(expr))
