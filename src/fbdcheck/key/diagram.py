@@ -24,6 +24,7 @@ from ..expressions import as_expr, coordinate_symbol
 from ..feedback import Diagnosis, show
 from ..feedback.kinds import REGISTRY, finding
 from ..mechanics.model import CoupleModel, ForceModel, Model
+from ..mechanics.trig import pythagorean
 from ..mechanics.vectors import Vector
 from ..results import DiagramMark
 from ..verdicts import Judge
@@ -193,11 +194,15 @@ class DiagramComparer:
         key: Judge,
         fixed: dict | None = None,
         coordinates: dict[sympy.Symbol, sympy.Expr] | None = None,
+        turn: Rotation | None = None,
     ):
         self.student, self.key = student, key
         self.s, self.k = student.mech.model, key.mech.model
         if coordinates:  # the student's coordinates named otherwise: read as the key's
             self.s = renamed_model(self.s, coordinates)
+        turn = turn or axes_rotation(self.s, key)  # the student's axes along the incline
+        if turn is not None:
+            self.s = rotated_model(self.s, turn)
         self.out = Comparison(renaming=dict(coordinates or {}))
         self.names = Renamings(self.out.renaming)
         self.body = ""  # the student's body being compared
@@ -515,7 +520,9 @@ def match_bodies(c: DiagramComparer) -> None:
 MAX_RENAMED_COORDINATES = 4  # coordinates matched by trying each pairing (4! = 24 at most)
 
 
-def coordinate_renaming(student: Judge, key: Judge) -> dict[sympy.Symbol, sympy.Expr]:
+def coordinate_renaming(
+    student: Judge, key: Judge
+) -> tuple[dict[sympy.Symbol, sympy.Expr], Rotation | None]:
     """The student's coordinates (and their rates) as the key's, where their names differ:
     ``xc, phi`` for the key's ``x, theta``. A coordinate of the key's name is the key's;
     the others are paired, of the same unit and either sense (``phi`` counter-clockwise for
@@ -528,15 +535,16 @@ def coordinate_renaming(student: Judge, key: Judge) -> dict[sympy.Symbol, sympy.
 
     Without it a renamed coordinate put every point elsewhere ("weight acts at the wrong
     point: at C in the key, at C in your diagram") and each equation out of the key's
-    reach."""
+    reach. The student's axes may be turned from the key's too (:func:`axes_rotation`):
+    then the turn is what it takes as well, else None."""
     s, k = student.mech.model, key.mech.model
     mine = [q for q in s.coordinates if q not in k.coordinates]
     theirs = [q for q in k.coordinates if q not in s.coordinates]
     if not mine or len(mine) != len(theirs) or len(mine) > MAX_RENAMED_COORDINATES:
-        return {}
+        return {}, None
     units = {q: str(s.scene.coordinates[q].unit) for q in mine}
     key_units = {q: str(k.scene.coordinates[q].unit) for q in theirs}
-    found = []
+    found: list[tuple[dict, Rotation | None]] = []
     for pairing in itertools.permutations(theirs):
         if any(units[a] != key_units[b] for a, b in zip(mine, pairing, strict=True)):
             continue
@@ -546,9 +554,14 @@ def coordinate_renaming(student: Judge, key: Judge) -> dict[sympy.Symbol, sympy.
                 for a, b, sign in zip(mine, pairing, signs, strict=True)
                 for order in (0, 1, 2)
             }
-            if _renaming_fits(key, s, renaming, {coordinate_symbol(a) for a in mine}):
-                found.append(renaming)
-    return found[0] if len(found) == 1 else {}
+            renamed = {coordinate_symbol(a) for a in mine}
+            if _renaming_fits(key, s, renaming, renamed):
+                found.append((renaming, None))
+                continue
+            turn = axes_rotation(renamed_model(s, renaming), key)
+            if turn is not None and _renaming_fits(key, rotated_model(s, turn), renaming, renamed):
+                found.append((renaming, turn))
+    return found[0] if len(found) == 1 else ({}, None)
 
 
 def _renaming_fits(key: Judge, s: Model, renaming: dict, renamed: set[sympy.Symbol]) -> bool:
@@ -578,6 +591,76 @@ def _renaming_fits(key: Judge, s: Model, renaming: dict, renamed: set[sympy.Symb
         if not key.is_identity(as_expr(residual).xreplace(renaming)):
             return False
     return confirmed == renamed
+
+
+Rotation = tuple[sympy.Expr, sympy.Expr]  # (cos γ, sin γ): the student's axes turned by γ
+
+
+def axes_rotation(s: Model, key: Judge) -> Rotation | None:
+    """(cos γ, sin γ) of the turn that takes a planar student's axes to the key's, where
+    they are drawn otherwise — x along the incline for the key's horizontal x, the weight
+    ``[-m*g*sin(beta), -m*g*cos(beta)]`` for the key's ``[0, -m*g]``: found from a known
+    force of the student's with the length of one of the key's on the same body, and kept
+    only if every point the student places with a coordinate is then one of the key's.
+    None where the axes are the key's, or no turn fits (the diagram is compared as written).
+
+    Without it a correct diagram on incline axes had each of its forces missing and extra
+    (a new instructor's: 3 of 13)."""
+    k = key.mech.model
+    if s.dimension != 2 or k.dimension != 2:
+        return None
+    one_body = len(k.bodies) == len(s.bodies) == 1
+    for theirs in (f for f in k.forces if not unknowns_in(f.vector, k)):  # the weights first
+        for f in s.forces:
+            if (f.body != theirs.body and not one_body) or unknowns_in(f.vector, s):
+                continue
+            turn = _turn(key, f.vector, theirs.vector)
+            if turn is not None and _points_fit(key, s, turn):
+                return turn
+    return None
+
+
+def _turn(key: Judge, u: Vector, v: Vector) -> Rotation | None:
+    """(cos γ, sin γ) with u turned by γ equal to v, for u and v of one length (a turn of
+    constant angle: free of the coordinates); None if they differ in length, or are one."""
+    u0, u1, v0, v1 = (as_expr(x) for x in (*u, *v))
+    square = u0**2 + u1**2
+    if square == 0 or not key.is_identity(square - v0**2 - v1**2):
+        return None
+    cos, sin = (pythagorean(x / square) for x in (u0 * v0 + u1 * v1, u0 * v1 - u1 * v0))
+    if cos is None or sin is None or sin == 0:
+        return None
+    moving = {coordinate_symbol(q, k) for q in key.mech.model.coordinates for k in range(3)}
+    if (cos.free_symbols | sin.free_symbols) & moving:
+        return None
+    return cos, sin
+
+
+def _turned(turn: Rotation, vector: Vector) -> tuple[sympy.Expr, sympy.Expr]:
+    cos, sin = turn
+    x, y = (as_expr(c) for c in vector)
+    return sympy.expand(cos * x - sin * y), sympy.expand(sin * x + cos * y)
+
+
+def _points_fit(key: Judge, s: Model, turn: Rotation) -> bool:
+    """Whether every point of the student's that a coordinate moves, turned, is the key's."""
+    k = key.mech.model
+    targets = [sympy.Matrix(p) for p in k.points.values()]
+    coordinates = {coordinate_symbol(q) for q in [*s.coordinates, *k.coordinates]}  # renamed
+    moving = [p for p in s.points.values() if as_expr_set(p) & coordinates]
+    return bool(moving) and all(
+        any(_same_point(key, sympy.Matrix(_turned(turn, p)), t) for t in targets) for p in moving
+    )
+
+
+def rotated_model(model: Model, turn: Rotation) -> Model:
+    """The student's planar model with its axes turned as the key's: points and forces."""
+    return dataclasses.replace(
+        model,
+        points={n: _turned(turn, p) for n, p in model.points.items()},
+        forces=[dataclasses.replace(f, vector=_turned(turn, f.vector)) for f in model.forces],
+        symbols={},
+    )
 
 
 def as_expr_set(point: Vector) -> set[sympy.Symbol]:
@@ -620,11 +703,11 @@ def compare_diagrams(student: Judge, key: Judge) -> Comparison:
     unknowns fixed — as the key's unknowns of the same names, else each as one of the key's
     unknowns a body gave it — and the first that leaves only forces missing or extra, no
     more of them than there were findings, is kept."""
-    coordinates = coordinate_renaming(student, key)
-    first = DiagramComparer(student, key, coordinates=coordinates)
+    coordinates, turn = coordinate_renaming(student, key)
+    first = DiagramComparer(student, key, coordinates=coordinates, turn=turn)
     found = first.compare()
     for fixed in _fixings(first.names.clashed, key.mech.model):
-        again = DiagramComparer(student, key, fixed, coordinates)
+        again = DiagramComparer(student, key, fixed, coordinates, turn)
         other = again.compare()
         plain = all(f.kind in ("missing_force", "extra_force") for f in other.findings)
         if plain and not again.names.clashed and len(other.findings) <= len(found.findings):
