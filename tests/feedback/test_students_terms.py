@@ -278,6 +278,43 @@ def test_numbers_standing_for_given_values_are_no_dimension_slip(tmp_path):
     assert "dimension" in [d.kind for d in unvalued.diagnosis]
 
 
+BEAM_2000 = """\
+title: Simply supported 4 m beam, 2000 N at 1.5 m from A
+given:
+  L: {unit: m, value: 4}
+  a: {unit: m, value: 1.5}
+  P: {unit: N, value: 2000}
+points:
+  A: [0, 0]
+  B: [L, 0]
+  D: [a, 0]
+bodies:
+  beam: {}
+forces:
+  pin: {body: beam, at: A, vector: [Ax, Ay]}
+  roller: {body: beam, at: B, vector: [0, By]}
+  load: {body: beam, at: D, vector: [0, -P]}
+unknowns: [Ax, Ay, By]
+moments: {beam: A}
+equations:
+"""
+
+
+def test_a_whole_number_standing_for_a_given_value_is_no_dimension_slip(tmp_path):
+    """A new student's beam: ``Ay + By = 3000`` (the load's 2000 N mistyped) was told
+    "dimensions disagree: 3000 is dimensionless", while ``Ay + By = 2000`` was right; a
+    whole number may stand for P as a decimal may. Without values it is a plain number."""
+    wrong_one = "Ay + By = 3000"
+    result = checked(tmp_path, BEAM_2000, "Ay + By = 2000", wrong_one)
+    assert result.equations[0].verdict == "matches"
+    wrong = only(result, wrong_one)
+    assert wrong.verdict == "wrong" and "dimension" not in [d.kind for d in wrong.diagnosis]
+    plain = BEAM_2000.replace("{unit: m, value: 4}", "m").replace("{unit: m, value: 1.5}", "m")
+    plain = plain.replace("{unit: N, value: 2000}", "N")
+    unvalued = only(checked(tmp_path, plain, wrong_one, name="plain.yaml"), wrong_one)
+    assert "dimension" in [d.kind for d in unvalued.diagnosis]
+
+
 KINETIC = """\
 title: Block sliding down a rough incline, kinetic friction mu*N, inertial axes
 given: {m: kg, g: m/s^2, beta: rad, mu: 1}

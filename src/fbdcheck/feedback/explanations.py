@@ -145,9 +145,15 @@ def dimension_of(judge: Judge, lhs: sympy.Expr, rhs: sympy.Expr) -> Dimension | 
 
 
 def numbers_for_givens(verdict: EquationVerdict, judge: Judge) -> bool:
-    """Whether the equation's decimals may stand for given quantities (``9.81`` for g, which
-    has a value): then its numbers' dimensions are not known, and none is claimed."""
-    return verdict.parsed.decimal and bool(judge.mech.model.given_values)
+    """Whether the equation's numbers may stand for given quantities (``9.81`` for g, which
+    has a value; ``Ay + By = 2000`` for P = 2000 N): then its numbers' dimensions are not
+    known, and none is claimed. A decimal may, and so may a term that is a number alone."""
+    if not judge.mech.model.given_values or verdict.parsed.lhs is None:
+        return False
+    if verdict.parsed.decimal:
+        return True
+    residual = sympy.expand(verdict.parsed.lhs - verdict.parsed.rhs)
+    return any(t.is_number for t in sympy.Add.make_args(residual))
 
 
 def students_dimension(verdict: EquationVerdict, judge: Judge) -> Dimension | None:
