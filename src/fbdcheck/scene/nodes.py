@@ -114,9 +114,13 @@ class NodeReader:
         self.dropped: list[SourceError] = []  # the errors of parts left out (see parts)
         self.declared: dict[str, str] = {}  # a name declared in Greek, spelt out -> as written
 
-    def error(self, node: Node, message: str) -> None:
+    def error(self, node: Node, message: str, as_written: bool = True) -> None:
         """Record ``message`` at the line and column of ``node``, its names as the student
-        wrote them (``'ρx' is not a declared body; did you mean 'ρ'?``)."""
+        wrote them (``'ρx' is not a declared body; did you mean 'ρ'?``), unless it names
+        the spelt-out form on purpose (not ``as_written``)."""
+        if not as_written:
+            self.errors.append(node.error(message))
+            return
         names = self.declared
         if isinstance(node, Scalar) and node.written:
             names = {**names, node.text: node.written}
@@ -242,6 +246,7 @@ class NodeReader:
             key,
             f"{quote(written)} and {quote(first)} are the same name, {key.text} (a Greek "
             "letter is the name it spells): declare it once",
+            as_written=False,
         )
         return False
 
