@@ -450,7 +450,21 @@ def test_files_a_glob_names_alike_get_one_row_each(tmp_path, grader):
     records = grade(grader, find_submissions([str(subs / "*" / "hw3.yaml")]))
     ids = [r["student"] for r in records]
     assert len(set(ids)) == 3 and all(i.startswith("hw3 (") for i in ids)
-    assert all("3 submissions are named 'hw3'" in r["note"] for r in records)
+    assert all("3 submissions are named 'hw3' or alike" in r["note"] for r in records)
+
+
+def test_folders_whose_names_read_alike_get_one_row_each_told_apart(tmp_path, grader):
+    """A new instructor's class: José in two Unicode forms (NFC and NFD folder names) and
+    "smith john" beside "smithjohn" were two rows each reading the same, no path to tell
+    them apart; names are compared as people read them (docs/grading.md) here too."""
+    nfc, nfd = "Jos\u00e9", "Jose\u0301"
+    subs = folders(tmp_path / "subs", {n: KEY_TEXT for n in (nfc, nfd, "smith john", "smithjohn")})
+    subs = folders(subs, {"ann": KEY_TEXT})
+    records = grade(grader, find_submissions([str(subs)]))
+    names = [r["student"] for r in records]
+    assert len(set(names)) == 5 and "ann" in names
+    alike = [r for r in records if r["student"] != "ann"]
+    assert all(" (" in r["student"] and "or alike" in r["note"] for r in alike), names
 
 
 def test_assign_identities_keeps_ids_unique_even_against_crafted_claims():

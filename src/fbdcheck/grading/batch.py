@@ -388,23 +388,23 @@ def assign_identities(records: list[dict], submissions: list[Submission]) -> lis
         else:
             note = f"named by the file's student: field (the layout gives {s.student!r})"
             named.append({**r, "note": _joined(r, note)})
-    # names the layout gives several submissions (a glob's hw3): each with its path
-    count = Counter(r["student"] for r in named)
-    ids = Counter((r["student"], r.get("id", "")) for r in named)
-    used = {name for name, n in count.items() if n == 1}
+    # names the layout gives several submissions (a glob's hw3), or that read alike (José
+    # in two Unicode forms, "smith john" and "smithjohn"): each with its LMS id or path
+    count = Counter(folded(r["student"]) for r in named)
+    ids = Counter((folded(r["student"]), r.get("id", "")) for r in named)
+    used = {r["student"] for r in named if count[folded(r["student"])] == 1}
     for i in sorted(range(len(named)), key=lambda i: named[i]["path"]):
         r = named[i]
-        if count[r["student"]] > 1:
-            own = r.get("id") if ids[r["student"], r.get("id", "")] == 1 else None
+        alike = count[folded(r["student"])]
+        if alike > 1:
+            own = r.get("id") if ids[folded(r["student"]), r.get("id", "")] == 1 else None
             label = own or r["path"]  # two Canvas users of one login: smithjohn (12345)
             name, k = f"{r['student']} ({label})", 1
             while name in used:  # only a name made up to clash, or one path given twice
                 k += 1
                 name = f"{r['student']} ({label}) #{k}"
             used.add(name)
-            named[i] = _renamed(
-                r, name, f"{count[r['student']]} submissions are named {r['student']!r}"
-            )
+            named[i] = _renamed(r, name, f"{alike} submissions are named {r['student']!r} or alike")
     return sorted(named, key=lambda r: (r["student"], r["path"]))
 
 
