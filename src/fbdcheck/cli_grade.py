@@ -18,6 +18,7 @@ from .grading import (
     ResultStore,
     Submission,
     find_submissions,
+    layout_warnings,
     outputs,
 )
 from .grading.batch import Runner, graded, run_here
@@ -53,6 +54,9 @@ def run_grade(key: str, arguments: list[str], o: dict) -> int:
     if not submissions:
         click.echo("fbdcheck: no submissions found (*.yaml, *.yml)", err=True)
         return 2
+    if not one_document(book, o):  # -o results.json: one submission whatever it holds
+        for warning in layout_warnings(arguments, {Path(key).resolve()}, book.per_submission):
+            click.echo(f"fbdcheck: warning: {warning}", err=True)
     require_output(book, o["output"], len(submissions))  # before any grading
     with ResultStore(path) as store, grade_all(grader, submissions, o, store) as records:
         write_outputs(records, grader, o, len(submissions))

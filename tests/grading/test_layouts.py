@@ -531,6 +531,29 @@ def test_a_class_of_one_subfolder_is_written_as_results_json(tmp_path):
     assert sorted(p.name for p in again.glob("*.json")) == ["alice.json", "bob.json"]
 
 
+def test_a_class_with_a_file_at_its_top_is_one_folder_and_the_run_says_so(tmp_path):
+    """A new instructor's class holding a copy of the key beside 15 student folders was
+    graded as one submission (the documented rule), silently; now stderr says so. A
+    student's folder with one subfolder, or a class without a top file, says nothing."""
+    subs = tmp_path / "subs"
+    for student in ("alice", "bob"):
+        write(subs / student / "hw3.yaml", RIGHT)
+    out = tmp_path / "results"
+    out.mkdir()
+    quiet = run("grade", KEY, subs, "--format", "gradescope", "-o", out, "-j", "1")
+    assert "warning" not in quiet.stderr
+    write(subs / "hw3.yaml", RIGHT)
+    loud = run("grade", KEY, subs, "--format", "gradescope", "-o", out, "-j", "1")
+    assert f"warning: {subs} holds hw3.yaml itself and 2 subfolders with problem files" in (
+        loud.stderr
+    )
+    assert "move hw3.yaml out of it" in loud.stderr
+    one = tmp_path / "one"  # a student's folder with a draft in a subfolder: as it should be
+    write(one / "hw3.yaml", RIGHT)
+    write(one / "old" / "hw3.yaml", WRONG)
+    assert "warning" not in run("grade", KEY, one, "--format", "gradescope", "-o", out).stderr
+
+
 def test_a_canvas_download_folder_is_a_class_not_one_students_folder(tmp_path):
     """A Canvas "Download Submissions" folder holds every student's file directly: with a
     per-submission format it was graded as one submission ("1 of 1 submissions graded"),

@@ -16,7 +16,7 @@ if TYPE_CHECKING:
     from .isolation import Limits
     from .rubric import Rubric
     from .store import ResultStore
-    from .submissions import NoSubmissions, Submission, find_submissions
+    from .submissions import NoSubmissions, Submission, find_submissions, layout_warnings
 
 _HOMES = {
     "Grader": "batch",
@@ -30,6 +30,7 @@ _HOMES = {
     "NoSubmissions": "submissions",
     "Submission": "submissions",
     "find_submissions": "submissions",
+    "layout_warnings": "submissions",
 }
 __all__ = [
     "GRADEBOOKS",
@@ -43,6 +44,7 @@ __all__ = [
     "Submission",
     "find_submissions",
     "grade",
+    "layout_warnings",
 ]
 
 

@@ -266,6 +266,29 @@ def find_submissions(
     return sorted(unique.values(), key=lambda s: (s.student, s.path))
 
 
+def layout_warnings(
+    arguments: list[str], exclude: AbstractSet[Path] = frozenset(), whole: bool = False
+) -> list[str]:
+    """What an instructor should hear about how the arguments were read: a single folder
+    holding a problem file itself *and* subfolders of them, graded as one student's folder
+    by a per-submission gradebook (``whole``) — a key's copy left at the top of a class
+    made a new instructor's 15 students one submission, silently."""
+    if len(arguments) != 1 or not whole or not Path(arguments[0]).is_dir():
+        return []
+    folder = Path(arguments[0])
+    if not _holds_yaml(folder, exclude) or _canvas_class(folder):
+        return []
+    subfolders = [d for d in sorted(_folders(folder)) if _holds_yaml(folder / d, exclude)]
+    if len(subfolders) < 2:
+        return []
+    own = sorted(e.name for e in os.scandir(folder) if is_yaml(e.name))
+    return [
+        f"{folder} holds {', '.join(own)} itself and {len(subfolders)} subfolders with "
+        "problem files: it is graded as one student's folder (as Gradescope and PrairieLearn "
+        f"give one), its subfolders are not; for a class, move {', '.join(own)} out of it"
+    ]
+
+
 def _holds_yaml(folder: Path, exclude: AbstractSet[Path]) -> bool:
     """Whether a YAML file (not a metadata file, not an excluded one such as the key) sits
     in ``folder`` itself."""
