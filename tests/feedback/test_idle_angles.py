@@ -103,3 +103,33 @@ def test_a_term_is_worded_in_the_speeds_without_trigsimp(monkeypatch):
     monkeypatch.setattr(wording, "has_trig_products", lambda expr: False)  # trigsimp not asked
     wording.simple.cache_clear()
     assert wording.simple(term) == sympy.factor(w2 * w3 * (C - A))
+
+
+def test_a_side_over_a_common_denominator_is_cancelled_and_keeps_its_value():
+    """A new student's driven spring: the expected equation read ``- 2*L0*c*x'/(L0 + x)
+    - 2*c*x*x'/(L0 + x) + c*x'`` for ``-c*x'`` (a damper along its spring). The negative
+    case: a side whose fraction does not cancel is left as it was."""
+    c, x, v, L0, k = sympy.symbols("c x v L0 k")
+    side = -2 * L0 * c * v / (L0 + x) - 2 * c * x * v / (L0 + x) + c * v - k * x
+    assert tidy_sum(side) == -c * v - k * x
+    stays = c * v / (L0 + x) - k * x
+    assert tidy_sum(stays) == stays
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_sin_and_cos_squared_are_one_in_a_side_without_trigsimp(monkeypatch, seed):
+    """The exact identity first (mechanics.trig), so no time limit decides the side's form;
+    the value is the side's own."""
+    import fbdcheck.feedback.repair as repair
+
+    def refused(*args, **kwargs):
+        raise AssertionError("trigsimp was asked")
+
+    monkeypatch.setattr(repair.sympy, "trigsimp", refused)
+    rng = random.Random(seed)
+    rest = in_speeds(rng)
+    pythagoras = sympy.sin(theta) ** 2 + sympy.cos(theta) ** 2  # θ is no idle angle here:
+    side = rest * pythagoras * sympy.cos(phi) + w1 * sympy.sin(theta)  # sin θ stays
+    tidy = tidy_sum(sympy.expand(side))
+    assert identically_zero(tidy - side) is True
+    assert not tidy.has(sympy.sin(theta) ** 2) and not tidy.has(sympy.cos(theta))

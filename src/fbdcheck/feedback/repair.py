@@ -21,6 +21,7 @@ import sympy
 
 from ..deadline import OutOfTime, step_limit
 from ..mechanics.mistakes import Mistake
+from ..mechanics.trig import pythagorean
 from ..verdicts import EquationVerdict, Judge
 from ..verdicts.projection import Projection, multipliers
 from .angles import without_idle_angles
@@ -285,20 +286,45 @@ def tidy_sum(expr: sympy.Expr) -> sympy.Expr:
     >>> tidy_sum(w*sympy.sin(a)**2*sympy.cos(b) + w*sympy.cos(a)**2*sympy.cos(b))
     w*cos(b)
     """
-    expr = without_idle_angles(sympy.expand(expr))
+    expr = _cancelled(without_idle_angles(sympy.expand(expr)))
     if not has_trig_products(expr):  # nothing for trigsimp to do (and it is slow)
         return expr
+    quick = pythagorean(expr)  # exact, and the same whatever the time: tried first
+    if quick is not None:
+        quick = sympy.expand(quick)
+        if _same_angles(expr, quick) and sympy.count_ops(quick) < sympy.count_ops(expr):
+            return quick
     try:
         with step_limit(0.3):
             simpler = sympy.expand(sympy.trigsimp(expr))
     except (OutOfTime, Exception):
         return expr
+    return simpler if _same_angles(expr, simpler) else expr
+
+
+def _cancelled(expr: sympy.Expr) -> sympy.Expr:
+    """``expr`` with the terms over a common denominator cancelled, where that is shorter:
+    a damper along its spring, ``L0*c*x'/(L0 + x) + c*x*x'/(L0 + x)``, is ``c*x'``.
+
+    >>> c, x, v, L0 = sympy.symbols("c x v L0")
+    >>> _cancelled(L0*c*v/(L0 + x) + c*x*v/(L0 + x) + x)
+    c*v + x
+    """
+    if all(sympy.fraction(t)[1].is_number for t in sympy.Add.make_args(expr)):
+        return expr
+    try:
+        combined = sympy.expand(sympy.cancel(sympy.together(expr)))
+    except (sympy.PolynomialError, ValueError, TypeError):
+        return expr
+    return combined if sympy.count_ops(combined) < sympy.count_ops(expr) else expr
+
+
+def _same_angles(expr: sympy.Expr, simpler: sympy.Expr) -> bool:
+    """Whether ``simpler`` brings in no angle and no root ``expr`` does not have."""
     angles = {f.args[0] for f in expr.atoms(sympy.sin, sympy.cos, sympy.tan)}
     new = {f.args[0] for f in simpler.atoms(sympy.sin, sympy.cos, sympy.tan)}
     roots = simpler.atoms(sympy.Pow) - expr.atoms(sympy.Pow)
-    if not new <= angles or any(p.exp.is_Rational and not p.exp.is_integer for p in roots):
-        return expr
-    return simpler
+    return new <= angles and not any(p.exp.is_Rational and not p.exp.is_integer for p in roots)
 
 
 def rates(expr: sympy.Expr) -> set[sympy.Symbol]:
