@@ -147,3 +147,17 @@ def test_a_zip_archive_says_to_unzip_it(tmp_path):
     with pytest.raises(InputInvalid) as caught:
         read_problem_file(path)
     assert caught.value.errors[0].message.startswith("a zip archive, not a problem file")
+
+
+def test_a_control_character_is_located_at_its_line_and_column(tmp_path):
+    """A new instructor's file with a raw ESC in a comment: "line 1, column 1: invalid YAML:
+    unacceptable character … position 586". A tab keeps its own message."""
+    from fbdcheck.load import InputInvalid, read_problem_file
+
+    path = tmp_path / "hw.yaml"
+    path.write_text("title: x\n# a comment \x1b[31m red\ngiven: {m: kg}\n")
+    with pytest.raises(InputInvalid) as caught:
+        read_problem_file(path)
+    (error,) = caught.value.errors
+    assert (error.line, error.column) == (2, 13)
+    assert error.message == "a control character (U+001B) is not allowed in YAML: remove it"

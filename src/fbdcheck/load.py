@@ -247,6 +247,17 @@ def read_stream(path: Path, mode: int) -> bytes:
         os.close(fd)
 
 
+def unreadable_character(text: str, exc: yaml.reader.ReaderError) -> SourceError:
+    """A control character YAML does not take (a raw ESC pasted from a terminal), at its own
+    line and column: "line 1, column 1 … position 586" said where only by offset."""
+    before = text[: exc.position]
+    line = before.count("\n") + 1
+    column = exc.position - (before.rfind("\n") + 1) + 1
+    code = exc.character if isinstance(exc.character, int) else ord(str(exc.character)[:1] or "?")
+    message = f"a control character (U+{code:04X}) is not allowed in YAML: remove it"
+    return SourceError(line, column, message)
+
+
 def yaml_error(text: str, line: int, col: int, problem: str) -> SourceError:
     """PyYAML's complaint at ``line:col``, said so a student knows what to write: a tab
     (which YAML does not take for indentation) named as such, at its own column."""
@@ -274,6 +285,8 @@ def parse_yaml(text: str, name: str = "<string>") -> Mapping:
         mark = exc.problem_mark or exc.context_mark
         line, col = (mark.line + 1, mark.column + 1) if mark else (1, 1)
         raise InputInvalid([yaml_error(text, line, col, str(exc.problem))]) from None
+    except yaml.reader.ReaderError as exc:  # a character YAML refuses: where it is
+        raise InputInvalid([unreadable_character(text, exc)]) from None
     except yaml.YAMLError as exc:
         raise InputInvalid([SourceError(1, 1, f"invalid YAML: {exc}")]) from None
     if root is None:
