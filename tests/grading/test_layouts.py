@@ -554,6 +554,26 @@ def test_a_class_with_a_file_at_its_top_is_one_folder_and_the_run_says_so(tmp_pa
     assert "warning" not in run("grade", KEY, one, "--format", "gradescope", "-o", out).stderr
 
 
+def test_a_problem_file_saved_under_a_wrong_name_has_its_row_in_a_flat_class(tmp_path):
+    """A new instructor's flat class: ``wrong_ext.yaml.txt`` was dropped without a row, while
+    a student's folder holding one gets its row. Other files (notes, a README) are no one's;
+    a student with the right file beside a misnamed copy is graded on the right one."""
+    subs = tmp_path / "subs"
+    write(subs / "alice.yaml", RIGHT)
+    write(subs / "bob.yaml.txt", RIGHT)
+    write(subs / "carol.yaml", RIGHT)
+    write(subs / "carol.yml.bak", WRONG)
+    write(subs / "notes.txt", "not a submission")
+    result = run("grade", KEY, subs, "--format", "csv", "-j", "1")
+    found = {r["student"]: r for r in rows(result.stdout)}
+    assert sorted(found) == ["alice", "bob", "carol"]
+    assert found["bob"]["status"] == "ungradable"
+    assert found["bob"]["reason"] == (
+        "the file is named 'bob.yaml.txt': a problem file ends in .yaml or .yml"
+    )
+    assert found["carol"]["status"] == "graded" and found["carol"]["score"] == str(FULL)
+
+
 def test_a_canvas_download_folder_is_a_class_not_one_students_folder(tmp_path):
     """A Canvas "Download Submissions" folder holds every student's file directly: with a
     per-submission format it was graded as one submission ("1 of 1 submissions graded"),

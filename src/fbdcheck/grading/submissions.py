@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import glob
 import os
+import re
 import stat
 from collections.abc import Set as AbstractSet
 from dataclasses import dataclass, replace
@@ -371,6 +372,7 @@ def _folder(
     per_folder = {f: _own_files(group, (path / f).resolve(), []) for f, group in per_folder.items()}
     found = _flat(flat, metadata, choice)
     found += _canvas_without_yaml(path, [f.name for f, _ in flat] + list(_folders(path)))
+    found += _misnamed(path, {s.student for s in found})
     for folder, group in per_folder.items():
         sub = _grouped(folder, path / folder, group, choice)
         found.append(_moodle(_named(sub, folder, metadata, untrusted), folder))
@@ -402,6 +404,28 @@ def _matches(files: list[tuple[Path, str]], choice: FileChoice) -> list[Submissi
         login = canvas_name(first.name)
         assert login is not None
         found.append(_grouped(login.login, folder, group, choice, home=first))
+    return found
+
+
+MISNAMED = re.compile(r"^(?P<stem>.+?)\.(?:yaml|yml)\.[^.]+$", re.IGNORECASE)
+
+
+def _misnamed(path: Path, students: set[str]) -> list[Submission]:
+    """A row for each file directly in a class folder that is a problem file saved under a
+    wrong name (``hw3.yaml.txt``, ``alice.YML.docx``): in a flat class it was dropped
+    without a word, while a student's folder holding one has its row."""
+    try:
+        entries = sorted(os.scandir(path), key=lambda e: e.name)
+    except OSError:
+        return []
+    found = []
+    for entry in entries:
+        m = MISNAMED.match(entry.name)
+        if m is None or m["stem"] in students or canvas_name(entry.name) is not None:
+            continue  # a Canvas user's upload has its row from _canvas_without_yaml
+        if entry.is_symlink() or entry.is_file(follow_symlinks=False):  # never read
+            refused = f"the file is named {entry.name!r}: a problem file ends in .yaml or .yml"
+            found.append(Submission(m["stem"], str(path / entry.name), refused))
     return found
 
 
