@@ -671,3 +671,16 @@ def test_file_and_the_keys_name_match_in_any_case_and_either_suffix(tmp_path):
     table = {r["student"]: r for r in rows(run("grade", KEY, key_named, "-j", "1").stdout)}
     assert table["bo"]["score"] == str(FULL)
     assert "(named as the key)" in table["bo"]["note"]
+
+
+def test_a_downloads_copy_number_is_the_same_file_name(tmp_path):
+    """A new instructor's Canvas export: ``kimbo_77777_70030_HW3 (1).yaml`` (a browser's
+    second download of HW3.yaml) was ungradable, "no file named 'hw3.yaml'". A copy number
+    is no other name; a different name still is (``hw3b.yaml`` stays ungradable)."""
+    subs = tmp_path / "subs"
+    write(subs / "kimbo_77777_70030_HW3 (1).yaml", RIGHT)
+    write(subs / "smithjohn_12345_67890_hw3b.yaml", RIGHT)
+    table = {r["student"]: r for r in rows(run("grade", KEY, subs, "--file", "hw3.yaml").stdout)}
+    assert table["kimbo"]["status"] == "graded" and table["kimbo"]["score"] == str(FULL)
+    assert table["smithjohn"]["status"] == "ungradable"
+    assert "no file named 'hw3.yaml'" in table["smithjohn"]["reason"]

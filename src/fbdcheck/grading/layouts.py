@@ -144,10 +144,14 @@ def choose(candidates: list[Candidate], choice: FileChoice) -> tuple[Candidate |
     return chosen, f"graded {chosen.name} ({why}); ignored {_list(ignored)}"
 
 
+_COPY = re.compile(r"\s*\(\d+\)$")  # a browser's second download: "hw3 (1).yaml"
+
+
 def _stem_folded(name: str) -> str:
     """A file name as matched with another: its last part, without a YAML suffix of any
-    case, case-folded (``HW5/BEAM.YML`` and ``beam.yaml`` are both ``beam``)."""
-    return yaml_stem(name.replace("\\", "/").rsplit("/", 1)[-1].casefold())
+    case and a download's copy number, case-folded (``HW5/BEAM.YML``, ``beam (1).yaml``
+    and ``beam.yaml`` are all ``beam``)."""
+    return _COPY.sub("", yaml_stem(name.replace("\\", "/").rsplit("/", 1)[-1].casefold()))
 
 
 def _names(candidate: Candidate) -> tuple[str, ...]:
