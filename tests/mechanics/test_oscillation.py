@@ -227,3 +227,41 @@ def test_a_frequency_with_the_wrong_inertia_is_diagnosed(tmp_path, given, why):
     answer = next(a for a in check_text(tmp_path, text).answers if a.quantity == "omega_n")
     assert answer.verdict == "wrong"
     assert (why in answer.message) if why else "this is what you get" not in answer.message
+
+
+@pytest.mark.parametrize(
+    ("answers", "verdicts"),
+    [
+        ("  omega_n: sqrt(k/m)\n  zeta: c/(2*sqrt(k*m))\n", ["correct", "correct"]),
+        ("  omega_n: sqrt(k/m) + Omega\n  zeta: c/sqrt(k*m)\n", ["wrong", "wrong"]),
+    ],
+)
+def test_a_driven_oscillators_frequency_is_its_free_oscillations(tmp_path, answers, verdicts):
+    """A new student's spring-mass-damper driven by F0*cos(Omega*t): omega_n, zeta and the
+    period were undecided ("the state linearized about is not an equilibrium: x'' = …
+    F0*cos(Omega*t) … there"). A forcing of time alone changes no coefficient of the
+    motion, so they are the free oscillation's: derived by hand, ω_n² = k/m, 2ζω_n = c/m."""
+    text = shipped("spring-mass-damper").split("answers:")[0]
+    text = text.replace("c: N*s/m,", "c: N*s/m, F0: N, Omega: rad/s,")
+    text = text.replace(
+        "  floor: {body: block, vector: [0, N]}\n",
+        "  floor: {body: block, vector: [0, N]}\n"
+        "  drive: {body: block, vector: [F0*cos(Omega*t), 0]}\n",
+    )
+    text = text.replace("= 0\n  - N = m*g", "= F0*cos(Omega*t)\n  - N = m*g")
+    result = check_text(tmp_path, text + "answers:\n" + answers)
+    assert result.equations[0].verdict == "matches"
+    assert [a.verdict for a in result.answers] == verdicts, [a.message for a in result.answers]
+
+
+def test_a_constant_push_still_leaves_no_equilibrium_where_it_is_asked(tmp_path):
+    """The negative case: a constant force P keeps the spring stretched away from l0, so the
+    state asked for is no equilibrium, however it is written."""
+    text = shipped("spring-mass-damper").split("answers:")[0].split("equations:")[0]
+    text = text.replace("c: N*s/m,", "c: N*s/m, P: N,").replace(
+        "  floor: {body: block, vector: [0, N]}\n",
+        "  floor: {body: block, vector: [0, N]}\n  push: {body: block, vector: [P, 0]}\n",
+    )
+    result = check_text(tmp_path, text + "answers:\n  omega_n: sqrt(k/m)\n")
+    assert result.answers[0].verdict == "undecided"
+    assert "not an equilibrium" in result.answers[0].message

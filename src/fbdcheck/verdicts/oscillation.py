@@ -22,7 +22,7 @@ import sympy
 from ..mechanics import Model, Reduction
 from ..mechanics.energy import kinetic_energy, potential_energy
 from ..mechanics.oscillation import MATRIX, SINGLE
-from ..mechanics.symbols import coordinate_symbol
+from ..mechanics.symbols import TIME_SYMBOL, coordinate_symbol
 
 
 def stiffness_and_damping(
@@ -43,11 +43,23 @@ def stiffness_and_damping(
         value = solve(coordinate_symbol(q, 2))
         if value is None:
             return f"the linearized equations do not determine {q}''"
-        if sympy.expand(value.xreplace(at_rest)) != 0:
+        there = sympy.expand(value.xreplace(at_rest))
+        if there != 0 and not driven(there, value, [*positions, *rates]):
             return f"the state linearized about is not an equilibrium: {q}'' = {value} there"
         a.append([sympy.expand(-sympy.diff(value, p)) for p in positions])
         b.append([sympy.expand(-sympy.diff(value, r)) for r in rates])
     return a, b
+
+
+def driven(there: sympy.Expr, value: sympy.Expr, state: list[sympy.Symbol]) -> bool:
+    """Whether what is left of an acceleration at the equilibrium is a forcing of time alone
+    (``F0*cos(Omega*t)/m``: every term of it holds t, and it adds to the motion, changing no
+    coefficient of the state): then the free oscillation's ω_n, ζ and period are asked for,
+    as of a driven spring-mass-damper. A new student's driven oscillator was undecided."""
+    if not all(TIME_SYMBOL in t.free_symbols for t in sympy.Add.make_args(there)):
+        return False
+    rate = sympy.diff(value, TIME_SYMBOL)
+    return all(sympy.expand(sympy.diff(rate, s)) == 0 for s in state)
 
 
 def relation(
