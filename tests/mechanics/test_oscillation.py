@@ -265,3 +265,16 @@ def test_a_constant_push_still_leaves_no_equilibrium_where_it_is_asked(tmp_path)
     result = check_text(tmp_path, text + "answers:\n  omega_n: sqrt(k/m)\n")
     assert result.answers[0].verdict == "undecided"
     assert "not an equilibrium" in result.answers[0].message
+
+
+def test_no_small_angle_reading_of_an_angle_the_instant_puts_away_from_zero(tmp_path):
+    """A new student's gyroscope at θ = π/2 was offered "right only near psi = theta = phi =
+    0": sin θ ≈ θ says nothing of a problem asked at θ = π/3. An instant that leaves θ free
+    (θ' = 0 only) keeps the reading."""
+    text = shipped("compound-pendulum-linearized").replace("linearize: {about: {theta: 0}}\n", "")
+    text = text.split("answers:")[0]
+    for instant, offered in (('theta: pi/3, "theta\'": 0', False), ('"theta\'": 0', True)):
+        there = text.replace("equations:", f"instant: {{{instant}}}\nequations:")
+        first = check_text(tmp_path, there).equations[0]
+        assert first.verdict == "wrong"
+        assert ("linearized" in [d.kind for d in first.diagnosis]) is offered, first.message

@@ -296,6 +296,14 @@ def trig_coordinates(model: Model, red: Reduction, reference: list[ReferenceEqua
     return [q for q in red.free_positions if coordinate_symbol(q) in inside]
 
 
+def away_from_zero(model: Model, q: str) -> bool:
+    """Whether the problem's ``instant:`` puts the coordinate at a value other than 0 (a top
+    at θ = π/2): no small-angle reading of it then (a new student's gyroscope was offered
+    "right only near psi = theta = phi = 0")."""
+    value = model.instant.get(coordinate_symbol(q))
+    return value is not None and value != 0
+
+
 def linearized(
     model: Model, red: Reduction, reference: list[ReferenceEquation]
 ) -> Iterator[Misreading]:
@@ -303,7 +311,7 @@ def linearized(
     of them together (a small-oscillation analysis linearizes every angle), and each alone
     where there are two (a pendulum on a cart, whose other coordinate is no angle, has one;
     beyond two — Euler angles — only all together, to bound the candidates)."""
-    angles = trig_coordinates(model, red, reference)
+    angles = [q for q in trig_coordinates(model, red, reference) if not away_from_zero(model, q)]
     groups = ([[q] for q in angles] if len(angles) <= MAX_SINGLY else []) + (
         [angles] if len(angles) > 1 else []
     )
