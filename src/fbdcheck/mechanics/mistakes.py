@@ -249,7 +249,13 @@ def inertia_side(ed: Editing) -> Iterator[Mistake]:
         if t.role == "gyroscopic" and t.expr != 0:
             yield ed.edit("missing_gyroscopic", t, None, subject=eq.body, correct=t.expr)
             yield ed.edit(
-                "missing_gyroscopic", t, -t.expr, subject=eq.body, correct=t.expr, detail="sign"
+                "missing_gyroscopic",
+                t,
+                -t.expr,
+                subject=eq.body,
+                correct=t.expr,
+                written=-t.expr,  # what scales it to the student's side: a change of 2·term
+                detail="sign",
             )
 
 
@@ -371,9 +377,9 @@ def gyroscopic_about_point(ed: Editing) -> Iterator[Mistake]:
         return  # ω × (I_par·ω) vanishes along this axis: the plain slip says it
     about = body.inertia_tensor + parallel_inertia(body.mass, arm)
     written = _gyroscopic_as_written(model, about, w, axis)
-    for detail, new in (
-        ("about the point", -rest),
-        ("sign about the point", -gyroscopic.expr - 2 * rest),
+    for detail, new, wrote in (
+        ("about the point", -rest, None),
+        ("sign about the point", -gyroscopic.expr - 2 * rest, -written),
     ):
         yield ed.edit(
             "missing_gyroscopic",
@@ -381,6 +387,7 @@ def gyroscopic_about_point(ed: Editing) -> Iterator[Mistake]:
             new,
             subject=eq.body,
             correct=written,
+            written=wrote,
             point=eq.point,
             detail=detail,
         )
