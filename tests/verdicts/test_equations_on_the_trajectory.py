@@ -240,3 +240,19 @@ def test_on_the_motion_what_is_not_independent_or_not_right_determines_nothing(
     result = check_yaml(text)
     assert {"Ox", "Oy"} & set(map(str, result.undetermined)), result.equations
     assert result.status == "fail"
+
+
+def test_an_equation_right_on_the_motion_only_with_the_values_counts_for_nothing_there(
+    check_yaml,
+):
+    """Found by review: g given as 9.81, the substituted radial equation and g times it (one
+    g written 9.81) were taken as two rows on the motion and the file passed without the
+    tangential equation; the second is right there only at g = 9.81."""
+    text = ROD.replace("g: m/s^2", "g: {unit: m/s^2, value: 9.81}").replace(GENERAL_RADIAL, "")
+    text = text.replace(
+        "  - -Ox*sin(theta) - Oy*cos(theta) + m*g*cos(theta) = m*L/2*theta''\n",
+        "  - g*Ox*cos(theta) - 9.81*Oy*sin(theta) + m*g^2*sin(theta) = -3/2*m*g^2*sin(theta)\n",
+    )
+    result = check_yaml(text)
+    assert {"Ox", "Oy"} & set(map(str, result.undetermined))
+    assert result.status == "fail"

@@ -406,13 +406,21 @@ def motion_integrals(
     return scene_integrals(prepared) + known_integrals(prepared, verdicts, scene=False)
 
 
-def _along(prepared: PreparedReference, verdicts: list[EquationVerdict]) -> list[sympy.Expr]:
-    """The equations right on the trajectory only, prepared."""
-    return [
-        prepared.prepare(v.parsed.lhs - v.parsed.rhs)[0]
-        for v in verdicts
-        if v.on_trajectory and v.correct and v.parsed.lhs is not None
-    ]
+def _along(
+    prepared: PreparedReference, verdicts: list[EquationVerdict], integrals: list[Integral]
+) -> list[sympy.Expr]:
+    """The equations right on the trajectory only, prepared — those right there as written:
+    one right only with the given values' numbers for their symbols (``9.81`` for g) is a
+    row of the motion at those values alone, and would count at random g as independent
+    (found by review: g times the radial equation, beside it, passed for the tangential)."""
+    out = []
+    for v in verdicts:
+        if not (v.on_trajectory and v.correct and v.parsed.lhs is not None):
+            continue
+        residual = v.parsed.lhs - v.parsed.rhs
+        if on_trajectory(prepared, integrals, residual).status == "holds":
+            out.append(prepared.prepare(residual)[0])
+    return out
 
 
 def undetermined_on_the_motion(
@@ -421,13 +429,12 @@ def undetermined_on_the_motion(
     """The columns of the unknowns that ``rows`` (the correct equations' rows for every
     state, and the constraints) with the equations right on the trajectory only leave free
     at some point of the level set; None if that cannot be told."""
-    along = _along(prepared, verdicts)
+    integrals = motion_integrals(prepared, verdicts)
+    along = _along(prepared, verdicts, integrals)
     if not along:
         return None
     n = len(prepared.unknowns)
-    found = rows_on_the_motion(
-        prepared, motion_integrals(prepared, verdicts), [r.expr for r in rows] + along
-    )
+    found = rows_on_the_motion(prepared, integrals, [r.expr for r in rows] + along)
     if found is None:
         return None
     backend = prepared.tester_for(mode="exact").backend
@@ -445,12 +452,13 @@ def covered_on_the_motion(
     of the level set: the key's equations a student's work accounts for on the motion
     (a released rod's radial equation from its energy covers ΣF_x and ΣF_y there). None if
     that cannot be told."""
-    along = _along(prepared, verdicts)
+    integrals = motion_integrals(prepared, verdicts)
+    along = _along(prepared, verdicts, integrals)
     if not along:
         return None
     reference = prepared.tester_for(mode="exact").reference
     exprs = [r.expr for r in reference] + [r.expr for r in rows] + along
-    found = rows_on_the_motion(prepared, motion_integrals(prepared, verdicts), exprs)
+    found = rows_on_the_motion(prepared, integrals, exprs)
     if found is None:
         return None
     k, width = len(reference), len(prepared.unknowns) + 1
