@@ -246,3 +246,14 @@ def test_the_picture_labels_points_as_declared(tmp_path):
         }
     assert "Ω" in texts["Ω"] and "Omega" not in texts["Ω"]
     assert "Omega" in texts["Omega"]
+
+
+def test_a_key_the_format_spells_is_not_rewritten_into_greek(check_yaml):
+    """Found by review: with a given declared ``μ``, the scene reader's "friction needs mu:"
+    read "friction needs μ:" (the key must be spelt mu). Only the names an error quotes are
+    the student's."""
+    text = _greek_rod("ρ", "Ω").replace("given: {m: kg,", "given: {μ: 1, m: kg,")
+    text = text.replace("  pin:", "  rub: {body: ρ, at: Ω, friction: {μ: μ}}\n  pin:")
+    messages = [e.message for e in check_yaml(text).errors]
+    assert any("needs mu:" in m for m in messages), messages
+    assert any("unknown key 'μ'" in m and "one of: mu," in m for m in messages), messages

@@ -16,6 +16,7 @@ keys, that a name is plain — and :meth:`NodeReader.named_specs` walks a sectio
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Iterable, Iterator
 from typing import TypeVar
 
@@ -24,6 +25,7 @@ from ..names import normalize_name, respelt
 
 SYNONYMS = {"on": "body", "point": "at", "where": "at", "force": "vector", "components": "vector"}
 """Words a newcomer writes for a key that is spelt otherwise (no spelling hint finds them)."""
+_QUOTED = re.compile(r"'([^'\n]*)'")  # a name an error quotes
 MAX_HINT_NAME = 100  # longer words get no "did you mean" (difflib is quadratic in length)
 T = TypeVar("T")
 
@@ -115,16 +117,18 @@ class NodeReader:
         self.declared: dict[str, str] = {}  # a name declared in Greek, spelt out -> as written
 
     def error(self, node: Node, message: str, as_written: bool = True) -> None:
-        """Record ``message`` at the line and column of ``node``, its names as the student
-        wrote them (``'ρx' is not a declared body; did you mean 'ρ'?``), unless it names
-        the spelt-out form on purpose (not ``as_written``)."""
+        """Record ``message`` at the line and column of ``node``, the names it quotes as the
+        student wrote them (``'ρx' is not a declared body; did you mean 'ρ'?``; a key the
+        format spells, ``friction needs mu:``, is not a name), unless it names the spelt-out
+        form on purpose (not ``as_written``)."""
         if not as_written:
             self.errors.append(node.error(message))
             return
         names = self.declared
         if isinstance(node, Scalar) and node.written:
             names = {**names, node.text: node.written}
-        self.errors.append(node.error(respelt(message, names)))
+        quoted = _QUOTED.sub(lambda m: f"'{respelt(m[1], names)}'", message) if names else message
+        self.errors.append(node.error(quoted))
 
     def parts(self, items: Iterable[T], kept: list) -> Iterator[T]:
         """Each of ``items`` read as one part of the diagram: :func:`each_part`."""
