@@ -309,6 +309,10 @@ def test_a_whole_number_standing_for_a_given_value_is_no_dimension_slip(tmp_path
     assert result.equations[0].verdict == "matches"
     wrong = only(result, wrong_one)
     assert wrong.verdict == "wrong" and "dimension" not in [d.kind for d in wrong.diagnosis]
+    named = only(
+        checked(tmp_path, BEAM_2000, "Ay + By = P + 5", name="named.yaml"), "Ay + By = P + 5"
+    )
+    assert "dimension" in [d.kind for d in named.diagnosis]  # P named: 5 is a plain number
     plain = BEAM_2000.replace("{unit: m, value: 4}", "m").replace("{unit: m, value: 1.5}", "m")
     plain = plain.replace("{unit: N, value: 2000}", "N")
     unvalued = only(checked(tmp_path, plain, wrong_one, name="plain.yaml"), wrong_one)

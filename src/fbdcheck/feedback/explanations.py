@@ -147,12 +147,17 @@ def dimension_of(judge: Judge, lhs: sympy.Expr, rhs: sympy.Expr) -> Dimension | 
 def numbers_for_givens(verdict: EquationVerdict, judge: Judge) -> bool:
     """Whether the equation's numbers may stand for given quantities (``9.81`` for g, which
     has a value; ``Ay + By = 2000`` for P = 2000 N): then its numbers' dimensions are not
-    known, and none is claimed. A decimal may, and so may a term that is a number alone."""
-    if not judge.mech.model.given_values or verdict.parsed.lhs is None:
+    known, and none is claimed. A decimal may; so may a term that is a number alone in an
+    equation written in numbers (naming none of the quantities that have values): in
+    ``N = m*g*cos(beta) + 5``, g named, the 5 is a number of no dimension."""
+    values = judge.mech.model.given_values
+    if not values or verdict.parsed.lhs is None:
         return False
     if verdict.parsed.decimal:
         return True
     residual = sympy.expand(verdict.parsed.lhs - verdict.parsed.rhs)
+    if residual.free_symbols & set(values):
+        return False
     return any(t.is_number for t in sympy.Add.make_args(residual))
 
 
