@@ -684,3 +684,28 @@ def test_a_downloads_copy_number_is_the_same_file_name(tmp_path):
     assert table["kimbo"]["status"] == "graded" and table["kimbo"]["score"] == str(FULL)
     assert table["smithjohn"]["status"] == "ungradable"
     assert "no file named 'hw3.yaml'" in table["smithjohn"]["reason"]
+
+
+def test_an_exact_name_wins_over_a_copy_number(tmp_path):
+    """Found by review: with the key named ``lab (2).yaml``, a student's newer wrong ``lab
+    (1).yaml`` was graded in place of their right ``lab (2).yaml`` — a copy number folds only
+    where no name matches without it."""
+    key = write(tmp_path / "lab (2).yaml", RIGHT)
+    subs = tmp_path / "subs"
+    write(subs / "alice" / "lab (2).yaml", RIGHT, mtime=1_700_000_000)
+    write(subs / "alice" / "lab (1).yaml", WRONG, mtime=1_700_000_100)
+    table = {r["student"]: r for r in rows(run("grade", key, subs, "-j", "1").stdout)}
+    assert table["alice"]["score"] == str(FULL)
+    assert "graded lab (2).yaml (named as the key)" in table["alice"]["note"]
+    given = run("grade", KEY, subs, "--file", "lab (2).yaml", "-j", "1").stdout
+    assert {r["student"]: r["score"] for r in rows(given)} == {"alice": str(FULL)}
+
+
+def test_a_misnamed_copy_beside_a_students_file_in_another_case_adds_no_row(tmp_path):
+    """Found by review: ``Alice.yaml`` beside a stray ``alice.yaml.txt`` gave an extra
+    ungradable ``alice`` row, and renamed the real one ``Alice (…)``."""
+    subs = tmp_path / "subs"
+    write(subs / "Alice.yaml", RIGHT)
+    write(subs / "alice.yaml.txt", WRONG)
+    found = [r["student"] for r in rows(run("grade", KEY, subs, "-j", "1").stdout)]
+    assert found == ["Alice"]

@@ -123,15 +123,24 @@ def choose(candidates: list[Candidate], choice: FileChoice) -> tuple[Candidate |
     if choice.file:
         exact = [c for c in listed if c.name == choice.file]  # its path in the folder
         pool = exact or [c for c in listed if choice.file in _names(c)]
-        wanted = _stem_folded(choice.file)  # else in any case and either suffix: BEAM.YML
-        pool = pool or [c for c in listed if wanted in map(_stem_folded, _names(c))]
+        for copies in (False, True):  # else in any case and either suffix (BEAM.YML), then
+            wanted = _stem_folded(choice.file, copies)  # with a download's copy number
+            pool = pool or [
+                c for c in listed if wanted in (_stem_folded(n, copies) for n in _names(c))
+            ]
         if not pool:
             holds = _list(listed)
             return None, f"no file named {choice.file!r} in the submission (it holds {holds})"
         why = choice.named_by
     else:
-        stem = _stem_folded(choice.key_name)
-        pool = [c for c in listed if stem and _stem_folded(uploaded_name(c.path.name)) == stem]
+        pool = []
+        for copies in (False, True):  # the key's name exactly folded first: "lab (2).yaml"
+            stem = _stem_folded(choice.key_name, copies)  # beside a newer "lab (1).yaml"
+            pool = pool or [
+                c
+                for c in listed
+                if stem and _stem_folded(uploaded_name(c.path.name), copies) == stem
+            ]
         why = "named as the key"
         if not pool:
             pool, why = listed, "the newest"
@@ -147,11 +156,12 @@ def choose(candidates: list[Candidate], choice: FileChoice) -> tuple[Candidate |
 _COPY = re.compile(r"\s*\(\d+\)$")  # a browser's second download: "hw3 (1).yaml"
 
 
-def _stem_folded(name: str) -> str:
+def _stem_folded(name: str, copies: bool = False) -> str:
     """A file name as matched with another: its last part, without a YAML suffix of any
-    case and a download's copy number, case-folded (``HW5/BEAM.YML``, ``beam (1).yaml``
-    and ``beam.yaml`` are all ``beam``)."""
-    return _COPY.sub("", yaml_stem(name.replace("\\", "/").rsplit("/", 1)[-1].casefold()))
+    case, case-folded (``HW5/BEAM.YML`` and ``beam.yaml`` are both ``beam``); with
+    ``copies``, without a download's copy number too (``beam (1).yaml``)."""
+    stem = yaml_stem(name.replace("\\", "/").rsplit("/", 1)[-1].casefold())
+    return _COPY.sub("", stem) if copies else stem
 
 
 def _names(candidate: Candidate) -> tuple[str, ...]:
