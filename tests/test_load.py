@@ -154,10 +154,18 @@ def test_a_control_character_is_located_at_its_line_and_column(tmp_path):
     unacceptable character … position 586". A tab keeps its own message."""
     from fbdcheck.load import InputInvalid, read_problem_file
 
-    path = tmp_path / "hw.yaml"
-    path.write_text("title: x\n# a comment \x1b[31m red\ngiven: {m: kg}\n")
-    with pytest.raises(InputInvalid) as caught:
-        read_problem_file(path)
-    (error,) = caught.value.errors
-    assert (error.line, error.column) == (2, 13)
-    assert error.message == "a control character (U+001B) is not allowed in YAML: remove it"
+    cases = [
+        ("title: x\n# a comment \x1b[31m red\ngiven: {m: kg}\n", (2, 13)),
+        # found by review: libyaml counts bytes (θ is two), and \r alone breaks a line too
+        ("title: θθθ\ngiven: {θ: rad}\n# θθ \x1b\n", (3, 6)),
+        ("title: x\r# one\r# two \x07\r", (3, 7)),
+        ("\ufefftitle: x\n  # \x07\n", (2, 5)),
+    ]
+    for i, (text, at) in enumerate(cases):
+        path = tmp_path / f"hw{i}.yaml"
+        path.write_bytes(text.encode("utf-8"))
+        with pytest.raises(InputInvalid) as caught:
+            read_problem_file(path)
+        (error,) = caught.value.errors
+        assert (error.line, error.column) == at, (text, error)
+        assert error.message.startswith("a control character (U+00")

@@ -13,6 +13,7 @@ stages can read numbers exactly and point at the spot of every mistake.
 from __future__ import annotations
 
 import os
+import re
 import stat
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -21,6 +22,8 @@ import yaml
 
 # libyaml's parser where available: the same safe composer, several times faster.
 _SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+_LOADER_COUNTS_BYTES = _SAFE_LOADER is not yaml.SafeLoader  # libyaml: positions in bytes
+_LINE_BREAK = re.compile(r"\r\n|\r|\n")
 
 MAX_FILE_BYTES = 1_000_000
 MAX_NODES = 20_000
@@ -250,9 +253,15 @@ def read_stream(path: Path, mode: int) -> bytes:
 def unreadable_character(text: str, exc: yaml.reader.ReaderError) -> SourceError:
     """A control character YAML does not take (a raw ESC pasted from a terminal), at its own
     line and column: "line 1, column 1 … position 586" said where only by offset."""
-    before = text[: exc.position]
-    line = before.count("\n") + 1
-    column = exc.position - (before.rfind("\n") + 1) + 1
+    # the C reader counts the position in UTF-8 bytes (a BOM's included), Python's in
+    # characters: the bytes before it, read back, are the characters before it either way
+    encoded = text.encode("utf-8")
+    if _LOADER_COUNTS_BYTES:
+        before = encoded[: exc.position].decode("utf-8", "ignore")
+    else:
+        before = text[: exc.position]
+    lines = _LINE_BREAK.split(before)  # YAML's breaks: \r\n, \r and \n alike
+    line, column = len(lines), len(lines[-1]) + 1
     code = exc.character if isinstance(exc.character, int) else ord(str(exc.character)[:1] or "?")
     message = f"a control character (U+{code:04X}) is not allowed in YAML: remove it"
     return SourceError(line, column, message)
