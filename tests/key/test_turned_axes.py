@@ -92,3 +92,55 @@ def test_no_turn_is_taken_that_does_not_fit(tmp_path, old, new):
     result = against(tmp_path, LEVEL, TILTED.replace(old, new))
     assert result.key.diagram, "a diagram that does not fit the key, turned or not"
     assert result.status == "fail"
+
+
+PUCK = """\
+given: {m: kg, g: m/s^2, P: N}
+coordinates: {x: m, y: m}
+points:
+  C: [x, y]
+bodies:
+  puck: {mass: m, center: C}
+forces:
+  weight: {body: puck, vector: [0, -m*g]}
+  push: {body: puck, vector: [PUSH, 0]}
+equations:
+  - m*x'' = PUSH
+  - m*y'' = -m*g
+"""
+# u up and v to the left: the key's x is -v, its y is u
+TURNED_PUCK = """\
+given: {m: kg, g: m/s^2, P: N}
+coordinates: {u: m, v: m}
+points:
+  C: [u, v]
+bodies:
+  puck: {mass: m, center: C}
+forces:
+  weight: {body: puck, vector: [-m*g, 0]}
+  push: {body: puck, vector: [0, -P]}
+equations:
+  - m*u'' = -m*g
+  - m*v'' = -P
+"""
+
+
+def test_a_renaming_that_fits_without_a_turn_is_not_turned(tmp_path):
+    """Found by review: a push of m·g beside the weight fits a turn of 90° (X→-y, Y→x) as
+    well as the plain renaming X→x, Y→y, and the two dropped each other: the correct puck
+    with its coordinates named X, Y scored 1 of 7. The known forces decide."""
+    key = PUCK.replace("PUSH", "m*g")
+    student = key.replace("{x: m, y: m}", "{X: m, Y: m}").replace("[x, y]", "[X, Y]")
+    student = student.replace("x''", "X''").replace("y''", "Y''")
+    result = against(tmp_path, key, student)
+    assert result.key.diagram == [] and result.status == "pass"
+
+
+def test_a_turn_of_two_coordinates_moving_every_way_is_found_by_the_forces(tmp_path):
+    """Found by review: with two free coordinates any renaming puts the point on the key's,
+    so the plain one "fitted" a diagram on axes turned by 90°; its forces fit the turn."""
+    result = against(tmp_path, PUCK.replace("PUSH", "P"), TURNED_PUCK)
+    assert result.key.diagram == [], [d.message for d in result.key.diagram]
+    wrong = TURNED_PUCK.replace("[0, -P]", "[0, P]")  # the push reversed: named as such,
+    kinds = [d.kind for d in against(tmp_path, PUCK.replace("PUSH", "P"), wrong).key.diagram]
+    assert kinds == ["wrong_direction"]  # the weight (gravity is down in both) sets the turn

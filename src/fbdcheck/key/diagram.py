@@ -557,11 +557,26 @@ def coordinate_renaming(
             renamed = {coordinate_symbol(a) for a in mine}
             if _renaming_fits(key, s, renaming, renamed):
                 found.append((renaming, None))
-                continue
             turn = axes_rotation(renamed_model(s, renaming), key)
             if turn is not None and _renaming_fits(key, rotated_model(s, turn), renaming, renamed):
                 found.append((renaming, turn))
-    return found[0] if len(found) == 1 else ({}, None)
+    return _best_reading(key, s, found)
+
+
+def _best_reading(
+    key: Judge, s: Model, found: list[tuple[dict, Rotation | None]]
+) -> tuple[dict, Rotation | None]:
+    """Of the renamings (each with its turn, or none) that fit, the one under which most
+    of the student's known forces are the key's, if no other does as well; else none."""
+    if len(found) <= 1:
+        return found[0] if found else ({}, None)
+    scored = []
+    for renaming, turn in found:
+        model = renamed_model(s, renaming)
+        scored.append((known_matches(key, rotated_model(model, turn) if turn else model), turn))
+    best = max(score for score, _ in scored)
+    top = [i for i, (score, _) in enumerate(scored) if score == best]
+    return found[top[0]] if len(top) == 1 else ({}, None)
 
 
 def _renaming_fits(key: Judge, s: Model, renaming: dict, renamed: set[sympy.Symbol]) -> bool:
@@ -610,14 +625,61 @@ def axes_rotation(s: Model, key: Judge) -> Rotation | None:
     if s.dimension != 2 or k.dimension != 2:
         return None
     one_body = len(k.bodies) == len(s.bodies) == 1
-    for theirs in (f for f in k.forces if not unknowns_in(f.vector, k)):  # the weights first
+    turns: list[Rotation] = []
+    for theirs in (f for f in k.forces if not unknowns_in(f.vector, k)):
         for f in s.forces:
             if (f.body != theirs.body and not one_body) or unknowns_in(f.vector, s):
                 continue
             turn = _turn(key, f.vector, theirs.vector)
-            if turn is not None and _points_fit(key, s, turn):
-                return turn
-    return None
+            if turn is not None and turn not in turns and _points_fit(key, s, turn):
+                turns.append(turn)
+    return _best_turn(key, s, turns)
+
+
+def _best_turn(key: Judge, s: Model, turns: list[Rotation]) -> Rotation | None:
+    """The turn under which most of the student's known forces are the key's, if it is
+    more than without one and no other turn does as well; else None. Two known forces of
+    one length (a weight and a push of m·g) fit two turns, and points that coordinates move
+    in both directions fit any: the forces decide (found by review: a correct puck with
+    its coordinates renamed lost 6 of 7 to a turn of 90° that fitted as well)."""
+    plain = known_matches(key, s)
+    scored = sorted(((known_matches(key, rotated_model(s, t)), t) for t in turns), key=_first)
+    if not scored or scored[-1][0] <= plain:
+        return None
+    if len(scored) > 1 and scored[-2][0] == scored[-1][0]:
+        return None
+    return scored[-1][1]
+
+
+def _first(pair: tuple) -> tuple[int, int]:
+    return pair[0]
+
+
+def known_matches(key: Judge, s: Model) -> tuple[int, int]:
+    """How many of the student's known forces have a vector of one of the key's known forces
+    on the same body (any body, with one each), and how many of those are the key's weights
+    (gravity is down in both: a turn that puts the weight right beats one that puts a push
+    right, where each puts one force right)."""
+    k = key.mech.model
+    one_body = len(k.bodies) == len(s.bodies) == 1
+    theirs = [f for f in k.forces if not unknowns_in(f.vector, k)]
+
+    def matched(f: ForceModel) -> ForceModel | None:
+        for t in theirs:
+            same = (t.body == f.body or one_body) and len(t.vector) == len(f.vector)
+            if same and all(
+                key.is_identity(as_expr(a) - as_expr(b))
+                for a, b in zip(f.vector, t.vector, strict=True)
+            ):
+                return t
+        return None
+
+    found = [matched(f) for f in s.forces if not unknowns_in(f.vector, s)]
+    return sum(t is not None for t in found), sum(t is not None and _a_weight(t) for t in found)
+
+
+def _a_weight(f: ForceModel) -> bool:
+    return f.kind == "weight" or f.name.casefold() in ("weight", "w", "gravity", "mg")
 
 
 def _turn(key: Judge, u: Vector, v: Vector) -> Rotation | None:
