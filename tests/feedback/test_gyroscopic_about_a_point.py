@@ -70,7 +70,7 @@ def test_writing_sine_squares_as_one_minus_cosine_squares_is_exact(seed):
 
     import sympy
 
-    from fbdcheck.feedback.explanations import pythagorean
+    from fbdcheck.feedback.explanations import fewer_squares
     from fbdcheck.field import identically_zero
 
     rng = random.Random(seed)
@@ -80,7 +80,7 @@ def test_writing_sine_squares_as_one_minus_cosine_squares_is_exact(seed):
         rng.choice([-1, 1, 3]) * sympy.Mul(*(rng.choice(pieces) ** rng.randint(1, 4) for _ in "ab"))
         for _ in range(rng.randint(1, 6))
     )
-    tidied = pythagorean(expr)
+    tidied = fewer_squares(expr)
     assert identically_zero(tidied - expr)
     assert len(sympy.Add.make_args(tidied)) <= len(sympy.Add.make_args(sympy.expand(expr)))
 

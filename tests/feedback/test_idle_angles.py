@@ -133,3 +133,19 @@ def test_sin_and_cos_squared_are_one_in_a_side_without_trigsimp(monkeypatch, see
     tidy = tidy_sum(sympy.expand(side))
     assert identically_zero(tidy - side) is True
     assert not tidy.has(sympy.sin(theta) ** 2) and not tidy.has(sympy.cos(theta))
+
+
+def test_an_expected_equations_coefficients_are_tidied_without_trigsimp(monkeypatch):
+    """The expected equation's form may not depend on a time limit: a coefficient that
+    sin² + cos² = 1 and cancelling make free of trig products never asks trigsimp (a bead on
+    an accelerating hoop read its expected equation two ways by the run)."""
+    from fbdcheck.feedback import explanations
+
+    def refused(*args, **kwargs):
+        raise AssertionError("trigsimp was asked")
+
+    monkeypatch.setattr(explanations.sympy, "trigsimp", refused)
+    n = sympy.Symbol("N")
+    pythagoras = sympy.sin(theta) ** 2 + sympy.cos(theta) ** 2
+    lhs = n * sympy.cos(phi) / pythagoras + w1 * n / pythagoras
+    assert explanations.tidy(lhs, [n]) == n * (w1 + sympy.cos(phi))

@@ -19,9 +19,10 @@ from ..deadline import OutOfTime, step_limit
 from ..expressions import as_expr
 from ..mechanics.dimensions import Dimension, DimensionMismatch
 from ..mechanics.newton_euler import APPLIED
+from ..mechanics.trig import pythagorean as reduced
 from ..verdicts import EquationVerdict, Judge
 from .kinds import REGISTRY, Aim, Diagnosis, finding
-from .wording import describe, show, sum_name
+from .wording import describe, has_trig_products, show, sum_name
 from .written import decimals_written, written_name
 
 if TYPE_CHECKING:  # a wrong equation's parts, loaded when one is explained
@@ -50,10 +51,14 @@ def tidy(expr: sympy.Expr, unknowns: list[sympy.Symbol]) -> sympy.Expr:
     for key, coefficient in terms.items():
         try:
             with step_limit(0.5):
-                coefficient = pythagorean(coefficient)
-                simpler = sympy.trigsimp(coefficient)
-                if _angles(simpler) <= _angles(coefficient):  # no sin(φ - 2θ) brought in
-                    coefficient = simpler
+                coefficient = fewer_squares(coefficient)
+                exact = reduced(coefficient)  # sin² + cos² = 1 and cancelled: no time limit
+                if exact is not None and not has_trig_products(exact):  # decides its form
+                    coefficient = exact
+                else:
+                    simpler = sympy.trigsimp(coefficient)
+                    if _angles(simpler) <= _angles(coefficient):  # no sin(φ - 2θ) brought in
+                        coefficient = simpler
                 coefficient = sympy.factor(coefficient)
         except (OutOfTime, Exception):
             pass
@@ -65,14 +70,14 @@ def _angles(expr: sympy.Expr) -> set[sympy.Expr]:
     return {f.args[0] for f in expr.atoms(sympy.sin, sympy.cos, sympy.tan)}
 
 
-def pythagorean(expr: sympy.Expr) -> sympy.Expr:
+def fewer_squares(expr: sympy.Expr) -> sympy.Expr:
     """``expr`` expanded, with sin(x)² written 1 − cos(x)² (or cos(x)² as 1 − sin(x)²) for
     each angle where that leaves fewer terms: a 3D body's transport term holds
     ``sin(ψ)²·a + cos(ψ)²·a - a``, which is 0, in an expression too long for trigsimp.
     Exact: only the identity sin² + cos² = 1.
 
     >>> x, a = sympy.symbols("x a")
-    >>> pythagorean(a*sympy.sin(x)**2 + a*sympy.cos(x)**2 - a + sympy.sin(x))
+    >>> fewer_squares(a*sympy.sin(x)**2 + a*sympy.cos(x)**2 - a + sympy.sin(x))
     sin(x)
     """
     best = sympy.expand(expr)
