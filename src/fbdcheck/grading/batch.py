@@ -9,9 +9,7 @@ Unchanged submissions are taken from the result store.
 from __future__ import annotations
 
 import functools
-import re
 import time
-import unicodedata
 from collections import Counter
 from collections.abc import Callable, Iterable
 from dataclasses import asdict, dataclass, field
@@ -31,6 +29,7 @@ from ..results import FileResult, KeyInvalid, ProblemKind
 from ..scene import Scene, build_scene
 from .images import Diagram, draw_diagram
 from .isolation import Limits, run_isolated
+from .layouts import claimed_name, folded
 from .rubric import Rubric, part_names, read_rubric, rubric_from, score
 from .spool import Records, RecordSpool
 from .store import ResultStore, code_fingerprint, digest, storable
@@ -424,37 +423,6 @@ def layout_fields(record: dict, submission: Submission) -> dict:
     if submission.submitters:
         extra["submitters"] = [asdict(p) for p in submission.submitters]
     return {**record, **extra} if extra else record
-
-
-_ESCAPES = re.compile(
-    r"\x1b\[[0-?]*[ -/]*[@-~]"  # a terminal's control sequence: ESC [ … final byte
-    r"|\x1b\][^\x07\x1b]*(?:\x07|\x1b\\)?"  # an operating system command (a link)
-    r"|\x1b."  # any other escape
-)
-_FILLERS = frozenset("\u034f\u115f\u1160\u17b4\u17b5\u180e\u3164\uffa0")  # blank
-
-
-def _visible(ch: str) -> bool:
-    """Whether a character shows: not a control or format character (zero-width,
-    bidirectional overrides, the soft hyphen, tags), a variation selector or a filler."""
-    if unicodedata.category(ch) in ("Cc", "Cf", "Cs", "Co", "Cn") or ch in _FILLERS:
-        return False
-    return not ("\ufe00" <= ch <= "\ufe0f" or "\U000e0100" <= ch <= "\U000e01ef")
-
-
-def claimed_name(text: str) -> str:
-    """A ``student:`` claim as a name: without a terminal's escape sequences or characters
-    that do not show, its blanks one space (``"smith\x1b[31mjohn \n"`` -> ``smithjohn``).
-    """
-    words = ("".join(ch for ch in _ESCAPES.sub("", word) if _visible(ch)) for word in text.split())
-    return " ".join(word for word in words if word)
-
-
-def folded(name: str) -> str:
-    """A name as compared with another: compatibility-normalized, case-folded, without
-    blanks (``SmithJohn``, ``Smith John``, ``smithjohn `` and ``ｓｍｉｔｈjohn`` are
-    ``smithjohn``)."""
-    return "".join(claimed_name(unicodedata.normalize("NFKC", name)).split()).casefold()
 
 
 def key_warnings(key_path: str, options: Options) -> list[str]:

@@ -16,6 +16,7 @@ CanvasName(login='smithjohn', user_id='12345', file='hw3-1.yaml')
 from __future__ import annotations
 
 import re
+import unicodedata
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -321,3 +322,34 @@ def group_name(submitters: tuple[Submitter, ...]) -> str:
     """The student a submission's submitters are: their names (else emails, else SIDs)
     joined by ``, `` (a group: ``Alice Smith, Bob Jones``)."""
     return ", ".join(p.name or p.email or p.sid for p in submitters)
+
+
+_ESCAPES = re.compile(
+    r"\x1b\[[0-?]*[ -/]*[@-~]"  # a terminal's control sequence: ESC [ … final byte
+    r"|\x1b\][^\x07\x1b]*(?:\x07|\x1b\\)?"  # an operating system command (a link)
+    r"|\x1b."  # any other escape
+)
+_FILLERS = frozenset("\u034f\u115f\u1160\u17b4\u17b5\u180e\u3164\uffa0")  # blank
+
+
+def _visible(ch: str) -> bool:
+    """Whether a character shows: not a control or format character (zero-width,
+    bidirectional overrides, the soft hyphen, tags), a variation selector or a filler."""
+    if unicodedata.category(ch) in ("Cc", "Cf", "Cs", "Co", "Cn") or ch in _FILLERS:
+        return False
+    return not ("\ufe00" <= ch <= "\ufe0f" or "\U000e0100" <= ch <= "\U000e01ef")
+
+
+def claimed_name(text: str) -> str:
+    """A ``student:`` claim as a name: without a terminal's escape sequences or characters
+    that do not show, its blanks one space (``"smith\x1b[31mjohn \n"`` -> ``smithjohn``).
+    """
+    words = ("".join(ch for ch in _ESCAPES.sub("", word) if _visible(ch)) for word in text.split())
+    return " ".join(word for word in words if word)
+
+
+def folded(name: str) -> str:
+    """A name as compared with another: compatibility-normalized, case-folded, without
+    blanks (``SmithJohn``, ``Smith John``, ``smithjohn `` and ``ｓｍｉｔｈjohn`` are
+    ``smithjohn``)."""
+    return "".join(claimed_name(unicodedata.normalize("NFKC", name)).split()).casefold()

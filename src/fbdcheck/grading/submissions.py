@@ -31,7 +31,6 @@ import glob
 import os
 import re
 import stat
-import unicodedata
 from collections.abc import Set as AbstractSet
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -48,6 +47,7 @@ from .layouts import (
     Submitter,
     canvas_name,
     choose,
+    folded,
     gradescope_submitters,
     group_name,
     moodle_name,
@@ -419,20 +419,15 @@ def _misnamed(path: Path, students: set[str]) -> list[Submission]:
         entries = sorted(os.scandir(path), key=lambda e: e.name)
     except OSError:
         return []
-    found, taken = [], {_folded(s) for s in students}
+    found, taken = [], {folded(s) for s in students}
     for entry in entries:
         m = MISNAMED.match(entry.name)
-        if m is None or _folded(m["stem"]) in taken or canvas_name(entry.name) is not None:
+        if m is None or folded(m["stem"]) in taken or canvas_name(entry.name) is not None:
             continue  # a Canvas user's upload has its row from _canvas_without_yaml
         if entry.is_symlink() or entry.is_file(follow_symlinks=False):  # never read
             refused = f"the file is named {entry.name!r}: a problem file ends in .yaml or .yml"
             found.append(Submission(m["stem"], str(path / entry.name), refused))
     return found
-
-
-def _folded(name: str) -> str:
-    """A student's name as compared with another's (grading.batch.folded, blanks and case)."""
-    return "".join(unicodedata.normalize("NFKC", name).split()).casefold()
 
 
 def _canvas_without_yaml(path: Path, submitted: list[str]) -> list[Submission]:

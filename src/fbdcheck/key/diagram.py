@@ -643,16 +643,14 @@ def _best_turn(key: Judge, s: Model, turns: list[Rotation]) -> Rotation | None:
     in both directions fit any: the forces decide (found by review: a correct puck with
     its coordinates renamed lost 6 of 7 to a turn of 90° that fitted as well)."""
     plain = known_matches(key, s)
-    scored = sorted(((known_matches(key, rotated_model(s, t)), t) for t in turns), key=_first)
+    scored = sorted(
+        ((known_matches(key, rotated_model(s, t)), t) for t in turns), key=lambda pair: pair[0]
+    )
     if not scored or scored[-1][0] <= plain:
         return None
     if len(scored) > 1 and scored[-2][0] == scored[-1][0]:
         return None
     return scored[-1][1]
-
-
-def _first(pair: tuple) -> tuple[int, int]:
-    return pair[0]
 
 
 def known_matches(key: Judge, s: Model) -> tuple[int, int]:
