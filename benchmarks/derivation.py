@@ -5,9 +5,9 @@
 For the n-link pendulum (benchmarks/pendulum.py), n = 1, 2, 4, 8, ... : fbdcheck loads
 the problem, derives the Newton–Euler reference and judges all 3n student equations;
 KanesMethod derives the n equations of motion of the same system. Both run in this
-process, one after the other, with sympy's cache cleared before each, and with what
-was imported frozen out of the garbage collector's sight, as `fbdcheck FILE` runs a
-check (fbdcheck.collection).
+process, one after the other, with sympy's cache cleared before each, and with the
+garbage collector as `fbdcheck FILE` has it (fbdcheck.collection: what was imported
+frozen out of its sight, the youngest generation collected less often).
 
 Beside the wall time, the *essential work* of the same check, measured in the same run:
 the reference rows and the student rows evaluated at the two sample points in F_p (the
@@ -22,7 +22,6 @@ runs of the three alternate, so that a slow spell of the machine falls on each a
 from __future__ import annotations
 
 import argparse
-import gc
 import json
 import math
 import sys
@@ -36,6 +35,7 @@ from sympy.core.cache import clear_cache
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from pendulum import pendulum
 
+from fbdcheck import collection
 from fbdcheck.check import check_file
 from fbdcheck.derivation import derive_file
 from fbdcheck.field import FieldPoint, affine_values
@@ -124,9 +124,9 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
-    import sympy.physics.mechanics  # noqa: F401  loaded before the freeze, as fbdcheck is
-
-    gc.freeze()  # what is loaded is out of the collector's sight, as the command line has it
+    collection.short_lived()  # the collector as the command line has it: what is loaded
+    with collection.loading():  # out of its sight, the youngest generation collected less often
+        import sympy.physics.mechanics  # noqa: F401  loaded before the freeze, as fbdcheck is
     rows = []
     with tempfile.TemporaryDirectory() as d:
         for n in sizes(args.max_n):

@@ -117,16 +117,21 @@ def test_a_short_lived_process_loads_with_the_collector_off_and_then_freezes():
     code = """
 import gc
 from fbdcheck import collection
+default = gc.get_threshold()
 with collection.loading():
     print(gc.isenabled(), gc.get_freeze_count() > 0)  # not short-lived: untouched
+print(gc.get_threshold() == default)
 collection.short_lived()
 with collection.loading():
     print(gc.isenabled(), gc.get_freeze_count() > 0)  # off while loading
     import fractions
 print(gc.isenabled(), gc.get_freeze_count() > 0)  # on again, what was loaded frozen
+young, *older = gc.get_threshold()  # the youngest generation collected less often
+print(young == max(default[0], collection.YOUNG_COLLECTION_EVERY), older == list(default[1:]))
 """
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
-    assert run.stdout.split() == ["True", "False", "False", "False", "True", "True"], run.stderr
+    untouched, loading, after = ["True", "False", "True"], ["False", "False"], ["True", "True"]
+    assert run.stdout.split() == [*untouched, *loading, *after, "True", "True"], run.stderr
 
 
 def test_the_command_line_leaves_what_it_loaded_to_the_end_of_the_process():
