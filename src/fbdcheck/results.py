@@ -107,6 +107,7 @@ class KeyReport:
     diagram: list[Diagnosis] = field(default_factory=list)  # how the diagram differs
     unknowns: dict[str, str] = field(default_factory=dict)  # student's unknown -> key's terms
     covered: list[bool] = field(default_factory=list)  # per key reference equation
+    credited: list[bool] = field(default_factory=list)  # covered, or earned by rank (turned axes)
     aimed: list[list[str]] = field(default_factory=list)  # kinds of wrong equations aimed at it
     answers: dict[str, str] = field(default_factory=dict)  # key's quantity -> verdict
     same_dof: bool = False  # the student's diagram has the key's DOF and enough equations

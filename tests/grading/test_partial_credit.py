@@ -243,8 +243,9 @@ def test_equations_right_on_the_motion_only_earn_what_they_determine_there(tmp_p
     """A new user's trial: the textbook's released rod (moments about O, the tangential
     equation, the radial one with θ'² from the energy) graded 5 of 9 against the key's
     general equations, both force equations at 0. On the motion from rest the three
-    cover ΣF_x and ΣF_y: full marks. Without the tangential one, or with the energy's
-    factor slipped, the force equations are not covered."""
+    cover ΣF_x and ΣF_y: full marks. Without the tangential one the force equations are
+    not covered; with the energy's factor slipped, the tangential equation (ΣF along the
+    turned axis) earns one of the two by rank, the one the slipped equation is not aimed at."""
     from tests.verdicts.test_equations_on_the_trajectory import GENERAL_RADIAL, RADIAL, ROD
 
     tangential = "  - -Ox*sin(theta) - Oy*cos(theta) + m*g*cos(theta) = m*L/2*theta''\n"
@@ -259,7 +260,7 @@ def test_equations_right_on_the_motion_only_earn_what_they_determine_there(tmp_p
     assert [short["parts"][f] for f in forces] == [0, 0]
     assert short["parts"]["equation rod: moments about O"] == 2
     slipped = textbook.replace("-3/2*m*g", "-2*m*g")
-    assert [graded(grader, tmp_path, slipped, "carol")["parts"][f] for f in forces] == [0, 0]
+    assert [graded(grader, tmp_path, slipped, "carol")["parts"][f] for f in forces] == [2, 0]
 
 
 def test_a_file_whose_budget_runs_out_on_its_equations_keeps_its_diagrams_credit(tmp_path):

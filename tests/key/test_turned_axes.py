@@ -144,3 +144,86 @@ def test_a_turn_of_two_coordinates_moving_every_way_is_found_by_the_forces(tmp_p
     wrong = TURNED_PUCK.replace("[0, -P]", "[0, P]")  # the push reversed: named as such,
     kinds = [d.kind for d in against(tmp_path, PUCK.replace("PUSH", "P"), wrong).key.diagram]
     assert kinds == ["wrong_direction"]  # the weight (gravity is down in both) sets the turn
+
+
+def equation_points(result, key_text: str, tmp_path) -> dict[str, str]:
+    """The points of each of the key's equations, as the default rubric gives them."""
+    from fbdcheck.grading.rubric import Rubric, score
+
+    key = tmp_path / "key.yaml"
+    key.write_text(key_text)
+    parts = score(result, load_key(key), Rubric()).parts
+    return {p.name.removeprefix("equation "): str(p.points) for p in parts if "equation" in p.name}
+
+
+WRONG_NORMAL = ("N = m*g*cos(beta) - P*sin(alpha)", "N = m*g*cos(beta) + P*sin(alpha)")
+X, Y = "block: forces along x", "block: forces along y"
+
+
+def test_on_turned_axes_one_wrong_equation_costs_what_it_costs_on_the_keys(tmp_path):
+    """Found at stop 32: on incline axes, with the normal equation wrong, the right equation
+    along the slope is ΣF_x and ΣF_y combined, so it covered neither of the level key's: 1 of
+    4 equation points where the tilted key gave 3. Each direction of the right equations
+    beyond the key's rows they cover earns a row, the wrong equation's target taken last."""
+    student = TILTED.replace(*WRONG_NORMAL)
+    level = against(tmp_path, LEVEL, student)
+    assert level.key.covered == [False, False]  # the key's rows, one by one: neither
+    assert level.key.credited == [True, False]  # by rank: one, not the one aimed at
+    assert equation_points(level, LEVEL, tmp_path) == {X: "2", Y: "1"}  # 1: a sign, half
+    tilted = against(tmp_path, TILTED, student)  # the same file on the key's own axes
+    assert equation_points(tilted, TILTED, tmp_path) == {X: "2", Y: "1"}
+
+
+ALONG = "m*x'' = P*cos(alpha) - m*g*sin(beta) - mu*N"  # TILTED's right equation along the slope
+
+
+@pytest.mark.parametrize(
+    ("old", "new"),
+    [
+        (ALONG, ALONG.replace("P*cos", "-P*cos")),  # both wrong
+        (WRONG_NORMAL[1], ALONG),  # the one along the slope twice, the normal one left out
+    ],
+    ids=["both-wrong", "one-right-twice"],
+)
+def test_credit_by_rank_is_never_more_than_the_right_equations_hold(tmp_path, old, new):
+    """The negative cases: two wrong equations earn no row (their partial credit only), and
+    the right equation along the slope earns one row of the two, even written twice."""
+    student = TILTED.replace(*WRONG_NORMAL).replace(old, new)
+    result = against(tmp_path, LEVEL, student)
+    right = sum(e.verdict in ("matches", "combination") for e in result.equations)
+    assert result.key.credited.count(True) == min(right, 1), result.key.credited
+
+
+CRATE = """\
+given: {m: kg, b: m, h: m, H: m, g: m/s^2}
+points:
+  G: [0, h/2]
+  Q: [-b/2, H]
+  K: [b/2, 0]
+bodies:
+  crate: {mass: m, center: G}
+gravity: [0, -g]
+forces:
+  push: {body: crate, at: Q, vector: [P, 0]}
+  normal: {body: crate, at: K, vector: [0, N]}
+  friction: {body: crate, at: K, vector: [-F, 0]}
+unknowns: [P, N, F]
+moments: {crate: K}
+equations:
+  - P = F
+  - N = m*g
+  - P*H = m*g*b/2
+"""
+
+
+def test_moments_about_another_point_earn_the_keys_moment_row(tmp_path):
+    """The same class on a rigid body: moments about the centre for the key's about the
+    corner, ΣF_y wrong. ΣM_G is ΣM_K with ΣF_x and ΣF_y, so it covered no row of the key's
+    and earned nothing (3 of 6); now the moment row (ΣF_y, aimed at, keeps its half)."""
+    student = CRATE.replace("moments: {crate: K}", "moments: {crate: G}")
+    student = student.replace("  - N = m*g\n", "  - N = -m*g\n")  # a sign slip
+    student = student.replace("P*H = m*g*b/2", "N*b/2 = P*(H - h/2) + F*h/2")
+    result = against(tmp_path, CRATE, student)
+    assert result.key.covered == [True, False, False]
+    x, y, moment = (f"crate: {e}" for e in ("forces along x", "forces along y", "moments about K"))
+    assert equation_points(result, CRATE, tmp_path) == {x: "2", y: "1", moment: "2"}

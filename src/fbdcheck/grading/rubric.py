@@ -2,9 +2,9 @@
 
 The parts come from the key: each force and couple of its diagram, the DOF
 count, each reference equation (covered when the student's correct equations
-span it), each answer. A ``rubric:`` section in the key, or a rubric file,
-sets the points; ``partial`` gives a fraction of an equation's points for a
-wrong equation aimed at it whose diagnosis is of a given kind.
+span it, or earned by rank: docs/grading.md), each answer. A ``rubric:`` section
+in the key, or a rubric file, sets the points; ``partial`` gives a fraction of an
+equation's points for a wrong equation aimed at it whose diagnosis is of a given kind.
 
 >>> Rubric().equation
 Fraction(2, 1)
@@ -194,7 +194,7 @@ def score(result: FileResult, key: Key, rubric: Rubric) -> Score:
     parts.append(Part("extra forces", -rubric.force * extras, Fraction(0)))
     parts.append(Part("dof", rubric.dof * result.key.same_dof, rubric.dof))
     for i, reference in enumerate(key.judge.mech.reference):
-        if i < len(result.key.covered) and result.key.covered[i]:
+        if i < len(result.key.credited) and result.key.credited[i]:
             earned = rubric.equation
         else:
             kinds = result.key.aimed[i] if i < len(result.key.aimed) else []

@@ -185,16 +185,20 @@ def _aimed(judged: list[EquationResult], key: Judge) -> list[list[str]]:
 def _coverage(
     out: KeyJudgement, key: Judge, key_rows: list[EquationVerdict], any_equations: bool
 ) -> None:
-    """Which of the key's reference equations the right equations cover, and which unknowns
-    they leave free."""
+    """Which of the key's reference equations the right equations cover, which they earn
+    (covered, or by rank: the wrong equations' targets taken last), and which unknowns they
+    leave free."""
     n = len(key.mech.reference)
+    aimed = {i for i, kinds in enumerate(out.report.aimed) if kinds}
     try:
         covered = within(key.time_limit, "comparing with the key", None, key.covered, key_rows)
         out.report.covered = covered[:n] if covered is not None else [False] * n
+        credited = within(key.time_limit, "crediting by rank", None, key.credited, key_rows, aimed)
+        out.report.credited = credited if credited is not None else out.report.covered
         if any_equations:
             out.undetermined = [show(u) for u in key.undetermined(key_rows)]
     except Resample:  # the key's scene is undefined at every sample point
-        out.report.covered = [False] * n
+        out.report.covered = out.report.credited = [False] * n
         out.problems.append(Problem(f"against the key: {UNDEFINED}", ProblemKind.UNDEFINED))
 
 

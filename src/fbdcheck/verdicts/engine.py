@@ -687,6 +687,48 @@ class RankTester:
                 covered[i] = covered[i] and r([*a, ref], self.width) == base
         return covered
 
+    def credited(self, rows: list[Row], covered: list[bool], order: list[int]) -> list[bool]:
+        """Per reference row of ``order`` (Newton–Euler rows), whether ``rows`` (the correct
+        equations, with the constraints) earn it: those ``covered``, and as many more as the
+        rows have independent directions beyond them, each taken in ``order`` if the rows
+        still account for every one taken once the others are given (the rows' image in the
+        quotient by the rows not taken fills it). A ΣF along an incline for a key's ΣF_x and
+        ΣF_y, the other equation wrong, covers neither but earns one of the two. Taken at
+        both sample points, kept where they agree."""
+        earned = list(covered)
+        if all(covered[i] for i in order):
+            return earned
+        found = []
+        for slot in range(len(SLOTS)):
+            for attempt in range(ATTEMPTS):
+                try:
+                    s = self.sample(slot, attempt)
+                    a = [self.values(s.point, r) for r in rows]
+                    break
+                except Resample:
+                    continue
+            else:
+                return earned
+            found.append(set(self._taken(s, a, covered, order)))
+        return [c or all(i in taken for taken in found) for i, c in enumerate(earned)]
+
+    def _taken(self, s: Sample, a: list[Any], covered: list[bool], order: list[int]) -> list[int]:
+        """The rows of ``order`` that ``a`` earns at one sample point (:meth:`credited`)."""
+        r, width = self.backend.rank, self.width
+        rest = [v for i, v in enumerate(s.reference) if i not in order]  # the constraints
+        taken = [i for i in order if covered[i]]
+        extra = r(a, width) - r(rest, width) - len(taken)  # the directions beyond those
+        for j in order:
+            if extra <= 0:
+                break
+            if j in taken:
+                continue
+            others = [s.reference[i] for i in order if i not in taken and i != j] + rest
+            if r([*a, *others], width) - r(others, width) == len(taken) + 1:
+                taken.append(j)
+                extra -= 1
+        return taken
+
     def contradictory(self) -> bool:
         """Whether the reference equations contradict each other: 0 = c ≠ 0 lies in their
         span (more independent equations than unknowns — a support missing, friction at its

@@ -92,3 +92,17 @@ class Sufficiency:
         """How many independent equations the reference has (with the constraints)."""
         with step_limit(self.time_limit):
             return self.prepared.tester.reference_rank()
+
+    def credited(self, verdicts: list[EquationVerdict], last: set[int]) -> list[bool]:
+        """Per Newton–Euler reference row, whether the correct equations earn it
+        (:meth:`RankTester.credited`): those :meth:`covered` and, for each direction of
+        theirs beyond, one row more — on turned axes, ΣF along a slope for ΣF_x or ΣF_y.
+        The rows in ``last`` (a wrong equation was aimed at each) are taken last."""
+        tester = self.prepared.tester
+        rows = [v.row for v in verdicts if v.correct and v.row is not None]
+        rows += tester.reference[self.prepared.newton_euler :]
+        n = self.prepared.newton_euler
+        with step_limit(self.time_limit):
+            covered = self.covered(verdicts)
+            order = [i for i in range(n) if i not in last] + sorted(last & set(range(n)))
+            return tester.credited(rows, covered, order)[:n]
