@@ -61,6 +61,18 @@ HAND_WRITTEN = [
     ("rolling-disk-icr", "m*x'' = m*g*sin(beta) - F", "m*x'' = m*g*sin(beta)", "missing_force"),
     ("rolling-disk-icr", "m*x'' = m*g*sin(beta) - F", "m*x'' = m*g*cos(beta) - F", "component"),
     (
+        "block-rough-incline",
+        "m*x'' = m*g*sin(beta) - mu*N",
+        "m*x'' = m*g*sin(beta) - mu*m*g",
+        "weight_for_normal",
+    ),
+    (
+        "ballistic-pendulum",
+        "Ox - Px = M*w*L/2",
+        "mb*v0 = mb*w*d + M*w*L/2",
+        "external_impulse",
+    ),
+    (
         "unbalanced-wheel",
         "(J + m*(R^2 + e^2 + 2*R*e*cos(theta)))*theta'' - m*R*e*sin(theta)*theta'^2",
         "(J + m*(R^2 + e^2 + 2*R*e*cos(theta)))*theta''",

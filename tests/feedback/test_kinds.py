@@ -100,6 +100,8 @@ def test_default_partial_credit_comes_from_the_registry_and_is_what_it_was():
         **dict.fromkeys(["moving_support", "rotating_frame"], quarter),
         "moment_of_inertia": half,  # a textbook I_C recalled for another body's
         "restitution": half,  # the restitution relation's sign, or e left out or misplaced
+        "weight_for_normal": half,  # friction mu*m*g for mu*N where N is not the weight
+        "external_impulse": quarter,  # momentum "conserved" with a pin's impulse acting
     }
     assert Rubric().partial == {k.name: k.partial for k in REGISTRY.values() if k.partial}
 

@@ -105,10 +105,12 @@ def fix_of(part: Mistake, found: dict[int, sympy.Expr], judge: Judge) -> sympy.E
     """What fixing one slip adds to the student's lhs − rhs: ``Σ cⱼ·(rⱼ − edited rⱼ)``."""
     reference = judge.mech.reference
     edited = {part.row: part.residual, **part.also}
+    right = {j: r.residual for j, r in enumerate(reference)}
+    right[part.row] += sum((right[k] for k in part.system), sympy.Integer(0))  # a sum's slip
     return sympy.expand(
         sum(
             (
-                found[j] * as_named(part, reference[j].residual - e, judge)
+                found[j] * as_named(part, right[j] - e, judge)
                 for j, e in edited.items()
                 if j in found
             ),

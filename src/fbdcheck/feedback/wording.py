@@ -624,6 +624,49 @@ def mass_for_weight(m: Mistake, eq: ReferenceEquation, where: str) -> str:
 
 
 @diagnosis(
+    "external_impulse",
+    partial=QUARTER,
+    hint="check which impulses act from outside the bodies you add up: only without any "
+    "is their linear momentum conserved",
+)
+def external_impulse(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """Over an impact, the linear momentum of several bodies taken as conserved while an
+    impulse acts on them from outside (a pin, a support). `ballistic-pendulum`,
+    `mb*v0 = mb*w*d + M*w*L/2`:
+
+    > the impulse of pin on rod acts from outside, so the bodies' linear momentum along x
+    > is not conserved through the impact: add its term -Ox (about a point on its line of
+    > action, their angular momentum is conserved)
+    """
+    return (
+        f"the impulse of {m.subject} on {named(m.point)} acts from outside, so the bodies' "
+        f"linear momentum along {eq.axis} is not conserved through the impact: add its term "
+        f"{right(m)} (about a point on its line of action, their angular momentum is conserved)"
+    )
+
+
+@diagnosis(
+    "weight_for_normal",
+    partial=HALF,
+    hint="check {subject}: it is made of the normal force, and the normal force is the "
+    "weight only when nothing else acts across the contact",
+)
+def weight_for_normal(m: Mistake, eq: ReferenceEquation, where: str) -> str:
+    """The weight put for the normal force in a force made of it: kinetic friction μ·m·g
+    for μ·N where the normal force is not the weight. `block-rough-incline`,
+    `m*x'' = m*g*sin(beta) - mu*m*g`:
+
+    > friction is -N*mu, not -g*m*mu: the weight is used for the normal force N, which
+    > is not the weight here (the equations normal to the contact give it)
+    """
+    return (
+        f"{m.subject} is {right(m)}, not {wrote(m)}: the weight is used for the normal force "
+        f"{named(m.detail)}, which is not the weight here (the equations normal to the "
+        f"contact give it)"
+    )
+
+
+@diagnosis(
     "wrong_point",
     hint="take every moment of {where}, the forces' and the inertia side, about one point "
     "({about}, as declared)",

@@ -60,6 +60,8 @@ class Mistake:
     inertia: tuple[sympy.Expr, sympy.Expr] | None = None  # the diagram's I_C, the one used
     also: dict[int, sympy.Expr] = field(default_factory=dict)  # other rows edited alike
     together: tuple[Mistake, ...] = ()  # two slips: the single mistakes this one combines
+    system: tuple[int, ...] = ()  # the edited row stands for its sum with these rows (the
+    # bodies' momentum): the right equation is that sum, the slip what the edit changed in it
 
 
 def residual_with(eq: ReferenceEquation, term: Term | None, new: sympy.Expr | None) -> sympy.Expr:
@@ -175,6 +177,35 @@ def applied_terms(ed: Editing) -> Iterator[Mistake]:
                 yield ed.misread("mass_for_weight", t, -size, detail="magnitude")
         if moment and eq.origin is not None:
             yield from lever_arms(ed.model, ed.red, eq, t, ed.misread)
+        yield from weight_for_normal(ed, t)
+
+
+def weight_for_normal(ed: Editing, t: Term) -> Iterator[Mistake]:
+    """A force made of another force's unknown — friction μ·N of the normal force N, whose
+    length is N — with the body's weight put for that unknown: ``mu*m*g`` for ``mu*N`` on an
+    incline, or wherever something else pushes across the contact (``detail``: the unknown)."""
+    force = t.force
+    assert force is not None
+    vector = [ed.red.reduce(c) for c in force.vector]
+    mine = set(ed.model.unknowns) & set().union(*(as_expr(c).free_symbols for c in vector))
+    others = [f for f in ed.model.forces if f.body == force.body and f is not force]
+    owners = {  # the other forces an unknown of this one is the length of
+        u: f
+        for u in mine
+        for f in others
+        if any(u in as_expr(c).free_symbols for c in f.vector)
+        and _length([ed.red.reduce(c) for c in f.vector]) == u
+    }
+    if not owners or _length(vector) in owners:
+        return
+    mass = ed.model.bodies[force.body].mass
+    weights = {mass * g for g in ed.gravity}  # the body's weight, as drawn: m·g
+    lengths = (_length([ed.red.reduce(c) for c in f.vector]) for f in others)
+    size = next((w for w in lengths if w in weights), None)
+    if size is None:
+        return
+    for u in sorted(owners.keys() & t.expr.free_symbols, key=str):
+        yield ed.misread("weight_for_normal", t, t.expr.xreplace({u: size}), detail=str(u))
 
 
 def swapped_cosines(ed: Editing, t: Term) -> Iterator[Mistake]:
@@ -531,6 +562,34 @@ def non_impulsive(ed: Editing) -> Iterator[Mistake]:
 RESTITUTION_SLIPS = ("sign", "e omitted", "e inverted")  # the variants of `restitution`
 
 
+def external_impulse(ed: Editing) -> Iterator[Mistake]:
+    """Over an impact, the system's linear momentum taken as conserved with an outside
+    impulse acting: a pendulum's pin impulse left out of the bullet and rod's momentum. For a
+    body's impulse row, each outside force on another body along the same axis is dropped
+    from that body's row (``also``): the sum of the two is then the student's "momentum
+    conserved" (the body's own rows have ``missing_force``). The edit is of the body's row:
+    that row plus the other's without the force — the two bodies' momentum, which the student
+    wrote (an edit of the other row alone would leave the force's unknown in no equation)."""
+    eq = ed.eq
+    if not eq.impulsive or ed.axis is None:
+        return
+    between = {id(f.source) for f in ed.model.forces if f.kind == "reaction"}  # both sides
+    for j, other in enumerate(ed.reference):
+        if other.body == eq.body or other.kind != eq.kind or not other.impulsive:
+            continue
+        for t in other.terms:
+            if t.role == "force" and t.force is not None and id(t.force.source) not in between:
+                yield Mistake(
+                    "external_impulse",
+                    ed.row,
+                    eq.residual + residual_with(other, t, None),
+                    subject=t.name,
+                    correct=t.expr,
+                    point=other.body,
+                    system=(j,),
+                )
+
+
 def restitution_slips(ed: Editing) -> Iterator[Mistake]:
     """The restitution relation (v⁺·n = −e·v⁻·n, relative normal velocities at the contact)
     with the velocities before the impact of the wrong sign, without e (a perfectly
@@ -587,6 +646,7 @@ def small_angles(ed: Editing) -> Iterator[Mistake]:
 GENERATORS: tuple[Callable[[Editing], Iterator[Mistake]], ...] = (
     non_impulsive,
     restitution_slips,
+    external_impulse,
     wrong_equilibrium,
     friction_sense,
     applied_terms,

@@ -1,0 +1,43 @@
+"""A student trial's gap: a ballistic pendulum's bullet and rod written with their linear
+momentum conserved, the pin's impulse left out, was only "does not follow ... looks aimed
+at the bullet's equation". Over an impact, a body's impulse row edited into the bodies'
+momentum without an outside impulse on another body is a kind of its own now
+(``external_impulse``), repaired by adding the impulse back; where no outside impulse acts
+the bodies' momentum is right, and nothing is edited."""
+
+from __future__ import annotations
+
+from tests.support import PROBLEMS, candidates
+
+PENDULUM = (PROBLEMS / "ballistic-pendulum.yaml").read_text()
+ROD_X = "  - Ox - Px = M*w*L/2                       # the rod\n"
+CONSERVED = "mb*v0 = mb*w*d + M*w*L/2"
+
+
+def test_the_bodies_momentum_with_the_pin_impulse_left_out(check_yaml):
+    result = check_yaml(PENDULUM.replace(ROD_X, f"  - {CONSERVED}\n"))
+    (e,) = [e for e in result.equations if e.verdict == "wrong"]
+    assert e.diagnosis[0].kind == "external_impulse", [d.kind for d in e.diagnosis]
+    message = e.diagnosis[0].message
+    assert "impulse of pin on rod acts from outside" in message and "add its term -Ox" in message
+    assert e.aim is not None and e.aim.expected == "mb*v0 = L*M*w/2 - Ox + d*mb*w"
+
+
+def test_the_bodies_momentum_with_the_pin_impulse_in_is_right(check_yaml):
+    """The negative: mb*v0 + Ox = ... (the impulse on the right side of the ledger) is the
+    bullet's and the rod's equations added: a combination."""
+    with_pin = "mb*v0 + Ox = mb*w*d + M*w*L/2"
+    result = check_yaml(PENDULUM.replace(ROD_X, f"  - {with_pin}\n"))
+    assert result.status == "pass", [(e.text, e.verdict) for e in result.equations]
+
+
+def test_colliding_disks_have_no_outside_impulse_to_leave_out(check_yaml):
+    """The other negative: two free disks' momentum is conserved (the shipped equation is
+    right), and no edit of this kind is made where every impulse is between the bodies, nor
+    without an impact."""
+    made = candidates(PROBLEMS / "two-disks-colliding.yaml")
+    assert not any(m.kind == "external_impulse" for m in made)
+    cart = candidates(PROBLEMS / "cart-pendulum.yaml")  # no impact
+    assert not any(m.kind == "external_impulse" for m in cart)
+    pinned = candidates(PROBLEMS / "ballistic-pendulum.yaml")
+    assert {m.subject for m in pinned if m.kind == "external_impulse"} == {"pin"}
