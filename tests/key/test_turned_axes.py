@@ -227,3 +227,31 @@ def test_moments_about_another_point_earn_the_keys_moment_row(tmp_path):
     assert result.key.covered == [True, False, False]
     x, y, moment = (f"crate: {e}" for e in ("forces along x", "forces along y", "moments about K"))
     assert equation_points(result, CRATE, tmp_path) == {x: "2", y: "1", moment: "2"}
+
+
+def test_a_right_equation_in_the_given_values_counts_with_them(tmp_path):
+    """Found by review: an equation right only for the given values (9.81 for g) kept its
+    row without them, outside the span. A correct file scored 7 of 9, and the same equation
+    written once with g and once with 9.81 earned two rows; counted with the values put in,
+    the correct file has full marks and the pair earns one row."""
+    key = TILTED.replace("g: m/s^2", "g: {unit: m/s^2, value: 9.81}")
+    in_numbers = TILTED.replace("N = m*g*cos(beta)", "N = m*9.81*cos(beta)")
+    result = against(tmp_path, key, in_numbers.replace("g: m/s^2", "g: {unit: m/s^2, value: 9.81}"))
+    assert result.status == "pass"
+    assert equation_points(result, key, tmp_path) == {X: "2", Y: "2"}
+    twice = key.replace(f"  - {ALONG}\n", "  - N = m*9.81*cos(beta) - P*sin(alpha)\n")
+    result = against(tmp_path, key, twice)
+    assert equation_points(result, key, tmp_path) == {X: "0", Y: "2"}
+
+
+def test_a_zero_row_of_the_key_does_not_block_the_credit(tmp_path):
+    """Found by review: the key's block as a rigid body that does not turn has 0 = 0 for its
+    moments about C, covered by anything; counted as a direction taken, it left no room for
+    the turned student's right equation (0 for ΣF_x, where the particle key gives 2)."""
+    rigid = ("given: {m: kg,", "given: {I: kg*m^2, m: kg,")
+    body = ("block: {mass: m, center: C}", "block: {mass: m, center: C, inertia: I, angle: 0}")
+    moments = ("unknowns: [N]", "moments: {block: C}\nunknowns: [N]")
+    key = LEVEL.replace(*rigid).replace(*body).replace(*moments)
+    student = TILTED.replace(*WRONG_NORMAL).replace(*rigid).replace(*body).replace(*moments)
+    points = equation_points(against(tmp_path, key, student), key, tmp_path)
+    assert points == {X: "2", Y: "1", "block: moments about C": "2"}

@@ -1,9 +1,12 @@
 """Credit by rank (RankTester.credited): the reference rows a set of correct equations
 earns, against the definition on random systems whose combinations are known.
 
-The correct equations are ``α·R + β·C`` (R the Newton–Euler rows, C the constraints, all
-independent). Then they earn exactly rank(α) rows, a set T of them with α's columns T
-independent, every row they cover among them, and no row that none of them uses."""
+The reference is R (the Newton–Euler rows, some of them combinations of others or 0 = 0)
+and C (the constraints); the correct equations W are combinations of them. The rows T
+earned must hold exactly W's directions beyond C — rank(R_T ∪ C) − rank(C) =
+rank(W ∪ C) − rank(C): none more, none fewer — and be accounted for by W given the rest:
+W with the rows not earned spans the reference. Every covered row is earned. Ranks here
+are sympy's, over the rationals, of the coefficient matrices the system was made from."""
 
 from __future__ import annotations
 
@@ -15,49 +18,64 @@ import sympy
 from fbdcheck.verdicts.engine import RankTester
 
 
+def form(rng: random.Random, unknowns) -> sympy.Expr:
+    return sum((rng.randint(-5, 5) * u for u in unknowns), sympy.Integer(rng.randint(-9, 9)))
+
+
 def system(rng: random.Random):
     """A random reference (m rows, c constraints) in w unknowns, and correct equations."""
     m, c = rng.randint(1, 4), rng.randint(0, 2)
-    w = m + c + rng.randint(0, 2)
-    unknowns = sympy.symbols(f"u0:{w}")
-    forms = [
-        sum((rng.randint(-5, 5) * u for u in unknowns), sympy.Integer(rng.randint(-9, 9)))
-        for _ in range(m + c)
-    ]
+    unknowns = sympy.symbols(f"u0:{m + c + rng.randint(0, 2)}")
+    forms = []
+    for _ in range(m):  # now and then a row dependent on those before, or 0 = 0
+        kind = rng.choice(["random"] * 4 + ["combination", "zero"])
+        if kind == "zero":
+            forms.append(sympy.Integer(0))
+        elif kind == "combination" and forms:
+            forms.append(sympy.expand(sum(rng.randint(-2, 2) * f for f in forms)))
+        else:
+            forms.append(form(rng, unknowns))
+    forms += [form(rng, unknowns) for _ in range(c)]
     alpha = [
         [rng.choice([0, 0, rng.randint(-3, 3)]) for _ in range(m + c)]
         for _ in range(rng.randint(1, m + 1))
     ]
-    for row in alpha:  # now and then one equation is a multiple of another, or one row alone
+    for row in alpha:  # now and then one equation a multiple of another, or one row alone
         if rng.random() < 0.2:
             row[:] = [2 * a for a in alpha[0]]
         elif rng.random() < 0.2:
             row[:] = [0] * (m + c)
             row[rng.randrange(m + c)] = rng.choice([1, -2])
-    equations = [
-        sum((a * f for a, f in zip(row, forms, strict=True)), sympy.Integer(0)) for row in alpha
-    ]
-    return forms, list(unknowns), m, alpha, equations
+    equations = [sympy.expand(sum(a * f for a, f in zip(row, forms, strict=True))) for row in alpha]
+    return forms, list(unknowns), m, equations
+
+
+def rank(exprs, unknowns) -> int:
+    """The rank of equations ``e = 0`` (their coefficients and constant), over Q."""
+    rows = [[e.coeff(u) for u in unknowns] + [e.subs(dict.fromkeys(unknowns, 0))] for e in exprs]
+    return sympy.Matrix(rows).rank() if rows else 0
 
 
 @pytest.mark.parametrize("seed", range(300))
-def test_credit_by_rank_is_the_rank_of_the_combinations(seed):
+def test_credit_by_rank_holds_the_directions_of_the_right_equations(seed):
     rng = random.Random(seed)
-    forms, unknowns, m, alpha, equations = system(rng)
+    forms, unknowns, m, equations = system(rng)
     tester = RankTester(forms, unknowns)
-    if tester.reference_rank() != len(forms):
-        pytest.skip("the random reference is dependent")
+    if tester.reference_rank() < rank(forms, unknowns):  # pragma: no cover - p is large
+        pytest.skip("a sample point where the reference loses rank")
     rows = [tester.row(e) for e in equations] + tester.reference[m:]
     covered = tester.covered(rows)
     order = list(range(m))
     rng.shuffle(order)
     credited = tester.credited(rows, covered, order)[:m]
-    taken = [i for i in range(m) if credited[i]]
-    along = sympy.Matrix([row[:m] for row in alpha])  # the equations' parts along R
-    assert len(taken) == along.rank()
-    assert along[:, taken].rank() == len(taken)  # the columns taken are independent
+    constraints = forms[m:]
+    taken = [forms[i] for i in range(m) if credited[i]]
+    left = [forms[i] for i in range(m) if not credited[i]]
+    floor = rank(constraints, unknowns)
+    directions = rank([*equations, *constraints], unknowns) - floor
+    assert rank([*taken, *constraints], unknowns) - floor == directions
+    assert rank([*equations, *left, *constraints], unknowns) == rank(forms, unknowns)
     assert all(credited[i] for i in range(m) if covered[i])
-    assert not any(credited[i] for i in range(m) if not any(row[i] for row in alpha))
 
 
 def test_the_rows_asked_for_last_are_taken_last():
@@ -71,3 +89,15 @@ def test_the_rows_asked_for_last_are_taken_last():
     assert tester.credited(rows, covered, [0, 1]) == [True, False]
     assert tester.credited(rows, covered, [1, 0]) == [False, True]
     assert tester.credited([], [False, False], [0, 1]) == [False, False]  # nothing right
+
+
+def test_a_row_that_is_zero_or_a_combination_does_not_block_the_others():
+    """Found by review: a 0 = 0 row (a particle's moment about its centre), covered by
+    anything, counted as a direction taken, and no other row could be earned; a row that is
+    a combination of others (moments about a second point) took every direction away."""
+    u0, u1 = sympy.symbols("u0 u1")
+    for third in (sympy.Integer(0), u0 + u1 - 3):
+        tester = RankTester([u0 - 1, u1 - 2, third], [u0, u1])
+        rows = [tester.row(u0 + 2 * u1 - 5)]  # R0 + 2·R1: right
+        covered = tester.covered(rows)
+        assert tester.credited(rows, covered, [0, 1, 2]).count(True) - covered.count(True) == 1

@@ -48,6 +48,8 @@ class EquationVerdict:
     proved: bool = False  # proof mode: a symbolic certificate of the rank test's finding made
     on_trajectory: bool = False  # right on the motion from initial:, not for every state (its
     # row, outside the span, then stands for nothing: row is None)
+    with_values: bool = False  # right only for the given values: its row, prepared without
+    # them, lies outside the span at the sample points
 
     @property
     def correct(self) -> bool:
@@ -170,6 +172,7 @@ class EquationJudge:
         if prepared.mech.model.given_values:
             again = prepared.membership(residual, values=True)
             if again.status == "in_span":
+                verdict.with_values = True
                 return correct(verdict, again, "correct for the given values")
             if again.status == "zero":
                 verdict.verdict, verdict.reason = "vacuous", "it restates a given value"

@@ -10,7 +10,7 @@ from __future__ import annotations
 import sympy
 
 from ..deadline import DEFAULT_TIME_LIMIT, step_limit
-from .engine import Row
+from .engine import RankTester, Row
 from .equations import EquationVerdict
 from .references import PreparedReference
 
@@ -75,11 +75,13 @@ class Sufficiency:
 
     def covered(self, verdicts: list[EquationVerdict]) -> list[bool]:
         """Per reference row, whether the correct equations (with the constraints) account
-        for it: for every state, or on the motion with those right on the trajectory only."""
+        for it: for every state (for the given values, where one of them is right only for
+        those), or on the motion with those right on the trajectory only."""
         tester = self.prepared.tester
         rows = [v.row for v in verdicts if v.correct and v.row is not None]
         rows += tester.reference[self.prepared.newton_euler :]
-        covered = tester.covered(rows)
+        counted, there_rows = self._counted(verdicts)
+        covered = counted.covered(there_rows)
         if not all(covered) and any(v.on_trajectory and v.correct for v in verdicts):
             from .trajectory import covered_on_the_motion  # with initial: only
 
@@ -97,12 +99,25 @@ class Sufficiency:
         """Per Newton–Euler reference row, whether the correct equations earn it
         (:meth:`RankTester.credited`): those :meth:`covered` and, for each direction of
         theirs beyond, one row more — on turned axes, ΣF along a slope for ΣF_x or ΣF_y.
-        The rows in ``last`` (a wrong equation was aimed at each) are taken last."""
-        tester = self.prepared.tester
-        rows = [v.row for v in verdicts if v.correct and v.row is not None]
-        rows += tester.reference[self.prepared.newton_euler :]
+        The rows in ``last`` (a wrong equation was aimed at each) are taken last. Where an
+        equation is right only for the given values, every row is counted with them put in
+        (without them its row is outside the span: three forms of one equation would be three
+        directions)."""
         n = self.prepared.newton_euler
         with step_limit(self.time_limit):
             covered = self.covered(verdicts)
             order = [i for i in range(n) if i not in last] + sorted(last & set(range(n)))
+            tester, rows = self._counted(verdicts)
             return tester.credited(rows, covered, order)[:n]
+
+    def _counted(self, verdicts: list[EquationVerdict]) -> tuple[RankTester, list[Row]]:
+        """The rank test the correct equations are counted in, and their rows with the
+        constraints: the given values put in where one of them is right only for those."""
+        prepared = self.prepared
+        rows = [v.row for v in verdicts if v.correct and v.row is not None]
+        tester = prepared.tester
+        if any(v.correct and v.with_values for v in verdicts):
+            tester = prepared.tester_for(values=True)
+            values = prepared.mech.model.given_values
+            rows = [tester.row(r.expr.xreplace(values)) for r in rows]
+        return tester, rows + tester.reference[prepared.newton_euler :]
