@@ -255,3 +255,15 @@ def test_a_zero_row_of_the_key_does_not_block_the_credit(tmp_path):
     student = TILTED.replace(*WRONG_NORMAL).replace(*rigid).replace(*body).replace(*moments)
     points = equation_points(against(tmp_path, key, student), key, tmp_path)
     assert points == {X: "2", Y: "1", "block: moments about C": "2"}
+
+
+def test_the_credit_shows_in_a_column_of_the_equations_kind(tmp_path):
+    """Found by review: ΣM about the centre alone, for the key's ΣM about the corner, earned
+    one row by rank and showed it as the key's ΣF_x (the first in the key's order). The
+    key's rows of a dimension a right combination has are taken first: the moment column."""
+    student = CRATE.replace("moments: {crate: K}", "moments: {crate: G}")
+    student = student.replace("  - P = F\n  - N = m*g\n", "")
+    student = student.replace("P*H = m*g*b/2", "N*b/2 = P*(H - h/2) + F*h/2")
+    points = equation_points(against(tmp_path, CRATE, student), CRATE, tmp_path)
+    x, y, moment = (f"crate: {e}" for e in ("forces along x", "forces along y", "moments about K"))
+    assert points == {x: "0", y: "0", moment: "2"}

@@ -14,6 +14,7 @@ import sympy
 from ..deadline import within
 from ..derivation import Key
 from ..feedback import Feedback, explain, explain_answer, show
+from ..feedback.explanations import dimension_of
 from ..feedback.kinds import Diagnosis, finding
 from ..feedback.written import written_name
 from ..field import Resample
@@ -190,16 +191,35 @@ def _coverage(
     leave free."""
     n = len(key.mech.reference)
     aimed = {i for i, kinds in enumerate(out.report.aimed) if kinds}
+    alike = _alike(key, key_rows)
     try:
         covered = within(key.time_limit, "comparing with the key", None, key.covered, key_rows)
         out.report.covered = covered[:n] if covered is not None else [False] * n
-        credited = within(key.time_limit, "crediting by rank", None, key.credited, key_rows, aimed)
+        credited = within(
+            key.time_limit, "crediting by rank", None, key.credited, key_rows, aimed, alike
+        )
         out.report.credited = credited if credited is not None else out.report.covered
         if any_equations:
             out.undetermined = [show(u) for u in key.undetermined(key_rows)]
     except Resample:  # the key's scene is undefined at every sample point
         out.report.covered = out.report.credited = [False] * n
         out.problems.append(Problem(f"against the key: {UNDEFINED}", ProblemKind.UNDEFINED))
+
+
+def _alike(key: Judge, right: list[EquationVerdict]) -> frozenset[int]:
+    """The key's equations of a dimension (N, N·m) that one of the student's right
+    combinations has: credit by rank goes to them first, so that ΣM about the centre for
+    the key's ΣM about a corner shows in the key's moment column, not its ΣF_x."""
+    found = {
+        dimension_of(key, v.parsed.lhs, v.parsed.rhs)
+        for v in right
+        if v.verdict == "combination" and v.parsed.lhs is not None and v.parsed.rhs is not None
+    }
+    found.discard(None)
+    zero = sympy.Integer(0)
+    return frozenset(
+        i for i, r in enumerate(key.mech.reference) if dimension_of(key, r.residual, zero) in found
+    )
 
 
 def _answers(

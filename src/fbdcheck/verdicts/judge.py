@@ -230,10 +230,12 @@ class Judge:
         account for it (:meth:`Sufficiency.covered`)."""
         return self.sufficiency.covered(verdicts)
 
-    def credited(self, verdicts: list[EquationVerdict], last: set[int]) -> list[bool]:
+    def credited(
+        self, verdicts: list[EquationVerdict], last: set[int], first: frozenset[int] = frozenset()
+    ) -> list[bool]:
         """Per reference row, whether the correct ``verdicts`` earn it by rank, rows in
-        ``last`` taken last (:meth:`Sufficiency.credited`)."""
-        return self.sufficiency.credited(verdicts, last)
+        ``first`` taken first and in ``last`` last (:meth:`Sufficiency.credited`)."""
+        return self.sufficiency.credited(verdicts, last, first)
 
     def working_forces(self) -> list[str]:
         return working_forces(self.prepared)

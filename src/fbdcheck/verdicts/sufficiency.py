@@ -95,18 +95,23 @@ class Sufficiency:
         with step_limit(self.time_limit):
             return self.prepared.tester.reference_rank()
 
-    def credited(self, verdicts: list[EquationVerdict], last: set[int]) -> list[bool]:
+    def credited(
+        self, verdicts: list[EquationVerdict], last: set[int], first: frozenset[int] = frozenset()
+    ) -> list[bool]:
         """Per Newton–Euler reference row, whether the correct equations earn it
         (:meth:`RankTester.credited`): those :meth:`covered` and, for each direction of
         theirs beyond, one row more — on turned axes, ΣF along a slope for ΣF_x or ΣF_y.
-        The rows in ``last`` (a wrong equation was aimed at each) are taken last. Where an
+        The rows in ``first`` are taken first, those in ``last`` (a wrong equation was aimed
+        at each) last. Where an
         equation is right only for the given values, every row is counted with them put in
         (without them its row is outside the span: three forms of one equation would be three
         directions)."""
         n = self.prepared.newton_euler
         with step_limit(self.time_limit):
             covered = self.covered(verdicts)
-            order = [i for i in range(n) if i not in last] + sorted(last & set(range(n)))
+            order = [i for i in range(n) if i in first and i not in last]
+            order += [i for i in range(n) if i not in first and i not in last]
+            order += [i for i in range(n) if i in last]
             tester, rows = self._counted(verdicts)
             return tester.credited(rows, covered, order)[:n]
 
