@@ -545,22 +545,45 @@ def coordinate_renaming(
     units = {q: str(s.scene.coordinates[q].unit) for q in mine}
     key_units = {q: str(k.scene.coordinates[q].unit) for q in theirs}
     found: list[tuple[dict, Rotation | None]] = []
-    for pairing in itertools.permutations(theirs):
-        if any(units[a] != key_units[b] for a, b in zip(mine, pairing, strict=True)):
-            continue
-        for signs in itertools.product((1, -1), repeat=len(mine)):  # φ = −θ: the other way
-            renaming = {
-                coordinate_symbol(a, order): sign * coordinate_symbol(b, order)
-                for a, b, sign in zip(mine, pairing, signs, strict=True)
-                for order in (0, 1, 2)
-            }
-            renamed = {coordinate_symbol(a) for a in mine}
-            if _renaming_fits(key, s, renaming, renamed):
-                found.append((renaming, None))
-            turn = axes_rotation(renamed_model(s, renaming), key)
-            if turn is not None and _renaming_fits(key, rotated_model(s, turn), renaming, renamed):
-                found.append((renaming, turn))
+    renamed = {coordinate_symbol(a) for a in mine}
+    for offsets in (False, True):  # φ = π/2 − θ: an angle from another line, if none else
+        if offsets and (found or sum(units[a] == "rad" for a in mine) > MAX_OFFSET_ANGLES):
+            break
+        for pairing in itertools.permutations(theirs):
+            if any(units[a] != key_units[b] for a, b in zip(mine, pairing, strict=True)):
+                continue
+            for shifts in itertools.product(
+                *(_shifts(units[a], offsets) for a in mine)
+            ):  # sign and offset of each: φ = −θ, the other way
+                renaming = {
+                    coordinate_symbol(a, order): sign * coordinate_symbol(b, order)
+                    + (shift if order == 0 else 0)
+                    for a, b, (sign, shift) in zip(mine, pairing, shifts, strict=True)
+                    for order in (0, 1, 2)
+                }
+                if _renaming_fits(key, s, renaming, renamed):
+                    found.append((renaming, None))
+                turn = axes_rotation(renamed_model(s, renaming), key)
+                if turn is not None and _renaming_fits(
+                    key, rotated_model(s, turn), renaming, renamed
+                ):
+                    found.append((renaming, turn))
     return _best_reading(key, s, found)
+
+
+MAX_OFFSET_ANGLES = 2  # renamed angles tried with offsets (8 readings each)
+ANGLE_OFFSETS = (sympy.pi / 2, -sympy.pi / 2, sympy.pi)  # from the other axis, or opposite
+
+
+def _shifts(unit: str, offsets: bool) -> list[tuple[int, sympy.Expr]]:
+    """The signs and offsets a renamed coordinate is tried with: either sense; and for an
+    angle, when ``offsets``, measured from another line too (φ = π/2 − θ)."""
+    zero = sympy.Integer(0)
+    if not offsets:
+        return [(1, zero), (-1, zero)]
+    if unit != "rad":
+        return []
+    return [(sign, c) for c in ANGLE_OFFSETS for sign in (1, -1)]
 
 
 def _best_reading(
@@ -599,8 +622,9 @@ def _renaming_fits(key: Judge, s: Model, renaming: dict, renamed: set[sympy.Symb
             continue
         if theirs is None or theirs.angle is None:
             return False
-        if not key.is_identity(as_expr(body.angle).xreplace(renaming) - as_expr(theirs.angle)):
-            return False
+        turned = sympy.expand(as_expr(body.angle).xreplace(renaming) - as_expr(theirs.angle))
+        if not turned.is_number and not key.is_identity(turned):  # from another line: a
+            return False  # constant between them, the same rates
         confirmed |= as_expr(body.angle).free_symbols & renamed
     for _, residual in s.constraints:
         if not key.is_identity(as_expr(residual).xreplace(renaming)):
