@@ -261,6 +261,12 @@ def parallel_axis(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     > the moment of inertia about O is I_C + m·(d²·1 − d·dᵀ) (parallel-axis theorem): its
     > part of I_O·α + ω × (I_O·ω), L^2*m*w1'/4 - L^2*m*w2*w3/4, is missing from ΣM_O on
     > rod along its x axis
+
+    Over an impact the term is m·d²·ω (of the angular momentum's jump): `ballistic-pendulum`,
+    `mb*v0*d = (M*L^2/12 + mb*d^2)*w`:
+
+    > the moment of inertia about O is I_C + m·d² (parallel-axis theorem): the m·d²·ω term
+    > L^2*M*w/4 is missing from the angular impulse and momentum about O on rod
     """
     if m.point and m.point != about(eq):
         return (
@@ -278,9 +284,10 @@ def parallel_axis(m: Mistake, eq: ReferenceEquation, where: str) -> str:
             f"theorem): its part of I_{point}·α + ω × (I_{point}·ω), "
             f"{show(sympy.expand(simple(m.correct)))}, is missing from {where}"
         )
+    rate = "ω" if eq.impulsive else "α"  # over an impact: the jump in the angular momentum
     return (
         f"the moment of inertia about {about(eq)} is I_C + m·d² (parallel-axis theorem): the "
-        f"m·d²·α term {right(m)} is missing from {where}"
+        f"m·d²·{rate} term {right(m)} is missing from {where}"
     )
 
 
