@@ -45,8 +45,10 @@ def test_colliding_disks_have_no_outside_impulse_to_leave_out(check_yaml):
 
 def test_over_an_impact_the_parallel_axis_term_is_the_angular_momentums(check_yaml):
     """The rod's I_C in the system's angular momentum about the pin (a student trial's
-    gap): found as the parallel-axis slip, worded in ω (the jump), not α."""
+    gap): found as the parallel-axis slip, worded in ω (the jump), not α; the equation
+    expected is the student's, the bodies' sum, repaired (it showed the rod's own row)."""
     ic = PENDULUM.replace("(M*L^2/3 + mb*d^2)*w", "(M*L^2/12 + mb*d^2)*w", 1)
     (e,) = [e for e in check_yaml(ic).equations if e.verdict == "wrong"]
     assert e.diagnosis[0].kind == "parallel_axis"
     assert "the m·d²·ω term L^2*M*w/4 is missing" in e.diagnosis[0].message
+    assert e.aim is not None and e.aim.expected == "d*mb*v0 = L^2*M*w/3 + d^2*mb*w"

@@ -2,7 +2,8 @@
 
 A mistake explains a wrong equation when the equation is a combination
 ``Σ cᵢ·rᵢ`` of the reference rows with the mistaken row in place. The
-multipliers of the body's rows are found exactly (verdicts.projection); adding
+multipliers of the body's rows (of every row, for an equation of several bodies: a
+system's angular momentum) are found exactly (verdicts.projection); adding
 ``c·(correct row − mistaken row)`` to the student's equation then gives the
 equation they meant, along the direction they projected on, in their
 coordinates and with their sign convention — and the term to add, as it reads
@@ -73,6 +74,9 @@ def repair(
             found = rescaled(lhs - rhs, mistake, rows, judge)
             if found is None:
                 found = multipliers(lhs - rhs, rows, judge.prepared)
+            if found is None and len(rows) < len(reference):  # the bodies' sum: a system's
+                every = {i: edited.get(i, r.residual) for i, r in enumerate(reference)}
+                found = multipliers(lhs - rhs, every, judge.prepared)
             if found is None:
                 return None
             fixes = [fix_of(part, found, judge) for part in mistake.together or (mistake,)]
