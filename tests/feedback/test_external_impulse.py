@@ -19,7 +19,8 @@ def test_the_bodies_momentum_with_the_pin_impulse_left_out(check_yaml):
     (e,) = [e for e in result.equations if e.verdict == "wrong"]
     assert e.diagnosis[0].kind == "external_impulse", [d.kind for d in e.diagnosis]
     message = e.diagnosis[0].message
-    assert "impulse of pin on rod acts from outside" in message and "add its term -Ox" in message
+    assert "impulse of pin on rod is left out of the bodies' momentum along x" in message
+    assert "add its term -Ox (it has no moment about O" in message
     assert e.aim is not None and e.aim.expected == "mb*v0 = L*M*w/2 - Ox + d*mb*w"
 
 
@@ -52,3 +53,58 @@ def test_over_an_impact_the_parallel_axis_term_is_the_angular_momentums(check_ya
     assert e.diagnosis[0].kind == "parallel_axis"
     assert "the m·d²·ω term L^2*M*w/4 is missing" in e.diagnosis[0].message
     assert e.aim is not None and e.aim.expected == "d*mb*v0 = L^2*M*w/3 + d^2*mb*w"
+
+
+PERCUSSION = """\
+given: {mb: kg, M: kg, L: m, v0: m/s, e: 1}
+points:
+  O: [0, 0]
+  C: [0, -L/2]
+  B: [0, -2*L/3]
+bodies:
+  ball: {mass: mb, center: B}
+  rod: {mass: M, center: C, inertia: M*L^2/12}
+impact:
+  before: {ball: {velocity: [v0, 0]}}
+  after:
+    ball: {velocity: [u, 0]}
+    rod: {velocity: [w*L/2, 0], omega: w}
+  restitution:
+    - {between: [rod, ball], at: B, normal: [1, 0], e: e}
+forces:
+  contact: {between: [rod, ball], at: B, vector: [J, 0]}
+  pin: {body: rod, at: O, vector: [Ox, Oy]}
+unknowns: [u, w, J, Ox, Oy]
+moments: {rod: O}
+equations:
+  - mb*(u - v0) = -J
+  - J + Ox = M*w*L/2
+  - Oy = 0
+  - J*2*L/3 = M*L^2/3*w
+  - 2*L/3*w - u = e*v0
+"""
+
+
+def test_struck_at_the_centre_of_percussion_the_pin_gives_no_impulse(check_yaml):
+    """Found by review: struck at 2L/3 the pin's impulse is 0, so the bodies' momentum is
+    conserved and leaving Ox out changes nothing — no slip, yet beside a real one (an extra
+    J) it made a false pair. An edit that leaves its row in the reference's span is none."""
+    right = check_yaml(PERCUSSION.replace("J + Ox = M*w*L/2", "mb*v0 = mb*u + M*w*L/2"))
+    assert right.equations[1].verdict == "combination"
+    slipped = PERCUSSION.replace("J + Ox = M*w*L/2", "mb*v0 + J = mb*u + M*w*L/2")
+    (e,) = [e for e in check_yaml(slipped).equations if e.verdict == "wrong"]
+    assert "external_impulse" not in [d.kind for d in e.diagnosis]
+
+
+def test_its_partial_credit_goes_to_the_row_the_impulse_is_in(tmp_path):
+    """Found by review: the slip was aimed at the bullet's row, which the student's other
+    equation covers, so its quarter never counted; it is the rod's row now, the one the
+    student's sum stands for and leaves uncovered."""
+    from fbdcheck.grading import Grader, Options, Submission
+
+    grader = Grader.load(PROBLEMS / "ballistic-pendulum.yaml", Options())
+    path = tmp_path / "alice.yaml"
+    path.write_text(PENDULUM.replace(ROD_X, f"  - {CONSERVED}\n"))
+    parts = grader.grade_one(Submission("alice", str(path)))["parts"]
+    assert parts["equation rod: impulse and momentum along x"] == 0.5  # a quarter of 2
+    assert parts["equation bullet: impulse and momentum along x"] == 2

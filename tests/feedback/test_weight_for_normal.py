@@ -38,7 +38,8 @@ def test_friction_with_the_weight_for_the_normal_force_on_an_incline(check_yaml)
     (e,) = wrong(result)
     assert [d.kind for d in e.diagnosis][:1] == ["weight_for_normal"]
     message = e.diagnosis[0].message
-    assert "friction is -N*mu, not -g*m*mu" in message and "normal force N" in message
+    assert message.startswith("the weight of block is put for the normal force N in friction")
+    assert "it is -N*mu, not -g*m*mu" in message
 
 
 def test_where_the_normal_force_is_the_weight_mu_m_g_is_right(check_yaml):
@@ -70,3 +71,13 @@ def test_only_a_force_made_of_another_forces_unknown_is_edited():
 def test_the_normal_equation_written_n_equals_m_g_is_still_the_magnitude_slip(check_yaml):
     (e,) = wrong(check_yaml(INCLINE.replace("N = m*g*cos(beta)", "N = m*g")))
     assert e.diagnosis[0].kind == "mass_for_weight"
+
+
+def test_where_the_normal_force_is_the_weight_a_real_slip_is_named_alone(check_yaml):
+    """Found by review: on the level floor (N = m·g follows) the edit μ·m·g for μ·N changes
+    nothing, yet paired with the push's sign slip it was named "the weight is used for the
+    normal force N, which is not the weight here". An edit that leaves its row in the
+    reference's span is no slip."""
+    for slip, kind in (("-P - mu*m*g", "sign"), ("- mu*m*g", "missing_force")):
+        (e,) = wrong(check_yaml(LEVEL_FLOOR.replace("P - mu*N", slip)))
+        assert [d.kind for d in e.diagnosis if d.kind != "reference"] == [kind]

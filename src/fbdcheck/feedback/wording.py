@@ -641,35 +641,38 @@ def external_impulse(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     impulse acts on them from outside (a pin, a support). `ballistic-pendulum`,
     `mb*v0 = mb*w*d + M*w*L/2`:
 
-    > the impulse of pin on rod acts from outside, so the bodies' linear momentum along x
-    > is not conserved through the impact: add its term -Ox (about a point on its line of
-    > action, their angular momentum is conserved)
+    > the impulse of pin on rod is left out of the bodies' momentum along x: it acts from
+    > outside, so their linear momentum is not conserved through the impact; add its term
+    > -Ox (it has no moment about O, where their angular momentum is conserved unless
+    > another outside impulse acts)
     """
     return (
-        f"the impulse of {m.subject} on {named(m.point)} acts from outside, so the bodies' "
-        f"linear momentum along {eq.axis} is not conserved through the impact: add its term "
-        f"{right(m)} (about a point on its line of action, their angular momentum is conserved)"
+        f"the impulse of {m.subject} on {named(eq.body)} is left out of the bodies' momentum "
+        f"along {eq.axis}: it acts from outside, so their linear momentum is not conserved "
+        f"through the impact; add its term {right(m)} (it has no moment about "
+        f"{named(m.point)}, where their angular momentum is conserved unless another outside "
+        f"impulse acts)"
     )
 
 
 @diagnosis(
     "weight_for_normal",
     partial=HALF,
-    hint="check {subject}: it is made of the normal force, and the normal force is the "
-    "weight only when nothing else acts across the contact",
+    hint="check {subject}: it is made of the normal force, which the equations across the "
+    "contact give — not always the weight",
 )
 def weight_for_normal(m: Mistake, eq: ReferenceEquation, where: str) -> str:
     """The weight put for the normal force in a force made of it: kinetic friction μ·m·g
     for μ·N where the normal force is not the weight. `block-rough-incline`,
     `m*x'' = m*g*sin(beta) - mu*m*g`:
 
-    > friction is -N*mu, not -g*m*mu: the weight is used for the normal force N, which
-    > is not the weight here (the equations normal to the contact give it)
+    > the weight of block is put for the normal force N in friction: it is -N*mu, not
+    > -g*m*mu (the equations across the contact give N, and here it is not that weight)
     """
     return (
-        f"{m.subject} is {right(m)}, not {wrote(m)}: the weight is used for the normal force "
-        f"{named(m.detail)}, which is not the weight here (the equations normal to the "
-        f"contact give it)"
+        f"the weight of {named(eq.body)} is put for the normal force {named(m.detail)} in "
+        f"{m.subject}: it is {right(m)}, not {wrote(m)} (the equations across the contact "
+        f"give {named(m.detail)}, and here it is not that weight)"
     )
 
 

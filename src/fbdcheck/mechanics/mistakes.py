@@ -194,13 +194,13 @@ def weight_for_normal(ed: Editing, t: Term) -> Iterator[Mistake]:
         for u in mine
         for f in others
         if any(u in as_expr(c).free_symbols for c in f.vector)
-        and _length([ed.red.reduce(c) for c in f.vector]) == u
+        and length_of(tuple(ed.red.reduce(c) for c in f.vector)) == u
     }
-    if not owners or _length(vector) in owners:
+    if not owners or length_of(tuple(vector)) in owners:
         return
     mass = ed.model.bodies[force.body].mass
     weights = {mass * g for g in ed.gravity}  # the body's weight, as drawn: m·g
-    lengths = (_length([ed.red.reduce(c) for c in f.vector]) for f in others)
+    lengths = (length_of(tuple(ed.red.reduce(c) for c in f.vector)) for f in others)
     size = next((w for w in lengths if w in weights), None)
     if size is None:
         return
@@ -563,31 +563,35 @@ RESTITUTION_SLIPS = ("sign", "e omitted", "e inverted")  # the variants of `rest
 
 
 def external_impulse(ed: Editing) -> Iterator[Mistake]:
-    """Over an impact, the system's linear momentum taken as conserved with an outside
-    impulse acting: a pendulum's pin impulse left out of the bullet and rod's momentum. For a
-    body's impulse row, each outside force on another body along the same axis is dropped
-    from that body's row (``also``): the sum of the two is then the student's "momentum
-    conserved" (the body's own rows have ``missing_force``). The edit is of the body's row:
-    that row plus the other's without the force — the two bodies' momentum, which the student
-    wrote (an edit of the other row alone would leave the force's unknown in no equation)."""
+    """Over an impact, the bodies' linear momentum taken as conserved with an outside impulse
+    acting: a pendulum's pin impulse left out of the bullet and rod's momentum. For each
+    outside impulse in a body's row, that row without it plus another body's row along the
+    same axis — the two bodies' momentum, which the student wrote (``system``: the right
+    equation is the sum; the body's own row alone has ``missing_force``). ``point`` is where
+    the impulse acts, about which it has no moment."""
     eq = ed.eq
     if not eq.impulsive or ed.axis is None:
         return
     between = {id(f.source) for f in ed.model.forces if f.kind == "reaction"}  # both sides
+    outside = [
+        t
+        for t in eq.terms
+        if t.role == "force" and t.force is not None and id(t.force.source) not in between
+    ]
     for j, other in enumerate(ed.reference):
         if other.body == eq.body or other.kind != eq.kind or not other.impulsive:
             continue
-        for t in other.terms:
-            if t.role == "force" and t.force is not None and id(t.force.source) not in between:
-                yield Mistake(
-                    "external_impulse",
-                    ed.row,
-                    eq.residual + residual_with(other, t, None),
-                    subject=t.name,
-                    correct=t.expr,
-                    point=other.body,
-                    system=(j,),
-                )
+        for t in outside:
+            assert t.force is not None
+            yield Mistake(
+                "external_impulse",
+                ed.row,
+                residual_with(eq, t, None) + other.residual,
+                subject=t.name,
+                correct=t.expr,
+                point=t.force.at,
+                system=(j,),
+            )
 
 
 def restitution_slips(ed: Editing) -> Iterator[Mistake]:
@@ -786,6 +790,13 @@ def distance(r: list[sympy.Expr]) -> sympy.Expr | None:
     ):
         return None
     return size
+
+
+@functools.lru_cache(maxsize=1024)
+def length_of(components: tuple[sympy.Expr, ...]) -> sympy.Expr | None:
+    """:func:`_length`, remembered: a force's length is asked for each term of each equation
+    (a body with 24 forces took the mistake search past its limit)."""
+    return _length(list(components))
 
 
 def _length(components: list[sympy.Expr]) -> sympy.Expr | None:

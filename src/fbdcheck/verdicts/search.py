@@ -101,11 +101,14 @@ class MistakeSearch:
         self._candidates: dict[int, list[Candidate]] = {}
 
     def candidates(self, i: int) -> list[Candidate]:
-        """The candidate mistakes of reference row ``i`` with their rows, made once per scene."""
+        """The candidate mistakes of reference row ``i`` with their rows, made once per scene.
+        An edit of the row alone that leaves it in the reference's span changes nothing (μ·m·g
+        for μ·N where N = m·g follows): it is no slip, and beside a real one it would make a
+        false pair."""
         if i not in self._candidates:
             prepared = self.prepared
             mech, tester = prepared.mech, prepared.tester
-            self._candidates[i] = [
+            made = [
                 (
                     m,
                     tester.row(prepared.prepare(m.residual)[0]),
@@ -114,6 +117,11 @@ class MistakeSearch:
                 for m in candidate_mistakes(
                     mech.model, mech.reduction, mech.reference, i, prepared.is_identity
                 )
+            ]
+            self._candidates[i] = [
+                (m, row, also)
+                for m, row, also in made
+                if also or tester.membership(row).status not in ("in_span", "zero")
             ]
         return self._candidates[i]
 
