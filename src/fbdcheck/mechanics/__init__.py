@@ -17,6 +17,7 @@ from .linearization import (
     is_equilibrium,
     linearized_equation,
     linearized_reference,
+    resting_forces,
 )
 from .model import ForceModel, Model, build_model
 from .newton_euler import EquationKind, ReferenceEquation, reference_equations
@@ -95,8 +96,13 @@ def derive(model: Model, partial: bool = False) -> Mechanics:
     found = False
     if model.linearize is not None:  # linearize: the reference, and the student's equations
         found = _equilibrium(model, red, reference)
-        reference = linearized_reference(reference, model.linearize)
-        model.equations = [linearized_equation(p, model.linearize) for p in model.equations]
+        resting = resting_forces(
+            reference, red.free_positions, model.linearize, list(model.unknowns)
+        )
+        reference = linearized_reference(reference, model.linearize, resting)
+        model.equations = [
+            linearized_equation(p, model.linearize, resting) for p in model.equations
+        ]
     dof = degrees_of_freedom(model, red, len(reference))
     if model.linearize is not None:
         where = ", ".join(f"{q} = {v}" for q, v in model.linearize.items())
