@@ -118,3 +118,44 @@ def test_the_dual_numbers_agree_with_a_series_in_epsilon(tmp_path):
         assert dual is not None and sympy.simplify(series - dual) == 0, eq.label
         changed += sympy.simplify(dual - about(zero, eq.residual)) != 0
     assert changed >= 2  # both force rows: the forces at rest are what is tested
+
+
+TURNED_PIN = """\
+given: {m: kg, L: m, g: m/s^2, k: N/m}
+coordinates: {theta: rad}
+points:
+  O: [0, 0]
+  C: [L/2*sin(theta), -L/2*cos(theta)]
+bodies:
+  rod: {mass: m, center: C, inertia: m*L^2/12, angle: theta}
+gravity: [0, -g]
+forces:
+  pin: {body: rod, at: O, vector: [-A*sin(TURN) + B*cos(TURN), A*cos(TURN) + B*sin(TURN)]}
+  spring: {body: rod, at: C, vector: [-k*L/2*sin(theta), 0]}
+unknowns: [A, B]
+moments: {rod: O}
+"""
+
+
+@pytest.mark.parametrize("turn", ["theta", "theta + pi/4", "2*theta", "pi/3 - theta", "0"])
+@pytest.mark.parametrize("along", ["theta", "0", "theta/2"])
+def test_the_full_equations_along_turning_axes_are_right_linearized(
+    tmp_path, check_yaml, turn, along
+):
+    """The generator that would have found it: a pendulum (with a spring) whose pin reaction
+    is drawn along axes turned by ``turn``; its full ΣF resolved along axes turned by
+    ``along`` (the rod's, for theta: what a student resolving along the rod writes) and its
+    ΣM_O, as the student's equations of the same problem with ``linearize:`` — each right."""
+    from fbdcheck.feedback.wording import show
+
+    scene = TURNED_PIN.replace("TURN", f"({turn})")
+    path = tmp_path / "full.yaml"
+    path.write_text(scene + "equations: []\n")
+    mech = derive(build_model(build_scene(read_problem_file(path))))
+    fx, fy, moment = (show(eq.residual) for eq in mech.reference)
+    c, s = f"cos({along})", f"sin({along})"
+    rows = [f"{c}*({fx}) + {s}*({fy}) = 0", f"-{s}*({fx}) + {c}*({fy}) = 0", f"{moment} = 0"]
+    text = scene + "linearize: {about: {theta: 0}}\nequations:\n"
+    result = check_yaml(text + "".join(f"  - {r}\n" for r in rows))
+    verdicts = [(e.text, e.verdict, e.message) for e in result.equations]
+    assert all(v in ("matches", "combination") for _, v, _ in verdicts), verdicts
