@@ -129,3 +129,13 @@ def test_a_body_with_an_error_is_reported_once_not_at_every_force_that_names_it(
     with pytest.raises(InputInvalid) as other:
         build_scene(parse_yaml(text.replace("{body: b,", "{body: c,", 1)))
     assert any("'c' is not a declared body" in e.message for e in other.value.errors)
+
+
+def test_an_equation_read_as_a_list_in_the_list_says_why_and_what_to_write():
+    """A student trial: ``- - w0*L = P`` (a minus and a space after the dash) is a list in
+    the list for YAML; the message said only "must be a single value, not a sequence"."""
+    text = GOOD + "equations:\n  - - m*x'' = 0\n"
+    (message,) = errors(text)
+    assert message.startswith("11:5: an equation must be a single value")
+    assert "not a list: YAML reads a minus and a space after the dash" in message
+    assert "(- -a*b = c)" in message and '(- "- a*b = c")' in message

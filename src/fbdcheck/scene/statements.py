@@ -7,7 +7,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
-from ..load import Mapping, Node, Scalar, cut, quote
+from ..load import Mapping, Node, Scalar, Sequence, cut, quote
 from .nodes import spell_out
 from .objects import CENTER, ICR, Scene
 from .references import SceneReader
@@ -62,6 +62,14 @@ def read_texts(r: SceneReader, section: Section, root: Mapping, scene: Scene) ->
                 item,
                 f"{section.item} must be a single value, not a mapping: write - {wrote} "
                 "(a colon after a name makes YAML read a key and a value)",
+            )
+            continue
+        if isinstance(item, Sequence):  # - - a = b: a "- " after the "- " starts a list in it
+            r.error(
+                item,
+                f"{section.item} must be a single value, not a list: YAML reads a minus and a "
+                "space after the dash as a list inside the list; write the minus without the "
+                'space (- -a*b = c), or quote the equation (- "- a*b = c")',
             )
             continue
         s = r.scalar(item, section.item)
