@@ -672,15 +672,10 @@ class RankTester:
         reference equations a student's correct equations account for."""
         covered = [True] * len(self.reference)
         for slot in range(len(SLOTS)):
-            for attempt in range(ATTEMPTS):
-                try:
-                    s = self.sample(slot, attempt)
-                    a = [self.values(s.point, r) for r in rows]
-                    break
-                except Resample:
-                    continue
-            else:
+            found = self._rows_at(slot, rows)
+            if found is None:
                 return [False] * len(self.reference)
+            s, a = found
             r = self.backend.rank
             base = r(a, self.width)
             for i, ref in enumerate(s.reference):
@@ -699,17 +694,22 @@ class RankTester:
             return earned
         found = []
         for slot in range(len(SLOTS)):
-            for attempt in range(ATTEMPTS):
-                try:
-                    s = self.sample(slot, attempt)
-                    a = [self.values(s.point, r) for r in rows]
-                    break
-                except Resample:
-                    continue
-            else:
+            at = self._rows_at(slot, rows)
+            if at is None:
                 return earned
-            found.append(set(self._taken(s, a, covered, order)))
+            found.append(set(self._taken(*at, covered, order)))
         return [c or all(i in taken for taken in found) for i, c in enumerate(earned)]
+
+    def _rows_at(self, slot: int, rows: list[Row]) -> tuple[Sample, list[Any]] | None:
+        """A sample point of ``slot`` where every one of ``rows`` is defined, and their
+        values there; None if there is none."""
+        for attempt in range(ATTEMPTS):
+            try:
+                s = self.sample(slot, attempt)
+                return s, [self.values(s.point, r) for r in rows]
+            except Resample:
+                continue
+        return None
 
     def _taken(self, s: Sample, a: list[Any], covered: list[bool], order: list[int]) -> list[int]:
         """The rows of ``order`` that ``a`` earns at one sample point. Of a basis B of the
