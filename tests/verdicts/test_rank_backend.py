@@ -96,3 +96,21 @@ def test_a_reduction_spans_without_recording_and_records_once_asked_which_rows_a
     assert Echelon([[1, 0], [2, 0]], 2).needed([3, 0]) == []  # either row will do
     assert not Echelon([[1, 0]], 2).spans([0, 1])
     assert Echelon([], 2).combination([0, 0]) == [] and not Echelon([], 2).spans([1, 0])
+
+
+def test_an_echelon_survives_pickling():
+    """Found by CI: a key's scene with a reduced sample (its flint matrices) went to the
+    spawned workers of a portable grade, and pickling failed; the matrices go as entries."""
+    import pickle
+
+    rng = random.Random(7)
+    for _ in range(50):
+        rows, width = matrix(rng)
+        e = Echelon(rows, width)
+        v = combine(rng, rows, width)
+        e.combination(v)  # the recorded reduction too
+        back = pickle.loads(pickle.dumps(e))
+        probe = [rng.randrange(PRIME) for _ in range(width)]
+        for w in (v, probe):
+            assert back.spans(w) == e.spans(w)
+            assert back.combination(w) == e.combination(w)

@@ -15,6 +15,7 @@ import random
 import pytest
 import sympy
 
+from fbdcheck.verdicts.credit import credited
 from fbdcheck.verdicts.engine import RankTester
 
 
@@ -67,15 +68,15 @@ def test_credit_by_rank_holds_the_directions_of_the_right_equations(seed):
     covered = tester.covered(rows)
     order = list(range(m))
     rng.shuffle(order)
-    credited = tester.credited(rows, covered, order)[:m]
+    earned = credited(tester, rows, covered, order)[:m]
     constraints = forms[m:]
-    taken = [forms[i] for i in range(m) if credited[i]]
-    left = [forms[i] for i in range(m) if not credited[i]]
+    taken = [forms[i] for i in range(m) if earned[i]]
+    left = [forms[i] for i in range(m) if not earned[i]]
     floor = rank(constraints, unknowns)
     directions = rank([*equations, *constraints], unknowns) - floor
     assert rank([*taken, *constraints], unknowns) - floor == directions
     assert rank([*equations, *left, *constraints], unknowns) == rank(forms, unknowns)
-    assert all(credited[i] for i in range(m) if covered[i])
+    assert all(earned[i] for i in range(m) if covered[i])
 
 
 def test_the_rows_asked_for_last_are_taken_last():
@@ -86,9 +87,9 @@ def test_the_rows_asked_for_last_are_taken_last():
     rows = [tester.row(u0 + u1)]
     covered = tester.covered(rows)
     assert covered == [False, False]
-    assert tester.credited(rows, covered, [0, 1]) == [True, False]
-    assert tester.credited(rows, covered, [1, 0]) == [False, True]
-    assert tester.credited([], [False, False], [0, 1]) == [False, False]  # nothing right
+    assert credited(tester, rows, covered, [0, 1]) == [True, False]
+    assert credited(tester, rows, covered, [1, 0]) == [False, True]
+    assert credited(tester, [], [False, False], [0, 1]) == [False, False]  # nothing right
 
 
 def test_a_row_that_is_zero_or_a_combination_does_not_block_the_others():
@@ -100,4 +101,4 @@ def test_a_row_that_is_zero_or_a_combination_does_not_block_the_others():
         tester = RankTester([u0 - 1, u1 - 2, third], [u0, u1])
         rows = [tester.row(u0 + 2 * u1 - 5)]  # R0 + 2·R1: right
         covered = tester.covered(rows)
-        assert tester.credited(rows, covered, [0, 1, 2]).count(True) - covered.count(True) == 1
+        assert credited(tester, rows, covered, [0, 1, 2]).count(True) - covered.count(True) == 1

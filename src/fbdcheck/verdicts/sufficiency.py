@@ -10,6 +10,7 @@ from __future__ import annotations
 import sympy
 
 from ..deadline import DEFAULT_TIME_LIMIT, step_limit
+from .credit import credited
 from .engine import RankTester, Row
 from .equations import EquationVerdict
 from .references import PreparedReference
@@ -113,7 +114,7 @@ class Sufficiency:
             order += [i for i in range(n) if i not in first and i not in last]
             order += [i for i in range(n) if i in last]
             tester, rows = self._counted(verdicts)
-            return tester.credited(rows, covered, order)[:n]
+            return credited(tester, rows, covered, order)[:n]
 
     def _counted(self, verdicts: list[EquationVerdict]) -> tuple[RankTester, list[Row]]:
         """The rank test the correct equations are counted in, and their rows with the
