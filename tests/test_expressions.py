@@ -212,3 +212,19 @@ def test_a_power_in_a_unit_without_its_caret_says_how_to_write_it():
     with pytest.raises(UnitError, match=r"a power is written with \^: s\^2"):
         parse_unit("m/s2")
     assert parse_unit("m/s^2") == parse_unit("m*s^-2")
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["sin(theta)", "cos(beta)", "sin(N)", "cos(t)", "sin(-theta)", "cos(theta + pi)",
+     "sin(0)", "cos(pi)", "sin(2*pi)", "cos(-x)", "sin(x)*cos(x)"],
+)  # fmt: skip
+def test_a_sine_or_cosine_is_sympys_own_whether_made_at_once_or_evaluated(text):
+    """sin and cos of a bare symbol are made without sympy's evaluation (nothing to find
+    there): the very expression sympy's evaluation gives; other arguments are evaluated."""
+    ours = parse(text)
+    t = sympy.Symbol("t", real=True)
+    names = {"theta": coordinate_symbol("theta"), "x": coordinate_symbol("x"), "N": N, "t": t}
+    theirs = sympy.sympify(text, locals={**names, "beta": beta, "pi": sympy.pi})  # trusted
+    assert sympy.srepr(ours) == sympy.srepr(theirs)
+    assert ours == theirs and hash(ours) == hash(theirs)

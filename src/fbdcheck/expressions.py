@@ -130,7 +130,7 @@ class Namespace:
         return names + ([TIME] if self.time else []) + sorted(RESERVED)
 
 
-@dataclass
+@dataclass(slots=True)  # slots: a chain's file makes some ten thousand of them
 class _Token:
     kind: str  # number, name, op, end
     text: str  # a name with its Greek letters spelt out
@@ -145,26 +145,28 @@ def tokenize(text: str) -> list[_Token]:
         raise ExpressionError(f"expression is {len(text)} characters; the limit is {MAX_LENGTH}")
     text = friendly(text)
     tokens: list[_Token] = []
+    append, token = tokens.append, _Token  # (looked up once: some ten thousand per file)
     operations = 0
     offset = 0  # every character is matched (``bad`` takes the rest), so the matches tile
     for space, number, name, op, bad in _TOKEN.findall(text):  # the text: offsets add up
         if space:
             offset += len(space)
-            continue
-        if op:
+        elif op:
             operations += op in _COUNTED
-            tokens.append(_Token("op", op, offset, op))
+            append(token("op", op, offset, op))
+            offset += len(op)
         elif name:
             spelt = normalize_name(name)
             if "__" in spelt:
                 raise ExpressionError(f"name {spelt!r} is not allowed", offset)
             operations += spelt in FUNCTIONS
-            tokens.append(_Token("name", spelt, offset, name))
+            append(token("name", spelt, offset, name))
+            offset += len(name)
         elif number:
-            tokens.append(_Token("number", number, offset, number))
+            append(token("number", number, offset, number))
+            offset += len(number)
         else:
             raise ExpressionError(_unexpected(bad, tokens), offset)
-        offset += len(op or name or number)
     tokens.append(_Token("end", "", len(text)))
     if operations > MAX_OPERATIONS:
         raise ExpressionError(
@@ -479,7 +481,22 @@ class _Parser:
                 f"exp() of a number beyond ±{MAX_EXP_ARGUMENT} is too large to work with",
                 name.offset,
             )
+        if fn is sympy.sin or fn is sympy.cos:
+            return trig(fn, args[0])
         return fn(*args)  # type: ignore[operator]
+
+
+def trig(fn: type[sympy.sin] | type[sympy.cos], x: sympy.Expr) -> sympy.Expr:
+    """``fn(x)`` for sin or cos; at a bare symbol made at once, as sympy's evaluation leaves
+    it (a search for multiples of π and of i that finds none there: some 0.2 ms for each
+    first sine and cosine of a chain's file). Every sine and cosine of a coordinate the
+    parser and the kinematics make is made so, and so found again in sympy's cache.
+
+    >>> theta = coordinate_symbol("theta")
+    >>> trig(sympy.sin, theta) == sympy.sin(theta), trig(sympy.cos, sympy.pi)
+    (True, -1)
+    """
+    return fn(x, evaluate=False) if x.is_Symbol else fn(x)
 
 
 def _small(number: sympy.Expr) -> bool:

@@ -114,3 +114,48 @@ def test_an_echelon_survives_pickling():
         for w in (v, probe):
             assert back.spans(w) == e.spans(w)
             assert back.combination(w) == e.combination(w)
+
+
+def wide(rng: random.Random) -> tuple[list[list[int]], int]:
+    """A chain's shape as well as small ones: up to 50 columns, rows short of full rank
+    by 0 to 3, some of them combinations of the others."""
+    width = rng.choice([3, 8, 20, 50])
+    independent = max(1, width - rng.randint(0, 3) - rng.choice([0, 0, width // 2]))
+    rows = [[rng.randrange(PRIME) for _ in range(width)] for _ in range(independent)]
+    for _ in range(rng.randint(0, 3)):
+        rows.insert(rng.randrange(len(rows) + 1), combine(rng, rows, width))
+    return rows, width
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_spanning_by_the_null_space_agrees_with_the_reduction_and_the_ranks(seed):
+    """An echelon tests membership by products with its null space's basis where that is
+    the cheaper way (a chain: one null vector): each way must give the ranks' answer."""
+    rng = random.Random(seed)
+    rows, width = wide(rng) if seed % 2 else matrix(rng)
+    e, ranks = Echelon(rows, width), ByRanks()
+    assert e.rank == rank(rows, width)
+    for columns, values in e.null:  # each vector is a solution of rows·x = 0
+        for row in rows:
+            assert sum(row[c] * x for c, x in zip(columns, values, strict=True)) % PRIME == 0
+    if e.null:
+        assert len(e.null) == width - e.rank
+    for v in candidates(rng, rows, width):
+        truth = ranks.spans(sample(rows), v, width)
+        assert e.spans(v) == truth
+        assert (not any(e.residual(v))) == truth
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_the_undetermined_unknowns_and_the_reference_ranks_agree_with_the_definitions(seed):
+    """The exact backend's undetermined unknowns (no entry read when the rows fix every
+    one) and its ranks of a sample (from the sample's reduction) against ranks of stacks."""
+    rng = random.Random(seed)
+    rows, width = wide(rng) if seed % 2 else matrix(rng)
+    n = width - 1
+    left = [r[:n] for r in rows]
+    exact, ranks = ModularBackend(), ByRanks()
+    assert exact.undetermined(left, n) == ranks.undetermined(left, n)
+    s, t = sample(rows), sample(rows)
+    assert exact.reference_rank(s, width) == ranks.reference_rank(t, width)
+    assert exact.coefficient_rank(s, width) == ranks.coefficient_rank(t, width)

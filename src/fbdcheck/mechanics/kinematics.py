@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 
 import sympy
 
-from ..expressions import as_expr
+from ..expressions import as_expr, trig
 from ..field import identically_zero
 from ..load import Scalar
 from .symbols import TIME_SYMBOL, coordinate_symbol
@@ -70,9 +70,9 @@ def partial(expr: sympy.Expr, symbol: sympy.Symbol) -> sympy.Expr:
         base, exponent = expr.args
         return exponent * base ** (exponent - 1) * partial(base, symbol)
     if isinstance(expr, sympy.sin):
-        return sympy.cos(expr.args[0]) * partial(expr.args[0], symbol)
+        return trig(sympy.cos, expr.args[0]) * partial(expr.args[0], symbol)
     if isinstance(expr, sympy.cos):
-        return -sympy.sin(expr.args[0]) * partial(expr.args[0], symbol)
+        return -trig(sympy.sin, expr.args[0]) * partial(expr.args[0], symbol)
     return sympy.diff(expr, symbol)
 
 
@@ -173,7 +173,7 @@ class Reduction:
         if self.substitutions.keys() & {q, rate, acceleration}:
             return None
         c = [a for a in factors if a is not f]
-        slope = sympy.cos(q) if isinstance(f, sympy.sin) else -sympy.sin(q)
+        slope = trig(sympy.cos, q) if isinstance(f, sympy.sin) else -trig(sympy.sin, q)
         return sympy.Add(sympy.Mul(*c, slope, acceleration), sympy.Mul(*c, -f, rate**2))
 
     def _rate(self, term: sympy.Expr) -> sympy.Expr:

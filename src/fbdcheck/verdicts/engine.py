@@ -12,10 +12,11 @@ from __future__ import annotations
 
 import functools
 from dataclasses import dataclass, field
+from operator import itemgetter, mul
 from typing import Any, Protocol
 
 import sympy
-from flint import nmod_mat
+from flint import fmpz_mat, nmod_mat
 
 from ..expressions import as_expr
 from ..field import (
@@ -38,7 +39,16 @@ def rank(rows: list[list[int]], width: int) -> int:
     """The rank of a matrix over F_p (python-flint's nmod_mat)."""
     if not rows:
         return 0
-    return nmod_mat(len(rows), width, [int(v) for row in rows for v in row], PRIME).rank()
+    return matrix(rows, width).rank()
+
+
+def matrix(rows: list[list[int]], width: int) -> nmod_mat:
+    """``rows`` as an nmod_mat, by way of an fmpz_mat: python-flint converts each entry
+    to an nmod_mat's at about half a microsecond, to an fmpz_mat's in two thirds of that
+    (a 48 × 49 matrix: 1.5 ms and 1.0 ms), and the reduction mod p is one call."""
+    if not rows or not width:
+        return nmod_mat(len(rows), width, [], PRIME)
+    return nmod_mat(fmpz_mat(rows), PRIME)
 
 
 class RankMembership:
@@ -49,6 +59,14 @@ class RankMembership:
 
     def spans(self, sample: Sample, v: list[Any], width: int) -> bool:
         return self.rank([*sample.reference, v], width) == self.rank(sample.reference, width)
+
+    def reference_rank(self, sample: Sample, width: int) -> int:
+        """The rank of the reference rows at ``sample``."""
+        return self.rank(sample.reference, width)
+
+    def coefficient_rank(self, sample: Sample, width: int) -> int:
+        """The rank of the reference rows' unknowns' columns at ``sample``."""
+        return self.rank([r[: width - 1] for r in sample.reference], width - 1)
 
     def proportional(self, reference: list[Any], v: list[Any]) -> bool:
         """Whether ``v`` is a multiple of a non-zero ``reference``."""
@@ -136,6 +154,12 @@ class ModularBackend(RankMembership):
     def spans(self, sample: Sample, v: list[int], width: int) -> bool:
         return echelon(sample, width).spans(v)
 
+    def reference_rank(self, sample: Sample, width: int) -> int:
+        return echelon(sample, width).rank
+
+    def coefficient_rank(self, sample: Sample, width: int) -> int:
+        return left_rank(sample, width - 1)
+
     def proportional(self, reference: list[int], v: list[int]) -> bool:
         pivot = next((j for j, x in enumerate(reference) if x), None)
         if pivot is None:
@@ -179,12 +203,13 @@ class ModularBackend(RankMembership):
         """From the reduced rows: e_j is a combination exactly when a reduced row is e_j."""
         if not rows or not n:
             return list(range(n))
-        reduced, r = nmod_mat(len(rows), n, [int(v) for row in rows for v in row], PRIME).rref()
-        flat = [int(x) for x in reduced.entries()]
+        reduced, r = matrix(rows, n).rref()
+        if r == n:  # every unit row is a combination: no entry needs reading
+            return []
+        entries = reduced.entries()  # nmod values, tested without converting them
         unit = set()
         for k in range(r):
-            line = flat[k * n : (k + 1) * n]
-            nonzero = [j for j, x in enumerate(line) if x]
+            nonzero = [j for j, x in enumerate(entries[k * n : (k + 1) * n]) if x]
             if len(nonzero) == 1:
                 unit.add(nonzero[0])
         return [j for j in range(n) if j not in unit]
@@ -285,6 +310,10 @@ class Backend(Protocol):
     def undetermined(self, rows: list[list[Any]], n: int) -> list[int]: ...
 
     def rank(self, rows: list[list[Any]], width: int) -> int: ...
+
+    def reference_rank(self, sample: Sample, width: int) -> int: ...
+
+    def coefficient_rank(self, sample: Sample, width: int) -> int: ...
 
     def equal(self, a: Any, b: Any, scale: float = 0.0) -> bool: ...
 
@@ -388,27 +417,49 @@ class Echelon:
     """The reference rows at one point, row-reduced once over F_p, so that each equation is
     tested by one reduction against them.
 
-    ``spans(v)`` says whether ``v`` is a combination of the rows (by the reduced rows alone),
-    ``needed(v)`` which rows every such combination uses: the rows outside all dependencies
-    among the rows (those whose coefficient is unique) with a non-zero coefficient — for
-    which the reduction is done again, once, recording how (:meth:`_record`).
+    ``spans(v)`` says whether ``v`` is a combination of the rows: by its products with a
+    basis of the rows' null space where that basis is small (a chain's 48 rows in 49
+    columns have one null vector: one product of 49 terms in Python, where a reduction in
+    flint converts 97 values), else by the reduced rows. ``needed(v)`` says which rows every
+    such combination uses: the rows outside all dependencies among the rows (those whose
+    coefficient is unique) with a non-zero coefficient — for which the reduction is done
+    again, once, recording how (:meth:`_record`).
     """
 
     def __init__(self, rows: list[list[int]], width: int):
         self.rows, self.width, self.size = rows, width, len(rows)
         self.pivots: list[int] = []  # the pivot column of each basis row
-        self.basis: nmod_mat | None = None  # the reduced rows (r × width)
+        self.basis: nmod_mat | None = None  # the reduced rows (m × width, the zero ones last)
+        self.null: list[tuple[tuple[int, ...], tuple[int, ...]]] = []  # the null space's
+        # basis, each vector by its non-zero entries: (columns, values)
         self._transform: nmod_mat | None = None  # each as a combination of the rows (r × m)
         self._dependent: set[int] = set()  # rows with a non-zero coefficient in a dependency
         self._recorded = False
-        if not rows:
-            return
-        reduced, rank = nmod_mat(self.size, width, [v for row in rows for v in row], PRIME).rref()
-        flat = [int(x) for x in reduced.entries()[: rank * width]]
-        lines = [flat[k * width : (k + 1) * width] for k in range(rank)]
-        self.pivots = [next(j for j, x in enumerate(line) if x) for line in lines]
-        if rank:
-            self.basis = nmod_mat(rank, width, flat, PRIME)
+        lines = []
+        if rows and width:
+            reduced, rank = matrix(rows, width).rref()
+            entries = reduced.entries()  # nmod values: tested, and converted only where needed
+            lines = [entries[k * width : (k + 1) * width] for k in range(rank)]
+            self.pivots = [next(j for j, x in enumerate(line) if x) for line in lines]
+            if rank:
+                self.basis = reduced
+        nullity = width - self.rank
+        self._by_null = nullity * width <= 3 * (self.rank + width)  # the cheaper way
+        if self._by_null:
+            self.null = self._null_space(lines)
+
+    def _null_space(self, lines: list) -> list[tuple[tuple[int, ...], tuple[int, ...]]]:
+        """A basis of the null space from the reduced rows: per free column f, x_f = 1 and
+        x_p = -R[k, f] at the pivot p of each row k (then R·x = 0), by its non-zero
+        entries."""
+        pivots, out = set(self.pivots), []
+        for f in range(self.width):
+            if f not in pivots:
+                pairs = zip(self.pivots, lines, strict=True)
+                entries = [(p, -int(line[f]) % PRIME) for p, line in pairs]
+                nonzero = [(p, x) for p, x in entries if x] + [(f, 1)]
+                out.append((tuple(p for p, _ in nonzero), tuple(x for _, x in nonzero)))
+        return out
 
     def __getstate__(self) -> dict:
         """Picklable (a key's scene goes to spawned workers): its matrices as entries."""
@@ -435,7 +486,7 @@ class Echelon:
         if not m:
             return
         augmented = [[*row, *(int(i == k) for k in range(m))] for i, row in enumerate(self.rows)]
-        reduced, rank = nmod_mat(m, width + m, [v for row in augmented for v in row], PRIME).rref()
+        reduced, rank = matrix(augmented, width + m).rref()
         flat = [int(x) for x in reduced.entries()]
         lines = [flat[k * (width + m) : (k + 1) * (width + m)] for k in range(rank)]
         r = len(self.pivots)
@@ -455,7 +506,13 @@ class Echelon:
         return [int(x) for x in (d * self._transform).entries()]
 
     def spans(self, v: list[int]) -> bool:
-        return not any(self.residual(v))
+        if not self._by_null:
+            return not any(self.residual(v))
+        for columns, values in self.null:
+            taken = itemgetter(*columns)(v)
+            if (sum(map(mul, taken, values)) if len(columns) > 1 else taken) % PRIME:
+                return False
+        return True
 
     @property
     def rank(self) -> int:
@@ -465,7 +522,8 @@ class Echelon:
         """What is left of ``v`` after taking out its combination of the basis rows."""
         if self.basis is None:
             return list(v)
-        d = nmod_mat(1, len(self.pivots), [v[p] for p in self.pivots], PRIME)
+        taken = [v[p] for p in self.pivots] + [0] * (self.size - self.rank)
+        d = nmod_mat(1, self.size, taken, PRIME)
         return [(b - int(a)) % PRIME for a, b in zip((d * self.basis).entries(), v, strict=True)]
 
     def needed(self, v: list[int]) -> list[int]:
@@ -719,9 +777,8 @@ class RankTester:
             for attempt in range(ATTEMPTS):
                 try:
                     s = self.sample(slot, attempt)
-                    coefficients = [row[:-1] for row in s.reference]
-                    rank = self.backend.rank
-                    found.append(rank(s.reference, self.width) > rank(coefficients, self.width - 1))
+                    b, width = self.backend, self.width
+                    found.append(b.reference_rank(s, width) > b.coefficient_rank(s, width))
                     break
                 except Resample:
                     continue
@@ -734,7 +791,7 @@ class RankTester:
             for attempt in range(ATTEMPTS):
                 try:
                     s = self.sample(slot, attempt)
-                    ranks.append(self.backend.rank(s.reference, self.width))
+                    ranks.append(self.backend.reference_rank(s, self.width))
                     break
                 except Resample:
                     continue
