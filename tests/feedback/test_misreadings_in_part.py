@@ -74,3 +74,45 @@ def test_a_small_angle_in_one_equation_only(tmp_path):
 def test_the_full_equation_is_not_called_linearized(tmp_path):
     found = judged(tmp_path, PENDULUM, "theta'' = -g/L*sin(theta)")
     assert found["theta'' = -g/L*sin(theta)"].verdict in ("matches", "combination")
+
+
+BALL = """\
+title: Bowling ball released with topspin, skidding on the lane
+given: {m: kg, R: m, g: m/s^2, mu: 1, v0: m/s}
+coordinates: {x: m, theta: rad}
+points:
+  C: [x, R]
+  Q: [x, 0]
+bodies:
+  ball: {mass: m, center: C, inertia: 2/5*m*R^2, angle: -theta}
+gravity: [0, -g]
+forces:
+  lane: {body: ball, at: Q, vector: [0, N]}
+  skid: {body: ball, at: Q, friction: {mu: mu, normal: N, slip: [-1, 0]}}
+unknowns: [N]
+initial: {x: 0, "x'": v0, theta: 0, "theta'": 2*v0/R}
+equations:
+"""
+MOMENT_SLIP = "mu*N*R = 2/5*m*R^2*theta''"  # the friction's moment with its sign slipped
+
+
+def test_a_misreading_the_students_own_equation_of_that_force_refutes_comes_second(tmp_path):
+    """Found by the held-out trial (p24_m3): friction drawn right in ΣF_x, its moment's sign
+    slipped in ΣM_C. Reversed friction explains the moment exactly, but the student's own
+    right ΣF_x shows they did not reverse it: the sign slip is the message, reversed friction
+    only the alternative after it."""
+    found = judged(tmp_path, BALL, "m*x'' = mu*N", "N = m*g", MOMENT_SLIP)
+    assert found["m*x'' = mu*N"].verdict == "matches"
+    kinds = [d.kind for d in found[MOMENT_SLIP].diagnosis if d.kind != "reference"]
+    assert kinds == ["sign", "friction_direction"], found[MOMENT_SLIP].message
+    assert found[MOMENT_SLIP].message.startswith("wrong: skid has the wrong sign in ΣM_C")
+
+
+def test_a_misreading_the_students_equations_bear_out_or_leave_open_is_named(tmp_path):
+    """The negatives: friction reversed in ΣF_x too (the student's reading throughout), or
+    ΣF_x not written (nothing refutes it): reversed friction is named first."""
+    both = judged(tmp_path, BALL, "m*x'' = -mu*N", "N = m*g", MOMENT_SLIP)
+    assert both[MOMENT_SLIP].diagnosis[0].kind == "friction_direction"
+    assert both["m*x'' = -mu*N"].diagnosis[0].kind == "friction_direction"
+    alone = judged(tmp_path, BALL, "N = m*g", MOMENT_SLIP)
+    assert alone[MOMENT_SLIP].diagnosis[0].kind == "friction_direction"

@@ -94,11 +94,17 @@ def test_a_disk_on_a_moving_plank_accelerating_as_if_the_plank_stood_still(varia
 
 def test_a_billiard_ball_with_topspin_with_friction_against_its_motion(check_yaml):
     """The contact point slips backwards while the ball moves forwards: friction pushes it
-    forwards. Against the centre's motion it is friction_direction, named before the plain
-    sign slip (the same edit of one equation), with the concept in the message."""
+    forwards. Against the centre's motion it is friction_direction, with the concept in the
+    message — named after the plain sign slip where the student's other right equation has
+    friction the right way (the file's moment equation; the held-out trial, p24_m3), first
+    where nothing refutes it (ΣF_x alone)."""
     ball = OWN / "billiard-topspin.yaml"
     kinds = diagnosed(check_yaml, ball, "m*x'' = mu*N", "m*x'' = -mu*N")
-    assert kinds[:2] == ["friction_direction", "sign"], kinds
+    assert kinds[:2] == ["sign", "friction_direction"], kinds
+    alone = text_of(ball).replace("m*x'' = mu*N", "m*x'' = -mu*N", 1)
+    alone = alone.replace("  - 2/5*m*R^2*theta'' = -mu*N*R\n", "", 1)
+    (wrong,) = wrong_ones(check_yaml, alone)
+    assert [d.kind for d in wrong.diagnosis][:2] == ["friction_direction", "sign"]
     message = message_of(check_yaml, ball, "m*x'' = mu*N", "m*x'' = -mu*N", "friction_direction")
     assert (
         "kinetic friction opposes the slip of the contact point, not the motion of the centre"
@@ -107,7 +113,7 @@ def test_a_billiard_ball_with_topspin_with_friction_against_its_motion(check_yam
     moment = diagnosed(
         check_yaml, ball, "2/5*m*R^2*theta'' = -mu*N*R", "2/5*m*R^2*theta'' = mu*N*R"
     )
-    assert moment[0] == "friction_direction", moment
+    assert moment[:2] == ["sign", "friction_direction"], moment
 
 
 def test_a_governor_arm_written_as_if_the_shaft_stood_still(check_yaml):

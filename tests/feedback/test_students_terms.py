@@ -419,3 +419,70 @@ def test_across_a_turning_arm_the_coriolis_term_decides_the_verdict(tmp_path, ac
     path.write_text(COLLAR.replace("ACROSS", across))
     second = check_file(path).equations[1]
     assert second.verdict == verdict, second.message
+
+
+BRACKET = """\
+title: Beam pinned at A, held by a strut's pin at B (its middle), loaded at its end C
+given: {P: N, L: m}
+points:
+  A: [0, 0]
+  B: [L/2, 0]
+  C: [L, 0]
+bodies:
+  beam: {}
+forces:
+  pinA: {body: beam, at: A, vector: [Ax, Ay]}
+  load: {body: beam, at: C, vector: [0, -P]}
+  pinB: {body: beam, at: B, vector: [0, By]}
+unknowns: [Ax, Ay, By]
+moments: {beam: A}
+equations:
+  - Ax = 0
+  - Ay + By - P = 0
+"""
+
+
+def test_an_alternative_reading_quotes_the_terms_as_the_student_wrote_them(tmp_path):
+    """Found by the held-out trial (p11_m4): ``By*L/2 - P*L/2 = 0`` is the load's arm
+    halved, or pinB's doubled. The second reading said "By*L/2, not By*L" — the
+    reference's scale, against what was written; it now says "By*L/4, not By*L/2", and
+    the equation so repaired is right (checked by a second file)."""
+    path = tmp_path / "bracket.yaml"
+    path.write_text(BRACKET + "  - By*L/2 - P*L/2 = 0\n")
+    (wrong,) = [e for e in check_file(path).equations if e.verdict == "wrong"]
+    first, other = [d for d in wrong.diagnosis if d.kind != "reference"][:2]
+    assert "-L*P, not -L*P/2" in first.message  # as written: -P*L/2
+    assert "By*L/4, not By*L/2" in other.message, other.message
+    assert not re.search(r"not By\*L(?!/)", other.message)  # not the reference's By*L
+    path.write_text(BRACKET + "  - By*L/4 - P*L/2 = 0\n")  # the second reading's repair
+    assert [e.verdict for e in check_file(path).equations][-1] in ("matches", "combination")
+
+
+def test_a_slip_in_moments_about_another_declared_point_is_named_there(tmp_path):
+    """Found by the held-out trial (p11_frame_m5): moments about B where the scene declares
+    A, the load's sign slipped. Before, it read as ΣF_y without pinB, times L/2 — right
+    as algebra, no help to a student who took moments about B. Now the slip is found in
+    ΣM_B (the beam's moment row with its force rows, B from their factors). The student's
+    right ΣM_A rules out the load missing from it (a slip they did not make)."""
+    path = tmp_path / "bracket.yaml"
+    path.write_text(BRACKET + "  - By*L/2 - P*L = 0\n  - -Ay*L/2 + P*L/2 = 0\n")
+    (wrong,) = [e for e in check_file(path).equations if e.verdict == "wrong"]
+    kinds = [d.kind for d in wrong.diagnosis if d.kind != "reference"]
+    assert kinds[0] == "sign" and "load" in wrong.message, wrong.message
+    assert "ΣM_B on beam" in wrong.message and "pinB" not in wrong.message
+    assert wrong.aim is not None and wrong.aim.point == "B"
+    repaired = wrong.diagnosis[-1].message  # the expected equation, checked correct
+    path.write_text(BRACKET + f"  - By*L/2 - P*L = 0\n  - {repaired}\n")
+    assert [e.verdict for e in check_file(path).equations][-1] in ("matches", "combination")
+
+
+def test_moments_about_a_point_not_in_the_scene_get_no_such_diagnosis(tmp_path):
+    """The negatives: the right ΣM_B is right (no diagnosis), and moments about (L/4, 0),
+    no declared point, are not said to be about one."""
+    path = tmp_path / "bracket.yaml"
+    path.write_text(BRACKET + "  - -Ay*L/2 - P*L/2 = 0\n")
+    assert [e.verdict for e in check_file(path).equations][-1] in ("matches", "combination")
+    slipped = "-Ay*L/4 + By*L/4 + 3*P*L/4 = 0"  # about (L/4, 0), the load's sign slipped
+    path.write_text(BRACKET + f"  - By*L/2 - P*L = 0\n  - {slipped}\n")
+    (wrong,) = [e for e in check_file(path).equations if e.verdict == "wrong"]
+    assert "ΣM_" not in wrong.message or "ΣM_A" in wrong.message, wrong.message

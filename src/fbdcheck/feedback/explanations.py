@@ -8,6 +8,7 @@ of the others) are tested exactly, and the ones that explain it are named
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 from collections.abc import Collection, Sequence
 from dataclasses import dataclass, field, replace
@@ -18,7 +19,7 @@ import sympy
 from ..deadline import OutOfTime, step_limit
 from ..expressions import as_expr
 from ..mechanics.dimensions import Dimension, DimensionMismatch
-from ..mechanics.newton_euler import APPLIED
+from ..mechanics.newton_euler import APPLIED, ReferenceEquation
 from ..mechanics.trig import pythagorean as reduced
 from ..verdicts import EquationVerdict, Judge
 from .kinds import REGISTRY, Aim, Diagnosis, finding
@@ -201,26 +202,61 @@ def mistakes_in(
     judge: Judge,
     ranked: list[int],
     others: Sequence[EquationVerdict] = (),
+    across: bool = True,
 ) -> list[Mistake]:
     """The mistakes that explain a wrong equation, consistent with the student's ``others``
-    that are correct, searched within the time limit."""
+    that are correct, searched within the time limit: of the equation's own dimension, then
+    (``across``) of another (:func:`across_dimensions`)."""
     if verdict.row is None:
         return []
-    correct = [v.row for v in others if v.correct and v.row is not None and not v.kinematic]
+    correct = correct_rows(others)
     targets = of_its_dimension(verdict, judge, ranked)
     pairs = targets[:2] if targets is not None else ranked[:1]
     try:
         with step_limit(judge.time_limit):
             found = judge.explanations(verdict.row, targets or ranked, correct, pairs)
             kept = [m for m in found if edits_what_was_written(m, verdict, judge)]
-            rest = [i for i in ranked if targets and i not in targets]  # none: all searched
-            if not kept and rest:  # of another dimension: only an edit that *is* the
-                # equation, rescaled — ΣM_O without the pulley's inertia, over r: T1 = T2
-                found = judge.explanations(verdict.row, rest, correct, [], exact_only=True)
-                kept = [m for m in found if edits_what_was_written(m, verdict, judge)]
     except OutOfTime:
         return []
+    if not kept and across:
+        return across_dimensions(verdict, judge, ranked, others)
     return kept
+
+
+def across_dimensions(
+    verdict: EquationVerdict, judge: Judge, ranked: list[int], others: Sequence[EquationVerdict]
+) -> list[Mistake]:
+    """Where no slip of the equation's own dimension explains it: a reference equation of
+    another dimension with a slip that *is* the equation, rescaled — ΣM_O without the
+    pulley's inertia, over r: T1 = T2 (none where the dimension is unknown: every target
+    was searched)."""
+    targets = of_its_dimension(verdict, judge, ranked)
+    rest = [i for i in ranked if targets and i not in targets]
+    if verdict.row is None or not rest:
+        return []
+    try:
+        with step_limit(judge.time_limit):
+            found = judge.explanations(verdict.row, rest, correct_rows(others), [], exact_only=True)
+    except OutOfTime:
+        return []
+    return [m for m in found if edits_what_was_written(m, verdict, judge)]
+
+
+def correct_rows(others: Sequence[EquationVerdict]) -> list:
+    """The rows of the student's correct equations of motion (not the kinematic ones)."""
+    return [v.row for v in others if v.correct and v.row is not None and not v.kinematic]
+
+
+def of_moments(verdict: EquationVerdict, judge: Judge, ranked: list[int]) -> int | None:
+    """The first moment row among the equation's own dimension's targets, if they are all
+    moment rows (an equation in N·m): the student may have taken moments about another
+    point, whose slips (verdicts.search, about_another_point) come before another
+    dimension's."""
+    targets = of_its_dimension(verdict, judge, ranked)
+    reference = judge.mech.reference
+    if not targets or not all(reference[i].kind.is_moment for i in targets):
+        return None
+    return targets[0]
 
 
 def of_its_dimension(verdict: EquationVerdict, judge: Judge, ranked: list[int]) -> list[int] | None:
@@ -396,19 +432,21 @@ def wrong(
     if verdict.kinematic:
         message = "wrong: this kinematic relation does not follow from the constraints"
         return Feedback("constraints", message, aim=Aim("constraint"))
-    found = [] if verdict.rounding else mistakes_in(verdict, judge, ranked, others)
-    if not found and (impending := not_impending(verdict, judge, ranked[0])) is not None:
-        return impending
-    found, projection = along_their_direction(verdict, judge, ranked[0], found)
+    explained = slips_of(verdict, judge, ranked, others)
+    if isinstance(explained, Feedback):
+        return explained
+    found, projection = explained
     row = found[0].row if found else ranked[0]
     ref = judge.mech.reference[row]
+    if projection is not None and about_another_point(projection, ref):
+        ref = projection.equation  # its label: moments about the student's own point
     fixed = repaired(verdict, judge, found, projection)
     expected = repaired_text(fixed) if fixed is not None else reference_text(judge, row)
     factors = fixed.multipliers if fixed is not None else None
     if projection is not None:
         factors = projection.multipliers
     where = direction_name(judge, row, factors, verdict) if factors is not None else None
-    diagnosis = diagnoses(found, judge, fixed, projection, where)
+    diagnosis = diagnoses(found, judge, fixed, projection, where, verdict)
     mismatch = (
         None
         if numbers_for_givens(verdict, judge)
@@ -417,7 +455,7 @@ def wrong(
     if mismatch is not None:
         diagnosis.append(finding("dimension", f"dimensions disagree: {mismatch.text(show)}"))
     diagnosis.append(finding("reference", expected))
-    aim = aim_of(judge, row, where, expected)
+    aim = aim_of(judge, row, where, expected, ref.point)
     if verdict.rounding:
         hint = f"matches if you meant {verdict.rounding} — rounding? Write the exact value."
         rounding = finding("rounding", hint)
@@ -435,6 +473,29 @@ def wrong(
         return Feedback(ref.label, message, diagnosis, hint, aim)
     aimed = f"wrong: it does not follow from the free-body diagram; it looks aimed at {ref.label}"
     return Feedback(ref.label, f"{aimed}, which reads {expected}", diagnosis, aimed, aim)
+
+
+def slips_of(
+    verdict: EquationVerdict, judge: Judge, ranked: list[int], others: Sequence[EquationVerdict]
+) -> tuple[list[Mistake], Projection | None] | Feedback:
+    """The slips that explain a wrong equation, and the student's own direction or moment
+    point they are in (:class:`Projection`): the reference's equations of its dimension
+    first; for an equation in N·m then moments about another point, then another dimension;
+    for any other, then another dimension, then a direction of the student's own. Or, where
+    none explains it, the feedback of friction taken at its limit where slip is not
+    impending."""
+    moments = None if verdict.rounding else of_moments(verdict, judge, ranked)
+    found = [] if verdict.rounding else mistakes_in(verdict, judge, ranked, others, moments is None)
+    projection = None
+    if moments is not None and not found:  # about another point first, then another dimension
+        found, projection = projected_mistakes(verdict, judge, moments)
+        if not found:
+            found = across_dimensions(verdict, judge, ranked, others)
+    if not found and (impending := not_impending(verdict, judge, ranked[0])) is not None:
+        return impending
+    if moments is None:
+        found, projection = along_their_direction(verdict, judge, ranked[0], found)
+    return found, projection
 
 
 def along_their_direction(
@@ -473,6 +534,12 @@ def reference_text(judge: Judge, row: int) -> str:
     return judge.memo[key]
 
 
+def about_another_point(projection: Projection, row: ReferenceEquation) -> bool:
+    """Whether a projection is the moments about a point of the student's own, not the one
+    ``row`` (of its combination) is about."""
+    return projection.equation.kind.is_moment and projection.equation.point != row.point
+
+
 def repaired_text(fixed: Repair) -> str:
     """The student's equation with the slip fixed: ``m*x'' = g*m*sin(beta) - F``."""
     return f"{show(fixed.lhs)} = {show(fixed.rhs)}"
@@ -489,7 +556,8 @@ def described(
     in the sum they wrote (``where``, when it is along a direction of their own)."""
     eq = projection.equation if projection is not None else judge.mech.reference[m.row]
     if projection is not None and where is None:
-        where = sum_name(judge.mech.reference[m.row])
+        own = judge.mech.reference[m.row]
+        where = sum_name(eq if about_another_point(projection, own) else own)
     if fixed is None:
         return describe(m, eq, where)
     return describe(in_students_terms(m, fixed), eq, where)
@@ -501,9 +569,13 @@ def diagnoses(
     fixed: Repair | None,
     projection: Projection | None,
     where: str | None,
+    verdict: EquationVerdict | None = None,
 ) -> list[Diagnosis]:
     """A diagnosis per slip: the first mistake's in the student's terms (both slips of a
-    pair, each with its own term), the other explanations as the reference has them."""
+    pair, each with its own term); each other explanation in the student's terms too where
+    its own repair is found (``verdict`` given), else as the reference has them. (``By*L/2 -
+    P*L/2 = 0`` is P's arm doubled, or B's halved: "By*L/4, not By*L/2", as written, not the
+    reference's "By*L/2, not By*L".)"""
     out: list[Diagnosis] = []
     if found and found[0].together:  # two slips: that pair (other pairs are alternatives)
         found = found[:1]
@@ -520,8 +592,20 @@ def diagnoses(
         elif m.together:
             out += [describe(p, judge.mech.reference[p.row], where) for p in m.together]
         else:
-            out.append(described(m, judge, fixed if i == 0 else None, projection, where))
+            own = fixed if i == 0 else alternative_repair(verdict, judge, m, projection)
+            out.append(described(m, judge, own, projection, where))
     return out
+
+
+def alternative_repair(
+    verdict: EquationVerdict | None, judge: Judge, m: Mistake, projection: Projection | None
+) -> Repair | None:
+    """Another explanation's own repair of the student's equation (None without one)."""
+    if verdict is None:
+        return None
+    from .repair import repair  # a wrong equation's, loaded with it
+
+    return repair(verdict, judge, m, projection)
 
 
 def projected_mistakes(
@@ -595,10 +679,15 @@ def direction_name(
     return f"{what} along [{text}] on {eq.body}"
 
 
-def aim_of(judge: Judge, row: int, where: str | None, expected: str) -> Aim:
+def aim_of(
+    judge: Judge, row: int, where: str | None, expected: str, point: str | None = None
+) -> Aim:
     """What the wrong equation was aimed at, for the JSON diagnosis: its quantity, body,
-    direction (an axis, or the student's own ``[sin(beta), cos(beta)]``) and point."""
+    direction (an axis, or the student's own ``[sin(beta), cos(beta)]``) and point (the
+    row's, or ``point``: the student's own)."""
     eq = judge.mech.reference[row]
+    if eq.kind.is_moment and point is not None:
+        eq = dataclasses.replace(eq, point=point)
     along = where.split(" along ", 1)[1].rsplit(" on ", 1)[0] if where else (eq.kind.axis or "")
     return Aim(
         "force" if eq.kind.is_force else "moment",

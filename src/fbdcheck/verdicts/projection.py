@@ -221,20 +221,33 @@ def rates_of(prepared: PreparedReference) -> set[sympy.Symbol]:
 
 
 def projected_equation(
-    reference: list[ReferenceEquation], factors: dict[int, sympy.Expr]
+    reference: list[ReferenceEquation],
+    factors: dict[int, sympy.Expr],
+    about: tuple[str, tuple[sympy.Expr, ...]] | None = None,
 ) -> ReferenceEquation:
     """``Σ cᵢ·reference[i]`` term by term: each force's, couple's and inertia term's
-    contributions summed (a force's component along the direction)."""
+    contributions summed (a force's component along the direction). ``about`` (a point's
+    name and position): the combination is a body's moments about that point, its force
+    rows' inertia terms part of the transport term m·r_PC × a_C."""
     sums: dict[tuple[str, str], sympy.Expr] = {}
     forces = {}
     for i, c in factors.items():
+        moved = about is not None and reference[i].kind.is_force
         for t in reference[i].terms:
-            key = (t.role, t.name)
+            role = "transport" if moved and t.role == "inertia" else t.role
+            key = (role, t.name)
             sums[key] = sums.get(key, sympy.Integer(0)) + c * t.expr
             forces[key] = t.force
     terms = [Term(role, name, brief(e), forces[role, name]) for (role, name), e in sums.items()]
-    first = reference[next(iter(factors))]
     accelerations = frozenset().union(*(reference[i].accelerations for i in factors))
+    if about is not None:
+        m = next(reference[i] for i in factors if reference[i].kind.is_moment)
+        terms = [t for t in terms if t.expr != 0 or t.role == "inertia"]  # as the reference's
+        name, position = about
+        equation = ReferenceEquation(m.body, m.kind, name, terms, accelerations, position)
+        equation.impulsive = m.impulsive
+        return equation
+    first = reference[next(iter(factors))]
     return ReferenceEquation(
         first.body, first.kind, first.point, terms, accelerations, first.origin
     )

@@ -15,9 +15,11 @@ from dataclasses import replace
 import sympy
 
 from ..deadline import OutOfTime, step_limit
+from ..expressions import as_expr
 from ..field import Resample
 from ..mechanics import ReferenceEquation
 from ..mechanics.mistakes import Mistake, candidate_mistakes
+from ..mechanics.newton_euler import EquationKind
 from .engine import SLOTS, RankTester, Row
 from .projection import Projection, directions, projected_candidates, projected_equation
 from .references import PreparedReference
@@ -152,17 +154,27 @@ class MistakeSearch:
         """
         exact: list[tuple[Mistake, Row]] = []
         spanned: list[Mistake] = []
+        refuted: set[int] = set()  # exact misreadings the student's other equations refute:
+        # named after the readings they leave standing
         for i in targets:
             found = self._explaining(row, i)
-            edited = {id(m): e for m, e, _ in self.candidates(i)}
-            exact += [(m, edited[id(m)]) for m in found[2].values()]
+            edited = {id(m): (e, also) for m, e, also in self.candidates(i)}
+            exact += [(m, edited[id(m)][0]) for m in found[2].values()]
+            refuted |= {
+                id(m)
+                for m in found[2].values()
+                if m.also and not self.borne_out(m, i, *edited[id(m)], correct)
+            }
             if found[1] and i == targets[0]:
                 spanned = [m for m in found[1].values() if self.consistent(m, i, correct)]
-        # of two exact readings, first one that is the student's equation times a number:
-        # "Dy's arm is L, not a" before "the load acts at D", by which the student's
-        # Dy*L = P*L is the edited Dy*a = P*a times L/a
+        # of two exact readings, first one the student's other equations do not refute, then
+        # one that is the student's equation times a number: "Dy's arm is L, not a" before
+        # "the load acts at D", by which the student's Dy*L = P*L is the edited Dy*a = P*a
+        # times L/a
         tester = self.prepared.tester
-        exact.sort(key=lambda found: not numeric_scale(tester, row, found[1]))
+        exact.sort(
+            key=lambda found: (id(found[0]) in refuted, not numeric_scale(tester, row, found[1]))
+        )
         if exact_only:
             return once([m for m, _ in exact])
         pairs = targets[:PAIR_TARGETS] if pair_targets is None else list(pair_targets)
@@ -208,6 +220,25 @@ class MistakeSearch:
                 return all(self.prepared.tester.explains(c, i, edited) for c in correct)
         return True
 
+    def borne_out(
+        self, mistake: Mistake, i: int, edited: Row, also: dict[int, Row], correct: Sequence[Row]
+    ) -> bool:
+        """Whether a misreading of several rows leaves standing each of the student's correct
+        equations that holds its subject (``skid``'s friction reversed in ΣM_C, where the
+        student's right ΣF_x has it the right way: refuted). An equation without it says
+        nothing about it, and neither does any equation about a reading of the motion (a
+        moving support, a small angle: taken in one equation only, docs/feedback.md)."""
+        model = self.prepared.mech.model
+        force = next((f for f in model.forces if f.name == mistake.subject), None)
+        if force is None:  # a body, a frame, a coordinate: a reading of the motion
+            return True
+        symbols = set().union(*(as_expr(c).free_symbols for c in force.vector))
+        held = (symbols & set(model.unknowns)) or (symbols & set(model.given.values()))
+        tester = self.prepared.tester
+        return all(
+            tester.explains(c, i, edited, also) for c in correct if held & c.expr.free_symbols
+        )
+
     def _explaining(self, row: Row, i: int) -> dict[int, dict[tuple[str, ...], Mistake]]:
         """The candidates of row ``i`` that explain ``row``, by strength (2 exact, 1 in span)."""
         found: dict[int, dict[tuple[str, ...], Mistake]] = {1: {}, 2: {}}
@@ -237,34 +268,83 @@ class MistakeSearch:
         """Mistakes along a direction of the student's own: ``residual`` (lhs − rhs as
         written) is a candidate mistake of a combination of the rows of ``row``'s body and
         kind (force or moment, about the same point) — e.g. the weight's magnitude where
-        its component normal to an incline belongs. Each mistake keeps ``row`` if the
-        direction uses it, else the first row it uses (for its label); the projection
-        says along what."""
-        prepared = self.prepared
-        mech = prepared.mech
-        reference = mech.reference
+        its component normal to an incline belongs; failing that, for a planar moment row,
+        of the body's moments about another of the scene's points
+        (:meth:`about_another_point`). Each
+        mistake keeps ``row`` if the direction uses it, else the first row it uses (for its
+        label); the projection says along what."""
+        reference = self.prepared.mech.reference
         aim = reference[row]
         rows = {
             i: r.residual
             for i, r in enumerate(reference)
             if r.body == aim.body and r.kind.is_force == aim.kind.is_force and r.point == aim.point
         }
-        if len(rows) < 2:
-            return []
         found: list[tuple[Mistake, Projection]] = []
         with step_limit(PROJECTION_SECONDS):
-            for factors in directions(residual, rows, prepared):
-                equation = projected_equation(reference, factors)
-                extended = [*reference, equation]
-                for m in projected_candidates(mech, extended, prepared.is_identity):
-                    if m.also or not prepared.is_identity(residual - m.residual):
-                        continue
-                    share = (
-                        row
-                        if factors.get(row, 0) != 0
-                        else next(i for i in factors if factors[i] != 0)
-                    )
-                    found.append((replace(m, row=share), Projection(factors, equation)))
-                if found:
-                    return found
+            if len(rows) >= 2:
+                for factors in directions(residual, rows, self.prepared):
+                    share = row if factors.get(row, 0) else next(i for i in factors if factors[i])
+                    found += self._of_projection(residual, factors, share)
+                    if found:
+                        return found
+            if aim.kind is EquationKind.MOMENT:  # planar moments: about another point?
+                found += self.about_another_point(residual, aim.body)
+        return found
+
+    def about_another_point(
+        self, residual: sympy.Expr, body: str
+    ) -> list[tuple[Mistake, Projection]]:
+        """The mistakes of a moment equation about a point of the scene other than the one
+        declared (``moments:``): ΣM_P = ΣM_Q + Δ × ΣF with Δ = r_Q − r_P, the body's moment row
+        with its force rows, P found from their factors and named only if it is a declared
+        point. A sign slip in ΣM_B is then no "pinB missing from ΣF_y, times L/2"."""
+        reference = self.prepared.mech.reference
+        kinds = {r.kind: i for i, r in enumerate(reference) if r.body == body}
+        wanted = (EquationKind.MOMENT, EquationKind.FORCE_X, EquationKind.FORCE_Y)
+        moment, fx, fy = (kinds.get(k) for k in wanted)
+        origin = reference[moment].origin if moment is not None else None
+        if moment is None or fx is None or fy is None or origin is None:
+            return []
+        rows = {i: reference[i].residual for i in (moment, fx, fy)}
+        for factors in directions(residual, rows, self.prepared):
+            k = factors[moment]
+            if k == 0:
+                continue
+            at = (origin[0] - factors[fy] / k, origin[1] + factors[fx] / k)
+            name = self._point_at(at)
+            if name is None or name == reference[moment].point:
+                continue
+            found = self._of_projection(residual, factors, moment, (name, at))
+            if found:
+                return found
+        return []
+
+    def _point_at(self, position: tuple[sympy.Expr, ...]) -> str | None:
+        """The declared point at ``position`` (on the motion), if there is one."""
+        is_zero = self.prepared.is_identity
+        for name, place in self.prepared.mech.model.points.items():
+            if all(is_zero(a - b) for a, b in zip(position, place, strict=True)):
+                return name
+        return None
+
+    def _of_projection(
+        self,
+        residual: sympy.Expr,
+        factors: dict[int, sympy.Expr],
+        share: int,
+        about: tuple[str, tuple[sympy.Expr, ...]] | None = None,
+    ) -> list[tuple[Mistake, Projection]]:
+        """The candidate mistakes of the combination ``factors`` (about a point, given
+        ``about``) that *are* the student's equation, each labelled by row ``share``."""
+        prepared = self.prepared
+        mech = prepared.mech
+        equation = projected_equation(mech.reference, factors, about)
+        extended = [*mech.reference, equation]
+        found = []
+        for m in projected_candidates(mech, extended, prepared.is_identity):
+            if m.also or not prepared.is_identity(residual - m.residual):
+                continue
+            found.append((replace(m, row=share), Projection(factors, equation)))
+        return found
         return found
