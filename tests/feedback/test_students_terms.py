@@ -486,3 +486,41 @@ def test_moments_about_a_point_not_in_the_scene_get_no_such_diagnosis(tmp_path):
     path.write_text(BRACKET + f"  - By*L/2 - P*L = 0\n  - {slipped}\n")
     (wrong,) = [e for e in check_file(path).equations if e.verdict == "wrong"]
     assert "ΣM_" not in wrong.message or "ΣM_A" in wrong.message, wrong.message
+
+
+DISK_ICR = """\
+title: Disk rolling down an incline, moments declared about the ICR
+given: {m: kg, R: m, g: m/s^2, beta: rad}
+coordinates: {x: m, theta: rad}
+points:
+  C: [x, R]
+  P: [x, 0]
+  T: [x, 2*R]
+bodies:
+  disk: {mass: m, center: C, inertia: m*R^2/2, angle: -theta}
+forces:
+  weight:   {body: disk, at: C, vector: [m*g*sin(beta), -m*g*cos(beta)]}
+  normal:   {body: disk, at: P, vector: [0, N]}
+  friction: {body: disk, at: P, vector: [-F, 0]}
+unknowns: [N, F]
+constraints:
+  - x = R*theta
+moments: {disk: ICR}
+equations:
+  - m*x'' = m*g*sin(beta) - F
+  - N = m*g*cos(beta)
+"""
+
+
+@pytest.mark.parametrize("k", ["1", "2", "-1/2"])
+def test_moments_about_another_point_are_read_at_the_students_scale(tmp_path, k):
+    """Found by the review of stop 34: moments about C (declared: the ICR) with the hoop's
+    I_C were read at the student's scale as ΣM_C with friction "as if it acted at T: 2*F*R,
+    not F*R" — a lever arm made at scale 1 beside terms at the student's. ΣM_C is now read
+    at scale 1 and its slips scaled back: the inertia recalled wrong, at any scale."""
+    path = tmp_path / "disk.yaml"
+    right = "  - F*R = m*R^2/2*theta''\n"  # ΣM_C, right: the slip below is in I_C alone
+    path.write_text(DISK_ICR + right + f"  - {k}*F*R = {k}*m*R^2*theta''\n")
+    (wrong,) = [e for e in check_file(path).equations if e.verdict == "wrong"]
+    assert wrong.diagnosis[0].kind == "moment_of_inertia", wrong.message
+    assert "as if it acted" not in wrong.message

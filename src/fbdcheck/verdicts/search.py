@@ -95,6 +95,13 @@ def numeric_scale(tester: RankTester, row: Row, other: Row) -> bool:
 Candidate = tuple[Mistake, Row, dict[int, Row]]  # the mistake, its edited row, rows it also edits
 
 
+NOT_ABOUT_ANOTHER_POINT = frozenset({"wrong_point", "parallel_axis"})
+"""Kinds not read in moments about a point of the student's own: a moment point "other than
+the declared" (P is theirs), and I_P for I_C, whose m·d² the force rows' inertia terms
+already carry there (the held-out review of stop 34: readings that quoted terms the student
+had not written)."""
+
+
 class MistakeSearch:
     """Finds the mistakes that explain a wrong equation's or answer's row."""
 
@@ -315,10 +322,43 @@ class MistakeSearch:
             name = self._point_at(at)
             if name is None or name == reference[moment].point:
                 continue
-            found = self._of_projection(residual, factors, moment, (name, at))
+            found = self._about(residual, factors, k, moment, (name, at))
             if found:
                 return found
         return []
+
+    def _about(
+        self,
+        residual: sympy.Expr,
+        factors: dict[int, sympy.Expr],
+        k: sympy.Expr,
+        moment: int,
+        about: tuple[str, tuple[sympy.Expr, ...]],
+    ) -> list[tuple[Mistake, Projection]]:
+        """The candidate mistakes of ΣM_P itself (the factors over ``k``, the student's scale:
+        a lever arm or a moment about another point is made at scale 1), each scaled back by
+        ``k`` to be compared with the student's equation. Not every kind is a reading here
+        (:data:`NOT_ABOUT_ANOTHER_POINT`)."""
+        prepared = self.prepared
+        mech = prepared.mech
+        unit = {i: sympy.cancel(c / k) for i, c in factors.items()}
+        equation = projected_equation(mech.reference, unit, about)
+        extended = [*mech.reference, equation]
+        scaled = projected_equation(mech.reference, factors, about)
+        found = []
+        for m in projected_candidates(mech, extended, prepared.is_identity):
+            if m.also or m.kind in NOT_ABOUT_ANOTHER_POINT:
+                continue
+            m = replace(
+                m,
+                row=moment,
+                residual=k * m.residual,
+                correct=None if m.correct is None else k * m.correct,
+                written=None if m.written is None else k * m.written,
+            )
+            if prepared.is_identity(residual - m.residual):
+                found.append((m, Projection(factors, scaled)))
+        return found
 
     def _point_at(self, position: tuple[sympy.Expr, ...]) -> str | None:
         """The declared point at ``position`` (on the motion), if there is one."""
@@ -329,17 +369,13 @@ class MistakeSearch:
         return None
 
     def _of_projection(
-        self,
-        residual: sympy.Expr,
-        factors: dict[int, sympy.Expr],
-        share: int,
-        about: tuple[str, tuple[sympy.Expr, ...]] | None = None,
+        self, residual: sympy.Expr, factors: dict[int, sympy.Expr], share: int
     ) -> list[tuple[Mistake, Projection]]:
-        """The candidate mistakes of the combination ``factors`` (about a point, given
-        ``about``) that *are* the student's equation, each labelled by row ``share``."""
+        """The candidate mistakes of the combination ``factors`` that *are* the student's
+        equation, each labelled by row ``share``."""
         prepared = self.prepared
         mech = prepared.mech
-        equation = projected_equation(mech.reference, factors, about)
+        equation = projected_equation(mech.reference, factors)
         extended = [*mech.reference, equation]
         found = []
         for m in projected_candidates(mech, extended, prepared.is_identity):
