@@ -218,12 +218,13 @@ class AnswerJudge:
         by then is the diagnosis)."""
         rows = [i for i in range(self.prepared.newton_euler) if support is None or i in support]
         found: list[Mistake] = []
+        deadline = None  # unbound if an outer deadline passes as the step's is set
         try:
             with step_limit(MISTAKE_SECONDS, "searching the mistakes") as deadline:
                 for mistake in self.search().answer_mistakes(row, rows):
                     found.append(mistake)  # kept as found: the deadline may stop the search
         except OutOfTime as exc:
-            if exc.deadline is not deadline:
+            if deadline is None or exc.deadline is not deadline:
                 raise
         return found
 

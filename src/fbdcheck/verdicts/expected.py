@@ -159,6 +159,7 @@ def tidy(value: sympy.Expr) -> sympy.Expr:
     (or of its cosine, if that is shorter), cancelled, then factored. What is not done
     within :data:`TIDY_SECONDS` is left as it stands (the shortest form so far)."""
     best = [value]
+    deadline = None  # unbound if an outer deadline passes as the step's is set
     try:
         with step_limit(TIDY_SECONDS, "tidying the expected value") as deadline:
             expanded = sympy.expand_trig(value)
@@ -172,7 +173,7 @@ def tidy(value: sympy.Expr) -> sympy.Expr:
                     best[0], sines = trial, sines | {angle}
             best[0] = sympy.factor(best[0])
     except OutOfTime as exc:
-        if exc.deadline is not deadline:
+        if deadline is None or exc.deadline is not deadline:
             raise  # an outer deadline (the answer's, the file's) has passed
     except Exception:  # sympy failing on a form leaves the shortest so far
         pass
@@ -219,12 +220,13 @@ def expected_value(tester: RankTester, quantity: Row) -> Expected:
     if not determined(tester, values):
         return Expected(None, "the equations of the scene do not determine it", False)
     rows = None
+    deadline = None  # unbound if an outer deadline passes as the step's is set
     try:
         with step_limit(SOLVE_SECONDS, "writing out the expected value") as deadline:
             rows = support(tester, values)
             value = solved(tester, quantity, values, rows)
     except OutOfTime as exc:
-        if exc.deadline is not deadline:
+        if deadline is None or exc.deadline is not deadline:
             raise
         return Expected(None, str(exc), support=rows)
     except (Resample, ZeroDivisionError, ValueError):
